@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(autoscan VERSION 0.1.0 DESCRIPTION "Testbed for autonomous outdoor LiDAR scanning" LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(cmake/Warnings.cmake)
+
+option(AUTOSCAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AUTOSCAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_program(AUTOSCAN_CCACHE ccache)
+if(AUTOSCAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${AUTOSCAN_CCACHE}")
+endif()
+
+# Libraries are shared so that an installed autoscan::sim carries its private dependencies
+# (Bullet, urdfdom, assimp) itself; consumers only see Eigen through the public headers.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+
+# Where the shipped data (worlds, robots) lives; the CLI resolves default paths against it.
+set(AUTOSCAN_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}")
+
+add_subdirectory(sim)
+add_subdirectory(app)
+
+if(AUTOSCAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AUTOSCAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

@@ -1,0 +1,21 @@
+# Command logic lives in a static library so that tests can call it directly.
+add_library(autoscan_app STATIC
+  src/bench_command.cpp
+  src/command_script.cpp
+  src/drive_command.cpp
+  src/husky_meshes.cpp
+  src/mesh_command.cpp
+  src/output_dir.cpp
+  src/trial_log.cpp
+  src/version.cpp
+  src/world_check_command.cpp
+)
+target_include_directories(autoscan_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(autoscan_app PUBLIC autoscan::sim PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(autoscan_app PRIVATE AUTOSCAN_VERSION="${PROJECT_VERSION}")
+autoscan_set_warnings(autoscan_app)
+
+add_executable(autoscan src/main.cpp)
+target_link_libraries(autoscan PRIVATE autoscan_app CLI11::CLI11)
+autoscan_set_warnings(autoscan)
+install(TARGETS autoscan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

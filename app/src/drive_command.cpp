@@ -1,0 +1,132 @@
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "autoscan/sim/atomic_file.h"
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/simulation.h"
+#include "command_script.h"
+#include "commands.h"
+#include "output_dir.h"
+#include "trial_log.h"
+
+namespace autoscan::app {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnInterrupt(int) { g_interrupted = true; }
+
+nlohmann::json PoseJson(const sim::VehicleState& s) {
+  const Eigen::Vector3d p = s.X_WR.translation();
+  const Eigen::Vector3d rpy = sim::RpyFromRotation(s.X_WR.linear());
+  return {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}, {"roll", rpy.x()}, {"pitch", rpy.y()},
+          {"yaw", rpy.z()}, {"speed", s.v_W.norm()}, {"upright", s.upright}};
+}
+
+}  // namespace
+
+int RunDrive(const DriveOptions& o) {
+  const sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
+  const std::vector<CourseSegment> course = ParseCourse(o.course, spec.robot.drive);
+  if (!(o.log_hz > 0) || o.log_hz > spec.physics.step_hz) {
+    throw sim::InputError("--log-hz " + std::to_string(o.log_hz) + ": must be in (0, " +
+                          std::to_string(spec.physics.step_hz) + "] (the physics rate)");
+  }
+  StagedOutputDir out(o.out, o.overwrite);
+  sim::Simulation simulation(spec);
+  const sim::Vehicle& vehicle = simulation.vehicle();
+
+  g_interrupted = false;
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  std::vector<TimelineRow> rows;
+  const int log_every = std::max(1, static_cast<int>(std::lround(spec.physics.step_hz / o.log_hz)));
+  long step = 0;
+  double max_penetration = 0.0;
+  double slip_sum = 0.0;
+  auto record = [&] {
+    max_penetration = std::max(max_penetration, vehicle.state().max_penetration);
+    slip_sum += vehicle.state().slip;
+    if (step++ % log_every == 0) rows.push_back({simulation.time(), vehicle.state()});
+  };
+
+  rows.push_back({simulation.time(), vehicle.state()});
+  const double settle_time = simulation.Settle();
+  std::string status = "completed";
+  std::string reason = "course finished";
+  const double course_start = simulation.time();
+  double segment_end = course_start;
+  double next_progress = course_start + 10.0;
+  const double total = CourseDuration(course);
+  for (std::size_t i = 0; i < course.size() && status == "completed"; ++i) {
+    simulation.vehicle().SetCommand(course[i].twist);
+    segment_end += course[i].duration;
+    while (simulation.time() < segment_end - 0.5 * simulation.world().step()) {
+      simulation.Step();
+      record();
+      if (!vehicle.state().upright) {
+        status = "flipped";
+        reason = "chassis turned over at t = " + std::to_string(simulation.time()) + " s";
+        break;
+      }
+      if (g_interrupted) {
+        status = "interrupted";
+        reason = "stopped by a signal at t = " + std::to_string(simulation.time()) + " s";
+        break;
+      }
+      if (!o.quiet && simulation.time() >= next_progress) {
+        std::fprintf(stderr, "autoscan drive: %.0f / %.0f s simulated\n", simulation.time() - course_start, total);
+        next_progress += 10.0;
+      }
+    }
+  }
+  rows.push_back({simulation.time(), vehicle.state()});
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  const sim::VehicleState& end = vehicle.state();
+  const double sim_time = simulation.time();
+  const double odom_error = std::hypot(end.odometry.x - end.X_WR.translation().x(),
+                                       end.odometry.y - end.X_WR.translation().y());
+  nlohmann::json metrics = {
+      {"autoscan_version", VersionString()},
+      {"world", spec.file},
+      {"robot", vehicle.model().source_file},
+      {"status", status},
+      {"reason", reason},
+      {"course", o.course},
+      {"sim_time_s", sim_time},
+      {"settle_time_s", settle_time},
+      {"distance_m", end.distance},
+      {"energy_j", end.energy},
+      {"mean_slip_m_s", step > 0 ? slip_sum / static_cast<double>(step) : 0.0},
+      {"max_penetration_m", max_penetration},
+      {"end_state", PoseJson(end)},
+      {"odometry_end", {{"x", end.odometry.x}, {"y", end.odometry.y}, {"yaw", end.odometry.yaw}}},
+      {"odometry_error_m", odom_error},
+      {"physics_steps", step},
+      {"physics_hz", spec.physics.step_hz},
+      {"effective_track_m", vehicle.params().effective_track},
+      {"wall_time_s", wall},
+      {"real_time_factor", wall > 0 ? sim_time / wall : 0.0},
+  };
+  sim::WriteFileAtomically(out.File("timeline.csv"), TimelineCsv(rows, vehicle.wheels()));
+  sim::WriteFileAtomically(out.File("trajectory.tum"), TrajectoryTum(rows));
+  sim::WriteFileAtomically(out.File("metrics.json"), metrics.dump(2) + "\n");
+  out.Commit();
+  if (!o.quiet) {
+    std::fprintf(stderr, "autoscan drive: %s after %.1f s simulated (%.0fx real time): %.2f m, %.1f J -> %s\n",
+                 status.c_str(), sim_time, wall > 0 ? sim_time / wall : 0.0, end.distance, end.energy,
+                 o.out.c_str());
+  }
+  return status == "completed" ? 0 : 3;
+}
+
+}  // namespace autoscan::app

@@ -1,0 +1,91 @@
+// The autoscan command: scripted drives, world checks, benchmarks and mesh tools.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "autoscan/sim/errors.h"
+#include "commands.h"
+
+namespace {
+
+/// Exit codes: 0 done, 1 internal failure, 2 bad input (files, flags), 3 run ended early.
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace autoscan::app;
+  CLI::App app{"autoscan: a testbed for autonomous outdoor LiDAR scanning (Husky, Bullet, URDF)"};
+  app.set_version_flag("--version", VersionString());
+  app.require_subcommand(1);
+  app.get_formatter()->column_width(34);
+
+  DriveOptions drive;
+  CLI::App* drive_cmd = app.add_subcommand("drive", "Drive a scripted course and write trajectory.tum, timeline.csv, metrics.json");
+  drive_cmd->add_option("world", drive.world, "World YAML file (see worlds/README.md)")->required();
+  drive_cmd->add_option("--cmd", drive.course, "Course as \"v,w,seconds;...\" in m/s, rad/s, s")->required();
+  drive_cmd->add_option("--out", drive.out, "Output folder (created; must not exist unless --overwrite)")->required();
+  drive_cmd->add_option("--log-hz", drive.log_hz, "Timeline rows per simulated second")->capture_default_str();
+  drive_cmd->add_flag("--overwrite", drive.overwrite, "Replace a non-empty output folder");
+  drive_cmd->add_flag("--quiet", drive.quiet, "No progress lines on stderr");
+
+  CLI::App* world_cmd = app.add_subcommand("world", "Inspect world files");
+  world_cmd->require_subcommand(1);
+  WorldCheckOptions check;
+  CLI::App* check_cmd = world_cmd->add_subcommand("check", "Validate a world and print its summary (extent, triangles, objects, region, spawn)");
+  check_cmd->add_option("world", check.world, "World YAML file")->required();
+  bool no_spawn = false;
+  check_cmd->add_flag("--no-spawn", no_spawn, "Skip spawning and settling the robot");
+
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
+  bench_cmd->require_subcommand(1);
+  BenchPhysicsOptions bench;
+  CLI::App* physics_cmd = bench_cmd->add_subcommand("physics", "Real-time factor of the Husky driving at the physics rate, one thread");
+  physics_cmd->add_option("--world", bench.world, "World YAML file (default: worlds/hills.yaml)");
+  physics_cmd->add_option("--runs", bench.runs, "Repetitions; the median is reported")->capture_default_str();
+  physics_cmd->add_option("--seconds", bench.seconds, "Simulated seconds per run")->capture_default_str();
+  physics_cmd->add_option("--json", bench.json, "Also write the figures to this JSON file");
+
+  CalibrateOptions calibrate;
+  CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "Measure the effective track width of the skid-steer drive (turn in place)");
+  calibrate_cmd->add_option("world", calibrate.world, "World YAML file (flat ground: worlds/flat.yaml)")->required();
+  calibrate_cmd->add_option("--wheel-speed", calibrate.wheel_speed, "Wheel surface speed [m/s]")->capture_default_str();
+  calibrate_cmd->add_option("--seconds", calibrate.seconds, "Measured turning time [s]")->capture_default_str();
+
+  CLI::App* mesh_cmd = app.add_subcommand("mesh", "Mesh tools that make the project's generated meshes");
+  mesh_cmd->require_subcommand(1);
+  std::string terrain_world, terrain_out, husky_out;
+  CLI::App* terrain_cmd = mesh_cmd->add_subcommand("terrain", "Write a world's terrain as a Wavefront OBJ file");
+  terrain_cmd->add_option("world", terrain_world, "World YAML file")->required();
+  terrain_cmd->add_option("--out", terrain_out, "OBJ file to write")->required();
+  CLI::App* husky_cmd = mesh_cmd->add_subcommand("husky", "Write the project's Husky visual meshes (OBJ)");
+  husky_cmd->add_option("--out", husky_out, "Folder for chassis.obj, wheel.obj, mast.obj, lidar.obj")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*drive_cmd) return RunDrive(drive);
+    if (*check_cmd) {
+      check.spawn = !no_spawn;
+      return RunWorldCheck(check);
+    }
+    if (*physics_cmd) return RunBenchPhysics(bench);
+    if (*calibrate_cmd) return RunCalibrate(calibrate);
+    if (*terrain_cmd) return RunMeshTerrain(terrain_world, terrain_out);
+    if (*husky_cmd) return RunMeshHusky(husky_out);
+  } catch (const autoscan::sim::InputError& e) {
+    std::fprintf(stderr, "autoscan: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "autoscan: failed: %s\n", e.what());
+    return kExitFailure;
+  }
+  return kExitFailure;
+}

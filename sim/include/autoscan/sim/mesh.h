@@ -1,0 +1,86 @@
+#pragma once
+/// Triangle meshes: loading through assimp, simple primitives, OBJ export.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace autoscan::sim {
+
+/// An indexed triangle mesh in one frame.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;               // positions [m], size num_vertices
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // vertex indices, counter-clockwise
+};
+
+/// Axis-aligned bounds [m]; empty when min > max.
+struct Bounds3 {
+  Eigen::Vector3d min = Eigen::Vector3d::Constant(1e300);
+  Eigen::Vector3d max = Eigen::Vector3d::Constant(-1e300);
+  bool Empty() const { return (min.array() > max.array()).any(); }
+  Eigen::Vector3d Size() const { return Empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min); }
+  void Extend(const Eigen::Vector3d& p) {
+    min = min.cwiseMin(p);
+    max = max.cwiseMax(p);
+  }
+  void Extend(const Bounds3& b) {
+    if (!b.Empty()) {
+      Extend(b.min);
+      Extend(b.max);
+    }
+  }
+};
+
+/// Which axis of a mesh file points up. Collada files say so themselves (`file`); assimp would
+/// rotate them to +Y, so autoscan tells it not to and applies this choice instead.
+enum class UpAxis { kZ, kY };
+
+/// How to turn a mesh file into metres in autoscan's Z-up frame.
+struct MeshImportOptions {
+  double scale = 1.0;      // file units to metres (e.g. 0.0254 for inches), > 0
+  UpAxis up = UpAxis::kZ;  // the file's up axis
+};
+
+/// Loads every mesh of a file (any format assimp reads), applying node transforms, the up
+/// axis and the scale. Throws InputError when the file is missing, unreadable or has no
+/// triangles.
+TriangleMesh LoadMesh(const std::string& path, const MeshImportOptions& options = {});
+
+/// Bounds of the mesh's vertices.
+Bounds3 ComputeBounds(const TriangleMesh& mesh);
+
+/// Applies a rigid transform (and nothing else) to every vertex.
+void TransformMesh(TriangleMesh& mesh, const Eigen::Isometry3d& X);
+
+/// Appends `other` to `mesh` (indices shifted).
+void AppendMesh(TriangleMesh& mesh, const TriangleMesh& other);
+
+/// Box centred at the origin with the given full sizes [m].
+TriangleMesh MakeBox(const Eigen::Vector3d& size);
+
+/// Cylinder along z centred at the origin: radius [m], height [m], `segments` >= 3 around.
+TriangleMesh MakeCylinder(double radius, double height, int segments = 24);
+
+/// Cone along z with its base at z = 0 and apex at z = height.
+TriangleMesh MakeCone(double radius, double height, int segments = 24);
+
+/// Wedge (ramp) with its low edge along x = 0, rising along +x at `slope` [rad] over
+/// `length` [m] to height length * tan(slope), then a flat top of `top_length` [m] and a
+/// vertical back face; `width` [m] across y, centred on y = 0; bottom at z = 0.
+TriangleMesh MakeRamp(double length, double width, double slope, double top_length);
+
+/// Writes a Wavefront OBJ file atomically (temp file, then rename).
+void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment = "");
+
+/// Area-weighted slope statistics of the triangles whose normal points up [rad].
+struct SlopeStats {
+  double mean = 0.0;
+  double p90 = 0.0;
+  double max = 0.0;
+};
+SlopeStats ComputeSlopeStats(const TriangleMesh& mesh);
+
+}  // namespace autoscan::sim

@@ -1,0 +1,100 @@
+#pragma once
+/// World descriptions: the YAML files under worlds/ as plain data (format: worlds/README.md).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "autoscan/sim/heightfield.h"
+#include "autoscan/sim/mesh.h"
+#include "autoscan/sim/pose.h"
+#include "autoscan/sim/vehicle_params.h"
+
+namespace autoscan::sim {
+
+/// Semantic class of a surface, carried by LiDAR points for ground truth.
+enum class SemanticClass { kGround, kBuilding, kWall, kVegetation, kVehicle, kRock, kPole, kOther };
+
+/// Lower-case name ("ground", "building", ...).
+const char* SemanticClassName(SemanticClass c);
+/// All class names, in enum order.
+const std::vector<std::string>& SemanticClassNames();
+
+struct TerrainSpec {
+  enum class Kind { kPlane, kHeightfield, kMesh };
+  Kind kind = Kind::kPlane;
+  Eigen::Vector2d plane_size = {100.0, 100.0};  // plane extent along x, y [m]
+  HeightfieldParams heightfield;                // when kind == kHeightfield
+  std::string mesh_path;                        // resolved mesh file, when kind == kMesh
+  MeshImportOptions mesh_import;                // scale and up axis of the mesh
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mesh offset [m]
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // mesh rotation [rad]
+  double friction = 1.0;                               // >= 0
+};
+
+struct ObjectSpec {
+  enum class Type { kBox, kCylinder, kTree, kWall, kRamp, kMesh };
+  std::string name;
+  Type type = Type::kBox;
+  SemanticClass semantic = SemanticClass::kOther;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // base point [m]; z above terrain unless absolute
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // [rad]
+  bool absolute_z = false;                             // z is a world height, not above terrain
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();      // box: full sizes [m]
+  double radius = 0.5;        // cylinder radius; tree crown radius [m]
+  double height = 1.0;        // cylinder, tree, wall height [m]
+  double trunk_radius = 0.15; // tree trunk radius [m]
+  double length = 5.0;        // wall, ramp length [m]
+  double thickness = 0.3;     // wall thickness [m]
+  double width = 3.0;         // ramp width [m]
+  double slope = 0.0;         // ramp slope [rad]
+  double top_length = 2.0;    // ramp flat top length [m]
+  std::string mesh_path;      // resolved mesh file
+  MeshImportOptions mesh_import;
+  double friction = 1.0;      // >= 0
+};
+
+struct RobotSpec {
+  std::string urdf;                       // resolved URDF file
+  std::vector<std::string> package_path;  // where package:// URIs resolve
+  Pose2 spawn;                            // x, y [m], yaw [rad]
+  VehicleParams drive;
+};
+
+struct RegionSpec {
+  enum class Kind { kDisc, kPolygon };
+  Kind kind = Kind::kDisc;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // disc centre [m]
+  double radius = 50.0;                              // disc radius [m] (paper: 50 m)
+  std::vector<Eigen::Vector2d> polygon;              // polygon corners [m], counter-clockwise or not
+  double Area() const;                               // [m^2]
+  bool Contains(const Eigen::Vector2d& p) const;
+};
+
+struct PhysicsSpec {
+  double step_hz = 240.0;  // fixed physics rate [Hz] (DESIGN.md: 1/240 s)
+  double gravity = 9.81;   // [m/s^2]
+};
+
+struct WorldSpec {
+  std::string file;  // the YAML file it came from
+  std::string name;
+  std::string description;
+  TerrainSpec terrain;
+  std::vector<ObjectSpec> objects;
+  RobotSpec robot;
+  std::string sensor = "pandar40p";  // sensor spec name (used from the LiDAR issue on)
+  RegionSpec region;
+  PhysicsSpec physics;
+};
+
+/// Loads and validates a world file. Paths inside it resolve against its folder. Throws
+/// InputError "file:line: key: problem; fix" for malformed YAML, unknown keys (with a
+/// did-you-mean), missing files, NaN or out-of-range values.
+WorldSpec LoadWorldSpec(const std::string& path);
+
+/// Folder holding autoscan's shipped data (worlds/, robots/): $AUTOSCAN_DATA_DIR when set,
+/// else the installed share folder, else the source tree the program was built from.
+std::string DataDir();
+
+}  // namespace autoscan::sim

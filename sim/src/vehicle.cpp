@@ -1,0 +1,463 @@
+#include "autoscan/sim/vehicle.h"
+
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <LinearMath/btConvexHullComputer.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/world.h"
+#include "bullet_world.h"
+
+namespace autoscan::sim {
+namespace {
+
+/// Clearance between the lowest wheel point and the terrain at spawn [m]: enough to start
+/// every wheel out of contact, small enough that the drop settles within a fraction of 1 s.
+constexpr double kSpawnClearance = 0.02;
+/// A contact deeper than this at spawn counts as overlapping [m].
+constexpr double kSpawnOverlap = 0.002;
+
+void RequireParam(bool ok, const char* field, double value, const char* rule) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "robot.drive." << field << " = " << value << ": must be " << rule;
+  throw InputError(msg.str());
+}
+
+// Solid cylinder inertia about its centre, spin axis z [kg m^2].
+btVector3 CylinderInertia(double mass, double radius, double width) {
+  const double spin = 0.5 * mass * radius * radius;
+  const double across = mass * (3.0 * radius * radius + width * width) / 12.0;
+  return {static_cast<btScalar>(across), static_cast<btScalar>(across), static_cast<btScalar>(spin)};
+}
+
+// Orthonormal frame whose z axis is `z`, x as close to `x_hint` as possible.
+Eigen::Matrix3d FrameWithZ(const Eigen::Vector3d& z, const Eigen::Vector3d& x_hint) {
+  Eigen::Vector3d x = x_hint - x_hint.dot(z) * z;
+  if (x.norm() < 1e-6) x = z.unitOrthogonal();
+  x.normalize();
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R;
+}
+
+std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, const std::string& link,
+                                            const std::string& source) {
+  switch (g.type) {
+    case Geometry::Type::kBox:
+      return std::make_unique<btBoxShape>(ToBt(0.5 * g.size));
+    case Geometry::Type::kCylinder:
+      return std::make_unique<btCylinderShapeZ>(
+          btVector3(static_cast<btScalar>(g.radius), static_cast<btScalar>(g.radius),
+                    static_cast<btScalar>(0.5 * g.length)));
+    case Geometry::Type::kSphere:
+      return std::make_unique<btSphereShape>(static_cast<btScalar>(g.radius));
+    case Geometry::Type::kMesh: {
+      if (!g.mesh) {
+        throw InputError(source + ": link '" + link + "': collision mesh '" + g.mesh_uri +
+                         "' was not loaded");
+      }
+      // A moving body needs a convex shape: use the hull of the mesh.
+      std::vector<btScalar> coords;
+      for (const Eigen::Vector3d& v : g.mesh->vertices) {
+        for (int k = 0; k < 3; ++k) coords.push_back(static_cast<btScalar>(v[k]));
+      }
+      btConvexHullComputer hull;
+      hull.compute(coords.data(), 3 * sizeof(btScalar), static_cast<int>(g.mesh->vertices.size()), 0, 0);
+      auto shape = std::make_unique<btConvexHullShape>();
+      for (int i = 0; i < hull.vertices.size(); ++i) shape->addPoint(hull.vertices[i], false);
+      shape->recalcLocalAabb();
+      return shape;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+void VehicleParams::Validate() const {
+  RequireParam(std::isfinite(effective_track) && effective_track > 0, "effective_track", effective_track, "> 0");
+  RequireParam(std::isfinite(max_wheel_torque) && max_wheel_torque > 0, "max_wheel_torque", max_wheel_torque, "> 0");
+  RequireParam(std::isfinite(max_speed) && max_speed > 0, "max_speed", max_speed, "> 0");
+  RequireParam(std::isfinite(max_yaw_rate) && max_yaw_rate > 0, "max_yaw_rate", max_yaw_rate, "> 0");
+  RequireParam(std::isfinite(max_linear_accel) && max_linear_accel > 0, "max_linear_accel", max_linear_accel, "> 0");
+  RequireParam(std::isfinite(max_angular_accel) && max_angular_accel > 0, "max_angular_accel", max_angular_accel, "> 0");
+  RequireParam(std::isfinite(wheel_friction) && wheel_friction >= 0, "wheel_friction", wheel_friction, ">= 0");
+}
+
+WheelSpeeds WheelSpeedsFromTwist(const Twist& twist, double effective_track, double wheel_radius) {
+  return {(twist.v - 0.5 * twist.w * effective_track) / wheel_radius,
+          (twist.v + 0.5 * twist.w * effective_track) / wheel_radius};
+}
+
+Twist TwistFromWheelSpeeds(const WheelSpeeds& wheels, double effective_track, double wheel_radius) {
+  return {0.5 * wheel_radius * (wheels.left + wheels.right),
+          wheel_radius * (wheels.right - wheels.left) / effective_track};
+}
+
+struct Vehicle::Impl {
+  struct Wheel {
+    std::unique_ptr<btCylinderShapeZ> shape;
+    std::unique_ptr<btRigidBody> body;
+    std::unique_ptr<btHingeConstraint> hinge;
+    btJointFeedback feedback;
+    Eigen::Isometry3d X_RW = Eigen::Isometry3d::Identity();  // wheel body frame in root frame
+    double sign = 1.0;  // +1 when positive spin about the body z axis drives forward
+  };
+  explicit Impl(World& w) : world(w), dynamics(*w.impl().dynamics) {}
+  ~Impl() {
+    for (Wheel& wheel : wheels) {
+      if (wheel.hinge) dynamics.removeConstraint(wheel.hinge.get());
+      if (wheel.body) dynamics.removeRigidBody(wheel.body.get());
+    }
+    if (chassis) dynamics.removeRigidBody(chassis.get());
+  }
+  bool IsRobot(const btCollisionObject* o) const {
+    if (o == chassis.get()) return true;
+    return std::any_of(wheels.begin(), wheels.end(), [o](const Wheel& w) { return w.body.get() == o; });
+  }
+
+  World& world;
+  btDiscreteDynamicsWorld& dynamics;
+  std::vector<std::unique_ptr<btCollisionShape>> chassis_parts;
+  std::unique_ptr<btCompoundShape> chassis_shape;
+  std::unique_ptr<btRigidBody> chassis;
+  double chassis_mass = 0.0;
+  Eigen::Isometry3d X_PR = Eigen::Isometry3d::Identity();  // root link in chassis body frame
+  std::vector<Wheel> wheels;
+};
+
+Vehicle::Vehicle(World& world, const RobotModel& model, const VehicleParams& params)
+    : impl_(std::make_unique<Impl>(world)), model_(model), params_(params) {}
+
+Vehicle::~Vehicle() = default;
+
+double Vehicle::mass() const {
+  double m = impl_->chassis_mass;
+  for (const WheelInfo& w : wheels_) m += w.mass;
+  return m;
+}
+
+std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
+                                        const VehicleParams& params, const Pose2& pose) {
+  params.Validate();
+  const std::string& src = model.source_file;
+  const std::vector<const Joint*> wheel_joints = model.WheelJoints();
+  if (wheel_joints.empty()) {
+    throw InputError(src + ": robot '" + model.name +
+                     "' has no wheels: autoscan drives the continuous joints as skid-steer "
+                     "wheels; declare each wheel joint with type=\"continuous\"");
+  }
+  std::unique_ptr<Vehicle> vehicle(new Vehicle(world, model, params));
+  Impl& im = *vehicle->impl_;
+
+  // Links under a wheel joint move with that wheel; every other link is rigid with the root.
+  std::set<std::string> wheel_links;
+  for (const Joint* j : wheel_joints) {
+    std::vector<std::string> stack = {j->child};
+    while (!stack.empty()) {
+      const std::string l = stack.back();
+      stack.pop_back();
+      if (!wheel_links.insert(l).second) continue;
+      for (const Joint& c : model.joints) {
+        if (c.parent == l) stack.push_back(c.child);
+      }
+    }
+  }
+
+  // Chassis mass properties about its centre of mass, in principal axes.
+  double mass = 0.0;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+  for (const Link& l : model.links) {
+    if (wheel_links.count(l.name) || !l.inertial) continue;
+    const Eigen::Isometry3d X_RI = model.LinkPoseInRoot(l.name) * l.inertial->X_LI;
+    mass += l.inertial->mass;
+    first_moment += l.inertial->mass * X_RI.translation();
+  }
+  if (!(mass > 0.0)) {
+    throw InputError(src + ": the chassis links have no mass; add <inertial><mass value=...> to '" +
+                     model.root_link + "'");
+  }
+  const Eigen::Vector3d com = first_moment / mass;
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  for (const Link& l : model.links) {
+    if (wheel_links.count(l.name) || !l.inertial) continue;
+    const Eigen::Isometry3d X_RI = model.LinkPoseInRoot(l.name) * l.inertial->X_LI;
+    const Eigen::Matrix3d R = X_RI.linear();
+    const Eigen::Vector3d d = X_RI.translation() - com;
+    inertia += R * l.inertial->inertia * R.transpose() +
+               l.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  Eigen::Vector3d principal = eig.eigenvalues().cwiseMax(1e-4 * mass);
+  Eigen::Isometry3d X_RP = Eigen::Isometry3d::Identity();
+  X_RP.linear() = axes;
+  X_RP.translation() = com;
+  im.X_PR = X_RP.inverse();
+  im.chassis_mass = mass;
+
+  im.chassis_shape = std::make_unique<btCompoundShape>();
+  for (const Link& l : model.links) {
+    if (wheel_links.count(l.name)) continue;
+    const Eigen::Isometry3d X_PL = im.X_PR * model.LinkPoseInRoot(l.name);
+    for (const LinkElement& e : l.collisions) {
+      im.chassis_parts.push_back(MakeShape(e.geometry, l.name, src));
+      im.chassis_shape->addChildShape(ToBt(X_PL * e.X_LE), im.chassis_parts.back().get());
+    }
+  }
+  if (im.chassis_parts.empty()) {
+    throw InputError(src + ": the chassis has no collision geometry; add a <collision> to link '" +
+                     model.root_link + "'");
+  }
+
+  // Wheels: a cylinder about the joint axis, centred on the joint.
+  for (const Joint* j : wheel_joints) {
+    const Link* link = model.FindLink(j->child);
+    WheelInfo info;
+    info.joint = j->name;
+    info.link = j->child;
+    if (link == nullptr || link->collisions.empty()) {
+      throw InputError(src + ": wheel joint '" + j->name + "': link '" + j->child +
+                       "' needs a <collision> cylinder (the tyre) to roll on");
+    }
+    const Geometry& g = link->collisions.front().geometry;
+    if (g.type == Geometry::Type::kCylinder) {
+      info.radius = g.radius;
+      info.width = g.length;
+    } else if (g.type == Geometry::Type::kSphere) {
+      info.radius = g.radius;
+      info.width = g.radius;
+    } else {
+      throw InputError(src + ": wheel link '" + j->child +
+                       "': the first <collision> must be a cylinder (or sphere) for the tyre");
+    }
+    if (!link->inertial || !(link->inertial->mass > 0)) {
+      throw InputError(src + ": wheel link '" + j->child + "' needs an <inertial> with mass > 0");
+    }
+    info.mass = link->inertial->mass;
+    const Eigen::Isometry3d X_RJ = model.LinkPoseInRoot(j->child);
+    const Eigen::Vector3d axis_R = X_RJ.linear() * j->axis;
+    if (std::abs(axis_R.y()) < 0.9) {
+      throw InputError(src + ": wheel joint '" + j->name +
+                       "': axis must point across the robot (along y of the root link) for skid steer");
+    }
+    info.p_RC = X_RJ.translation();
+    info.left = info.p_RC.y() > 0;
+    Impl::Wheel wheel;
+    wheel.X_RW.linear() = FrameWithZ(axis_R.normalized(), Eigen::Vector3d::UnitX());
+    wheel.X_RW.translation() = info.p_RC;
+    // A wheel spinning by w about its axis a rolls its centre at w r (a x z_up): forward when a
+    // points along +y.
+    wheel.sign = axis_R.y() > 0 ? 1.0 : -1.0;
+    im.wheels.push_back(std::move(wheel));
+    vehicle->wheels_.push_back(info);
+  }
+  double radius_sum = 0.0;
+  for (const WheelInfo& w : vehicle->wheels_) radius_sum += w.radius;
+  vehicle->wheel_radius_ = radius_sum / static_cast<double>(vehicle->wheels_.size());
+
+  // Place the robot: yaw from the pose, roll and pitch from a plane through the terrain under
+  // the wheels, height so that every wheel clears the terrain.
+  const Eigen::Matrix3d R_yaw = RotationFromRpy(0, 0, pose.yaw);
+  Eigen::MatrixXd A(vehicle->wheels_.size(), 3);
+  Eigen::VectorXd h(vehicle->wheels_.size());
+  for (std::size_t i = 0; i < vehicle->wheels_.size(); ++i) {
+    const WheelInfo& w = vehicle->wheels_[i];
+    const Eigen::Vector3d p = Eigen::Vector3d(pose.x, pose.y, 0) + R_yaw * w.p_RC;
+    const std::optional<double> ground = world.TerrainHeight(p.x(), p.y());
+    if (!ground) {
+      const Bounds3 b = world.TerrainBounds();
+      std::ostringstream msg;
+      msg << world.spec().file << ": robot.spawn (" << pose.x << ", " << pose.y << "): wheel '"
+          << w.joint << "' is off the terrain, which spans x [" << b.min.x() << ", " << b.max.x()
+          << "], y [" << b.min.y() << ", " << b.max.y() << "]; choose a spawn inside it";
+      throw SpawnError(msg.str());
+    }
+    A.row(static_cast<Eigen::Index>(i)) << 1.0, w.p_RC.x(), w.p_RC.y();
+    h(static_cast<Eigen::Index>(i)) = *ground;
+  }
+  const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(h);
+  const double pitch = vehicle->wheels_.size() >= 3 ? -std::atan(plane(1)) : 0.0;
+  const double roll = vehicle->wheels_.size() >= 3 ? std::atan(plane(2)) : 0.0;
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  X_WR.linear() = RotationFromRpy(roll, pitch, pose.yaw);
+  double z = -1e300;
+  for (std::size_t i = 0; i < vehicle->wheels_.size(); ++i) {
+    const WheelInfo& w = vehicle->wheels_[i];
+    z = std::max(z, h(static_cast<Eigen::Index>(i)) + w.radius + kSpawnClearance -
+                        (X_WR.linear() * w.p_RC).z());
+  }
+  X_WR.translation() = Eigen::Vector3d(pose.x, pose.y, z);
+
+  // Bodies.
+  const btTransform X_WP = ToBt(X_WR * X_RP);
+  im.chassis = std::make_unique<btRigidBody>(
+      btRigidBody::btRigidBodyConstructionInfo(static_cast<btScalar>(mass), nullptr,
+                                               im.chassis_shape.get(), ToBt(principal)));
+  im.chassis->setWorldTransform(X_WP);
+  im.chassis->setFriction(0.5);
+  im.chassis->setRestitution(0);
+  im.chassis->setActivationState(DISABLE_DEACTIVATION);
+  im.dynamics.addRigidBody(im.chassis.get());
+  for (std::size_t i = 0; i < im.wheels.size(); ++i) {
+    Impl::Wheel& wheel = im.wheels[i];
+    const WheelInfo& info = vehicle->wheels_[i];
+    wheel.shape = std::make_unique<btCylinderShapeZ>(
+        btVector3(static_cast<btScalar>(info.radius), static_cast<btScalar>(info.radius),
+                  static_cast<btScalar>(0.5 * info.width)));
+    wheel.body = std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(
+        static_cast<btScalar>(info.mass), nullptr, wheel.shape.get(),
+        CylinderInertia(info.mass, info.radius, info.width)));
+    wheel.body->setWorldTransform(ToBt(X_WR * wheel.X_RW));
+    wheel.body->setFriction(static_cast<btScalar>(params.wheel_friction));
+    wheel.body->setRollingFriction(0);
+    wheel.body->setRestitution(0);
+    wheel.body->setActivationState(DISABLE_DEACTIVATION);
+    // Friction anchors keep a standing wheel's contact in place, so a robot parked on a side
+    // slope does not creep (Bullet's velocity-level friction drifts without them).
+    wheel.body->setCollisionFlags(wheel.body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    im.dynamics.addRigidBody(wheel.body.get());
+    const btTransform frame_in_chassis = ToBt(im.X_PR * wheel.X_RW);
+    wheel.hinge = std::make_unique<btHingeConstraint>(*im.chassis, *wheel.body, frame_in_chassis,
+                                                      btTransform::getIdentity(), false);
+    wheel.hinge->setJointFeedback(&wheel.feedback);
+    wheel.hinge->enableFeedback(true);
+    im.dynamics.addConstraint(wheel.hinge.get(), true);
+  }
+
+  // Refuse a spawn inside or through an object: surface contacts, then a parity test for
+  // bodies wholly inside a closed object.
+  const World::Impl& wi = world.impl();
+  struct Overlap : btCollisionWorld::ContactResultCallback {
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      if (cp.getDistance() < -kSpawnOverlap) {
+        hit = a->getCollisionObject()->isStaticObject() ? a->getCollisionObject() : b->getCollisionObject();
+      }
+      return 0;
+    }
+    const btCollisionObject* hit = nullptr;
+  };
+  std::vector<std::pair<btRigidBody*, Eigen::Vector3d>> probes = {
+      {im.chassis.get(), X_WR * com}};
+  for (std::size_t i = 0; i < im.wheels.size(); ++i) {
+    probes.emplace_back(im.wheels[i].body.get(), X_WR * vehicle->wheels_[i].p_RC);
+  }
+  const Bounds3 tb = world.TerrainBounds();
+  for (const auto& [body, p_W] : probes) {
+    Overlap overlap;
+    im.dynamics.contactTest(body, overlap);
+    int index = overlap.hit ? wi.StaticIndex(overlap.hit) : -1;
+    for (std::size_t s = 1; index < 0 && s < wi.statics.size(); ++s) {
+      btCollisionWorld::AllHitsRayResultCallback up(ToBt(p_W), ToBt(Eigen::Vector3d(p_W.x(), p_W.y(), tb.max.z() + 1e3)));
+      im.dynamics.rayTestSingle(btTransform(btQuaternion::getIdentity(), ToBt(p_W)),
+                                btTransform(btQuaternion::getIdentity(), up.m_rayToWorld),
+                                wi.statics[s].object.get(), wi.statics[s].shape.get(),
+                                wi.statics[s].object->getWorldTransform(), up);
+      if (up.m_hitFractions.size() % 2 == 1) index = static_cast<int>(s);
+    }
+    if (index >= 0) {
+      std::ostringstream msg;
+      msg << world.spec().file << ": robot.spawn (" << pose.x << ", " << pose.y << "): the robot "
+          << (index == 0 ? "cuts into the terrain (too rough here)"
+                         : "overlaps object '" + wi.bodies[static_cast<std::size_t>(index)].name + "'")
+          << "; choose a spawn in the open";
+      throw SpawnError(msg.str());
+    }
+  }
+
+  vehicle->state_.wheel_speed.assign(im.wheels.size(), 0.0);
+  vehicle->state_.wheel_torque.assign(im.wheels.size(), 0.0);
+  vehicle->state_.odometry = pose;
+  vehicle->state_.X_WR = X_WR;
+  return vehicle;
+}
+
+void Vehicle::SetCommand(const Twist& command) {
+  target_.v = std::isfinite(command.v) ? std::clamp(command.v, -params_.max_speed, params_.max_speed) : 0.0;
+  target_.w = std::isfinite(command.w) ? std::clamp(command.w, -params_.max_yaw_rate, params_.max_yaw_rate) : 0.0;
+}
+
+void Vehicle::Apply(double dt) {
+  Twist& cmd = state_.command;
+  const double dv = params_.max_linear_accel * dt;
+  const double dw = params_.max_angular_accel * dt;
+  cmd.v += std::clamp(target_.v - cmd.v, -dv, dv);
+  cmd.w += std::clamp(target_.w - cmd.w, -dw, dw);
+  const WheelSpeeds ws = WheelSpeedsFromTwist(cmd, params_.effective_track, wheel_radius_);
+  const auto max_impulse = static_cast<btScalar>(params_.max_wheel_torque * dt);
+  for (std::size_t i = 0; i < impl_->wheels.size(); ++i) {
+    Impl::Wheel& wheel = impl_->wheels[i];
+    const double forward = wheels_[i].left ? ws.left : ws.right;
+    // Bullet's hinge motor sets the speed of the chassis relative to the wheel: negate.
+    wheel.hinge->enableAngularMotor(true, static_cast<btScalar>(-wheel.sign * forward), max_impulse);
+  }
+}
+
+void Vehicle::Measure(double dt) {
+  Impl& im = *impl_;
+  const Eigen::Isometry3d X_WP = ToEigen(im.chassis->getWorldTransform());
+  const Eigen::Isometry3d X_WR = X_WP * im.X_PR;
+  const Eigen::Vector3d w_W = ToEigen(im.chassis->getAngularVelocity());
+  const Eigen::Vector3d v_P = ToEigen(im.chassis->getLinearVelocity());
+  const Eigen::Vector3d x_W = X_WR.linear().col(0);
+
+  state_.distance += (X_WR.translation() - state_.X_WR.translation()).norm();
+  state_.X_WR = X_WR;
+  state_.w_W = w_W;
+  state_.v_W = v_P + w_W.cross(X_WR.translation() - X_WP.translation());
+  state_.forward_speed = state_.v_W.dot(x_W);
+  state_.yaw_rate = w_W.z();
+  state_.upright = X_WR.linear()(2, 2) > 0.0;
+
+  double slip = 0.0;
+  double left_sum = 0.0, right_sum = 0.0;
+  int left_n = 0, right_n = 0;
+  for (std::size_t i = 0; i < im.wheels.size(); ++i) {
+    const Impl::Wheel& wheel = im.wheels[i];
+    const Eigen::Vector3d axis_W = X_WR.linear() * wheel.X_RW.linear().col(2);
+    const double spin = (ToEigen(wheel.body->getAngularVelocity()) - w_W).dot(axis_W) * wheel.sign;
+    const double torque = ToEigen(wheel.feedback.m_appliedTorqueBodyB).dot(axis_W) * wheel.sign;
+    state_.wheel_speed[i] = spin;
+    state_.wheel_torque[i] = torque;
+    state_.energy += std::abs(torque * spin) * dt;
+    const Eigen::Vector3d p_W = X_WR * wheels_[i].p_RC;
+    const double v_contact = (v_P + w_W.cross(p_W - X_WP.translation())).dot(x_W);
+    slip += std::abs(spin * wheels_[i].radius - v_contact);
+    (wheels_[i].left ? left_sum : right_sum) += spin;
+    (wheels_[i].left ? left_n : right_n) += 1;
+  }
+  state_.slip = slip / static_cast<double>(im.wheels.size());
+
+  const WheelSpeeds mean = {left_n ? left_sum / left_n : 0.0, right_n ? right_sum / right_n : 0.0};
+  const Twist odom = TwistFromWheelSpeeds(mean, params_.effective_track, wheel_radius_);
+  Pose2& o = state_.odometry;
+  const double mid_yaw = o.yaw + 0.5 * odom.w * dt;
+  o.x += odom.v * std::cos(mid_yaw) * dt;
+  o.y += odom.v * std::sin(mid_yaw) * dt;
+  o.yaw = WrapAngle(o.yaw + odom.w * dt);
+
+  double depth = 0.0;
+  btDispatcher& dispatcher = *im.dynamics.getDispatcher();
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    const bool robot0 = im.IsRobot(manifold->getBody0());
+    const bool robot1 = im.IsRobot(manifold->getBody1());
+    if (robot0 == robot1) continue;
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      depth = std::max(depth, -static_cast<double>(manifold->getContactPoint(c).getDistance()));
+    }
+  }
+  state_.max_penetration = depth;
+}
+
+}  // namespace autoscan::sim

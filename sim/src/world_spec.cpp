@@ -1,0 +1,355 @@
+#include "autoscan/sim/world_spec.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+#include "autoscan/sim/errors.h"
+#include "yaml_fields.h"
+
+#ifndef AUTOSCAN_INSTALL_DATA_DIR
+#define AUTOSCAN_INSTALL_DATA_DIR ""
+#endif
+#ifndef AUTOSCAN_SOURCE_DATA_DIR
+#define AUTOSCAN_SOURCE_DATA_DIR ""
+#endif
+
+namespace autoscan::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::Fields;
+using detail::NumberRule;
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+std::string ResolvePath(const Fields& f, const std::string& key, const std::string& base_dir) {
+  const std::string raw = f.RequiredString(key);
+  const fs::path p(raw);
+  const fs::path full = p.is_absolute() ? p : fs::path(base_dir) / p;
+  if (!fs::is_regular_file(full)) {
+    f.Fail(key, " = '" + raw + "': file not found at " + full.lexically_normal().string() +
+                    " (paths are relative to the world file's folder)");
+  }
+  return full.lexically_normal().string();
+}
+
+Eigen::Vector3d ReadRpy(const Fields& f) {
+  const std::vector<double> rpy = f.Numbers("rpy_deg", 3, {0.0, 0.0, 0.0});
+  Eigen::Vector3d out(rpy[0], rpy[1], rpy[2]);
+  if (f.Has("yaw_deg")) {
+    if (f.Has("rpy_deg")) f.Fail("yaw_deg", ": give either yaw_deg or rpy_deg, not both");
+    out.z() = f.RequiredNumber("yaw_deg");
+  }
+  return out * kDegToRad;
+}
+
+MeshImportOptions ReadImport(const Fields& f) {
+  MeshImportOptions o;
+  o.scale = f.Number("scale", 1.0, NumberRule::Positive());
+  const std::string up = f.String("up", "z");
+  if (up == "z") {
+    o.up = UpAxis::kZ;
+  } else if (up == "y") {
+    o.up = UpAxis::kY;
+  } else {
+    f.Fail("up", " = '" + up + "': must be z or y (the mesh file's up axis)");
+  }
+  return o;
+}
+
+TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const std::string& base) {
+  const Fields f(node, file, "terrain", {"plane", "heightfield", "mesh", "friction"});
+  TerrainSpec t;
+  t.friction = f.Number("friction", 1.0, NumberRule::NonNegative());
+  const int kinds = f.Has("plane") + f.Has("heightfield") + f.Has("mesh");
+  if (kinds != 1) {
+    f.Fail("", ": give exactly one of plane, heightfield or mesh (found " +
+                   std::to_string(kinds) + ")");
+  }
+  if (f.Has("plane")) {
+    const Fields p(f.Child("plane"), file, "terrain.plane", {"size"});
+    const std::vector<double> size = p.Numbers("size", 2, {100.0, 100.0});
+    if (size[0] <= 0 || size[1] <= 0) p.Fail("size", ": both sizes must be > 0");
+    t.kind = TerrainSpec::Kind::kPlane;
+    t.plane_size = {size[0], size[1]};
+  } else if (f.Has("heightfield")) {
+    const Fields h(f.Child("heightfield"), file, "terrain.heightfield",
+                   {"size", "resolution", "relief", "feature_size", "slope_deg", "seed"});
+    t.kind = TerrainSpec::Kind::kHeightfield;
+    HeightfieldParams& hp = t.heightfield;
+    const std::vector<double> size = h.Numbers("size", 2, {hp.size_x, hp.size_y});
+    if (size[0] <= 0 || size[1] <= 0) h.Fail("size", ": both sizes must be > 0");
+    hp.size_x = size[0];
+    hp.size_y = size[1];
+    hp.resolution = h.Number("resolution", hp.resolution, NumberRule::Positive());
+    hp.relief = h.Number("relief", hp.relief, NumberRule::NonNegative());
+    hp.feature_size = h.Number("feature_size", hp.feature_size, NumberRule::Positive());
+    hp.slope_deg = h.Number("slope_deg", hp.slope_deg, {-60.0, 60.0, false, false});
+    hp.seed = static_cast<std::uint64_t>(h.Integer("seed", 1, NumberRule::NonNegative()));
+    try {
+      hp.Validate();
+    } catch (const InputError& e) {
+      h.Fail("", std::string(": ") + e.what());
+    }
+  } else {
+    const Fields m(f.Child("mesh"), file, "terrain.mesh", {"file", "scale", "up", "position", "rpy_deg"});
+    t.kind = TerrainSpec::Kind::kMesh;
+    t.mesh_path = ResolvePath(m, "file", base);
+    t.mesh_import = ReadImport(m);
+    const std::vector<double> pos = m.Numbers("position", 3, {0.0, 0.0, 0.0});
+    t.position = {pos[0], pos[1], pos[2]};
+    const std::vector<double> rpy = m.Numbers("rpy_deg", 3, {0.0, 0.0, 0.0});
+    t.rpy = Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) * kDegToRad;
+  }
+  return t;
+}
+
+SemanticClass ParseClass(const Fields& f, SemanticClass fallback) {
+  if (!f.Has("class")) return fallback;
+  const std::string name = f.RequiredString("class");
+  const auto& names = SemanticClassNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<SemanticClass>(i);
+  }
+  const std::string guess = detail::DidYouMean(name, names);
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  f.Fail("class", " = '" + name + "': unknown class" +
+                      (guess.empty() ? "" : "; did you mean '" + guess + "'?") + " (one of " + list + ")");
+}
+
+ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const std::string& base,
+                      std::size_t index) {
+  const std::string where = "objects[" + std::to_string(index) + "]";
+  if (!node.IsMap() || !node["type"]) {
+    throw InputError(detail::LocateNode(node, file) + ": " + where +
+                     " needs a type: box, cylinder, tree, wall, ramp or mesh");
+  }
+  const std::string type = node["type"].as<std::string>("");
+  std::vector<std::string> allowed = {"name", "type", "class", "position", "rpy_deg", "yaw_deg",
+                                      "absolute", "friction"};
+  ObjectSpec o;
+  SemanticClass default_class = SemanticClass::kOther;
+  if (type == "box") {
+    o.type = ObjectSpec::Type::kBox;
+    allowed.push_back("size");
+    default_class = SemanticClass::kBuilding;
+  } else if (type == "cylinder") {
+    o.type = ObjectSpec::Type::kCylinder;
+    allowed.insert(allowed.end(), {"radius", "height"});
+    default_class = SemanticClass::kPole;
+  } else if (type == "tree") {
+    o.type = ObjectSpec::Type::kTree;
+    allowed.insert(allowed.end(), {"height", "crown_radius", "trunk_radius"});
+    default_class = SemanticClass::kVegetation;
+  } else if (type == "wall") {
+    o.type = ObjectSpec::Type::kWall;
+    allowed.insert(allowed.end(), {"length", "height", "thickness"});
+    default_class = SemanticClass::kWall;
+  } else if (type == "ramp") {
+    o.type = ObjectSpec::Type::kRamp;
+    allowed.insert(allowed.end(), {"length", "width", "slope_deg", "top_length"});
+    default_class = SemanticClass::kGround;
+  } else if (type == "mesh") {
+    o.type = ObjectSpec::Type::kMesh;
+    allowed.insert(allowed.end(), {"file", "scale", "up"});
+  } else {
+    const std::string guess =
+        detail::DidYouMean(type, {"box", "cylinder", "tree", "wall", "ramp", "mesh"});
+    throw InputError(detail::LocateNode(node["type"], file) + ": " + where + ".type = '" + type +
+                     "': unknown object type" +
+                     (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                     " (box, cylinder, tree, wall, ramp or mesh)");
+  }
+  const Fields f(node, file, where, allowed);
+  o.name = f.String("name", type + "_" + std::to_string(index));
+  o.semantic = ParseClass(f, default_class);
+  const std::vector<double> pos = f.Numbers("position", 3, {0.0, 0.0, 0.0});
+  o.position = {pos[0], pos[1], pos[2]};
+  o.rpy = ReadRpy(f);
+  o.absolute_z = f.Bool("absolute", false);
+  o.friction = f.Number("friction", 1.0, NumberRule::NonNegative());
+  switch (o.type) {
+    case ObjectSpec::Type::kBox: {
+      const std::vector<double> size = f.Numbers("size", 3, {1.0, 1.0, 1.0});
+      if (size[0] <= 0 || size[1] <= 0 || size[2] <= 0) f.Fail("size", ": every size must be > 0");
+      o.size = {size[0], size[1], size[2]};
+      break;
+    }
+    case ObjectSpec::Type::kCylinder:
+      o.radius = f.Number("radius", 0.5, NumberRule::Positive());
+      o.height = f.Number("height", 2.0, NumberRule::Positive());
+      break;
+    case ObjectSpec::Type::kTree:
+      o.height = f.Number("height", 6.0, NumberRule::Positive());
+      o.radius = f.Number("crown_radius", 2.0, NumberRule::Positive());
+      o.trunk_radius = f.Number("trunk_radius", 0.15, NumberRule::Positive());
+      if (o.trunk_radius >= o.radius) f.Fail("trunk_radius", ": must be smaller than crown_radius");
+      break;
+    case ObjectSpec::Type::kWall:
+      o.length = f.Number("length", 5.0, NumberRule::Positive());
+      o.height = f.Number("height", 2.0, NumberRule::Positive());
+      o.thickness = f.Number("thickness", 0.3, NumberRule::Positive());
+      break;
+    case ObjectSpec::Type::kRamp:
+      o.length = f.Number("length", 5.0, NumberRule::Positive());
+      o.width = f.Number("width", 3.0, NumberRule::Positive());
+      o.slope = f.Number("slope_deg", 10.0, NumberRule::OpenClosed(0.0, 80.0)) * kDegToRad;
+      o.top_length = f.Number("top_length", 2.0, NumberRule::NonNegative());
+      break;
+    case ObjectSpec::Type::kMesh:
+      o.mesh_path = ResolvePath(f, "file", base);
+      o.mesh_import = ReadImport(f);
+      break;
+  }
+  return o;
+}
+
+VehicleParams ReadDrive(const YAML::Node& node, const std::string& file) {
+  VehicleParams p;
+  if (!node) return p;
+  const Fields f(node, file, "robot.drive",
+                 {"effective_track", "max_wheel_torque", "max_speed", "max_yaw_rate",
+                  "max_linear_accel", "max_angular_accel", "wheel_friction"});
+  p.effective_track = f.Number("effective_track", p.effective_track, NumberRule::Positive());
+  p.max_wheel_torque = f.Number("max_wheel_torque", p.max_wheel_torque, NumberRule::Positive());
+  p.max_speed = f.Number("max_speed", p.max_speed, NumberRule::Positive());
+  p.max_yaw_rate = f.Number("max_yaw_rate", p.max_yaw_rate, NumberRule::Positive());
+  p.max_linear_accel = f.Number("max_linear_accel", p.max_linear_accel, NumberRule::Positive());
+  p.max_angular_accel = f.Number("max_angular_accel", p.max_angular_accel, NumberRule::Positive());
+  p.wheel_friction = f.Number("wheel_friction", p.wheel_friction, NumberRule::NonNegative());
+  return p;
+}
+
+RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::string& base) {
+  RobotSpec r;
+  r.urdf = (fs::path(DataDir()) / "robots/husky/husky.urdf").string();
+  if (!node) return r;
+  const Fields f(node, file, "robot", {"urdf", "package_path", "spawn", "drive"});
+  if (f.Has("urdf")) r.urdf = ResolvePath(f, "urdf", base);
+  if (f.Has("package_path")) {
+    const YAML::Node list = f.Child("package_path");
+    if (!list.IsSequence()) f.Fail("package_path", ": must be a list of folders");
+    for (const auto& item : list) {
+      const fs::path p(item.as<std::string>());
+      r.package_path.push_back((p.is_absolute() ? p : fs::path(base) / p).lexically_normal().string());
+    }
+  }
+  if (f.Has("spawn")) {
+    const Fields s(f.Child("spawn"), file, "robot.spawn", {"x", "y", "yaw_deg"});
+    r.spawn.x = s.Number("x", 0.0);
+    r.spawn.y = s.Number("y", 0.0);
+    r.spawn.yaw = s.Number("yaw_deg", 0.0, NumberRule::Closed(-360.0, 360.0)) * kDegToRad;
+  }
+  r.drive = ReadDrive(f.Child("drive"), file);
+  return r;
+}
+
+RegionSpec ReadRegion(const YAML::Node& node, const std::string& file) {
+  RegionSpec r;
+  if (!node) return r;
+  const Fields f(node, file, "region", {"disc", "polygon"});
+  if (f.Has("disc") == f.Has("polygon")) f.Fail("", ": give exactly one of disc or polygon");
+  if (f.Has("disc")) {
+    const Fields d(f.Child("disc"), file, "region.disc", {"center", "radius"});
+    const std::vector<double> c = d.Numbers("center", 2, {0.0, 0.0});
+    r.kind = RegionSpec::Kind::kDisc;
+    r.center = {c[0], c[1]};
+    r.radius = d.RequiredNumber("radius", NumberRule::Positive());
+    return r;
+  }
+  const YAML::Node list = f.Child("polygon");
+  if (!list.IsSequence() || list.size() < 3) {
+    f.Fail("polygon", ": must be a list of at least 3 [x, y] corners");
+  }
+  r.kind = RegionSpec::Kind::kPolygon;
+  for (const auto& corner : list) {
+    if (!corner.IsSequence() || corner.size() != 2) {
+      throw InputError(detail::LocateNode(corner, file) + ": region.polygon: each corner is [x, y]");
+    }
+    const double x = corner[0].as<double>();
+    const double y = corner[1].as<double>();
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      throw InputError(detail::LocateNode(corner, file) + ": region.polygon: corners must be finite");
+    }
+    r.polygon.emplace_back(x, y);
+  }
+  if (r.Area() <= 0.0) f.Fail("polygon", ": encloses no area (corners repeat or lie on a line)");
+  return r;
+}
+
+}  // namespace
+
+const std::vector<std::string>& SemanticClassNames() {
+  static const std::vector<std::string> names = {"ground", "building", "wall", "vegetation",
+                                                 "vehicle", "rock", "pole", "other"};
+  return names;
+}
+
+const char* SemanticClassName(SemanticClass c) {
+  return SemanticClassNames()[static_cast<std::size_t>(c)].c_str();
+}
+
+double RegionSpec::Area() const {
+  if (kind == Kind::kDisc) return std::numbers::pi * radius * radius;
+  double twice = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+bool RegionSpec::Contains(const Eigen::Vector2d& p) const {
+  if (kind == Kind::kDisc) return (p - center).squaredNorm() <= radius * radius;
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+std::string DataDir() {
+  if (const char* env = std::getenv("AUTOSCAN_DATA_DIR"); env != nullptr && *env != '\0') return env;
+  for (const char* dir : {AUTOSCAN_INSTALL_DATA_DIR, AUTOSCAN_SOURCE_DATA_DIR}) {
+    if (*dir != '\0' && fs::is_directory(fs::path(dir) / "robots")) return dir;
+  }
+  return ".";
+}
+
+WorldSpec LoadWorldSpec(const std::string& path) {
+  const YAML::Node root = detail::LoadYamlFile(path);
+  const std::string base = fs::path(path).parent_path().string();
+  const Fields f(root, path, "world",
+                 {"name", "description", "terrain", "objects", "robot", "sensor", "region", "physics"});
+  WorldSpec w;
+  w.file = path;
+  w.name = f.String("name", fs::path(path).stem().string());
+  w.description = f.String("description", "");
+  if (!f.Has("terrain")) f.Fail("terrain", " is missing: add terrain: {plane: {size: [100, 100]}} or a heightfield or mesh");
+  w.terrain = ReadTerrain(f.Child("terrain"), path, base);
+  if (f.Has("objects")) {
+    const YAML::Node list = f.Child("objects");
+    if (!list.IsSequence()) f.Fail("objects", ": must be a list of objects");
+    for (std::size_t i = 0; i < list.size(); ++i) w.objects.push_back(ReadObject(list[i], path, base, i));
+  }
+  w.robot = ReadRobot(f.Child("robot"), path, base);
+  w.sensor = f.String("sensor", w.sensor);
+  w.region = ReadRegion(f.Child("region"), path);
+  if (f.Has("physics")) {
+    const Fields p(f.Child("physics"), path, "physics", {"step_hz", "gravity"});
+    w.physics.step_hz = p.Number("step_hz", w.physics.step_hz, NumberRule::Closed(30.0, 10000.0));
+    w.physics.gravity = p.Number("gravity", w.physics.gravity, NumberRule::Closed(0.0, 100.0));
+  }
+  return w;
+}
+
+}  // namespace autoscan::sim

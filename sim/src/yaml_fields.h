@@ -1,0 +1,70 @@
+#pragma once
+// Reading YAML input files with errors that name the file, line, key and fix.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace autoscan::sim::detail {
+
+/// Parses a YAML file; throws InputError "file:line:col: malformed YAML: ..." on syntax errors
+/// and "file: not found" when it is missing.
+YAML::Node LoadYamlFile(const std::string& path);
+
+/// Rule a number must satisfy; `what` reads after "must be", e.g. "> 0".
+struct NumberRule {
+  double min = -1e300;
+  double max = 1e300;
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+  static NumberRule Any() { return {}; }
+  static NumberRule Positive() { return {0.0, 1e300, false, true}; }
+  static NumberRule NonNegative() { return {0.0, 1e300, true, true}; }
+  static NumberRule Closed(double lo, double hi) { return {lo, hi, true, true}; }
+  static NumberRule OpenClosed(double lo, double hi) { return {lo, hi, false, true}; }
+  std::string Describe() const;
+  bool Accepts(double v) const;
+};
+
+/// A YAML mapping with its place in a file. Construction checks that it is a mapping and that
+/// every key is one of `allowed` (an unknown key is an error with a did-you-mean).
+class Fields {
+ public:
+  Fields(const YAML::Node& node, std::string file, std::string where,
+         const std::vector<std::string>& allowed);
+
+  bool Has(const std::string& key) const;
+  double Number(const std::string& key, double fallback, NumberRule rule = NumberRule::Any()) const;
+  double RequiredNumber(const std::string& key, NumberRule rule = NumberRule::Any()) const;
+  int Integer(const std::string& key, int fallback, NumberRule rule = NumberRule::Any()) const;
+  std::string String(const std::string& key, const std::string& fallback) const;
+  std::string RequiredString(const std::string& key) const;
+  bool Bool(const std::string& key, bool fallback) const;
+  /// A list of exactly `n` finite numbers, e.g. `[1.0, 2.0]`.
+  std::vector<double> Numbers(const std::string& key, std::size_t n,
+                              const std::vector<double>& fallback) const;
+  YAML::Node Child(const std::string& key) const;
+
+  /// "file:line: where.key" for messages about `key` (or about this mapping when key is empty).
+  std::string Locate(const std::string& key = "") const;
+  /// Throws InputError with Locate(key) and the message.
+  [[noreturn]] void Fail(const std::string& key, const std::string& message) const;
+  const std::string& file() const { return file_; }
+  const std::string& where() const { return where_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string where_;
+};
+
+/// Closest candidate by edit distance, or empty when nothing is close.
+std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
+/// "file:line" of a node (1-based line), or just the file when the node has no mark.
+std::string LocateNode(const YAML::Node& node, const std::string& file);
+
+}  // namespace autoscan::sim::detail
