@@ -1,1 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(AUTOSCAN_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Third-party reference inputs (Husky URDF, meshes, worlds) used by the loader tests")
+
+# One GoogleTest executable per test file, discovered into ctest.
+function(autoscan_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main autoscan::sim)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    AUTOSCAN_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AUTOSCAN_TEST_REFERENCE_DIR="${AUTOSCAN_REFERENCE_DIR}"
+    AUTOSCAN_TEST_BINARY="$<TARGET_FILE:autoscan>")
+  autoscan_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+autoscan_add_test(sim_mesh_test sim/mesh_test.cpp)
+autoscan_add_test(sim_heightfield_test sim/heightfield_test.cpp)
+autoscan_add_test(sim_world_spec_test sim/world_spec_test.cpp)
+autoscan_add_test(sim_world_test sim/world_test.cpp)
+autoscan_add_test(sim_robot_model_test sim/robot_model_test.cpp)
+autoscan_add_test(sim_skid_steer_test sim/skid_steer_test.cpp)
+autoscan_add_test(sim_vehicle_behaviour_test sim/vehicle_behaviour_test.cpp)
+autoscan_add_test(app_command_script_test app/command_script_test.cpp)
+target_link_libraries(app_command_script_test PRIVATE autoscan_app)
+autoscan_add_test(app_cli_test app/cli_test.cpp)
+target_link_libraries(app_cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(app_cli_test autoscan)
+
+# Installs into a scratch prefix and builds a tiny find_package(autoscan) consumer against it.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)

@@ -46,21 +46,29 @@ int RunDrive(const DriveOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
 
   std::vector<TimelineRow> rows;
-  const int log_every = std::max(1, static_cast<int>(std::lround(spec.physics.step_hz / o.log_hz)));
+  // Rows fall due every 1 / log_hz seconds of simulated time, taken at the first step past.
+  const double log_period = 1.0 / o.log_hz;
+  double next_log = 0.0;
+  double course_start = 0.0;
   long step = 0;
   double max_penetration = 0.0;
   double slip_sum = 0.0;
   auto record = [&] {
     max_penetration = std::max(max_penetration, vehicle.state().max_penetration);
     slip_sum += vehicle.state().slip;
-    if (step++ % log_every == 0) rows.push_back({simulation.time(), vehicle.state()});
+    ++step;
+    if (simulation.time() - course_start >= next_log - 1e-9) {
+      rows.push_back({simulation.time(), vehicle.state()});
+      next_log += log_period;
+    }
   };
 
   rows.push_back({simulation.time(), vehicle.state()});
   const double settle_time = simulation.Settle();
+  course_start = simulation.time();
+  next_log = log_period;
   std::string status = "completed";
   std::string reason = "course finished";
-  const double course_start = simulation.time();
   double segment_end = course_start;
   double next_progress = course_start + 10.0;
   const double total = CourseDuration(course);

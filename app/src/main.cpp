@@ -66,8 +66,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "autoscan: error: %s (see autoscan --help)\n", e.what());
+    return kExitBadInput;
   }
 
   try {
@@ -81,9 +82,11 @@ int main(int argc, char** argv) {
     if (*terrain_cmd) return RunMeshTerrain(terrain_world, terrain_out);
     if (*husky_cmd) return RunMeshHusky(husky_out);
   } catch (const autoscan::sim::InputError& e) {
+    std::fflush(stdout);
     std::fprintf(stderr, "autoscan: error: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
+    std::fflush(stdout);
     std::fprintf(stderr, "autoscan: failed: %s\n", e.what());
     return kExitFailure;
   }

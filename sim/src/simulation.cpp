@@ -5,9 +5,12 @@
 namespace autoscan::sim {
 namespace {
 
-/// At rest: below 1 cm/s and 0.01 rad/s.
-constexpr double kRestSpeed = 0.01;
-constexpr double kRestYawRate = 0.01;
+/// At rest: over a 0.1 s window the base moved less than 1 mm (a mean speed under 1 cm/s) and
+/// turned less than 0.001 rad. Instantaneous velocities jitter by a few mm/s on triangle-mesh
+/// contacts while the pose stays put to a tenth of a millimetre, so rest is judged on motion.
+constexpr double kRestWindow = 0.1;        // [s]
+constexpr double kRestTravel = 1e-3;       // [m]
+constexpr double kRestRotation = 1e-3;     // [rad]
 
 }  // namespace
 
@@ -33,19 +36,17 @@ void Simulation::Step() {
 double Simulation::Settle(double max_seconds) {
   vehicle_->SetCommand({0.0, 0.0});
   const double start = time();
-  // Rest must hold for a tenth of a second, not just pass through zero at a bounce.
-  double rest_since = -1.0;
+  Eigen::Isometry3d window_pose = vehicle_->state().X_WR;
+  double window_start = start;
   while (time() - start < max_seconds) {
     Step();
-    const VehicleState& s = vehicle_->state();
-    const bool at_rest = s.v_W.norm() < kRestSpeed && s.w_W.norm() < kRestYawRate;
-    if (!at_rest) {
-      rest_since = -1.0;
-    } else if (rest_since < 0.0) {
-      rest_since = time();
-    } else if (time() - rest_since >= 0.1) {
-      break;
-    }
+    if (time() - window_start < kRestWindow - 0.5 * world_->step()) continue;
+    const Eigen::Isometry3d& X = vehicle_->state().X_WR;
+    const double travel = (X.translation() - window_pose.translation()).norm();
+    const double rotation = Eigen::AngleAxisd(window_pose.linear().transpose() * X.linear()).angle();
+    if (travel < kRestTravel && rotation < kRestRotation) break;
+    window_pose = X;
+    window_start = time();
   }
   return time() - start;
 }

@@ -340,8 +340,11 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
   struct Overlap : btCollisionWorld::ContactResultCallback {
     btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                              const btCollisionObjectWrapper* b, int, int) override {
-      if (cp.getDistance() < -kSpawnOverlap) {
-        hit = a->getCollisionObject()->isStaticObject() ? a->getCollisionObject() : b->getCollisionObject();
+      // Only contacts with the static world count: the robot's own bodies touch each other.
+      const btCollisionObject* oa = a->getCollisionObject();
+      const btCollisionObject* ob = b->getCollisionObject();
+      if (hit == nullptr && cp.getDistance() < -kSpawnOverlap && oa->isStaticObject() != ob->isStaticObject()) {
+        hit = oa->isStaticObject() ? oa : ob;
       }
       return 0;
     }

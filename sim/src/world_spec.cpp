@@ -225,7 +225,11 @@ VehicleParams ReadDrive(const YAML::Node& node, const std::string& file) {
 
 RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::string& base) {
   RobotSpec r;
-  r.urdf = (fs::path(DataDir()) / "robots/husky/husky.urdf").string();
+  // The default robot: beside the world's folder (worlds/ and robots/ are siblings in the
+  // source tree and in an installed share folder), else in the data folder.
+  const fs::path sibling = fs::path(base) / "../robots/husky/husky.urdf";
+  r.urdf = fs::is_regular_file(sibling) ? sibling.lexically_normal().string()
+                                        : (fs::path(DataDir()) / "robots/husky/husky.urdf").string();
   if (!node) return r;
   const Fields f(node, file, "robot", {"urdf", "package_path", "spawn", "drive"});
   if (f.Has("urdf")) r.urdf = ResolvePath(f, "urdf", base);

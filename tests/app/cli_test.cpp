@@ -1,0 +1,164 @@
+// The autoscan command as a user runs it: exit codes, messages, output folders.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.h"
+
+namespace autoscan {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result RunAutoscan(const std::string& args) {
+  const std::string command = std::string(AUTOSCAN_TEST_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string World(const std::string& name) { return test::SourcePath("worlds/" + name + ".yaml"); }
+
+std::size_t CountLines(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+TEST(Cli, VersionAndHelp) {
+  const Result v = RunAutoscan("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.output.find("autoscan 0."), std::string::npos) << v.output;
+  for (const char* sub : {"drive", "world check", "bench physics", "calibrate", "mesh terrain", "mesh husky"}) {
+    const Result h = RunAutoscan(std::string(sub) + " --help");
+    EXPECT_EQ(h.code, 0) << sub;
+    EXPECT_NE(h.output.find("Usage"), std::string::npos) << sub << ": " << h.output;
+  }
+  const Result drive = RunAutoscan("drive --help");
+  EXPECT_NE(drive.output.find("--log-hz FLOAT=50"), std::string::npos) << "defaults are shown: " << drive.output;
+}
+
+TEST(Cli, DriveWritesItsOutputs) {
+  test::ScratchDir dir;
+  const std::string out = dir.Path("run");
+  const Result r = RunAutoscan("drive " + World("flat") + " --cmd \"0.5,0,4;0,0.5,2\" --out " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"trajectory.tum", "timeline.csv", "metrics.json"}) EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  std::ifstream metrics_file(fs::path(out) / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(metrics_file);
+  EXPECT_EQ(m["status"], "completed");
+  EXPECT_NEAR(m["distance_m"].get<double>(), 0.5 * 4, 0.3);  // 0.5 m/s for 4 s, minus spin-up and stop
+  EXPECT_GT(m["energy_j"].get<double>(), 0.0);
+  // 50 rows per second over the 6 s course, plus the spawn row, the last row and the header.
+  const double course_time = m["sim_time_s"].get<double>() - m["settle_time_s"].get<double>();
+  EXPECT_NEAR(course_time, 6.0, 1e-6);
+  EXPECT_NEAR(static_cast<double>(CountLines((fs::path(out) / "timeline.csv").string())), 50 * course_time + 3, 1);
+  for (const auto& entry : fs::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().filename(), "run") << "no staging folder or temp file left: " << entry.path();
+  }
+}
+
+TEST(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
+  test::ScratchDir dir;
+  const std::string bad_world = dir.Write("bad.yaml", "terrain:\n  plane: {size: [10, 10]}\nrobot:\n  spwan: {x: 0}\n");
+  const std::string off_terrain = dir.Write("off.yaml", "terrain:\n  plane: {size: [10, 10]}\nrobot:\n  urdf: " +
+                                                            test::SourcePath("robots/husky/husky.urdf") +
+                                                            "\n  spawn: {x: 50, y: 0}\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"drive " + dir.Path("missing.yaml") + " --cmd 1,0,1", "missing.yaml: file not found"},
+      {"drive " + bad_world + " --cmd 1,0,1", "did you mean 'spawn'?"},
+      {"drive " + off_terrain + " --cmd 1,0,1", "is off the terrain"},
+      {"drive " + World("flat") + " --cmd 1,0", "expected v,w,seconds"},
+      {"drive " + World("flat") + " --cmd 1,0,1 --log-hz 0", "--log-hz"},
+      {"drive " + World("flat") + " --cmd 1,0,1 --bogus", "bogus"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const std::string out = dir.Path("out");
+    const Result r = RunAutoscan(args + " --out " + out);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << args;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  }
+  // Nothing but the inputs is left in the folder.
+  std::size_t entries = 0;
+  for (const auto& entry : fs::directory_iterator(dir.path())) entries += entry.is_regular_file() ? 1 : 100;
+  EXPECT_EQ(entries, 2u);
+}
+
+TEST(Cli, RefusesToOverwriteUnlessAsked) {
+  test::ScratchDir dir;
+  dir.Write("run/keep.txt", "precious");
+  const std::string args = "drive " + World("flat") + " --cmd 0.2,0,0.5 --quiet --out " + dir.Path("run");
+  const Result refused = RunAutoscan(args);
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.output.find("pass --overwrite"), std::string::npos) << refused.output;
+  EXPECT_TRUE(fs::exists(dir.Path("run/keep.txt")));
+  const Result replaced = RunAutoscan(args + " --overwrite");
+  EXPECT_EQ(replaced.code, 0) << replaced.output;
+  EXPECT_FALSE(fs::exists(dir.Path("run/keep.txt")));
+  EXPECT_TRUE(fs::exists(dir.Path("run/metrics.json")));
+}
+
+TEST(Cli, WorldCheckSummarisesEveryShippedWorld) {
+  for (const char* name : {"flat", "hills", "ramps", "valley"}) {
+    const Result r = RunAutoscan("world check " + World(name));
+    EXPECT_EQ(r.code, 0) << name << ": " << r.output;
+    for (const char* part : {"terrain:", "extent", "triangles:", "objects:", "region:", "area", "spawn:", "settled in"}) {
+      EXPECT_NE(r.output.find(part), std::string::npos) << name << " lacks '" << part << "':\n" << r.output;
+    }
+  }
+  const Result valley = RunAutoscan("world check " + World("valley"));
+  EXPECT_NE(valley.output.find("objects: 9 (building 3, other 1, vegetation 4, wall 1)"), std::string::npos) << valley.output;
+}
+
+TEST(Cli, MeshTerrainRegeneratesTheShippedValleyMesh) {
+  test::ScratchDir dir;
+  const Result r = RunAutoscan("mesh terrain " + test::SourcePath("worlds/sources/valley_terrain.yaml") + " --out " +
+                       dir.Path("valley.obj"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto body = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    std::string line;
+    while (std::getline(in, line)) {
+      if (!line.empty() && line[0] != '#') s << line << '\n';
+    }
+    return s.str();
+  };
+  EXPECT_EQ(body(dir.Path("valley.obj")), body(test::SourcePath("worlds/meshes/valley.obj")));
+}
+
+TEST(Cli, MeshHuskyRegeneratesTheShippedMeshes) {
+  test::ScratchDir dir;
+  const Result r = RunAutoscan("mesh husky --out " + dir.Path("meshes"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* name : {"chassis.obj", "wheel.obj", "mast.obj", "lidar.obj"}) {
+    std::ifstream a(dir.Path(std::string("meshes/") + name)), b(test::SourcePath(std::string("robots/husky/meshes/") + name));
+    std::stringstream sa, sb;
+    sa << a.rdbuf();
+    sb << b.rdbuf();
+    EXPECT_EQ(sa.str(), sb.str()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace autoscan

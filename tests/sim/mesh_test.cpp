@@ -1,0 +1,105 @@
+#include "autoscan/sim/mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "autoscan/sim/errors.h"
+#include "test_support.h"
+
+namespace autoscan::sim {
+namespace {
+
+/// Round-off of a few float operations on metre-sized values [m].
+constexpr double kGeomTol = 1e-9;
+/// Published dimensions are given to 0.1 mm; mesh files carry a little more slack [m].
+constexpr double kMeshTol = 2e-3;
+
+// Signed volume by the divergence theorem: positive when every face winds counter-clockwise
+// seen from outside, so it checks both the size and the winding of a closed mesh.
+double SignedVolume(const TriangleMesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles) {
+    v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
+  }
+  return v;
+}
+
+TEST(MeshPrimitives, BoxHasItsVolumeAndOutwardFaces) {
+  EXPECT_NEAR(SignedVolume(MakeBox({2.0, 3.0, 4.0})), 24.0, kGeomTol);  // 2 x 3 x 4
+}
+
+TEST(MeshPrimitives, CylinderVolumeApproachesPiR2H) {
+  const double r = 0.5, h = 2.0;
+  const int n = 64;
+  // An inscribed n-gon prism: (n/2) r^2 sin(2 pi / n) h.
+  const double expected = 0.5 * n * r * r * std::sin(2 * std::numbers::pi / n) * h;
+  EXPECT_NEAR(SignedVolume(MakeCylinder(r, h, n)), expected, kGeomTol);
+}
+
+TEST(MeshPrimitives, ConeAndRampAreClosedAndOutward) {
+  const int n = 64;
+  const double cone = 0.5 * n * std::sin(2 * std::numbers::pi / n) * 3.0 / 3.0;  // r = 1, h = 3
+  EXPECT_NEAR(SignedVolume(MakeCone(1.0, 3.0, n)), cone, kGeomTol);
+  const double slope = 20.0 * std::numbers::pi / 180.0;
+  const double height = 4.0 * std::tan(slope);
+  // Prism of the profile: triangle under the slope plus the rectangle under the top.
+  const double ramp = (0.5 * 4.0 * height + 2.0 * height) * 3.0;
+  EXPECT_NEAR(SignedVolume(MakeRamp(4.0, 3.0, slope, 2.0)), ramp, kGeomTol);
+}
+
+TEST(MeshIo, ObjRoundTripKeepsGeometry) {
+  test::ScratchDir dir;
+  const TriangleMesh box = MakeBox({1.0, 2.0, 0.5});
+  WriteObj(box, dir.Path("box.obj"), "test");
+  const TriangleMesh loaded = LoadMesh(dir.Path("box.obj"));
+  EXPECT_EQ(loaded.triangles.size(), box.triangles.size());
+  EXPECT_NEAR(SignedVolume(loaded), 1.0, kGeomTol);
+}
+
+TEST(MeshIo, ScaleAndUpAxisApply) {
+  test::ScratchDir dir;
+  // A box 1 x 2 x 3 in "centimetres", Y up: in metres, Z up it is 0.01 x 0.03 x 0.02.
+  WriteObj(MakeBox({1.0, 2.0, 3.0}), dir.Path("box.obj"));
+  const Bounds3 b = ComputeBounds(LoadMesh(dir.Path("box.obj"), {0.01, UpAxis::kY}));
+  EXPECT_NEAR(b.Size().x(), 0.01, kGeomTol);
+  EXPECT_NEAR(b.Size().y(), 0.03, kGeomTol);
+  EXPECT_NEAR(b.Size().z(), 0.02, kGeomTol);
+}
+
+TEST(MeshIo, ColladaStaysZUpInMetres) {
+  // Clearpath's wheel: radius 0.17775 m, width 0.1143 m, spinning about y. Had assimp
+  // rotated the Z-up file to Y-up, the wheel's width would show along z.
+  const Bounds3 b = ComputeBounds(LoadMesh(test::ReferencePath("husky/meshes/wheel.dae")));
+  EXPECT_NEAR(b.Size().x(), 2 * 0.17775, kMeshTol);
+  EXPECT_NEAR(b.Size().z(), 2 * 0.17775, kMeshTol);
+  EXPECT_NEAR(b.Size().y(), 0.1143, 0.01);  // tread bulges past the nominal width
+}
+
+TEST(MeshIo, AgricultureWorldLoadsAtItsPublishedSize) {
+  // Published: about 120 x 160 m with 18 m of relief.
+  const Bounds3 b = ComputeBounds(LoadMesh(test::ReferencePath("worlds/agriculture/agriculture_world.dae")));
+  EXPECT_NEAR(b.Size().x(), 120.0, 1.0);
+  EXPECT_NEAR(b.Size().y(), 160.0, 1.0);
+  EXPECT_NEAR(b.Size().z(), 18.0, 0.5);
+}
+
+TEST(MeshIo, MissingOrBrokenFilesAreInputErrors) {
+  test::ScratchDir dir;
+  EXPECT_NE(test::ErrorOf<InputError>([&] { LoadMesh(dir.Path("nope.stl")); }).find("not found"), std::string::npos);
+  const std::string broken = dir.Write("broken.obj", "this is not a mesh\n");
+  EXPECT_NE(test::ErrorOf<InputError>([&] { LoadMesh(broken); }).find("broken.obj"), std::string::npos);
+}
+
+TEST(MeshStats, SlopeOfATiltedPlane) {
+  TriangleMesh m;
+  const double slope = 0.3;  // [rad]
+  m.vertices = {{0, 0, 0}, {1, 0, std::tan(slope)}, {1, 1, std::tan(slope)}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const SlopeStats s = ComputeSlopeStats(m);
+  EXPECT_NEAR(s.mean, slope, kGeomTol);
+  EXPECT_NEAR(s.max, slope, kGeomTol);
+}
+
+}  // namespace
+}  // namespace autoscan::sim

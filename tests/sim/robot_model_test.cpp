@@ -1,0 +1,128 @@
+#include "autoscan/sim/robot_model.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "autoscan/sim/errors.h"
+#include "test_support.h"
+
+namespace autoscan::sim {
+namespace {
+
+using test::ErrorOf;
+
+/// Masses and lengths in URDF files are given to 3-4 decimals.
+constexpr double kMassTol = 1e-9;  // [kg], sums of the file's values
+constexpr double kLengthTol = 1e-9;  // [m]
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char kPublishedImuRpy[] = "rpy=\"$(optenv HUSKY_IMU_RPY 0 -1.5708 3.1416)\"";
+const char kPublishedImuXyz[] = "xyz=\"$(optenv HUSKY_IMU_XYZ 0.19 0 0.149)\"";
+
+TEST(OwnHusky, HasClearpathsFigures) {
+  const RobotModel m = LoadUrdf(test::SourcePath("robots/husky/husky.urdf"));
+  EXPECT_TRUE(m.warnings.empty());
+  const auto wheels = m.WheelJoints();
+  ASSERT_EQ(wheels.size(), 4u);
+  EXPECT_NEAR(m.TotalMass(), 46.034, kMassTol);  // Clearpath's total
+  const Joint& fl = *m.FindJoint("front_left_wheel");
+  const Joint& rr = *m.FindJoint("rear_right_wheel");
+  EXPECT_NEAR(fl.X_PJ.translation().x() - rr.X_PJ.translation().x(), 0.512, kLengthTol);   // wheelbase
+  EXPECT_NEAR(fl.X_PJ.translation().y() - rr.X_PJ.translation().y(), 0.5708, kLengthTol);  // track
+  const Link& wheel = *m.FindLink("front_left_wheel_link");
+  EXPECT_NEAR(wheel.collisions.at(0).geometry.radius, 0.1651, kLengthTol);
+  EXPECT_NEAR(wheel.collisions.at(0).geometry.length, 0.1143, kLengthTol);
+  EXPECT_NEAR(wheel.inertial->mass, 2.637, kMassTol);
+  const Link& base = *m.FindLink("base_link");
+  EXPECT_EQ(base.collisions.at(0).geometry.size, Eigen::Vector3d(0.9874, 0.5709, 0.2475));
+  ASSERT_NE(m.FindLink("lidar_link"), nullptr);
+  EXPECT_GT(m.LinkPoseInRoot("lidar_link").translation().z(), 0.5);  // on the mast
+  ASSERT_TRUE(base.visuals.at(0).geometry.mesh.has_value());  // own mesh loaded
+}
+
+TEST(ReferenceHusky, AsPublishedFailsOnTheUnexpandedXacro) {
+  const std::string e = ErrorOf<InputError>([] { LoadUrdf(test::ReferencePath("husky/husky.urdf")); });
+  EXPECT_NE(e.find("husky.urdf:97: joint 'imu_joint'"), std::string::npos) << e;
+  EXPECT_NE(e.find(kPublishedImuRpy), std::string::npos) << e;
+  EXPECT_NE(e.find("expand the xacro"), std::string::npos) << e;
+}
+
+TEST(ReferenceHusky, PatchedCopyLoadsWithABumperWarning) {
+  std::string xml = ReadFile(test::ReferencePath("husky/husky.urdf"));
+  // Patch the imu origin with the default values the xacro text carries.
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{kPublishedImuRpy, "rpy=\"0 -1.5708 3.1416\""},
+                                 {kPublishedImuXyz, "xyz=\"0.19 0 0.149\""}}) {
+    const std::size_t at = xml.find(from);
+    ASSERT_NE(at, std::string::npos);
+    xml.replace(at, from.size(), to);
+  }
+  test::ScratchDir dir;
+  const std::string copy = dir.Write("husky.urdf", xml);
+  std::filesystem::create_directory_symlink(test::ReferencePath("husky/meshes"), dir.Path("meshes"));
+  const RobotModel m = LoadUrdf(copy);
+  EXPECT_EQ(m.WheelJoints().size(), 4u);
+  EXPECT_NEAR(m.TotalMass(), 33.455 + 4 * 2.637, kMassTol);
+  ASSERT_FALSE(m.warnings.empty());
+  bool bumper_warned = false;
+  for (const std::string& w : m.warnings) {
+    if (w.find("link 'front_bumper_link'") != std::string::npos && w.find("meshes/bumper.stl") != std::string::npos) {
+      bumper_warned = true;
+    }
+    EXPECT_NE(w.find("bumper"), std::string::npos) << "only the bumper mesh is missing: " << w;
+  }
+  EXPECT_TRUE(bumper_warned);
+  // Its wheel radius differs from Clearpath's own description (0.1651 m).
+  EXPECT_NEAR(m.FindLink("front_left_wheel_link")->collisions.at(0).geometry.radius, 0.17775, kLengthTol);
+}
+
+TEST(UrdfLoader, PackageUrisResolveThroughTheSearchPath) {
+  test::ScratchDir dir;
+  dir.Write("pkgs/my_robot/meshes/part.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string urdf = dir.Write("elsewhere/robot.urdf", R"(<robot name="r">
+  <link name="base"><collision><geometry><mesh filename="package://my_robot/meshes/part.obj"/></geometry></collision></link>
+</robot>)");
+  const std::string missing = ErrorOf<InputError>([&] { LoadUrdf(urdf); });
+  EXPECT_NE(missing.find("link 'base': collision mesh 'package://my_robot/meshes/part.obj' not found"), std::string::npos)
+      << missing;
+  UrdfOptions options;
+  options.package_path = {dir.Path("pkgs")};
+  const RobotModel m = LoadUrdf(urdf, options);
+  const Geometry& g = m.FindLink("base")->collisions.at(0).geometry;
+  EXPECT_EQ(g.mesh_path, dir.Path("pkgs/my_robot/meshes/part.obj"));
+  ASSERT_TRUE(g.mesh.has_value());
+  EXPECT_EQ(g.mesh->triangles.size(), 1u);
+}
+
+TEST(UrdfLoader, MalformedXmlGivesTheLine) {
+  test::ScratchDir dir;
+  const std::string urdf = dir.Write("bad.urdf", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
+  const std::string e = ErrorOf<InputError>([&] { LoadUrdf(urdf); });
+  EXPECT_NE(e.find("bad.urdf:"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed XML"), std::string::npos) << e;
+}
+
+TEST(UrdfLoader, UrdfdomRejectionIsOneClearError) {
+  test::ScratchDir dir;
+  // A joint naming a link that does not exist.
+  const std::string urdf = dir.Write("r.urdf", R"(<robot name="r"><link name="a"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="ghost"/></joint></robot>)");
+  const std::string e = ErrorOf<InputError>([&] { LoadUrdf(urdf); });
+  EXPECT_NE(e.find("r.urdf: urdfdom rejected the URDF"), std::string::npos) << e;
+}
+
+TEST(UrdfLoader, MissingFileNamesIt) {
+  const std::string e = ErrorOf<InputError>([] { LoadUrdf("/nonexistent/robot.urdf"); });
+  EXPECT_NE(e.find("/nonexistent/robot.urdf: URDF file not found"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace autoscan::sim

@@ -1,0 +1,119 @@
+#include "autoscan/sim/world_spec.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "autoscan/sim/errors.h"
+#include "test_support.h"
+
+namespace autoscan::sim {
+namespace {
+
+using test::ErrorOf;
+
+constexpr double kAngleTol = 1e-12;  // [rad], degree conversion round-off
+
+class WorldSpecTest : public ::testing::Test {
+ protected:
+  std::string Load(const std::string& yaml) {
+    const std::string path = dir_.Write("world.yaml", yaml);
+    return ErrorOf<InputError>([&] { LoadWorldSpec(path); });
+  }
+  test::ScratchDir dir_;
+};
+
+TEST_F(WorldSpecTest, ShippedWorldsLoad) {
+  for (const char* name : {"flat", "hills", "ramps", "valley"}) {
+    const WorldSpec w = LoadWorldSpec(test::SourcePath(std::string("worlds/") + name + ".yaml"));
+    EXPECT_EQ(w.name, name);
+    EXPECT_FALSE(w.robot.urdf.empty());
+  }
+}
+
+TEST_F(WorldSpecTest, ReadsEveryPart) {
+  const std::string path = dir_.Write("w.yaml", R"(
+name: demo
+terrain:
+  heightfield: {size: [30, 20], resolution: 0.5, relief: 2, feature_size: 10, slope_deg: 5, seed: 3}
+  friction: 0.8
+objects:
+  - {name: house, type: box, class: building, position: [5, 2, 0], yaw_deg: 90, size: [4, 3, 2.5]}
+  - {type: tree, position: [-5, 0, 0], height: 5, crown_radius: 1.5}
+robot:
+  spawn: {x: 1, y: 2, yaw_deg: 45}
+  drive: {max_wheel_torque: 15}
+region:
+  polygon: [[0, 0], [10, 0], [10, 5], [0, 5]]
+physics: {step_hz: 480}
+)");
+  const WorldSpec w = LoadWorldSpec(path);
+  EXPECT_EQ(w.terrain.kind, TerrainSpec::Kind::kHeightfield);
+  EXPECT_EQ(w.terrain.heightfield.seed, 3u);
+  EXPECT_EQ(w.terrain.friction, 0.8);
+  ASSERT_EQ(w.objects.size(), 2u);
+  EXPECT_EQ(w.objects[0].semantic, SemanticClass::kBuilding);
+  EXPECT_NEAR(w.objects[0].rpy.z(), std::numbers::pi / 2, kAngleTol);
+  EXPECT_EQ(w.objects[1].semantic, SemanticClass::kVegetation);  // trees default to vegetation
+  EXPECT_EQ(w.objects[1].name, "tree_1");
+  EXPECT_NEAR(w.robot.spawn.yaw, std::numbers::pi / 4, kAngleTol);
+  EXPECT_EQ(w.robot.drive.max_wheel_torque, 15.0);
+  EXPECT_EQ(w.region.Area(), 50.0);  // 10 x 5
+  EXPECT_TRUE(w.region.Contains({5, 2}));
+  EXPECT_FALSE(w.region.Contains({11, 2}));
+  EXPECT_EQ(w.physics.step_hz, 480.0);
+}
+
+TEST_F(WorldSpecTest, MissingFileNamesIt) {
+  const std::string e = ErrorOf<InputError>([&] { LoadWorldSpec(dir_.Path("absent.yaml")); });
+  EXPECT_NE(e.find("absent.yaml: file not found"), std::string::npos) << e;
+}
+
+TEST_F(WorldSpecTest, MalformedYamlGivesTheLine) {
+  const std::string e = Load("name: x\nterrain:\n  plane: {size: [1, 2]\n");
+  EXPECT_NE(e.find("world.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed YAML"), std::string::npos) << e;
+}
+
+TEST_F(WorldSpecTest, UnknownKeyGetsADidYouMean) {
+  const std::string e = Load("name: x\nterain:\n  plane: {}\n");
+  EXPECT_NE(e.find("world.yaml:2: unknown key 'terain'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'terrain'?"), std::string::npos) << e;
+  const std::string nested = Load("terrain:\n  heightfield: {resolutoin: 1}\n");
+  EXPECT_NE(nested.find("did you mean 'resolution'?"), std::string::npos) << nested;
+}
+
+TEST_F(WorldSpecTest, NanAndNegativeSizesAreRejected) {
+  const std::string nan = Load("terrain:\n  heightfield: {relief: .nan}\n");
+  EXPECT_NE(nan.find("terrain.heightfield.relief = nan: must be >= 0"), std::string::npos) << nan;
+  const std::string negative = Load("terrain:\n  plane: {size: [-5, 10]}\n");
+  EXPECT_NE(negative.find("terrain.plane.size: both sizes must be > 0"), std::string::npos) << negative;
+  const std::string box = Load("terrain:\n  plane: {}\nobjects:\n  - {type: box, size: [1, -2, 1]}\n");
+  EXPECT_NE(box.find("world.yaml:4: objects[0].size: every size must be > 0"), std::string::npos) << box;
+}
+
+TEST_F(WorldSpecTest, UnknownTypeOrClassIsNamed) {
+  const std::string type = Load("terrain:\n  plane: {}\nobjects:\n  - {type: bx}\n");
+  EXPECT_NE(type.find("objects[0].type = 'bx': unknown object type; did you mean 'box'?"), std::string::npos) << type;
+  const std::string cls = Load("terrain:\n  plane: {}\nobjects:\n  - {type: box, class: bilding}\n");
+  EXPECT_NE(cls.find("did you mean 'building'?"), std::string::npos) << cls;
+}
+
+TEST_F(WorldSpecTest, MissingMeshFileIsNamedWithItsResolvedPath) {
+  const std::string e = Load("terrain:\n  mesh: {file: meshes/none.obj}\n");
+  EXPECT_NE(e.find("terrain.mesh.file = 'meshes/none.obj': file not found"), std::string::npos) << e;
+}
+
+TEST_F(WorldSpecTest, TerrainNeedsExactlyOneKind) {
+  EXPECT_NE(Load("name: x\n").find("terrain is missing"), std::string::npos);
+  EXPECT_NE(Load("terrain:\n  plane: {}\n  heightfield: {}\n").find("exactly one of plane, heightfield or mesh"),
+            std::string::npos);
+}
+
+TEST_F(WorldSpecTest, DegenerateRegionIsRejected) {
+  const std::string e = Load("terrain:\n  plane: {}\nregion:\n  polygon: [[0, 0], [1, 1], [2, 2]]\n");
+  EXPECT_NE(e.find("encloses no area"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace autoscan::sim

@@ -1,0 +1,96 @@
+#include "autoscan/sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/simulation.h"
+#include "test_support.h"
+
+namespace autoscan::sim {
+namespace {
+
+using test::ErrorOf;
+
+/// Float (single precision Bullet) ray casts over tens of metres [m].
+constexpr double kRayTol = 2e-3;
+
+WorldSpec Hills() { return LoadWorldSpec(test::SourcePath("worlds/hills.yaml")); }
+
+TEST(World, TerrainHeightMatchesTheHeightfield) {
+  const WorldSpec spec = Hills();
+  const World world(spec);
+  const Heightfield h(spec.terrain.heightfield);
+  // Grid nodes lie on the mesh exactly, so the ray cast must find their height.
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {10.0, -7.5}, {-20.5, 13.0}}) {
+    const std::optional<double> z = world.TerrainHeight(x, y);
+    ASSERT_TRUE(z.has_value());
+    EXPECT_NEAR(*z, h.HeightAt(x, y), kRayTol) << x << ", " << y;
+  }
+  EXPECT_FALSE(world.TerrainHeight(100.0, 0.0).has_value());  // off the 80 m terrain
+}
+
+TEST(World, ObjectsSitOnTheTerrainUnlessAbsolute) {
+  WorldSpec spec = Hills();
+  ObjectSpec box;
+  box.name = "shed";
+  box.size = {2, 2, 2};
+  box.position = {8, 8, 0};
+  spec.objects.push_back(box);
+  box.name = "floating";
+  box.absolute_z = true;
+  box.position = {-8, 8, 20};
+  spec.objects.push_back(box);
+  const World world(spec);
+  ASSERT_EQ(world.bodies().size(), 3u);
+  EXPECT_NEAR(ComputeBounds(world.bodies()[1].mesh_W).min.z(), *world.TerrainHeight(8, 8), kRayTol);
+  EXPECT_NEAR(ComputeBounds(world.bodies()[2].mesh_W).min.z(), 20.0, kRayTol);
+  EXPECT_EQ(world.bodies()[1].semantic, SemanticClass::kOther);
+  EXPECT_EQ(world.TriangleCount(), world.bodies()[0].mesh_W.triangles.size() + 2 * 12);
+}
+
+TEST(World, ObjectOffTheTerrainIsAnError) {
+  WorldSpec spec = Hills();
+  ObjectSpec box;
+  box.name = "lost";
+  box.position = {500, 0, 0};
+  spec.objects.push_back(box);
+  const std::string e = ErrorOf<InputError>([&] { World w(spec); });
+  EXPECT_NE(e.find("object 'lost' at (500, 0) is off the terrain"), std::string::npos) << e;
+}
+
+TEST(Spawn, OffTheTerrainIsASpawnError) {
+  WorldSpec spec = Hills();
+  spec.robot.spawn = {39.9, 0, 0};  // the front wheels would hang past x = 40
+  const std::string e = ErrorOf<SpawnError>([&] { Simulation s(spec); });
+  EXPECT_NE(e.find("robot.spawn (39.9, 0): wheel 'front_left_wheel' is off the terrain"), std::string::npos) << e;
+}
+
+TEST(Spawn, InsideAnObjectIsASpawnError) {
+  WorldSpec spec = LoadWorldSpec(test::SourcePath("worlds/flat.yaml"));
+  ObjectSpec house;
+  house.name = "house";
+  house.size = {10, 10, 4};
+  spec.objects.push_back(house);  // wholly around the spawn at the origin
+  std::string e = ErrorOf<SpawnError>([&] { Simulation s(spec); });
+  EXPECT_NE(e.find("overlaps object 'house'"), std::string::npos) << e;
+  spec.objects.back().position = {0.9, 0, 0};  // its wall cuts through the robot
+  spec.objects.back().size = {1, 4, 1};
+  e = ErrorOf<SpawnError>([&] { Simulation s(spec); });
+  EXPECT_NE(e.find("overlaps object 'house'"), std::string::npos) << e;
+}
+
+TEST(Spawn, NoWheelsIsAClearError) {
+  test::ScratchDir dir;
+  const std::string urdf = dir.Write("cart.urdf", R"(<robot name="cart">
+  <link name="base"><collision><geometry><box size="1 1 1"/></geometry></collision>
+  <inertial><mass value="10"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+</robot>)");
+  WorldSpec spec = LoadWorldSpec(test::SourcePath("worlds/flat.yaml"));
+  spec.robot.urdf = urdf;
+  const std::string e = ErrorOf<InputError>([&] { Simulation s(spec); });
+  EXPECT_NE(e.find("cart.urdf: robot 'cart' has no wheels"), std::string::npos) << e;
+  EXPECT_NE(e.find("type=\"continuous\""), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace autoscan::sim
