@@ -19,9 +19,11 @@ StagedOutputDir::StagedOutputDir(std::string final_dir, bool overwrite) : final_
   const fs::path parent = fs::absolute(final_dir_).parent_path();
   std::error_code ec;
   fs::create_directories(parent, ec);
-  staging_dir_ = (parent / ("." + fs::path(final_dir_).filename().string() + ".partial." +
-                            std::to_string(::getpid())))
-                     .string();
+  // Hidden sibling ".NAME.partial.PID" (built by appends: GCC 12 warns wrongly on "." + str).
+  std::string staging_name(".");
+  staging_name.append(fs::path(final_dir_).filename().string()).append(".partial.");
+  staging_name.append(std::to_string(::getpid()));
+  staging_dir_ = (parent / staging_name).string();
   fs::remove_all(staging_dir_, ec);
   if (!fs::create_directory(staging_dir_, ec)) {
     throw sim::SimError("--out " + final_dir_ + ": cannot create a folder in " + parent.string() +

@@ -7,6 +7,7 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -171,6 +172,40 @@ TriangleMesh MakeRamp(double length, double width, double slope, double top_leng
       {4, 5, 6}, {4, 6, 7},  // side y = +w
   };
   return m;
+}
+
+TriangleMesh Subdivide(const TriangleMesh& mesh, double max_edge) {
+  TriangleMesh out = mesh;
+  auto longest = [](const TriangleMesh& m) {
+    double l = 0;
+    for (const auto& t : m.triangles) {
+      for (int k = 0; k < 3; ++k) l = std::max(l, (m.vertices[t[k]] - m.vertices[t[(k + 1) % 3]]).norm());
+    }
+    return l;
+  };
+  while (max_edge > 0 && longest(out) > max_edge) {
+    TriangleMesh next;
+    next.vertices = out.vertices;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
+    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      const auto key = std::minmax(a, b);
+      const auto [it, inserted] = midpoints.try_emplace({key.first, key.second}, 0);
+      if (inserted) {
+        it->second = static_cast<std::uint32_t>(next.vertices.size());
+        next.vertices.push_back(0.5 * (out.vertices[a] + out.vertices[b]));
+      }
+      return it->second;
+    };
+    for (const auto& t : out.triangles) {
+      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      next.triangles.push_back({t[0], ab, ca});
+      next.triangles.push_back({ab, t[1], bc});
+      next.triangles.push_back({ca, bc, t[2]});
+      next.triangles.push_back({ab, bc, ca});
+    }
+    out = std::move(next);
+  }
+  return out;
 }
 
 void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment) {

@@ -29,10 +29,16 @@ void RequireParam(bool ok, const char* field, double value, const char* rule) {
   throw InputError(msg.str());
 }
 
-// Solid cylinder inertia about its centre, spin axis z [kg m^2].
+/// Gain on a wheel's inertia about its non-spin axes. The hinge holds those axes; a light wheel
+/// under a heavy chassis makes the iterative solver let the wheel roll sideways, which shows as
+/// a robot creeping down a side slope at rest (1 cm/s on `hills` at gain 1, 0.2 mm/s at 10).
+/// Spin inertia, and so driving, is unchanged.
+constexpr double kCrossInertiaGain = 10.0;
+
+// Solid cylinder inertia about its centre, spin axis z (across axes scaled) [kg m^2].
 btVector3 CylinderInertia(double mass, double radius, double width) {
   const double spin = 0.5 * mass * radius * radius;
-  const double across = mass * (3.0 * radius * radius + width * width) / 12.0;
+  const double across = kCrossInertiaGain * mass * (3.0 * radius * radius + width * width) / 12.0;
   return {static_cast<btScalar>(across), static_cast<btScalar>(across), static_cast<btScalar>(spin)};
 }
 
@@ -104,10 +110,10 @@ Twist TwistFromWheelSpeeds(const WheelSpeeds& wheels, double effective_track, do
 
 struct Vehicle::Impl {
   struct Wheel {
-    std::unique_ptr<btCylinderShapeZ> shape;
+    std::unique_ptr<btSphereShape> shape;
     std::unique_ptr<btRigidBody> body;
     std::unique_ptr<btHingeConstraint> hinge;
-    btJointFeedback feedback;
+    std::unique_ptr<btJointFeedback> feedback = std::make_unique<btJointFeedback>();  // stable address for Bullet
     Eigen::Isometry3d X_RW = Eigen::Isometry3d::Identity();  // wheel body frame in root frame
     double sign = 1.0;  // +1 when positive spin about the body z axis drives forward
   };
@@ -311,9 +317,11 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
   for (std::size_t i = 0; i < im.wheels.size(); ++i) {
     Impl::Wheel& wheel = im.wheels[i];
     const WheelInfo& info = vehicle->wheels_[i];
-    wheel.shape = std::make_unique<btCylinderShapeZ>(
-        btVector3(static_cast<btScalar>(info.radius), static_cast<btScalar>(info.radius),
-                  static_cast<btScalar>(0.5 * info.width)));
+    // The tyre collides as a sphere of its radius: Bullet's sphere-triangle contact is exact and
+    // smooth, about twice as fast as a cylinder's GJK contacts and steadier when turning in
+    // place. It reaches (radius - width / 2) further sideways than the tyre (0.108 m on the
+    // Husky), which only matters when a wheel brushes a wall.
+    wheel.shape = std::make_unique<btSphereShape>(static_cast<btScalar>(info.radius));
     wheel.body = std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(
         static_cast<btScalar>(info.mass), nullptr, wheel.shape.get(),
         CylinderInertia(info.mass, info.radius, info.width)));
@@ -329,7 +337,7 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     const btTransform frame_in_chassis = ToBt(im.X_PR * wheel.X_RW);
     wheel.hinge = std::make_unique<btHingeConstraint>(*im.chassis, *wheel.body, frame_in_chassis,
                                                       btTransform::getIdentity(), false);
-    wheel.hinge->setJointFeedback(&wheel.feedback);
+    wheel.hinge->setJointFeedback(wheel.feedback.get());
     wheel.hinge->enableFeedback(true);
     im.dynamics.addConstraint(wheel.hinge.get(), true);
   }
@@ -429,7 +437,7 @@ void Vehicle::Measure(double dt) {
     const Impl::Wheel& wheel = im.wheels[i];
     const Eigen::Vector3d axis_W = X_WR.linear() * wheel.X_RW.linear().col(2);
     const double spin = (ToEigen(wheel.body->getAngularVelocity()) - w_W).dot(axis_W) * wheel.sign;
-    const double torque = ToEigen(wheel.feedback.m_appliedTorqueBodyB).dot(axis_W) * wheel.sign;
+    const double torque = ToEigen(wheel.feedback->m_appliedTorqueBodyB).dot(axis_W) * wheel.sign;
     state_.wheel_speed[i] = spin;
     state_.wheel_torque[i] = torque;
     state_.energy += std::abs(torque * spin) * dt;

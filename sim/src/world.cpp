@@ -11,6 +11,14 @@
 namespace autoscan::sim {
 namespace {
 
+/// Longest triangle edge on surfaces the robot drives over [m]: wheels crossing the long
+/// diagonal of a big two-triangle quad get a sideways kick from Bullet's contact.
+constexpr double kMaxDriveableEdge = 1.0;
+
+/// Sequential-impulse iterations per step: Bullet's default of 10 lets a parked robot creep on
+/// side slopes; 15 holds it (see kCrossInertiaGain in vehicle.cpp) and keeps 150x real time.
+constexpr int kSolverIterations = 15;
+
 // Smooths contacts on the internal edges of triangle meshes so that wheels rolling across a
 // shared edge do not get a kick from the neighbouring triangle's edge normal.
 bool AdjustInternalEdgeContacts(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int part0,
@@ -26,11 +34,11 @@ bool AdjustInternalEdgeContacts(btManifoldPoint& cp, const btCollisionObjectWrap
 TriangleMesh TerrainMesh(const TerrainSpec& t) {
   switch (t.kind) {
     case TerrainSpec::Kind::kPlane: {
-      // Tiled so that no triangle is huge: Bullet's contact precision suffers on long edges.
+      // Tiled so that no triangle edge is long (see kMaxDriveableEdge).
       HeightfieldParams flat;
       flat.size_x = t.plane_size.x();
       flat.size_y = t.plane_size.y();
-      flat.resolution = std::min({5.0, 0.5 * flat.size_x, 0.5 * flat.size_y});
+      flat.resolution = std::min({kMaxDriveableEdge / std::sqrt(2.0), 0.5 * flat.size_x, 0.5 * flat.size_y});
       flat.relief = 0.0;
       return Heightfield(flat).ToMesh();
     }
@@ -74,7 +82,7 @@ TriangleMesh ObjectMesh(const ObjectSpec& o) {
       return m;
     }
     case ObjectSpec::Type::kRamp:
-      return MakeRamp(o.length, o.width, o.slope, o.top_length);
+      return Subdivide(MakeRamp(o.length, o.width, o.slope, o.top_length), kMaxDriveableEdge);
     case ObjectSpec::Type::kMesh:
       return LoadMesh(o.mesh_path, o.mesh_import);
   }
@@ -156,7 +164,7 @@ World::World(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
   w.dynamics = std::make_unique<btDiscreteDynamicsWorld>(w.dispatcher.get(), w.broadphase.get(),
                                                          w.solver.get(), w.configuration.get());
   w.dynamics->setGravity(btVector3(0, 0, static_cast<btScalar>(-spec.physics.gravity)));
-  w.dynamics->getSolverInfo().m_numIterations = 30;
+  w.dynamics->getSolverInfo().m_numIterations = kSolverIterations;
   gContactAddedCallback = &AdjustInternalEdgeContacts;
 
   WorldBody terrain;

@@ -72,6 +72,10 @@ TriangleMesh MakeCone(double radius, double height, int segments = 24);
 /// vertical back face; `width` [m] across y, centred on y = 0; bottom at z = 0.
 TriangleMesh MakeRamp(double length, double width, double slope, double top_length);
 
+/// Splits every triangle into four (edge midpoints shared between neighbours) until no edge is
+/// longer than `max_edge` [m]. Long thin triangles make Bullet's contacts rough.
+TriangleMesh Subdivide(const TriangleMesh& mesh, double max_edge);
+
 /// Writes a Wavefront OBJ file atomically (temp file, then rename).
 void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment = "");
 

@@ -10,7 +10,7 @@ struct VehicleParams {
   /// slips when it turns, so B_eff is larger than the wheels' track (0.5708 m): measured on
   /// `flat` at friction 1.0 by `autoscan calibrate worlds/flat.yaml` (turn in place,
   /// B_eff = 2 v_wheel / yaw rate).
-  double effective_track = 1.10;
+  double effective_track = 0.98;
   /// Largest torque a wheel motor applies [N m], > 0. 46 kg on a 30 degree slope needs
   /// 46 * 9.81 * sin(30) * 0.1651 / 4 = 9.3 N m per wheel; 20 leaves margin.
   double max_wheel_torque = 20.0;
