@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
-  libbullet-dev liburdfdom-dev libassimp-dev libeigen3-dev
+  libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev libeigen3-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

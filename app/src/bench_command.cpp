@@ -13,15 +13,15 @@
 namespace autoscan::app {
 
 int RunBenchPhysics(const BenchPhysicsOptions& o) {
-  const std::string world = o.world.empty()
-                                ? (std::filesystem::path(sim::DataDir()) / "worlds/hills.yaml").string()
-                                : o.world;
+  const std::string world =
+      o.world.empty() ? (std::filesystem::path(sim::DataDir()) / "worlds/hills.yaml").string()
+                      : o.world;
   if (o.runs < 1) throw sim::InputError("--runs " + std::to_string(o.runs) + ": must be >= 1");
   if (!(o.seconds > 0)) throw sim::InputError("--seconds must be > 0");
   const sim::WorldSpec spec = sim::LoadWorldSpec(world);
   std::vector<double> factors;
-  std::printf("bench physics: %s, %.0f Hz, %.0f s simulated per run, %d runs, one thread\n", world.c_str(),
-              spec.physics.step_hz, o.seconds, o.runs);
+  std::printf("bench physics: %s, %.0f Hz, %.0f s simulated per run, %d runs, one thread\n",
+              world.c_str(), spec.physics.step_hz, o.seconds, o.runs);
   for (int run = 0; run < o.runs; ++run) {
     sim::Simulation simulation(spec);
     simulation.Settle();
@@ -33,7 +33,8 @@ int RunBenchPhysics(const BenchPhysicsOptions& o) {
       simulation.vehicle().SetCommand({0.8, 0.6 * std::sin(0.4 * t)});
       simulation.Step();
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     factors.push_back(o.seconds / wall);
     std::printf("  run %d: %.1fx real time (%.3f s wall)\n", run + 1, factors.back(), wall);
   }
@@ -41,22 +42,28 @@ int RunBenchPhysics(const BenchPhysicsOptions& o) {
   std::sort(sorted.begin(), sorted.end());
   const std::size_t n = sorted.size();
   const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-  std::printf("real-time factor: median %.1fx (min %.1fx, max %.1fx)\n", median, sorted.front(), sorted.back());
+  std::printf("real-time factor: median %.1fx (min %.1fx, max %.1fx)\n", median, sorted.front(),
+              sorted.back());
   if (!o.json.empty()) {
-    const nlohmann::json report = {{"benchmark", "physics"}, {"world", world},
-                                   {"physics_hz", spec.physics.step_hz}, {"seconds_per_run", o.seconds},
-                                   {"real_time_factors", factors}, {"median_real_time_factor", median}};
+    const nlohmann::json report = {{"benchmark", "physics"},
+                                   {"world", world},
+                                   {"physics_hz", spec.physics.step_hz},
+                                   {"seconds_per_run", o.seconds},
+                                   {"real_time_factors", factors},
+                                   {"median_real_time_factor", median}};
     sim::WriteFileAtomically(o.json, report.dump(2) + "\n");
   }
   return 0;
 }
 
 int RunCalibrate(const CalibrateOptions& o) {
-  if (!(o.wheel_speed > 0) || !(o.seconds > 0)) throw sim::InputError("--wheel-speed and --seconds must be > 0");
+  if (!(o.wheel_speed > 0) || !(o.seconds > 0))
+    throw sim::InputError("--wheel-speed and --seconds must be > 0");
   const sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
   const double track = sim::MeasureEffectiveTrack(spec, o.wheel_speed, o.seconds);
-  std::printf("effective track width: %.4f m (turn in place, wheels at +-%.2f m/s, yaw rate %.3f rad/s)\n", track,
-              o.wheel_speed, 2.0 * o.wheel_speed / track);
+  std::printf(
+      "effective track width: %.4f m (turn in place, wheels at +-%.2f m/s, yaw rate %.3f rad/s)\n",
+      track, o.wheel_speed, 2.0 * o.wheel_speed / track);
   std::printf("set robot.drive.effective_track: %.4f in the world file to use it\n", track);
   return 0;
 }

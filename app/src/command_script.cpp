@@ -61,13 +61,14 @@ std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::Vehic
     }
     if (std::abs(s.twist.w) > limits.max_yaw_rate + 1e-12) {
       std::ostringstream msg;
-      msg << where << ": |w| = " << std::abs(s.twist.w) << " rad/s exceeds robot.drive.max_yaw_rate "
-          << limits.max_yaw_rate << " rad/s";
+      msg << where << ": |w| = " << std::abs(s.twist.w)
+          << " rad/s exceeds robot.drive.max_yaw_rate " << limits.max_yaw_rate << " rad/s";
       throw sim::InputError(msg.str());
     }
     course.push_back(s);
   }
-  if (course.empty()) throw sim::InputError("--cmd: no segments; give v,w,seconds;... e.g. \"0.5,0,10;0,0.5,6\"");
+  if (course.empty())
+    throw sim::InputError("--cmd: no segments; give v,w,seconds;... e.g. \"0.5,0,10;0,0.5,6\"");
   return course;
 }
 

@@ -10,8 +10,8 @@ namespace autoscan::app {
 
 /// One segment of a scripted course: hold a twist for a duration.
 struct CourseSegment {
-  sim::Twist twist;      // [m/s], [rad/s]
-  double duration = 0;   // [s], > 0
+  sim::Twist twist;     // [m/s], [rad/s]
+  double duration = 0;  // [s], > 0
 };
 
 /// Parses "v,w,seconds;..." (spaces allowed, an empty segment after the last ';' ignored).

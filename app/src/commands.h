@@ -7,12 +7,12 @@
 namespace autoscan::app {
 
 struct DriveOptions {
-  std::string world;         // world YAML file
-  std::string course;        // "v,w,seconds;..."
-  std::string out;           // output folder
-  double log_hz = 50.0;      // timeline rows per simulated second, (0, physics rate]
-  bool overwrite = false;    // replace a non-empty output folder
-  bool quiet = false;        // no progress on stderr
+  std::string world;       // world YAML file
+  std::string course;      // "v,w,seconds;..."
+  std::string out;         // output folder
+  double log_hz = 50.0;    // timeline rows per simulated second, (0, physics rate]
+  bool overwrite = false;  // replace a non-empty output folder
+  bool quiet = false;      // no progress on stderr
 };
 int RunDrive(const DriveOptions& options);
 
@@ -23,10 +23,10 @@ struct WorldCheckOptions {
 int RunWorldCheck(const WorldCheckOptions& options);
 
 struct BenchPhysicsOptions {
-  std::string world;     // default: worlds/hills.yaml in the data folder
-  int runs = 5;          // repetitions, the median is reported
-  double seconds = 30.0; // simulated seconds per run
-  std::string json;      // optional JSON report file
+  std::string world;      // default: worlds/hills.yaml in the data folder
+  int runs = 5;           // repetitions, the median is reported
+  double seconds = 30.0;  // simulated seconds per run
+  std::string json;       // optional JSON report file
 };
 int RunBenchPhysics(const BenchPhysicsOptions& options);
 

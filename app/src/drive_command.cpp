@@ -23,8 +23,14 @@ extern "C" void OnInterrupt(int) { g_interrupted = true; }
 nlohmann::json PoseJson(const sim::VehicleState& s) {
   const Eigen::Vector3d p = s.X_WR.translation();
   const Eigen::Vector3d rpy = sim::RpyFromRotation(s.X_WR.linear());
-  return {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}, {"roll", rpy.x()}, {"pitch", rpy.y()},
-          {"yaw", rpy.z()}, {"speed", s.v_W.norm()}, {"upright", s.upright}};
+  return {{"x", p.x()},
+          {"y", p.y()},
+          {"z", p.z()},
+          {"roll", rpy.x()},
+          {"pitch", rpy.y()},
+          {"yaw", rpy.z()},
+          {"speed", s.v_W.norm()},
+          {"upright", s.upright}};
 }
 
 }  // namespace
@@ -89,7 +95,8 @@ int RunDrive(const DriveOptions& o) {
         break;
       }
       if (!o.quiet && simulation.time() >= next_progress) {
-        std::fprintf(stderr, "autoscan drive: %.0f / %.0f s simulated\n", simulation.time() - course_start, total);
+        std::fprintf(stderr, "autoscan drive: %.0f / %.0f s simulated\n",
+                     simulation.time() - course_start, total);
         next_progress += 10.0;
       }
     }
@@ -97,7 +104,8 @@ int RunDrive(const DriveOptions& o) {
   rows.push_back({simulation.time(), vehicle.state()});
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   const sim::VehicleState& end = vehicle.state();
   const double sim_time = simulation.time();
@@ -130,9 +138,11 @@ int RunDrive(const DriveOptions& o) {
   sim::WriteFileAtomically(out.File("metrics.json"), metrics.dump(2) + "\n");
   out.Commit();
   if (!o.quiet) {
-    std::fprintf(stderr, "autoscan drive: %s after %.1f s simulated (%.0fx real time): %.2f m, %.1f J -> %s\n",
-                 status.c_str(), sim_time, wall > 0 ? sim_time / wall : 0.0, end.distance, end.energy,
-                 o.out.c_str());
+    std::fprintf(
+        stderr,
+        "autoscan drive: %s after %.1f s simulated (%.0fx real time): %.2f m, %.1f J -> %s\n",
+        status.c_str(), sim_time, wall > 0 ? sim_time / wall : 0.0, end.distance, end.energy,
+        o.out.c_str());
   }
   return status == "completed" ? 0 : 3;
 }

@@ -29,8 +29,10 @@ std::vector<std::pair<std::string, sim::TriangleMesh>> HuskyVisualMeshes() {
   }
   const Eigen::Matrix3d along_y =
       Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  sim::TriangleMesh wheel = Placed(sim::MakeCylinder(0.1651, 0.1143, 32), Eigen::Vector3d::Zero(), along_y);
-  sim::AppendMesh(wheel, Placed(sim::MakeCylinder(0.08, 0.1163, 16), Eigen::Vector3d::Zero(), along_y));
+  sim::TriangleMesh wheel =
+      Placed(sim::MakeCylinder(0.1651, 0.1143, 32), Eigen::Vector3d::Zero(), along_y);
+  sim::AppendMesh(wheel,
+                  Placed(sim::MakeCylinder(0.08, 0.1163, 16), Eigen::Vector3d::Zero(), along_y));
   sim::TriangleMesh mast = Placed(sim::MakeBox({0.05, 0.05, 0.35}), {0, 0, 0.175});
   sim::TriangleMesh lidar = sim::MakeCylinder(0.058, 0.0764, 32);
   return {{"chassis", chassis}, {"wheel", wheel}, {"mast", mast}, {"lidar", lidar}};

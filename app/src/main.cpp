@@ -23,18 +23,25 @@ int main(int argc, char** argv) {
   app.get_formatter()->column_width(34);
 
   DriveOptions drive;
-  CLI::App* drive_cmd = app.add_subcommand("drive", "Drive a scripted course and write trajectory.tum, timeline.csv, metrics.json");
+  CLI::App* drive_cmd = app.add_subcommand(
+      "drive", "Drive a scripted course and write trajectory.tum, timeline.csv, metrics.json");
   drive_cmd->add_option("world", drive.world, "World YAML file (see worlds/README.md)")->required();
-  drive_cmd->add_option("--cmd", drive.course, "Course as \"v,w,seconds;...\" in m/s, rad/s, s")->required();
-  drive_cmd->add_option("--out", drive.out, "Output folder (created; must not exist unless --overwrite)")->required();
-  drive_cmd->add_option("--log-hz", drive.log_hz, "Timeline rows per simulated second")->capture_default_str();
+  drive_cmd->add_option("--cmd", drive.course, "Course as \"v,w,seconds;...\" in m/s, rad/s, s")
+      ->required();
+  drive_cmd
+      ->add_option("--out", drive.out, "Output folder (created; must not exist unless --overwrite)")
+      ->required();
+  drive_cmd->add_option("--log-hz", drive.log_hz, "Timeline rows per simulated second")
+      ->capture_default_str();
   drive_cmd->add_flag("--overwrite", drive.overwrite, "Replace a non-empty output folder");
   drive_cmd->add_flag("--quiet", drive.quiet, "No progress lines on stderr");
 
   CLI::App* world_cmd = app.add_subcommand("world", "Inspect world files");
   world_cmd->require_subcommand(1);
   WorldCheckOptions check;
-  CLI::App* check_cmd = world_cmd->add_subcommand("check", "Validate a world and print its summary (extent, triangles, objects, region, spawn)");
+  CLI::App* check_cmd = world_cmd->add_subcommand(
+      "check",
+      "Validate a world and print its summary (extent, triangles, objects, region, spawn)");
   check_cmd->add_option("world", check.world, "World YAML file")->required();
   bool no_spawn = false;
   check_cmd->add_flag("--no-spawn", no_spawn, "Skip spawning and settling the robot");
@@ -42,26 +49,39 @@ int main(int argc, char** argv) {
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   bench_cmd->require_subcommand(1);
   BenchPhysicsOptions bench;
-  CLI::App* physics_cmd = bench_cmd->add_subcommand("physics", "Real-time factor of the Husky driving at the physics rate, one thread");
+  CLI::App* physics_cmd = bench_cmd->add_subcommand(
+      "physics", "Real-time factor of the Husky driving at the physics rate, one thread");
   physics_cmd->add_option("--world", bench.world, "World YAML file (default: worlds/hills.yaml)");
-  physics_cmd->add_option("--runs", bench.runs, "Repetitions; the median is reported")->capture_default_str();
-  physics_cmd->add_option("--seconds", bench.seconds, "Simulated seconds per run")->capture_default_str();
+  physics_cmd->add_option("--runs", bench.runs, "Repetitions; the median is reported")
+      ->capture_default_str();
+  physics_cmd->add_option("--seconds", bench.seconds, "Simulated seconds per run")
+      ->capture_default_str();
   physics_cmd->add_option("--json", bench.json, "Also write the figures to this JSON file");
 
   CalibrateOptions calibrate;
-  CLI::App* calibrate_cmd = app.add_subcommand("calibrate", "Measure the effective track width of the skid-steer drive (turn in place)");
-  calibrate_cmd->add_option("world", calibrate.world, "World YAML file (flat ground: worlds/flat.yaml)")->required();
-  calibrate_cmd->add_option("--wheel-speed", calibrate.wheel_speed, "Wheel surface speed [m/s]")->capture_default_str();
-  calibrate_cmd->add_option("--seconds", calibrate.seconds, "Measured turning time [s]")->capture_default_str();
+  CLI::App* calibrate_cmd = app.add_subcommand(
+      "calibrate", "Measure the effective track width of the skid-steer drive (turn in place)");
+  calibrate_cmd
+      ->add_option("world", calibrate.world, "World YAML file (flat ground: worlds/flat.yaml)")
+      ->required();
+  calibrate_cmd->add_option("--wheel-speed", calibrate.wheel_speed, "Wheel surface speed [m/s]")
+      ->capture_default_str();
+  calibrate_cmd->add_option("--seconds", calibrate.seconds, "Measured turning time [s]")
+      ->capture_default_str();
 
-  CLI::App* mesh_cmd = app.add_subcommand("mesh", "Mesh tools that make the project's generated meshes");
+  CLI::App* mesh_cmd =
+      app.add_subcommand("mesh", "Mesh tools that make the project's generated meshes");
   mesh_cmd->require_subcommand(1);
   std::string terrain_world, terrain_out, husky_out;
-  CLI::App* terrain_cmd = mesh_cmd->add_subcommand("terrain", "Write a world's terrain as a Wavefront OBJ file");
+  CLI::App* terrain_cmd =
+      mesh_cmd->add_subcommand("terrain", "Write a world's terrain as a Wavefront OBJ file");
   terrain_cmd->add_option("world", terrain_world, "World YAML file")->required();
   terrain_cmd->add_option("--out", terrain_out, "OBJ file to write")->required();
-  CLI::App* husky_cmd = mesh_cmd->add_subcommand("husky", "Write the project's Husky visual meshes (OBJ)");
-  husky_cmd->add_option("--out", husky_out, "Folder for chassis.obj, wheel.obj, mast.obj, lidar.obj")->required();
+  CLI::App* husky_cmd =
+      mesh_cmd->add_subcommand("husky", "Write the project's Husky visual meshes (OBJ)");
+  husky_cmd
+      ->add_option("--out", husky_out, "Folder for chassis.obj, wheel.obj, mast.obj, lidar.obj")
+      ->required();
 
   try {
     app.parse(argc, argv);

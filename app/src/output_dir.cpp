@@ -10,11 +10,14 @@ namespace autoscan::app {
 
 namespace fs = std::filesystem;
 
-StagedOutputDir::StagedOutputDir(std::string final_dir, bool overwrite) : final_dir_(std::move(final_dir)) {
+StagedOutputDir::StagedOutputDir(std::string final_dir, bool overwrite)
+    : final_dir_(std::move(final_dir)) {
   while (final_dir_.size() > 1 && final_dir_.back() == '/') final_dir_.pop_back();
-  if (fs::exists(final_dir_) && !(fs::is_directory(final_dir_) && fs::is_empty(final_dir_)) && !overwrite) {
-    throw sim::InputError("--out " + final_dir_ +
-                          ": already exists and is not empty; choose another folder or pass --overwrite");
+  if (fs::exists(final_dir_) && !(fs::is_directory(final_dir_) && fs::is_empty(final_dir_)) &&
+      !overwrite) {
+    throw sim::InputError(
+        "--out " + final_dir_ +
+        ": already exists and is not empty; choose another folder or pass --overwrite");
   }
   const fs::path parent = fs::absolute(final_dir_).parent_path();
   std::error_code ec;
@@ -38,13 +41,17 @@ StagedOutputDir::~StagedOutputDir() {
   }
 }
 
-std::string StagedOutputDir::File(const std::string& name) const { return (fs::path(staging_dir_) / name).string(); }
+std::string StagedOutputDir::File(const std::string& name) const {
+  return (fs::path(staging_dir_) / name).string();
+}
 
 void StagedOutputDir::Commit() {
   std::error_code ec;
   if (fs::exists(final_dir_)) fs::remove_all(final_dir_, ec);
   fs::rename(staging_dir_, final_dir_, ec);
-  if (ec) throw sim::SimError("--out " + final_dir_ + ": cannot move the results into place (" + ec.message() + ")");
+  if (ec)
+    throw sim::SimError("--out " + final_dir_ + ": cannot move the results into place (" +
+                        ec.message() + ")");
   committed_ = true;
 }
 

@@ -15,7 +15,8 @@ void Append(std::string& out, const char* format, double v) {
 
 }  // namespace
 
-std::string TimelineCsv(const std::vector<TimelineRow>& rows, const std::vector<sim::WheelInfo>& wheels) {
+std::string TimelineCsv(const std::vector<TimelineRow>& rows,
+                        const std::vector<sim::WheelInfo>& wheels) {
   std::string out = "t,x,y,z,roll,pitch,yaw,v,w,v_cmd,w_cmd";
   for (const auto& w : wheels) out += ",speed_" + w.joint;
   for (const auto& w : wheels) out += ",torque_" + w.joint;

@@ -15,7 +15,8 @@ struct TimelineRow {
 };
 
 /// timeline.csv content; wheel columns are named after the wheel joints.
-std::string TimelineCsv(const std::vector<TimelineRow>& rows, const std::vector<sim::WheelInfo>& wheels);
+std::string TimelineCsv(const std::vector<TimelineRow>& rows,
+                        const std::vector<sim::WheelInfo>& wheels);
 /// trajectory.tum content: "t x y z qx qy qz qw" of the root link.
 std::string TrajectoryTum(const std::vector<TimelineRow>& rows);
 

@@ -12,17 +12,21 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 const char* TerrainKind(sim::TerrainSpec::Kind k) {
   switch (k) {
-    case sim::TerrainSpec::Kind::kPlane: return "plane";
-    case sim::TerrainSpec::Kind::kHeightfield: return "heightfield";
-    case sim::TerrainSpec::Kind::kMesh: return "mesh";
+    case sim::TerrainSpec::Kind::kPlane:
+      return "plane";
+    case sim::TerrainSpec::Kind::kHeightfield:
+      return "heightfield";
+    case sim::TerrainSpec::Kind::kMesh:
+      return "mesh";
   }
   return "?";
 }
 
 void PrintBounds(const char* label, const sim::Bounds3& b) {
   const Eigen::Vector3d s = b.Size();
-  std::printf("%s x [%.2f, %.2f]  y [%.2f, %.2f]  z [%.2f, %.2f] m  (%.2f x %.2f x %.2f m)\n", label,
-              b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), s.x(), s.y(), s.z());
+  std::printf("%s x [%.2f, %.2f]  y [%.2f, %.2f]  z [%.2f, %.2f] m  (%.2f x %.2f x %.2f m)\n",
+              label, b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), s.x(), s.y(),
+              s.z());
 }
 
 }  // namespace
@@ -35,15 +39,17 @@ int RunWorldCheck(const WorldCheckOptions& o) {
   if (!spec.description.empty()) std::printf("  %s\n", spec.description.c_str());
   const sim::TriangleMesh& terrain = bodies.front().mesh_W;
   std::printf("terrain: %s", TerrainKind(spec.terrain.kind));
-  if (spec.terrain.kind == sim::TerrainSpec::Kind::kMesh) std::printf(" %s", spec.terrain.mesh_path.c_str());
+  if (spec.terrain.kind == sim::TerrainSpec::Kind::kMesh)
+    std::printf(" %s", spec.terrain.mesh_path.c_str());
   std::printf(", %zu triangles, friction %.2f\n", terrain.triangles.size(), spec.terrain.friction);
   PrintBounds("  extent", world.TerrainBounds());
   const sim::SlopeStats slope = sim::ComputeSlopeStats(terrain);
-  std::printf("  slope: mean %.1f, p90 %.1f, max %.1f deg\n", slope.mean * kRadToDeg, slope.p90 * kRadToDeg,
-              slope.max * kRadToDeg);
+  std::printf("  slope: mean %.1f, p90 %.1f, max %.1f deg\n", slope.mean * kRadToDeg,
+              slope.p90 * kRadToDeg, slope.max * kRadToDeg);
 
   std::map<std::string, int> by_class;
-  for (std::size_t i = 1; i < bodies.size(); ++i) by_class[sim::SemanticClassName(bodies[i].semantic)]++;
+  for (std::size_t i = 1; i < bodies.size(); ++i)
+    by_class[sim::SemanticClassName(bodies[i].semantic)]++;
   std::printf("objects: %zu", bodies.size() - 1);
   const char* sep = " (";
   for (const auto& [name, count] : by_class) {
@@ -52,33 +58,36 @@ int RunWorldCheck(const WorldCheckOptions& o) {
   }
   std::printf("%s\n", bodies.size() > 1 ? ")" : "");
   for (std::size_t i = 1; i < bodies.size(); ++i) {
-    const std::string label = "  " + bodies[i].name + " [" + sim::SemanticClassName(bodies[i].semantic) + "]";
+    const std::string label =
+        "  " + bodies[i].name + " [" + sim::SemanticClassName(bodies[i].semantic) + "]";
     PrintBounds(label.c_str(), sim::ComputeBounds(bodies[i].mesh_W));
   }
   std::printf("triangles: %zu in all\n", world.TriangleCount());
 
   const sim::RegionSpec& r = spec.region;
   if (r.kind == sim::RegionSpec::Kind::kDisc) {
-    std::printf("region: disc centre (%.2f, %.2f) radius %.2f m, area %.1f m^2\n", r.center.x(), r.center.y(),
-                r.radius, r.Area());
+    std::printf("region: disc centre (%.2f, %.2f) radius %.2f m, area %.1f m^2\n", r.center.x(),
+                r.center.y(), r.radius, r.Area());
   } else {
     std::printf("region: polygon of %zu corners, area %.1f m^2\n", r.polygon.size(), r.Area());
   }
   std::printf("sensor: %s\n", spec.sensor.c_str());
 
   const sim::RobotModel robot = sim::LoadRobotFor(spec);
-  std::printf("robot: %s (%s), %zu links, %zu wheels, %.3f kg\n", robot.name.c_str(), spec.robot.urdf.c_str(),
-              robot.links.size(), robot.WheelJoints().size(), robot.TotalMass());
+  std::printf("robot: %s (%s), %zu links, %zu wheels, %.3f kg\n", robot.name.c_str(),
+              spec.robot.urdf.c_str(), robot.links.size(), robot.WheelJoints().size(),
+              robot.TotalMass());
   for (const std::string& w : robot.warnings) std::printf("  warning: %s\n", w.c_str());
   const std::optional<double> ground = world.TerrainHeight(spec.robot.spawn.x, spec.robot.spawn.y);
-  std::printf("spawn: (%.2f, %.2f) yaw %.1f deg, terrain height %s\n", spec.robot.spawn.x, spec.robot.spawn.y,
-              spec.robot.spawn.yaw * kRadToDeg, ground ? (std::to_string(*ground) + " m").c_str() : "none (off the terrain)");
+  std::printf("spawn: (%.2f, %.2f) yaw %.1f deg, terrain height %s\n", spec.robot.spawn.x,
+              spec.robot.spawn.y, spec.robot.spawn.yaw * kRadToDeg,
+              ground ? (std::to_string(*ground) + " m").c_str() : "none (off the terrain)");
   if (o.spawn) {
     sim::Simulation simulation(spec, robot);
     const double settle = simulation.Settle();
     const Eigen::Vector3d p = simulation.vehicle().state().X_WR.translation();
-    std::printf("  settled in %.2f s at z = %.3f m (base %.3f m above the terrain)\n", settle, p.z(),
-                ground ? p.z() - *ground : 0.0);
+    std::printf("  settled in %.2f s at z = %.3f m (base %.3f m above the terrain)\n", settle,
+                p.z(), ground ? p.z() - *ground : 0.0);
   }
   std::printf("ok\n");
   return 0;

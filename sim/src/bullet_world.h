@@ -12,8 +12,8 @@ namespace autoscan::sim {
 
 /// Bullet objects of one static world body. The mesh arrays stay alive as long as the shape.
 struct StaticBullet {
-  std::vector<int> indices;            // 3 per triangle
-  std::vector<btScalar> positions;     // 3 per vertex, world frame
+  std::vector<int> indices;         // 3 per triangle
+  std::vector<btScalar> positions;  // 3 per vertex, world frame
   std::unique_ptr<btTriangleIndexVertexArray> arrays;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
   std::unique_ptr<struct btTriangleInfoMap> edge_info;

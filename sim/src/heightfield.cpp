@@ -48,7 +48,9 @@ class ValueNoise {
   }
 
  private:
-  static double Smooth(double t) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(t, 0.0, 1.0)); }
+  static double Smooth(double t) {
+    return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(t, 0.0, 1.0));
+  }
   double Value(int i, int j) const { return values_[static_cast<std::size_t>(j) * nx_ + i]; }
   double cell_;
   int nx_, ny_;
@@ -61,8 +63,9 @@ class ValueNoise {
 void HeightfieldParams::Validate() const {
   Require(std::isfinite(size_x) && size_x > 0, "size_x", size_x, "> 0");
   Require(std::isfinite(size_y) && size_y > 0, "size_y", size_y, "> 0");
-  Require(std::isfinite(resolution) && resolution > 0 && resolution <= 0.5 * std::min(size_x, size_y),
-          "resolution", resolution, "> 0 and at most half the smaller size");
+  Require(
+      std::isfinite(resolution) && resolution > 0 && resolution <= 0.5 * std::min(size_x, size_y),
+      "resolution", resolution, "> 0 and at most half the smaller size");
   Require(std::isfinite(relief) && relief >= 0, "relief", relief, ">= 0");
   Require(std::isfinite(feature_size) && feature_size > 0, "feature_size", feature_size, "> 0");
   Require(std::isfinite(slope_deg) && std::abs(slope_deg) < 60, "slope_deg", slope_deg,
@@ -107,8 +110,10 @@ Heightfield::Heightfield(const HeightfieldParams& params) : params_(params) {
 }
 
 double Heightfield::HeightAt(double x, double y) const {
-  const double gx = std::clamp((x + 0.5 * params_.size_x) / params_.size_x * (nx_ - 1), 0.0, nx_ - 1.0);
-  const double gy = std::clamp((y + 0.5 * params_.size_y) / params_.size_y * (ny_ - 1), 0.0, ny_ - 1.0);
+  const double gx =
+      std::clamp((x + 0.5 * params_.size_x) / params_.size_x * (nx_ - 1), 0.0, nx_ - 1.0);
+  const double gy =
+      std::clamp((y + 0.5 * params_.size_y) / params_.size_y * (ny_ - 1), 0.0, ny_ - 1.0);
   const int i = std::min(static_cast<int>(gx), nx_ - 2);
   const int j = std::min(static_cast<int>(gy), ny_ - 2);
   const double sx = gx - i;
@@ -125,7 +130,8 @@ TriangleMesh Heightfield::ToMesh() const {
   const double dy = params_.size_y / (ny_ - 1);
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_; ++i) {
-      mesh.vertices.emplace_back(i * dx - 0.5 * params_.size_x, j * dy - 0.5 * params_.size_y, Node(i, j));
+      mesh.vertices.emplace_back(i * dx - 0.5 * params_.size_x, j * dy - 0.5 * params_.size_y,
+                                 Node(i, j));
     }
   }
   mesh.triangles.reserve(static_cast<std::size_t>(nx_ - 1) * (ny_ - 1) * 2);

@@ -40,8 +40,8 @@ void CollectNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;
-      out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1],
-                               base + face.mIndices[2]});
+      out.triangles.push_back(
+          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
     }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) CollectNode(scene, *node.mChildren[c], X, out);
@@ -91,7 +91,8 @@ void TransformMesh(TriangleMesh& mesh, const Eigen::Isometry3d& X) {
 void AppendMesh(TriangleMesh& mesh, const TriangleMesh& other) {
   const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
   mesh.vertices.insert(mesh.vertices.end(), other.vertices.begin(), other.vertices.end());
-  for (const auto& t : other.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const auto& t : other.triangles)
+    mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
 TriangleMesh MakeBox(const Eigen::Vector3d& size) {
@@ -157,10 +158,9 @@ TriangleMesh MakeRamp(double length, double width, double slope, double top_leng
   const double end = length + top_length;
   TriangleMesh m;
   // Profile in x-z: low edge, top of slope, end of top, end at ground; at y = -w and y = +w.
-  const std::array<Eigen::Vector2d, 4> profile = {Eigen::Vector2d(0.0, 0.0),
-                                                  Eigen::Vector2d(length, height),
-                                                  Eigen::Vector2d(end, height),
-                                                  Eigen::Vector2d(end, 0.0)};
+  const std::array<Eigen::Vector2d, 4> profile = {
+      Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(length, height), Eigen::Vector2d(end, height),
+      Eigen::Vector2d(end, 0.0)};
   for (const auto& p : profile) m.vertices.emplace_back(p.x(), -w, p.y());
   for (const auto& p : profile) m.vertices.emplace_back(p.x(), w, p.y());
   m.triangles = {
@@ -179,7 +179,8 @@ TriangleMesh Subdivide(const TriangleMesh& mesh, double max_edge) {
   auto longest = [](const TriangleMesh& m) {
     double l = 0;
     for (const auto& t : m.triangles) {
-      for (int k = 0; k < 3; ++k) l = std::max(l, (m.vertices[t[k]] - m.vertices[t[(k + 1) % 3]]).norm());
+      for (int k = 0; k < 3; ++k)
+        l = std::max(l, (m.vertices[t[k]] - m.vertices[t[(k + 1) % 3]]).norm());
     }
     return l;
   };
@@ -197,7 +198,8 @@ TriangleMesh Subdivide(const TriangleMesh& mesh, double max_edge) {
       return it->second;
     };
     for (const auto& t : out.triangles) {
-      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]),
+                          ca = midpoint(t[2], t[0]);
       next.triangles.push_back({t[0], ab, ca});
       next.triangles.push_back({ab, t[1], bc});
       next.triangles.push_back({ca, bc, t[2]});
@@ -214,8 +216,10 @@ void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::stri
   if (!comment.empty()) out << "# " << comment << "\n";
   out << "# " << mesh.vertices.size() << " vertices, " << mesh.triangles.size()
       << " triangles, metres, Z up\n";
-  for (const Eigen::Vector3d& v : mesh.vertices) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
-  for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+  for (const auto& t : mesh.triangles)
+    out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
   WriteFileAtomically(path, out.str());
 }
 

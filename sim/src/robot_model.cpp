@@ -18,9 +18,10 @@ namespace fs = std::filesystem;
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return X;
 }
@@ -65,8 +66,8 @@ DocumentOrder PreScan(const std::string& xml, const std::string& source) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
-    throw InputError(source + ":" + std::to_string(doc.ErrorRow()) + ": malformed XML: " +
-                     doc.ErrorDesc());
+    throw InputError(source + ":" + std::to_string(doc.ErrorRow()) +
+                     ": malformed XML: " + doc.ErrorDesc());
   }
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || robot->ValueStr() != "robot") {
@@ -87,7 +88,8 @@ DocumentOrder PreScan(const std::string& xml, const std::string& source) {
       }
     }
     std::vector<const TiXmlElement*> children;
-    for (const TiXmlElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    for (const TiXmlElement* c = e->FirstChildElement(); c != nullptr;
+         c = c->NextSiblingElement()) {
       children.push_back(c);
     }
     if (e == robot) {
@@ -118,7 +120,8 @@ std::vector<fs::path> MeshCandidates(const std::string& uri, const std::string& 
       if (fs::path(dir).filename() == package) out.push_back(fs::path(dir) / inside);
     }
     // The URDF may sit inside the package itself (pkg/urdf/robot.urdf).
-    for (fs::path d = fs::absolute(base_dir); !d.empty() && d != d.root_path(); d = d.parent_path()) {
+    for (fs::path d = fs::absolute(base_dir); !d.empty() && d != d.root_path();
+         d = d.parent_path()) {
       if (d.filename() == package) out.push_back(d / inside);
     }
     out.push_back(fs::path(base_dir) / inside);
@@ -173,8 +176,8 @@ Geometry ConvertGeometry(const urdf::Geometry& g) {
 // Finds and loads the mesh of an element. A collision mesh must exist; a visual one may be
 // missing, which becomes a warning.
 void ResolveMesh(Geometry& geometry, const std::string& link, bool is_visual,
-                 const std::string& source, const std::string& base_dir,
-                 const UrdfOptions& options, std::vector<std::string>& warnings) {
+                 const std::string& source, const std::string& base_dir, const UrdfOptions& options,
+                 std::vector<std::string>& warnings) {
   if (geometry.type != Geometry::Type::kMesh) return;
   const std::vector<fs::path> candidates = MeshCandidates(geometry.mesh_uri, base_dir, options);
   for (const fs::path& c : candidates) {
@@ -183,8 +186,8 @@ void ResolveMesh(Geometry& geometry, const std::string& link, bool is_visual,
       break;
     }
   }
-  const std::string what = std::string(is_visual ? "visual" : "collision") + " mesh '" +
-                           geometry.mesh_uri + "'";
+  const std::string what =
+      std::string(is_visual ? "visual" : "collision") + " mesh '" + geometry.mesh_uri + "'";
   if (geometry.mesh_path.empty()) {
     const std::string message = source + ": link '" + link + "': " + what +
                                 " not found (looked for " + Join(candidates) + ")";
@@ -207,13 +210,20 @@ void ResolveMesh(Geometry& geometry, const std::string& link, bool is_visual,
 
 Joint::Type ConvertJointType(int type) {
   switch (type) {
-    case urdf::Joint::FIXED: return Joint::Type::kFixed;
-    case urdf::Joint::CONTINUOUS: return Joint::Type::kContinuous;
-    case urdf::Joint::REVOLUTE: return Joint::Type::kRevolute;
-    case urdf::Joint::PRISMATIC: return Joint::Type::kPrismatic;
-    case urdf::Joint::FLOATING: return Joint::Type::kFloating;
-    case urdf::Joint::PLANAR: return Joint::Type::kPlanar;
-    default: return Joint::Type::kUnknown;
+    case urdf::Joint::FIXED:
+      return Joint::Type::kFixed;
+    case urdf::Joint::CONTINUOUS:
+      return Joint::Type::kContinuous;
+    case urdf::Joint::REVOLUTE:
+      return Joint::Type::kRevolute;
+    case urdf::Joint::PRISMATIC:
+      return Joint::Type::kPrismatic;
+    case urdf::Joint::FLOATING:
+      return Joint::Type::kFloating;
+    case urdf::Joint::PLANAR:
+      return Joint::Type::kPlanar;
+    default:
+      return Joint::Type::kUnknown;
   }
 }
 

@@ -8,9 +8,9 @@ namespace {
 /// At rest: over a 0.1 s window the base moved less than 1 mm (a mean speed under 1 cm/s) and
 /// turned less than 0.001 rad. Instantaneous velocities jitter by a few mm/s on triangle-mesh
 /// contacts while the pose stays put to a tenth of a millimetre, so rest is judged on motion.
-constexpr double kRestWindow = 0.1;        // [s]
-constexpr double kRestTravel = 1e-3;       // [m]
-constexpr double kRestRotation = 1e-3;     // [rad]
+constexpr double kRestWindow = 0.1;     // [s]
+constexpr double kRestTravel = 1e-3;    // [m]
+constexpr double kRestRotation = 1e-3;  // [rad]
 
 }  // namespace
 
@@ -43,7 +43,8 @@ double Simulation::Settle(double max_seconds) {
     if (time() - window_start < kRestWindow - 0.5 * world_->step()) continue;
     const Eigen::Isometry3d& X = vehicle_->state().X_WR;
     const double travel = (X.translation() - window_pose.translation()).norm();
-    const double rotation = Eigen::AngleAxisd(window_pose.linear().transpose() * X.linear()).angle();
+    const double rotation =
+        Eigen::AngleAxisd(window_pose.linear().transpose() * X.linear()).angle();
     if (travel < kRestTravel && rotation < kRestRotation) break;
     window_pose = X;
     window_start = time();

@@ -39,7 +39,8 @@ constexpr double kCrossInertiaGain = 10.0;
 btVector3 CylinderInertia(double mass, double radius, double width) {
   const double spin = 0.5 * mass * radius * radius;
   const double across = kCrossInertiaGain * mass * (3.0 * radius * radius + width * width) / 12.0;
-  return {static_cast<btScalar>(across), static_cast<btScalar>(across), static_cast<btScalar>(spin)};
+  return {static_cast<btScalar>(across), static_cast<btScalar>(across),
+          static_cast<btScalar>(spin)};
 }
 
 // Orthonormal frame whose z axis is `z`, x as close to `x_hint` as possible.
@@ -60,9 +61,9 @@ std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, const std::string
     case Geometry::Type::kBox:
       return std::make_unique<btBoxShape>(ToBt(0.5 * g.size));
     case Geometry::Type::kCylinder:
-      return std::make_unique<btCylinderShapeZ>(
-          btVector3(static_cast<btScalar>(g.radius), static_cast<btScalar>(g.radius),
-                    static_cast<btScalar>(0.5 * g.length)));
+      return std::make_unique<btCylinderShapeZ>(btVector3(static_cast<btScalar>(g.radius),
+                                                          static_cast<btScalar>(g.radius),
+                                                          static_cast<btScalar>(0.5 * g.length)));
     case Geometry::Type::kSphere:
       return std::make_unique<btSphereShape>(static_cast<btScalar>(g.radius));
     case Geometry::Type::kMesh: {
@@ -76,7 +77,8 @@ std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, const std::string
         for (int k = 0; k < 3; ++k) coords.push_back(static_cast<btScalar>(v[k]));
       }
       btConvexHullComputer hull;
-      hull.compute(coords.data(), 3 * sizeof(btScalar), static_cast<int>(g.mesh->vertices.size()), 0, 0);
+      hull.compute(coords.data(), 3 * sizeof(btScalar), static_cast<int>(g.mesh->vertices.size()),
+                   0, 0);
       auto shape = std::make_unique<btConvexHullShape>();
       for (int i = 0; i < hull.vertices.size(); ++i) shape->addPoint(hull.vertices[i], false);
       shape->recalcLocalAabb();
@@ -89,13 +91,19 @@ std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, const std::string
 }  // namespace
 
 void VehicleParams::Validate() const {
-  RequireParam(std::isfinite(effective_track) && effective_track > 0, "effective_track", effective_track, "> 0");
-  RequireParam(std::isfinite(max_wheel_torque) && max_wheel_torque > 0, "max_wheel_torque", max_wheel_torque, "> 0");
+  RequireParam(std::isfinite(effective_track) && effective_track > 0, "effective_track",
+               effective_track, "> 0");
+  RequireParam(std::isfinite(max_wheel_torque) && max_wheel_torque > 0, "max_wheel_torque",
+               max_wheel_torque, "> 0");
   RequireParam(std::isfinite(max_speed) && max_speed > 0, "max_speed", max_speed, "> 0");
-  RequireParam(std::isfinite(max_yaw_rate) && max_yaw_rate > 0, "max_yaw_rate", max_yaw_rate, "> 0");
-  RequireParam(std::isfinite(max_linear_accel) && max_linear_accel > 0, "max_linear_accel", max_linear_accel, "> 0");
-  RequireParam(std::isfinite(max_angular_accel) && max_angular_accel > 0, "max_angular_accel", max_angular_accel, "> 0");
-  RequireParam(std::isfinite(wheel_friction) && wheel_friction >= 0, "wheel_friction", wheel_friction, ">= 0");
+  RequireParam(std::isfinite(max_yaw_rate) && max_yaw_rate > 0, "max_yaw_rate", max_yaw_rate,
+               "> 0");
+  RequireParam(std::isfinite(max_linear_accel) && max_linear_accel > 0, "max_linear_accel",
+               max_linear_accel, "> 0");
+  RequireParam(std::isfinite(max_angular_accel) && max_angular_accel > 0, "max_angular_accel",
+               max_angular_accel, "> 0");
+  RequireParam(std::isfinite(wheel_friction) && wheel_friction >= 0, "wheel_friction",
+               wheel_friction, ">= 0");
 }
 
 WheelSpeeds WheelSpeedsFromTwist(const Twist& twist, double effective_track, double wheel_radius) {
@@ -113,7 +121,8 @@ struct Vehicle::Impl {
     std::unique_ptr<btSphereShape> shape;
     std::unique_ptr<btRigidBody> body;
     std::unique_ptr<btHingeConstraint> hinge;
-    std::unique_ptr<btJointFeedback> feedback = std::make_unique<btJointFeedback>();  // stable address for Bullet
+    std::unique_ptr<btJointFeedback> feedback =
+        std::make_unique<btJointFeedback>();                 // stable address for Bullet
     Eigen::Isometry3d X_RW = Eigen::Isometry3d::Identity();  // wheel body frame in root frame
     double sign = 1.0;  // +1 when positive spin about the body z axis drives forward
   };
@@ -127,7 +136,8 @@ struct Vehicle::Impl {
   }
   bool IsRobot(const btCollisionObject* o) const {
     if (o == chassis.get()) return true;
-    return std::any_of(wheels.begin(), wheels.end(), [o](const Wheel& w) { return w.body.get() == o; });
+    return std::any_of(wheels.begin(), wheels.end(),
+                       [o](const Wheel& w) { return w.body.get() == o; });
   }
 
   World& world;
@@ -198,8 +208,9 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     const Eigen::Isometry3d X_RI = model.LinkPoseInRoot(l.name) * l.inertial->X_LI;
     const Eigen::Matrix3d R = X_RI.linear();
     const Eigen::Vector3d d = X_RI.translation() - com;
-    inertia += R * l.inertial->inertia * R.transpose() +
-               l.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    inertia +=
+        R * l.inertial->inertia * R.transpose() +
+        l.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
   Eigen::Matrix3d axes = eig.eigenvectors();
@@ -253,8 +264,9 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     const Eigen::Isometry3d X_RJ = model.LinkPoseInRoot(j->child);
     const Eigen::Vector3d axis_R = X_RJ.linear() * j->axis;
     if (std::abs(axis_R.y()) < 0.9) {
-      throw InputError(src + ": wheel joint '" + j->name +
-                       "': axis must point across the robot (along y of the root link) for skid steer");
+      throw InputError(
+          src + ": wheel joint '" + j->name +
+          "': axis must point across the robot (along y of the root link) for skid steer");
     }
     info.p_RC = X_RJ.translation();
     info.left = info.p_RC.y() > 0;
@@ -306,9 +318,8 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
 
   // Bodies.
   const btTransform X_WP = ToBt(X_WR * X_RP);
-  im.chassis = std::make_unique<btRigidBody>(
-      btRigidBody::btRigidBodyConstructionInfo(static_cast<btScalar>(mass), nullptr,
-                                               im.chassis_shape.get(), ToBt(principal)));
+  im.chassis = std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(
+      static_cast<btScalar>(mass), nullptr, im.chassis_shape.get(), ToBt(principal)));
   im.chassis->setWorldTransform(X_WP);
   im.chassis->setFriction(0.5);
   im.chassis->setRestitution(0);
@@ -332,7 +343,8 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     wheel.body->setActivationState(DISABLE_DEACTIVATION);
     // Friction anchors keep a standing wheel's contact in place, so a robot parked on a side
     // slope does not creep (Bullet's velocity-level friction drifts without them).
-    wheel.body->setCollisionFlags(wheel.body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    wheel.body->setCollisionFlags(wheel.body->getCollisionFlags() |
+                                  btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     im.dynamics.addRigidBody(wheel.body.get());
     const btTransform frame_in_chassis = ToBt(im.X_PR * wheel.X_RW);
     wheel.hinge = std::make_unique<btHingeConstraint>(*im.chassis, *wheel.body, frame_in_chassis,
@@ -351,15 +363,15 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
       // Only contacts with the static world count: the robot's own bodies touch each other.
       const btCollisionObject* oa = a->getCollisionObject();
       const btCollisionObject* ob = b->getCollisionObject();
-      if (hit == nullptr && cp.getDistance() < -kSpawnOverlap && oa->isStaticObject() != ob->isStaticObject()) {
+      if (hit == nullptr && cp.getDistance() < -kSpawnOverlap &&
+          oa->isStaticObject() != ob->isStaticObject()) {
         hit = oa->isStaticObject() ? oa : ob;
       }
       return 0;
     }
     const btCollisionObject* hit = nullptr;
   };
-  std::vector<std::pair<btRigidBody*, Eigen::Vector3d>> probes = {
-      {im.chassis.get(), X_WR * com}};
+  std::vector<std::pair<btRigidBody*, Eigen::Vector3d>> probes = {{im.chassis.get(), X_WR * com}};
   for (std::size_t i = 0; i < im.wheels.size(); ++i) {
     probes.emplace_back(im.wheels[i].body.get(), X_WR * vehicle->wheels_[i].p_RC);
   }
@@ -369,7 +381,8 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     im.dynamics.contactTest(body, overlap);
     int index = overlap.hit ? wi.StaticIndex(overlap.hit) : -1;
     for (std::size_t s = 1; index < 0 && s < wi.statics.size(); ++s) {
-      btCollisionWorld::AllHitsRayResultCallback up(ToBt(p_W), ToBt(Eigen::Vector3d(p_W.x(), p_W.y(), tb.max.z() + 1e3)));
+      btCollisionWorld::AllHitsRayResultCallback up(
+          ToBt(p_W), ToBt(Eigen::Vector3d(p_W.x(), p_W.y(), tb.max.z() + 1e3)));
       im.dynamics.rayTestSingle(btTransform(btQuaternion::getIdentity(), ToBt(p_W)),
                                 btTransform(btQuaternion::getIdentity(), up.m_rayToWorld),
                                 wi.statics[s].object.get(), wi.statics[s].shape.get(),
@@ -379,8 +392,9 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     if (index >= 0) {
       std::ostringstream msg;
       msg << world.spec().file << ": robot.spawn (" << pose.x << ", " << pose.y << "): the robot "
-          << (index == 0 ? "cuts into the terrain (too rough here)"
-                         : "overlaps object '" + wi.bodies[static_cast<std::size_t>(index)].name + "'")
+          << (index == 0
+                  ? "cuts into the terrain (too rough here)"
+                  : "overlaps object '" + wi.bodies[static_cast<std::size_t>(index)].name + "'")
           << "; choose a spawn in the open";
       throw SpawnError(msg.str());
     }
@@ -394,8 +408,11 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
 }
 
 void Vehicle::SetCommand(const Twist& command) {
-  target_.v = std::isfinite(command.v) ? std::clamp(command.v, -params_.max_speed, params_.max_speed) : 0.0;
-  target_.w = std::isfinite(command.w) ? std::clamp(command.w, -params_.max_yaw_rate, params_.max_yaw_rate) : 0.0;
+  target_.v =
+      std::isfinite(command.v) ? std::clamp(command.v, -params_.max_speed, params_.max_speed) : 0.0;
+  target_.w = std::isfinite(command.w)
+                  ? std::clamp(command.w, -params_.max_yaw_rate, params_.max_yaw_rate)
+                  : 0.0;
 }
 
 void Vehicle::Apply(double dt) {
@@ -410,7 +427,8 @@ void Vehicle::Apply(double dt) {
     Impl::Wheel& wheel = impl_->wheels[i];
     const double forward = wheels_[i].left ? ws.left : ws.right;
     // Bullet's hinge motor sets the speed of the chassis relative to the wheel: negate.
-    wheel.hinge->enableAngularMotor(true, static_cast<btScalar>(-wheel.sign * forward), max_impulse);
+    wheel.hinge->enableAngularMotor(true, static_cast<btScalar>(-wheel.sign * forward),
+                                    max_impulse);
   }
 }
 

@@ -22,7 +22,8 @@ constexpr int kSolverIterations = 15;
 // Smooths contacts on the internal edges of triangle meshes so that wheels rolling across a
 // shared edge do not get a kick from the neighbouring triangle's edge normal.
 bool AdjustInternalEdgeContacts(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int part0,
-                                int index0, const btCollisionObjectWrapper* w1, int part1, int index1) {
+                                int index0, const btCollisionObjectWrapper* w1, int part1,
+                                int index1) {
   if (w1->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE) {
     btAdjustInternalEdgeContacts(cp, w1, w0, part1, index1);
   } else if (w0->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE) {
@@ -38,7 +39,8 @@ TriangleMesh TerrainMesh(const TerrainSpec& t) {
       HeightfieldParams flat;
       flat.size_x = t.plane_size.x();
       flat.size_y = t.plane_size.y();
-      flat.resolution = std::min({kMaxDriveableEdge / std::sqrt(2.0), 0.5 * flat.size_x, 0.5 * flat.size_y});
+      flat.resolution =
+          std::min({kMaxDriveableEdge / std::sqrt(2.0), 0.5 * flat.size_x, 0.5 * flat.size_y});
       flat.relief = 0.0;
       return Heightfield(flat).ToMesh();
     }
@@ -108,7 +110,8 @@ void BuildStatic(const WorldBody& body, StaticBullet& out) {
   out.object->setCollisionShape(out.shape.get());
   out.object->setFriction(static_cast<btScalar>(body.friction));
   out.object->setRestitution(0);
-  out.object->setCollisionFlags(out.object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT |
+  out.object->setCollisionFlags(out.object->getCollisionFlags() |
+                                btCollisionObject::CF_STATIC_OBJECT |
                                 btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
 }
 
@@ -221,8 +224,10 @@ double World::time() const { return impl_->time; }
 
 std::optional<double> World::TerrainHeight(double x, double y) const {
   const Bounds3 b = TerrainBounds();
-  const btVector3 from(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(b.max.z() + 10.0));
-  const btVector3 to(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(b.min.z() - 10.0));
+  const btVector3 from(static_cast<btScalar>(x), static_cast<btScalar>(y),
+                       static_cast<btScalar>(b.max.z() + 10.0));
+  const btVector3 to(static_cast<btScalar>(x), static_cast<btScalar>(y),
+                     static_cast<btScalar>(b.min.z() - 10.0));
   const auto hit = impl_->CastStatic(from, to, impl_->statics[0].object.get());
   if (!hit) return std::nullopt;
   return hit->z();

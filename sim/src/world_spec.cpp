@@ -65,8 +65,8 @@ TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const s
   t.friction = f.Number("friction", 1.0, NumberRule::NonNegative());
   const int kinds = f.Has("plane") + f.Has("heightfield") + f.Has("mesh");
   if (kinds != 1) {
-    f.Fail("", ": give exactly one of plane, heightfield or mesh (found " +
-                   std::to_string(kinds) + ")");
+    f.Fail("", ": give exactly one of plane, heightfield or mesh (found " + std::to_string(kinds) +
+                   ")");
   }
   if (f.Has("plane")) {
     const Fields p(f.Child("plane"), file, "terrain.plane", {"size"});
@@ -94,7 +94,8 @@ TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const s
       h.Fail("", std::string(": ") + e.what());
     }
   } else {
-    const Fields m(f.Child("mesh"), file, "terrain.mesh", {"file", "scale", "up", "position", "rpy_deg"});
+    const Fields m(f.Child("mesh"), file, "terrain.mesh",
+                   {"file", "scale", "up", "position", "rpy_deg"});
     t.kind = TerrainSpec::Kind::kMesh;
     t.mesh_path = ResolvePath(m, "file", base);
     t.mesh_import = ReadImport(m);
@@ -117,7 +118,8 @@ SemanticClass ParseClass(const Fields& f, SemanticClass fallback) {
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
   f.Fail("class", " = '" + name + "': unknown class" +
-                      (guess.empty() ? "" : "; did you mean '" + guess + "'?") + " (one of " + list + ")");
+                      (guess.empty() ? "" : "; did you mean '" + guess + "'?") + " (one of " +
+                      list + ")");
 }
 
 ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const std::string& base,
@@ -128,8 +130,8 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const std
                      " needs a type: box, cylinder, tree, wall, ramp or mesh");
   }
   const std::string type = node["type"].as<std::string>("");
-  std::vector<std::string> allowed = {"name", "type", "class", "position", "rpy_deg", "yaw_deg",
-                                      "absolute", "friction"};
+  std::vector<std::string> allowed = {"name",    "type",    "class",    "position",
+                                      "rpy_deg", "yaw_deg", "absolute", "friction"};
   ObjectSpec o;
   SemanticClass default_class = SemanticClass::kOther;
   if (type == "box") {
@@ -228,8 +230,9 @@ RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::
   // The default robot: beside the world's folder (worlds/ and robots/ are siblings in the
   // source tree and in an installed share folder), else in the data folder.
   const fs::path sibling = fs::path(base) / "../robots/husky/husky.urdf";
-  r.urdf = fs::is_regular_file(sibling) ? sibling.lexically_normal().string()
-                                        : (fs::path(DataDir()) / "robots/husky/husky.urdf").string();
+  r.urdf = fs::is_regular_file(sibling)
+               ? sibling.lexically_normal().string()
+               : (fs::path(DataDir()) / "robots/husky/husky.urdf").string();
   if (!node) return r;
   const Fields f(node, file, "robot", {"urdf", "package_path", "spawn", "drive"});
   if (f.Has("urdf")) r.urdf = ResolvePath(f, "urdf", base);
@@ -238,7 +241,8 @@ RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::
     if (!list.IsSequence()) f.Fail("package_path", ": must be a list of folders");
     for (const auto& item : list) {
       const fs::path p(item.as<std::string>());
-      r.package_path.push_back((p.is_absolute() ? p : fs::path(base) / p).lexically_normal().string());
+      r.package_path.push_back(
+          (p.is_absolute() ? p : fs::path(base) / p).lexically_normal().string());
     }
   }
   if (f.Has("spawn")) {
@@ -271,12 +275,14 @@ RegionSpec ReadRegion(const YAML::Node& node, const std::string& file) {
   r.kind = RegionSpec::Kind::kPolygon;
   for (const auto& corner : list) {
     if (!corner.IsSequence() || corner.size() != 2) {
-      throw InputError(detail::LocateNode(corner, file) + ": region.polygon: each corner is [x, y]");
+      throw InputError(detail::LocateNode(corner, file) +
+                       ": region.polygon: each corner is [x, y]");
     }
     const double x = corner[0].as<double>();
     const double y = corner[1].as<double>();
     if (!std::isfinite(x) || !std::isfinite(y)) {
-      throw InputError(detail::LocateNode(corner, file) + ": region.polygon: corners must be finite");
+      throw InputError(detail::LocateNode(corner, file) +
+                       ": region.polygon: corners must be finite");
     }
     r.polygon.emplace_back(x, y);
   }
@@ -287,8 +293,8 @@ RegionSpec ReadRegion(const YAML::Node& node, const std::string& file) {
 }  // namespace
 
 const std::vector<std::string>& SemanticClassNames() {
-  static const std::vector<std::string> names = {"ground", "building", "wall", "vegetation",
-                                                 "vehicle", "rock", "pole", "other"};
+  static const std::vector<std::string> names = {"ground",  "building", "wall", "vegetation",
+                                                 "vehicle", "rock",     "pole", "other"};
   return names;
 }
 
@@ -322,7 +328,8 @@ bool RegionSpec::Contains(const Eigen::Vector2d& p) const {
 }
 
 std::string DataDir() {
-  if (const char* env = std::getenv("AUTOSCAN_DATA_DIR"); env != nullptr && *env != '\0') return env;
+  if (const char* env = std::getenv("AUTOSCAN_DATA_DIR"); env != nullptr && *env != '\0')
+    return env;
   for (const char* dir : {AUTOSCAN_INSTALL_DATA_DIR, AUTOSCAN_SOURCE_DATA_DIR}) {
     if (*dir != '\0' && fs::is_directory(fs::path(dir) / "robots")) return dir;
   }
@@ -332,18 +339,22 @@ std::string DataDir() {
 WorldSpec LoadWorldSpec(const std::string& path) {
   const YAML::Node root = detail::LoadYamlFile(path);
   const std::string base = fs::path(path).parent_path().string();
-  const Fields f(root, path, "world",
-                 {"name", "description", "terrain", "objects", "robot", "sensor", "region", "physics"});
+  const Fields f(
+      root, path, "world",
+      {"name", "description", "terrain", "objects", "robot", "sensor", "region", "physics"});
   WorldSpec w;
   w.file = path;
   w.name = f.String("name", fs::path(path).stem().string());
   w.description = f.String("description", "");
-  if (!f.Has("terrain")) f.Fail("terrain", " is missing: add terrain: {plane: {size: [100, 100]}} or a heightfield or mesh");
+  if (!f.Has("terrain"))
+    f.Fail("terrain",
+           " is missing: add terrain: {plane: {size: [100, 100]}} or a heightfield or mesh");
   w.terrain = ReadTerrain(f.Child("terrain"), path, base);
   if (f.Has("objects")) {
     const YAML::Node list = f.Child("objects");
     if (!list.IsSequence()) f.Fail("objects", ": must be a list of objects");
-    for (std::size_t i = 0; i < list.size(); ++i) w.objects.push_back(ReadObject(list[i], path, base, i));
+    for (std::size_t i = 0; i < list.size(); ++i)
+      w.objects.push_back(ReadObject(list[i], path, base, i));
   }
   w.robot = ReadRobot(f.Child("robot"), path, base);
   w.sensor = f.String("sensor", w.sensor);

@@ -96,8 +96,8 @@ Fields::Fields(const YAML::Node& node, std::string file, std::string where,
   for (const auto& entry : node_) {
     const std::string key = entry.first.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string message = LocateNode(entry.first, file_) + ": unknown key '" + key + "' in " +
-                          where_;
+    std::string message =
+        LocateNode(entry.first, file_) + ": unknown key '" + key + "' in " + where_;
     const std::string guess = DidYouMean(key, allowed);
     if (!guess.empty()) {
       message += "; did you mean '" + guess + "'?";

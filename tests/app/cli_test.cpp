@@ -47,41 +47,49 @@ TEST(Cli, VersionAndHelp) {
   const Result v = RunAutoscan("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_NE(v.output.find("autoscan 0."), std::string::npos) << v.output;
-  for (const char* sub : {"drive", "world check", "bench physics", "calibrate", "mesh terrain", "mesh husky"}) {
+  for (const char* sub :
+       {"drive", "world check", "bench physics", "calibrate", "mesh terrain", "mesh husky"}) {
     const Result h = RunAutoscan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.output.find("Usage"), std::string::npos) << sub << ": " << h.output;
   }
   const Result drive = RunAutoscan("drive --help");
-  EXPECT_NE(drive.output.find("--log-hz FLOAT=50"), std::string::npos) << "defaults are shown: " << drive.output;
+  EXPECT_NE(drive.output.find("--log-hz FLOAT=50"), std::string::npos)
+      << "defaults are shown: " << drive.output;
 }
 
 TEST(Cli, DriveWritesItsOutputs) {
   test::ScratchDir dir;
   const std::string out = dir.Path("run");
-  const Result r = RunAutoscan("drive " + World("flat") + " --cmd \"0.5,0,4;0,0.5,2\" --out " + out + " --quiet");
+  const Result r = RunAutoscan("drive " + World("flat") + " --cmd \"0.5,0,4;0,0.5,2\" --out " +
+                               out + " --quiet");
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* f : {"trajectory.tum", "timeline.csv", "metrics.json"}) EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  for (const char* f : {"trajectory.tum", "timeline.csv", "metrics.json"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   std::ifstream metrics_file(fs::path(out) / "metrics.json");
   const nlohmann::json m = nlohmann::json::parse(metrics_file);
   EXPECT_EQ(m["status"], "completed");
-  EXPECT_NEAR(m["distance_m"].get<double>(), 0.5 * 4, 0.3);  // 0.5 m/s for 4 s, minus spin-up and stop
+  EXPECT_NEAR(m["distance_m"].get<double>(), 0.5 * 4,
+              0.3);  // 0.5 m/s for 4 s, minus spin-up and stop
   EXPECT_GT(m["energy_j"].get<double>(), 0.0);
   // 50 rows per second over the 6 s course, plus the spawn row, the last row and the header.
   const double course_time = m["sim_time_s"].get<double>() - m["settle_time_s"].get<double>();
   EXPECT_NEAR(course_time, 6.0, 1e-6);
-  EXPECT_NEAR(static_cast<double>(CountLines((fs::path(out) / "timeline.csv").string())), 50 * course_time + 3, 1);
+  EXPECT_NEAR(static_cast<double>(CountLines((fs::path(out) / "timeline.csv").string())),
+              50 * course_time + 3, 1);
   for (const auto& entry : fs::directory_iterator(dir.path())) {
-    EXPECT_EQ(entry.path().filename(), "run") << "no staging folder or temp file left: " << entry.path();
+    EXPECT_EQ(entry.path().filename(), "run")
+        << "no staging folder or temp file left: " << entry.path();
   }
 }
 
 TEST(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
   test::ScratchDir dir;
-  const std::string bad_world = dir.Write("bad.yaml", "terrain:\n  plane: {size: [10, 10]}\nrobot:\n  spwan: {x: 0}\n");
-  const std::string off_terrain = dir.Write("off.yaml", "terrain:\n  plane: {size: [10, 10]}\nrobot:\n  urdf: " +
-                                                            test::SourcePath("robots/husky/husky.urdf") +
-                                                            "\n  spawn: {x: 50, y: 0}\n");
+  const std::string bad_world =
+      dir.Write("bad.yaml", "terrain:\n  plane: {size: [10, 10]}\nrobot:\n  spwan: {x: 0}\n");
+  const std::string off_terrain = dir.Write(
+      "off.yaml", "terrain:\n  plane: {size: [10, 10]}\nrobot:\n  urdf: " +
+                      test::SourcePath("robots/husky/husky.urdf") + "\n  spawn: {x: 50, y: 0}\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"drive " + dir.Path("missing.yaml") + " --cmd 1,0,1", "missing.yaml: file not found"},
       {"drive " + bad_world + " --cmd 1,0,1", "did you mean 'spawn'?"},
@@ -100,14 +108,16 @@ TEST(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
   }
   // Nothing but the inputs is left in the folder.
   std::size_t entries = 0;
-  for (const auto& entry : fs::directory_iterator(dir.path())) entries += entry.is_regular_file() ? 1 : 100;
+  for (const auto& entry : fs::directory_iterator(dir.path()))
+    entries += entry.is_regular_file() ? 1 : 100;
   EXPECT_EQ(entries, 2u);
 }
 
 TEST(Cli, RefusesToOverwriteUnlessAsked) {
   test::ScratchDir dir;
   dir.Write("run/keep.txt", "precious");
-  const std::string args = "drive " + World("flat") + " --cmd 0.2,0,0.5 --quiet --out " + dir.Path("run");
+  const std::string args =
+      "drive " + World("flat") + " --cmd 0.2,0,0.5 --quiet --out " + dir.Path("run");
   const Result refused = RunAutoscan(args);
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.output.find("pass --overwrite"), std::string::npos) << refused.output;
@@ -122,18 +132,23 @@ TEST(Cli, WorldCheckSummarisesEveryShippedWorld) {
   for (const char* name : {"flat", "hills", "ramps", "valley"}) {
     const Result r = RunAutoscan("world check " + World(name));
     EXPECT_EQ(r.code, 0) << name << ": " << r.output;
-    for (const char* part : {"terrain:", "extent", "triangles:", "objects:", "region:", "area", "spawn:", "settled in"}) {
-      EXPECT_NE(r.output.find(part), std::string::npos) << name << " lacks '" << part << "':\n" << r.output;
+    for (const char* part : {"terrain:", "extent", "triangles:", "objects:", "region:", "area",
+                             "spawn:", "settled in"}) {
+      EXPECT_NE(r.output.find(part), std::string::npos) << name << " lacks '" << part << "':\n"
+                                                        << r.output;
     }
   }
   const Result valley = RunAutoscan("world check " + World("valley"));
-  EXPECT_NE(valley.output.find("objects: 9 (building 3, other 1, vegetation 4, wall 1)"), std::string::npos) << valley.output;
+  EXPECT_NE(valley.output.find("objects: 9 (building 3, other 1, vegetation 4, wall 1)"),
+            std::string::npos)
+      << valley.output;
 }
 
 TEST(Cli, MeshTerrainRegeneratesTheShippedValleyMesh) {
   test::ScratchDir dir;
-  const Result r = RunAutoscan("mesh terrain " + test::SourcePath("worlds/sources/valley_terrain.yaml") + " --out " +
-                       dir.Path("valley.obj"));
+  const Result r =
+      RunAutoscan("mesh terrain " + test::SourcePath("worlds/sources/valley_terrain.yaml") +
+                  " --out " + dir.Path("valley.obj"));
   ASSERT_EQ(r.code, 0) << r.output;
   auto body = [](const std::string& path) {
     std::ifstream in(path);
@@ -152,7 +167,8 @@ TEST(Cli, MeshHuskyRegeneratesTheShippedMeshes) {
   const Result r = RunAutoscan("mesh husky --out " + dir.Path("meshes"));
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* name : {"chassis.obj", "wheel.obj", "mast.obj", "lidar.obj"}) {
-    std::ifstream a(dir.Path(std::string("meshes/") + name)), b(test::SourcePath(std::string("robots/husky/meshes/") + name));
+    std::ifstream a(dir.Path(std::string("meshes/") + name)),
+        b(test::SourcePath(std::string("robots/husky/meshes/") + name));
     std::stringstream sa, sb;
     sa << a.rdbuf();
     sb << b.rdbuf();

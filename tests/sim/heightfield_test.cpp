@@ -46,7 +46,8 @@ TEST(Heightfield, TiltRisesAlongX) {
 TEST(Heightfield, RejectsBadParameters) {
   HeightfieldParams p;
   p.resolution = -1;
-  EXPECT_NE(test::ErrorOf<InputError>([&] { p.Validate(); }).find("heightfield.resolution = -1"), std::string::npos);
+  EXPECT_NE(test::ErrorOf<InputError>([&] { p.Validate(); }).find("heightfield.resolution = -1"),
+            std::string::npos);
   p = {};
   p.size_x = std::nan("");
   EXPECT_NE(test::ErrorOf<InputError>([&] { p.Validate(); }).find("size_x"), std::string::npos);
@@ -55,8 +56,8 @@ TEST(Heightfield, RejectsBadParameters) {
 TEST(Heightfield, HillsWorldHasTenToFifteenDegreeSlopes) {
   const WorldSpec spec = LoadWorldSpec(test::SourcePath("worlds/hills.yaml"));
   const SlopeStats s = ComputeSlopeStats(Heightfield(spec.terrain.heightfield).ToMesh());
-  std::printf("hills slope: mean %.1f p90 %.1f max %.1f deg\n", s.mean * kRadToDeg, s.p90 * kRadToDeg,
-              s.max * kRadToDeg);
+  std::printf("hills slope: mean %.1f p90 %.1f max %.1f deg\n", s.mean * kRadToDeg,
+              s.p90 * kRadToDeg, s.max * kRadToDeg);
   EXPECT_GE(s.p90 * kRadToDeg, 10.0);
   EXPECT_LE(s.p90 * kRadToDeg, 15.0);
 }

@@ -78,7 +78,8 @@ TEST(MeshIo, ColladaStaysZUpInMetres) {
 
 TEST(MeshIo, AgricultureWorldLoadsAtItsPublishedSize) {
   // Published: about 120 x 160 m with 18 m of relief.
-  const Bounds3 b = ComputeBounds(LoadMesh(test::ReferencePath("worlds/agriculture/agriculture_world.dae")));
+  const Bounds3 b =
+      ComputeBounds(LoadMesh(test::ReferencePath("worlds/agriculture/agriculture_world.dae")));
   EXPECT_NEAR(b.Size().x(), 120.0, 1.0);
   EXPECT_NEAR(b.Size().y(), 160.0, 1.0);
   EXPECT_NEAR(b.Size().z(), 18.0, 0.5);
@@ -86,9 +87,11 @@ TEST(MeshIo, AgricultureWorldLoadsAtItsPublishedSize) {
 
 TEST(MeshIo, MissingOrBrokenFilesAreInputErrors) {
   test::ScratchDir dir;
-  EXPECT_NE(test::ErrorOf<InputError>([&] { LoadMesh(dir.Path("nope.stl")); }).find("not found"), std::string::npos);
+  EXPECT_NE(test::ErrorOf<InputError>([&] { LoadMesh(dir.Path("nope.stl")); }).find("not found"),
+            std::string::npos);
   const std::string broken = dir.Write("broken.obj", "this is not a mesh\n");
-  EXPECT_NE(test::ErrorOf<InputError>([&] { LoadMesh(broken); }).find("broken.obj"), std::string::npos);
+  EXPECT_NE(test::ErrorOf<InputError>([&] { LoadMesh(broken); }).find("broken.obj"),
+            std::string::npos);
 }
 
 TEST(MeshStats, SlopeOfATiltedPlane) {

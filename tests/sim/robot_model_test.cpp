@@ -15,7 +15,7 @@ namespace {
 using test::ErrorOf;
 
 /// Masses and lengths in URDF files are given to 3-4 decimals.
-constexpr double kMassTol = 1e-9;  // [kg], sums of the file's values
+constexpr double kMassTol = 1e-9;    // [kg], sums of the file's values
 constexpr double kLengthTol = 1e-9;  // [m]
 
 std::string ReadFile(const std::string& path) {
@@ -36,7 +36,8 @@ TEST(OwnHusky, HasClearpathsFigures) {
   EXPECT_NEAR(m.TotalMass(), 46.034, kMassTol);  // Clearpath's total
   const Joint& fl = *m.FindJoint("front_left_wheel");
   const Joint& rr = *m.FindJoint("rear_right_wheel");
-  EXPECT_NEAR(fl.X_PJ.translation().x() - rr.X_PJ.translation().x(), 0.512, kLengthTol);   // wheelbase
+  EXPECT_NEAR(fl.X_PJ.translation().x() - rr.X_PJ.translation().x(), 0.512,
+              kLengthTol);  // wheelbase
   EXPECT_NEAR(fl.X_PJ.translation().y() - rr.X_PJ.translation().y(), 0.5708, kLengthTol);  // track
   const Link& wheel = *m.FindLink("front_left_wheel_link");
   EXPECT_NEAR(wheel.collisions.at(0).geometry.radius, 0.1651, kLengthTol);
@@ -46,11 +47,12 @@ TEST(OwnHusky, HasClearpathsFigures) {
   EXPECT_EQ(base.collisions.at(0).geometry.size, Eigen::Vector3d(0.9874, 0.5709, 0.2475));
   ASSERT_NE(m.FindLink("lidar_link"), nullptr);
   EXPECT_GT(m.LinkPoseInRoot("lidar_link").translation().z(), 0.5);  // on the mast
-  ASSERT_TRUE(base.visuals.at(0).geometry.mesh.has_value());  // own mesh loaded
+  ASSERT_TRUE(base.visuals.at(0).geometry.mesh.has_value());         // own mesh loaded
 }
 
 TEST(ReferenceHusky, AsPublishedFailsOnTheUnexpandedXacro) {
-  const std::string e = ErrorOf<InputError>([] { LoadUrdf(test::ReferencePath("husky/husky.urdf")); });
+  const std::string e =
+      ErrorOf<InputError>([] { LoadUrdf(test::ReferencePath("husky/husky.urdf")); });
   EXPECT_NE(e.find("husky.urdf:97: joint 'imu_joint'"), std::string::npos) << e;
   EXPECT_NE(e.find(kPublishedImuRpy), std::string::npos) << e;
   EXPECT_NE(e.find("expand the xacro"), std::string::npos) << e;
@@ -59,29 +61,33 @@ TEST(ReferenceHusky, AsPublishedFailsOnTheUnexpandedXacro) {
 TEST(ReferenceHusky, PatchedCopyLoadsWithABumperWarning) {
   std::string xml = ReadFile(test::ReferencePath("husky/husky.urdf"));
   // Patch the imu origin with the default values the xacro text carries.
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{kPublishedImuRpy, "rpy=\"0 -1.5708 3.1416\""},
-                                 {kPublishedImuXyz, "xyz=\"0.19 0 0.149\""}}) {
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{kPublishedImuRpy, "rpy=\"0 -1.5708 3.1416\""},
+        {kPublishedImuXyz, "xyz=\"0.19 0 0.149\""}}) {
     const std::size_t at = xml.find(from);
     ASSERT_NE(at, std::string::npos);
     xml.replace(at, from.size(), to);
   }
   test::ScratchDir dir;
   const std::string copy = dir.Write("husky.urdf", xml);
-  std::filesystem::create_directory_symlink(test::ReferencePath("husky/meshes"), dir.Path("meshes"));
+  std::filesystem::create_directory_symlink(test::ReferencePath("husky/meshes"),
+                                            dir.Path("meshes"));
   const RobotModel m = LoadUrdf(copy);
   EXPECT_EQ(m.WheelJoints().size(), 4u);
   EXPECT_NEAR(m.TotalMass(), 33.455 + 4 * 2.637, kMassTol);
   ASSERT_FALSE(m.warnings.empty());
   bool bumper_warned = false;
   for (const std::string& w : m.warnings) {
-    if (w.find("link 'front_bumper_link'") != std::string::npos && w.find("meshes/bumper.stl") != std::string::npos) {
+    if (w.find("link 'front_bumper_link'") != std::string::npos &&
+        w.find("meshes/bumper.stl") != std::string::npos) {
       bumper_warned = true;
     }
     EXPECT_NE(w.find("bumper"), std::string::npos) << "only the bumper mesh is missing: " << w;
   }
   EXPECT_TRUE(bumper_warned);
   // Its wheel radius differs from Clearpath's own description (0.1651 m).
-  EXPECT_NEAR(m.FindLink("front_left_wheel_link")->collisions.at(0).geometry.radius, 0.17775, kLengthTol);
+  EXPECT_NEAR(m.FindLink("front_left_wheel_link")->collisions.at(0).geometry.radius, 0.17775,
+              kLengthTol);
 }
 
 TEST(UrdfLoader, PackageUrisResolveThroughTheSearchPath) {
@@ -91,7 +97,9 @@ TEST(UrdfLoader, PackageUrisResolveThroughTheSearchPath) {
   <link name="base"><collision><geometry><mesh filename="package://my_robot/meshes/part.obj"/></geometry></collision></link>
 </robot>)");
   const std::string missing = ErrorOf<InputError>([&] { LoadUrdf(urdf); });
-  EXPECT_NE(missing.find("link 'base': collision mesh 'package://my_robot/meshes/part.obj' not found"), std::string::npos)
+  EXPECT_NE(
+      missing.find("link 'base': collision mesh 'package://my_robot/meshes/part.obj' not found"),
+      std::string::npos)
       << missing;
   UrdfOptions options;
   options.package_path = {dir.Path("pkgs")};
@@ -104,7 +112,8 @@ TEST(UrdfLoader, PackageUrisResolveThroughTheSearchPath) {
 
 TEST(UrdfLoader, MalformedXmlGivesTheLine) {
   test::ScratchDir dir;
-  const std::string urdf = dir.Write("bad.urdf", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
+  const std::string urdf =
+      dir.Write("bad.urdf", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
   const std::string e = ErrorOf<InputError>([&] { LoadUrdf(urdf); });
   EXPECT_NE(e.find("bad.urdf:"), std::string::npos) << e;
   EXPECT_NE(e.find("malformed XML"), std::string::npos) << e;

@@ -15,7 +15,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-WorldSpec World(const std::string& name) { return LoadWorldSpec(test::SourcePath("worlds/" + name + ".yaml")); }
+WorldSpec World(const std::string& name) {
+  return LoadWorldSpec(test::SourcePath("worlds/" + name + ".yaml"));
+}
 
 double Yaw(const Simulation& s) { return RpyFromRotation(s.vehicle().state().X_WR.linear()).z(); }
 Eigen::Vector3d Position(const Simulation& s) { return s.vehicle().state().X_WR.translation(); }
@@ -49,8 +51,10 @@ TEST(VehicleBehaviour, DrivesStraightOnFlatGround) {
   const Eigen::Vector3d d = Position(sim) - start;
   const double mean_speed = d.x() / 10.0;
   const double heading = WrapAngle(Yaw(sim) - yaw0);
-  std::printf("straight 1.0 m/s x 10 s: mean speed %.4f m/s, lateral drift %.4f m, heading drift %.3f deg\n",
-              mean_speed, d.y(), heading / kDeg);
+  std::printf(
+      "straight 1.0 m/s x 10 s: mean speed %.4f m/s, lateral drift %.4f m, heading drift %.3f "
+      "deg\n",
+      mean_speed, d.y(), heading / kDeg);
   EXPECT_NEAR(mean_speed, 1.0, 0.03);  // within 3 % (includes the 0.33 s spin-up at 3 m/s^2)
   EXPECT_LT(std::abs(d.y()), 0.2);
   EXPECT_LT(std::abs(heading), 2.0 * kDeg);
@@ -75,9 +79,11 @@ TEST(VehicleBehaviour, TurnsInPlaceAtTheCommandedRate) {
     ASSERT_LT(sim.time() - t0, 60.0) << "not turning";
   }
   const double rate = yaw / (sim.time() - t0);
-  std::printf("turn in place at 1.0 rad/s: yaw rate %.4f rad/s, centre drift %.4f m over %d turns\n", rate, drift, turns);
-  EXPECT_NEAR(rate, 1.0, 0.1);              // within 10 %
-  EXPECT_LT(drift, 0.3 * turns);            // < 0.3 m per turn
+  std::printf(
+      "turn in place at 1.0 rad/s: yaw rate %.4f rad/s, centre drift %.4f m over %d turns\n", rate,
+      drift, turns);
+  EXPECT_NEAR(rate, 1.0, 0.1);    // within 10 %
+  EXPECT_LT(drift, 0.3 * turns);  // < 0.3 m per turn
 }
 
 TEST(VehicleBehaviour, StopsWithinOneSecond) {
@@ -90,7 +96,8 @@ TEST(VehicleBehaviour, StopsWithinOneSecond) {
   double stopped_after = -1.0;
   while (sim.time() - t0 < 2.0) {
     sim.Step();
-    if (stopped_after < 0 && sim.vehicle().state().v_W.norm() < 0.01) stopped_after = sim.time() - t0;
+    if (stopped_after < 0 && sim.vehicle().state().v_W.norm() < 0.01)
+      stopped_after = sim.time() - t0;
   }
   std::printf("stop from 1.0 m/s: below 0.01 m/s after %.3f s, %.5f m/s at 2 s\n", stopped_after,
               sim.vehicle().state().v_W.norm());
@@ -100,9 +107,9 @@ TEST(VehicleBehaviour, StopsWithinOneSecond) {
 }
 
 struct RampResult {
-  double max_z = 0;        // highest base height reached [m]
-  double max_x = -1e9;     // furthest base x [m]
-  double max_speed = 0;    // fastest [m/s]
+  double max_z = 0;      // highest base height reached [m]
+  double max_x = -1e9;   // furthest base x [m]
+  double max_speed = 0;  // fastest [m/s]
   bool upright = true;
   bool reached_top = false;
 };
@@ -134,9 +141,10 @@ RampResult ClimbRamp(const std::string& ramp_name) {
       break;
     }
   }
-  std::printf("%s at 0.5 m/s: %s, max height %.2f m, max x %.2f m, max speed %.2f m/s, upright %d\n",
-              ramp_name.c_str(), r.reached_top ? "reached the top" : "did not climb", r.max_z, r.max_x,
-              r.max_speed, r.upright);
+  std::printf(
+      "%s at 0.5 m/s: %s, max height %.2f m, max x %.2f m, max speed %.2f m/s, upright %d\n",
+      ramp_name.c_str(), r.reached_top ? "reached the top" : "did not climb", r.max_z, r.max_x,
+      r.max_speed, r.upright);
   return r;
 }
 
@@ -153,8 +161,9 @@ TEST(VehicleBehaviour, CannotClimbARampSteeperThanFriction) {
   const RampResult r = ClimbRamp("ramp_50");
   EXPECT_FALSE(r.reached_top);
   EXPECT_LT(r.max_z, 0.132 + 1.0);  // base (0.132 m at rest) stays well below the 2.4 m top
-  EXPECT_LT(r.max_x, 2.0 + 1.0);    // no tunnelling: the base stays within 1 m of the ramp's foot at x = 2
-  EXPECT_LT(r.max_speed, 1.5);      // no explosion: never faster than the top speed allows
+  EXPECT_LT(r.max_x,
+            2.0 + 1.0);  // no tunnelling: the base stays within 1 m of the ramp's foot at x = 2
+  EXPECT_LT(r.max_speed, 1.5);  // no explosion: never faster than the top speed allows
   EXPECT_TRUE(r.upright);
 }
 
@@ -163,7 +172,9 @@ TEST(VehicleBehaviour, TenMinutesOfRandomCommandsOnHills) {
   Simulation sim(World("hills"));
   sim.Settle();
   std::mt19937_64 rng(42);
-  auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
   double deepest = 0.0, lowest_up = 1.0;
   double next_change = 0.0;
   Twist command;
@@ -184,10 +195,12 @@ TEST(VehicleBehaviour, TenMinutesOfRandomCommandsOnHills) {
     deepest = std::max(deepest, sim.vehicle().state().max_penetration);
     lowest_up = std::min(lowest_up, sim.vehicle().state().X_WR.linear()(2, 2));
   }
-  std::printf("10 min random on hills: deepest penetration %.4f m, min up-axis z %.3f, distance %.1f m, energy %.0f J\n",
-              deepest, lowest_up, sim.vehicle().state().distance, sim.vehicle().state().energy);
-  EXPECT_LT(deepest, 0.01);   // < 1 cm
-  EXPECT_GT(lowest_up, 0.0);  // never flipped
+  std::printf(
+      "10 min random on hills: deepest penetration %.4f m, min up-axis z %.3f, distance %.1f m, "
+      "energy %.0f J\n",
+      deepest, lowest_up, sim.vehicle().state().distance, sim.vehicle().state().energy);
+  EXPECT_LT(deepest, 0.01);                          // < 1 cm
+  EXPECT_GT(lowest_up, 0.0);                         // never flipped
   EXPECT_GT(sim.vehicle().state().distance, 100.0);  // it really drove
 }
 
@@ -217,9 +230,10 @@ TEST(VehicleBehaviour, SameCommandsGiveIdenticalPoses) {
 TEST(VehicleBehaviour, DefaultEffectiveTrackIsTheMeasuredOne) {
   // The default maps 1 rad/s to wheels at +-0.5 B; measure at that wheel speed.
   const VehicleParams defaults;
-  const double measured = MeasureEffectiveTrack(World("flat"), 0.5 * defaults.effective_track, 20.0);
-  std::printf("effective track: measured %.4f m, default %.4f m (geometric track 0.5708 m)\n", measured,
-              defaults.effective_track);
+  const double measured =
+      MeasureEffectiveTrack(World("flat"), 0.5 * defaults.effective_track, 20.0);
+  std::printf("effective track: measured %.4f m, default %.4f m (geometric track 0.5708 m)\n",
+              measured, defaults.effective_track);
   EXPECT_NEAR(measured, defaults.effective_track, 0.05 * defaults.effective_track);
 }
 
@@ -229,7 +243,8 @@ TEST(VehicleBehaviour, OdometryFollowsTheTruthOnFlatGround) {
   sim.vehicle().SetCommand({0.8, 0.0});
   RunFor(sim, 5.0);
   const VehicleState& s = sim.vehicle().state();
-  const double error = std::hypot(s.odometry.x - s.X_WR.translation().x(), s.odometry.y - s.X_WR.translation().y());
+  const double error =
+      std::hypot(s.odometry.x - s.X_WR.translation().x(), s.odometry.y - s.X_WR.translation().y());
   std::printf("odometry after 4 m straight: %.4f m from the truth\n", error);
   EXPECT_LT(error, 0.05 * s.distance);  // within 5 % of the distance
   EXPECT_GT(s.energy, 0.0);

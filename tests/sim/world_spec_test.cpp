@@ -87,31 +87,40 @@ TEST_F(WorldSpecTest, NanAndNegativeSizesAreRejected) {
   const std::string nan = Load("terrain:\n  heightfield: {relief: .nan}\n");
   EXPECT_NE(nan.find("terrain.heightfield.relief = nan: must be >= 0"), std::string::npos) << nan;
   const std::string negative = Load("terrain:\n  plane: {size: [-5, 10]}\n");
-  EXPECT_NE(negative.find("terrain.plane.size: both sizes must be > 0"), std::string::npos) << negative;
-  const std::string box = Load("terrain:\n  plane: {}\nobjects:\n  - {type: box, size: [1, -2, 1]}\n");
-  EXPECT_NE(box.find("world.yaml:4: objects[0].size: every size must be > 0"), std::string::npos) << box;
+  EXPECT_NE(negative.find("terrain.plane.size: both sizes must be > 0"), std::string::npos)
+      << negative;
+  const std::string box =
+      Load("terrain:\n  plane: {}\nobjects:\n  - {type: box, size: [1, -2, 1]}\n");
+  EXPECT_NE(box.find("world.yaml:4: objects[0].size: every size must be > 0"), std::string::npos)
+      << box;
 }
 
 TEST_F(WorldSpecTest, UnknownTypeOrClassIsNamed) {
   const std::string type = Load("terrain:\n  plane: {}\nobjects:\n  - {type: bx}\n");
-  EXPECT_NE(type.find("objects[0].type = 'bx': unknown object type; did you mean 'box'?"), std::string::npos) << type;
-  const std::string cls = Load("terrain:\n  plane: {}\nobjects:\n  - {type: box, class: bilding}\n");
+  EXPECT_NE(type.find("objects[0].type = 'bx': unknown object type; did you mean 'box'?"),
+            std::string::npos)
+      << type;
+  const std::string cls =
+      Load("terrain:\n  plane: {}\nobjects:\n  - {type: box, class: bilding}\n");
   EXPECT_NE(cls.find("did you mean 'building'?"), std::string::npos) << cls;
 }
 
 TEST_F(WorldSpecTest, MissingMeshFileIsNamedWithItsResolvedPath) {
   const std::string e = Load("terrain:\n  mesh: {file: meshes/none.obj}\n");
-  EXPECT_NE(e.find("terrain.mesh.file = 'meshes/none.obj': file not found"), std::string::npos) << e;
+  EXPECT_NE(e.find("terrain.mesh.file = 'meshes/none.obj': file not found"), std::string::npos)
+      << e;
 }
 
 TEST_F(WorldSpecTest, TerrainNeedsExactlyOneKind) {
   EXPECT_NE(Load("name: x\n").find("terrain is missing"), std::string::npos);
-  EXPECT_NE(Load("terrain:\n  plane: {}\n  heightfield: {}\n").find("exactly one of plane, heightfield or mesh"),
+  EXPECT_NE(Load("terrain:\n  plane: {}\n  heightfield: {}\n")
+                .find("exactly one of plane, heightfield or mesh"),
             std::string::npos);
 }
 
 TEST_F(WorldSpecTest, DegenerateRegionIsRejected) {
-  const std::string e = Load("terrain:\n  plane: {}\nregion:\n  polygon: [[0, 0], [1, 1], [2, 2]]\n");
+  const std::string e =
+      Load("terrain:\n  plane: {}\nregion:\n  polygon: [[0, 0], [1, 1], [2, 2]]\n");
   EXPECT_NE(e.find("encloses no area"), std::string::npos) << e;
 }
 

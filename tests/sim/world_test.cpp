@@ -62,7 +62,9 @@ TEST(Spawn, OffTheTerrainIsASpawnError) {
   WorldSpec spec = Hills();
   spec.robot.spawn = {39.9, 0, 0};  // the front wheels would hang past x = 40
   const std::string e = ErrorOf<SpawnError>([&] { Simulation s(spec); });
-  EXPECT_NE(e.find("robot.spawn (39.9, 0): wheel 'front_left_wheel' is off the terrain"), std::string::npos) << e;
+  EXPECT_NE(e.find("robot.spawn (39.9, 0): wheel 'front_left_wheel' is off the terrain"),
+            std::string::npos)
+      << e;
 }
 
 TEST(Spawn, InsideAnObjectIsASpawnError) {

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   const autoscan::sim::WorldSpec spec = autoscan::sim::LoadWorldSpec(argv[1]);
   autoscan::sim::Simulation simulation(spec);
   for (int i = 0; i < 24; ++i) simulation.Step();
-  std::printf("wheels: %zu, mass %.3f kg\n", simulation.vehicle().wheels().size(), simulation.vehicle().mass());
+  std::printf("wheels: %zu, mass %.3f kg\n", simulation.vehicle().wheels().size(),
+              simulation.vehicle().mass());
   return 0;
 }

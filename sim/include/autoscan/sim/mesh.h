@@ -12,7 +12,7 @@ namespace autoscan::sim {
 
 /// An indexed triangle mesh in one frame.
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;               // positions [m], size num_vertices
+  std::vector<Eigen::Vector3d> vertices;                // positions [m], size num_vertices
   std::vector<std::array<std::uint32_t, 3>> triangles;  // vertex indices, counter-clockwise
 };
 
@@ -21,7 +21,9 @@ struct Bounds3 {
   Eigen::Vector3d min = Eigen::Vector3d::Constant(1e300);
   Eigen::Vector3d max = Eigen::Vector3d::Constant(-1e300);
   bool Empty() const { return (min.array() > max.array()).any(); }
-  Eigen::Vector3d Size() const { return Empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min); }
+  Eigen::Vector3d Size() const {
+    return Empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(max - min);
+  }
   void Extend(const Eigen::Vector3d& p) {
     min = min.cwiseMin(p);
     max = max.cwiseMax(p);

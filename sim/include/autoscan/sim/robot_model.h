@@ -14,13 +14,13 @@ namespace autoscan::sim {
 struct Geometry {
   enum class Type { kBox, kCylinder, kSphere, kMesh };
   Type type = Type::kBox;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();   // box full sizes [m]
-  double radius = 0.0;                              // cylinder, sphere [m]
-  double length = 0.0;                              // cylinder length along z [m]
-  std::string mesh_uri;                             // as written in the URDF
-  std::string mesh_path;                            // resolved file; empty when not found
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box full sizes [m]
+  double radius = 0.0;                             // cylinder, sphere [m]
+  double length = 0.0;                             // cylinder length along z [m]
+  std::string mesh_uri;                            // as written in the URDF
+  std::string mesh_path;                           // resolved file; empty when not found
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
-  std::optional<TriangleMesh> mesh;                 // loaded mesh (scaled), when found
+  std::optional<TriangleMesh> mesh;  // loaded mesh (scaled), when found
 };
 
 /// A collision or visual element of a link.
@@ -33,9 +33,9 @@ struct LinkElement {
 
 /// Mass properties of a link.
 struct Inertial {
-  double mass = 0.0;                                          // [kg]
-  Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();     // inertial frame in link frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();          // about the COM in frame I [kg m^2]
+  double mass = 0.0;                                       // [kg]
+  Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();  // inertial frame in link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // about the COM in frame I [kg m^2]
 };
 
 struct Link {
@@ -49,8 +49,8 @@ struct Joint {
   enum class Type { kFixed, kContinuous, kRevolute, kPrismatic, kFloating, kPlanar, kUnknown };
   std::string name;
   Type type = Type::kFixed;
-  std::string parent;  // parent link name
-  std::string child;   // child link name
+  std::string parent;                                      // parent link name
+  std::string child;                                       // child link name
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // joint frame in parent link frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();         // in joint frame, unit
 };

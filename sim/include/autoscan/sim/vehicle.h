@@ -34,23 +34,23 @@ Twist TwistFromWheelSpeeds(const WheelSpeeds& wheels, double effective_track, do
 
 /// One wheel as the vehicle sees it.
 struct WheelInfo {
-  std::string joint;       // URDF joint name
-  std::string link;        // URDF child link
-  bool left = false;       // on the robot's left (+y) side
-  double radius = 0.0;     // [m]
-  double width = 0.0;      // [m]
-  double mass = 0.0;       // [kg]
-  Eigen::Vector3d p_RC;    // wheel centre in the root link frame [m]
+  std::string joint;     // URDF joint name
+  std::string link;      // URDF child link
+  bool left = false;     // on the robot's left (+y) side
+  double radius = 0.0;   // [m]
+  double width = 0.0;    // [m]
+  double mass = 0.0;     // [kg]
+  Eigen::Vector3d p_RC;  // wheel centre in the root link frame [m]
 };
 
 /// Everything measured about the vehicle after a step.
 struct VehicleState {
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();  // root link pose in world
-  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();            // root velocity in world [m/s]
-  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();            // angular velocity in world [rad/s]
-  double forward_speed = 0.0;                               // along the robot's x [m/s]
-  double yaw_rate = 0.0;                                    // about world z [rad/s]
-  Twist command;                                            // after limits and ramps
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();           // root velocity in world [m/s]
+  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();           // angular velocity in world [rad/s]
+  double forward_speed = 0.0;                              // along the robot's x [m/s]
+  double yaw_rate = 0.0;                                   // about world z [rad/s]
+  Twist command;                                           // after limits and ramps
   std::vector<double> wheel_speed;   // relative to chassis about the spin axis, forward > 0 [rad/s]
   std::vector<double> wheel_torque;  // motor torque, forward > 0 [N m]
   double slip = 0.0;                 // mean |r w - v_contact| over the wheels [m/s]

@@ -13,9 +13,9 @@ namespace autoscan::sim {
 
 /// One static body of the world, with its surface in the world frame.
 struct WorldBody {
-  std::string name;                                // "terrain" or the object's name
+  std::string name;  // "terrain" or the object's name
   SemanticClass semantic = SemanticClass::kGround;
-  TriangleMesh mesh_W;                             // surface in world frame [m]
+  TriangleMesh mesh_W;  // surface in world frame [m]
   double friction = 1.0;
   bool is_terrain = false;
 };

@@ -23,10 +23,10 @@ const std::vector<std::string>& SemanticClassNames();
 struct TerrainSpec {
   enum class Kind { kPlane, kHeightfield, kMesh };
   Kind kind = Kind::kPlane;
-  Eigen::Vector2d plane_size = {100.0, 100.0};  // plane extent along x, y [m]
-  HeightfieldParams heightfield;                // when kind == kHeightfield
-  std::string mesh_path;                        // resolved mesh file, when kind == kMesh
-  MeshImportOptions mesh_import;                // scale and up axis of the mesh
+  Eigen::Vector2d plane_size = {100.0, 100.0};         // plane extent along x, y [m]
+  HeightfieldParams heightfield;                       // when kind == kHeightfield
+  std::string mesh_path;                               // resolved mesh file, when kind == kMesh
+  MeshImportOptions mesh_import;                       // scale and up axis of the mesh
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mesh offset [m]
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // mesh rotation [rad]
   double friction = 1.0;                               // >= 0
@@ -37,21 +37,22 @@ struct ObjectSpec {
   std::string name;
   Type type = Type::kBox;
   SemanticClass semantic = SemanticClass::kOther;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // base point [m]; z above terrain unless absolute
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // [rad]
-  bool absolute_z = false;                             // z is a world height, not above terrain
-  Eigen::Vector3d size = Eigen::Vector3d::Ones();      // box: full sizes [m]
-  double radius = 0.5;        // cylinder radius; tree crown radius [m]
-  double height = 1.0;        // cylinder, tree, wall height [m]
-  double trunk_radius = 0.15; // tree trunk radius [m]
-  double length = 5.0;        // wall, ramp length [m]
-  double thickness = 0.3;     // wall thickness [m]
-  double width = 3.0;         // ramp width [m]
-  double slope = 0.0;         // ramp slope [rad]
-  double top_length = 2.0;    // ramp flat top length [m]
-  std::string mesh_path;      // resolved mesh file
+  Eigen::Vector3d position =
+      Eigen::Vector3d::Zero();                    // base point [m]; z above terrain unless absolute
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // [rad]
+  bool absolute_z = false;                        // z is a world height, not above terrain
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();  // box: full sizes [m]
+  double radius = 0.5;                             // cylinder radius; tree crown radius [m]
+  double height = 1.0;                             // cylinder, tree, wall height [m]
+  double trunk_radius = 0.15;                      // tree trunk radius [m]
+  double length = 5.0;                             // wall, ramp length [m]
+  double thickness = 0.3;                          // wall thickness [m]
+  double width = 3.0;                              // ramp width [m]
+  double slope = 0.0;                              // ramp slope [rad]
+  double top_length = 2.0;                         // ramp flat top length [m]
+  std::string mesh_path;                           // resolved mesh file
   MeshImportOptions mesh_import;
-  double friction = 1.0;      // >= 0
+  double friction = 1.0;  // >= 0
 };
 
 struct RobotSpec {
@@ -66,8 +67,8 @@ struct RegionSpec {
   Kind kind = Kind::kDisc;
   Eigen::Vector2d center = Eigen::Vector2d::Zero();  // disc centre [m]
   double radius = 50.0;                              // disc radius [m] (paper: 50 m)
-  std::vector<Eigen::Vector2d> polygon;              // polygon corners [m], counter-clockwise or not
-  double Area() const;                               // [m^2]
+  std::vector<Eigen::Vector2d> polygon;  // polygon corners [m], counter-clockwise or not
+  double Area() const;                   // [m^2]
   bool Contains(const Eigen::Vector2d& p) const;
 };
 
