@@ -43,7 +43,12 @@ int RunDrive(const DriveOptions& o) {
                           std::to_string(spec.physics.step_hz) + "] (the physics rate)");
   }
   StagedOutputDir out(o.out, o.overwrite);
-  sim::Simulation simulation(spec);
+  const sim::RobotModel robot = sim::LoadRobotFor(spec);
+  if (!o.quiet) {
+    for (const std::string& w : robot.warnings)
+      std::fprintf(stderr, "autoscan drive: warning: %s\n", w.c_str());
+  }
+  sim::Simulation simulation(spec, robot);
   const sim::Vehicle& vehicle = simulation.vehicle();
 
   g_interrupted = false;

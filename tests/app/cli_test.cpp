@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -90,7 +91,26 @@ TEST(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
   const std::string off_terrain = dir.Write(
       "off.yaml", "terrain:\n  plane: {size: [10, 10]}\nrobot:\n  urdf: " +
                       test::SourcePath("robots/husky/husky.urdf") + "\n  spawn: {x: 50, y: 0}\n");
+  const std::string husky = test::SourcePath("robots/husky/husky.urdf");
+  const std::string malformed = dir.Write("malformed.yaml", "terrain:\n  plane: {size: [10, 10]\n");
+  const std::string nan_size =
+      dir.Write("nan.yaml", "terrain:\n  heightfield: {size: [.nan, 10]}\n");
+  const std::string inside = dir.Write("inside.yaml",
+                                       "terrain:\n  plane: {}\nobjects:\n  - {name: shed, type: "
+                                       "box, size: [4, 4, 3]}\nrobot:\n  urdf: " +
+                                           husky + "\n");
+  const std::string cart =
+      dir.Write("cart.urdf",
+                "<robot name=\"cart\"><link name=\"base\"><collision><geometry><box size=\"1 1 "
+                "1\"/></geometry></collision></link></robot>\n");
+  const std::string no_wheels =
+      dir.Write("nowheels.yaml", "terrain:\n  plane: {}\nrobot:\n  urdf: " + cart + "\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
+      {"drive " + malformed + " --cmd 1,0,1", "malformed.yaml:3"},
+      {"drive " + nan_size + " --cmd 1,0,1",
+       "terrain.heightfield.size: every entry must be a finite number"},
+      {"drive " + inside + " --cmd 1,0,1", "overlaps object 'shed'"},
+      {"drive " + no_wheels + " --cmd 1,0,1", "has no wheels"},
       {"drive " + dir.Path("missing.yaml") + " --cmd 1,0,1", "missing.yaml: file not found"},
       {"drive " + bad_world + " --cmd 1,0,1", "did you mean 'spawn'?"},
       {"drive " + off_terrain + " --cmd 1,0,1", "is off the terrain"},
@@ -106,11 +126,29 @@ TEST(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
     EXPECT_FALSE(fs::exists(out)) << args;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
   }
-  // Nothing but the inputs is left in the folder.
+  // Nothing but the seven input files is left in the folder.
   std::size_t entries = 0;
   for (const auto& entry : fs::directory_iterator(dir.path()))
     entries += entry.is_regular_file() ? 1 : 100;
-  EXPECT_EQ(entries, 2u);
+  EXPECT_EQ(entries, 7u);
+}
+
+TEST(Cli, InterruptedDriveKeepsWhatItWroteAndSaysSo) {
+  test::ScratchDir dir;
+  const std::string out = dir.Path("run");
+  // SIGINT after 1 s of a 10 minute course; timeout passes on the program's own exit code.
+  const std::string command = "timeout --preserve-status -s INT 1 " +
+                              std::string(AUTOSCAN_TEST_BINARY) + " drive " + World("flat") +
+                              " --cmd 0.5,0,600 --quiet --out " + out;
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  std::ifstream metrics_file(fs::path(out) / "metrics.json");
+  ASSERT_TRUE(metrics_file.good());
+  const nlohmann::json m = nlohmann::json::parse(metrics_file);
+  EXPECT_EQ(m["status"], "interrupted");
+  EXPECT_LT(m["sim_time_s"].get<double>(), 600.0);
+  EXPECT_GT(CountLines((fs::path(out) / "trajectory.tum").string()), 2u);
 }
 
 TEST(Cli, RefusesToOverwriteUnlessAsked) {
