@@ -48,6 +48,9 @@ TEST(OwnHusky, HasClearpathsFigures) {
   ASSERT_NE(m.FindLink("lidar_link"), nullptr);
   EXPECT_GT(m.LinkPoseInRoot("lidar_link").translation().z(), 0.5);  // on the mast
   ASSERT_TRUE(base.visuals.at(0).geometry.mesh.has_value());         // own mesh loaded
+  EXPECT_EQ(base.visuals.at(0).material, "husky_yellow");
+  // The robot's <material>; urdfdom keeps colours as float.
+  EXPECT_TRUE(base.visuals.at(0).rgba.isApprox(Eigen::Vector4d(0.95, 0.76, 0.05, 1.0), 1e-6));
 }
 
 TEST(ReferenceHusky, AsPublishedFailsOnTheUnexpandedXacro) {

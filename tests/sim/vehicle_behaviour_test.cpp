@@ -148,8 +148,9 @@ RampResult ClimbRamp(const std::string& ramp_name) {
   return r;
 }
 
-TEST(VehicleBehaviour, ClimbsTenAndTwentyDegreeRamps) {
-  for (const char* name : {"ramp_10", "ramp_20"}) {
+TEST(VehicleBehaviour, ClimbsTenTwentyAndThirtyDegreeRamps) {
+  // 30 degrees is within friction (tan 30 = 0.58 < 1.0) and torque (9.3 of 20 N m per wheel).
+  for (const char* name : {"ramp_10", "ramp_20", "ramp_30"}) {
     const RampResult r = ClimbRamp(name);
     EXPECT_TRUE(r.reached_top) << name;
     EXPECT_TRUE(r.upright) << name;

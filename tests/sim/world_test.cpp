@@ -58,6 +58,28 @@ TEST(World, ObjectOffTheTerrainIsAnError) {
   EXPECT_NE(e.find("object 'lost' at (500, 0) is off the terrain"), std::string::npos) << e;
 }
 
+TEST(World, ThirdPartyColladaTerrainLoadsInMetresTheRightWayUp) {
+  // Clearpath's agriculture world, placed as its launch files do (rotated by pi about z).
+  test::ScratchDir dir;
+  const std::string path = dir.Write(
+      "agriculture.yaml", "terrain:\n  mesh: {file: " +
+                              test::ReferencePath("worlds/agriculture/agriculture_world.dae") +
+                              ", rpy_deg: [0, 0, 180]}\nrobot:\n  urdf: " +
+                              test::SourcePath("robots/husky/husky.urdf") + "\n");
+  Simulation sim(LoadWorldSpec(path));
+  const Eigen::Vector3d size = sim.world().TerrainBounds().Size();
+  EXPECT_NEAR(size.x(), 120.0, 1.0);  // published: about 120 x 160 m, 18 m of relief
+  EXPECT_NEAR(size.y(), 160.0, 1.0);
+  EXPECT_NEAR(size.z(), 18.0, 0.5);
+  const double settle = sim.Settle(1.0);
+  const VehicleState& s = sim.vehicle().state();
+  const double clearance = s.X_WR.translation().z() - *sim.world().TerrainHeight(0, 0);
+  std::printf("agriculture: settled in %.2f s, base %.3f m above the terrain\n", settle, clearance);
+  EXPECT_LT(settle, 1.0);
+  EXPECT_GT(s.X_WR.linear()(2, 2), 0.95);  // upright on the field: the mesh is Z up
+  EXPECT_NEAR(clearance, 0.132, 0.03);     // resting on its wheels (0.132 m on flat ground)
+}
+
 TEST(Spawn, OffTheTerrainIsASpawnError) {
   WorldSpec spec = Hills();
   spec.robot.spawn = {39.9, 0, 0};  // the front wheels would hang past x = 40
