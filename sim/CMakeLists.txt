@@ -1,7 +1,12 @@
 add_library(autoscan_sim SHARED
   src/atomic_file.cpp
   src/heightfield.cpp
+  src/lidar.cpp
+  src/lidar_spec.cpp
+  src/ray_caster.cpp
+  src/thread_pool.cpp
   src/mesh.cpp
+  src/point_cloud_io.cpp
   src/pose.cpp
   src/robot_model.cpp
   src/simulation.cpp
@@ -19,7 +24,7 @@ target_include_directories(autoscan_sim PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(autoscan_sim
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp)
+  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp Threads::Threads)
 target_compile_definitions(autoscan_sim PRIVATE
   AUTOSCAN_SOURCE_DATA_DIR="${AUTOSCAN_SOURCE_DATA_DIR}"
   AUTOSCAN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/autoscan")

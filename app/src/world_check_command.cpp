@@ -79,9 +79,10 @@ int RunWorldCheck(const WorldCheckOptions& o) {
               robot.TotalMass());
   for (const std::string& w : robot.warnings) std::printf("  warning: %s\n", w.c_str());
   const std::optional<double> ground = world.TerrainHeight(spec.robot.spawn.x, spec.robot.spawn.y);
+  char height[64] = "none (off the terrain)";
+  if (ground) std::snprintf(height, sizeof height, "%.3f m", *ground);
   std::printf("spawn: (%.2f, %.2f) yaw %.1f deg, terrain height %s\n", spec.robot.spawn.x,
-              spec.robot.spawn.y, spec.robot.spawn.yaw * kRadToDeg,
-              ground ? (std::to_string(*ground) + " m").c_str() : "none (off the terrain)");
+              spec.robot.spawn.y, spec.robot.spawn.yaw * kRadToDeg, height);
   if (o.spawn) {
     sim::Simulation simulation(spec, robot);
     const double settle = simulation.Settle();

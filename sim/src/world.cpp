@@ -91,7 +91,7 @@ TriangleMesh ObjectMesh(const ObjectSpec& o) {
   return {};
 }
 
-void BuildStatic(const WorldBody& body, StaticBullet& out) {
+void BuildStatic(const WorldBody& body, int index, StaticBullet& out) {
   out.positions.reserve(body.mesh_W.vertices.size() * 3);
   for (const Eigen::Vector3d& v : body.mesh_W.vertices) {
     for (int k = 0; k < 3; ++k) out.positions.push_back(static_cast<btScalar>(v[k]));
@@ -110,6 +110,7 @@ void BuildStatic(const WorldBody& body, StaticBullet& out) {
   out.object->setCollisionShape(out.shape.get());
   out.object->setFriction(static_cast<btScalar>(body.friction));
   out.object->setRestitution(0);
+  out.object->setUserIndex(index);
   out.object->setCollisionFlags(out.object->getCollisionFlags() |
                                 btCollisionObject::CF_STATIC_OBJECT |
                                 btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
@@ -150,10 +151,8 @@ std::optional<btVector3> World::Impl::CastStatic(const btVector3& from, const bt
 }
 
 int World::Impl::StaticIndex(const btCollisionObject* object) const {
-  for (std::size_t i = 0; i < statics.size(); ++i) {
-    if (statics[i].object.get() == object) return static_cast<int>(i);
-  }
-  return -1;
+  // Static bodies carry their index (BuildStatic); robot bodies keep Bullet's default of -1.
+  return object->isStaticObject() ? object->getUserIndex() : -1;
 }
 
 World::World(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
@@ -179,7 +178,7 @@ World::World(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
   w.terrain_bounds = ComputeBounds(terrain.mesh_W);
   w.bodies.push_back(std::move(terrain));
   w.statics.resize(1);
-  BuildStatic(w.bodies[0], w.statics[0]);
+  BuildStatic(w.bodies[0], 0, w.statics[0]);
   w.dynamics->addCollisionObject(w.statics[0].object.get());
 
   for (const ObjectSpec& o : spec.objects) {
@@ -204,7 +203,7 @@ World::World(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
   }
   w.statics.resize(w.bodies.size());
   for (std::size_t i = 1; i < w.bodies.size(); ++i) {
-    BuildStatic(w.bodies[i], w.statics[i]);
+    BuildStatic(w.bodies[i], static_cast<int>(i), w.statics[i]);
     w.dynamics->addCollisionObject(w.statics[i].object.get());
   }
 }

@@ -1,0 +1,52 @@
+#pragma once
+/// Parallel ray casts against a World's static bodies (terrain and objects; robots excluded).
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+namespace autoscan::sim {
+
+class World;
+
+/// A segment to cast, world frame [m].
+struct Ray {
+  Eigen::Vector3f from = Eigen::Vector3f::Zero();
+  Eigen::Vector3f to = Eigen::Vector3f::Zero();
+};
+
+/// The closest hit of a ray; `body` < 0 when it hit nothing.
+struct RayHit {
+  float fraction = 1.0f;                             // along from -> to, in [0, 1]
+  int body = -1;                                     // index into World::bodies()
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // surface normal at the hit, unit
+};
+
+/// Casts batches of rays over the threads of a pool. Debian's Bullet is built without
+/// BT_THREADSAFE, so btCollisionWorld::rayTest shares one traversal stack between callers and
+/// returns wrong hits from two threads. This caster walks the broadphase's two trees with its
+/// own stack per thread (btDbvt::rayTestInternal, as btDbvtBroadphase does) and asks each
+/// candidate body with btCollisionWorld::rayTestSingle, which keeps all its state on the caller's
+/// stack. The result is identical to btCollisionWorld::rayTest, whatever the thread count.
+class RayCaster {
+ public:
+  /// `threads` <= 0 uses every core of the machine.
+  RayCaster(const World& world, int threads);
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  int threads() const;
+  /// hits[i] = closest static hit of rays[i]; `hits` is resized to match (reuse it to avoid
+  /// allocations). The world must not be stepped meanwhile.
+  void Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits);
+  /// The same through btCollisionWorld::rayTest on one thread: the reference and the baseline.
+  void CastWithCollisionWorld(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autoscan::sim

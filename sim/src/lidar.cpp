@@ -1,0 +1,163 @@
+#include "autoscan/sim/lidar.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/world.h"
+
+namespace autoscan::sim {
+namespace {
+
+// SplitMix64: a counter-based generator, so each ray's noise depends only on its key.
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+double Unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
+
+struct RayRandom {
+  double gaussian;  // standard normal
+  double uniform;   // in [0, 1)
+};
+
+RayRandom DrawFor(std::uint64_t seed, std::uint64_t revolution, int column, int channel) {
+  std::uint64_t key = Mix(seed ^ Mix(revolution ^ Mix((static_cast<std::uint64_t>(column) << 16) ^
+                                                      static_cast<std::uint64_t>(channel))));
+  const std::uint64_t a = Mix(key), b = Mix(key + 1), c = Mix(key + 2);
+  // Box-Muller; 1 - u keeps the logarithm finite.
+  const double g =
+      std::sqrt(-2.0 * std::log(1.0 - Unit(a))) * std::cos(2.0 * std::numbers::pi * Unit(b));
+  return {g, Unit(c)};
+}
+
+}  // namespace
+
+Eigen::Isometry3d LidarMount(const LidarSpec& spec, const RobotModel& robot) {
+  if (spec.mount_pose) return *spec.mount_pose;
+  if (robot.FindLink(spec.mount_link) == nullptr) {
+    throw InputError(spec.source + ": mount.link = '" + spec.mount_link + "': the robot (" +
+                     robot.source_file +
+                     ") has no such link; name one of its links or give mount.position");
+  }
+  return robot.LinkPoseInRoot(spec.mount_link);
+}
+
+Lidar::Lidar(const World& world, const LidarSpec& spec, int threads)
+    : world_(world), spec_(spec), caster_(world, threads) {
+  spec_.Validate();
+  const int columns = spec_.ColumnsPerRevolution();
+  const std::size_t channels = spec_.channels.size();
+  directions_.resize(static_cast<std::size_t>(columns) * channels);
+  azimuths_.resize(directions_.size());
+  for (int c = 0; c < columns; ++c) {
+    for (std::size_t i = 0; i < channels; ++i) {
+      const LidarChannel& ch = spec_.channels[i];
+      double az =
+          std::fmod(c * spec_.horizontal_resolution + ch.azimuth_offset, 2.0 * std::numbers::pi);
+      if (az < 0) az += 2.0 * std::numbers::pi;
+      const std::size_t k = static_cast<std::size_t>(c) * channels + i;
+      azimuths_[k] = static_cast<float>(az);
+      directions_[k] =
+          Eigen::Vector3d(std::cos(ch.elevation) * std::cos(az),
+                          std::cos(ch.elevation) * std::sin(az), std::sin(ch.elevation))
+              .cast<float>();
+    }
+  }
+}
+
+Lidar::~Lidar() = default;
+
+int Lidar::threads() const { return caster_.threads(); }
+
+void Lidar::CastColumns(int first, int last, std::uint64_t index, const Eigen::Isometry3d& X_WL,
+                        double time, LidarScan& out) {
+  const std::size_t channels = spec_.channels.size();
+  const std::size_t begin = static_cast<std::size_t>(first) * channels;
+  const std::size_t end = static_cast<std::size_t>(last) * channels;
+  const Eigen::Matrix3f R = X_WL.linear().cast<float>();
+  const Eigen::Vector3f origin = X_WL.translation().cast<float>();
+  const auto max_range = static_cast<float>(spec_.max_range);
+  rays_.resize(end - begin);
+  for (std::size_t k = begin; k < end; ++k) {
+    rays_[k - begin] = {origin, origin + R * (directions_[k] * max_range)};
+  }
+  caster_.Cast(rays_, hits_);
+  out.rays += rays_.size();
+  const auto& bodies = world_.bodies();
+  for (std::size_t k = begin; k < end; ++k) {
+    const RayHit& hit = hits_[k - begin];
+    if (hit.body < 0) continue;
+    const double true_range = static_cast<double>(hit.fraction) * spec_.max_range;
+    if (true_range < spec_.min_range) continue;
+    const int column = static_cast<int>(k / channels);
+    const int channel = static_cast<int>(k % channels);
+    const RayRandom random = DrawFor(spec_.seed, index, column, channel);
+    const double drop =
+        spec_.dropout + (spec_.dropout_at_max_range - spec_.dropout) * true_range / spec_.max_range;
+    if (random.uniform < drop) continue;
+    const double range = true_range + spec_.range_noise * random.gaussian;
+    if (range <= 0.0) continue;
+    LidarPoint p;
+    p.p_L = directions_[k] * static_cast<float>(range);
+    p.p_W = R * p.p_L + origin;
+    p.range = static_cast<float>(range);
+    p.azimuth = azimuths_[k];
+    p.intensity = std::abs((R * directions_[k]).dot(hit.normal));
+    p.ring = static_cast<std::uint16_t>(channel);
+    p.time = time;
+    p.label = bodies[static_cast<std::size_t>(hit.body)].semantic;
+    out.points.push_back(p);
+  }
+}
+
+void Lidar::Sweep(const Eigen::Isometry3d& X_WL, double time, LidarScan& out) {
+  out.points.clear();
+  out.rays = 0;
+  out.index = sweeps_;
+  out.start_time = out.end_time = time;
+  // Sweeps draw from their own key space so that they never repeat a revolution's noise.
+  CastColumns(0, spec_.ColumnsPerRevolution(), ~sweeps_, X_WL, time, out);
+  ++sweeps_;
+}
+
+bool Lidar::Update(const Eigen::Isometry3d& X_WL, double time) {
+  const int columns = spec_.ColumnsPerRevolution();
+  const double column_period = 1.0 / (spec_.rotation_hz * columns);
+  if (!started_) {
+    started_ = true;
+    start_time_ = time;
+    current_ = {};
+    current_.start_time = time;
+  }
+  bool finished = false;
+  // Column j of revolution r falls due at start + (r * columns + j) * period.
+  while (true) {
+    const double due =
+        start_time_ + (static_cast<double>(revolution_) * columns + next_column_) * column_period;
+    if (due > time + 1e-12) break;
+    // Every column due by now, up to the end of this revolution, is cast from this pose.
+    const double until =
+        (time - start_time_) / column_period - static_cast<double>(revolution_) * columns;
+    const int last = std::min(columns, static_cast<int>(std::floor(until + 1e-9)) + 1);
+    if (next_column_ == 0) current_.start_time = time;
+    CastColumns(next_column_, last, revolution_, X_WL, time, current_);
+    current_.end_time = time;
+    next_column_ = last;
+    if (next_column_ == columns) {
+      current_.index = revolution_;
+      std::swap(finished_, current_);
+      current_.points.clear();
+      current_.rays = 0;
+      ++revolution_;
+      next_column_ = 0;
+      finished = true;
+    }
+  }
+  return finished;
+}
+
+}  // namespace autoscan::sim
