@@ -1,6 +1,8 @@
 # Command logic lives in a static library so that tests can call it directly.
 add_library(autoscan_app STATIC
   src/bench_command.cpp
+  src/bench_lidar_command.cpp
+  src/scan_command.cpp
   src/command_script.cpp
   src/drive_command.cpp
   src/husky_meshes.cpp

@@ -4,6 +4,9 @@
 
 #include <string>
 
+#include "autoscan/sim/lidar_spec.h"
+#include "autoscan/sim/world_spec.h"
+
 namespace autoscan::app {
 
 struct DriveOptions {
@@ -13,6 +16,9 @@ struct DriveOptions {
   double log_hz = 50.0;    // timeline rows per simulated second, (0, physics rate]
   bool overwrite = false;  // replace a non-empty output folder
   bool quiet = false;      // no progress on stderr
+  std::string scans;       // folder for one PCD per LiDAR revolution; empty: no LiDAR
+  std::string sensor;      // sensor spec override for --scans
+  int threads = 0;         // ray-casting threads, 0 = every core
 };
 int RunDrive(const DriveOptions& options);
 
@@ -36,6 +42,25 @@ struct CalibrateOptions {
   double seconds = 6.0;      // measured turning time [s]
 };
 int RunCalibrate(const CalibrateOptions& options);
+
+struct ScanOptions {
+  std::string world;
+  std::string pose;            // "x,y,yaw_deg"
+  std::string sensor;          // spec name or file; default: the world's
+  std::string out;             // .pcd, .ply or .bin
+  std::string frame = "sensor";  // coordinates written: sensor or world
+  int threads = 0;             // ray-casting threads, 0 = every core
+};
+int RunScan(const ScanOptions& options);
+
+struct BenchLidarOptions {
+  int revolutions = 5;  // timed revolutions per configuration; the median is reported
+  std::string json;     // optional JSON report file
+};
+int RunBenchLidar(const BenchLidarOptions& options);
+
+/// The world's sensor spec, or `override_name` (a preset or a .yaml file) when not empty.
+sim::LidarSpec SensorFor(const sim::WorldSpec& spec, const std::string& override_name);
 
 int RunMeshTerrain(const std::string& world, const std::string& out);
 int RunMeshHusky(const std::string& out_dir);

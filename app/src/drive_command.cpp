@@ -2,11 +2,16 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
+#include <memory>
+#include <optional>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/lidar.h"
+#include "autoscan/sim/point_cloud_io.h"
 #include "autoscan/sim/simulation.h"
 #include "command_script.h"
 #include "commands.h"
@@ -33,9 +38,53 @@ nlohmann::json PoseJson(const sim::VehicleState& s) {
           {"upright", s.upright}};
 }
 
+// Saves each finished LiDAR revolution as DIR/scan_NNNNNN.pcd (sensor frame, each point as
+// measured at its own time; VIEWPOINT = the sensor pose at the revolution's end) and lists
+// them in DIR/scans.csv.
+class RevolutionWriter {
+ public:
+  RevolutionWriter(const sim::World& world, const sim::LidarSpec& spec, const sim::RobotModel& robot,
+                   std::string dir, int threads)
+      : lidar_(world, spec, threads), X_RL_(sim::LidarMount(spec, robot)), dir_(std::move(dir)) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    if (!std::filesystem::is_directory(dir_)) throw sim::InputError("--scans " + dir_ + ": cannot create the folder");
+    index_ = "index,file,start_time,end_time,points,x,y,z,qx,qy,qz,qw\n";
+  }
+  void Update(const Eigen::Isometry3d& X_WR, double time) {
+    const Eigen::Isometry3d X_WL = X_WR * X_RL_;
+    if (!lidar_.Update(X_WL, time)) return;
+    const sim::LidarScan& scan = lidar_.revolution();
+    char name[32];
+    std::snprintf(name, sizeof name, "scan_%06llu.pcd", static_cast<unsigned long long>(scan.index));
+    sim::WriteScan(scan, (std::filesystem::path(dir_) / name).string(), sim::ScanFrame::kSensor, X_WL);
+    const Eigen::Quaterniond q(X_WL.linear());
+    char row[256];
+    std::snprintf(row, sizeof row, "%llu,%s,%.6f,%.6f,%zu,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f\n",
+                  static_cast<unsigned long long>(scan.index), name, scan.start_time, scan.end_time,
+                  scan.points.size(), X_WL.translation().x(), X_WL.translation().y(), X_WL.translation().z(), q.x(),
+                  q.y(), q.z(), q.w());
+    index_ += row;
+    ++count_;
+  }
+  void Finish() { sim::WriteFileAtomically((std::filesystem::path(dir_) / "scans.csv").string(), index_); }
+  std::size_t count() const { return count_; }
+
+ private:
+  sim::Lidar lidar_;
+  Eigen::Isometry3d X_RL_;
+  std::string dir_;
+  std::string index_;
+  std::size_t count_ = 0;
+};
+
 }  // namespace
 
 int RunDrive(const DriveOptions& o) {
+  // From the start, so that an interrupt while loading still ends with complete outputs.
+  g_interrupted = false;
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
   const sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
   const std::vector<CourseSegment> course = ParseCourse(o.course, spec.robot.drive);
   if (!(o.log_hz > 0) || o.log_hz > spec.physics.step_hz) {
@@ -48,12 +97,15 @@ int RunDrive(const DriveOptions& o) {
     for (const std::string& w : robot.warnings)
       std::fprintf(stderr, "autoscan drive: warning: %s\n", w.c_str());
   }
+  std::optional<sim::LidarSpec> lidar_spec;
+  if (!o.scans.empty()) lidar_spec = SensorFor(spec, o.sensor);
   sim::Simulation simulation(spec, robot);
   const sim::Vehicle& vehicle = simulation.vehicle();
+  std::unique_ptr<RevolutionWriter> scans;
+  if (lidar_spec) {
+    scans = std::make_unique<RevolutionWriter>(simulation.world(), *lidar_spec, robot, o.scans, o.threads);
+  }
 
-  g_interrupted = false;
-  std::signal(SIGINT, OnInterrupt);
-  std::signal(SIGTERM, OnInterrupt);
   const auto wall_start = std::chrono::steady_clock::now();
 
   std::vector<TimelineRow> rows;
@@ -65,6 +117,7 @@ int RunDrive(const DriveOptions& o) {
   double max_penetration = 0.0;
   double slip_sum = 0.0;
   auto record = [&] {
+    if (scans) scans->Update(vehicle.state().X_WR, simulation.time());
     max_penetration = std::max(max_penetration, vehicle.state().max_penetration);
     slip_sum += vehicle.state().slip;
     ++step;
@@ -140,6 +193,10 @@ int RunDrive(const DriveOptions& o) {
   };
   sim::WriteFileAtomically(out.File("timeline.csv"), TimelineCsv(rows, vehicle.wheels()));
   sim::WriteFileAtomically(out.File("trajectory.tum"), TrajectoryTum(rows));
+  if (scans) {
+    metrics["lidar"] = {{"sensor", lidar_spec->name}, {"revolutions", scans->count()}, {"folder", o.scans}};
+    scans->Finish();
+  }
   sim::WriteFileAtomically(out.File("metrics.json"), metrics.dump(2) + "\n");
   out.Commit();
   if (!o.quiet) {

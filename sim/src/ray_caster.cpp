@@ -1,6 +1,7 @@
 #include "autoscan/sim/ray_caster.h"
 
 #include <algorithm>
+#include <array>
 #include <thread>
 
 #include "autoscan/sim/world.h"
@@ -12,6 +13,9 @@ namespace {
 
 /// Rays per task: large enough that scheduling costs little, small enough to balance.
 constexpr int kRaysPerTask = 256;
+/// Ends of the pieces a segmented ray is cast in [m] (DESIGN.md: 0-12, 12-40, 40-200 m measured
+/// 1.35 M rays/s on 2 threads against 0.97 M whole).
+constexpr std::array<float, 3> kSegmentEnds = {12.0f, 40.0f, 1e30f};
 
 btVector3 Bt(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -59,6 +63,23 @@ struct RayCaster::Impl {
   Impl(const World& w, int threads)
       : world(w.impl()), pool(threads), stacks(static_cast<std::size_t>(threads)) {}
 
+  void CastSegmented(const Ray& ray, btAlignedObjectArray<const btDbvtNode*>& stack, RayHit& out) const {
+    const Eigen::Vector3f span = ray.to - ray.from;
+    const float length = span.norm();
+    float start = 0.0f;
+    for (const float end : kSegmentEnds) {
+      const float stop = std::min(end, length);
+      if (stop <= start) continue;
+      const Ray piece{ray.from + span * (start / length), ray.from + span * (stop / length)};
+      CastOne(piece, stack, out);
+      if (out.body >= 0 || stop >= length) {
+        if (out.body >= 0) out.fraction = (start + out.fraction * (stop - start)) / length;
+        return;
+      }
+      start = stop;
+    }
+  }
+
   void CastOne(const Ray& ray, btAlignedObjectArray<const btDbvtNode*>& stack, RayHit& out) const {
     const btVector3 from = Bt(ray.from), to = Bt(ray.to);
     ClosestStatic result(from, to);
@@ -98,14 +119,20 @@ RayCaster::~RayCaster() = default;
 
 int RayCaster::threads() const { return impl_->pool.size(); }
 
-void RayCaster::Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits) {
+void RayCaster::Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode) {
   hits.resize(rays.size());
   const int n = static_cast<int>(rays.size());
   const int tasks = (n + kRaysPerTask - 1) / kRaysPerTask;
   impl_->pool.Run(tasks, [&](int task, int thread) {
     auto& stack = impl_->stacks[static_cast<std::size_t>(thread)];
     const int end = std::min(n, (task + 1) * kRaysPerTask);
-    for (int i = task * kRaysPerTask; i < end; ++i) impl_->CastOne(rays[i], stack, hits[i]);
+    for (int i = task * kRaysPerTask; i < end; ++i) {
+      if (mode == Mode::kExact) {
+        impl_->CastOne(rays[i], stack, hits[i]);
+      } else {
+        impl_->CastSegmented(rays[i], stack, hits[i]);
+      }
+    }
   });
 }
 

@@ -103,7 +103,8 @@ void BuildStatic(const WorldBody& body, int index, StaticBullet& out) {
   out.arrays = std::make_unique<btTriangleIndexVertexArray>(
       static_cast<int>(body.mesh_W.triangles.size()), out.indices.data(), 3 * sizeof(int),
       static_cast<int>(body.mesh_W.vertices.size()), out.positions.data(), 3 * sizeof(btScalar));
-  out.shape = std::make_unique<btBvhTriangleMeshShape>(out.arrays.get(), true, true);
+  // Unquantized BVH: ray casts measured 10 % faster (bench lidar) for twice the node memory.
+  out.shape = std::make_unique<btBvhTriangleMeshShape>(out.arrays.get(), false, true);
   out.edge_info = std::make_unique<btTriangleInfoMap>();
   btGenerateInternalEdgeInfo(out.shape.get(), out.edge_info.get());
   out.object = std::make_unique<btCollisionObject>();

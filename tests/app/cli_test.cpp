@@ -136,10 +136,10 @@ TEST(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
 TEST(Cli, InterruptedDriveKeepsWhatItWroteAndSaysSo) {
   test::ScratchDir dir;
   const std::string out = dir.Path("run");
-  // SIGINT after 1 s of a 10 minute course; timeout passes on the program's own exit code.
+  // SIGINT after 1 s of a 10 minute turn in place; timeout passes on the program's exit code.
   const std::string command = "timeout --preserve-status -s INT 1 " +
                               std::string(AUTOSCAN_TEST_BINARY) + " drive " + World("flat") +
-                              " --cmd 0.5,0,600 --quiet --out " + out;
+                              " --cmd 0,1,600 --quiet --out " + out;
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 3);

@@ -21,6 +21,8 @@ using test::ErrorOf;
 constexpr double kDeg = std::numbers::pi / 180.0;
 /// Analytic ranges must match within 1 mm (the bound; float casts give ~1e-5 m here).
 constexpr double kRangeTol = 1e-3;
+/// A ray cast in pieces re-parametrises the hit: float rounding on ranges of tens of metres [m].
+constexpr double kPieceRangeTol = 1e-4;
 
 LidarSpec Preset(const std::string& name) {
   return LoadLidarSpec(test::SourcePath("robots/sensors/" + name + ".yaml"));
@@ -117,16 +119,29 @@ TEST(RayCaster, MatchesCollisionWorldRayTestForAnyThreadCount) {
   int hits = 0;
   for (const RayHit& h : reference) hits += h.body >= 0;
   EXPECT_GT(hits, 5000);  // the scene is really hit
+  std::vector<RayHit> segmented_one_thread;
+  RayCaster(world, 1).Cast(rays, segmented_one_thread, RayCaster::Mode::kSegmented);
   for (int threads : {1, 2, 3, 8}) {
     RayCaster caster(world, threads);
-    std::vector<RayHit> got;
-    caster.Cast(rays, got);
-    ASSERT_EQ(got.size(), reference.size());
-    for (std::size_t i = 0; i < got.size(); ++i) {
-      ASSERT_EQ(got[i].body, reference[i].body) << "ray " << i << ", " << threads << " threads";
-      ASSERT_EQ(got[i].fraction, reference[i].fraction)
+    std::vector<RayHit> exact, segmented;
+    caster.Cast(rays, exact, RayCaster::Mode::kExact);
+    caster.Cast(rays, segmented, RayCaster::Mode::kSegmented);
+    ASSERT_EQ(exact.size(), reference.size());
+    ASSERT_EQ(segmented.size(), reference.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      // Whole rays: bit for bit what btCollisionWorld::rayTest says.
+      ASSERT_EQ(exact[i].body, reference[i].body) << "ray " << i << ", " << threads << " threads";
+      ASSERT_EQ(exact[i].fraction, reference[i].fraction)
           << "ray " << i << ", " << threads << " threads";
-      ASSERT_EQ(got[i].normal, reference[i].normal) << "ray " << i;
+      ASSERT_EQ(exact[i].normal, reference[i].normal) << "ray " << i;
+      // Pieces: the same body, the range within float rounding, and no dependence on threads.
+      ASSERT_EQ(segmented[i].body, reference[i].body)
+          << "ray " << i << ", " << threads << " threads";
+      const double length = (rays[i].to - rays[i].from).norm();
+      ASSERT_NEAR(segmented[i].fraction * length, reference[i].fraction * length, kPieceRangeTol)
+          << "ray " << i;
+      ASSERT_EQ(segmented[i].fraction, segmented_one_thread[i].fraction)
+          << "ray " << i << ", " << threads;
     }
   }
 }

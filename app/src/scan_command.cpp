@@ -1,0 +1,78 @@
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/lidar.h"
+#include "autoscan/sim/point_cloud_io.h"
+#include "autoscan/sim/simulation.h"
+#include "commands.h"
+
+namespace autoscan::app {
+namespace {
+
+sim::Pose2 ParsePose(const std::string& text) {
+  std::stringstream in(text);
+  std::string field;
+  std::vector<double> v;
+  while (std::getline(in, field, ',')) {
+    std::size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(field, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != field.size() || !std::isfinite(x)) {
+      throw sim::InputError("--pose '" + text + "': '" + field + "' is not a finite number; give x,y,yaw_deg");
+    }
+    v.push_back(x);
+  }
+  if (v.size() != 3) throw sim::InputError("--pose '" + text + "': give x,y,yaw_deg (metres, degrees)");
+  return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
+}
+
+sim::ScanFrame ParseFrame(const std::string& frame) {
+  if (frame == "sensor") return sim::ScanFrame::kSensor;
+  if (frame == "world") return sim::ScanFrame::kWorld;
+  throw sim::InputError("--frame '" + frame + "': must be sensor or world");
+}
+
+}  // namespace
+
+sim::LidarSpec SensorFor(const sim::WorldSpec& spec, const std::string& override_name) {
+  const std::string name = override_name.empty() ? spec.sensor : override_name;
+  const std::string base = override_name.empty() ? std::filesystem::path(spec.file).parent_path().string() : ".";
+  return sim::LoadLidarSpec(sim::ResolveLidarSpec(name, base));
+}
+
+int RunScan(const ScanOptions& o) {
+  sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
+  const sim::LidarSpec lidar_spec = SensorFor(spec, o.sensor);
+  const sim::ScanFrame frame = ParseFrame(o.frame);
+  spec.robot.spawn = ParsePose(o.pose);
+  const std::string ext = std::filesystem::path(o.out).extension().string();
+  if (ext != ".pcd" && ext != ".ply" && ext != ".bin") {
+    throw sim::InputError("--out " + o.out + ": use a .pcd, .ply or .bin (KITTI) file name");
+  }
+  sim::Simulation simulation(spec);
+  simulation.Settle();
+  const Eigen::Isometry3d X_WL =
+      simulation.vehicle().state().X_WR * sim::LidarMount(lidar_spec, simulation.vehicle().model());
+  sim::Lidar lidar(simulation.world(), lidar_spec, o.threads);
+  sim::LidarScan scan;
+  const auto start = std::chrono::steady_clock::now();
+  lidar.Sweep(X_WL, simulation.time(), scan);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sim::WriteScan(scan, o.out, frame, X_WL);
+  const Eigen::Vector3d p = X_WL.translation();
+  std::printf("%s: %zu returns of %zu rays (%s, %d threads, %.1f ms), sensor at (%.2f, %.2f, %.2f) m\n",
+              o.out.c_str(), scan.points.size(), scan.rays, lidar_spec.name.c_str(), lidar.threads(), wall * 1e3,
+              p.x(), p.y(), p.z());
+  return 0;
+}
+
+}  // namespace autoscan::app
