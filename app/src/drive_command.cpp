@@ -131,6 +131,7 @@ int RunDrive(const DriveOptions& o) {
   const double settle_time = simulation.Settle();
   course_start = simulation.time();
   next_log = log_period;
+  if (scans) scans->Update(vehicle.state().X_WR, course_start);  // the first column, at the start
   std::string status = "completed";
   std::string reason = "course finished";
   double segment_end = course_start;

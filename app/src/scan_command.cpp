@@ -44,9 +44,13 @@ sim::ScanFrame ParseFrame(const std::string& frame) {
 }  // namespace
 
 sim::LidarSpec SensorFor(const sim::WorldSpec& spec, const std::string& override_name) {
-  const std::string name = override_name.empty() ? spec.sensor : override_name;
-  const std::string base = override_name.empty() ? std::filesystem::path(spec.file).parent_path().string() : ".";
-  return sim::LoadLidarSpec(sim::ResolveLidarSpec(name, base));
+  if (override_name.empty()) {
+    // LoadWorldSpec resolved it to a file; a spec built in code may still hold a preset name.
+    if (std::filesystem::is_regular_file(spec.sensor)) return sim::LoadLidarSpec(spec.sensor);
+    return sim::LoadLidarSpec(
+        sim::ResolveLidarSpec(spec.sensor, std::filesystem::path(spec.file).parent_path().string()));
+  }
+  return sim::LoadLidarSpec(sim::ResolveLidarSpec(override_name, "."));
 }
 
 int RunScan(const ScanOptions& o) {

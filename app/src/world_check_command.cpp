@@ -2,6 +2,7 @@
 #include <map>
 #include <numbers>
 
+#include "autoscan/sim/lidar.h"
 #include "autoscan/sim/simulation.h"
 #include "commands.h"
 
@@ -71,13 +72,18 @@ int RunWorldCheck(const WorldCheckOptions& o) {
   } else {
     std::printf("region: polygon of %zu corners, area %.1f m^2\n", r.polygon.size(), r.Area());
   }
-  std::printf("sensor: %s\n", spec.sensor.c_str());
+  const sim::LidarSpec lidar = SensorFor(spec, "");
+  std::printf("sensor: %s (%s): %zu channels, %d columns at %.1f Hz, %.2f-%.0f m, %.0f rays/s\n",
+              lidar.name.c_str(), lidar.source.c_str(), lidar.channels.size(), lidar.ColumnsPerRevolution(),
+              lidar.rotation_hz, lidar.min_range, lidar.max_range, lidar.RaysPerSecond());
 
   const sim::RobotModel robot = sim::LoadRobotFor(spec);
+  const Eigen::Vector3d p_RL = sim::LidarMount(lidar, robot).translation();
   std::printf("robot: %s (%s), %zu links, %zu wheels, %.3f kg\n", robot.name.c_str(),
               spec.robot.urdf.c_str(), robot.links.size(), robot.WheelJoints().size(),
               robot.TotalMass());
   for (const std::string& w : robot.warnings) std::printf("  warning: %s\n", w.c_str());
+  std::printf("  sensor mount: (%.3f, %.3f, %.3f) m in %s\n", p_RL.x(), p_RL.y(), p_RL.z(), robot.root_link.c_str());
   const std::optional<double> ground = world.TerrainHeight(spec.robot.spawn.x, spec.robot.spawn.y);
   char height[64] = "none (off the terrain)";
   if (ground) std::snprintf(height, sizeof height, "%.3f m", *ground);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/lidar_spec.h"
 #include "yaml_fields.h"
 
 #ifndef AUTOSCAN_INSTALL_DATA_DIR
@@ -357,7 +358,13 @@ WorldSpec LoadWorldSpec(const std::string& path) {
       w.objects.push_back(ReadObject(list[i], path, base, i));
   }
   w.robot = ReadRobot(f.Child("robot"), path, base);
-  w.sensor = f.String("sensor", w.sensor);
+  // The sensor spec file, resolved now so that a bad name fails here with its line.
+  try {
+    w.sensor = ResolveLidarSpec(f.String("sensor", w.sensor), base);
+  } catch (const InputError& e) {
+    f.Fail("sensor", std::string(": ") + e.what());
+  }
+  if (!fs::is_regular_file(w.sensor)) f.Fail("sensor", ": file not found at " + w.sensor);
   w.region = ReadRegion(f.Child("region"), path);
   if (f.Has("physics")) {
     const Fields p(f.Child("physics"), path, "physics", {"step_hz", "gravity"});

@@ -151,6 +151,66 @@ TEST(Cli, InterruptedDriveKeepsWhatItWroteAndSaysSo) {
   EXPECT_GT(CountLines((fs::path(out) / "trajectory.tum").string()), 2u);
 }
 
+TEST(Cli, ScanWritesEachFormat) {
+  test::ScratchDir dir;
+  for (const char* name : {"s.pcd", "s.ply", "s.bin"}) {
+    const Result r =
+        RunAutoscan("scan " + World("valley") + " --pose 0,0,30 --sensor vlp16 --threads 2 --out " +
+                    dir.Path(name));
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("of 28800 rays (vlp16, 2 threads"), std::string::npos)
+        << r.output;  // 1800 x 16
+    EXPECT_GT(fs::file_size(dir.Path(name)), 100000u) << name;
+  }
+  // KITTI .bin: 16 bytes per return, and the count the command printed.
+  const Result r = RunAutoscan("scan " + World("valley") + " --pose 0,0,30 --sensor vlp16 --out " +
+                               dir.Path("s.bin"));
+  const std::size_t returns = std::stoul(r.output.substr(r.output.find(": ") + 2));
+  EXPECT_EQ(fs::file_size(dir.Path("s.bin")), returns * 16);
+}
+
+TEST(Cli, BadSensorSpecsAreOneLineExitTwo) {
+  test::ScratchDir dir;
+  const std::vector<std::pair<std::string, std::string>> specs = {
+      {"channels: {elevation_deg: []}\n", "channels: the sensor has no channels"},
+      {"channels: {elevation_deg: [0, 120]}\n",
+       "channels.elevation_deg[1] = 120: must be in [-90, 90]"},
+      {"channels: {elevation_deg: [0]}\nmin_range: 10\nmax_range: 5\n",
+       "max_range = 5: must be > min_range"},
+      {"channels: {elevation_deg: [0]}\nrotation_hz: -2\n", "rotation_hz = -2: must be > 0"},
+      {"channels: {elevation_deg: [0]}\nmount: {link: mast_top}\n",
+       "mount.link = 'mast_top': the robot"},
+  };
+  for (const auto& [yaml, expected] : specs) {
+    const std::string spec = dir.Write("spec.yaml", yaml);
+    const Result r = RunAutoscan("scan " + World("flat") + " --pose 0,0,0 --sensor " + spec +
+                                 " --out " + dir.Path("s.pcd"));
+    EXPECT_EQ(r.code, 2) << yaml << r.output;
+    EXPECT_NE(r.output.find("spec.yaml"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(fs::exists(dir.Path("s.pcd")));
+  }
+}
+
+TEST(Cli, DriveSavesEachRevolution) {
+  test::ScratchDir dir;
+  const Result r =
+      RunAutoscan("drive " + World("flat") + " --cmd 1,0,1 --sensor vlp16 --quiet --out " +
+                  dir.Path("run") + " --scans " + dir.Path("scans"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  // 1 s at 10 Hz: ten revolutions, listed in scans.csv after its header.
+  for (int i = 0; i < 10; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "scan_%06d.pcd", i);
+    EXPECT_TRUE(fs::exists(fs::path(dir.Path("scans")) / name)) << name;
+  }
+  EXPECT_EQ(CountLines(dir.Path("scans/scans.csv")), 11u);
+  std::ifstream metrics_file(dir.Path("run/metrics.json"));
+  const nlohmann::json m = nlohmann::json::parse(metrics_file);
+  EXPECT_EQ(m["lidar"]["revolutions"], 10);
+}
+
 TEST(Cli, RefusesToOverwriteUnlessAsked) {
   test::ScratchDir dir;
   dir.Write("run/keep.txt", "precious");

@@ -84,7 +84,7 @@ struct WorldSpec {
   TerrainSpec terrain;
   std::vector<ObjectSpec> objects;
   RobotSpec robot;
-  std::string sensor = "pandar40p";  // sensor spec name (used from the LiDAR issue on)
+  std::string sensor = "pandar40p";  // sensor spec file (LoadWorldSpec resolves preset names)
   RegionSpec region;
   PhysicsSpec physics;
 };
