@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -6,7 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
-#include <unistd.h>
 
 #include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
@@ -41,7 +42,9 @@ sim::WorldSpec BenchWorld(const std::string& tree_file) {
   w.terrain.kind = sim::TerrainSpec::Kind::kHeightfield;
   w.terrain.heightfield = {200.0, 200.0, 1.0, 6.0, 40.0, 0.0, 3};
   std::mt19937_64 rng(11);
-  auto u = [&rng](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  auto u = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
   for (int i = 0; i < 100; ++i) {
     sim::ObjectSpec o;
     o.name = (i < 60 ? "building_" : "tree_") + std::to_string(i);
@@ -71,16 +74,20 @@ sim::WorldSpec BenchWorld(const std::string& tree_file) {
 
 int RunBenchLidar(const BenchLidarOptions& o) {
   if (o.revolutions < 1) throw sim::InputError("--revolutions must be >= 1");
-  const std::string tree_file =
-      (std::filesystem::temp_directory_path() / ("autoscan_bench_tree_" + std::to_string(::getpid()) + ".obj")).string();
+  const std::string tree_file = (std::filesystem::temp_directory_path() /
+                                 ("autoscan_bench_tree_" + std::to_string(::getpid()) + ".obj"))
+                                    .string();
   const sim::TriangleMesh tree = DetailedTree();
   sim::WriteObj(tree, tree_file);
   const sim::World world(BenchWorld(tree_file));
   std::filesystem::remove(tree_file);
-  const sim::LidarSpec spec = sim::LoadLidarSpec((std::filesystem::path(sim::DataDir()) / "robots/sensors/pandar40p.yaml").string());
-  std::printf("bench lidar: %zu triangles (terrain %zu, trees %zu each), Pandar40P full revolutions of %d rays\n",
-              world.TriangleCount(), world.bodies()[0].mesh_W.triangles.size(), tree.triangles.size(),
-              spec.ColumnsPerRevolution() * static_cast<int>(spec.channels.size()));
+  const sim::LidarSpec spec = sim::LoadLidarSpec(
+      (std::filesystem::path(sim::DataDir()) / "robots/sensors/pandar40p.yaml").string());
+  std::printf(
+      "bench lidar: %zu triangles (terrain %zu, trees %zu each), Pandar40P full revolutions of %d "
+      "rays\n",
+      world.TriangleCount(), world.bodies()[0].mesh_W.triangles.size(), tree.triangles.size(),
+      spec.ColumnsPerRevolution() * static_cast<int>(spec.channels.size()));
 
   // The rays of one revolution from 1 m above the terrain at the centre.
   const Eigen::Vector3f origin(0.0f, 0.0f, static_cast<float>(*world.TerrainHeight(0, 0) + 1.0));
@@ -88,9 +95,10 @@ int RunBenchLidar(const BenchLidarOptions& o) {
   for (int c = 0; c < spec.ColumnsPerRevolution(); ++c) {
     for (const sim::LidarChannel& ch : spec.channels) {
       const double az = c * spec.horizontal_resolution + ch.azimuth_offset;
-      const Eigen::Vector3f d = Eigen::Vector3d(std::cos(ch.elevation) * std::cos(az),
-                                                std::cos(ch.elevation) * std::sin(az), std::sin(ch.elevation))
-                                    .cast<float>();
+      const Eigen::Vector3f d =
+          Eigen::Vector3d(std::cos(ch.elevation) * std::cos(az),
+                          std::cos(ch.elevation) * std::sin(az), std::sin(ch.elevation))
+              .cast<float>();
       rays.push_back({origin, origin + d * static_cast<float>(spec.max_range)});
     }
   }
@@ -101,8 +109,9 @@ int RunBenchLidar(const BenchLidarOptions& o) {
     for (int r = 0; r < o.revolutions; ++r) {
       const auto start = std::chrono::steady_clock::now();
       cast();
-      rates.push_back(static_cast<double>(rays.size()) /
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      rates.push_back(
+          static_cast<double>(rays.size()) /
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     return Median(rates);
   };
@@ -114,14 +123,17 @@ int RunBenchLidar(const BenchLidarOptions& o) {
   std::size_t returns = 0;
   for (const sim::RayHit& h : hits) returns += h.body >= 0;
   const double per_rev = static_cast<double>(rays.size());
-  std::printf("  btCollisionWorld::rayTest, 1 thread: %.3f M rays/s (%.1f rev/s)\n", baseline / 1e6, baseline / per_rev);
-  std::printf("  autoscan caster, whole rays, 2 threads: %.3f M rays/s (%.1f rev/s, %.2fx baseline)\n",
-              exact2 / 1e6, exact2 / per_rev, exact2 / baseline);
-  std::printf("  autoscan caster, 1 thread:           %.3f M rays/s (%.1f rev/s, %.2fx baseline)\n", rate1 / 1e6,
-              rate1 / per_rev, rate1 / baseline);
-  std::printf("  autoscan caster, 2 threads:          %.3f M rays/s (%.1f rev/s, %.2fx baseline)\n", rate2 / 1e6,
-              rate2 / per_rev, rate2 / baseline);
-  std::printf("  %zu of %zu rays return; medians of %d revolutions\n", returns, rays.size(), o.revolutions);
+  std::printf("  btCollisionWorld::rayTest, 1 thread: %.3f M rays/s (%.1f rev/s)\n", baseline / 1e6,
+              baseline / per_rev);
+  std::printf(
+      "  autoscan caster, whole rays, 2 threads: %.3f M rays/s (%.1f rev/s, %.2fx baseline)\n",
+      exact2 / 1e6, exact2 / per_rev, exact2 / baseline);
+  std::printf("  autoscan caster, 1 thread:           %.3f M rays/s (%.1f rev/s, %.2fx baseline)\n",
+              rate1 / 1e6, rate1 / per_rev, rate1 / baseline);
+  std::printf("  autoscan caster, 2 threads:          %.3f M rays/s (%.1f rev/s, %.2fx baseline)\n",
+              rate2 / 1e6, rate2 / per_rev, rate2 / baseline);
+  std::printf("  %zu of %zu rays return; medians of %d revolutions\n", returns, rays.size(),
+              o.revolutions);
   if (!o.json.empty()) {
     const nlohmann::json report = {{"benchmark", "lidar"},
                                    {"triangles", world.TriangleCount()},

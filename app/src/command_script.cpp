@@ -15,7 +15,9 @@ std::string Trim(const std::string& s) {
   return s.substr(begin, end - begin + 1);
 }
 
-double ParseNumber(const std::string& token, const std::string& where) {
+}  // namespace
+
+double ParseFiniteNumber(const std::string& token, const std::string& where) {
   std::size_t used = 0;
   double v = 0;
   try {
@@ -28,8 +30,6 @@ double ParseNumber(const std::string& token, const std::string& where) {
   }
   return v;
 }
-
-}  // namespace
 
 std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::VehicleParams& limits) {
   std::vector<CourseSegment> course;
@@ -49,9 +49,9 @@ std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::Vehic
       throw sim::InputError(where + ": expected v,w,seconds (e.g. 0.5,0,10)");
     }
     CourseSegment s;
-    s.twist.v = ParseNumber(fields[0], where);
-    s.twist.w = ParseNumber(fields[1], where);
-    s.duration = ParseNumber(fields[2], where);
+    s.twist.v = ParseFiniteNumber(fields[0], where);
+    s.twist.w = ParseFiniteNumber(fields[1], where);
+    s.duration = ParseFiniteNumber(fields[2], where);
     if (!(s.duration > 0)) throw sim::InputError(where + ": seconds must be > 0");
     if (std::abs(s.twist.v) > limits.max_speed + 1e-12) {
       std::ostringstream msg;

@@ -19,6 +19,9 @@ struct CourseSegment {
 /// drive's limits.
 std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::VehicleParams& limits);
 
+/// `token` as a finite number; throws sim::InputError "where: 'token' is not a finite number".
+double ParseFiniteNumber(const std::string& token, const std::string& where);
+
 /// Total duration of a course [s].
 double CourseDuration(const std::vector<CourseSegment>& course);
 

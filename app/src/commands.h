@@ -45,11 +45,11 @@ int RunCalibrate(const CalibrateOptions& options);
 
 struct ScanOptions {
   std::string world;
-  std::string pose;            // "x,y,yaw_deg"
-  std::string sensor;          // spec name or file; default: the world's
-  std::string out;             // .pcd, .ply or .bin
+  std::string pose;              // "x,y,yaw_deg"
+  std::string sensor;            // spec name or file; default: the world's
+  std::string out;               // .pcd, .ply or .bin
   std::string frame = "sensor";  // coordinates written: sensor or world
-  int threads = 0;             // ray-casting threads, 0 = every core
+  int threads = 0;               // ray-casting threads, 0 = every core
 };
 int RunScan(const ScanOptions& options);
 

@@ -2,11 +2,11 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
-#include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
@@ -43,12 +43,13 @@ nlohmann::json PoseJson(const sim::VehicleState& s) {
 // them in DIR/scans.csv.
 class RevolutionWriter {
  public:
-  RevolutionWriter(const sim::World& world, const sim::LidarSpec& spec, const sim::RobotModel& robot,
-                   std::string dir, int threads)
+  RevolutionWriter(const sim::World& world, const sim::LidarSpec& spec,
+                   const sim::RobotModel& robot, std::string dir, int threads)
       : lidar_(world, spec, threads), X_RL_(sim::LidarMount(spec, robot)), dir_(std::move(dir)) {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);
-    if (!std::filesystem::is_directory(dir_)) throw sim::InputError("--scans " + dir_ + ": cannot create the folder");
+    if (!std::filesystem::is_directory(dir_))
+      throw sim::InputError("--scans " + dir_ + ": cannot create the folder");
     index_ = "index,file,start_time,end_time,points,x,y,z,qx,qy,qz,qw\n";
   }
   void Update(const Eigen::Isometry3d& X_WR, double time) {
@@ -56,18 +57,22 @@ class RevolutionWriter {
     if (!lidar_.Update(X_WL, time)) return;
     const sim::LidarScan& scan = lidar_.revolution();
     char name[32];
-    std::snprintf(name, sizeof name, "scan_%06llu.pcd", static_cast<unsigned long long>(scan.index));
-    sim::WriteScan(scan, (std::filesystem::path(dir_) / name).string(), sim::ScanFrame::kSensor, X_WL);
+    std::snprintf(name, sizeof name, "scan_%06llu.pcd",
+                  static_cast<unsigned long long>(scan.index));
+    sim::WriteScan(scan, (std::filesystem::path(dir_) / name).string(), sim::ScanFrame::kSensor,
+                   X_WL);
     const Eigen::Quaterniond q(X_WL.linear());
     char row[256];
     std::snprintf(row, sizeof row, "%llu,%s,%.6f,%.6f,%zu,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f\n",
                   static_cast<unsigned long long>(scan.index), name, scan.start_time, scan.end_time,
-                  scan.points.size(), X_WL.translation().x(), X_WL.translation().y(), X_WL.translation().z(), q.x(),
-                  q.y(), q.z(), q.w());
+                  scan.points.size(), X_WL.translation().x(), X_WL.translation().y(),
+                  X_WL.translation().z(), q.x(), q.y(), q.z(), q.w());
     index_ += row;
     ++count_;
   }
-  void Finish() { sim::WriteFileAtomically((std::filesystem::path(dir_) / "scans.csv").string(), index_); }
+  void Finish() {
+    sim::WriteFileAtomically((std::filesystem::path(dir_) / "scans.csv").string(), index_);
+  }
   std::size_t count() const { return count_; }
 
  private:
@@ -103,7 +108,8 @@ int RunDrive(const DriveOptions& o) {
   const sim::Vehicle& vehicle = simulation.vehicle();
   std::unique_ptr<RevolutionWriter> scans;
   if (lidar_spec) {
-    scans = std::make_unique<RevolutionWriter>(simulation.world(), *lidar_spec, robot, o.scans, o.threads);
+    scans = std::make_unique<RevolutionWriter>(simulation.world(), *lidar_spec, robot, o.scans,
+                                               o.threads);
   }
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -195,7 +201,8 @@ int RunDrive(const DriveOptions& o) {
   sim::WriteFileAtomically(out.File("timeline.csv"), TimelineCsv(rows, vehicle.wheels()));
   sim::WriteFileAtomically(out.File("trajectory.tum"), TrajectoryTum(rows));
   if (scans) {
-    metrics["lidar"] = {{"sensor", lidar_spec->name}, {"revolutions", scans->count()}, {"folder", o.scans}};
+    metrics["lidar"] = {
+        {"sensor", lidar_spec->name}, {"revolutions", scans->count()}, {"folder", o.scans}};
     scans->Finish();
   }
   sim::WriteFileAtomically(out.File("metrics.json"), metrics.dump(2) + "\n");

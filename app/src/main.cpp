@@ -35,9 +35,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   drive_cmd->add_flag("--overwrite", drive.overwrite, "Replace a non-empty output folder");
   drive_cmd->add_flag("--quiet", drive.quiet, "No progress lines on stderr");
-  drive_cmd->add_option("--scans", drive.scans, "Also save each LiDAR revolution as a PCD in this folder");
-  drive_cmd->add_option("--sensor", drive.sensor, "Sensor preset or spec file for --scans; default: the world's");
-  drive_cmd->add_option("--threads", drive.threads, "Ray-casting threads for --scans (0: every core)")
+  drive_cmd->add_option("--scans", drive.scans,
+                        "Also save each LiDAR revolution as a PCD in this folder");
+  drive_cmd->add_option("--sensor", drive.sensor,
+                        "Sensor preset or spec file for --scans; default: the world's");
+  drive_cmd
+      ->add_option("--threads", drive.threads, "Ray-casting threads for --scans (0: every core)")
       ->capture_default_str();
 
   CLI::App* world_cmd = app.add_subcommand("world", "Inspect world files");
@@ -63,20 +66,30 @@ int main(int argc, char** argv) {
   physics_cmd->add_option("--json", bench.json, "Also write the figures to this JSON file");
 
   BenchLidarOptions bench_lidar;
-  CLI::App* lidar_bench_cmd = bench_cmd->add_subcommand(
-      "lidar", "Ray-casting rate of full Pandar40P revolutions on a 200 x 200 m scene, 1 and 2 threads, vs rayTest");
-  lidar_bench_cmd->add_option("--revolutions", bench_lidar.revolutions, "Timed revolutions per configuration")
+  CLI::App* lidar_bench_cmd =
+      bench_cmd->add_subcommand("lidar",
+                                "Ray-casting rate of full Pandar40P revolutions on a 200 x 200 m "
+                                "scene, 1 and 2 threads, vs rayTest");
+  lidar_bench_cmd
+      ->add_option("--revolutions", bench_lidar.revolutions, "Timed revolutions per configuration")
       ->capture_default_str();
-  lidar_bench_cmd->add_option("--json", bench_lidar.json, "Also write the figures to this JSON file");
+  lidar_bench_cmd->add_option("--json", bench_lidar.json,
+                              "Also write the figures to this JSON file");
 
   ScanOptions scan;
-  CLI::App* scan_cmd = app.add_subcommand("scan", "One LiDAR sweep from a robot pose; writes .pcd, .ply or KITTI .bin");
+  CLI::App* scan_cmd = app.add_subcommand(
+      "scan", "One LiDAR sweep from a robot pose; writes .pcd, .ply or KITTI .bin");
   scan_cmd->add_option("world", scan.world, "World YAML file")->required();
-  scan_cmd->add_option("--pose", scan.pose, "Robot pose x,y,yaw_deg (placed on the terrain)")->required();
-  scan_cmd->add_option("--sensor", scan.sensor, "Sensor preset (pandar40p, vlp16, paper) or spec file; default: the world's");
+  scan_cmd->add_option("--pose", scan.pose, "Robot pose x,y,yaw_deg (placed on the terrain)")
+      ->required();
+  scan_cmd->add_option(
+      "--sensor", scan.sensor,
+      "Sensor preset (pandar40p, vlp16, paper) or spec file; default: the world's");
   scan_cmd->add_option("--out", scan.out, "Point cloud file: .pcd, .ply or .bin")->required();
-  scan_cmd->add_option("--frame", scan.frame, "Coordinates to write: sensor or world")->capture_default_str();
-  scan_cmd->add_option("--threads", scan.threads, "Ray-casting threads (0: every core)")->capture_default_str();
+  scan_cmd->add_option("--frame", scan.frame, "Coordinates to write: sensor or world")
+      ->capture_default_str();
+  scan_cmd->add_option("--threads", scan.threads, "Ray-casting threads (0: every core)")
+      ->capture_default_str();
 
   CalibrateOptions calibrate;
   CLI::App* calibrate_cmd = app.add_subcommand(

@@ -1,14 +1,15 @@
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <sstream>
 
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/point_cloud_io.h"
 #include "autoscan/sim/simulation.h"
+#include "command_script.h"
 #include "commands.h"
 
 namespace autoscan::app {
@@ -18,20 +19,10 @@ sim::Pose2 ParsePose(const std::string& text) {
   std::stringstream in(text);
   std::string field;
   std::vector<double> v;
-  while (std::getline(in, field, ',')) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(field, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != field.size() || !std::isfinite(x)) {
-      throw sim::InputError("--pose '" + text + "': '" + field + "' is not a finite number; give x,y,yaw_deg");
-    }
-    v.push_back(x);
-  }
-  if (v.size() != 3) throw sim::InputError("--pose '" + text + "': give x,y,yaw_deg (metres, degrees)");
+  while (std::getline(in, field, ','))
+    v.push_back(ParseFiniteNumber(field, "--pose '" + text + "'"));
+  if (v.size() != 3)
+    throw sim::InputError("--pose '" + text + "': give x,y,yaw_deg (metres, degrees)");
   return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
 }
 
@@ -47,8 +38,8 @@ sim::LidarSpec SensorFor(const sim::WorldSpec& spec, const std::string& override
   if (override_name.empty()) {
     // LoadWorldSpec resolved it to a file; a spec built in code may still hold a preset name.
     if (std::filesystem::is_regular_file(spec.sensor)) return sim::LoadLidarSpec(spec.sensor);
-    return sim::LoadLidarSpec(
-        sim::ResolveLidarSpec(spec.sensor, std::filesystem::path(spec.file).parent_path().string()));
+    return sim::LoadLidarSpec(sim::ResolveLidarSpec(
+        spec.sensor, std::filesystem::path(spec.file).parent_path().string()));
   }
   return sim::LoadLidarSpec(sim::ResolveLidarSpec(override_name, "."));
 }
@@ -70,12 +61,14 @@ int RunScan(const ScanOptions& o) {
   sim::LidarScan scan;
   const auto start = std::chrono::steady_clock::now();
   lidar.Sweep(X_WL, simulation.time(), scan);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim::WriteScan(scan, o.out, frame, X_WL);
   const Eigen::Vector3d p = X_WL.translation();
-  std::printf("%s: %zu returns of %zu rays (%s, %d threads, %.1f ms), sensor at (%.2f, %.2f, %.2f) m\n",
-              o.out.c_str(), scan.points.size(), scan.rays, lidar_spec.name.c_str(), lidar.threads(), wall * 1e3,
-              p.x(), p.y(), p.z());
+  std::printf(
+      "%s: %zu returns of %zu rays (%s, %d threads, %.1f ms), sensor at (%.2f, %.2f, %.2f) m\n",
+      o.out.c_str(), scan.points.size(), scan.rays, lidar_spec.name.c_str(), lidar.threads(),
+      wall * 1e3, p.x(), p.y(), p.z());
   return 0;
 }
 

@@ -74,8 +74,9 @@ int RunWorldCheck(const WorldCheckOptions& o) {
   }
   const sim::LidarSpec lidar = SensorFor(spec, "");
   std::printf("sensor: %s (%s): %zu channels, %d columns at %.1f Hz, %.2f-%.0f m, %.0f rays/s\n",
-              lidar.name.c_str(), lidar.source.c_str(), lidar.channels.size(), lidar.ColumnsPerRevolution(),
-              lidar.rotation_hz, lidar.min_range, lidar.max_range, lidar.RaysPerSecond());
+              lidar.name.c_str(), lidar.source.c_str(), lidar.channels.size(),
+              lidar.ColumnsPerRevolution(), lidar.rotation_hz, lidar.min_range, lidar.max_range,
+              lidar.RaysPerSecond());
 
   const sim::RobotModel robot = sim::LoadRobotFor(spec);
   const Eigen::Vector3d p_RL = sim::LidarMount(lidar, robot).translation();
@@ -83,7 +84,8 @@ int RunWorldCheck(const WorldCheckOptions& o) {
               spec.robot.urdf.c_str(), robot.links.size(), robot.WheelJoints().size(),
               robot.TotalMass());
   for (const std::string& w : robot.warnings) std::printf("  warning: %s\n", w.c_str());
-  std::printf("  sensor mount: (%.3f, %.3f, %.3f) m in %s\n", p_RL.x(), p_RL.y(), p_RL.z(), robot.root_link.c_str());
+  std::printf("  sensor mount: (%.3f, %.3f, %.3f) m in %s\n", p_RL.x(), p_RL.y(), p_RL.z(),
+              robot.root_link.c_str());
   const std::optional<double> ground = world.TerrainHeight(spec.robot.spawn.x, spec.robot.spawn.y);
   char height[64] = "none (off the terrain)";
   if (ground) std::snprintf(height, sizeof height, "%.3f m", *ground);

@@ -27,23 +27,6 @@ void Require(bool ok, const LidarSpec& s, const std::string& field, double value
   throw InputError(msg.str());
 }
 
-std::vector<double> NumberList(const Fields& f, const std::string& key) {
-  const YAML::Node list = f.Child(key);
-  if (!list.IsSequence()) f.Fail(key, ": must be a list of numbers [deg]");
-  std::vector<double> out;
-  for (const auto& item : list) {
-    double v = 0.0;
-    try {
-      v = item.as<double>();
-    } catch (const YAML::Exception&) {
-      f.Fail(key, ": '" + item.as<std::string>("?") + "' is not a number");
-    }
-    if (!std::isfinite(v)) f.Fail(key, ": every entry must be a finite number");
-    out.push_back(v);
-  }
-  return out;
-}
-
 }  // namespace
 
 int LidarSpec::ColumnsPerRevolution() const {
@@ -91,10 +74,10 @@ LidarSpec LoadLidarSpec(const std::string& path) {
   const Fields c(f.Child("channels"), path, "channels", {"elevation_deg", "azimuth_offset_deg"});
   if (!c.Has("elevation_deg"))
     c.Fail("elevation_deg", " is missing: list one elevation per channel [deg]");
-  const std::vector<double> elevation = NumberList(c, "elevation_deg");
+  const std::vector<double> elevation = c.NumberList("elevation_deg");
   std::vector<double> azimuth(elevation.size(), 0.0);
   if (c.Has("azimuth_offset_deg")) {
-    azimuth = NumberList(c, "azimuth_offset_deg");
+    azimuth = c.NumberList("azimuth_offset_deg");
     if (azimuth.size() != elevation.size()) {
       c.Fail("azimuth_offset_deg", ": has " + std::to_string(azimuth.size()) + " entries for " +
                                        std::to_string(elevation.size()) +

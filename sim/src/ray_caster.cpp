@@ -63,7 +63,8 @@ struct RayCaster::Impl {
   Impl(const World& w, int threads)
       : world(w.impl()), pool(threads), stacks(static_cast<std::size_t>(threads)) {}
 
-  void CastSegmented(const Ray& ray, btAlignedObjectArray<const btDbvtNode*>& stack, RayHit& out) const {
+  void CastSegmented(const Ray& ray, btAlignedObjectArray<const btDbvtNode*>& stack,
+                     RayHit& out) const {
     const Eigen::Vector3f span = ray.to - ray.from;
     const float length = span.norm();
     float start = 0.0f;

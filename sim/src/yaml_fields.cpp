@@ -168,14 +168,9 @@ bool Fields::Bool(const std::string& key, bool fallback) const {
   }
 }
 
-std::vector<double> Fields::Numbers(const std::string& key, std::size_t n,
-                                    const std::vector<double>& fallback) const {
-  if (!Has(key)) return fallback;
+std::vector<double> Fields::NumberList(const std::string& key) const {
   const YAML::Node list = node_[key];
-  if (!list.IsSequence() || list.size() != n) {
-    Fail(key, ": must be a list of " + std::to_string(n) + " numbers, e.g. [" +
-                  (n == 2 ? "1.0, 2.0" : "1.0, 2.0, 3.0") + "]");
-  }
+  if (!list.IsSequence()) Fail(key, ": must be a list of numbers, e.g. [1.0, 2.0]");
   std::vector<double> out;
   for (const auto& item : list) {
     double v = 0.0;
@@ -188,6 +183,16 @@ std::vector<double> Fields::Numbers(const std::string& key, std::size_t n,
     out.push_back(v);
   }
   return out;
+}
+
+std::vector<double> Fields::Numbers(const std::string& key, std::size_t n,
+                                    const std::vector<double>& fallback) const {
+  if (!Has(key)) return fallback;
+  if (!node_[key].IsSequence() || node_[key].size() != n) {
+    Fail(key, ": must be a list of " + std::to_string(n) + " numbers, e.g. [" +
+                  (n == 2 ? "1.0, 2.0" : "1.0, 2.0, 3.0") + "]");
+  }
+  return NumberList(key);
 }
 
 YAML::Node Fields::Child(const std::string& key) const { return node_[key]; }

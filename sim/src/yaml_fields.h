@@ -46,6 +46,8 @@ class Fields {
   /// A list of exactly `n` finite numbers, e.g. `[1.0, 2.0]`.
   std::vector<double> Numbers(const std::string& key, std::size_t n,
                               const std::vector<double>& fallback) const;
+  /// A list of any length of finite numbers.
+  std::vector<double> NumberList(const std::string& key) const;
   YAML::Node Child(const std::string& key) const;
 
   /// "file:line: where.key" for messages about `key` (or about this mapping when key is empty).
