@@ -11,6 +11,7 @@ add_library(autoscan_sim SHARED
   src/robot_model.cpp
   src/simulation.cpp
   src/vehicle.cpp
+  src/vehicle_build.cpp
   src/world.cpp
   src/world_spec.cpp
   src/yaml_fields.cpp

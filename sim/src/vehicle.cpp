@@ -3,7 +3,6 @@
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <LinearMath/btConvexHullComputer.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -12,6 +11,7 @@
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world.h"
 #include "bullet_world.h"
+#include "vehicle_build.h"
 
 namespace autoscan::sim {
 namespace {
@@ -41,18 +41,6 @@ btVector3 CylinderInertia(double mass, double radius, double width) {
   const double across = kCrossInertiaGain * mass * (3.0 * radius * radius + width * width) / 12.0;
   return {static_cast<btScalar>(across), static_cast<btScalar>(across),
           static_cast<btScalar>(spin)};
-}
-
-// Orthonormal frame whose z axis is `z`, x as close to `x_hint` as possible.
-Eigen::Matrix3d FrameWithZ(const Eigen::Vector3d& z, const Eigen::Vector3d& x_hint) {
-  Eigen::Vector3d x = x_hint - x_hint.dot(z) * z;
-  if (x.norm() < 1e-6) x = z.unitOrthogonal();
-  x.normalize();
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return R;
 }
 
 std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, const std::string& link,
@@ -86,6 +74,52 @@ std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, const std::string
     }
   }
   return nullptr;
+}
+
+// Refuses a spawn inside or through an object: surface contacts of each body, then a parity
+// test (odd hits straight up) for a body wholly inside a closed object.
+void CheckSpawnClear(const World& world, btDiscreteDynamicsWorld& dynamics,
+                     const std::vector<std::pair<btRigidBody*, Eigen::Vector3d>>& probes,
+                     const Pose2& pose) {
+  const World::Impl& wi = world.impl();
+  struct Overlap : btCollisionWorld::ContactResultCallback {
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      // Only contacts with the static world count: the robot's own bodies touch each other.
+      const btCollisionObject* oa = a->getCollisionObject();
+      const btCollisionObject* ob = b->getCollisionObject();
+      if (hit == nullptr && cp.getDistance() < -kSpawnOverlap &&
+          oa->isStaticObject() != ob->isStaticObject()) {
+        hit = oa->isStaticObject() ? oa : ob;
+      }
+      return 0;
+    }
+    const btCollisionObject* hit = nullptr;
+  };
+  const Bounds3 tb = world.TerrainBounds();
+  for (const auto& [body, p_W] : probes) {
+    Overlap overlap;
+    dynamics.contactTest(body, overlap);
+    int index = overlap.hit ? wi.StaticIndex(overlap.hit) : -1;
+    for (std::size_t s = 1; index < 0 && s < wi.statics.size(); ++s) {
+      btCollisionWorld::AllHitsRayResultCallback up(
+          ToBt(p_W), ToBt(Eigen::Vector3d(p_W.x(), p_W.y(), tb.max.z() + 1e3)));
+      dynamics.rayTestSingle(btTransform(btQuaternion::getIdentity(), ToBt(p_W)),
+                             btTransform(btQuaternion::getIdentity(), up.m_rayToWorld),
+                             wi.statics[s].object.get(), wi.statics[s].shape.get(),
+                             wi.statics[s].object->getWorldTransform(), up);
+      if (up.m_hitFractions.size() % 2 == 1) index = static_cast<int>(s);
+    }
+    if (index >= 0) {
+      std::ostringstream msg;
+      msg << world.spec().file << ": robot.spawn (" << pose.x << ", " << pose.y << "): the robot "
+          << (index == 0
+                  ? "cuts into the terrain (too rough here)"
+                  : "overlaps object '" + wi.bodies[static_cast<std::size_t>(index)].name + "'")
+          << "; choose a spawn in the open";
+      throw SpawnError(msg.str());
+    }
+  }
 }
 
 }  // namespace
@@ -174,51 +208,12 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
   std::unique_ptr<Vehicle> vehicle(new Vehicle(world, model, params));
   Impl& im = *vehicle->impl_;
 
-  // Links under a wheel joint move with that wheel; every other link is rigid with the root.
-  std::set<std::string> wheel_links;
-  for (const Joint* j : wheel_joints) {
-    std::vector<std::string> stack = {j->child};
-    while (!stack.empty()) {
-      const std::string l = stack.back();
-      stack.pop_back();
-      if (!wheel_links.insert(l).second) continue;
-      for (const Joint& c : model.joints) {
-        if (c.parent == l) stack.push_back(c.child);
-      }
-    }
-  }
-
-  // Chassis mass properties about its centre of mass, in principal axes.
-  double mass = 0.0;
-  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
-  for (const Link& l : model.links) {
-    if (wheel_links.count(l.name) || !l.inertial) continue;
-    const Eigen::Isometry3d X_RI = model.LinkPoseInRoot(l.name) * l.inertial->X_LI;
-    mass += l.inertial->mass;
-    first_moment += l.inertial->mass * X_RI.translation();
-  }
-  if (!(mass > 0.0)) {
-    throw InputError(src + ": the chassis links have no mass; add <inertial><mass value=...> to '" +
-                     model.root_link + "'");
-  }
-  const Eigen::Vector3d com = first_moment / mass;
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-  for (const Link& l : model.links) {
-    if (wheel_links.count(l.name) || !l.inertial) continue;
-    const Eigen::Isometry3d X_RI = model.LinkPoseInRoot(l.name) * l.inertial->X_LI;
-    const Eigen::Matrix3d R = X_RI.linear();
-    const Eigen::Vector3d d = X_RI.translation() - com;
-    inertia +=
-        R * l.inertial->inertia * R.transpose() +
-        l.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
-  Eigen::Matrix3d axes = eig.eigenvectors();
-  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
-  Eigen::Vector3d principal = eig.eigenvalues().cwiseMax(1e-4 * mass);
-  Eigen::Isometry3d X_RP = Eigen::Isometry3d::Identity();
-  X_RP.linear() = axes;
-  X_RP.translation() = com;
+  const std::set<std::string> wheel_links = detail::WheelSubtreeLinks(model, wheel_joints);
+  const detail::ChassisMass chassis = detail::ComputeChassisMass(model, wheel_links);
+  const double mass = chassis.mass;
+  const Eigen::Vector3d com = chassis.X_RP.translation();
+  const Eigen::Isometry3d& X_RP = chassis.X_RP;
+  const Eigen::Vector3d& principal = chassis.principal;
   im.X_PR = X_RP.inverse();
   im.chassis_mass = mass;
 
@@ -236,85 +231,17 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
                      model.root_link + "'");
   }
 
-  // Wheels: a cylinder about the joint axis, centred on the joint.
   for (const Joint* j : wheel_joints) {
-    const Link* link = model.FindLink(j->child);
-    WheelInfo info;
-    info.joint = j->name;
-    info.link = j->child;
-    if (link == nullptr || link->collisions.empty()) {
-      throw InputError(src + ": wheel joint '" + j->name + "': link '" + j->child +
-                       "' needs a <collision> cylinder (the tyre) to roll on");
-    }
-    const Geometry& g = link->collisions.front().geometry;
-    if (g.type == Geometry::Type::kCylinder) {
-      info.radius = g.radius;
-      info.width = g.length;
-    } else if (g.type == Geometry::Type::kSphere) {
-      info.radius = g.radius;
-      info.width = g.radius;
-    } else {
-      throw InputError(src + ": wheel link '" + j->child +
-                       "': the first <collision> must be a cylinder (or sphere) for the tyre");
-    }
-    if (!link->inertial || !(link->inertial->mass > 0)) {
-      throw InputError(src + ": wheel link '" + j->child + "' needs an <inertial> with mass > 0");
-    }
-    info.mass = link->inertial->mass;
-    const Eigen::Isometry3d X_RJ = model.LinkPoseInRoot(j->child);
-    const Eigen::Vector3d axis_R = X_RJ.linear() * j->axis;
-    if (std::abs(axis_R.y()) < 0.9) {
-      throw InputError(
-          src + ": wheel joint '" + j->name +
-          "': axis must point across the robot (along y of the root link) for skid steer");
-    }
-    info.p_RC = X_RJ.translation();
-    info.left = info.p_RC.y() > 0;
     Impl::Wheel wheel;
-    wheel.X_RW.linear() = FrameWithZ(axis_R.normalized(), Eigen::Vector3d::UnitX());
-    wheel.X_RW.translation() = info.p_RC;
-    // A wheel spinning by w about its axis a rolls its centre at w r (a x z_up): forward when a
-    // points along +y.
-    wheel.sign = axis_R.y() > 0 ? 1.0 : -1.0;
+    vehicle->wheels_.push_back(detail::DescribeWheel(model, *j, wheel.X_RW, wheel.sign));
     im.wheels.push_back(std::move(wheel));
-    vehicle->wheels_.push_back(info);
   }
   double radius_sum = 0.0;
   for (const WheelInfo& w : vehicle->wheels_) radius_sum += w.radius;
   vehicle->wheel_radius_ = radius_sum / static_cast<double>(vehicle->wheels_.size());
 
-  // Place the robot: yaw from the pose, roll and pitch from a plane through the terrain under
-  // the wheels, height so that every wheel clears the terrain.
-  const Eigen::Matrix3d R_yaw = RotationFromRpy(0, 0, pose.yaw);
-  Eigen::MatrixXd A(vehicle->wheels_.size(), 3);
-  Eigen::VectorXd h(vehicle->wheels_.size());
-  for (std::size_t i = 0; i < vehicle->wheels_.size(); ++i) {
-    const WheelInfo& w = vehicle->wheels_[i];
-    const Eigen::Vector3d p = Eigen::Vector3d(pose.x, pose.y, 0) + R_yaw * w.p_RC;
-    const std::optional<double> ground = world.TerrainHeight(p.x(), p.y());
-    if (!ground) {
-      const Bounds3 b = world.TerrainBounds();
-      std::ostringstream msg;
-      msg << world.spec().file << ": robot.spawn (" << pose.x << ", " << pose.y << "): wheel '"
-          << w.joint << "' is off the terrain, which spans x [" << b.min.x() << ", " << b.max.x()
-          << "], y [" << b.min.y() << ", " << b.max.y() << "]; choose a spawn inside it";
-      throw SpawnError(msg.str());
-    }
-    A.row(static_cast<Eigen::Index>(i)) << 1.0, w.p_RC.x(), w.p_RC.y();
-    h(static_cast<Eigen::Index>(i)) = *ground;
-  }
-  const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(h);
-  const double pitch = vehicle->wheels_.size() >= 3 ? -std::atan(plane(1)) : 0.0;
-  const double roll = vehicle->wheels_.size() >= 3 ? std::atan(plane(2)) : 0.0;
-  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
-  X_WR.linear() = RotationFromRpy(roll, pitch, pose.yaw);
-  double z = -1e300;
-  for (std::size_t i = 0; i < vehicle->wheels_.size(); ++i) {
-    const WheelInfo& w = vehicle->wheels_[i];
-    z = std::max(z, h(static_cast<Eigen::Index>(i)) + w.radius + kSpawnClearance -
-                        (X_WR.linear() * w.p_RC).z());
-  }
-  X_WR.translation() = Eigen::Vector3d(pose.x, pose.y, z);
+  const Eigen::Isometry3d X_WR =
+      detail::PlaceOnTerrain(world, vehicle->wheels_, pose, kSpawnClearance);
 
   // Bodies.
   const btTransform X_WP = ToBt(X_WR * X_RP);
@@ -354,51 +281,11 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     im.dynamics.addConstraint(wheel.hinge.get(), true);
   }
 
-  // Refuse a spawn inside or through an object: surface contacts, then a parity test for
-  // bodies wholly inside a closed object.
-  const World::Impl& wi = world.impl();
-  struct Overlap : btCollisionWorld::ContactResultCallback {
-    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
-                             const btCollisionObjectWrapper* b, int, int) override {
-      // Only contacts with the static world count: the robot's own bodies touch each other.
-      const btCollisionObject* oa = a->getCollisionObject();
-      const btCollisionObject* ob = b->getCollisionObject();
-      if (hit == nullptr && cp.getDistance() < -kSpawnOverlap &&
-          oa->isStaticObject() != ob->isStaticObject()) {
-        hit = oa->isStaticObject() ? oa : ob;
-      }
-      return 0;
-    }
-    const btCollisionObject* hit = nullptr;
-  };
   std::vector<std::pair<btRigidBody*, Eigen::Vector3d>> probes = {{im.chassis.get(), X_WR * com}};
   for (std::size_t i = 0; i < im.wheels.size(); ++i) {
     probes.emplace_back(im.wheels[i].body.get(), X_WR * vehicle->wheels_[i].p_RC);
   }
-  const Bounds3 tb = world.TerrainBounds();
-  for (const auto& [body, p_W] : probes) {
-    Overlap overlap;
-    im.dynamics.contactTest(body, overlap);
-    int index = overlap.hit ? wi.StaticIndex(overlap.hit) : -1;
-    for (std::size_t s = 1; index < 0 && s < wi.statics.size(); ++s) {
-      btCollisionWorld::AllHitsRayResultCallback up(
-          ToBt(p_W), ToBt(Eigen::Vector3d(p_W.x(), p_W.y(), tb.max.z() + 1e3)));
-      im.dynamics.rayTestSingle(btTransform(btQuaternion::getIdentity(), ToBt(p_W)),
-                                btTransform(btQuaternion::getIdentity(), up.m_rayToWorld),
-                                wi.statics[s].object.get(), wi.statics[s].shape.get(),
-                                wi.statics[s].object->getWorldTransform(), up);
-      if (up.m_hitFractions.size() % 2 == 1) index = static_cast<int>(s);
-    }
-    if (index >= 0) {
-      std::ostringstream msg;
-      msg << world.spec().file << ": robot.spawn (" << pose.x << ", " << pose.y << "): the robot "
-          << (index == 0
-                  ? "cuts into the terrain (too rough here)"
-                  : "overlaps object '" + wi.bodies[static_cast<std::size_t>(index)].name + "'")
-          << "; choose a spawn in the open";
-      throw SpawnError(msg.str());
-    }
-  }
+  CheckSpawnClear(world, im.dynamics, probes, pose);
 
   vehicle->state_.wheel_speed.assign(im.wheels.size(), 0.0);
   vehicle->state_.wheel_torque.assign(im.wheels.size(), 0.0);
