@@ -53,6 +53,12 @@ int RunScan(const ScanOptions& o) {
   if (ext != ".pcd" && ext != ".ply" && ext != ".bin") {
     throw sim::InputError("--out " + o.out + ": use a .pcd, .ply or .bin (KITTI) file name");
   }
+  const std::filesystem::path parent = std::filesystem::absolute(o.out).parent_path();
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (!std::filesystem::is_directory(parent)) {
+    throw sim::InputError("--out " + o.out + ": cannot create the folder " + parent.string());
+  }
   sim::Simulation simulation(spec);
   simulation.Settle();
   const Eigen::Isometry3d X_WL =

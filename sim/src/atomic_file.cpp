@@ -15,8 +15,9 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
   std::FILE* file = std::fopen(temp.c_str(), "wb");
   if (file == nullptr) {
-    throw SimError(path + ": cannot write (" + std::strerror(errno) +
-                   "); check that the folder exists and is writable");
+    // A path the user cannot write to is bad input (exit code 2), not an internal failure.
+    throw InputError(path + ": cannot write (" + std::strerror(errno) +
+                     "); check that the folder exists and is writable");
   }
   const bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
   const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
