@@ -32,6 +32,7 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 set(AUTOSCAN_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(AUTOSCAN_BUILD_TESTS)

@@ -8,12 +8,14 @@ add_library(autoscan_app STATIC
   src/husky_meshes.cpp
   src/mesh_command.cpp
   src/output_dir.cpp
+  src/render_command.cpp
+  src/scene_builder.cpp
   src/trial_log.cpp
   src/version.cpp
   src/world_check_command.cpp
 )
 target_include_directories(autoscan_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(autoscan_app PUBLIC autoscan::sim PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(autoscan_app PUBLIC autoscan::sim autoscan::render PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(autoscan_app PRIVATE AUTOSCAN_VERSION="${PROJECT_VERSION}")
 autoscan_set_warnings(autoscan_app)
 

@@ -1,6 +1,7 @@
 #include "command_script.h"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "autoscan/sim/errors.h"
@@ -70,6 +71,17 @@ std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::Vehic
   if (course.empty())
     throw sim::InputError("--cmd: no segments; give v,w,seconds;... e.g. \"0.5,0,10;0,0.5,6\"");
   return course;
+}
+
+sim::Pose2 ParsePose(const std::string& text) {
+  std::stringstream in(text);
+  std::string field;
+  std::vector<double> v;
+  while (std::getline(in, field, ','))
+    v.push_back(ParseFiniteNumber(field, "--pose '" + text + "'"));
+  if (v.size() != 3)
+    throw sim::InputError("--pose '" + text + "': give x,y,yaw_deg (metres, degrees)");
+  return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
 }
 
 double CourseDuration(const std::vector<CourseSegment>& course) {

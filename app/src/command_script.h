@@ -22,6 +22,9 @@ std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::Vehic
 /// `token` as a finite number; throws sim::InputError "where: 'token' is not a finite number".
 double ParseFiniteNumber(const std::string& token, const std::string& where);
 
+/// "x,y,yaw_deg" (metres, degrees) as a planar pose; throws sim::InputError naming --pose.
+sim::Pose2 ParsePose(const std::string& text);
+
 /// Total duration of a course [s].
 double CourseDuration(const std::vector<CourseSegment>& course);
 

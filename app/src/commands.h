@@ -53,6 +53,18 @@ struct ScanOptions {
 };
 int RunScan(const ScanOptions& options);
 
+struct RenderOptions {
+  std::string world;
+  std::string pose;              // "x,y,yaw_deg"; default: the world's spawn
+  std::string camera = "chase";  // chase, top or orbit
+  std::string cloud;             // optional PCD file to draw, coloured by height
+  bool scan = false;             // also take one LiDAR sweep from the pose and draw it
+  std::string out;               // PNG file
+  int width = 1280;              // [px]
+  int height = 720;              // [px]
+};
+int RunRender(const RenderOptions& options);
+
 struct BenchLidarOptions {
   int revolutions = 5;  // timed revolutions per configuration; the median is reported
   std::string json;     // optional JSON report file

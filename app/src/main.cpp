@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "autoscan/render/render_errors.h"
 #include "autoscan/sim/errors.h"
 #include "commands.h"
 
@@ -91,6 +92,22 @@ int main(int argc, char** argv) {
   scan_cmd->add_option("--threads", scan.threads, "Ray-casting threads (0: every core)")
       ->capture_default_str();
 
+  RenderOptions render_opts;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "Draw a snapshot of a world with the robot (and a cloud) off-screen: PNG");
+  render_cmd->add_option("world", render_opts.world, "World YAML file")->required();
+  render_cmd->add_option("--pose", render_opts.pose,
+                         "Robot pose x,y,yaw_deg (default: the world's spawn)");
+  render_cmd->add_option("--camera", render_opts.camera, "chase, top or orbit")
+      ->capture_default_str();
+  render_cmd->add_option("--cloud", render_opts.cloud, "PCD file to draw, coloured by height");
+  render_cmd->add_flag("--scan", render_opts.scan,
+                       "Also take one LiDAR sweep from the pose and draw it");
+  render_cmd->add_option("--out", render_opts.out, "PNG file to write")->required();
+  render_cmd->add_option("--width", render_opts.width, "Image width [px]")->capture_default_str();
+  render_cmd->add_option("--height", render_opts.height, "Image height [px]")
+      ->capture_default_str();
+
   CalibrateOptions calibrate;
   CLI::App* calibrate_cmd = app.add_subcommand(
       "calibrate", "Measure the effective track width of the skid-steer drive (turn in place)");
@@ -133,10 +150,15 @@ int main(int argc, char** argv) {
     if (*physics_cmd) return RunBenchPhysics(bench);
     if (*lidar_bench_cmd) return RunBenchLidar(bench_lidar);
     if (*scan_cmd) return RunScan(scan);
+    if (*render_cmd) return RunRender(render_opts);
     if (*calibrate_cmd) return RunCalibrate(calibrate);
     if (*terrain_cmd) return RunMeshTerrain(terrain_world, terrain_out);
     if (*husky_cmd) return RunMeshHusky(husky_out);
   } catch (const autoscan::sim::InputError& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "autoscan: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const autoscan::render::RenderInputError& e) {
     std::fflush(stdout);
     std::fprintf(stderr, "autoscan: error: %s\n", e.what());
     return kExitBadInput;

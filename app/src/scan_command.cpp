@@ -15,17 +15,6 @@
 namespace autoscan::app {
 namespace {
 
-sim::Pose2 ParsePose(const std::string& text) {
-  std::stringstream in(text);
-  std::string field;
-  std::vector<double> v;
-  while (std::getline(in, field, ','))
-    v.push_back(ParseFiniteNumber(field, "--pose '" + text + "'"));
-  if (v.size() != 3)
-    throw sim::InputError("--pose '" + text + "': give x,y,yaw_deg (metres, degrees)");
-  return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
-}
-
 sim::ScanFrame ParseFrame(const std::string& frame) {
   if (frame == "sensor") return sim::ScanFrame::kSensor;
   if (frame == "world") return sim::ScanFrame::kWorld;

@@ -211,6 +211,28 @@ TEST(Cli, DriveSavesEachRevolution) {
   EXPECT_EQ(m["lidar"]["revolutions"], 10);
 }
 
+TEST(Cli, RenderWritesAPngOrRefusesBadInput) {
+  test::ScratchDir dir;
+  const Result ok =
+      RunAutoscan("render " + World("valley") + " --camera top --width 320 --height 240 --out " +
+                  dir.Path("shot.png"));
+  if (ok.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << ok.output;
+  ASSERT_EQ(ok.code, 0) << ok.output;
+  EXPECT_TRUE(fs::exists(dir.Path("shot.png")));
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--camera fisheye --out " + dir.Path("a.png"), "unknown camera"},
+      {"--width 0 --out " + dir.Path("a.png"), "must be in [16, 8192]"},
+      {"--out " + dir.Path("a.jpg"), "name it *.png"},
+      {"--out /proc/a.png", "cannot write"},
+  };
+  for (const auto& [args, expected] : bad) {
+    const Result r = RunAutoscan("render " + World("flat") + " " + args);
+    EXPECT_EQ(r.code, 2) << args << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir.Path("a.png")));
+  }
+}
+
 TEST(Cli, RefusesToOverwriteUnlessAsked) {
   test::ScratchDir dir;
   dir.Write("run/keep.txt", "precious");

@@ -1,0 +1,192 @@
+#include "scene_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+#include "autoscan/render/render_errors.h"
+#include "autoscan/sim/errors.h"
+
+namespace autoscan::app {
+namespace {
+
+render::MeshItem ToItem(const sim::TriangleMesh& mesh, const Eigen::Vector3f& rgb,
+                        const Eigen::Isometry3d& X_WM) {
+  render::MeshItem item;
+  item.vertices.reserve(mesh.vertices.size());
+  for (const Eigen::Vector3d& v : mesh.vertices) item.vertices.push_back(v.cast<float>());
+  item.triangles = mesh.triangles;
+  item.rgb = rgb;
+  item.X_WM = X_WM.cast<float>();
+  return item;
+}
+
+// A drawable mesh for a URDF visual: its loaded mesh, or the primitive.
+std::optional<sim::TriangleMesh> VisualMesh(const sim::Geometry& g) {
+  switch (g.type) {
+    case sim::Geometry::Type::kMesh:
+      return g.mesh;
+    case sim::Geometry::Type::kBox:
+      return sim::MakeBox(g.size);
+    case sim::Geometry::Type::kCylinder:
+      return sim::MakeCylinder(g.radius, g.length, 24);
+    case sim::Geometry::Type::kSphere:
+      return sim::MakeCylinder(g.radius, 2 * g.radius, 16);  // a drum is close enough to draw
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Eigen::Vector3f ClassColor(sim::SemanticClass c) {
+  switch (c) {
+    case sim::SemanticClass::kGround:
+      return {0.46f, 0.56f, 0.34f};
+    case sim::SemanticClass::kBuilding:
+      return {0.80f, 0.74f, 0.66f};
+    case sim::SemanticClass::kWall:
+      return {0.62f, 0.52f, 0.46f};
+    case sim::SemanticClass::kVegetation:
+      return {0.18f, 0.45f, 0.20f};
+    case sim::SemanticClass::kVehicle:
+      return {0.30f, 0.34f, 0.70f};
+    case sim::SemanticClass::kRock:
+      return {0.50f, 0.50f, 0.52f};
+    case sim::SemanticClass::kPole:
+      return {0.40f, 0.40f, 0.42f};
+    case sim::SemanticClass::kOther:
+      return {0.62f, 0.64f, 0.78f};
+  }
+  return {1, 0, 1};
+}
+
+render::Scene BuildScene(const sim::World& world, const sim::Vehicle& vehicle) {
+  render::Scene scene;
+  for (const sim::WorldBody& body : world.bodies()) {
+    scene.meshes.push_back(
+        ToItem(body.mesh_W, ClassColor(body.semantic), Eigen::Isometry3d::Identity()));
+  }
+  const sim::RobotModel& model = vehicle.model();
+  const Eigen::Isometry3d& X_WR = vehicle.state().X_WR;
+  for (const sim::Link& link : model.links) {
+    const Eigen::Isometry3d X_WL = X_WR * model.LinkPoseInRoot(link.name);
+    for (const sim::LinkElement& visual : link.visuals) {
+      const std::optional<sim::TriangleMesh> mesh = VisualMesh(visual.geometry);
+      if (!mesh) continue;
+      scene.meshes.push_back(
+          ToItem(*mesh, visual.rgba.head<3>().cast<float>(), X_WL * visual.X_LE));
+    }
+  }
+  return scene;
+}
+
+render::PointItem HeightColoredCloud(const std::vector<Eigen::Vector3f>& points_W, float size_px) {
+  render::PointItem item;
+  item.size_px = size_px;
+  item.positions = points_W;
+  float lo = 1e30f, hi = -1e30f;
+  for (const Eigen::Vector3f& p : points_W) {
+    lo = std::min(lo, p.z());
+    hi = std::max(hi, p.z());
+  }
+  const float span = hi > lo ? hi - lo : 1.0f;
+  for (const Eigen::Vector3f& p : points_W) {
+    // Blue -> cyan -> green -> yellow -> red.
+    const float t = std::clamp((p.z() - lo) / span, 0.0f, 1.0f);
+    const float r = std::clamp(2.0f * t - 0.5f, 0.0f, 1.0f) * 1.0f;
+    const float g = 1.0f - std::abs(2.0f * t - 1.0f);
+    const float b = std::clamp(1.5f - 2.0f * t, 0.0f, 1.0f);
+    item.colors.emplace_back(r, std::max(g, 0.2f), b);
+  }
+  return item;
+}
+
+render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
+                          const Eigen::Isometry3d& X_WR, int width, int height) {
+  render::Camera c;
+  c.width = width;
+  c.height = height;
+  const Eigen::Vector3f p = X_WR.translation().cast<float>();
+  const Eigen::Vector3f forward =
+      Eigen::Vector3f(X_WR.linear()(0, 0), X_WR.linear()(1, 0), 0.0f).normalized();
+  if (name == "chase") {
+    c.eye = p - 6.0f * forward + Eigen::Vector3f(0, 0, 3.5f);
+    c.target = p + 2.0f * forward;
+  } else if (name == "orbit") {
+    const Eigen::Vector3f side(-forward.y(), forward.x(), 0.0f);
+    c.eye = p + 8.5f * (-forward + side).normalized() + Eigen::Vector3f(0, 0, 6.0f);
+    c.target = p;
+  } else if (name == "top") {
+    const sim::RegionSpec& r = spec.region;
+    Eigen::Vector2d lo = r.center.array() - r.radius, hi = r.center.array() + r.radius;
+    if (r.kind == sim::RegionSpec::Kind::kPolygon) {
+      lo = hi = r.polygon.front();
+      for (const Eigen::Vector2d& q : r.polygon) {
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+      }
+    }
+    const Eigen::Vector2d mid = 0.5 * (lo + hi);
+    c.orthographic = true;
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    c.ortho_height = 1.1f * std::max(static_cast<float>(hi.y() - lo.y()),
+                                     static_cast<float>(hi.x() - lo.x()) / aspect);
+    c.eye = {static_cast<float>(mid.x()), static_cast<float>(mid.y()), p.z() + 200.0f};
+    c.target = {static_cast<float>(mid.x()), static_cast<float>(mid.y()), p.z()};
+    c.up = Eigen::Vector3f::UnitY();
+    c.far_plane = 1000.0f;
+  } else {
+    throw render::RenderInputError("--camera '" + name +
+                                   "': unknown camera; use chase, top or orbit");
+  }
+  return c;
+}
+
+std::vector<Eigen::Vector3f> ReadPcdPoints(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw sim::InputError(path + ": point cloud file not found");
+  std::vector<std::string> fields;
+  std::vector<int> sizes;
+  std::size_t count = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "FIELDS") {
+      for (std::string f; words >> f;) fields.push_back(f);
+    } else if (key == "SIZE") {
+      for (int s; words >> s;) sizes.push_back(s);
+    } else if (key == "POINTS") {
+      words >> count;
+    } else if (key == "DATA") {
+      std::string kind;
+      words >> kind;
+      if (kind != "binary")
+        throw sim::InputError(path + ": PCD DATA " + kind + " is not supported; write it binary");
+      break;
+    }
+  }
+  if (fields.size() != sizes.size() || fields.size() < 3 || fields[0] != "x" || fields[1] != "y" ||
+      fields[2] != "z" || sizes[0] != 4 || sizes[1] != 4 || sizes[2] != 4) {
+    throw sim::InputError(
+        path + ": not a PCD file with float x y z first (FIELDS x y z ..., SIZE 4 4 4 ...)");
+  }
+  std::size_t record = 0;
+  for (int s : sizes) record += static_cast<std::size_t>(s);
+  std::vector<char> data(record * count);
+  in.read(data.data(), static_cast<std::streamsize>(data.size()));
+  if (static_cast<std::size_t>(in.gcount()) != data.size()) {
+    throw sim::InputError(path + ": PCD file is shorter than its POINTS " + std::to_string(count) +
+                          " say");
+  }
+  std::vector<Eigen::Vector3f> points(count);
+  for (std::size_t i = 0; i < count; ++i) std::memcpy(points[i].data(), &data[i * record], 12);
+  return points;
+}
+
+}  // namespace autoscan::app

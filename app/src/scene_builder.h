@@ -1,0 +1,31 @@
+#pragma once
+// Turns simulator state into the plain data the renderer draws (the one place that knows both).
+
+#include <string>
+#include <vector>
+
+#include "autoscan/render/scene.h"
+#include "autoscan/sim/simulation.h"
+
+namespace autoscan::app {
+
+/// Colour of a semantic class for drawing.
+Eigen::Vector3f ClassColor(sim::SemanticClass c);
+
+/// Terrain and objects coloured by class, and the robot from its URDF visuals at its pose.
+render::Scene BuildScene(const sim::World& world, const sim::Vehicle& vehicle);
+
+/// Points coloured by height (blue low, red high) over their own z range.
+render::PointItem HeightColoredCloud(const std::vector<Eigen::Vector3f>& points_W,
+                                     float size_px = 2.0f);
+
+/// Named cameras: "chase" (behind and above the robot), "top" (orthographic over the scan
+/// region), "orbit" (45 degrees off the robot's left rear, 12 m away). Throws
+/// render::RenderInputError for another name.
+render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
+                          const Eigen::Isometry3d& X_WR, int width, int height);
+
+/// Reads the x y z of a binary PCD file (as autoscan writes it). Throws sim::InputError.
+std::vector<Eigen::Vector3f> ReadPcdPoints(const std::string& path);
+
+}  // namespace autoscan::app

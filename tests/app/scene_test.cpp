@@ -1,0 +1,55 @@
+// The app's bridge from simulator state to rendered pixels.
+
+#include <gtest/gtest.h>
+
+#include "autoscan/render/render_errors.h"
+#include "autoscan/render/renderer.h"
+#include "scene_builder.h"
+#include "test_support.h"
+
+namespace autoscan::app {
+namespace {
+
+TEST(SceneBuilder, TheRobotIsDrawnWhereTheSimulationSaysItIs) {
+  std::unique_ptr<render::Renderer> renderer;
+  try {
+    renderer = std::make_unique<render::Renderer>(640, 480);
+  } catch (const render::RenderError& e) {
+    GTEST_SKIP() << "no EGL display can be opened on this machine: " << e.what();
+  }
+  sim::WorldSpec spec = sim::LoadWorldSpec(test::SourcePath("worlds/flat.yaml"));
+  spec.robot.spawn = {7.0, -4.0, 0.6};  // off-centre, turned: a wrong pose would miss
+  sim::Simulation sim(spec);
+  sim.Settle();
+  const render::Scene scene = BuildScene(sim.world(), sim.vehicle());
+  const render::Camera camera = MakeCamera("top", spec, sim.vehicle().state().X_WR, 640, 480);
+  const render::Image image = renderer->Render(scene, camera);
+  // The chassis top (0.2475 m above base_link) at the base position: the Husky's yellow, lit from
+  // above.
+  const Eigen::Vector3f top =
+      (sim.vehicle().state().X_WR * Eigen::Vector3d(-0.2, 0.0, 0.2475)).cast<float>();
+  const Eigen::Vector3f px = camera.Project(top);
+  const std::uint8_t* p = image.At(static_cast<int>(px.x()), static_cast<int>(px.y()));
+  EXPECT_GT(p[0], 150) << "pixel " << px.transpose();
+  EXPECT_GT(p[1], 110);
+  EXPECT_LT(p[2], 60);
+  // And the ground 3 m away is ground-coloured, not robot.
+  const Eigen::Vector3f away = camera.Project({10.0f, -4.0f, 0.0f});
+  const std::uint8_t* g = image.At(static_cast<int>(away.x()), static_cast<int>(away.y()));
+  EXPECT_GT(g[1], g[0]);  // green over red: ground
+}
+
+TEST(SceneBuilder, UnknownCameraIsAnInputError) {
+  const sim::WorldSpec spec = sim::LoadWorldSpec(test::SourcePath("worlds/flat.yaml"));
+  EXPECT_THROW(MakeCamera("fisheye", spec, Eigen::Isometry3d::Identity(), 64, 64),
+               render::RenderInputError);
+}
+
+TEST(SceneBuilder, HeightColoursRunFromBlueToRed) {
+  const render::PointItem cloud = HeightColoredCloud({{0, 0, 0}, {0, 0, 10}});
+  EXPECT_GT(cloud.colors[0].z(), cloud.colors[0].x());  // low: blue
+  EXPECT_GT(cloud.colors[1].x(), cloud.colors[1].z());  // high: red
+}
+
+}  // namespace
+}  // namespace autoscan::app
