@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
 )
 
 missing=()

@@ -1,0 +1,35 @@
+#pragma once
+/// H.264 MP4 video through the FFmpeg libraries, at a constant frame rate.
+
+#include <memory>
+#include <string>
+
+#include "autoscan/render/image.h"
+
+namespace autoscan::render {
+
+/// Encodes RGB frames to an MP4 (H.264, yuv420p, constant frame rate). Frames go to a hidden
+/// temporary file that Close() finishes and moves into place, so the target is either absent or
+/// a complete, playable file. The destructor closes an open writer.
+class VideoWriter {
+ public:
+  /// Throws RenderInputError for odd or out-of-range sizes (H.264 with yuv420p needs even ones),
+  /// a frame rate outside [1, 240], a path that is not .mp4 or cannot be written.
+  VideoWriter(const std::string& path, int width, int height, int fps);
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  /// Appends one frame (its size must match).
+  void Write(const Image& frame);
+  /// Flushes the encoder, writes the trailer and renames the file into place. Idempotent.
+  void Close();
+  int frames() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autoscan::render

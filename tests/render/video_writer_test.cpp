@@ -1,0 +1,109 @@
+// MP4 files as a player reads them back: frame count, size, codec.
+
+#include "autoscan/render/video_writer.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+}
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "autoscan/render/render_errors.h"
+#include "test_support.h"
+
+namespace autoscan::render {
+namespace {
+
+struct Decoded {
+  int frames = 0;
+  int width = 0, height = 0;
+  AVCodecID codec = AV_CODEC_ID_NONE;
+  AVPixelFormat format = AV_PIX_FMT_NONE;
+};
+
+// Decodes every frame of a video file with libavformat/libavcodec.
+Decoded Decode(const std::string& path) {
+  Decoded d;
+  AVFormatContext* format = nullptr;
+  if (avformat_open_input(&format, path.c_str(), nullptr, nullptr) < 0) return d;
+  avformat_find_stream_info(format, nullptr);
+  const int index = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  const AVCodecParameters* par = format->streams[index]->codecpar;
+  d.codec = par->codec_id;
+  d.width = par->width;
+  d.height = par->height;
+  d.format = static_cast<AVPixelFormat>(par->format);
+  const AVCodec* decoder = avcodec_find_decoder(par->codec_id);
+  AVCodecContext* ctx = avcodec_alloc_context3(decoder);
+  avcodec_parameters_to_context(ctx, par);
+  avcodec_open2(ctx, decoder, nullptr);
+  AVPacket* packet = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  auto drain = [&] {
+    while (avcodec_receive_frame(ctx, frame) >= 0) ++d.frames;
+  };
+  while (av_read_frame(format, packet) >= 0) {
+    if (packet->stream_index == index) {
+      // A full decoder says EAGAIN: take its frames, then hand the packet over again.
+      while (avcodec_send_packet(ctx, packet) == AVERROR(EAGAIN)) drain();
+      drain();
+    }
+    av_packet_unref(packet);
+  }
+  avcodec_send_packet(ctx, nullptr);
+  drain();
+  av_frame_free(&frame);
+  av_packet_free(&packet);
+  avcodec_free_context(&ctx);
+  avformat_close_input(&format);
+  return d;
+}
+
+Image Frame(int w, int h, int i) {
+  Image image;
+  image.width = w;
+  image.height = h;
+  image.rgb.assign(static_cast<std::size_t>(w) * h * 3, static_cast<std::uint8_t>(i * 8));
+  return image;
+}
+
+TEST(VideoWriter, ThreeSecondsAtTenFpsDecodeToThirtyFrames) {
+  test::ScratchDir dir;
+  VideoWriter video(dir.Path("clip.mp4"), 160, 120, 10);
+  for (int i = 0; i < 30; ++i) video.Write(Frame(160, 120, i));
+  EXPECT_FALSE(std::filesystem::exists(dir.Path("clip.mp4")));  // only the hidden partial file so far
+  video.Close();
+  const Decoded d = Decode(dir.Path("clip.mp4"));
+  EXPECT_EQ(d.frames, 30);
+  EXPECT_EQ(d.width, 160);
+  EXPECT_EQ(d.height, 120);
+  EXPECT_EQ(d.codec, AV_CODEC_ID_H264);
+  EXPECT_EQ(d.format, AV_PIX_FMT_YUV420P);
+  std::size_t entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) entries += e.is_regular_file();
+  EXPECT_EQ(entries, 1u);  // no temporary left behind
+}
+
+TEST(VideoWriter, AnAbandonedWriterStillLeavesAPlayableFile) {
+  test::ScratchDir dir;
+  {
+    VideoWriter video(dir.Path("cut.mp4"), 64, 64, 25);
+    for (int i = 0; i < 12; ++i) video.Write(Frame(64, 64, i));
+    // No Close(): as when a run unwinds after an interrupt.
+  }
+  EXPECT_EQ(Decode(dir.Path("cut.mp4")).frames, 12);
+}
+
+TEST(VideoWriter, RejectsOddSizesBadRatesAndPaths) {
+  test::ScratchDir dir;
+  EXPECT_THROW(VideoWriter(dir.Path("a.mp4"), 641, 480, 10), RenderInputError);
+  EXPECT_THROW(VideoWriter(dir.Path("a.mp4"), 640, 480, 0), RenderInputError);
+  EXPECT_THROW(VideoWriter(dir.Path("a.avi"), 640, 480, 10), RenderInputError);
+  EXPECT_THROW(VideoWriter("/nonexistent/dir/a.mp4", 640, 480, 10), RenderInputError);
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));  // no partial files
+}
+
+}  // namespace
+}  // namespace autoscan::render
