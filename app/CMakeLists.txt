@@ -11,6 +11,7 @@ add_library(autoscan_app STATIC
   src/render_command.cpp
   src/scene_builder.cpp
   src/trial_log.cpp
+  src/trial_recorder.cpp
   src/version.cpp
   src/world_check_command.cpp
 )

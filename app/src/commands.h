@@ -10,15 +10,20 @@
 namespace autoscan::app {
 
 struct DriveOptions {
-  std::string world;       // world YAML file
-  std::string course;      // "v,w,seconds;..."
-  std::string out;         // output folder
-  double log_hz = 50.0;    // timeline rows per simulated second, (0, physics rate]
-  bool overwrite = false;  // replace a non-empty output folder
-  bool quiet = false;      // no progress on stderr
-  std::string scans;       // folder for one PCD per LiDAR revolution; empty: no LiDAR
-  std::string sensor;      // sensor spec override for --scans
-  int threads = 0;         // ray-casting threads, 0 = every core
+  std::string world;               // world YAML file
+  std::string course;              // "v,w,seconds;..."
+  std::string out;                 // output folder
+  double log_hz = 50.0;            // timeline rows per simulated second, (0, physics rate]
+  bool overwrite = false;          // replace a non-empty output folder
+  bool quiet = false;              // no progress on stderr
+  std::string scans;               // folder for one PCD per LiDAR revolution; empty: no LiDAR
+  std::string sensor;              // sensor spec override for --scans
+  int threads = 0;                 // ray-casting threads, 0 = every core
+  std::string video;               // MP4 of the drive; empty: none
+  int fps = 10;                    // video frames per simulated second
+  std::string camera = "chase";    // chase, top or orbit
+  int width = 1280, height = 720;  // video and snapshot size [px]
+  double snapshot_every = 0.0;     // PNG into DIR/snapshots every so many simulated seconds
 };
 int RunDrive(const DriveOptions& options);
 

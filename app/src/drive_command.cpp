@@ -17,6 +17,7 @@
 #include "commands.h"
 #include "output_dir.h"
 #include "trial_log.h"
+#include "trial_recorder.h"
 
 namespace autoscan::app {
 namespace {
@@ -69,7 +70,11 @@ class RevolutionWriter {
                   X_WL.translation().z(), q.x(), q.y(), q.z(), q.w());
     index_ += row;
     ++count_;
+    latest_.clear();
+    for (const sim::LidarPoint& p : scan.points) latest_.push_back(p.p_W);
   }
+  /// World points of the last finished revolution (what a video frame shows).
+  const std::vector<Eigen::Vector3f>& LatestCloud() const { return latest_; }
   void Finish() {
     sim::WriteFileAtomically((std::filesystem::path(dir_) / "scans.csv").string(), index_);
   }
@@ -81,6 +86,7 @@ class RevolutionWriter {
   std::string dir_;
   std::string index_;
   std::size_t count_ = 0;
+  std::vector<Eigen::Vector3f> latest_;
 };
 
 }  // namespace
@@ -90,6 +96,19 @@ int RunDrive(const DriveOptions& o) {
   g_interrupted = false;
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
+  // Rendering first: without an EGL display (or with a bad size) nothing else is worth doing.
+  std::unique_ptr<TrialRecorder> recorder;
+  if (!o.video.empty() || o.snapshot_every > 0) {
+    if (!(o.snapshot_every >= 0)) throw sim::InputError("--snapshot-every must be >= 0 seconds");
+    RecorderOptions r;
+    r.video = o.video;
+    r.fps = o.fps;
+    r.camera = o.camera;
+    r.width = o.width;
+    r.height = o.height;
+    r.snapshot_every = o.snapshot_every;
+    recorder = std::make_unique<TrialRecorder>(r);
+  }
   const sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
   const std::vector<CourseSegment> course = ParseCourse(o.course, spec.robot.drive);
   if (!(o.log_hz > 0) || o.log_hz > spec.physics.step_hz) {
@@ -97,6 +116,10 @@ int RunDrive(const DriveOptions& o) {
                           std::to_string(spec.physics.step_hz) + "] (the physics rate)");
   }
   StagedOutputDir out(o.out, o.overwrite);
+  if (recorder && o.snapshot_every > 0) {
+    std::filesystem::create_directories(out.File("snapshots"));
+    recorder->SetSnapshotDir(out.File("snapshots"));
+  }
   const sim::RobotModel robot = sim::LoadRobotFor(spec);
   if (!o.quiet) {
     for (const std::string& w : robot.warnings)
@@ -122,8 +145,10 @@ int RunDrive(const DriveOptions& o) {
   long step = 0;
   double max_penetration = 0.0;
   double slip_sum = 0.0;
+  const std::vector<Eigen::Vector3f> no_cloud;
   auto record = [&] {
     if (scans) scans->Update(vehicle.state().X_WR, simulation.time());
+    if (recorder) recorder->Update(simulation, scans ? scans->LatestCloud() : no_cloud);
     max_penetration = std::max(max_penetration, vehicle.state().max_penetration);
     slip_sum += vehicle.state().slip;
     ++step;
@@ -200,6 +225,14 @@ int RunDrive(const DriveOptions& o) {
   };
   sim::WriteFileAtomically(out.File("timeline.csv"), TimelineCsv(rows, vehicle.wheels()));
   sim::WriteFileAtomically(out.File("trajectory.tum"), TrajectoryTum(rows));
+  if (recorder) {
+    recorder->Close();
+    metrics["video"] = {{"file", o.video},
+                        {"frames", recorder->frames()},
+                        {"fps", o.fps},
+                        {"camera", o.camera},
+                        {"snapshots", recorder->snapshots()}};
+  }
   if (scans) {
     metrics["lidar"] = {
         {"sensor", lidar_spec->name}, {"revolutions", scans->count()}, {"folder", o.scans}};

@@ -43,6 +43,20 @@ int main(int argc, char** argv) {
   drive_cmd
       ->add_option("--threads", drive.threads, "Ray-casting threads for --scans (0: every core)")
       ->capture_default_str();
+  drive_cmd->add_option("--video", drive.video,
+                        "Also record an H.264 MP4 of the drive (EGL, off-screen)");
+  drive_cmd->add_option("--fps", drive.fps, "Video frames per simulated second")
+      ->capture_default_str();
+  drive_cmd->add_option("--camera", drive.camera, "Video camera: chase, top or orbit")
+      ->capture_default_str();
+  drive_cmd->add_option("--width", drive.width, "Video and snapshot width [px]")
+      ->capture_default_str();
+  drive_cmd->add_option("--height", drive.height, "Video and snapshot height [px]")
+      ->capture_default_str();
+  drive_cmd
+      ->add_option("--snapshot-every", drive.snapshot_every,
+                   "Also save a PNG into DIR/snapshots every so many simulated seconds (0: none)")
+      ->capture_default_str();
 
   CLI::App* world_cmd = app.add_subcommand("world", "Inspect world files");
   world_cmd->require_subcommand(1);

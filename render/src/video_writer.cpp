@@ -45,7 +45,8 @@ struct VideoWriter::Impl {
       const int w = av_interleaved_write_frame(format, packet);
       if (w < 0) throw RenderError(path + ": writing video failed: " + AvError(w));
     }
-    if (rc != AVERROR(EAGAIN) && rc != AVERROR_EOF) throw RenderError(path + ": H.264 encoder failed: " + AvError(rc));
+    if (rc != AVERROR(EAGAIN) && rc != AVERROR_EOF)
+      throw RenderError(path + ": H.264 encoder failed: " + AvError(rc));
   }
 
   void Free() {
@@ -63,15 +64,19 @@ struct VideoWriter::Impl {
   ~Impl() { Free(); }
 };
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps) : impl_(std::make_unique<Impl>()) {
+VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
+    : impl_(std::make_unique<Impl>()) {
   if (std::filesystem::path(path).extension() != ".mp4") {
     throw RenderInputError(path + ": videos are MP4 files; name it *.mp4");
   }
-  if (width < 16 || height < 16 || width > 8192 || height > 8192 || width % 2 != 0 || height % 2 != 0) {
-    throw RenderInputError(path + ": video size " + std::to_string(width) + " x " + std::to_string(height) +
+  if (width < 16 || height < 16 || width > 8192 || height > 8192 || width % 2 != 0 ||
+      height % 2 != 0) {
+    throw RenderInputError(path + ": video size " + std::to_string(width) + " x " +
+                           std::to_string(height) +
                            ": width and height must be even (H.264 yuv420p) and in [16, 8192]");
   }
-  if (fps < 1 || fps > 240) throw RenderInputError(path + ": --fps " + std::to_string(fps) + ": must be in [1, 240]");
+  if (fps < 1 || fps > 240)
+    throw RenderInputError(path + ": --fps " + std::to_string(fps) + ": must be in [1, 240]");
   Impl& v = *impl_;
   v.path = path;
   v.width = width;
@@ -80,13 +85,18 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   const std::filesystem::path p(path);
   // Built by appends: GCC 12 warns wrongly on "." + str.
   std::string name(".");
-  name.append(p.stem().string()).append(".partial.").append(std::to_string(::getpid())).append(".mp4");
+  name.append(p.stem().string())
+      .append(".partial.")
+      .append(std::to_string(::getpid()))
+      .append(".mp4");
   v.temp = (p.parent_path() / name).string();
 
   av_log_set_level(AV_LOG_ERROR);  // libx264's banner on every file is noise; errors still show
   const AVCodec* h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
-  if (h264 == nullptr) throw RenderError("no H.264 encoder in this FFmpeg (Debian: libavcodec59 with libx264)");
-  if (avformat_alloc_output_context2(&v.format, nullptr, "mp4", v.temp.c_str()) < 0 || v.format == nullptr) {
+  if (h264 == nullptr)
+    throw RenderError("no H.264 encoder in this FFmpeg (Debian: libavcodec59 with libx264)");
+  if (avformat_alloc_output_context2(&v.format, nullptr, "mp4", v.temp.c_str()) < 0 ||
+      v.format == nullptr) {
     throw RenderError(path + ": cannot set up an MP4 container");
   }
   v.stream = avformat_new_stream(v.format, nullptr);
@@ -107,7 +117,8 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   avcodec_parameters_from_context(v.stream->codecpar, v.codec);
   v.stream->time_base = v.codec->time_base;
   rc = avio_open(&v.format->pb, v.temp.c_str(), AVIO_FLAG_WRITE);
-  if (rc < 0) throw RenderInputError(path + ": cannot write (" + AvError(rc) + "); check the folder");
+  if (rc < 0)
+    throw RenderInputError(path + ": cannot write (" + AvError(rc) + "); check the folder");
   // No edit list: players that honour one would hide the first frame of the stream.
   AVDictionary* options = nullptr;
   av_dict_set(&options, "use_editlist", "0", 0);
@@ -123,15 +134,15 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   v.frame->height = height;
   av_frame_get_buffer(v.frame, 0);
   v.packet = av_packet_alloc();
-  v.scale = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
-                           nullptr, nullptr);
+  v.scale = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
+                           SWS_BILINEAR, nullptr, nullptr, nullptr);
   v.open = true;
 }
 
 VideoWriter::~VideoWriter() {
-  try {
-    Close();
-  } catch (const std::exception&) {
+  // Never closed: the run failed, so its video is discarded rather than left half-made.
+  if (impl_->open) {
+    impl_->Free();
     std::remove(impl_->temp.c_str());
   }
 }
@@ -142,8 +153,9 @@ void VideoWriter::Write(const Image& image) {
   Impl& v = *impl_;
   if (!v.open) throw RenderError(v.path + ": the video is already closed");
   if (image.width != v.width || image.height != v.height) {
-    throw RenderError(v.path + ": frame of " + std::to_string(image.width) + " x " + std::to_string(image.height) +
-                      " in a " + std::to_string(v.width) + " x " + std::to_string(v.height) + " video");
+    throw RenderError(v.path + ": frame of " + std::to_string(image.width) + " x " +
+                      std::to_string(image.height) + " in a " + std::to_string(v.width) + " x " +
+                      std::to_string(v.height) + " video");
   }
   av_frame_make_writable(v.frame);
   const std::uint8_t* src[1] = {image.rgb.data()};
@@ -169,7 +181,8 @@ void VideoWriter::Close() {
   std::filesystem::rename(v.temp, v.path, ec);
   if (ec) {
     std::remove(v.temp.c_str());
-    throw RenderInputError(v.path + ": cannot move the finished video into place (" + ec.message() + ")");
+    throw RenderInputError(v.path + ": cannot move the finished video into place (" + ec.message() +
+                           ")");
   }
 }
 

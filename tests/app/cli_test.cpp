@@ -233,6 +233,57 @@ TEST(Cli, RenderWritesAPngOrRefusesBadInput) {
   }
 }
 
+TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
+  test::ScratchDir dir;
+  const Result r = RunAutoscan(
+      "drive " + World("flat") + " --cmd 0.5,0.2,3 --quiet --video " + dir.Path("drive.mp4") +
+      " --fps 10 --width 320 --height 240 --snapshot-every 1 --out " + dir.Path("run"));
+  if (r.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream metrics_file(dir.Path("run/metrics.json"));
+  const nlohmann::json m = nlohmann::json::parse(metrics_file);
+  EXPECT_EQ(m["video"]["frames"], 30);    // 3 s at 10 frames per simulated second
+  EXPECT_EQ(m["video"]["snapshots"], 3);  // at 0, 1 and 2 s
+  EXPECT_TRUE(fs::exists(dir.Path("run/snapshots/000002.png")));
+  EXPECT_GT(fs::file_size(dir.Path("drive.mp4")), 1000u);
+  // Interrupted by SIGINT mid-run: the video is still finished and moved into place.
+  const std::string command = "timeout --preserve-status -s INT 2 " +
+                              std::string(AUTOSCAN_TEST_BINARY) + " drive " + World("flat") +
+                              " --cmd 0,1,600 --quiet --video " + dir.Path("cut.mp4") +
+                              " --width 320 --height 240 --out " + dir.Path("cut");
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  std::ifstream cut_file(dir.Path("cut/metrics.json"));
+  const nlohmann::json cut = nlohmann::json::parse(cut_file);
+  EXPECT_EQ(cut["status"], "interrupted");
+  EXPECT_GT(cut["video"]["frames"].get<int>(), 0);
+  // An MP4 that was finished ends with its index; a truncated one would lack the 'moov' box.
+  std::ifstream video(dir.Path("cut.mp4"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(video)),
+                          std::istreambuf_iterator<char>());
+  EXPECT_NE(bytes.find("moov"), std::string::npos);
+  // Odd sizes are refused before any work.
+  const Result odd = RunAutoscan("drive " + World("flat") + " --cmd 1,0,1 --video " +
+                                 dir.Path("odd.mp4") + " --width 321 --out " + dir.Path("odd"));
+  EXPECT_EQ(odd.code, 2) << odd.output;
+  EXPECT_NE(odd.output.find("must be even"), std::string::npos) << odd.output;
+  EXPECT_FALSE(fs::exists(dir.Path("odd")));
+  EXPECT_FALSE(fs::exists(dir.Path("odd.mp4")));
+  // A run that fails after the video was opened (spawn off the terrain) leaves no video.
+  const std::string off = dir.Write(
+      "off.yaml", "terrain:\n  plane: {size: [10, 10]}\nrobot:\n  urdf: " +
+                      test::SourcePath("robots/husky/husky.urdf") + "\n  spawn: {x: 50, y: 0}\n");
+  const Result failed =
+      RunAutoscan("drive " + off + " --cmd 1,0,1 --video " + dir.Path("failed.mp4") +
+                  " --width 320 --height 240 --out " + dir.Path("failed"));
+  EXPECT_EQ(failed.code, 2) << failed.output;
+  EXPECT_FALSE(fs::exists(dir.Path("failed.mp4")));
+  for (const auto& entry : fs::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+  }
+}
+
 TEST(Cli, RefusesToOverwriteUnlessAsked) {
   test::ScratchDir dir;
   dir.Write("run/keep.txt", "precious");

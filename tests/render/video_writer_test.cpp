@@ -73,7 +73,8 @@ TEST(VideoWriter, ThreeSecondsAtTenFpsDecodeToThirtyFrames) {
   test::ScratchDir dir;
   VideoWriter video(dir.Path("clip.mp4"), 160, 120, 10);
   for (int i = 0; i < 30; ++i) video.Write(Frame(160, 120, i));
-  EXPECT_FALSE(std::filesystem::exists(dir.Path("clip.mp4")));  // only the hidden partial file so far
+  EXPECT_FALSE(
+      std::filesystem::exists(dir.Path("clip.mp4")));  // only the hidden partial file so far
   video.Close();
   const Decoded d = Decode(dir.Path("clip.mp4"));
   EXPECT_EQ(d.frames, 30);
@@ -82,18 +83,28 @@ TEST(VideoWriter, ThreeSecondsAtTenFpsDecodeToThirtyFrames) {
   EXPECT_EQ(d.codec, AV_CODEC_ID_H264);
   EXPECT_EQ(d.format, AV_PIX_FMT_YUV420P);
   std::size_t entries = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path())) entries += e.is_regular_file();
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    entries += e.is_regular_file();
   EXPECT_EQ(entries, 1u);  // no temporary left behind
 }
 
-TEST(VideoWriter, AnAbandonedWriterStillLeavesAPlayableFile) {
+TEST(VideoWriter, AWriterNeverClosedLeavesNoFile) {
   test::ScratchDir dir;
   {
     VideoWriter video(dir.Path("cut.mp4"), 64, 64, 25);
     for (int i = 0; i < 12; ++i) video.Write(Frame(64, 64, i));
-    // No Close(): as when a run unwinds after an interrupt.
+    // No Close(): as when a run fails with an exception.
   }
-  EXPECT_EQ(Decode(dir.Path("cut.mp4")).frames, 12);
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+TEST(VideoWriter, CloseFinishesEveryFrameWritten) {
+  test::ScratchDir dir;
+  VideoWriter video(dir.Path("short.mp4"), 64, 64, 25);
+  for (int i = 0; i < 12; ++i) video.Write(Frame(64, 64, i));
+  video.Close();
+  video.Close();  // idempotent
+  EXPECT_EQ(Decode(dir.Path("short.mp4")).frames, 12);
 }
 
 TEST(VideoWriter, RejectsOddSizesBadRatesAndPaths) {

@@ -328,6 +328,32 @@ TEST(Lidar, LabelsComeFromTheBodyHit) {
   EXPECT_GT(ground, 1000);
 }
 
+TEST(Lidar, SpinsThroughEveryRevolutionWhateverTheClockOffset) {
+  // Regression: rounding between a column's due time and the step time once stalled Update().
+  const World world(FlatWorld(40.0));
+  LidarSpec spec = Exact(Preset("vlp16"));
+  spec.horizontal_resolution = 2.0 * kDeg;  // 180 columns: quick
+  for (const double start : {0.0, 0.2, 0.2041666666666667, 1.0 / 3.0, 7.123456789}) {
+    Lidar lidar(world, spec, 1);
+    const double dt = 1.0 / 240.0;
+    int revolutions = 0;
+    double t = start;
+    for (int step = 0; step <= 240 * 20; ++step, t = start + step * dt) {
+      revolutions += lidar.Update(At(0, 0, 1), t) ? 1 : 0;
+    }
+    EXPECT_EQ(revolutions, 200) << "start " << start;  // 20 s at 10 Hz
+    EXPECT_EQ(lidar.revolution().rays, 180u * 16u);    // whole revolutions
+  }
+  // Steps landing a hair (0.8 ps) before a column's due time, inside the due-time tolerance:
+  // the column must be cast, not looped over (this hung a drive before the fix).
+  Lidar lidar(world, spec, 1);
+  const double period = 1.0 / (spec.rotation_hz * spec.ColumnsPerRevolution());
+  int revolutions = lidar.Update(At(0, 0, 1), 0.0) ? 1 : 0;  // starts the clock at 0
+  for (int j = 1; j <= 400; ++j)
+    revolutions += lidar.Update(At(0, 0, 1), j * 9 * period - 8e-13) ? 1 : 0;
+  EXPECT_EQ(revolutions, 20);  // 400 steps of 9 columns = 20 revolutions of 180
+}
+
 TEST(Lidar, TheRobotNeverSeesItself) {
   Simulation sim(LoadWorldSpec(test::SourcePath("worlds/flat.yaml")));
   sim.Settle();

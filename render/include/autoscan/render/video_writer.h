@@ -10,7 +10,8 @@ namespace autoscan::render {
 
 /// Encodes RGB frames to an MP4 (H.264, yuv420p, constant frame rate). Frames go to a hidden
 /// temporary file that Close() finishes and moves into place, so the target is either absent or
-/// a complete, playable file. The destructor closes an open writer.
+/// a complete, playable file. Destroying a writer that was never closed (a failed run)
+/// discards its frames.
 class VideoWriter {
  public:
   /// Throws RenderInputError for odd or out-of-range sizes (H.264 with yuv420p needs even ones),
