@@ -70,6 +70,11 @@ struct RenderOptions {
 };
 int RunRender(const RenderOptions& options);
 
+struct BenchRenderOptions {
+  int frames = 9;  // timed frames per case; the median is reported
+};
+int RunBenchRender(const BenchRenderOptions& options);
+
 struct BenchLidarOptions {
   int revolutions = 5;  // timed revolutions per configuration; the median is reported
   std::string json;     // optional JSON report file

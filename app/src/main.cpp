@@ -91,6 +91,14 @@ int main(int argc, char** argv) {
   lidar_bench_cmd->add_option("--json", bench_lidar.json,
                               "Also write the figures to this JSON file");
 
+  BenchRenderOptions bench_render;
+  CLI::App* render_bench_cmd =
+      bench_cmd->add_subcommand("render",
+                                "ms per 1280x720 frame of the default world with 0, 100k, 300k and "
+                                "1M points, and encode fps");
+  render_bench_cmd->add_option("--frames", bench_render.frames, "Timed frames per case")
+      ->capture_default_str();
+
   ScanOptions scan;
   CLI::App* scan_cmd = app.add_subcommand(
       "scan", "One LiDAR sweep from a robot pose; writes .pcd, .ply or KITTI .bin");
@@ -163,6 +171,7 @@ int main(int argc, char** argv) {
     }
     if (*physics_cmd) return RunBenchPhysics(bench);
     if (*lidar_bench_cmd) return RunBenchLidar(bench_lidar);
+    if (*render_bench_cmd) return RunBenchRender(bench_render);
     if (*scan_cmd) return RunScan(scan);
     if (*render_cmd) return RunRender(render_opts);
     if (*calibrate_cmd) return RunCalibrate(calibrate);
