@@ -3,6 +3,7 @@ project(autoscan VERSION 0.1.0 DESCRIPTION "Testbed for autonomous outdoor LiDAR
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
+include(cmake/Module.cmake)
 
 option(AUTOSCAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AUTOSCAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
