@@ -48,8 +48,8 @@ TEST(Cli, VersionAndHelp) {
   const Result v = RunAutoscan("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_NE(v.output.find("autoscan 0."), std::string::npos) << v.output;
-  for (const char* sub :
-       {"drive", "world check", "bench physics", "calibrate", "mesh terrain", "mesh husky"}) {
+  for (const char* sub : {"drive", "world check", "bench physics", "bench lidar", "bench render",
+                          "scan", "render", "calibrate", "mesh terrain", "mesh husky"}) {
     const Result h = RunAutoscan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.output.find("Usage"), std::string::npos) << sub << ": " << h.output;
