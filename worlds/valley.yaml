@@ -19,5 +19,6 @@ robot:
   urdf: ../robots/husky/husky.urdf
   spawn: {x: 0, y: 0, yaw_deg: 0}
 sensor: pandar40p
+camera: {position: [-22, -24, 14], target: [0, 2, 0]}
 region:
   disc: {center: [0, 0], radius: 28}

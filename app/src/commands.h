@@ -64,6 +64,7 @@ struct RenderOptions {
   std::string camera = "chase";  // chase, top or orbit
   std::string cloud;             // optional PCD file to draw, coloured by height
   bool scan = false;             // also take one LiDAR sweep from the pose and draw it
+  std::string color = "height";  // cloud colouring: height or label (labels need --scan)
   std::string out;               // PNG file
   int width = 1280;              // [px]
   int height = 720;              // [px]

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
                         "Also record an H.264 MP4 of the drive (EGL, off-screen)");
   drive_cmd->add_option("--fps", drive.fps, "Video frames per simulated second")
       ->capture_default_str();
-  drive_cmd->add_option("--camera", drive.camera, "Video camera: chase, top or orbit")
+  drive_cmd->add_option("--camera", drive.camera, "Video camera: chase, top, orbit or fixed")
       ->capture_default_str();
   drive_cmd->add_option("--width", drive.width, "Video and snapshot width [px]")
       ->capture_default_str();
@@ -120,7 +120,12 @@ int main(int argc, char** argv) {
   render_cmd->add_option("world", render_opts.world, "World YAML file")->required();
   render_cmd->add_option("--pose", render_opts.pose,
                          "Robot pose x,y,yaw_deg (default: the world's spawn)");
-  render_cmd->add_option("--camera", render_opts.camera, "chase, top or orbit")
+  render_cmd
+      ->add_option("--color", render_opts.color, "Cloud colouring: height or label (with --scan)")
+      ->capture_default_str();
+  render_cmd
+      ->add_option("--camera", render_opts.camera,
+                   "chase, top, orbit or fixed (the world's camera)")
       ->capture_default_str();
   render_cmd->add_option("--cloud", render_opts.cloud, "PCD file to draw, coloured by height");
   render_cmd->add_flag("--scan", render_opts.scan,

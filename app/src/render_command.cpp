@@ -17,14 +17,22 @@ int RunRender(const RenderOptions& o) {
   if (std::filesystem::path(o.out).extension() != ".png") {
     throw sim::InputError("--out " + o.out + ": snapshots are PNG files; name it *.png");
   }
-  if (o.camera != "chase" && o.camera != "top" && o.camera != "orbit") {
-    throw sim::InputError("--camera '" + o.camera + "': unknown camera; use chase, top or orbit");
+  if (o.camera != "chase" && o.camera != "top" && o.camera != "orbit" && o.camera != "fixed") {
+    throw sim::InputError("--camera '" + o.camera +
+                          "': unknown camera; use chase, top, orbit or fixed");
+  }
+  if (o.color != "height" && o.color != "label")
+    throw sim::InputError("--color '" + o.color + "': use height or label");
+  if (o.color == "label" && (!o.scan || !o.cloud.empty())) {
+    throw sim::InputError(
+        "--color label needs --scan and no --cloud (PCD files are read without labels)");
   }
   // EGL first: without a display nothing else is worth doing.
   render::Renderer renderer(o.width, o.height);
   sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
   if (!o.pose.empty()) spec.robot.spawn = ParsePose(o.pose);
   std::vector<Eigen::Vector3f> cloud;
+  std::vector<sim::SemanticClass> labels;  // with --scan: one per point
   if (!o.cloud.empty()) cloud = ReadPcdPoints(o.cloud);
   sim::Simulation simulation(spec);
   simulation.Settle();
@@ -35,10 +43,16 @@ int RunRender(const RenderOptions& o) {
     lidar.Sweep(simulation.vehicle().state().X_WR *
                     sim::LidarMount(lidar_spec, simulation.vehicle().model()),
                 simulation.time(), scan);
-    for (const sim::LidarPoint& p : scan.points) cloud.push_back(p.p_W);
+    for (const sim::LidarPoint& p : scan.points) {
+      cloud.push_back(p.p_W);
+      labels.push_back(p.label);
+    }
   }
   render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
-  if (!cloud.empty()) scene.points.push_back(HeightColoredCloud(cloud));
+  if (!cloud.empty()) {
+    scene.points.push_back(o.color == "label" ? LabelColoredCloud(cloud, labels)
+                                              : HeightColoredCloud(cloud));
+  }
   const render::Camera camera =
       MakeCamera(o.camera, spec, simulation.vehicle().state().X_WR, o.width, o.height);
   const auto start = std::chrono::steady_clock::now();

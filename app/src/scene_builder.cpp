@@ -105,6 +105,17 @@ render::PointItem HeightColoredCloud(const std::vector<Eigen::Vector3f>& points_
   return item;
 }
 
+render::PointItem LabelColoredCloud(const std::vector<Eigen::Vector3f>& points_W,
+                                    const std::vector<sim::SemanticClass>& labels, float size_px) {
+  render::PointItem item;
+  item.size_px = size_px;
+  item.positions = points_W;
+  for (const sim::SemanticClass label : labels) {
+    item.colors.push_back((ClassColor(label) * 1.25f).cwiseMin(1.0f));
+  }
+  return item;
+}
+
 render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
                           const Eigen::Isometry3d& X_WR, int width, int height) {
   render::Camera c;
@@ -139,9 +150,17 @@ render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
     c.target = {static_cast<float>(mid.x()), static_cast<float>(mid.y()), p.z()};
     c.up = Eigen::Vector3f::UnitY();
     c.far_plane = 1000.0f;
+  } else if (name == "fixed") {
+    if (!spec.camera.given) {
+      throw render::RenderInputError(
+          "--camera fixed: " + spec.file +
+          " has no camera: add camera: {position: [x, y, z], target: [x, y, z]}");
+    }
+    c.eye = spec.camera.position.cast<float>();
+    c.target = spec.camera.target.cast<float>();
   } else {
     throw render::RenderInputError("--camera '" + name +
-                                   "': unknown camera; use chase, top or orbit");
+                                   "': unknown camera; use chase, top, orbit or fixed");
   }
   return c;
 }

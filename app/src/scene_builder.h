@@ -19,9 +19,14 @@ render::Scene BuildScene(const sim::World& world, const sim::Vehicle& vehicle);
 render::PointItem HeightColoredCloud(const std::vector<Eigen::Vector3f>& points_W,
                                      float size_px = 2.0f);
 
+/// Points coloured by their semantic class (a lighter shade of the surface colour).
+render::PointItem LabelColoredCloud(const std::vector<Eigen::Vector3f>& points_W,
+                                    const std::vector<sim::SemanticClass>& labels,
+                                    float size_px = 2.0f);
+
 /// Named cameras: "chase" (behind and above the robot), "top" (orthographic over the scan
-/// region), "orbit" (45 degrees off the robot's left rear, 12 m away). Throws
-/// render::RenderInputError for another name.
+/// region), "orbit" (45 degrees off the robot's left rear), "fixed" (the world file's camera).
+/// Throws render::RenderInputError for another name or a world without a camera.
 render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
                           const Eigen::Isometry3d& X_WR, int width, int height);
 

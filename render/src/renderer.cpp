@@ -252,6 +252,11 @@ Image Renderer::Render(const Scene& scene, const Camera& camera) {
   }
   im.Draw(GL_TRIANGLES, true, 1.0f);
   for (const PointItem& pts : scene.points) {
+    if (pts.colors.size() != pts.positions.size()) {
+      throw RenderError("point set with " + std::to_string(pts.positions.size()) +
+                        " positions has " + std::to_string(pts.colors.size()) +
+                        " colours; give one per point");
+    }
     im.vertices.clear();
     for (std::size_t i = 0; i < pts.positions.size(); ++i) {
       const Eigen::Vector3f& p = pts.positions[i];

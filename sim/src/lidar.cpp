@@ -143,7 +143,8 @@ bool Lidar::Update(const Eigen::Isometry3d& X_WL, double time) {
     const double until =
         (time - start_time_) / column_period - static_cast<double>(revolution_) * columns;
     // At least the column found due above: rounding in `until` must never stall the loop.
-    const int last = std::clamp(static_cast<int>(std::floor(until + 1e-9)) + 1, next_column_ + 1, columns);
+    const int last =
+        std::clamp(static_cast<int>(std::floor(until + 1e-9)) + 1, next_column_ + 1, columns);
     if (next_column_ == 0) current_.start_time = time;
     CastColumns(next_column_, last, revolution_, X_WL, time, current_);
     current_.end_time = time;

@@ -340,9 +340,9 @@ std::string DataDir() {
 WorldSpec LoadWorldSpec(const std::string& path) {
   const YAML::Node root = detail::LoadYamlFile(path);
   const std::string base = fs::path(path).parent_path().string();
-  const Fields f(
-      root, path, "world",
-      {"name", "description", "terrain", "objects", "robot", "sensor", "region", "physics"});
+  const Fields f(root, path, "world",
+                 {"name", "description", "terrain", "objects", "robot", "sensor", "region",
+                  "physics", "camera"});
   WorldSpec w;
   w.file = path;
   w.name = f.String("name", fs::path(path).stem().string());
@@ -366,6 +366,14 @@ WorldSpec LoadWorldSpec(const std::string& path) {
   }
   if (!fs::is_regular_file(w.sensor)) f.Fail("sensor", ": file not found at " + w.sensor);
   w.region = ReadRegion(f.Child("region"), path);
+  if (f.Has("camera")) {
+    const Fields c(f.Child("camera"), path, "camera", {"position", "target"});
+    const std::vector<double> eye = c.Numbers("position", 3, {-20.0, -20.0, 15.0});
+    const std::vector<double> at = c.Numbers("target", 3, {0.0, 0.0, 0.0});
+    w.camera = {true, {eye[0], eye[1], eye[2]}, {at[0], at[1], at[2]}};
+    if ((w.camera.position - w.camera.target).norm() < 1e-6)
+      c.Fail("target", ": must differ from position");
+  }
   if (f.Has("physics")) {
     const Fields p(f.Child("physics"), path, "physics", {"step_hz", "gravity"});
     w.physics.step_hz = p.Number("step_hz", w.physics.step_hz, NumberRule::Closed(30.0, 10000.0));

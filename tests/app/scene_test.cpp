@@ -43,6 +43,29 @@ TEST(SceneBuilder, UnknownCameraIsAnInputError) {
   const sim::WorldSpec spec = sim::LoadWorldSpec(test::SourcePath("worlds/flat.yaml"));
   EXPECT_THROW(MakeCamera("fisheye", spec, Eigen::Isometry3d::Identity(), 64, 64),
                render::RenderInputError);
+  // flat.yaml has no camera: the fixed camera says how to add one.
+  try {
+    MakeCamera("fixed", spec, Eigen::Isometry3d::Identity(), 64, 64);
+    ADD_FAILURE() << "fixed camera without a world camera";
+  } catch (const render::RenderInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("add camera: {position:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneBuilder, FixedCameraComesFromTheWorldFile) {
+  const sim::WorldSpec spec = sim::LoadWorldSpec(test::SourcePath("worlds/valley.yaml"));
+  ASSERT_TRUE(spec.camera.given);
+  const render::Camera c = MakeCamera("fixed", spec, Eigen::Isometry3d::Identity(), 64, 64);
+  EXPECT_EQ(c.eye, spec.camera.position.cast<float>());
+  EXPECT_EQ(c.target, spec.camera.target.cast<float>());
+}
+
+TEST(SceneBuilder, LabelColoursFollowTheClass) {
+  const render::PointItem cloud = LabelColoredCloud(
+      {{0, 0, 0}, {1, 0, 0}}, {sim::SemanticClass::kGround, sim::SemanticClass::kBuilding});
+  ASSERT_EQ(cloud.colors.size(), 2u);
+  EXPECT_NE(cloud.colors[0], cloud.colors[1]);
+  EXPECT_GT(cloud.colors[0].y(), cloud.colors[0].x());  // ground: green
 }
 
 TEST(SceneBuilder, HeightColoursRunFromBlueToRed) {

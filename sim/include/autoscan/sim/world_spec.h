@@ -72,6 +72,13 @@ struct RegionSpec {
   bool Contains(const Eigen::Vector2d& p) const;
 };
 
+/// A fixed viewpoint for drawing (the `fixed` camera).
+struct CameraSpec {
+  bool given = false;                                // the world file has a camera
+  Eigen::Vector3d position = {-20.0, -20.0, 15.0};   // eye [m]
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // looked-at point [m]
+};
+
 struct PhysicsSpec {
   double step_hz = 240.0;  // fixed physics rate [Hz] (DESIGN.md: 1/240 s)
   double gravity = 9.81;   // [m/s^2]
@@ -87,6 +94,7 @@ struct WorldSpec {
   std::string sensor = "pandar40p";  // sensor spec file (LoadWorldSpec resolves preset names)
   RegionSpec region;
   PhysicsSpec physics;
+  CameraSpec camera;
 };
 
 /// Loads and validates a world file. Paths inside it resolve against its folder. Throws
