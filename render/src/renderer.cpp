@@ -191,7 +191,10 @@ struct Renderer::Impl {
     }
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
-    eglTerminate(display);
+    // No eglTerminate: the display is shared by every Renderer of the process (EGL hands out one
+    // per platform) and Mesa would unload its driver, leaving the driver's own small leaks
+    // unattributable for LeakSanitizer. The display goes with the process.
+    eglReleaseThread();
   }
 };
 
