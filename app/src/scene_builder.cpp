@@ -64,12 +64,15 @@ Eigen::Vector3f ClassColor(sim::SemanticClass c) {
   return {1, 0, 1};
 }
 
-render::Scene BuildScene(const sim::World& world, const sim::Vehicle& vehicle) {
-  render::Scene scene;
+std::vector<render::MeshItem> WorldItems(const sim::World& world) {
+  std::vector<render::MeshItem> items;
   for (const sim::WorldBody& body : world.bodies()) {
-    scene.meshes.push_back(
-        ToItem(body.mesh_W, ClassColor(body.semantic), Eigen::Isometry3d::Identity()));
+    items.push_back(ToItem(body.mesh_W, ClassColor(body.semantic), Eigen::Isometry3d::Identity()));
   }
+  return items;
+}
+
+void AppendRobot(const sim::Vehicle& vehicle, render::Scene& scene) {
   const sim::RobotModel& model = vehicle.model();
   const Eigen::Isometry3d& X_WR = vehicle.state().X_WR;
   for (const sim::Link& link : model.links) {
@@ -81,6 +84,12 @@ render::Scene BuildScene(const sim::World& world, const sim::Vehicle& vehicle) {
           ToItem(*mesh, visual.rgba.head<3>().cast<float>(), X_WL * visual.X_LE));
     }
   }
+}
+
+render::Scene BuildScene(const sim::World& world, const sim::Vehicle& vehicle) {
+  render::Scene scene;
+  scene.meshes = WorldItems(world);
+  AppendRobot(vehicle, scene);
   return scene;
 }
 

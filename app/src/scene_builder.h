@@ -12,7 +12,13 @@ namespace autoscan::app {
 /// Colour of a semantic class for drawing.
 Eigen::Vector3f ClassColor(sim::SemanticClass c);
 
-/// Terrain and objects coloured by class, and the robot from its URDF visuals at its pose.
+/// Terrain and objects coloured by class (static: build once per world).
+std::vector<render::MeshItem> WorldItems(const sim::World& world);
+
+/// The robot from its URDF visuals at its current pose.
+void AppendRobot(const sim::Vehicle& vehicle, render::Scene& scene);
+
+/// WorldItems and AppendRobot together.
 render::Scene BuildScene(const sim::World& world, const sim::Vehicle& vehicle);
 
 /// Points coloured by height (blue low, red high) over their own z range.

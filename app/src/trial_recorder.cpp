@@ -23,7 +23,11 @@ int TrialRecorder::frames() const { return video_ ? video_->frames() : 0; }
 
 render::Image TrialRecorder::Draw(const sim::Simulation& simulation,
                                   const std::vector<Eigen::Vector3f>& cloud_W) {
-  render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
+  // The world is static: convert its meshes once, then add what moves.
+  if (world_items_.empty()) world_items_ = WorldItems(simulation.world());
+  render::Scene scene;
+  scene.meshes = world_items_;
+  AppendRobot(simulation.vehicle(), scene);
   if (!cloud_W.empty()) scene.points.push_back(HeightColoredCloud(cloud_W));
   if (path_W_.size() >= 2) scene.lines.push_back({path_W_, {1.0f, 0.35f, 0.1f}});
   render::Camera camera =

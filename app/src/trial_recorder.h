@@ -43,6 +43,7 @@ class TrialRecorder {
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::VideoWriter> video_;
   std::vector<Eigen::Vector3f> path_W_;
+  std::vector<render::MeshItem> world_items_;  // the static world, converted on the first frame
   double start_ = -1.0;
   long next_frame_ = 0;
   long next_snapshot_ = 0;
