@@ -17,10 +17,7 @@ int RunRender(const RenderOptions& o) {
   if (std::filesystem::path(o.out).extension() != ".png") {
     throw sim::InputError("--out " + o.out + ": snapshots are PNG files; name it *.png");
   }
-  if (o.camera != "chase" && o.camera != "top" && o.camera != "orbit" && o.camera != "fixed") {
-    throw sim::InputError("--camera '" + o.camera +
-                          "': unknown camera; use chase, top, orbit or fixed");
-  }
+  CheckCameraName(o.camera);
   if (o.color != "height" && o.color != "label")
     throw sim::InputError("--color '" + o.color + "': use height or label");
   if (o.color == "label" && (!o.scan || !o.cloud.empty())) {

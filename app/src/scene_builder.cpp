@@ -125,6 +125,13 @@ render::PointItem LabelColoredCloud(const std::vector<Eigen::Vector3f>& points_W
   return item;
 }
 
+void CheckCameraName(const std::string& name) {
+  if (name != "chase" && name != "top" && name != "orbit" && name != "fixed") {
+    throw render::RenderInputError("--camera '" + name +
+                                   "': unknown camera; use chase, top, orbit or fixed");
+  }
+}
+
 render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
                           const Eigen::Isometry3d& X_WR, int width, int height) {
   render::Camera c;
@@ -168,8 +175,7 @@ render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
     c.eye = spec.camera.position.cast<float>();
     c.target = spec.camera.target.cast<float>();
   } else {
-    throw render::RenderInputError("--camera '" + name +
-                                   "': unknown camera; use chase, top, orbit or fixed");
+    CheckCameraName(name);  // throws: every known name is handled above
   }
   return c;
 }

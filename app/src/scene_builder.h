@@ -30,6 +30,10 @@ render::PointItem LabelColoredCloud(const std::vector<Eigen::Vector3f>& points_W
                                     const std::vector<sim::SemanticClass>& labels,
                                     float size_px = 2.0f);
 
+/// Throws render::RenderInputError unless `name` is one of the cameras MakeCamera knows; used to
+/// refuse a bad flag before any work.
+void CheckCameraName(const std::string& name);
+
 /// Named cameras: "chase" (behind and above the robot), "top" (orthographic over the scan
 /// region), "orbit" (45 degrees off the robot's left rear), "fixed" (the world file's camera).
 /// Throws render::RenderInputError for another name or a world without a camera.

@@ -8,8 +8,7 @@
 namespace autoscan::app {
 
 TrialRecorder::TrialRecorder(const RecorderOptions& options) : options_(options) {
-  // Checks the camera name before any work.
-  MakeCamera(options_.camera, sim::WorldSpec{}, Eigen::Isometry3d::Identity(), 64, 64);
+  CheckCameraName(options_.camera);  // before any work
   renderer_ = std::make_unique<render::Renderer>(options_.width, options_.height);
   if (!options_.video.empty()) {
     video_ = std::make_unique<render::VideoWriter>(options_.video, options_.width, options_.height,

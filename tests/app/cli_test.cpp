@@ -263,6 +263,12 @@ TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
   const std::string bytes((std::istreambuf_iterator<char>(video)),
                           std::istreambuf_iterator<char>());
   EXPECT_NE(bytes.find("moov"), std::string::npos);
+  // The world's fixed camera works for videos too.
+  const Result fixed =
+      RunAutoscan("drive " + World("valley") + " --cmd 0.5,0,1 --quiet --camera fixed --video " +
+                  dir.Path("fixed.mp4") + " --width 320 --height 240 --out " + dir.Path("fixed"));
+  EXPECT_EQ(fixed.code, 0) << fixed.output;
+  EXPECT_TRUE(fs::exists(dir.Path("fixed.mp4")));
   // Odd sizes are refused before any work.
   const Result odd = RunAutoscan("drive " + World("flat") + " --cmd 1,0,1 --video " +
                                  dir.Path("odd.mp4") + " --width 321 --out " + dir.Path("odd"));
