@@ -3,7 +3,11 @@ find_package(PNG REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
 
 autoscan_add_module(render
+  src/bitmap_font.cpp
   src/camera.cpp
+  src/colormap.cpp
+  src/display_cloud.cpp
+  src/overlay.cpp
   src/png.cpp
   src/renderer.cpp
   src/video_writer.cpp

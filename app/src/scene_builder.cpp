@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "autoscan/render/colormap.h"
 #include "autoscan/render/render_errors.h"
 #include "autoscan/sim/errors.h"
 
@@ -94,24 +95,15 @@ render::Scene BuildScene(const sim::World& world, const sim::Vehicle& vehicle) {
 }
 
 render::PointItem HeightColoredCloud(const std::vector<Eigen::Vector3f>& points_W, float size_px) {
-  render::PointItem item;
-  item.size_px = size_px;
-  item.positions = points_W;
   float lo = 1e30f, hi = -1e30f;
+  std::vector<float> z;
+  z.reserve(points_W.size());
   for (const Eigen::Vector3f& p : points_W) {
     lo = std::min(lo, p.z());
     hi = std::max(hi, p.z());
+    z.push_back(p.z());
   }
-  const float span = hi > lo ? hi - lo : 1.0f;
-  for (const Eigen::Vector3f& p : points_W) {
-    // Blue -> cyan -> green -> yellow -> red.
-    const float t = std::clamp((p.z() - lo) / span, 0.0f, 1.0f);
-    const float r = std::clamp(2.0f * t - 0.5f, 0.0f, 1.0f) * 1.0f;
-    const float g = 1.0f - std::abs(2.0f * t - 1.0f);
-    const float b = std::clamp(1.5f - 2.0f * t, 0.0f, 1.0f);
-    item.colors.emplace_back(r, std::max(g, 0.2f), b);
-  }
-  return item;
+  return render::ColorByValue(points_W, z, lo, hi, size_px);
 }
 
 render::PointItem LabelColoredCloud(const std::vector<Eigen::Vector3f>& points_W,

@@ -5,11 +5,13 @@
 #include <EGL/eglext.h>
 #include <GL/glcorearb.h>
 
+#include <array>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "autoscan/render/overlay.h"
 #include "autoscan/render/render_errors.h"
 
 namespace autoscan::render {
@@ -66,6 +68,27 @@ GLuint Compile(GLenum type, const char* source) {
     throw RenderError(std::string("GL shader failed to compile: ") + log);
   }
   return shader;
+}
+
+// Eight flat-shaded faces of a diamond (an octahedron) around the marker's position.
+void AppendDiamond(const MarkerItem& marker, std::vector<Vertex>& out) {
+  const float r = marker.radius;
+  const Eigen::Vector3f c = marker.position;
+  const Eigen::Vector3f top = c + Eigen::Vector3f(0, 0, r), bottom = c - Eigen::Vector3f(0, 0, r);
+  const Eigen::Vector3f ring[4] = {c + Eigen::Vector3f(r, 0, 0), c + Eigen::Vector3f(0, r, 0),
+                                   c + Eigen::Vector3f(-r, 0, 0), c + Eigen::Vector3f(0, -r, 0)};
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3f& a = ring[i];
+    const Eigen::Vector3f& b = ring[(i + 1) % 4];
+    for (const auto& [p, q, s] : {std::array{a, b, top}, std::array{b, a, bottom}}) {
+      const Eigen::Vector3f n = (q - p).cross(s - p).normalized();
+      for (const Eigen::Vector3f& v : {p, q, s}) {
+        out.push_back({{v.x(), v.y(), v.z()},
+                       {n.x(), n.y(), n.z()},
+                       {marker.rgb.x(), marker.rgb.y(), marker.rgb.z()}});
+      }
+    }
+  }
 }
 
 bool HasExtension(const char* list, const char* name) {
@@ -253,6 +276,7 @@ Image Renderer::Render(const Scene& scene, const Camera& camera) {
       }
     }
   }
+  for (const MarkerItem& marker : scene.markers) AppendDiamond(marker, im.vertices);
   im.Draw(GL_TRIANGLES, true, 1.0f);
   for (const PointItem& pts : scene.points) {
     if (pts.colors.size() != pts.positions.size()) {
@@ -274,8 +298,10 @@ Image Renderer::Render(const Scene& scene, const Camera& camera) {
       im.vertices.push_back(
           {{p.x(), p.y(), p.z()}, {0, 0, 1}, {line.rgb.x(), line.rgb.y(), line.rgb.z()}});
     }
+    glLineWidth(line.width_px);
     im.Draw(GL_LINE_STRIP, false, 1.0f);
   }
+  glLineWidth(1.0f);
 
   Image image;
   image.width = im.width;
@@ -290,6 +316,7 @@ Image Renderer::Render(const Scene& scene, const Camera& camera) {
     std::memcpy(&image.rgb[static_cast<std::size_t>(y) * row],
                 &flipped[static_cast<std::size_t>(im.height - 1 - y) * row], row);
   }
+  DrawOverlay(image, scene.overlay);
   return image;
 }
 

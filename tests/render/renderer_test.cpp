@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "autoscan/render/render_errors.h"
 #include "test_support.h"
@@ -112,6 +113,55 @@ TEST(Renderer, PointsAndLinesAreDrawnUnlit) {
   const std::uint8_t* p = image.At(32, 32);
   EXPECT_EQ(p[1], 255);  // exactly the point's colour: no shading on points
   EXPECT_EQ(p[0], 0);
+}
+
+TEST(Renderer, LinesAndMarkersLandWhereTheyProject) {
+  auto renderer = MakeRenderer(160, 120);
+  if (!renderer) GTEST_SKIP() << "no EGL display can be opened on this machine";
+  Scene scene;
+  scene.lines.push_back({{{10, -3, -1}, {10, 3, -1}}, {1, 0, 1}, 3.0f});
+  scene.markers.push_back({{10, 2, 1}, {1, 1, 0}, 0.5f});
+  Camera camera;
+  camera.eye = {0, 0, 0};
+  camera.target = {10, 0, 0};
+  camera.width = 160;
+  camera.height = 120;
+  const Image image = renderer->Render(scene, camera);
+  // The line: unlit magenta on the row it projects to.
+  const Eigen::Vector3f on_line = camera.Project({10, 0, -1});
+  const std::uint8_t* l = image.At(std::lround(on_line.x()), std::lround(on_line.y()));
+  EXPECT_EQ(l[0], 255);
+  EXPECT_EQ(l[1], 0);
+  EXPECT_EQ(l[2], 255);
+  // The marker: a lit yellow diamond around its projected centre, sky just outside its radius.
+  const Eigen::Vector3f centre = camera.Project({10, 2, 1});
+  const std::uint8_t* m = image.At(std::lround(centre.x()), std::lround(centre.y()));
+  EXPECT_GT(m[0], 60);
+  EXPECT_NEAR(m[0], m[1], kColorTol);
+  EXPECT_LT(m[2], 10);
+  const Eigen::Vector3f outside = camera.Project({10, 2, 1.8f});
+  const std::uint8_t* sky = image.At(std::lround(outside.x()), std::lround(outside.y()));
+  EXPECT_NEAR(sky[2], std::lround(255 * scene.sky[2]), kColorTol);
+}
+
+TEST(Renderer, OverlayTextIsDrawnInTheTopLeftCorner) {
+  auto renderer = MakeRenderer(320, 240);
+  if (!renderer) GTEST_SKIP() << "no EGL display can be opened on this machine";
+  RedBoxScene s;
+  const Image plain = renderer->Render(s.scene, s.camera);
+  s.scene.overlay = {"T 12.5 S", "DIST 3.0 M"};
+  const Image with_text = renderer->Render(s.scene, s.camera);
+  int white = 0, changed_outside = 0;
+  for (int y = 0; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) {
+      const bool differs = std::memcmp(plain.At(x, y), with_text.At(x, y), 3) != 0;
+      const bool in_panel = x < 120 && y < 40;
+      if (differs && !in_panel) ++changed_outside;
+      if (in_panel && with_text.At(x, y)[0] == 255 && with_text.At(x, y)[2] == 255) ++white;
+    }
+  }
+  EXPECT_GT(white, 50);  // glyph pixels
+  EXPECT_EQ(changed_outside, 0);
 }
 
 TEST(Renderer, RejectsSizesOutOfRange) {

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace autoscan::render {
@@ -27,13 +28,23 @@ struct PointItem {
 struct LineItem {
   std::vector<Eigen::Vector3f> points;  // [m]
   Eigen::Vector3f rgb = {1.0f, 1.0f, 1.0f};
+  float width_px = 2.0f;  // line width [px]
+};
+
+/// A marker (a visit site, a goal): a lit diamond centred on `position`.
+struct MarkerItem {
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();  // [m]
+  Eigen::Vector3f rgb = {1.0f, 0.85f, 0.1f};
+  float radius = 0.4f;  // half the diamond's height and width [m]
 };
 
 struct Scene {
   std::vector<MeshItem> meshes;
   std::vector<PointItem> points;
   std::vector<LineItem> lines;
-  Eigen::Vector3f sky = {0.62f, 0.76f, 0.92f};                            // background colour
+  std::vector<MarkerItem> markers;
+  std::vector<std::string> overlay;             // text lines drawn in the top-left corner
+  Eigen::Vector3f sky = {0.62f, 0.76f, 0.92f};  // background colour
   Eigen::Vector3f sun = Eigen::Vector3f(0.4f, 0.3f, 0.85f).normalized();  // towards the sun
 };
 

@@ -1,0 +1,47 @@
+#pragma once
+/// The points a frame draws from a growing map: voxel-downsampled under a fixed budget, so that
+/// frames cost the same however long a trial runs (software GL draws about 4 M points/s).
+
+#include <cstddef>
+#include <cstdint>
+#include <unordered_set>
+
+#include "autoscan/render/scene.h"
+
+namespace autoscan::render {
+
+struct DisplayCloudParams {
+  std::size_t budget = 250000;  // most points kept (and drawn per frame)
+  float voxel = 0.05f;          // starting voxel edge [m]; doubles whenever the budget is reached
+  float size_px = 2.0f;         // drawn point diameter [px]
+};
+
+/// Keeps the first point of every voxel. When a new voxel would exceed the budget the voxel
+/// edge doubles and the kept points are thinned again to one per coarser voxel (in the order
+/// they came), so the result depends only on the points and their order.
+class DisplayCloud {
+ public:
+  /// Throws RenderInputError for a zero budget or a voxel edge that is not positive and finite.
+  explicit DisplayCloud(const DisplayCloudParams& params = {});
+
+  /// Adds a point with its colour unless its voxel already holds one. Non-finite points are
+  /// ignored.
+  void Add(const Eigen::Vector3f& p_W, const Eigen::Vector3f& rgb);
+  void Clear();
+
+  std::size_t size() const { return item_.positions.size(); }
+  float voxel() const { return voxel_; }
+  /// The kept points, ready to draw.
+  const PointItem& item() const { return item_; }
+
+ private:
+  std::uint64_t Key(const Eigen::Vector3f& p) const;
+  void Coarsen();
+
+  DisplayCloudParams params_;
+  float voxel_;
+  PointItem item_;
+  std::unordered_set<std::uint64_t> occupied_;
+};
+
+}  // namespace autoscan::render
