@@ -9,6 +9,7 @@ add_library(autoscan_app STATIC
   src/husky_meshes.cpp
   src/mesh_command.cpp
   src/output_dir.cpp
+  src/plan_files.cpp
   src/render_command.cpp
   src/scene_builder.cpp
   src/trial_log.cpp

@@ -39,7 +39,7 @@ target_link_libraries(app_command_script_test PRIVATE autoscan_app)
 autoscan_add_test(app_scene_test app/scene_test.cpp)
 target_link_libraries(app_scene_test PRIVATE autoscan_app)
 autoscan_add_test(app_cli_test app/cli_test.cpp)
-target_link_libraries(app_cli_test PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(app_cli_test PRIVATE nlohmann_json::nlohmann_json autoscan::render)
 add_dependencies(app_cli_test autoscan)
 
 # Installs into a scratch prefix and builds a tiny find_package(autoscan) consumer against it.

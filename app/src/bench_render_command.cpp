@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <random>
 
+#include "autoscan/render/display_cloud.h"
 #include "autoscan/render/renderer.h"
 #include "autoscan/render/video_writer.h"
 #include "autoscan/sim/errors.h"
@@ -24,6 +25,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 int RunBenchRender(const BenchRenderOptions& o) {
   if (o.frames < 1) throw sim::InputError("--frames must be >= 1");
+  if (o.display_points < 1) throw sim::InputError("--display-points must be >= 1");
   render::Renderer renderer(1280, 720);  // EGL first
   const sim::WorldSpec spec =
       sim::LoadWorldSpec((std::filesystem::path(sim::DataDir()) / "worlds/valley.yaml").string());
@@ -37,9 +39,8 @@ int RunBenchRender(const BenchRenderOptions& o) {
   auto u = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
   };
-  render::Image last;
-  for (const int n : {0, 100000, 300000, 1000000}) {
-    // A scanned cloud stand-in: points on the terrain of the scan region.
+  // A scanned cloud stand-in: points on the terrain of the scan region.
+  auto terrain_points = [&](int n) {
     std::vector<Eigen::Vector3f> cloud;
     cloud.reserve(static_cast<std::size_t>(n));
     while (static_cast<int>(cloud.size()) < n) {
@@ -47,8 +48,10 @@ int RunBenchRender(const BenchRenderOptions& o) {
       if (const auto z = simulation.world().TerrainHeight(x, y))
         cloud.emplace_back(x, y, *z + 0.02);
     }
-    render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
-    if (n > 0) scene.points.push_back(HeightColoredCloud(cloud));
+    return cloud;
+  };
+  render::Image last;
+  auto median_ms = [&](const render::Scene& scene) {
     std::vector<double> ms;
     renderer.Render(scene, camera);  // warm-up
     for (int f = 0; f < o.frames; ++f) {
@@ -57,9 +60,34 @@ int RunBenchRender(const BenchRenderOptions& o) {
       ms.push_back(1e3 * Seconds(start));
     }
     std::sort(ms.begin(), ms.end());
-    std::printf("  %7d points: median %.1f ms per frame (%.1f frames/s)\n", n, ms[ms.size() / 2],
-                1e3 / ms[ms.size() / 2]);
+    return ms[ms.size() / 2];
+  };
+  std::vector<Eigen::Vector3f> million;
+  for (const int n : {0, 100000, 300000, 1000000}) {
+    const std::vector<Eigen::Vector3f> cloud = terrain_points(n);
+    render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
+    if (n > 0) scene.points.push_back(HeightColoredCloud(cloud));
+    const double ms = median_ms(scene);
+    std::printf("  %7d points drawn raw: median %.1f ms per frame (%.1f frames/s)\n", n, ms,
+                1e3 / ms);
+    if (n == 1000000) million = cloud;
   }
+  // What a trial draws: the same million scanned points through the display cloud at its budget,
+  // with the driven path and the overlay.
+  render::DisplayCloud display({.budget = o.display_points});
+  const auto add_start = std::chrono::steady_clock::now();
+  for (const Eigen::Vector3f& p : million) display.Add(p, {0.8f, 0.8f, 0.8f});
+  const double add_s = Seconds(add_start);
+  render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
+  scene.points.push_back(display.item());
+  scene.lines.push_back({{{-10, 0, 1}, {0, 5, 1}, {10, 0, 1}}, {1.0f, 0.35f, 0.1f}, 3.0f});
+  scene.overlay = {"T 1234.5 S   DIST 512.3 M   V 0.98 M/S", "POINTS 1000000   DRAWN 250000"};
+  const double ms = median_ms(scene);
+  std::printf(
+      "  1000000 points through the display cloud (budget %zu): %zu drawn at a %.2f m voxel, "
+      "median %.1f ms per frame (%.1f frames/s); adding them took %.0f ms (%.1f M points/s)\n",
+      o.display_points, display.size(), display.voxel(), ms, 1e3 / ms, 1e3 * add_s,
+      1e-6 * static_cast<double>(million.size()) / add_s);
   const std::string video = (std::filesystem::temp_directory_path() /
                              ("autoscan_bench_" + std::to_string(::getpid()) + ".mp4"))
                                 .string();

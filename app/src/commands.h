@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "autoscan/render/display_cloud.h"
 #include "autoscan/sim/lidar_spec.h"
 #include "autoscan/sim/world_spec.h"
 
@@ -24,6 +25,9 @@ struct DriveOptions {
   std::string camera = "chase";    // chase, top or orbit
   int width = 1280, height = 720;  // video and snapshot size [px]
   double snapshot_every = 0.0;     // PNG into DIR/snapshots every so many simulated seconds
+  std::size_t display_points =
+      render::DisplayCloudParams{}.budget;  // points drawn per frame, at most
+  bool no_overlay = false;                  // leave the text panel out of frames
 };
 int RunDrive(const DriveOptions& options);
 
@@ -62,9 +66,12 @@ struct RenderOptions {
   std::string world;
   std::string pose;              // "x,y,yaw_deg"; default: the world's spawn
   std::string camera = "chase";  // chase, top or orbit
-  std::string cloud;             // optional PCD file to draw, coloured by height
-  bool scan = false;             // also take one LiDAR sweep from the pose and draw it
-  std::string color = "height";  // cloud colouring: height or label (labels need --scan)
+  std::string cloud;             // optional PCD file to draw
+  bool scan = false;             // take one LiDAR sweep from the pose and draw it
+  std::string color = "height";  // height, label or a scalar field (a PCD field, or intensity)
+  std::string path;              // optional path CSV (x,y[,z]; latest t) drawn as a line
+  std::string sites;             // optional sites CSV (x,y[,z,tau,kind]) drawn as markers
+  bool overlay = false;          // text panel with the world, sim time and counts
   std::string out;               // PNG file
   int width = 1280;              // [px]
   int height = 720;              // [px]
@@ -73,6 +80,7 @@ int RunRender(const RenderOptions& options);
 
 struct BenchRenderOptions {
   int frames = 9;  // timed frames per case; the median is reported
+  std::size_t display_points = render::DisplayCloudParams{}.budget;  // display cloud budget
 };
 int RunBenchRender(const BenchRenderOptions& options);
 

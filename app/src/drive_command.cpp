@@ -53,9 +53,10 @@ class RevolutionWriter {
       throw sim::InputError("--scans " + dir_ + ": cannot create the folder");
     index_ = "index,file,start_time,end_time,points,x,y,z,qx,qy,qz,qw\n";
   }
-  void Update(const Eigen::Isometry3d& X_WR, double time) {
+  /// True when a revolution finished (and was written).
+  bool Update(const Eigen::Isometry3d& X_WR, double time) {
     const Eigen::Isometry3d X_WL = X_WR * X_RL_;
-    if (!lidar_.Update(X_WL, time)) return;
+    if (!lidar_.Update(X_WL, time)) return false;
     const sim::LidarScan& scan = lidar_.revolution();
     char name[32];
     std::snprintf(name, sizeof name, "scan_%06llu.pcd",
@@ -72,8 +73,9 @@ class RevolutionWriter {
     ++count_;
     latest_.clear();
     for (const sim::LidarPoint& p : scan.points) latest_.push_back(p.p_W);
+    return true;
   }
-  /// World points of the last finished revolution (what a video frame shows).
+  /// World points of the last finished revolution.
   const std::vector<Eigen::Vector3f>& LatestCloud() const { return latest_; }
   void Finish() {
     sim::WriteFileAtomically((std::filesystem::path(dir_) / "scans.csv").string(), index_);
@@ -107,6 +109,8 @@ int RunDrive(const DriveOptions& o) {
     r.width = o.width;
     r.height = o.height;
     r.snapshot_every = o.snapshot_every;
+    r.display_points = o.display_points;
+    r.overlay = !o.no_overlay;
     recorder = std::make_unique<TrialRecorder>(r);
   }
   const sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
@@ -145,10 +149,11 @@ int RunDrive(const DriveOptions& o) {
   long step = 0;
   double max_penetration = 0.0;
   double slip_sum = 0.0;
-  const std::vector<Eigen::Vector3f> no_cloud;
   auto record = [&] {
-    if (scans) scans->Update(vehicle.state().X_WR, simulation.time());
-    if (recorder) recorder->Update(simulation, scans ? scans->LatestCloud() : no_cloud);
+    if (scans && scans->Update(vehicle.state().X_WR, simulation.time()) && recorder) {
+      recorder->AddPoints(simulation.world(), scans->LatestCloud());
+    }
+    if (recorder) recorder->Update(simulation);
     max_penetration = std::max(max_penetration, vehicle.state().max_penetration);
     slip_sum += vehicle.state().slip;
     ++step;
@@ -228,6 +233,9 @@ int RunDrive(const DriveOptions& o) {
   if (recorder) {
     recorder->Close();
     metrics["video"] = {{"file", o.video},
+                        {"points_scanned", recorder->points_added()},
+                        {"points_drawn", recorder->display_cloud().size()},
+                        {"display_voxel_m", recorder->display_cloud().voxel()},
                         {"frames", recorder->frames()},
                         {"fps", o.fps},
                         {"camera", o.camera},

@@ -57,6 +57,13 @@ int main(int argc, char** argv) {
       ->add_option("--snapshot-every", drive.snapshot_every,
                    "Also save a PNG into DIR/snapshots every so many simulated seconds (0: none)")
       ->capture_default_str();
+  drive_cmd
+      ->add_option("--display-points", drive.display_points,
+                   "Most scanned points drawn per frame (a voxel-thinned display cloud)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
+      ->capture_default_str();
+  drive_cmd->add_flag("--no-overlay", drive.no_overlay,
+                      "Leave the text panel (sim time, distance, speed, points) out of frames");
 
   CLI::App* world_cmd = app.add_subcommand("world", "Inspect world files");
   world_cmd->require_subcommand(1);
@@ -96,6 +103,10 @@ int main(int argc, char** argv) {
       bench_cmd->add_subcommand("render",
                                 "ms per 1280x720 frame of the default world with 0, 100k, 300k and "
                                 "1M points, and encode fps");
+  render_bench_cmd
+      ->add_option("--display-points", bench_render.display_points,
+                   "Display cloud budget for the trial-like case")
+      ->capture_default_str();
   render_bench_cmd->add_option("--frames", bench_render.frames, "Timed frames per case")
       ->capture_default_str();
 
@@ -121,15 +132,24 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--pose", render_opts.pose,
                          "Robot pose x,y,yaw_deg (default: the world's spawn)");
   render_cmd
-      ->add_option("--color", render_opts.color, "Cloud colouring: height or label (with --scan)")
+      ->add_option("--color", render_opts.color,
+                   "Cloud colouring: height, label, or a scalar field: a PCD field of --cloud "
+                   "(confidence maps [0, 1], others their range) or intensity with --scan")
       ->capture_default_str();
   render_cmd
       ->add_option("--camera", render_opts.camera,
                    "chase, top, orbit or fixed (the world's camera)")
       ->capture_default_str();
-  render_cmd->add_option("--cloud", render_opts.cloud, "PCD file to draw, coloured by height");
+  render_cmd->add_option("--cloud", render_opts.cloud,
+                         "PCD file to draw (sensor-frame files are placed by their VIEWPOINT)");
   render_cmd->add_flag("--scan", render_opts.scan,
-                       "Also take one LiDAR sweep from the pose and draw it");
+                       "Take one LiDAR sweep from the pose and draw it");
+  render_cmd->add_option("--path", render_opts.path,
+                         "Path CSV to draw as a line: x,y[,z] columns; with t, the latest plan");
+  render_cmd->add_option("--sites", render_opts.sites,
+                         "Sites CSV to draw as markers: x,y[,z,tau,kind]; with t, the latest set");
+  render_cmd->add_flag("--overlay", render_opts.overlay,
+                       "Add a text panel: world, sim time, point and site counts");
   render_cmd->add_option("--out", render_opts.out, "PNG file to write")->required();
   render_cmd->add_option("--width", render_opts.width, "Image width [px]")->capture_default_str();
   render_cmd->add_option("--height", render_opts.height, "Image height [px]")

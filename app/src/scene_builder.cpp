@@ -73,11 +73,26 @@ std::vector<render::MeshItem> WorldItems(const sim::World& world) {
   return items;
 }
 
+Eigen::Isometry3d DrawnLinkPose(const sim::Vehicle& vehicle, const std::string& link) {
+  const Eigen::Isometry3d X_RL = vehicle.model().LinkPoseInRoot(link);
+  const std::vector<sim::WheelInfo>& wheels = vehicle.wheels();
+  for (std::size_t i = 0; i < wheels.size(); ++i) {
+    if (wheels[i].link != link) continue;
+    // Rolling forward (+x) turns the wheel about +y of the root frame, around its centre.
+    const Eigen::Vector3d& c = wheels[i].p_RC;
+    const Eigen::Isometry3d roll =
+        Eigen::Translation3d(c) *
+        Eigen::AngleAxisd(vehicle.state().wheel_angle[i], Eigen::Vector3d::UnitY()) *
+        Eigen::Translation3d(-c);
+    return vehicle.state().X_WR * roll * X_RL;
+  }
+  return vehicle.state().X_WR * X_RL;
+}
+
 void AppendRobot(const sim::Vehicle& vehicle, render::Scene& scene) {
   const sim::RobotModel& model = vehicle.model();
-  const Eigen::Isometry3d& X_WR = vehicle.state().X_WR;
   for (const sim::Link& link : model.links) {
-    const Eigen::Isometry3d X_WL = X_WR * model.LinkPoseInRoot(link.name);
+    const Eigen::Isometry3d X_WL = DrawnLinkPose(vehicle, link.name);
     for (const sim::LinkElement& visual : link.visuals) {
       const std::optional<sim::TriangleMesh> mesh = VisualMesh(visual.geometry);
       if (!mesh) continue;
@@ -172,47 +187,20 @@ render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
   return c;
 }
 
-std::vector<Eigen::Vector3f> ReadPcdPoints(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw sim::InputError(path + ": point cloud file not found");
-  std::vector<std::string> fields;
-  std::vector<int> sizes;
-  std::size_t count = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "FIELDS") {
-      for (std::string f; words >> f;) fields.push_back(f);
-    } else if (key == "SIZE") {
-      for (int s; words >> s;) sizes.push_back(s);
-    } else if (key == "POINTS") {
-      words >> count;
-    } else if (key == "DATA") {
-      std::string kind;
-      words >> kind;
-      if (kind != "binary")
-        throw sim::InputError(path + ": PCD DATA " + kind + " is not supported; write it binary");
-      break;
-    }
+Eigen::Vector3f SiteColor(const std::string& kind) {
+  if (kind == "BE") return {1.0f, 0.62f, 0.05f};        // branch entry: orange
+  if (kind == "OA") return {0.15f, 0.55f, 1.0f};        // open area: blue
+  if (kind == "visited") return {0.55f, 0.55f, 0.55f};  // retired: grey
+  return {1.0f, 1.0f, 1.0f};
+}
+
+void AppendPlan(const std::vector<Eigen::Vector3f>& path_W,
+                const std::vector<std::pair<Eigen::Vector3f, std::string>>& sites_W,
+                render::Scene& scene) {
+  if (path_W.size() >= 2) scene.lines.push_back({path_W, {0.1f, 0.95f, 1.0f}, 3.0f});
+  for (const auto& [p, kind] : sites_W) {
+    scene.markers.push_back({p + Eigen::Vector3f(0, 0, 0.8f), SiteColor(kind), 0.6f});
   }
-  if (fields.size() != sizes.size() || fields.size() < 3 || fields[0] != "x" || fields[1] != "y" ||
-      fields[2] != "z" || sizes[0] != 4 || sizes[1] != 4 || sizes[2] != 4) {
-    throw sim::InputError(
-        path + ": not a PCD file with float x y z first (FIELDS x y z ..., SIZE 4 4 4 ...)");
-  }
-  std::size_t record = 0;
-  for (int s : sizes) record += static_cast<std::size_t>(s);
-  std::vector<char> data(record * count);
-  in.read(data.data(), static_cast<std::streamsize>(data.size()));
-  if (static_cast<std::size_t>(in.gcount()) != data.size()) {
-    throw sim::InputError(path + ": PCD file is shorter than its POINTS " + std::to_string(count) +
-                          " say");
-  }
-  std::vector<Eigen::Vector3f> points(count);
-  for (std::size_t i = 0; i < count; ++i) std::memcpy(points[i].data(), &data[i * record], 12);
-  return points;
 }
 
 }  // namespace autoscan::app

@@ -2,6 +2,7 @@
 // Turns simulator state into the plain data the renderer draws (the one place that knows both).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autoscan/render/scene.h"
@@ -15,7 +16,11 @@ Eigen::Vector3f ClassColor(sim::SemanticClass c);
 /// Terrain and objects coloured by class (static: build once per world).
 std::vector<render::MeshItem> WorldItems(const sim::World& world);
 
-/// The robot from its URDF visuals at its current pose.
+/// Pose of a URDF link in the world as drawn: the robot's pose and the URDF's fixed joints, with
+/// wheel links turned by their rolling angle about the robot's y axis (forward roll > 0).
+Eigen::Isometry3d DrawnLinkPose(const sim::Vehicle& vehicle, const std::string& link);
+
+/// The robot from its URDF visuals at its current pose, wheels turned by their rolling angle.
 void AppendRobot(const sim::Vehicle& vehicle, render::Scene& scene);
 
 /// WorldItems and AppendRobot together.
@@ -40,7 +45,12 @@ void CheckCameraName(const std::string& name);
 render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
                           const Eigen::Isometry3d& X_WR, int width, int height);
 
-/// Reads the x y z of a binary PCD file (as autoscan writes it). Throws sim::InputError.
-std::vector<Eigen::Vector3f> ReadPcdPoints(const std::string& path);
+/// Marker colour of a visit site by kind: BE orange, OA blue, visited grey, else white.
+Eigen::Vector3f SiteColor(const std::string& kind);
+
+/// The planned path (a cyan line) and visit sites (diamonds floating 0.8 m above each site).
+void AppendPlan(const std::vector<Eigen::Vector3f>& path_W,
+                const std::vector<std::pair<Eigen::Vector3f, std::string>>& sites_W,
+                render::Scene& scene);
 
 }  // namespace autoscan::app

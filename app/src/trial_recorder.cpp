@@ -3,11 +3,13 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "autoscan/render/colormap.h"
 #include "scene_builder.h"
 
 namespace autoscan::app {
 
-TrialRecorder::TrialRecorder(const RecorderOptions& options) : options_(options) {
+TrialRecorder::TrialRecorder(const RecorderOptions& options)
+    : options_(options), cloud_({.budget = options.display_points}) {
   CheckCameraName(options_.camera);  // before any work
   renderer_ = std::make_unique<render::Renderer>(options_.width, options_.height);
   if (!options_.video.empty()) {
@@ -20,15 +22,48 @@ TrialRecorder::~TrialRecorder() = default;
 
 int TrialRecorder::frames() const { return video_ ? video_->frames() : 0; }
 
+void TrialRecorder::AddPoints(const sim::World& world,
+                              const std::vector<Eigen::Vector3f>& points_W) {
+  if (color_hi_ < color_lo_) {
+    const sim::Bounds3 terrain = world.TerrainBounds();
+    color_lo_ = static_cast<float>(terrain.min.z());
+    color_hi_ = static_cast<float>(terrain.max.z()) + 4.0f;
+  }
+  const float span = color_hi_ - color_lo_;
+  for (const Eigen::Vector3f& p : points_W) {
+    cloud_.Add(p, render::Colormap((p.z() - color_lo_) / span));
+  }
+  points_added_ += points_W.size();
+}
+
+void TrialRecorder::SetPlan(std::vector<Eigen::Vector3f> path_W,
+                            std::vector<std::pair<Eigen::Vector3f, std::string>> sites_W) {
+  plan_W_ = std::move(path_W);
+  sites_W_ = std::move(sites_W);
+}
+
 render::Image TrialRecorder::Draw(const sim::Simulation& simulation,
-                                  const std::vector<Eigen::Vector3f>& cloud_W) {
+                                  const std::vector<std::string>& overlay) {
   // The world is static: convert its meshes once, then add what moves.
   if (world_items_.empty()) world_items_ = WorldItems(simulation.world());
   render::Scene scene;
   scene.meshes = world_items_;
   AppendRobot(simulation.vehicle(), scene);
-  if (!cloud_W.empty()) scene.points.push_back(HeightColoredCloud(cloud_W));
-  if (path_W_.size() >= 2) scene.lines.push_back({path_W_, {1.0f, 0.35f, 0.1f}});
+  if (cloud_.size() > 0) scene.points.push_back(cloud_.item());
+  if (path_W_.size() >= 2) scene.lines.push_back({path_W_, {1.0f, 0.35f, 0.1f}, 3.0f});
+  AppendPlan(plan_W_, sites_W_, scene);
+  if (options_.overlay) {
+    const sim::VehicleState& s = simulation.vehicle().state();
+    char line[160];
+    std::snprintf(line, sizeof line, "T %7.1f S   DIST %7.1f M   V %4.2f M/S", simulation.time(),
+                  s.distance, s.forward_speed);
+    scene.overlay.emplace_back(line);
+    if (points_added_ > 0) {
+      std::snprintf(line, sizeof line, "POINTS %zu   DRAWN %zu", points_added_, cloud_.size());
+      scene.overlay.emplace_back(line);
+    }
+    scene.overlay.insert(scene.overlay.end(), overlay.begin(), overlay.end());
+  }
   render::Camera camera =
       MakeCamera(options_.camera, simulation.world().spec(), simulation.vehicle().state().X_WR,
                  options_.width, options_.height);
@@ -43,7 +78,7 @@ render::Image TrialRecorder::Draw(const sim::Simulation& simulation,
 }
 
 void TrialRecorder::Update(const sim::Simulation& simulation,
-                           const std::vector<Eigen::Vector3f>& cloud_W) {
+                           const std::vector<std::string>& overlay) {
   const double t = simulation.time();
   if (start_ < 0) start_ = t;
   const Eigen::Vector3f p =
@@ -57,7 +92,7 @@ void TrialRecorder::Update(const sim::Simulation& simulation,
       options_.snapshot_every > 0 &&
       elapsed + 1e-9 >= static_cast<double>(next_snapshot_) * options_.snapshot_every;
   if (!frame_due && !snapshot_due) return;
-  const render::Image image = Draw(simulation, cloud_W);
+  const render::Image image = Draw(simulation, overlay);
   if (frame_due) {
     video_->Write(image);
     ++next_frame_;

@@ -34,7 +34,7 @@ void DisplayCloud::Add(const Eigen::Vector3f& p_W, const Eigen::Vector3f& rgb) {
   // Points either side of a voxel boundary at every scale (the origin) never merge, so a tiny
   // budget can stay full however coarse the grid: then the new point is dropped.
   for (int doublings = 0; size() >= params_.budget; ++doublings) {
-    if (doublings == 32) return;
+    if (doublings == 64) return;
     Coarsen();
     if (occupied_.count(Key(p_W)) != 0) return;
   }
@@ -44,7 +44,8 @@ void DisplayCloud::Add(const Eigen::Vector3f& p_W, const Eigen::Vector3f& rgb) {
 }
 
 void DisplayCloud::Coarsen() {
-  voxel_ *= 2.0f;
+  // A factor of sqrt(2): a surface keeps about half its points per step, a volume about a third.
+  voxel_ *= 1.41421356f;
   PointItem old = std::move(item_);
   item_ = PointItem{};
   item_.size_px = params_.size_px;

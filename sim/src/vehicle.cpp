@@ -289,6 +289,7 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
 
   vehicle->state_.wheel_speed.assign(im.wheels.size(), 0.0);
   vehicle->state_.wheel_torque.assign(im.wheels.size(), 0.0);
+  vehicle->state_.wheel_angle.assign(im.wheels.size(), 0.0);
   vehicle->state_.odometry = pose;
   vehicle->state_.X_WR = X_WR;
   return vehicle;
@@ -345,6 +346,7 @@ void Vehicle::Measure(double dt) {
     const double torque = ToEigen(wheel.feedback->m_appliedTorqueBodyB).dot(axis_W) * wheel.sign;
     state_.wheel_speed[i] = spin;
     state_.wheel_torque[i] = torque;
+    state_.wheel_angle[i] += spin * dt;
     state_.energy += std::abs(torque * spin) * dt;
     const Eigen::Vector3d p_W = X_WR * wheels_[i].p_RC;
     const double v_contact = (v_P + w_W.cross(p_W - X_WP.translation())).dot(x_W);

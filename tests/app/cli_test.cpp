@@ -6,11 +6,13 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "autoscan/render/image.h"
 #include "test_support.h"
 
 namespace autoscan {
@@ -233,17 +235,72 @@ TEST(Cli, RenderWritesAPngOrRefusesBadInput) {
   }
 }
 
+TEST(Cli, RenderDrawsACloudFieldAPathAndSitesFromFiles) {
+  test::ScratchDir dir;
+  const Result scan = RunAutoscan("scan " + World("valley") +
+                                  " --pose 0,0,30 --sensor vlp16 --out " + dir.Path("cloud.pcd"));
+  ASSERT_EQ(scan.code, 0) << scan.output;
+  std::ofstream(dir.Path("plan.csv")) << "t,x,y\n0,0,0\n0,-20,-20\n5,0,0\n5,10,0\n5,10,10\n";
+  std::ofstream(dir.Path("sites.csv")) << "t,x,y,tau,kind\n5,10,10,0.8,BE\n5,-10,5,0.5,OA\n";
+  const std::string base = "render " + World("valley") + " --camera top --width 320 --height 240";
+  const Result plain = RunAutoscan(base + " --out " + dir.Path("plain.png"));
+  if (plain.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << plain.output;
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  const Result full =
+      RunAutoscan(base + " --cloud " + dir.Path("cloud.pcd") + " --color intensity --path " +
+                  dir.Path("plan.csv") + " --sites " + dir.Path("sites.csv") + " --overlay --out " +
+                  dir.Path("full.png"));
+  ASSERT_EQ(full.code, 0) << full.output;
+  const render::Image a = render::ReadPng(dir.Path("plain.png"));
+  const render::Image b = render::ReadPng(dir.Path("full.png"));
+  int changed = 0, cyan = 0, orange = 0;
+  for (int y = 0; y < b.height; ++y) {
+    for (int x = 0; x < b.width; ++x) {
+      const std::uint8_t* p = b.At(x, y);
+      changed += std::memcmp(p, a.At(x, y), 3) != 0;
+      cyan += p[0] < 60 && p[1] > 220 && p[2] > 240;                 // the planned path
+      orange += p[0] > 200 && p[1] > 90 && p[1] < 170 && p[2] < 40;  // the BE site, lit
+    }
+  }
+  EXPECT_GT(changed, 2000) << "cloud, path, sites and overlay drawn";
+  EXPECT_GT(cyan, 20);
+  EXPECT_GT(orange, 5);
+  EXPECT_LT(b.At(10, 10)[0], a.At(10, 10)[0]) << "the overlay panel darkens the corner";
+
+  std::ofstream(dir.Path("no_xy.csv")) << "t,a,b\n0,1,2\n";
+  std::ofstream(dir.Path("bad_row.csv")) << "x,y\n1,2\n3,nan\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {" --cloud " + dir.Path("cloud.pcd") + " --color confidence", "no field 'confidence'"},
+      {" --path " + dir.Path("missing.csv"), "file not found"},
+      {" --path " + dir.Path("no_xy.csv"), "needs x and y columns"},
+      {" --sites " + dir.Path("bad_row.csv"), "bad_row.csv:3: column y: 'nan' is not a finite"},
+      {" --scan --cloud " + dir.Path("cloud.pcd"), "draw one of them"},
+      {" --scan --color time", "use height, label or intensity"},
+  };
+  for (const auto& [args, expected] : bad) {
+    const Result r = RunAutoscan(base + args + " --out " + dir.Path("bad.png"));
+    EXPECT_EQ(r.code, 2) << args << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir.Path("bad.png")));
+  }
+}
+
 TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
   test::ScratchDir dir;
   const Result r = RunAutoscan(
       "drive " + World("flat") + " --cmd 0.5,0.2,3 --quiet --video " + dir.Path("drive.mp4") +
-      " --fps 10 --width 320 --height 240 --snapshot-every 1 --out " + dir.Path("run"));
+      " --fps 10 --width 320 --height 240 --snapshot-every 1 --scans " + dir.Path("scans") +
+      " --display-points 5000 --out " + dir.Path("run"));
   if (r.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << r.output;
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream metrics_file(dir.Path("run/metrics.json"));
   const nlohmann::json m = nlohmann::json::parse(metrics_file);
   EXPECT_EQ(m["video"]["frames"], 30);    // 3 s at 10 frames per simulated second
   EXPECT_EQ(m["video"]["snapshots"], 3);  // at 0, 1 and 2 s
+  // Every revolution's points reach the display cloud, which keeps within its budget.
+  EXPECT_GT(m["video"]["points_scanned"].get<int>(), 100000);
+  EXPECT_LE(m["video"]["points_drawn"].get<int>(), 5000);
+  EXPECT_GT(m["video"]["points_drawn"].get<int>(), 1000);
   EXPECT_TRUE(fs::exists(dir.Path("run/snapshots/000002.png")));
   EXPECT_GT(fs::file_size(dir.Path("drive.mp4")), 1000u);
   // Interrupted by SIGINT mid-run: the video is still finished and moved into place.

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+
 #include "autoscan/render/render_errors.h"
 #include "autoscan/render/renderer.h"
 #include "scene_builder.h"
@@ -37,6 +40,36 @@ TEST(SceneBuilder, TheRobotIsDrawnWhereTheSimulationSaysItIs) {
   const Eigen::Vector3f away = camera.Project({10.0f, -4.0f, 0.0f});
   const std::uint8_t* g = image.At(static_cast<int>(away.x()), static_cast<int>(away.y()));
   EXPECT_GT(g[1], g[0]);  // green over red: ground
+}
+
+TEST(SceneBuilder, WheelsAreDrawnTurnedByHowFarTheyRolled) {
+  sim::Simulation sim(sim::LoadWorldSpec(test::SourcePath("worlds/flat.yaml")));
+  sim.Settle();
+  const sim::Vehicle& v = std::as_const(sim).vehicle();
+  const Eigen::Vector3d start = v.state().X_WR.translation();
+  sim.vehicle().SetCommand({0.5, 0.0});
+  for (int i = 0; i < 480; ++i) sim.Step();  // 2 s
+  const double travelled = (v.state().X_WR.translation() - start).norm();
+  ASSERT_GT(travelled, 0.5);
+  ASSERT_FALSE(v.wheels().empty());
+  for (std::size_t i = 0; i < v.wheels().size(); ++i) {
+    const sim::WheelInfo& wheel = v.wheels()[i];
+    const double angle = v.state().wheel_angle[i];
+    EXPECT_NEAR(angle * wheel.radius, travelled, 0.1 * travelled)
+        << wheel.link;  // rolled, little slip
+    // Relative to the undriven pose the wheel link turned about the root's y axis by that angle,
+    // around its own centre.
+    const Eigen::Isometry3d X_RL = v.state().X_WR.inverse() * DrawnLinkPose(v, wheel.link);
+    const Eigen::Isometry3d X_RL0 = v.model().LinkPoseInRoot(wheel.link);
+    const Eigen::AngleAxisd turn((X_RL.linear() * X_RL0.linear().transpose()).eval());
+    EXPECT_NEAR(std::abs(turn.axis().y()), 1.0, 1e-9) << wheel.link;
+    EXPECT_NEAR(std::remainder(turn.angle() * turn.axis().y() - angle, 2 * M_PI), 0.0, 1e-9);
+    const Eigen::Vector3d centre_L = X_RL0.inverse() * wheel.p_RC;
+    EXPECT_LT((X_RL * centre_L - wheel.p_RC).norm(), 1e-9) << "the hub stays put";
+  }
+  // The chassis is not turned.
+  const std::string& root = v.model().root_link;
+  EXPECT_TRUE(DrawnLinkPose(v, root).isApprox(v.state().X_WR * v.model().LinkPoseInRoot(root)));
 }
 
 TEST(SceneBuilder, UnknownCameraIsAnInputError) {

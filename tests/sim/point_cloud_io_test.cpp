@@ -82,6 +82,66 @@ TEST(PointCloudIo, PlyAndKittiBinLayouts) {
   EXPECT_EQ(v[3], 0.5f);
 }
 
+TEST(PointCloudIo, PcdReadsBackThroughItsViewpoint) {
+  test::ScratchDir dir;
+  const Eigen::Isometry3d X_WL =
+      Eigen::Translation3d(5, -2, 1) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
+  WriteScan(TwoPoints(), dir.Path("s.pcd"), ScanFrame::kSensor, X_WL);
+  const PcdCloud cloud = ReadPcd(dir.Path("s.pcd"));
+  ASSERT_EQ(cloud.points_W.size(), 2u);
+  const Eigen::Vector3f expected = (X_WL * Eigen::Vector3d(1, 2, 3)).cast<float>();
+  EXPECT_LT((cloud.points_W[0] - expected).norm(), 1e-5f);
+  EXPECT_EQ(cloud.fields, (std::vector<std::string>{"intensity", "ring", "time", "label"}));
+  EXPECT_EQ(cloud.Field("ring"), (std::vector<float>{7, 39}));
+  EXPECT_EQ(cloud.Field("label")[0], static_cast<float>(SemanticClass::kBuilding));
+  EXPECT_NEAR(cloud.Field("time")[1], 0.025f, 1e-6f);
+  try {
+    cloud.Field("confidence");
+    ADD_FAILURE() << "no such field";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("it has x, y, z, intensity, ring"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
+  test::ScratchDir dir;
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir.Path(name)) << text;
+    return dir.Path(name);
+  };
+  const std::string ascii =
+      write("a.pcd",
+            "VERSION 0.7\nFIELDS x y z confidence\nSIZE 4 4 4 4\nTYPE F F F F\n"
+            "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3 0.5\n4 5 6 0.25\n");
+  const PcdCloud cloud = ReadPcd(ascii);
+  EXPECT_EQ(cloud.points_W[1], Eigen::Vector3f(4, 5, 6));
+  EXPECT_EQ(cloud.Field("confidence"), (std::vector<float>{0.5f, 0.25f}));
+  const auto error_of = [](const std::string& path) {
+    return test::ErrorOf<InputError>([&] { ReadPcd(path); });
+  };
+  EXPECT_NE(error_of(dir.Path("missing.pcd")).find("not found"), std::string::npos);
+  EXPECT_NE(error_of(write("n.pcd", "hello\n")).find("no DATA line"), std::string::npos);
+  EXPECT_NE(error_of(write("c.pcd",
+                           "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA "
+                           "ascii\n1 2 3\n4 5\n"))
+                .find("point 1 field z"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("s.pcd",
+                           "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA "
+                           "binary\n123"))
+                .find("shorter than its POINTS 2"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("z.pcd", "FIELDS y x z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 0\nDATA ascii\n"))
+                .find("x y z first"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("l.pcd",
+                           "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 0\nDATA "
+                           "binary_compressed\n"))
+                .find("binary_compressed is not supported"),
+            std::string::npos);
+}
+
 TEST(PointCloudIo, UnknownExtensionIsAnInputError) {
   test::ScratchDir dir;
   const std::string e = test::ErrorOf<InputError>([&] {

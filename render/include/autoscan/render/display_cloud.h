@@ -12,13 +12,13 @@ namespace autoscan::render {
 
 struct DisplayCloudParams {
   std::size_t budget = 250000;  // most points kept (and drawn per frame)
-  float voxel = 0.05f;          // starting voxel edge [m]; doubles whenever the budget is reached
-  float size_px = 2.0f;         // drawn point diameter [px]
+  float voxel = 0.05f;   // starting voxel edge [m]; grows by sqrt(2) whenever the budget is reached
+  float size_px = 2.0f;  // drawn point diameter [px]
 };
 
 /// Keeps the first point of every voxel. When a new voxel would exceed the budget the voxel
-/// edge doubles and the kept points are thinned again to one per coarser voxel (in the order
-/// they came), so the result depends only on the points and their order.
+/// edge grows by sqrt(2) and the kept points are thinned again to one per coarser voxel (in the
+/// order they came), so the result depends only on the points and their order.
 class DisplayCloud {
  public:
   /// Throws RenderInputError for a zero budget or a voxel edge that is not positive and finite.

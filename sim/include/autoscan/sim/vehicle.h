@@ -53,6 +53,7 @@ struct VehicleState {
   Twist command;                                           // after limits and ramps
   std::vector<double> wheel_speed;   // relative to chassis about the spin axis, forward > 0 [rad/s]
   std::vector<double> wheel_torque;  // motor torque, forward > 0 [N m]
+  std::vector<double> wheel_angle;   // wheel_speed integrated since spawn, forward > 0 [rad]
   double slip = 0.0;                 // mean |r w - v_contact| over the wheels [m/s]
   double energy = 0.0;               // sum of |torque x wheel speed| dt since spawn [J]
   double distance = 0.0;             // path length of the root link since spawn [m]
