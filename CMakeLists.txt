@@ -34,6 +34,7 @@ set(AUTOSCAN_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(planner)
 add_subdirectory(app)
 
 if(AUTOSCAN_BUILD_TESTS)
