@@ -1,6 +1,11 @@
 # The scanning planner and tracker: pure geometry on point clouds and poses. No Bullet, no GL and
 # nothing from sim/, so it runs on a real robot's scans unchanged.
 autoscan_add_module(planner
+  src/fractal.cpp
+  src/point_index.cpp
   src/tour.cpp
 )
+# nanoflann (header-only kd-tree) stays private: it does not appear in the public headers.
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+target_include_directories(autoscan_planner PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(autoscan_planner PUBLIC Eigen3::Eigen)

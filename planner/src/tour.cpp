@@ -133,10 +133,10 @@ class Improver {
       for (int j = i + 1; j <= Hi(); ++j) {
         const int a = seq_[i - 1], first = seq_[i], last = seq_[j];
         const bool has_right = j + 1 < size;
-        const double before = c_(a, first) + (fwd[j] - fwd[i]) +
-                              (has_right ? c_(last, seq_[j + 1]) : 0.0);
-        const double after = c_(a, last) + (bwd[j] - bwd[i]) +
-                             (has_right ? c_(first, seq_[j + 1]) : 0.0);
+        const double before =
+            c_(a, first) + (fwd[j] - fwd[i]) + (has_right ? c_(last, seq_[j + 1]) : 0.0);
+        const double after =
+            c_(a, last) + (bwd[j] - bwd[i]) + (has_right ? c_(first, seq_[j + 1]) : 0.0);
         if (after < before - 1e-12) {
           std::reverse(seq_.begin() + i, seq_.begin() + j + 1);
           improved = true;

@@ -1,0 +1,35 @@
+#pragma once
+/// Scan quality as the box-counting (fractal) dimension of each point's neighbourhood, Eq. (9):
+/// D = lim log C(P, eps) / log(1 / eps), estimated as the least-squares slope of log C against
+/// log(1 / eps) over a ladder of box sizes (Sec. V-A).
+
+#include <vector>
+
+#include "autoscan/planner/point_index.h"
+
+namespace autoscan::planner {
+
+struct FractalParams {
+  float radius = 1.0f;      // neighbourhood half-width [m]
+  float finest_box = 0.1f;  // smallest box edge eps_0 [m]; levels eps_0 * 2^k
+};
+
+/// The box ladder: eps_k = finest_box * 2^k for k = 0 .. K-1, with K the most levels whose
+/// largest box (the neighbourhood cube, side finest_box * 2^K) fits in 2 * radius; at least 2.
+/// Throws PlannerInputError for non-positive or non-finite sizes, or radius < finest_box.
+int FractalLevels(const FractalParams& params);
+
+/// Box-counting dimension of the points in the cube of side finest_box * 2^K centred on each
+/// queried point, counting boxes on a grid anchored at the cube's corner, so that a plane
+/// through the centre gives exactly 2, a line 1 and a filled volume 3 once sampled finer than
+/// finest_box; sparse or partial surfaces fall below 2. O(k log k) per point for k neighbours.
+/// Each level counts the fewest boxes over grids shifted by half a box per axis, which keeps
+/// noisy surfaces at their dimension. A point with no neighbour gets 0.
+std::vector<float> BoxCountingDimension(const PointIndex& index,
+                                        const std::vector<std::size_t>& queries,
+                                        const FractalParams& params = {});
+
+/// The same for every point of the index.
+std::vector<float> BoxCountingDimension(const PointIndex& index, const FractalParams& params = {});
+
+}  // namespace autoscan::planner

@@ -1,0 +1,37 @@
+#pragma once
+/// Nearest-neighbour queries over a fixed point set (a kd-tree).
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace autoscan::planner {
+
+/// A kd-tree over a copy of the points. Queries are const and may run from several threads.
+/// Throws PlannerInputError for a non-finite point.
+class PointIndex {
+ public:
+  explicit PointIndex(std::vector<Eigen::Vector3f> points);
+  ~PointIndex();
+  PointIndex(PointIndex&&) noexcept;
+  PointIndex& operator=(PointIndex&&) noexcept;
+
+  const std::vector<Eigen::Vector3f>& points() const { return points_; }
+  std::size_t size() const { return points_.size(); }
+
+  /// Index of the nearest point, or -1 for an empty set; `distance` gets its distance [m].
+  long Nearest(const Eigen::Vector3f& q, float* distance = nullptr) const;
+  /// Up to k indices, nearest first.
+  std::vector<std::size_t> Knn(const Eigen::Vector3f& q, std::size_t k) const;
+  /// Indices within `radius` of q (inclusive), nearest first.
+  std::vector<std::size_t> Radius(const Eigen::Vector3f& q, float radius) const;
+
+  struct Tree;
+
+ private:
+  std::vector<Eigen::Vector3f> points_;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace autoscan::planner

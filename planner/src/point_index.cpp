@@ -1,0 +1,83 @@
+#include "autoscan/planner/point_index.h"
+
+#include <nanoflann.hpp>
+#include <string>
+
+#include "autoscan/planner/planner_error.h"
+
+namespace autoscan::planner {
+namespace {
+
+// nanoflann's view of the point vector.
+struct Adaptor {
+  const std::vector<Eigen::Vector3f>* points;
+  std::size_t kdtree_get_point_count() const { return points->size(); }
+  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][dim]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Adaptor>,
+                                                   Adaptor, 3, std::size_t>;
+
+}  // namespace
+
+struct PointIndex::Tree {
+  Adaptor adaptor;
+  KdTree tree;
+  explicit Tree(const std::vector<Eigen::Vector3f>* points)
+      : adaptor{points}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    tree.buildIndex();
+  }
+};
+
+PointIndex::PointIndex(std::vector<Eigen::Vector3f> points) : points_(std::move(points)) {
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (!points_[i].allFinite()) {
+      throw PlannerInputError("point " + std::to_string(i) +
+                              " is not finite; drop NaN and infinite points before indexing");
+    }
+  }
+  tree_ = std::make_unique<Tree>(&points_);
+}
+
+PointIndex::~PointIndex() = default;
+PointIndex::PointIndex(PointIndex&& other) noexcept = default;
+PointIndex& PointIndex::operator=(PointIndex&& other) noexcept = default;
+
+long PointIndex::Nearest(const Eigen::Vector3f& q, float* distance) const {
+  if (points_.empty()) return -1;
+  std::size_t index = 0;
+  float d2 = 0.0f;
+  nanoflann::KNNResultSet<float> result(1);
+  result.init(&index, &d2);
+  tree_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
+  if (distance != nullptr) *distance = std::sqrt(d2);
+  return static_cast<long>(index);
+}
+
+std::vector<std::size_t> PointIndex::Knn(const Eigen::Vector3f& q, std::size_t k) const {
+  k = std::min(k, points_.size());
+  std::vector<std::size_t> indices(k);
+  std::vector<float> d2(k);
+  if (k == 0) return indices;
+  const std::size_t found = tree_->tree.knnSearch(q.data(), k, indices.data(), d2.data());
+  indices.resize(found);
+  return indices;
+}
+
+std::vector<std::size_t> PointIndex::Radius(const Eigen::Vector3f& q, float radius) const {
+  std::vector<std::pair<std::size_t, float>> matches;
+  if (!points_.empty()) {
+    tree_->tree.radiusSearch(q.data(), radius * radius, matches,
+                             nanoflann::SearchParams(32, 0, true));
+  }
+  std::vector<std::size_t> indices;
+  indices.reserve(matches.size());
+  for (const auto& m : matches) indices.push_back(m.first);
+  return indices;
+}
+
+}  // namespace autoscan::planner
