@@ -2,7 +2,9 @@
 # nothing from sim/, so it runs on a real robot's scans unchanged.
 autoscan_add_module(planner
   src/fractal.cpp
+  src/ground.cpp
   src/point_index.cpp
+  src/scan_map.cpp
   src/tour.cpp
 )
 # nanoflann (header-only kd-tree) stays private: it does not appear in the public headers.

@@ -1,0 +1,27 @@
+#pragma once
+/// Ground and obstacle split of a world-frame cloud, robust on slopes and under canopies.
+///
+/// Instead of the paper's GP-INSAC, a lower envelope on a 2D grid: each cell keeps its lowest
+/// return; at every point the envelope is the least (lowest return + tan(max_slope) x horizontal
+/// distance to it) over the cells within `window`. A point is ground when it lies within
+/// `tolerance` of the envelope. Canopy and walls sit above the envelope that their neighbours'
+/// visible ground sets; sloped terrain up to max_slope stays under its own lowest returns.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace autoscan::planner {
+
+struct GroundParams {
+  float cell = 0.5f;            // grid cell [m]
+  float max_slope_deg = 30.0f;  // steepest ground slope the envelope follows [deg]
+  float window = 3.0f;          // envelope radius [m]
+  float tolerance = 0.15f;      // height above the envelope still ground [m]
+};
+
+/// One flag per point, true for ground. Throws PlannerInputError for non-positive sizes, a slope
+/// outside (0, 89] degrees or a non-finite point.
+std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points_W,
+                                const GroundParams& params = {});
+
+}  // namespace autoscan::planner

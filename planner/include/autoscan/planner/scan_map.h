@@ -1,0 +1,57 @@
+#pragma once
+/// The planner's map: scans integrated in the world frame into a voxel-hashed cloud whose
+/// memory is bounded by the voxel size, not by the number of scans. Carries only what a real
+/// robot could know: no ground-truth labels.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+namespace autoscan::planner {
+
+/// One voxel of the map and what the planner has learnt about it.
+struct MapPoint {
+  Eigen::Vector3f p = Eigen::Vector3f::Zero();  // centroid of the returns merged here [m]
+  std::uint32_t hits = 0;                       // returns merged
+  std::uint32_t scans = 0;                      // scans that saw it ("times seen")
+  double first_seen = 0.0, last_seen = 0.0;     // [s]
+  bool ground = false;                          // from the ground/obstacle split
+  float phi = 1.0f;  // explorability, Eq. (4), the minimum over time (starts at its maximum, 1)
+  float rho = 0.0f;  // observability (newly observed), 0 or 1
+  float rho_smooth = 0.0f;                                    // rho~, Gaussian-smoothed
+  float tau = 0.0f;                                           // guidance field, Eq. (6)
+  float dimension = std::numeric_limits<float>::quiet_NaN();  // box-counting; NaN: not computed
+};
+
+struct MapParams {
+  float voxel = 0.1f;  // voxel edge [m]
+};
+
+class ScanMap {
+ public:
+  /// Throws PlannerInputError for a voxel that is not positive and finite.
+  explicit ScanMap(const MapParams& params = {});
+
+  /// Merges one scan's world points seen at time t. Non-finite points are skipped; returns how
+  /// many points were merged.
+  std::size_t Integrate(const std::vector<Eigen::Vector3f>& points_W, double t);
+
+  const std::vector<MapPoint>& points() const { return points_; }
+  std::vector<MapPoint>& points() { return points_; }
+  std::size_t size() const { return points_.size(); }
+  std::size_t scans() const { return scans_; }
+  const MapParams& params() const { return params_; }
+  /// Every voxel's position, in map order.
+  std::vector<Eigen::Vector3f> Positions() const;
+
+ private:
+  MapParams params_;
+  std::vector<MapPoint> points_;
+  std::vector<std::uint32_t> last_scan_;  // per voxel: the scan that last counted it
+  std::unordered_map<std::uint64_t, std::uint32_t> index_;
+  std::size_t scans_ = 0;
+};
+
+}  // namespace autoscan::planner

@@ -1,0 +1,96 @@
+// Ground split and map on synthetic scenes whose labels are known.
+
+#include "autoscan/planner/ground.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/scan_map.h"
+
+namespace autoscan::planner {
+namespace {
+
+struct Labelled {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<bool> ground;
+  void Add(const Eigen::Vector3f& p, bool g) {
+    points.push_back(p);
+    ground.push_back(g);
+  }
+};
+
+// Rolling terrain up to about 20 degrees, a wall, a box and a tree with a canopy.
+Labelled Scene() {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(-20.0f, 20.0f), h(0.0f, 1.0f);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  auto terrain = [](float x, float y) {
+    return 2.0f * std::sin(0.15f * x) + 1.5f * std::cos(0.12f * y);
+  };
+  Labelled s;
+  for (int i = 0; i < 40000; ++i) {
+    const float x = u(rng), y = u(rng);
+    s.Add({x, y, terrain(x, y) + noise(rng)}, true);
+  }
+  for (int i = 0; i < 6000; ++i) {  // a wall 3 m high along y = 5, x in [-10, 0]
+    const float x = -10.0f + 10.0f * h(rng), z = 3.0f * h(rng);
+    s.Add({x, 5.0f, terrain(x, 5.0f) + z}, false);
+  }
+  for (int i = 0; i < 3000; ++i) {  // a tree canopy 2-5 m up around (8, -8), ground visible below
+    const float a = 6.283f * h(rng), r = 2.0f * std::sqrt(h(rng)), z = 2.0f + 3.0f * h(rng);
+    const float x = 8.0f + r * std::cos(a), y = -8.0f + r * std::sin(a);
+    s.Add({x, y, terrain(x, y) + z}, false);
+  }
+  return s;
+}
+
+TEST(Ground, PrecisionAndRecallOnSlopesWallsAndCanopy) {
+  const Labelled s = Scene();
+  const std::vector<bool> g = SegmentGround(s.points);
+  int tp = 0, fp = 0, fn = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    tp += g[i] && s.ground[i];
+    fp += g[i] && !s.ground[i];
+    fn += !g[i] && s.ground[i];
+  }
+  const double precision = double(tp) / (tp + fp), recall = double(tp) / (tp + fn);
+  std::printf("ground split: precision %.4f recall %.4f\n", precision, recall);
+  EXPECT_GT(precision, 0.95);
+  EXPECT_GT(recall, 0.95);
+}
+
+TEST(Ground, BadInputIsRejected) {
+  EXPECT_TRUE(SegmentGround({}).empty());
+  EXPECT_THROW(SegmentGround({{0, NAN, 0}}), PlannerInputError);
+  EXPECT_THROW(SegmentGround({{0, 0, 0}}, {.cell = 0.0f}), PlannerInputError);
+  EXPECT_THROW(SegmentGround({{0, 0, 0}}, {.max_slope_deg = 90.0f}), PlannerInputError);
+}
+
+TEST(ScanMap, MemoryIsBoundedByTheVoxelNotTheScans) {
+  ScanMap map({.voxel = 0.1f});
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int scan = 0; scan < 50; ++scan) {
+    std::vector<Eigen::Vector3f> points;
+    for (int i = 0; i < 5000; ++i) points.emplace_back(u(rng), u(rng), 0.0f);
+    points.emplace_back(NAN, 0.0f, 0.0f);
+    EXPECT_EQ(map.Integrate(points, scan * 0.1), 5000u);
+  }
+  EXPECT_EQ(map.size(), 100u);  // a 1 x 1 m plane at 0.1 m: 10 x 10 voxels, however many scans
+  EXPECT_EQ(map.scans(), 50u);
+  for (const MapPoint& m : map.points()) {
+    EXPECT_EQ(m.scans, 50u);
+    EXPECT_EQ(m.last_seen, 49 * 0.1);
+    EXPECT_GT(m.hits, 1000u);
+    // The centroid stays inside its voxel.
+    const Eigen::Vector3f cell = (m.p / 0.1f).array().floor();
+    EXPECT_TRUE(((m.p / 0.1f).array() - cell.array() < 1.0f).all());
+  }
+  EXPECT_THROW(ScanMap({.voxel = -1.0f}), PlannerInputError);
+}
+
+}  // namespace
+}  // namespace autoscan::planner
