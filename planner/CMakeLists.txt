@@ -6,8 +6,10 @@ autoscan_add_module(planner
   src/point_index.cpp
   src/scan_map.cpp
   src/tour.cpp
+  src/visibility.cpp
 )
 # nanoflann (header-only kd-tree) stays private: it does not appear in the public headers.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 target_include_directories(autoscan_planner PRIVATE ${NANOFLANN_INCLUDE_DIR})
-target_link_libraries(autoscan_planner PUBLIC Eigen3::Eigen)
+find_package(Qhull REQUIRED)
+target_link_libraries(autoscan_planner PUBLIC Eigen3::Eigen PRIVATE Qhull::qhull_r)
