@@ -3,6 +3,7 @@
 autoscan_add_module(planner
   src/fractal.cpp
   src/ground.cpp
+  src/guidance.cpp
   src/point_index.cpp
   src/scan_map.cpp
   src/tour.cpp

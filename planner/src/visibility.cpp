@@ -69,7 +69,8 @@ Visibility VisibleFrom(const std::vector<Eigen::Vector3f>& points, const Eigen::
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) continue;
     if (params.voxel > 0.0f) {
-      const auto [it, added] = voxels.try_emplace(VoxelKey(points[i], params.voxel), hull_points.size());
+      const auto [it, added] =
+          voxels.try_emplace(VoxelKey(points[i], params.voxel), hull_points.size());
       if (added) hull_points.push_back(i);
       representative[i] = it->second;
     } else {

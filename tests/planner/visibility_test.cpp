@@ -77,8 +77,9 @@ TEST(Visibility, EdgeCasesGiveAStatusNotACrash) {
   EXPECT_TRUE(few.degenerate);
   EXPECT_EQ(few.visible, (std::vector<bool>{true, true}));
   // A NaN point is never visible; the viewpoint may sit on a point.
-  const Visibility v = VisibleFrom({{1, 0, 0}, {NAN, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}, {1, 1, 1}},
-                                   {0, 0, 0}, {.voxel = 0.0f});
+  const Visibility v =
+      VisibleFrom({{1, 0, 0}, {NAN, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}, {1, 1, 1}}, {0, 0, 0},
+                  {.voxel = 0.0f});
   EXPECT_FALSE(v.visible[1]);
   EXPECT_THROW(VisibleFrom({{1, 0, 0}}, {NAN, 0, 0}), PlannerInputError);
   EXPECT_THROW(VisibleFrom({{1, 0, 0}}, {0, 0, 0}, {.alpha = 0.5}), PlannerInputError);

@@ -19,8 +19,8 @@ struct VisibilityParams {
 };
 
 struct Visibility {
-  std::vector<bool> visible;  // one per input point
-  bool degenerate = false;    // the hull could not be built (flat or tiny set): all marked visible
+  std::vector<bool> visible;   // one per input point
+  bool degenerate = false;     // the hull could not be built (flat or tiny set): all marked visible
   std::size_t hull_input = 0;  // points given to the hull after thinning
 };
 

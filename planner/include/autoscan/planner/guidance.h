@@ -1,0 +1,88 @@
+#pragma once
+/// The guidance field of Sec. IV-A on the ground points of the planning area, and the visit
+/// sites extracted from it (Sec. IV-A, Eq. 7).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "autoscan/planner/visibility.h"
+
+namespace autoscan::planner {
+
+struct GuidanceParams {
+  float sigma = 12.0f;           // Eq. (2) scale and the planning radius [m] (LiDAR range)
+  float omega = 0.5f;            // Eq. (4) weight of phi_d against phi_m
+  float lambda = 0.7f;           // Eq. (6) weight of phi against rho~
+  float smoothing_sigma = 1.0f;  // Gaussian kernel g of rho~ [m]
+  VisibilityParams visibility;
+};
+
+/// The field at each ground point.
+struct GuidanceField {
+  std::vector<float> phi_d;       // Eq. (2): 1 - exp(-|p - p_r|^2 / sigma^2)
+  std::vector<float> phi_m;       // Eq. (3): min(1, distance to the nearest obstacle / sigma)
+  std::vector<float> phi;         // Eq. (4): omega phi_d + (1 - omega) phi_m
+  std::vector<float> rho;         // newly observed: 1 or 0
+  std::vector<float> rho_smooth;  // rho~: rho convolved with g
+  std::vector<float> tau;         // Eq. (6): lambda phi + (1 - lambda) rho~ (phi as given)
+};
+
+/// Eq. (2)-(4) for ground points around the robot position p_r (obstacles may be empty: then
+/// phi_m = 1 everywhere).
+void ComputeExplorability(const std::vector<Eigen::Vector3f>& ground,
+                          const std::vector<Eigen::Vector3f>& obstacles,
+                          const Eigen::Vector3f& robot, const GuidanceParams& params,
+                          GuidanceField& field);
+
+/// Observability rho. The paper writes rho = 1 - prod(1 - theta(p, p_r^t)) over the past k
+/// viewpoints, "visible from any past viewpoint", but its text and Fig. 5 mean *newly observed*:
+/// visible from the current viewpoint and hidden from every past one, so that high rho marks
+/// points likely to reveal unknown space. This implements the text: rho = theta(p, now) x
+/// prod(1 - theta(p, past)). Visibility is decided on ground and obstacles together (obstacles
+/// occlude); with no past viewpoint every visible point is new.
+void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
+                          const std::vector<Eigen::Vector3f>& obstacles,
+                          const Eigen::Vector3f& viewpoint,
+                          const std::vector<Eigen::Vector3f>& past_viewpoints,
+                          const GuidanceParams& params, GuidanceField& field);
+
+/// rho~ (Gaussian smoothing of rho over the ground points) and tau, Eq. (6), from field.phi
+/// (which the caller may have replaced by its minimum over time).
+void ComputeTau(const std::vector<Eigen::Vector3f>& ground, const GuidanceParams& params,
+                GuidanceField& field);
+
+/// All of the above. Throws PlannerInputError for weights outside [0, 1], non-positive scales or
+/// non-finite positions.
+GuidanceField ComputeGuidance(const std::vector<Eigen::Vector3f>& ground,
+                              const std::vector<Eigen::Vector3f>& obstacles,
+                              const Eigen::Vector3f& robot, const Eigen::Vector3f& viewpoint,
+                              const std::vector<Eigen::Vector3f>& past_viewpoints,
+                              const GuidanceParams& params = {});
+
+/// A visit site.
+enum class SiteKind { kOpenArea, kBranchEntry };
+std::string SiteKindName(SiteKind kind);  // "OA" or "BE"
+
+struct Site {
+  Eigen::Vector3f p = Eigen::Vector3f::Zero();
+  std::size_t point = 0;  // index of the ground point it sits on
+  float tau = 0.0f, phi_m = 0.0f, rho_smooth = 0.0f;
+  SiteKind kind = SiteKind::kBranchEntry;
+  std::vector<std::size_t> neighbours;  // kNN site graph
+};
+
+struct SiteParams {
+  float nms_radius = 6.0f;       // r_n of Eq. (7) [m]: the paper's Sec. VI finding (5 in Sec. IV)
+  int graph_k = 8;               // kNN site graph
+  float min_tau = 0.3f;          // sites below are dropped
+  float open_area_phi_m = 0.8f;  // OA when phi_m is above this, or rho~ is 1
+};
+
+/// Eq. (7) by greedy non-maximum suppression: ground points by descending tau (ties by index),
+/// each kept when no kept site lies within nms_radius; then tau < min_tau dropped, OA/BE
+/// classified and the kNN graph built. Deterministic.
+std::vector<Site> ExtractSites(const std::vector<Eigen::Vector3f>& ground,
+                               const GuidanceField& field, const SiteParams& params = {});
+
+}  // namespace autoscan::planner

@@ -1,0 +1,157 @@
+#include "autoscan/planner/guidance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/point_index.h"
+
+namespace autoscan::planner {
+namespace {
+
+void CheckParams(const GuidanceParams& p) {
+  const auto unit = [](float v) { return v >= 0.0f && v <= 1.0f; };
+  const auto positive = [](float v) { return v > 0.0f && std::isfinite(v); };
+  if (!unit(p.omega) || !unit(p.lambda) || !positive(p.sigma) || !positive(p.smoothing_sigma)) {
+    throw PlannerInputError(
+        "guidance params: omega and lambda must be in [0, 1], sigma and smoothing_sigma positive");
+  }
+}
+
+void CheckFinite(const Eigen::Vector3f& p, const char* what) {
+  if (!p.allFinite()) throw PlannerInputError(std::string("guidance: ") + what + " is not finite");
+}
+
+}  // namespace
+
+void ComputeExplorability(const std::vector<Eigen::Vector3f>& ground,
+                          const std::vector<Eigen::Vector3f>& obstacles,
+                          const Eigen::Vector3f& robot, const GuidanceParams& params,
+                          GuidanceField& field) {
+  CheckParams(params);
+  CheckFinite(robot, "the robot position");
+  const std::size_t n = ground.size();
+  field.phi_d.resize(n);
+  field.phi_m.resize(n);
+  field.phi.resize(n);
+  const PointIndex obstacle_index(obstacles);
+  const float s2 = params.sigma * params.sigma;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!ground[i].allFinite()) {
+      throw PlannerInputError("guidance: ground point " + std::to_string(i) +
+                              " is not finite; drop NaN points first");
+    }
+    field.phi_d[i] = 1.0f - std::exp(-(ground[i] - robot).squaredNorm() / s2);  // Eq. (2)
+    float nearest = params.sigma;
+    if (obstacle_index.size() > 0) obstacle_index.Nearest(ground[i], &nearest);
+    field.phi_m[i] = std::min(1.0f, nearest / params.sigma);  // Eq. (3)
+    field.phi[i] = params.omega * field.phi_d[i] + (1.0f - params.omega) * field.phi_m[i];  // (4)
+  }
+}
+
+void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
+                          const std::vector<Eigen::Vector3f>& obstacles,
+                          const Eigen::Vector3f& viewpoint,
+                          const std::vector<Eigen::Vector3f>& past_viewpoints,
+                          const GuidanceParams& params, GuidanceField& field) {
+  CheckParams(params);
+  CheckFinite(viewpoint, "the viewpoint");
+  std::vector<Eigen::Vector3f> all = ground;
+  all.insert(all.end(), obstacles.begin(), obstacles.end());
+  const Visibility now = VisibleFrom(all, viewpoint, params.visibility);
+  field.rho.assign(ground.size(), 0.0f);
+  for (std::size_t i = 0; i < ground.size(); ++i) field.rho[i] = now.visible[i] ? 1.0f : 0.0f;
+  for (const Eigen::Vector3f& past : past_viewpoints) {
+    CheckFinite(past, "a past viewpoint");
+    const Visibility then = VisibleFrom(all, past, params.visibility);
+    for (std::size_t i = 0; i < ground.size(); ++i) {
+      if (then.visible[i]) field.rho[i] = 0.0f;  // seen before: not new
+    }
+  }
+}
+
+void ComputeTau(const std::vector<Eigen::Vector3f>& ground, const GuidanceParams& params,
+                GuidanceField& field) {
+  CheckParams(params);
+  const std::size_t n = ground.size();
+  if (field.rho.size() != n || field.phi.size() != n) {
+    throw PlannerInputError("guidance: rho and phi must have one value per ground point");
+  }
+  const PointIndex index(ground);
+  const float s = params.smoothing_sigma, reach = 3.0f * s;
+  field.rho_smooth.resize(n);
+  field.tau.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double weighted = 0.0, total = 0.0;
+    for (const std::size_t j : index.Radius(ground[i], reach)) {
+      const double w = std::exp(-0.5 * (ground[j] - ground[i]).squaredNorm() / (s * s));
+      weighted += w * field.rho[j];
+      total += w;
+    }
+    field.rho_smooth[i] = total > 0.0 ? static_cast<float>(weighted / total) : 0.0f;
+    field.tau[i] = params.lambda * field.phi[i] + (1.0f - params.lambda) * field.rho_smooth[i];
+  }
+}
+
+GuidanceField ComputeGuidance(const std::vector<Eigen::Vector3f>& ground,
+                              const std::vector<Eigen::Vector3f>& obstacles,
+                              const Eigen::Vector3f& robot, const Eigen::Vector3f& viewpoint,
+                              const std::vector<Eigen::Vector3f>& past_viewpoints,
+                              const GuidanceParams& params) {
+  GuidanceField field;
+  ComputeExplorability(ground, obstacles, robot, params, field);
+  ComputeObservability(ground, obstacles, viewpoint, past_viewpoints, params, field);
+  ComputeTau(ground, params, field);
+  return field;
+}
+
+std::string SiteKindName(SiteKind kind) { return kind == SiteKind::kOpenArea ? "OA" : "BE"; }
+
+std::vector<Site> ExtractSites(const std::vector<Eigen::Vector3f>& ground,
+                               const GuidanceField& field, const SiteParams& params) {
+  if (field.tau.size() != ground.size() || field.phi_m.size() != ground.size() ||
+      field.rho_smooth.size() != ground.size()) {
+    throw PlannerInputError("sites: the field must have tau, phi_m and rho~ per ground point");
+  }
+  if (!(params.nms_radius > 0.0f) || params.graph_k < 1) {
+    throw PlannerInputError("sites: nms_radius must be positive and graph_k at least 1");
+  }
+  std::vector<std::size_t> order(ground.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return field.tau[a] > field.tau[b]; });
+  // Eq. (7): a site is the maximum of tau within r_n of itself.
+  std::vector<Site> sites;
+  std::vector<Eigen::Vector3f> kept;
+  for (const std::size_t i : order) {
+    if (field.tau[i] < params.min_tau) break;  // sorted: the rest are lower
+    const bool suppressed = std::any_of(kept.begin(), kept.end(), [&](const Eigen::Vector3f& k) {
+      return (k - ground[i]).norm() < params.nms_radius;
+    });
+    if (suppressed) continue;
+    kept.push_back(ground[i]);
+    Site s;
+    s.p = ground[i];
+    s.point = i;
+    s.tau = field.tau[i];
+    s.phi_m = field.phi_m[i];
+    s.rho_smooth = field.rho_smooth[i];
+    s.kind = (s.phi_m > params.open_area_phi_m || s.rho_smooth >= 1.0f - 1e-6f)
+                 ? SiteKind::kOpenArea
+                 : SiteKind::kBranchEntry;
+    sites.push_back(s);
+  }
+  if (!kept.empty()) {
+    const PointIndex index(kept);
+    for (Site& s : sites) {
+      for (const std::size_t j : index.Knn(s.p, static_cast<std::size_t>(params.graph_k) + 1)) {
+        if (kept[j] != s.p) s.neighbours.push_back(j);
+      }
+    }
+  }
+  return sites;
+}
+
+}  // namespace autoscan::planner
