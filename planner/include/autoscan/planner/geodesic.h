@@ -1,0 +1,60 @@
+#pragma once
+/// Geodesic paths over the scanned ground (Sec. IV-B): a kNN graph of ground points whose edges
+/// keep the robot clear of obstacle points, searched with A*.
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "autoscan/planner/point_index.h"
+
+namespace autoscan::planner {
+
+struct GeodesicParams {
+  int k = 8;               // neighbours per ground point
+  float max_edge = 1.5f;   // longest edge [m]: no jumps over unscanned gaps
+  float clearance = 1.0f;  // least distance from obstacle points along an edge [m]
+  float max_step = 0.4f;   // largest height change along an edge [m]
+};
+
+enum class PathStatus { kFound, kStartBlocked, kGoalBlocked, kUnreachable };
+const char* PathStatusName(PathStatus status);
+
+struct GeodesicPath {
+  PathStatus status = PathStatus::kUnreachable;
+  std::vector<std::size_t> nodes;       // ground point indices, start to goal
+  std::vector<Eigen::Vector3f> points;  // their positions
+  double length = 0.0;                  // [m]; 0 unless found
+};
+
+/// The graph, built once per planning cycle and queried for many site pairs.
+class GroundGraph {
+ public:
+  /// Throws PlannerInputError for k < 1 or non-positive lengths.
+  GroundGraph(std::vector<Eigen::Vector3f> ground, const std::vector<Eigen::Vector3f>& obstacles,
+              const GeodesicParams& params = {});
+  ~GroundGraph();
+  GroundGraph(GroundGraph&&) noexcept;
+
+  /// Shortest path between the ground points nearest to `from` and `to` (within max_edge of
+  /// each, else a blocked status). A* with the straight-line distance, which never overestimates
+  /// the length of a path made of straight edges.
+  GeodesicPath Find(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const;
+
+  std::size_t nodes() const;
+  std::size_t edges() const;
+  /// Whether ground point i keeps the clearance.
+  bool Clear(std::size_t i) const;
+
+ private:
+  struct Edge {
+    std::uint32_t to;
+    float length;
+  };
+  GeodesicParams params_;
+  PointIndex ground_;
+  std::vector<float> clearance_;  // distance to the nearest obstacle per node
+  std::vector<std::vector<Edge>> adjacency_;
+};
+
+}  // namespace autoscan::planner

@@ -1,0 +1,133 @@
+#include "autoscan/planner/geodesic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+
+#include "autoscan/planner/planner_error.h"
+
+namespace autoscan::planner {
+
+const char* PathStatusName(PathStatus status) {
+  switch (status) {
+    case PathStatus::kFound:
+      return "found";
+    case PathStatus::kStartBlocked:
+      return "start blocked";
+    case PathStatus::kGoalBlocked:
+      return "goal blocked";
+    case PathStatus::kUnreachable:
+      return "unreachable";
+  }
+  return "?";
+}
+
+GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground,
+                         const std::vector<Eigen::Vector3f>& obstacles,
+                         const GeodesicParams& params)
+    : params_(params), ground_(std::move(ground)) {
+  if (params_.k < 1 || !(params_.max_edge > 0.0f) || !(params_.clearance >= 0.0f) ||
+      !(params_.max_step > 0.0f)) {
+    throw PlannerInputError(
+        "geodesic params: k >= 1, max_edge and max_step > 0, clearance >= 0 are needed");
+  }
+  const PointIndex obstacle_index(obstacles);
+  const std::vector<Eigen::Vector3f>& nodes = ground_.points();
+  clearance_.assign(nodes.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    // Euclidean distance to the nearest obstacle point: a canopy well above the mast is clear.
+    float d = std::numeric_limits<float>::infinity();
+    if (obstacle_index.size() > 0) obstacle_index.Nearest(nodes[i], &d);
+    clearance_[i] = d;
+  }
+  adjacency_.resize(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (!Clear(i)) continue;
+    for (const std::size_t j : ground_.Knn(nodes[i], static_cast<std::size_t>(params_.k) + 1)) {
+      if (j == i || !Clear(j)) continue;
+      const float length = (nodes[j] - nodes[i]).norm();
+      if (length > params_.max_edge || std::abs(nodes[j].z() - nodes[i].z()) > params_.max_step)
+        continue;
+      // Both ends clear and the edge short: its midpoint stays within half an edge of them.
+      adjacency_[i].push_back({static_cast<std::uint32_t>(j), length});
+      adjacency_[j].push_back({static_cast<std::uint32_t>(i), length});
+    }
+  }
+  for (auto& edges : adjacency_) {
+    std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.to < b.to; });
+    edges.erase(std::unique(edges.begin(), edges.end(),
+                            [](const Edge& a, const Edge& b) { return a.to == b.to; }),
+                edges.end());
+  }
+}
+
+GroundGraph::~GroundGraph() = default;
+GroundGraph::GroundGraph(GroundGraph&&) noexcept = default;
+
+std::size_t GroundGraph::nodes() const { return ground_.size(); }
+
+std::size_t GroundGraph::edges() const {
+  std::size_t total = 0;
+  for (const auto& e : adjacency_) total += e.size();
+  return total / 2;
+}
+
+bool GroundGraph::Clear(std::size_t i) const { return clearance_[i] >= params_.clearance; }
+
+GeodesicPath GroundGraph::Find(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const {
+  GeodesicPath path;
+  if (!from.allFinite() || !to.allFinite()) {
+    throw PlannerInputError("geodesic: start and goal must be finite");
+  }
+  // The nearest clear node within max_edge of an end.
+  auto attach = [&](const Eigen::Vector3f& q) -> long {
+    for (const std::size_t i : ground_.Radius(q, params_.max_edge)) {
+      if (Clear(i)) return static_cast<long>(i);
+    }
+    return -1;
+  };
+  const long start = attach(from), goal = attach(to);
+  if (start < 0) {
+    path.status = PathStatus::kStartBlocked;
+    return path;
+  }
+  if (goal < 0) {
+    path.status = PathStatus::kGoalBlocked;
+    return path;
+  }
+  const std::vector<Eigen::Vector3f>& nodes = ground_.points();
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<float> g(nodes.size(), inf);
+  std::vector<long> parent(nodes.size(), -1);
+  std::vector<bool> closed(nodes.size(), false);
+  using Entry = std::pair<float, std::uint32_t>;  // (f = g + h, node); ties by node index
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  g[start] = 0.0f;
+  open.push({(nodes[goal] - nodes[start]).norm(), static_cast<std::uint32_t>(start)});
+  while (!open.empty()) {
+    const auto [f, u] = open.top();
+    open.pop();
+    if (closed[u]) continue;
+    closed[u] = true;
+    if (static_cast<long>(u) == goal) break;
+    for (const Edge& e : adjacency_[u]) {
+      const float candidate = g[u] + e.length;
+      if (candidate < g[e.to]) {
+        g[e.to] = candidate;
+        parent[e.to] = u;
+        open.push({candidate + (nodes[goal] - nodes[e.to]).norm(), e.to});
+      }
+    }
+  }
+  if (g[goal] == inf) return path;  // kUnreachable
+  for (long v = goal; v >= 0; v = parent[v]) path.nodes.push_back(static_cast<std::size_t>(v));
+  std::reverse(path.nodes.begin(), path.nodes.end());
+  for (const std::size_t v : path.nodes) path.points.push_back(nodes[v]);
+  path.length = g[goal];
+  path.status = PathStatus::kFound;
+  return path;
+}
+
+}  // namespace autoscan::planner
