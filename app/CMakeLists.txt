@@ -4,6 +4,8 @@ add_library(autoscan_app STATIC
   src/bench_lidar_command.cpp
   src/bench_render_command.cpp
   src/scan_command.cpp
+  src/cloud_command.cpp
+  src/cloud_files.cpp
   src/command_script.cpp
   src/drive_command.cpp
   src/husky_meshes.cpp
@@ -18,7 +20,7 @@ add_library(autoscan_app STATIC
   src/world_check_command.cpp
 )
 target_include_directories(autoscan_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(autoscan_app PUBLIC autoscan::sim autoscan::render PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(autoscan_app PUBLIC autoscan::sim autoscan::render autoscan::planner PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(autoscan_app PRIVATE AUTOSCAN_VERSION="${PROJECT_VERSION}")
 autoscan_set_warnings(autoscan_app)
 

@@ -4,11 +4,29 @@
 
 #include <string>
 
+#include "autoscan/planner/fractal.h"
+#include "autoscan/planner/ground.h"
+#include "autoscan/planner/guidance.h"
 #include "autoscan/render/display_cloud.h"
 #include "autoscan/sim/lidar_spec.h"
 #include "autoscan/sim/world_spec.h"
 
 namespace autoscan::app {
+
+struct CloudOptions {
+  std::string action;     // ground, visibility, fractal or guidance
+  std::string in, out;    // input cloud (.pcd, .ply, .bin, .xyz), output PCD
+  std::string viewpoint;  // x,y,z: visibility (required), guidance (default: the robot)
+  std::string robot;      // x,y,z: guidance
+  std::string history;    // past viewpoints "x,y,z;x,y,z": guidance
+  std::string sites;      // guidance: sites CSV to write
+  planner::GroundParams ground;
+  planner::VisibilityParams visibility;
+  planner::FractalParams fractal;
+  planner::GuidanceParams guidance;
+  planner::SiteParams site;
+};
+int RunCloud(const CloudOptions& options);
 
 struct DriveOptions {
   std::string world;               // world YAML file

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <utility>
+#include <vector>
 
 #include "autoscan/render/render_errors.h"
 #include "autoscan/sim/errors.h"
@@ -125,6 +127,63 @@ int main(int argc, char** argv) {
   scan_cmd->add_option("--threads", scan.threads, "Ray-casting threads (0: every core)")
       ->capture_default_str();
 
+  CloudOptions cloud;
+  CLI::App* cloud_cmd = app.add_subcommand(
+      "cloud", "Run planner stages on any point cloud (a real robot's scans too): PCD out");
+  cloud_cmd->require_subcommand(1);
+  std::vector<CLI::App*> cloud_actions;
+  for (const auto& [name, help] : std::vector<std::pair<std::string, std::string>>{
+           {"ground",
+            "Ground/obstacle split: adds 'ground' (1/0); reports precision and recall "
+            "when the input has simulator labels"},
+           {"visibility", "GHPR visibility from --viewpoint: adds 'visible' (1/0)"},
+           {"fractal", "Box-counting dimension per point: adds 'dimension'"},
+           {"guidance",
+            "Guidance field around --robot: adds ground, phi_d, phi_m, phi, rho, "
+            "rho_smooth, tau (NaN outside the planning area); --sites writes sites"}}) {
+    CLI::App* a = cloud_cmd->add_subcommand(name, help);
+    a->add_option("in", cloud.in, "Input cloud: .pcd, .ply, .bin (KITTI) or .xyz")->required();
+    a->add_option("-o,--out", cloud.out,
+                  "Output PCD: every input point and field, plus the new ones")
+        ->required();
+    a->callback([&cloud, name = name] { cloud.action = name; });
+    cloud_actions.push_back(a);
+  }
+  for (CLI::App* a : {cloud_actions[0], cloud_actions[3]}) {
+    a->add_option("--cell", cloud.ground.cell, "Ground grid cell [m]")->capture_default_str();
+    a->add_option("--max-slope", cloud.ground.max_slope_deg, "Steepest ground slope [deg]")
+        ->capture_default_str();
+    a->add_option("--window", cloud.ground.window, "Ground envelope radius [m]")
+        ->capture_default_str();
+    a->add_option("--tolerance", cloud.ground.tolerance,
+                  "Height above the envelope still ground [m]")
+        ->capture_default_str();
+  }
+  for (CLI::App* a : {cloud_actions[1], cloud_actions[3]}) {
+    a->add_option("--viewpoint", cloud.viewpoint, "Sensor position x,y,z [m]");
+    a->add_option("--alpha", cloud.visibility.alpha, "GHPR kernel scale (Eq. 5)")
+        ->capture_default_str();
+    a->add_option("--voxel", cloud.visibility.voxel, "GHPR thinning voxel [m] (0: every point)")
+        ->capture_default_str();
+  }
+  cloud_actions[2]
+      ->add_option("--radius", cloud.fractal.radius, "Neighbourhood half-width [m]")
+      ->capture_default_str();
+  cloud_actions[2]
+      ->add_option("--finest-box", cloud.fractal.finest_box, "Smallest box [m]")
+      ->capture_default_str();
+  CLI::App* guidance_cmd = cloud_actions[3];
+  guidance_cmd->add_option("--robot", cloud.robot, "Robot position x,y,z [m]")->required();
+  guidance_cmd->add_option("--history", cloud.history, "Past viewpoints \"x,y,z;x,y,z\" (k = 2)");
+  guidance_cmd->add_option("--sites", cloud.sites, "Write the visit sites to this CSV");
+  guidance_cmd->add_option("--sigma", cloud.guidance.sigma, "Planning radius, Eq. 2 scale [m]")
+      ->capture_default_str();
+  guidance_cmd->add_option("--omega", cloud.guidance.omega, "Eq. 4 weight")->capture_default_str();
+  guidance_cmd->add_option("--lambda", cloud.guidance.lambda, "Eq. 6 weight")
+      ->capture_default_str();
+  guidance_cmd->add_option("--nms-radius", cloud.site.nms_radius, "Site NMS radius r_n [m]")
+      ->capture_default_str();
+
   RenderOptions render_opts;
   CLI::App* render_cmd = app.add_subcommand(
       "render", "Draw a snapshot of a world with the robot (and a cloud) off-screen: PNG");
@@ -198,6 +257,7 @@ int main(int argc, char** argv) {
     if (*lidar_bench_cmd) return RunBenchLidar(bench_lidar);
     if (*render_bench_cmd) return RunBenchRender(bench_render);
     if (*scan_cmd) return RunScan(scan);
+    if (*cloud_cmd) return RunCloud(cloud);
     if (*render_cmd) return RunRender(render_opts);
     if (*calibrate_cmd) return RunCalibrate(calibrate);
     if (*terrain_cmd) return RunMeshTerrain(terrain_world, terrain_out);

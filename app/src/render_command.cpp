@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "autoscan/render/colormap.h"
 #include "autoscan/render/render_errors.h"
@@ -62,11 +63,17 @@ render::PointItem Colored(const CloudToDraw& c, const std::string& color) {
   if (color == "height") return HeightColoredCloud(c.points);
   if (color == "label") return LabelColoredCloud(c.points, c.labels);
   // Confidence (1 - tau) has a fixed meaning in [0, 1]; other fields span their own range.
+  // Non-finite values (NaN where a field was not computed) draw grey and stay out of the range.
   float lo = 0.0f, hi = 1.0f;
-  if (color != "confidence" && !c.values.empty()) {
-    const auto [min, max] = std::minmax_element(c.values.begin(), c.values.end());
-    lo = *min;
-    hi = *max;
+  if (color != "confidence") {
+    lo = std::numeric_limits<float>::max();
+    hi = -lo;
+    for (const float v : c.values) {
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    if (lo > hi) lo = hi = 0.0f;
   }
   return render::ColorByValue(c.points, c.values, lo, hi);
 }

@@ -80,7 +80,7 @@ void ComputeTau(const std::vector<Eigen::Vector3f>& ground, const GuidanceParams
     throw PlannerInputError("guidance: rho and phi must have one value per ground point");
   }
   const PointIndex index(ground);
-  const float s = params.smoothing_sigma, reach = 3.0f * s;
+  const float s = params.smoothing_sigma, reach = 2.0f * s;  // weights beyond 2 s are < 0.14
   field.rho_smooth.resize(n);
   field.tau.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

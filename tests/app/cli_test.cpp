@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <sstream>
 
 #include "autoscan/render/image.h"
+#include "autoscan/sim/point_cloud_io.h"
 #include "test_support.h"
 
 namespace autoscan {
@@ -282,6 +284,74 @@ TEST(Cli, RenderDrawsACloudFieldAPathAndSitesFromFiles) {
     EXPECT_EQ(r.code, 2) << args << r.output;
     EXPECT_NE(r.output.find(expected), std::string::npos) << args << ": " << r.output;
     EXPECT_FALSE(fs::exists(dir.Path("bad.png")));
+  }
+}
+
+TEST(Cli, CloudCommandsKeepEveryPointAndAddTheirFields) {
+  test::ScratchDir dir;
+  ASSERT_EQ(RunAutoscan("scan " + World("valley") +
+                        " --pose 0,0,0 --sensor vlp16 --frame world --out " + dir.Path("s.pcd"))
+                .code,
+            0);
+  const sim::PcdCloud input = sim::ReadPcd(dir.Path("s.pcd"));
+  const Result ground =
+      RunAutoscan("cloud ground " + dir.Path("s.pcd") + " -o " + dir.Path("g.pcd"));
+  ASSERT_EQ(ground.code, 0) << ground.output;
+  EXPECT_NE(ground.output.find("ground precision"), std::string::npos) << ground.output;
+  const sim::PcdCloud g = sim::ReadPcd(dir.Path("g.pcd"));
+  ASSERT_EQ(g.points_W.size(), input.points_W.size());
+  EXPECT_EQ(g.points_W.front(), input.points_W.front());  // same order
+  EXPECT_EQ(g.points_W.back(), input.points_W.back());
+  EXPECT_EQ(g.Field("ring"), input.Field("ring"));  // input fields kept
+  const std::vector<float>& flags = g.Field("ground");
+  EXPECT_GT(std::count(flags.begin(), flags.end(), 1.0f), 1000);
+  const Result guidance =
+      RunAutoscan("cloud guidance " + dir.Path("s.pcd") + " -o " + dir.Path("t.pcd") +
+                  " --robot 0,0,0.5 --viewpoint 0,0,1.2 --history \"3,3,1.2\" --sites " +
+                  dir.Path("sites.csv"));
+  ASSERT_EQ(guidance.code, 0) << guidance.output;
+  const sim::PcdCloud t = sim::ReadPcd(dir.Path("t.pcd"));
+  for (const char* f : {"ground", "phi_d", "phi_m", "phi", "rho", "rho_smooth", "tau"}) {
+    EXPECT_EQ(t.Field(f).size(), input.points_W.size()) << f;
+  }
+  std::ifstream sites(dir.Path("sites.csv"));
+  std::string header, first;
+  std::getline(sites, header);
+  EXPECT_EQ(header, "site,x,y,z,tau,kind,phi_m,rho_smooth,point");
+  EXPECT_TRUE(static_cast<bool>(std::getline(sites, first))) << "at least one site";
+  ASSERT_EQ(
+      RunAutoscan("cloud fractal " + dir.Path("s.pcd") + " --radius 0.5 -o " + dir.Path("f.pcd"))
+          .code,
+      0);
+  ASSERT_EQ(RunAutoscan("cloud visibility " + dir.Path("s.pcd") + " -o " + dir.Path("v.pcd") +
+                        " --viewpoint 0,0,1.2")
+                .code,
+            0);
+  // The same cloud as KITTI .bin and as XYZ text.
+  ASSERT_EQ(RunAutoscan("scan " + World("flat") + " --pose 0,0,0 --sensor vlp16 --out " +
+                        dir.Path("s.bin"))
+                .code,
+            0);
+  EXPECT_EQ(RunAutoscan("cloud ground " + dir.Path("s.bin") + " -o " + dir.Path("b.pcd")).code, 0);
+  std::ofstream(dir.Path("nan.xyz")) << "0 0 0\n1 nan 0\n";
+  std::ofstream(dir.Path("p.xyz")) << "0 0 0\n1 0 0\n0 1 0\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"cloud visibility " + dir.Path("s.pcd") + " -o " + dir.Path("x.pcd"), "needs --viewpoint"},
+      {"cloud ground " + dir.Path("nan.xyz") + " -o " + dir.Path("x.pcd"),
+       "nan.xyz:2: expected x y z numbers"},
+      {"cloud ground " + dir.Path("s.las") + " -o " + dir.Path("x.pcd"),
+       "unknown point cloud type"},
+      {"cloud ground " + dir.Path("p.xyz") + " -o " + dir.Path("x.ply"), "name it *.pcd"},
+      {"cloud ground " + dir.Path("p.xyz") + " --max-slope 95 -o " + dir.Path("x.pcd"),
+       "max_slope_deg"},
+      {"cloud guidance " + dir.Path("p.xyz") + " --robot 0,0 -o " + dir.Path("x.pcd"),
+       "give x,y,z"},
+  };
+  for (const auto& [args, expected] : bad) {
+    const Result r = RunAutoscan(args);
+    EXPECT_EQ(r.code, 2) << args << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir.Path("x.pcd")));
   }
 }
 

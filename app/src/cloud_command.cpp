@@ -1,0 +1,167 @@
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "autoscan/planner/fractal.h"
+#include "autoscan/planner/ground.h"
+#include "autoscan/planner/guidance.h"
+#include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/visibility.h"
+#include "autoscan/sim/atomic_file.h"
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/world_spec.h"
+#include "cloud_files.h"
+#include "command_script.h"
+#include "commands.h"
+
+namespace autoscan::app {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+Eigen::Vector3f ParseVector3(const std::string& text, const std::string& flag) {
+  std::stringstream in(text);
+  std::string token;
+  Eigen::Vector3f v;
+  int k = 0;
+  while (std::getline(in, token, ',')) {
+    if (k == 3) throw sim::InputError(flag + " '" + text + "': give x,y,z (three numbers)");
+    v[k++] = static_cast<float>(ParseFiniteNumber(token, flag));
+  }
+  if (k != 3) throw sim::InputError(flag + " '" + text + "': give x,y,z (three numbers)");
+  return v;
+}
+
+std::vector<Eigen::Vector3f> ParseHistory(const std::string& text) {
+  std::vector<Eigen::Vector3f> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ';');) {
+    if (item.find_first_not_of(" ") != std::string::npos)
+      out.push_back(ParseVector3(item, "--history"));
+  }
+  return out;
+}
+
+std::vector<float> AsFloats(const std::vector<bool>& flags) {
+  std::vector<float> v(flags.size());
+  for (std::size_t i = 0; i < flags.size(); ++i) v[i] = flags[i] ? 1.0f : 0.0f;
+  return v;
+}
+
+// With simulator labels in the input, how the split compares with them (the planner never sees
+// the labels).
+void ReportGroundAgainstLabels(const FieldCloud& cloud, const std::vector<bool>& ground) {
+  const std::vector<float>* labels = cloud.Find("label");
+  if (labels == nullptr) return;
+  const float ground_label = static_cast<float>(sim::SemanticClass::kGround);
+  long tp = 0, fp = 0, fn = 0;
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    const bool truth = (*labels)[i] == ground_label;
+    tp += ground[i] && truth;
+    fp += ground[i] && !truth;
+    fn += !ground[i] && truth;
+  }
+  std::printf("against the input's labels: ground precision %.4f, recall %.4f (%ld points)\n",
+              tp + fp > 0 ? double(tp) / double(tp + fp) : 0.0,
+              tp + fn > 0 ? double(tp) / double(tp + fn) : 0.0, static_cast<long>(ground.size()));
+}
+
+void Guidance(const CloudOptions& o, FieldCloud& cloud) {
+  if (o.robot.empty()) throw sim::InputError("cloud guidance needs --robot x,y,z");
+  const Eigen::Vector3f robot = ParseVector3(o.robot, "--robot");
+  const Eigen::Vector3f viewpoint =
+      o.viewpoint.empty() ? robot : ParseVector3(o.viewpoint, "--viewpoint");
+  const std::vector<Eigen::Vector3f> history = ParseHistory(o.history);
+  const std::vector<bool> ground = planner::SegmentGround(cloud.points, o.ground);
+  // The planning area: ground within sigma of the robot; obstacles within 2 sigma occlude and
+  // shape phi_m.
+  std::vector<std::size_t> area;
+  std::vector<Eigen::Vector3f> area_ground, obstacles;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    const float d = (cloud.points[i] - robot).head<2>().norm();
+    if (ground[i] && d <= o.guidance.sigma) {
+      area.push_back(i);
+      area_ground.push_back(cloud.points[i]);
+    } else if (!ground[i] && d <= 2.0f * o.guidance.sigma) {
+      obstacles.push_back(cloud.points[i]);
+    }
+  }
+  const planner::GuidanceField f =
+      planner::ComputeGuidance(area_ground, obstacles, robot, viewpoint, history, o.guidance);
+  const auto spread = [&](const std::vector<float>& values) {
+    std::vector<float> all(cloud.points.size(), kNaN);
+    for (std::size_t k = 0; k < area.size(); ++k) all[area[k]] = values[k];
+    return all;
+  };
+  cloud.Set("ground", AsFloats(ground));
+  cloud.Set("phi_d", spread(f.phi_d));
+  cloud.Set("phi_m", spread(f.phi_m));
+  cloud.Set("phi", spread(f.phi));
+  cloud.Set("rho", spread(f.rho));
+  cloud.Set("rho_smooth", spread(f.rho_smooth));
+  cloud.Set("tau", spread(f.tau));
+  const std::vector<planner::Site> sites = planner::ExtractSites(area_ground, f, o.site);
+  std::printf(
+      "guidance: %zu ground points in the %.0f m planning area, %zu obstacle points, %zu sites\n",
+      area.size(), o.guidance.sigma, obstacles.size(), sites.size());
+  if (!o.sites.empty()) {
+    std::string csv = "site,x,y,z,tau,kind,phi_m,rho_smooth,point\n";
+    char row[256];
+    for (std::size_t s = 0; s < sites.size(); ++s) {
+      const planner::Site& site = sites[s];
+      std::snprintf(row, sizeof row, "%zu,%.4f,%.4f,%.4f,%.5f,%s,%.5f,%.5f,%zu\n", s, site.p.x(),
+                    site.p.y(), site.p.z(), site.tau, planner::SiteKindName(site.kind).c_str(),
+                    site.phi_m, site.rho_smooth, area[site.point]);
+      csv += row;
+    }
+    sim::WriteFileAtomically(o.sites, csv);
+  }
+}
+
+}  // namespace
+
+int RunCloud(const CloudOptions& o) {
+  if (std::filesystem::path(o.out).extension() != ".pcd")
+    throw sim::InputError("-o " + o.out + ": the output is a PCD file; name it *.pcd");
+  FieldCloud cloud = ReadCloudFile(o.in);
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!cloud.points[i].allFinite()) {
+      throw sim::InputError(o.in + ": point " + std::to_string(i) +
+                            " is not finite; remove NaN points before planning on the cloud");
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    if (o.action == "ground") {
+      const std::vector<bool> ground = planner::SegmentGround(cloud.points, o.ground);
+      ReportGroundAgainstLabels(cloud, ground);
+      cloud.Set("ground", AsFloats(ground));
+    } else if (o.action == "visibility") {
+      if (o.viewpoint.empty()) throw sim::InputError("cloud visibility needs --viewpoint x,y,z");
+      const planner::Visibility v = planner::VisibleFrom(
+          cloud.points, ParseVector3(o.viewpoint, "--viewpoint"), o.visibility);
+      if (v.degenerate) std::printf("visibility: degenerate hull; every point marked visible\n");
+      cloud.Set("visible", AsFloats(v.visible));
+    } else if (o.action == "fractal") {
+      const planner::PointIndex index(cloud.points);
+      cloud.Set("dimension", planner::BoxCountingDimension(index, o.fractal));
+    } else if (o.action == "guidance") {
+      Guidance(o, cloud);
+    } else {
+      throw sim::InputError("cloud " + o.action + ": use ground, visibility, fractal or guidance");
+    }
+  } catch (const planner::PlannerInputError& e) {
+    throw sim::InputError(std::string("cloud ") + o.action + ": " + e.what());
+  }
+  const double ms =
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  WriteFieldPcd(cloud, o.out);
+  std::printf("%s: %zu points, %s in %.0f ms -> %s\n", o.in.c_str(), cloud.points.size(),
+              o.action.c_str(), ms, o.out.c_str());
+  return 0;
+}
+
+}  // namespace autoscan::app
