@@ -1,0 +1,52 @@
+#pragma once
+/// Quality-driven path refinement (Sec. V-B): the shortest path between sites reshaped into a
+/// cubic B-spline whose control points are pulled toward under-scanned points.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "autoscan/planner/point_index.h"
+
+namespace autoscan::planner {
+
+struct RefineParams {
+  float pull = 1.5f;  // d_c: how far a path sample moves toward an under-scanned point [m]
+  float removal_radius = 2.0f;  // r_c: path samples this close to a used one are removed [m]
+                                // (the paper leaves r_c open; 2 m keeps control points apart)
+  float sample_step = 0.25f;    // spacing of the path samples and of the output curve [m]
+  float max_dimension = 2.0f;   // points below this box-counting dimension are under-scanned
+  float search_radius = 3.0f;   // under-scanned points farther than this from the path are ignored
+  float clearance = 1.0f;       // the curve must keep this far from obstacle points [m]
+  float ground_reach = 0.6f;    // ... and stay this close to some ground point [m]
+};
+
+/// Points of a polyline every `step` metres along it, both ends included.
+std::vector<Eigen::Vector3f> Resample(const std::vector<Eigen::Vector3f>& polyline, float step);
+
+/// A clamped uniform cubic B-spline through the ends of `control` (at least 2 points), sampled
+/// about every `step` metres of its control polygon.
+std::vector<Eigen::Vector3f> CubicBSpline(const std::vector<Eigen::Vector3f>& control, float step);
+
+struct RefinedPath {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<Eigen::Vector3f> control;  // the B-spline's control points (empty on fallback)
+  bool refined = false;  // false: the shortest path came back (nothing to pull toward, or the
+                         // curve broke the clearance or left the ground)
+  double length = 0.0;
+};
+
+/// Sec. V-B: under-scanned points (dimension < max_dimension within search_radius of the path)
+/// are taken in ascending order of dimension; each picks the closest remaining path sample p_c,
+/// moves it `pull` toward itself across the ground (x, y) to form a control point, and removes the
+/// samples within r_c of p_c, until no sample is left (samples no point claimed stay as control
+/// points). Control points are ordered along the path, the ends kept. A curve that breaks the
+/// clearance against `obstacles` or leaves the ground falls back to the shortest path.
+RefinedPath RefinePath(const std::vector<Eigen::Vector3f>& shortest,
+                       const std::vector<Eigen::Vector3f>& candidates,
+                       const std::vector<float>& dimension, const PointIndex& obstacles,
+                       const PointIndex& ground, const RefineParams& params = {});
+
+/// Length of a polyline [m].
+double PolylineLength(const std::vector<Eigen::Vector3f>& polyline);
+
+}  // namespace autoscan::planner
