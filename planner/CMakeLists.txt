@@ -7,6 +7,7 @@ autoscan_add_module(planner
   src/guidance.cpp
   src/point_index.cpp
   src/refine.cpp
+  src/scan_planner.cpp
   src/scan_map.cpp
   src/tour.cpp
   src/visibility.cpp

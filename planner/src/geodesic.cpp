@@ -76,19 +76,41 @@ std::size_t GroundGraph::edges() const {
 
 bool GroundGraph::Clear(std::size_t i) const { return clearance_[i] >= params_.clearance; }
 
+long GroundGraph::Attach(const Eigen::Vector3f& q) const {
+  for (const std::size_t i : ground_.Radius(q, params_.max_edge)) {
+    if (Clear(i)) return static_cast<long>(i);
+  }
+  return -1;
+}
+
+std::vector<float> GroundGraph::DistancesFrom(long source) const {
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<float> g(ground_.size(), inf);
+  if (source < 0 || static_cast<std::size_t>(source) >= ground_.size()) return g;
+  using Entry = std::pair<float, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  g[static_cast<std::size_t>(source)] = 0.0f;
+  open.push({0.0f, static_cast<std::uint32_t>(source)});
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > g[u]) continue;
+    for (const Edge& e : adjacency_[u]) {
+      if (d + e.length < g[e.to]) {
+        g[e.to] = d + e.length;
+        open.push({g[e.to], e.to});
+      }
+    }
+  }
+  return g;
+}
+
 GeodesicPath GroundGraph::Find(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const {
   GeodesicPath path;
   if (!from.allFinite() || !to.allFinite()) {
     throw PlannerInputError("geodesic: start and goal must be finite");
   }
-  // The nearest clear node within max_edge of an end.
-  auto attach = [&](const Eigen::Vector3f& q) -> long {
-    for (const std::size_t i : ground_.Radius(q, params_.max_edge)) {
-      if (Clear(i)) return static_cast<long>(i);
-    }
-    return -1;
-  };
-  const long start = attach(from), goal = attach(to);
+  const long start = Attach(from), goal = Attach(to);
   if (start < 0) {
     path.status = PathStatus::kStartBlocked;
     return path;

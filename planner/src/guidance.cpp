@@ -26,27 +26,43 @@ void CheckFinite(const Eigen::Vector3f& p, const char* what) {
 
 }  // namespace
 
+std::vector<float> DistanceTerm(const std::vector<Eigen::Vector3f>& ground,
+                                const Eigen::Vector3f& robot, float sigma) {
+  CheckFinite(robot, "the robot position");
+  std::vector<float> phi_d(ground.size());
+  const float s2 = sigma * sigma;
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    if (!ground[i].allFinite()) {
+      throw PlannerInputError("guidance: ground point " + std::to_string(i) +
+                              " is not finite; drop NaN points first");
+    }
+    phi_d[i] = 1.0f - std::exp(-(ground[i] - robot).squaredNorm() / s2);  // Eq. (2)
+  }
+  return phi_d;
+}
+
+std::vector<float> MedialTerm(const std::vector<Eigen::Vector3f>& ground,
+                              const std::vector<Eigen::Vector3f>& obstacles, float sigma) {
+  const PointIndex obstacle_index(obstacles);
+  std::vector<float> phi_m(ground.size(), 1.0f);
+  if (obstacle_index.size() == 0) return phi_m;
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    float nearest = sigma;
+    obstacle_index.Nearest(ground[i], &nearest);
+    phi_m[i] = std::min(1.0f, nearest / sigma);  // Eq. (3)
+  }
+  return phi_m;
+}
+
 void ComputeExplorability(const std::vector<Eigen::Vector3f>& ground,
                           const std::vector<Eigen::Vector3f>& obstacles,
                           const Eigen::Vector3f& robot, const GuidanceParams& params,
                           GuidanceField& field) {
   CheckParams(params);
-  CheckFinite(robot, "the robot position");
-  const std::size_t n = ground.size();
-  field.phi_d.resize(n);
-  field.phi_m.resize(n);
-  field.phi.resize(n);
-  const PointIndex obstacle_index(obstacles);
-  const float s2 = params.sigma * params.sigma;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!ground[i].allFinite()) {
-      throw PlannerInputError("guidance: ground point " + std::to_string(i) +
-                              " is not finite; drop NaN points first");
-    }
-    field.phi_d[i] = 1.0f - std::exp(-(ground[i] - robot).squaredNorm() / s2);  // Eq. (2)
-    float nearest = params.sigma;
-    if (obstacle_index.size() > 0) obstacle_index.Nearest(ground[i], &nearest);
-    field.phi_m[i] = std::min(1.0f, nearest / params.sigma);  // Eq. (3)
+  field.phi_d = DistanceTerm(ground, robot, params.sigma);
+  field.phi_m = MedialTerm(ground, obstacles, params.sigma);
+  field.phi.resize(ground.size());
+  for (std::size_t i = 0; i < ground.size(); ++i) {
     field.phi[i] = params.omega * field.phi_d[i] + (1.0f - params.omega) * field.phi_m[i];  // (4)
   }
 }

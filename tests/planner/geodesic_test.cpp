@@ -48,6 +48,20 @@ TEST(Geodesic, GoesAroundAWallKeepingClearance) {
   }
 }
 
+TEST(Geodesic, DijkstraAgreesWithAStar) {
+  const GroundGraph graph(Grid(10, 0.5f), Wall(-5.0f, 10.0f));
+  const long source = graph.Attach({-5, 0, 0});
+  ASSERT_GE(source, 0);
+  const std::vector<float> d = graph.DistancesFrom(source);
+  for (const Eigen::Vector3f& goal :
+       {Eigen::Vector3f(5, 0, 0), Eigen::Vector3f(-9, 9, 0), Eigen::Vector3f(8, -8, 0)}) {
+    const GeodesicPath p = graph.Find({-5, 0, 0}, goal);
+    ASSERT_EQ(p.status, PathStatus::kFound);
+    EXPECT_NEAR(d[static_cast<std::size_t>(graph.Attach(goal))], p.length, 1e-3);
+  }
+  EXPECT_EQ(graph.Attach({50, 0, 0}), -1);  // off the map
+}
+
 TEST(Geodesic, BlockedAndUnreachableAreStatuses) {
   const GroundGraph graph(Grid(10, 0.5f), Wall(-11.0f, 11.0f));  // cuts the ground in two
   EXPECT_EQ(graph.Find({-5, 0, 0}, {5, 0, 0}).status, PathStatus::kUnreachable);

@@ -41,6 +41,11 @@ class GroundGraph {
   /// the length of a path made of straight edges.
   GeodesicPath Find(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const;
 
+  /// The clear node nearest to q within max_edge, or -1.
+  long Attach(const Eigen::Vector3f& q) const;
+  /// Dijkstra from node `source`: the geodesic length to every node (infinity where unreachable).
+  std::vector<float> DistancesFrom(long source) const;
+
   std::size_t nodes() const;
   std::size_t edges() const;
   /// Whether ground point i keeps the clearance.

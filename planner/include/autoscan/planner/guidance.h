@@ -28,6 +28,13 @@ struct GuidanceField {
   std::vector<float> tau;         // Eq. (6): lambda phi + (1 - lambda) rho~ (phi as given)
 };
 
+/// Eq. (2) alone: 1 - exp(-|p - p_r|^2 / sigma^2) per ground point.
+std::vector<float> DistanceTerm(const std::vector<Eigen::Vector3f>& ground,
+                                const Eigen::Vector3f& robot, float sigma);
+/// Eq. (3) alone: min(1, distance to the nearest obstacle point / sigma); 1 without obstacles.
+std::vector<float> MedialTerm(const std::vector<Eigen::Vector3f>& ground,
+                              const std::vector<Eigen::Vector3f>& obstacles, float sigma);
+
 /// Eq. (2)-(4) for ground points around the robot position p_r (obstacles may be empty: then
 /// phi_m = 1 everywhere).
 void ComputeExplorability(const std::vector<Eigen::Vector3f>& ground,

@@ -1,0 +1,87 @@
+#pragma once
+/// Algorithm 1 of the paper: integrate scans, and on request plan the path to the next visit
+/// site from the guidance field, the online TSP over the sites and the geodesic, refined path.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "autoscan/planner/fractal.h"
+#include "autoscan/planner/geodesic.h"
+#include "autoscan/planner/ground.h"
+#include "autoscan/planner/guidance.h"
+#include "autoscan/planner/refine.h"
+#include "autoscan/planner/scan_map.h"
+#include "autoscan/planner/tour.h"
+
+namespace autoscan::planner {
+
+struct PlannerParams {
+  MapParams map;
+  float planning_voxel = 0.25f;  // ground points of the field and the path graph [m]
+  float obstacle_voxel = 0.2f;   // obstacle points for phi_m, occlusion and clearance [m]
+  GroundParams ground;
+  GuidanceParams guidance;
+  SiteParams sites;
+  GeodesicParams geodesic;
+  TourParams tour;
+  FractalParams fractal;
+  RefineParams refine;
+  bool refine_path = true;
+  int history_k = 2;             // past viewpoints for rho (the paper's k)
+  double history_spacing = 8.0;  // [s] between them
+  float reach_radius = 1.5f;     // a site this close to the robot is visited [m]
+  float tau_floor = 0.5f;        // TSP leg cost d / max(tau_floor, tau) (see the note in plan)
+};
+
+enum class PlanStatus { kPath, kDoneNoSites, kDoneBudget, kNoReachableSite };
+const char* PlanStatusName(PlanStatus status);
+
+/// Milliseconds per stage of one Plan() call (the paper's Table II).
+struct StageTimes {
+  double ground = 0, distance = 0, medial = 0, observability = 0, sites = 0, tour = 0, geodesic = 0,
+         fractal = 0, refinement = 0, total = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kDoneNoSites;
+  std::string reason;
+  std::vector<Eigen::Vector3f> path;      // robot to target; empty unless kPath
+  std::vector<Eigen::Vector3f> shortest;  // the geodesic before refinement
+  double length = 0.0;                    // of `path` [m]
+  bool refined = false;
+  std::vector<Site> sites;  // the active set after this cycle
+  int target = -1;          // index into sites
+  std::vector<int> tour;    // BE visiting order (indices into sites) when the TSP ran
+  StageTimes ms;
+  std::size_t area_ground = 0, area_obstacles = 0;  // points in the planning area
+};
+
+class ScanPlanner {
+ public:
+  /// Throws PlannerInputError for bad params.
+  explicit ScanPlanner(const PlannerParams& params = {});
+
+  /// Adds one scan's world points, seen from `sensor` at time t.
+  void Integrate(const std::vector<Eigen::Vector3f>& points_W, const Eigen::Vector3f& sensor,
+                 double t);
+  /// One cycle of Algorithm 1 from the robot's position: update the field and the active sites,
+  /// pick the target (greedy over OA sites, else the online TSP over BE sites) and plan the
+  /// path. `remaining_budget` is in metres of path; a path longer than that ends the run.
+  PlanResult Plan(const Eigen::Vector3f& robot, double t, double remaining_budget);
+
+  const ScanMap& map() const { return map_; }
+  /// Confidence 1 - tau per map point (1 where no field was computed): what map.pcd carries.
+  std::vector<float> Confidence() const;
+  const std::vector<Eigen::Vector3f>& visited() const { return visited_; }
+
+ private:
+  PlannerParams params_;
+  ScanMap map_;
+  std::vector<std::pair<double, Eigen::Vector3f>> viewpoints_;  // (t, sensor position)
+  std::vector<Site> active_;
+  std::vector<Eigen::Vector3f> visited_;
+  std::vector<bool> field_set_;  // per map point: tau was computed at least once
+};
+
+}  // namespace autoscan::planner

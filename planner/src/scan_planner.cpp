@@ -1,0 +1,354 @@
+#include "autoscan/planner/scan_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+
+#include "autoscan/planner/planner_error.h"
+
+namespace autoscan::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::time_point since) {
+  return 1e3 * std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+std::uint64_t VoxelKey(const Eigen::Vector3f& p, float voxel) {
+  std::uint64_t key = 0;
+  for (int k = 0; k < 3; ++k) {
+    const auto cell = static_cast<std::int64_t>(std::floor(p[k] / voxel));
+    key = (key << 21) | (static_cast<std::uint64_t>(cell + (1 << 20)) & 0x1FFFFFu);
+  }
+  return key;
+}
+
+// One point per voxel (the first in order): indices into `points`.
+std::vector<std::size_t> Thin(const std::vector<Eigen::Vector3f>& points,
+                              const std::vector<std::size_t>& candidates, float voxel) {
+  std::unordered_set<std::uint64_t> seen;
+  std::vector<std::size_t> kept;
+  for (const std::size_t i : candidates) {
+    if (seen.insert(VoxelKey(points[i], voxel)).second) kept.push_back(i);
+  }
+  return kept;
+}
+
+float Horizontal(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  return (a - b).head<2>().norm();
+}
+
+}  // namespace
+
+const char* PlanStatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kPath:
+      return "path";
+    case PlanStatus::kDoneNoSites:
+      return "done: no sites left";
+    case PlanStatus::kDoneBudget:
+      return "done: budget";
+    case PlanStatus::kNoReachableSite:
+      return "no reachable site";
+  }
+  return "?";
+}
+
+ScanPlanner::ScanPlanner(const PlannerParams& params) : params_(params), map_(params.map) {
+  if (!(params_.planning_voxel > 0.0f) || !(params_.obstacle_voxel > 0.0f) ||
+      params_.history_k < 0 || !(params_.history_spacing > 0.0) || !(params_.reach_radius > 0.0f) ||
+      !(params_.tau_floor > 0.0f)) {
+    throw PlannerInputError(
+        "planner params: planning_voxel, obstacle_voxel, history_spacing, reach_radius and "
+        "tau_floor must be positive, history_k >= 0");
+  }
+}
+
+void ScanPlanner::Integrate(const std::vector<Eigen::Vector3f>& points_W,
+                            const Eigen::Vector3f& sensor, double t) {
+  if (!sensor.allFinite() || !std::isfinite(t)) {
+    throw PlannerInputError("planner: the sensor position and time must be finite");
+  }
+  map_.Integrate(points_W, t);
+  field_set_.resize(map_.size(), false);
+  viewpoints_.emplace_back(t, sensor);
+}
+
+std::vector<float> ScanPlanner::Confidence() const {
+  std::vector<float> c(map_.size(), 1.0f);
+  for (std::size_t i = 0; i < map_.size(); ++i) {
+    if (i < field_set_.size() && field_set_[i]) c[i] = 1.0f - map_.points()[i].tau;
+  }
+  return c;
+}
+
+PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double remaining_budget) {
+  if (!robot.allFinite() || !std::isfinite(t) || std::isnan(remaining_budget)) {
+    throw PlannerInputError("planner: robot position, time and budget must be numbers");
+  }
+  const auto start = Clock::now();
+  PlanResult result;
+  const float sigma = params_.guidance.sigma;
+  std::vector<MapPoint>& mp = map_.points();
+  const std::vector<Eigen::Vector3f> positions = map_.Positions();
+
+  // Ground split around the robot (2 sigma: the planning area and what shapes it).
+  auto stage = Clock::now();
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < mp.size(); ++i) {
+    if (Horizontal(positions[i], robot) <= 2.0f * sigma) near.push_back(i);
+  }
+  {
+    std::vector<Eigen::Vector3f> pts;
+    pts.reserve(near.size());
+    for (const std::size_t i : near) pts.push_back(positions[i]);
+    const std::vector<bool> ground = SegmentGround(pts, params_.ground);
+    for (std::size_t k = 0; k < near.size(); ++k) mp[near[k]].ground = ground[k];
+  }
+  std::vector<std::size_t> area_ground_all, near_obstacle_all;
+  for (const std::size_t i : near) {
+    if (mp[i].ground && Horizontal(positions[i], robot) <= sigma) area_ground_all.push_back(i);
+    if (!mp[i].ground) near_obstacle_all.push_back(i);
+  }
+  const std::vector<std::size_t> area = Thin(positions, area_ground_all, params_.planning_voxel);
+  const std::vector<std::size_t> obstacle_ids =
+      Thin(positions, near_obstacle_all, params_.obstacle_voxel);
+  std::vector<Eigen::Vector3f> ground_pts, obstacle_pts;
+  for (const std::size_t i : area) ground_pts.push_back(positions[i]);
+  for (const std::size_t i : obstacle_ids) obstacle_pts.push_back(positions[i]);
+  result.area_ground = ground_pts.size();
+  result.area_obstacles = obstacle_pts.size();
+  result.ms.ground = Ms(stage);
+
+  // Guidance field: Eq. (2), (3), (4) with phi kept at its minimum over time.
+  GuidanceField field;
+  stage = Clock::now();
+  field.phi_d = DistanceTerm(ground_pts, robot, sigma);
+  result.ms.distance = Ms(stage);
+  stage = Clock::now();
+  field.phi_m = MedialTerm(ground_pts, obstacle_pts, sigma);
+  field.phi.resize(ground_pts.size());
+  for (std::size_t k = 0; k < area.size(); ++k) {
+    const float now =
+        params_.guidance.omega * field.phi_d[k] + (1.0f - params_.guidance.omega) * field.phi_m[k];
+    MapPoint& m = mp[area[k]];
+    m.phi = std::min(m.phi, now);
+    field.phi[k] = m.phi;
+  }
+  result.ms.medial = Ms(stage);
+
+  // Observability from the latest viewpoint against k past ones spaced history_spacing apart.
+  stage = Clock::now();
+  const Eigen::Vector3f viewpoint = viewpoints_.empty() ? robot : viewpoints_.back().second;
+  std::vector<Eigen::Vector3f> past;
+  for (int k = 1; k <= params_.history_k && !viewpoints_.empty(); ++k) {
+    const double when = t - k * params_.history_spacing;
+    for (auto it = viewpoints_.rbegin(); it != viewpoints_.rend(); ++it) {
+      if (it->first <= when) {
+        past.push_back(it->second);
+        break;
+      }
+    }
+  }
+  ComputeObservability(ground_pts, obstacle_pts, viewpoint, past, params_.guidance, field);
+  ComputeTau(ground_pts, params_.guidance, field);
+  for (std::size_t k = 0; k < area.size(); ++k) {
+    MapPoint& m = mp[area[k]];
+    m.rho = field.rho[k];
+    m.rho_smooth = field.rho_smooth[k];
+    m.tau = field.tau[k];
+    field_set_[area[k]] = true;
+  }
+  result.ms.observability = Ms(stage);
+
+  // Sites: re-evaluated inside the planning area, kept outside it, retired once reached.
+  stage = Clock::now();
+  std::vector<Site> fresh = ExtractSites(ground_pts, field, params_.sites);
+  std::vector<Site> active;
+  for (const Site& s : active_) {
+    if (Horizontal(s.p, robot) > sigma) active.push_back(s);
+  }
+  auto near_visited = [&](const Eigen::Vector3f& p) {
+    return std::any_of(visited_.begin(), visited_.end(), [&](const Eigen::Vector3f& v) {
+      return Horizontal(v, p) < params_.reach_radius;
+    });
+  };
+  for (Site& s : fresh) {
+    if (Horizontal(s.p, robot) < params_.reach_radius || near_visited(s.p)) continue;
+    s.point = area[s.point];  // from planning-area index to map index
+    active.push_back(s);
+  }
+  for (auto it = active.begin(); it != active.end();) {
+    if (Horizontal(it->p, robot) < params_.reach_radius) {
+      visited_.push_back(it->p);
+      it = active.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  active_ = active;
+  result.sites = active_;
+  result.ms.sites = Ms(stage);
+  if (active_.empty()) {
+    result.status = PlanStatus::kDoneNoSites;
+    result.reason = "no visit sites left in the active set";
+    result.ms.total = Ms(start);
+    return result;
+  }
+
+  // The path graph over the whole scanned ground, and geodesic distances from the robot.
+  stage = Clock::now();
+  std::vector<std::size_t> all_ground, all_obstacles;
+  for (std::size_t i = 0; i < mp.size(); ++i)
+    (mp[i].ground ? all_ground : all_obstacles).push_back(i);
+  std::vector<Eigen::Vector3f> graph_nodes, graph_obstacles;
+  for (const std::size_t i : Thin(positions, all_ground, params_.planning_voxel))
+    graph_nodes.push_back(positions[i]);
+  for (const std::size_t i : Thin(positions, all_obstacles, params_.obstacle_voxel))
+    graph_obstacles.push_back(positions[i]);
+  const GroundGraph graph(graph_nodes, graph_obstacles, params_.geodesic);
+  const long robot_node = graph.Attach(robot);
+  const std::vector<float> from_robot = graph.DistancesFrom(robot_node);
+  std::vector<long> site_node(active_.size());
+  std::vector<int> reachable_oa, reachable_be;
+  for (std::size_t s = 0; s < active_.size(); ++s) {
+    site_node[s] = graph.Attach(active_[s].p);
+    if (site_node[s] < 0 || !std::isfinite(from_robot[static_cast<std::size_t>(site_node[s])]))
+      continue;
+    (active_[s].kind == SiteKind::kOpenArea ? reachable_oa : reachable_be)
+        .push_back(static_cast<int>(s));
+  }
+  result.ms.geodesic = Ms(stage);
+
+  // OA sites greedily (nearest by geodesic), else the online TSP over BE sites. The paper writes
+  // the leg cost as d / (1 - tau) (Eq. 8) while its code uses the confidence 1 - tau as the
+  // "value", so the effective cost is d / tau: legs to high-tau sites are cheap. We use
+  // d / max(tau_floor, tau) with tau_floor = 0.5.
+  stage = Clock::now();
+  auto leg = [&](float d, int to) {
+    return static_cast<double>(d) /
+           std::max(params_.tau_floor, active_[static_cast<std::size_t>(to)].tau);
+  };
+  if (!reachable_oa.empty()) {
+    result.target = *std::min_element(reachable_oa.begin(), reachable_oa.end(), [&](int a, int b) {
+      return from_robot[static_cast<std::size_t>(site_node[a])] <
+             from_robot[static_cast<std::size_t>(site_node[b])];
+    });
+  } else if (!reachable_be.empty()) {
+    const int n = static_cast<int>(reachable_be.size()) + 1;
+    TourProblem problem;
+    problem.cost = Eigen::MatrixXd::Zero(n, n);
+    for (int j = 1; j < n; ++j) {
+      problem.cost(0, j) = leg(from_robot[static_cast<std::size_t>(site_node[reachable_be[j - 1]])],
+                               reachable_be[j - 1]);
+    }
+    for (int i = 1; i < n; ++i) {
+      const std::vector<float> from = graph.DistancesFrom(site_node[reachable_be[i - 1]]);
+      for (int j = 1; j < n; ++j) {
+        if (i == j) continue;
+        problem.cost(i, j) = leg(from[static_cast<std::size_t>(site_node[reachable_be[j - 1]])],
+                                 reachable_be[j - 1]);
+      }
+    }
+    const Tour tour = SolveTour(problem, params_.tour);
+    for (std::size_t k = 1; k < tour.order.size(); ++k)
+      result.tour.push_back(reachable_be[tour.order[k] - 1]);
+    result.target = result.tour.front();
+  }
+  result.ms.tour = Ms(stage);
+  if (result.target < 0) {
+    result.status = PlanStatus::kNoReachableSite;
+    result.reason =
+        std::to_string(active_.size()) + " sites, none reachable over the scanned ground";
+    result.ms.total = Ms(start);
+    return result;
+  }
+
+  stage = Clock::now();
+  const GeodesicPath shortest =
+      graph.Find(robot, active_[static_cast<std::size_t>(result.target)].p);
+  result.ms.geodesic += Ms(stage);
+  if (shortest.status != PathStatus::kFound) {
+    result.status = PlanStatus::kNoReachableSite;
+    result.reason = std::string("path to the target: ") + PathStatusName(shortest.status);
+    result.ms.total = Ms(start);
+    return result;
+  }
+  result.shortest = shortest.points;
+  result.path = shortest.points;
+  result.length = shortest.length;
+
+  if (params_.refine_path && shortest.points.size() >= 2) {
+    // Scan quality near the path (Sec. V-A), on the map points within reach of it.
+    stage = Clock::now();
+    const float band = params_.refine.search_radius;
+    const PointIndex path_index(shortest.points);
+    std::vector<Eigen::Vector3f> local;  // map points that shape the dimensions
+    std::vector<std::size_t> local_ids;
+    Eigen::Vector3f lo = shortest.points.front(), hi = lo;
+    for (const Eigen::Vector3f& q : shortest.points) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    const float margin = band + params_.fractal.radius;
+    lo.array() -= margin;
+    hi.array() += margin;
+    for (std::size_t i = 0; i < mp.size(); ++i) {
+      if ((positions[i].array() < lo.array()).any() || (positions[i].array() > hi.array()).any())
+        continue;
+      float d = 0.0f;
+      path_index.Nearest(positions[i], &d);
+      if (d <= band + params_.fractal.radius) {
+        local.push_back(positions[i]);
+        local_ids.push_back(i);
+      }
+    }
+    const PointIndex local_index(local);
+    std::vector<std::size_t> queries;  // one per planning voxel within the band
+    {
+      std::vector<std::size_t> in_band;
+      for (std::size_t k = 0; k < local.size(); ++k) {
+        float d = 0.0f;
+        path_index.Nearest(local[k], &d);
+        if (d <= band) in_band.push_back(k);
+      }
+      queries = Thin(local, in_band, params_.planning_voxel);
+    }
+    const std::vector<float> dimension =
+        BoxCountingDimension(local_index, queries, params_.fractal);
+    std::vector<Eigen::Vector3f> candidates;
+    for (std::size_t q = 0; q < queries.size(); ++q) {
+      candidates.push_back(local[queries[q]]);
+      mp[local_ids[queries[q]]].dimension = dimension[q];
+    }
+    result.ms.fractal = Ms(stage);
+    stage = Clock::now();
+    const PointIndex obstacle_index(graph_obstacles);
+    const PointIndex ground_index(graph_nodes);
+    const RefinedPath refined = RefinePath(shortest.points, candidates, dimension, obstacle_index,
+                                           ground_index, params_.refine);
+    result.path = refined.points;
+    result.length = refined.length;
+    result.refined = refined.refined;
+    result.ms.refinement = Ms(stage);
+  }
+
+  if (result.length > remaining_budget) {
+    result.status = PlanStatus::kDoneBudget;
+    result.reason = "the next path (" + std::to_string(result.length) +
+                    " m) is longer than the remaining budget (" + std::to_string(remaining_budget) +
+                    " m)";
+  } else {
+    result.status = PlanStatus::kPath;
+    result.reason = std::string("to ") +
+                    SiteKindName(active_[static_cast<std::size_t>(result.target)].kind) + " site " +
+                    std::to_string(result.target);
+  }
+  result.ms.total = Ms(start);
+  return result;
+}
+
+}  // namespace autoscan::planner

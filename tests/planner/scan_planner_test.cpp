@@ -1,0 +1,121 @@
+// Algorithm 1 end to end on a synthetic scene: scans in, a path to a visit site out.
+
+#include "autoscan/planner/scan_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "autoscan/planner/planner_error.h"
+
+namespace autoscan::planner {
+namespace {
+
+// Flat ground 50 x 50 m every 0.1 m and a wall at x = 6, |y| <= 4, 0..2.5 m high.
+struct Scene {
+  std::vector<Eigen::Vector3f> points;
+  Scene() {
+    for (float x = -25; x <= 25; x += 0.1f)
+      for (float y = -25; y <= 25; y += 0.1f) points.emplace_back(x, y, 0.0f);
+    for (float y = -4; y <= 4; y += 0.05f)
+      for (float z = 0.05f; z <= 2.5f; z += 0.05f) points.emplace_back(6.0f, y, z);
+  }
+  static bool Blocked(const Eigen::Vector3f& v, const Eigen::Vector3f& p) {
+    if ((v.x() - 6.0f) * (p.x() - 6.0f) >= -1e-6f) return false;  // same side of the wall plane
+    const float s = (6.0f - v.x()) / (p.x() - v.x());
+    const Eigen::Vector3f hit = v + s * (p - v);
+    return std::abs(hit.y()) <= 4.0f && hit.z() >= 0.0f && hit.z() <= 2.5f;
+  }
+  // What a 15 m sensor at `v` sees: visible points in range.
+  std::vector<Eigen::Vector3f> Scan(const Eigen::Vector3f& v) const {
+    std::vector<Eigen::Vector3f> seen;
+    for (const auto& p : points) {
+      if ((p - v).norm() <= 15.0f && !Blocked(v, p)) seen.push_back(p);
+    }
+    return seen;
+  }
+};
+
+const Scene& TheScene() {
+  static const Scene scene;
+  return scene;
+}
+
+TEST(ScanPlanner, PlansAClearPathToASite) {
+  ScanPlanner planner;
+  const Eigen::Vector3f sensor(0, 0, 1.2f), robot(0, 0, 0);
+  planner.Integrate(TheScene().Scan(sensor), sensor, 0.0);
+  const PlanResult r = planner.Plan(robot, 0.0, 1000.0);
+  ASSERT_EQ(r.status, PlanStatus::kPath) << r.reason;
+  ASSERT_FALSE(r.sites.empty());
+  ASSERT_GE(r.target, 0);
+  EXPECT_GT(r.area_ground, 1000u);
+  EXPECT_GT(r.area_obstacles, 100u);
+  EXPECT_LT((r.path.front() - robot).norm(), 1.0f);
+  EXPECT_LT((r.path.back() - r.sites[static_cast<std::size_t>(r.target)].p).norm(), 1.0f);
+  // 1 m from the wall all along.
+  for (const Eigen::Vector3f& q : r.path) {
+    const float dy = std::max(0.0f, std::abs(q.y()) - 4.0f);
+    EXPECT_GE(std::hypot(q.x() - 6.0f, dy), 0.95f) << q.transpose();
+  }
+  EXPECT_NEAR(r.length, PolylineLength(r.path), 1e-3);
+  std::printf(
+      "plan: %zu sites, target %d (%s), %.1f m%s; ms ground %.1f distance %.1f medial %.1f "
+      "observability %.1f sites %.1f geodesic %.1f tour %.1f fractal %.1f refinement %.1f "
+      "total %.1f\n",
+      r.sites.size(), r.target, r.reason.c_str(), r.length, r.refined ? " refined" : "",
+      r.ms.ground, r.ms.distance, r.ms.medial, r.ms.observability, r.ms.sites, r.ms.geodesic,
+      r.ms.tour, r.ms.fractal, r.ms.refinement, r.ms.total);
+  for (const double ms : {r.ms.ground, r.ms.distance, r.ms.medial, r.ms.observability, r.ms.sites,
+                          r.ms.tour, r.ms.geodesic, r.ms.fractal, r.ms.refinement})
+    EXPECT_GE(ms, 0.0);
+  EXPECT_GE(r.ms.total, r.ms.observability);
+  // Confidence is 1 - tau where the field was computed.
+  const std::vector<float> confidence = planner.Confidence();
+  ASSERT_EQ(confidence.size(), planner.map().size());
+  int computed = 0;
+  for (std::size_t i = 0; i < confidence.size(); ++i) {
+    EXPECT_GE(confidence[i], 0.0f);
+    EXPECT_LE(confidence[i], 1.0f);
+    computed += confidence[i] < 1.0f;
+  }
+  EXPECT_GT(computed, 1000);
+}
+
+TEST(ScanPlanner, SameInputsGiveTheSamePlan) {
+  auto run = [] {
+    ScanPlanner planner;
+    for (const float x : {0.0f, 2.0f}) {
+      const Eigen::Vector3f sensor(x, 1.0f, 1.2f);
+      planner.Integrate(TheScene().Scan(sensor), sensor, x * 4.0);
+    }
+    return planner.Plan({2.0f, 1.0f, 0.0f}, 8.0, 1000.0);
+  };
+  const PlanResult a = run(), b = run();
+  ASSERT_EQ(a.status, PlanStatus::kPath);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(a.target, b.target);
+  EXPECT_EQ(a.sites.size(), b.sites.size());
+}
+
+TEST(ScanPlanner, BudgetAndEmptyMapEndTheRun) {
+  ScanPlanner planner;
+  const Eigen::Vector3f sensor(0, 0, 1.2f);
+  planner.Integrate(TheScene().Scan(sensor), sensor, 0.0);
+  const PlanResult r = planner.Plan({0, 0, 0}, 0.0, 0.5);
+  EXPECT_EQ(r.status, PlanStatus::kDoneBudget) << r.reason;
+  EXPECT_NE(r.reason.find("remaining budget"), std::string::npos);
+  ScanPlanner empty;
+  const PlanResult none = empty.Plan({0, 0, 0}, 0.0, 100.0);
+  EXPECT_EQ(none.status, PlanStatus::kDoneNoSites);
+  EXPECT_STREQ(PlanStatusName(none.status), "done: no sites left");
+  EXPECT_THROW(empty.Plan({NAN, 0, 0}, 0.0, 1.0), PlannerInputError);
+  EXPECT_THROW(empty.Integrate({}, {0, 0, NAN}, 0.0), PlannerInputError);
+  PlannerParams bad;
+  bad.planning_voxel = 0.0f;
+  EXPECT_THROW(ScanPlanner{bad}, PlannerInputError);
+}
+
+}  // namespace
+}  // namespace autoscan::planner
