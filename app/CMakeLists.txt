@@ -2,6 +2,7 @@
 add_library(autoscan_app STATIC
   src/bench_command.cpp
   src/bench_lidar_command.cpp
+  src/bench_planner_command.cpp
   src/bench_render_command.cpp
   src/scan_command.cpp
   src/cloud_command.cpp

@@ -102,6 +102,15 @@ struct BenchRenderOptions {
 };
 int RunBenchRender(const BenchRenderOptions& options);
 
+struct BenchPlannerOptions {
+  std::string world;        // default: worlds/valley.yaml in the data folder
+  double seconds = 60.0;    // simulated drive recorded and replanned over
+  double plan_every = 2.0;  // simulated seconds between planning cycles
+  std::string json;         // optional JSON report file
+  bool quiet = false;       // no per-cycle lines on stderr
+};
+int RunBenchPlanner(const BenchPlannerOptions& options);
+
 struct BenchLidarOptions {
   int revolutions = 5;  // timed revolutions per configuration; the median is reported
   std::string json;     // optional JSON report file

@@ -90,6 +90,21 @@ int main(int argc, char** argv) {
   physics_cmd->add_option("--json", bench.json, "Also write the figures to this JSON file");
 
   BenchLidarOptions bench_lidar;
+  BenchPlannerOptions bench_planner;
+  CLI::App* planner_bench_cmd = bench_cmd->add_subcommand(
+      "planner", "Per-stage planner time per cycle on scans recorded in the simulator");
+  planner_bench_cmd->add_option("--world", bench_planner.world,
+                                "World YAML file (default: worlds/valley.yaml)");
+  planner_bench_cmd->add_option("--seconds", bench_planner.seconds, "Simulated drive [s]")
+      ->capture_default_str();
+  planner_bench_cmd
+      ->add_option("--plan-every", bench_planner.plan_every,
+                   "Simulated seconds between planning cycles")
+      ->capture_default_str();
+  planner_bench_cmd->add_option("--json", bench_planner.json,
+                                "Also write the figures to this JSON file");
+  planner_bench_cmd->add_flag("--quiet", bench_planner.quiet, "No per-cycle lines on stderr");
+
   CLI::App* lidar_bench_cmd =
       bench_cmd->add_subcommand("lidar",
                                 "Ray-casting rate of full Pandar40P revolutions on a 200 x 200 m "
@@ -256,6 +271,7 @@ int main(int argc, char** argv) {
     if (*physics_cmd) return RunBenchPhysics(bench);
     if (*lidar_bench_cmd) return RunBenchLidar(bench_lidar);
     if (*render_bench_cmd) return RunBenchRender(bench_render);
+    if (*planner_bench_cmd) return RunBenchPlanner(bench_planner);
     if (*scan_cmd) return RunScan(scan);
     if (*cloud_cmd) return RunCloud(cloud);
     if (*render_cmd) return RunRender(render_opts);

@@ -45,23 +45,42 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
     Eigen::Vector3f& l = lowest[cell_of(q)];
     if (q.z() < l.z()) l = q;
   }
-  // Envelope at each point: the lowest over the window of (lowest return + slope x distance).
+  // The envelope at each cell's lowest return: the least (lowest return + slope x distance) over
+  // the cells within the window.
   const float slope = std::tan(p.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   const int reach = static_cast<int>(std::ceil(p.window / p.cell));
+  std::vector<float> envelope(lowest.size(), inf);
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      const Eigen::Vector3f& here = lowest[static_cast<std::size_t>(cy) * nx + cx];
+      if (here.z() == inf) continue;
+      float e = here.z();
+      for (int y = std::max(0, cy - reach); y <= std::min(ny - 1, cy + reach); ++y) {
+        for (int x = std::max(0, cx - reach); x <= std::min(nx - 1, cx + reach); ++x) {
+          const Eigen::Vector3f& l = lowest[static_cast<std::size_t>(y) * nx + x];
+          if (l.z() == inf) continue;
+          const float d = (l.head<2>() - here.head<2>()).norm();
+          if (d <= p.window) e = std::min(e, l.z() + slope * d);
+        }
+      }
+      envelope[static_cast<std::size_t>(cy) * nx + cx] = e;
+    }
+  }
+  // At a point: the least over its own and the 8 neighbouring cells of (the envelope at that
+  // cell's lowest return + slope x distance to it).
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f& q = points[i];
     const std::size_t c = cell_of(q);
     const int cx = static_cast<int>(c % nx), cy = static_cast<int>(c / nx);
-    float envelope = inf;
-    for (int y = std::max(0, cy - reach); y <= std::min(ny - 1, cy + reach); ++y) {
-      for (int x = std::max(0, cx - reach); x <= std::min(nx - 1, cx + reach); ++x) {
-        const Eigen::Vector3f& l = lowest[static_cast<std::size_t>(y) * nx + x];
-        if (l.z() == inf) continue;
-        const float d = (l.head<2>() - q.head<2>()).norm();
-        if (d <= p.window) envelope = std::min(envelope, l.z() + slope * d);
+    float e = inf;
+    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
+      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x) {
+        const std::size_t k = static_cast<std::size_t>(y) * nx + x;
+        if (envelope[k] == inf) continue;
+        e = std::min(e, envelope[k] + slope * (lowest[k].head<2>() - q.head<2>()).norm());
       }
     }
-    ground[i] = q.z() <= envelope + p.tolerance;
+    ground[i] = q.z() <= e + p.tolerance;
   }
   return ground;
 }

@@ -95,19 +95,68 @@ void ComputeTau(const std::vector<Eigen::Vector3f>& ground, const GuidanceParams
   if (field.rho.size() != n || field.phi.size() != n) {
     throw PlannerInputError("guidance: rho and phi must have one value per ground point");
   }
-  const PointIndex index(ground);
-  const float s = params.smoothing_sigma, reach = 2.0f * s;  // weights beyond 2 s are < 0.14
-  field.rho_smooth.resize(n);
+  // rho~: a Gaussian of rho over the ground plane, computed on a grid of sigma / 4 cells with a
+  // separable kernel reaching 2 sigma (weights beyond are < 0.14): the sum of rho and the number
+  // of points per cell are blurred, and each point reads their ratio at its cell.
+  field.rho_smooth.assign(n, 0.0f);
   field.tau.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    double weighted = 0.0, total = 0.0;
-    for (const std::size_t j : index.Radius(ground[i], reach)) {
-      const double w = std::exp(-0.5 * (ground[j] - ground[i]).squaredNorm() / (s * s));
-      weighted += w * field.rho[j];
-      total += w;
+  if (n > 0) {
+    Eigen::Vector2f lo = ground[0].head<2>(), hi = lo;
+    for (const Eigen::Vector3f& p : ground) {
+      lo = lo.cwiseMin(p.head<2>());
+      hi = hi.cwiseMax(p.head<2>());
     }
-    field.rho_smooth[i] = total > 0.0 ? static_cast<float>(weighted / total) : 0.0f;
-    field.tau[i] = params.lambda * field.phi[i] + (1.0f - params.lambda) * field.rho_smooth[i];
+    // Coarser cells for a very wide cloud, so the grid stays within 4 M cells.
+    float cell = 0.25f * params.smoothing_sigma;
+    while ((hi.x() - lo.x()) / cell * ((hi.y() - lo.y()) / cell) > 4e6f) cell *= 2.0f;
+    const int nx = static_cast<int>((hi.x() - lo.x()) / cell) + 1;
+    const int ny = static_cast<int>((hi.y() - lo.y()) / cell) + 1;
+    std::vector<std::size_t> cell_of(n);
+    std::vector<double> sum(static_cast<std::size_t>(nx) * ny, 0.0), count(sum.size(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const int cx = std::min(nx - 1, static_cast<int>((ground[i].x() - lo.x()) / cell));
+      const int cy = std::min(ny - 1, static_cast<int>((ground[i].y() - lo.y()) / cell));
+      cell_of[i] = static_cast<std::size_t>(cy) * nx + cx;
+      sum[cell_of[i]] += field.rho[i];
+      count[cell_of[i]] += 1.0;
+    }
+    const int reach = static_cast<int>(std::ceil(2.0f * params.smoothing_sigma / cell));
+    std::vector<double> kernel(2 * reach + 1);
+    for (int k = -reach; k <= reach; ++k) {
+      const double u = k * cell / params.smoothing_sigma;
+      kernel[k + reach] = std::exp(-0.5 * u * u);
+    }
+    auto blur = [&](std::vector<double>& grid) {
+      std::vector<double> tmp(grid.size(), 0.0);
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x)
+          for (int k = -reach; k <= reach; ++k) {
+            const int xx = x + k;
+            if (xx >= 0 && xx < nx)
+              tmp[static_cast<std::size_t>(y) * nx + x] +=
+                  kernel[k + reach] * grid[static_cast<std::size_t>(y) * nx + xx];
+          }
+      std::fill(grid.begin(), grid.end(), 0.0);
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x)
+          for (int k = -reach; k <= reach; ++k) {
+            const int yy = y + k;
+            if (yy >= 0 && yy < ny)
+              grid[static_cast<std::size_t>(y) * nx + x] +=
+                  kernel[k + reach] * tmp[static_cast<std::size_t>(yy) * nx + x];
+          }
+    };
+    blur(sum);
+    blur(count);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = count[cell_of[i]];
+      field.rho_smooth[i] =
+          w > 0.0 ? static_cast<float>(std::clamp(sum[cell_of[i]] / w, 0.0, 1.0)) : 0.0f;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    field.tau[i] =
+        params.lambda * field.phi[i] + (1.0f - params.lambda) * field.rho_smooth[i];  // (6)
   }
 }
 

@@ -59,7 +59,8 @@ const char* PlanStatusName(PlanStatus status) {
 
 ScanPlanner::ScanPlanner(const PlannerParams& params) : params_(params), map_(params.map) {
   if (!(params_.planning_voxel > 0.0f) || !(params_.obstacle_voxel > 0.0f) ||
-      params_.history_k < 0 || !(params_.history_spacing > 0.0) || !(params_.reach_radius > 0.0f) ||
+      !(params_.graph_voxel > 0.0f) || !(params_.quality_voxel > 0.0f) || params_.history_k < 0 ||
+      !(params_.history_spacing > 0.0) || !(params_.reach_radius > 0.0f) ||
       !(params_.tau_floor > 0.0f)) {
     throw PlannerInputError(
         "planner params: planning_voxel, obstacle_voxel, history_spacing, reach_radius and "
@@ -153,7 +154,13 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
       }
     }
   }
-  ComputeObservability(ground_pts, obstacle_pts, viewpoint, past, params_.guidance, field);
+  // Occluders: obstacle points within 1 m of the planning area (those farther out cannot stand
+  // between a viewpoint in the area and a ground point in it, and only make the hull bigger).
+  std::vector<Eigen::Vector3f> occluders;
+  for (const Eigen::Vector3f& o : obstacle_pts) {
+    if (Horizontal(o, robot) <= sigma + 1.0f) occluders.push_back(o);
+  }
+  ComputeObservability(ground_pts, occluders, viewpoint, past, params_.guidance, field);
   ComputeTau(ground_pts, params_.guidance, field);
   for (std::size_t k = 0; k < area.size(); ++k) {
     MapPoint& m = mp[area[k]];
@@ -205,7 +212,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   for (std::size_t i = 0; i < mp.size(); ++i)
     (mp[i].ground ? all_ground : all_obstacles).push_back(i);
   std::vector<Eigen::Vector3f> graph_nodes, graph_obstacles;
-  for (const std::size_t i : Thin(positions, all_ground, params_.planning_voxel))
+  for (const std::size_t i : Thin(positions, all_ground, params_.graph_voxel))
     graph_nodes.push_back(positions[i]);
   for (const std::size_t i : Thin(positions, all_obstacles, params_.obstacle_voxel))
     graph_obstacles.push_back(positions[i]);
@@ -315,7 +322,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
         path_index.Nearest(local[k], &d);
         if (d <= band) in_band.push_back(k);
       }
-      queries = Thin(local, in_band, params_.planning_voxel);
+      queries = Thin(local, in_band, params_.quality_voxel);
     }
     const std::vector<float> dimension =
         BoxCountingDimension(local_index, queries, params_.fractal);

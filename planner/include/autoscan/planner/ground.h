@@ -2,8 +2,9 @@
 /// Ground and obstacle split of a world-frame cloud, robust on slopes and under canopies.
 ///
 /// Instead of the paper's GP-INSAC, a lower envelope on a 2D grid: each cell keeps its lowest
-/// return; at every point the envelope is the least (lowest return + tan(max_slope) x horizontal
-/// distance to it) over the cells within `window`. A point is ground when it lies within
+/// return; the envelope there is the least (lowest return + tan(max_slope) x horizontal distance)
+/// over the cells within `window`, and at a point the least (envelope + slope x distance) over
+/// its own and the 8 neighbouring cells' lowest returns. A point is ground when it lies within
 /// `tolerance` of the envelope. Canopy and walls sit above the envelope that their neighbours'
 /// visible ground sets; sloped terrain up to max_slope stays under its own lowest returns.
 
