@@ -3,13 +3,17 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <unordered_set>
 
 #include "autoscan/planner/scan_planner.h"
 #include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
+#include "autoscan/sim/ray_caster.h"
 #include "autoscan/sim/simulation.h"
+#include "command_script.h"
 #include "commands.h"
 
 namespace autoscan::app {
@@ -28,15 +32,57 @@ Summary Summarise(std::vector<double> v) {
   return {v[v.size() / 2], at(0.95), v.back()};
 }
 
+// True-positive, false-positive and false-negative counts of a binary estimate.
+struct Confusion {
+  long tp = 0, fp = 0, fn = 0;
+  void Add(bool estimate, bool truth) {
+    tp += estimate && truth;
+    fp += estimate && !truth;
+    fn += !estimate && truth;
+  }
+  double Precision() const { return tp + fp > 0 ? double(tp) / double(tp + fp) : 0.0; }
+  double Recall() const { return tp + fn > 0 ? double(tp) / double(tp + fn) : 0.0; }
+};
+
+// GHPR from a past viewpoint against the simulator's truth: a point is visible when the segment
+// from the viewpoint reaches it (a hit within 0.15 m of the point counts: the point's own
+// surface). The points are the map's voxels in the planning area, one per 0.25 m.
+void ScoreVisibility(const planner::ScanMap& map, const Eigen::Vector3f& robot,
+                     const Eigen::Vector3f& viewpoint, float radius, sim::RayCaster& caster,
+                     Confusion& score) {
+  std::vector<Eigen::Vector3f> points;
+  std::unordered_set<std::uint64_t> seen;
+  for (const planner::MapPoint& m : map.points()) {
+    if ((m.p - robot).head<2>().norm() > radius) continue;
+    const Eigen::Vector3i c = (m.p / 0.25f).array().floor().cast<int>();
+    const std::uint64_t key = (std::uint64_t(c.x() & 0x1FFFFF) << 42) |
+                              (std::uint64_t(c.y() & 0x1FFFFF) << 21) |
+                              std::uint64_t(c.z() & 0x1FFFFF);
+    if (seen.insert(key).second) points.push_back(m.p);
+  }
+  const planner::Visibility estimate = planner::VisibleFrom(points, viewpoint);
+  std::vector<sim::Ray> rays;
+  for (const Eigen::Vector3f& p : points) rays.push_back({viewpoint, p});
+  std::vector<sim::RayHit> hits;
+  caster.Cast(rays, hits);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const float length = (points[i] - viewpoint).norm();
+    const bool reaches = hits[i].body < 0 || hits[i].fraction * length >= length - 0.15f;
+    score.Add(estimate.visible[i], reaches);
+  }
+}
+
 }  // namespace
 
 int RunBenchPlanner(const BenchPlannerOptions& o) {
   const std::string world =
       o.world.empty() ? (std::filesystem::path(sim::DataDir()) / "worlds/valley.yaml").string()
                       : o.world;
-  if (!(o.seconds > 0)) throw sim::InputError("--seconds must be > 0");
+
   if (!(o.plan_every > 0)) throw sim::InputError("--plan-every must be > 0 seconds");
   const sim::WorldSpec spec = sim::LoadWorldSpec(world);
+  const std::vector<CourseSegment> course = ParseCourse(o.course, spec.robot.drive);
+  const double seconds = CourseDuration(course);
   const sim::LidarSpec lidar_spec = SensorFor(spec, "");
   sim::Simulation simulation(spec);
   simulation.Settle();
@@ -44,9 +90,9 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   const Eigen::Isometry3d X_RL = sim::LidarMount(lidar_spec, simulation.vehicle().model());
   planner::ScanPlanner scan_planner;
   std::printf(
-      "bench planner: %s, %s, a %.0f s weaving drive at 0.8 m/s recorded in the simulator, a "
-      "plan every %.1f s, one thread\n",
-      world.c_str(), lidar_spec.name.c_str(), o.seconds, o.plan_every);
+      "bench planner: %s, %s, scans of a %.0f s scripted drive (--cmd) recorded in the "
+      "simulator, a plan every %.1f s, one thread\n",
+      world.c_str(), lidar_spec.name.c_str(), seconds, o.plan_every);
   // The stages of StageTimes, in its order.
   const char* names[] = {"ground", "distance", "medial",  "observability", "sites",
                          "tour",   "geodesic", "fractal", "refinement",    "total"};
@@ -55,16 +101,32 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   std::vector<std::string> statuses;
   const double start = simulation.time();
   double next_plan = start + o.plan_every;
-  while (simulation.time() - start < o.seconds) {
-    const double t = simulation.time() - start;
-    simulation.vehicle().SetCommand({0.8, 0.5 * std::sin(0.25 * t)});
+  sim::RayCaster caster(simulation.world(), 0);
+  Confusion ground_score, visibility_score;
+  std::map<std::string, long> false_ground;  // obstacle points taken for ground, by class
+  std::vector<std::pair<double, Eigen::Vector3f>> sensor_history;
+  std::vector<Eigen::Vector3f> last_points;
+  std::vector<sim::SemanticClass> last_labels;
+  std::size_t segment = 0;
+  double segment_end = start + course.front().duration;
+  while (simulation.time() - start < seconds - 0.5 * simulation.world().step()) {
+    while (simulation.time() >= segment_end && segment + 1 < course.size()) {
+      segment_end += course[++segment].duration;
+    }
+    simulation.vehicle().SetCommand(course[segment].twist);
     simulation.Step();
     const Eigen::Isometry3d X_WL = simulation.vehicle().state().X_WR * X_RL;
     if (lidar.Update(X_WL, simulation.time())) {
       std::vector<Eigen::Vector3f> points;
       points.reserve(lidar.revolution().points.size());
-      for (const sim::LidarPoint& p : lidar.revolution().points) points.push_back(p.p_W);
+      last_labels.clear();
+      for (const sim::LidarPoint& p : lidar.revolution().points) {
+        points.push_back(p.p_W);
+        last_labels.push_back(p.label);
+      }
       scan_planner.Integrate(points, X_WL.translation().cast<float>(), simulation.time());
+      sensor_history.emplace_back(simulation.time(), X_WL.translation().cast<float>());
+      last_points = std::move(points);
     }
     if (simulation.time() >= next_plan) {
       next_plan += o.plan_every;
@@ -78,10 +140,25 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
       area_obstacles.push_back(static_cast<double>(r.area_obstacles));
       map_points.push_back(static_cast<double>(scan_planner.map().size()));
       statuses.push_back(planner::PlanStatusName(r.status));
+      // Quality, outside the timed stages: the ground split on the last revolution against its
+      // labels, and GHPR from the viewpoint 8 s back against ray casts.
+      const std::vector<bool> ground = planner::SegmentGround(last_points);
+      for (std::size_t i = 0; i < ground.size(); ++i) {
+        const bool truth = last_labels[i] == sim::SemanticClass::kGround;
+        ground_score.Add(ground[i], truth);
+        if (ground[i] && !truth) ++false_ground[sim::SemanticClassName(last_labels[i])];
+      }
+      for (auto it = sensor_history.rbegin(); it != sensor_history.rend(); ++it) {
+        if (it->first <= simulation.time() - 8.0) {
+          ScoreVisibility(scan_planner.map(), robot, it->second, 12.0f, caster, visibility_score);
+          break;
+        }
+      }
       if (!o.quiet) {
-        std::fprintf(stderr, "  t %5.1f s: %-20s %3zu sites, %6.1f m, %7.1f ms, map %zu\n",
-                     simulation.time() - start, statuses.back().c_str(), r.sites.size(), r.length,
-                     s.total, scan_planner.map().size());
+        std::fprintf(
+            stderr, "  t %5.1f s at (%6.1f, %6.1f): %-20s %3zu sites, %6.1f m, %7.1f ms, map %zu\n",
+            simulation.time() - start, robot.x(), robot.y(), statuses.back().c_str(),
+            r.sites.size(), r.length, s.total, scan_planner.map().size());
       }
     }
   }
@@ -98,6 +175,23 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   std::printf(
       "  planning area: median %.0f ground and %.0f obstacle points; map %.0f-%.0f voxels\n",
       g.median, ob.median, map_points.empty() ? 0.0 : map_points.front(), mp.max);
+  std::printf("  ground split vs labels (last revolution per cycle): precision %.4f, recall %.4f\n",
+              ground_score.Precision(), ground_score.Recall());
+  std::printf(
+      "  GHPR from the viewpoint 8 s back vs ray casts: precision %.4f, recall %.4f (%ld "
+      "visible of %ld)\n",
+      visibility_score.Precision(), visibility_score.Recall(),
+      visibility_score.tp + visibility_score.fn,
+      visibility_score.tp + visibility_score.fp + visibility_score.fn);
+  std::string by_class;
+  for (const auto& [name, count] : false_ground)
+    by_class += " " + name + " " + std::to_string(count);
+  if (!by_class.empty())
+    std::printf("  obstacle points taken for ground, by class:%s\n", by_class.c_str());
+  report["ground_precision"] = ground_score.Precision();
+  report["ground_recall"] = ground_score.Recall();
+  report["visibility_precision"] = visibility_score.Precision();
+  report["visibility_recall"] = visibility_score.Recall();
   report["area_ground_median"] = g.median;
   report["area_obstacles_median"] = ob.median;
   report["map_voxels_max"] = mp.max;

@@ -103,8 +103,9 @@ struct BenchRenderOptions {
 int RunBenchRender(const BenchRenderOptions& options);
 
 struct BenchPlannerOptions {
-  std::string world;        // default: worlds/valley.yaml in the data folder
-  double seconds = 60.0;    // simulated drive recorded and replanned over
+  std::string world;  // default: worlds/valley.yaml in the data folder
+  // The scripted drive whose scans are replayed: the demo's loop on the default world.
+  std::string course = "0.8,0,5;0.8,-0.2,15.7;0.8,0,10;0.8,-0.2,15.7;0.8,0,5;0,0.8,4;0,0,1";
   double plan_every = 2.0;  // simulated seconds between planning cycles
   std::string json;         // optional JSON report file
   bool quiet = false;       // no per-cycle lines on stderr

@@ -95,7 +95,10 @@ int main(int argc, char** argv) {
       "planner", "Per-stage planner time per cycle on scans recorded in the simulator");
   planner_bench_cmd->add_option("--world", bench_planner.world,
                                 "World YAML file (default: worlds/valley.yaml)");
-  planner_bench_cmd->add_option("--seconds", bench_planner.seconds, "Simulated drive [s]")
+  planner_bench_cmd
+      ->add_option("--cmd", bench_planner.course,
+                   "Scripted drive \"v,w,seconds;...\" whose scans are replayed (default: the "
+                   "demo's loop)")
       ->capture_default_str();
   planner_bench_cmd
       ->add_option("--plan-every", bench_planner.plan_every,

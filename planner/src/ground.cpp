@@ -1,5 +1,6 @@
 #include "autoscan/planner/ground.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -66,12 +67,54 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
       envelope[static_cast<std::size_t>(cy) * nx + cx] = e;
     }
   }
-  // At a point: the least over its own and the 8 neighbouring cells of (the envelope at that
-  // cell's lowest return + slope x distance to it).
+  // Cells whose lowest return lies on the envelope are ground cells. Around each cell, a plane
+  // through the lowest returns of the ground cells among it and its 8 neighbours gives the local
+  // ground height, so that the lower part of a wall is not ground merely because the slope
+  // allowance reaches it; with fewer than 3 ground cells around, the envelope alone decides.
+  auto on_envelope = [&](std::size_t k) {
+    return lowest[k].z() != inf && lowest[k].z() <= envelope[k] + p.tolerance;
+  };
+  struct Plane {
+    bool valid = false;
+    Eigen::Vector3f coeff = Eigen::Vector3f::Zero();  // z = a + b (x - x0) + c (y - y0)
+    Eigen::Vector2f origin = Eigen::Vector2f::Zero();
+  };
+  std::vector<Plane> planes(lowest.size());
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
+      if (lowest[c].z() == inf) continue;
+      Plane& plane = planes[c];
+      plane.origin = lowest[c].head<2>();
+      Eigen::Matrix3f A = Eigen::Matrix3f::Zero();
+      Eigen::Vector3f b = Eigen::Vector3f::Zero();
+      int n = 0;
+      for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
+        for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x) {
+          const std::size_t k = static_cast<std::size_t>(y) * nx + x;
+          if (!on_envelope(k)) continue;
+          const Eigen::Vector3f row(1.0f, lowest[k].x() - plane.origin.x(),
+                                    lowest[k].y() - plane.origin.y());
+          A += row * row.transpose();
+          b += row * lowest[k].z();
+          ++n;
+        }
+      }
+      if (n < 3) continue;
+      const Eigen::LDLT<Eigen::Matrix3f> solve(A);
+      const Eigen::Vector3f coeff = solve.solve(b);
+      // A plane steeper than max_slope (or degenerate, e.g. collinear cells) is not trusted.
+      if (coeff.allFinite() && coeff.tail<2>().norm() <= slope) {
+        plane.coeff = coeff;
+        plane.valid = true;
+      }
+    }
+  }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f& q = points[i];
     const std::size_t c = cell_of(q);
     const int cx = static_cast<int>(c % nx), cy = static_cast<int>(c / nx);
+    // The envelope at the point: over its own and the 8 neighbouring cells' lowest returns.
     float e = inf;
     for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
       for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x) {
@@ -79,6 +122,11 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
         if (envelope[k] == inf) continue;
         e = std::min(e, envelope[k] + slope * (lowest[k].head<2>() - q.head<2>()).norm());
       }
+    }
+    const Plane& plane = planes[c];
+    if (plane.valid) {
+      const Eigen::Vector2f d = q.head<2>() - plane.origin;
+      e = std::min(e, plane.coeff.x() + plane.coeff.y() * d.x() + plane.coeff.z() * d.y());
     }
     ground[i] = q.z() <= e + p.tolerance;
   }
