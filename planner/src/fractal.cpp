@@ -31,6 +31,15 @@ int FractalLevels(const FractalParams& p) {
 std::vector<float> BoxCountingDimension(const PointIndex& index,
                                         const std::vector<std::size_t>& queries,
                                         const FractalParams& params) {
+  std::vector<Eigen::Vector3f> centres;
+  centres.reserve(queries.size());
+  for (const std::size_t q : queries) centres.push_back(index.points()[q]);
+  return BoxCountingDimensionAt(index, centres, params);
+}
+
+std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
+                                          const std::vector<Eigen::Vector3f>& centres,
+                                          const FractalParams& params) {
   const int levels = FractalLevels(params);
   const float half = 0.5f * params.finest_box * std::ldexp(1.0f, levels);  // cube half-side
   // x = log(1 / eps_k) is the same ladder for every point: precompute its mean and spread.
@@ -41,7 +50,7 @@ std::vector<float> BoxCountingDimension(const PointIndex& index,
   for (const double v : x) x_var += (v - x_mean) * (v - x_mean);
 
   const std::vector<Eigen::Vector3f>& points = index.points();
-  std::vector<float> result(queries.size(), 0.0f);
+  std::vector<float> result(centres.size(), 0.0f);
   // Neighbours' cells on a grid of half the finest box, so that every level can also be counted
   // on a grid shifted by half its box along any axis.
   const float cell = 0.5f * params.finest_box;
@@ -50,8 +59,8 @@ std::vector<float> BoxCountingDimension(const PointIndex& index,
   std::vector<bool> occupied(std::size_t{1} << (3 * bits), false);
   std::vector<std::uint32_t> set_keys;
   std::vector<std::array<std::uint32_t, 3>> cells;
-  for (std::size_t q = 0; q < queries.size(); ++q) {
-    const Eigen::Vector3f centre = points[queries[q]];
+  for (std::size_t q = 0; q < centres.size(); ++q) {
+    const Eigen::Vector3f centre = centres[q];
     const Eigen::Vector3f corner = centre.array() - half;
     cells.clear();
     for (const std::size_t i : index.Radius(centre, half * std::sqrt(3.0f))) {

@@ -289,48 +289,43 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   result.length = shortest.length;
 
   if (params_.refine_path && shortest.points.size() >= 2) {
-    // Scan quality near the path (Sec. V-A), on the map points within reach of it.
+    // Scan quality near the path (Sec. V-A): candidates are the planning area's thinned ground
+    // and obstacle points within the band around the path, one per quality voxel; their
+    // neighbourhoods are counted on the map's own voxels.
     stage = Clock::now();
     const float band = params_.refine.search_radius;
     const PointIndex path_index(shortest.points);
-    std::vector<Eigen::Vector3f> local;  // map points that shape the dimensions
-    std::vector<std::size_t> local_ids;
-    Eigen::Vector3f lo = shortest.points.front(), hi = lo;
-    for (const Eigen::Vector3f& q : shortest.points) {
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-    const float margin = band + params_.fractal.radius;
-    lo.array() -= margin;
-    hi.array() += margin;
-    for (std::size_t i = 0; i < mp.size(); ++i) {
-      if ((positions[i].array() < lo.array()).any() || (positions[i].array() > hi.array()).any())
-        continue;
-      float d = 0.0f;
-      path_index.Nearest(positions[i], &d);
-      if (d <= band + params_.fractal.radius) {
-        local.push_back(positions[i]);
-        local_ids.push_back(i);
+    std::vector<Eigen::Vector3f> near_path;
+    std::vector<std::size_t> near_path_ids;
+    for (const std::vector<std::size_t>* ids : {&area, &obstacle_ids}) {
+      for (const std::size_t i : *ids) {
+        float d = 0.0f;
+        path_index.Nearest(positions[i], &d);
+        if (d <= band) near_path_ids.push_back(i);
       }
+    }
+    std::vector<std::size_t> query_ids = Thin(positions, near_path_ids, params_.quality_voxel);
+    std::vector<Eigen::Vector3f> candidates;
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    Eigen::Vector3f hi = -lo;
+    for (const std::size_t i : query_ids) {
+      candidates.push_back(positions[i]);
+      lo = lo.cwiseMin(positions[i]);
+      hi = hi.cwiseMax(positions[i]);
+    }
+    std::vector<Eigen::Vector3f> local;  // map voxels that shape the dimensions
+    // A query's cube reaches finest_box 2^(K-1) sqrt(3) from its centre.
+    const float reach = params_.fractal.finest_box *
+                        std::ldexp(1.0f, FractalLevels(params_.fractal) - 1) * std::sqrt(3.0f);
+    lo.array() -= reach;
+    hi.array() += reach;
+    for (const Eigen::Vector3f& q : positions) {
+      if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) local.push_back(q);
     }
     const PointIndex local_index(local);
-    std::vector<std::size_t> queries;  // one per planning voxel within the band
-    {
-      std::vector<std::size_t> in_band;
-      for (std::size_t k = 0; k < local.size(); ++k) {
-        float d = 0.0f;
-        path_index.Nearest(local[k], &d);
-        if (d <= band) in_band.push_back(k);
-      }
-      queries = Thin(local, in_band, params_.quality_voxel);
-    }
     const std::vector<float> dimension =
-        BoxCountingDimension(local_index, queries, params_.fractal);
-    std::vector<Eigen::Vector3f> candidates;
-    for (std::size_t q = 0; q < queries.size(); ++q) {
-      candidates.push_back(local[queries[q]]);
-      mp[local_ids[queries[q]]].dimension = dimension[q];
-    }
+        BoxCountingDimensionAt(local_index, candidates, params_.fractal);
+    for (std::size_t q = 0; q < query_ids.size(); ++q) mp[query_ids[q]].dimension = dimension[q];
     result.ms.fractal = Ms(stage);
     stage = Clock::now();
     const PointIndex obstacle_index(graph_obstacles);
