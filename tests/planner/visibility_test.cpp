@@ -60,7 +60,7 @@ TEST(Visibility, DefaultReachesPrecisionAndRecallOfPointEightFive) {
     }
     return PrecisionRecall(got, truth);
   };
-  for (const double alpha : {10.0, 100.0, 1e3, 1e4}) {
+  for (const double alpha : {10.0, 100.0, 300.0, 1e3, 1e4}) {
     for (const float voxel : {0.0f, 0.2f, 0.3f}) {
       const auto [p, r] = measure({.alpha = alpha, .voxel = voxel});
       std::printf("alpha %8.0f voxel %.1f: precision %.3f recall %.3f\n", alpha, voxel, p, r);
