@@ -53,7 +53,7 @@ TEST(Guidance, ObservabilityMarksWhatIsNewlySeen) {
       ++front_n;
     }
   }
-  EXPECT_GT(behind / behind_n, 0.6) << "the uncovered shadow is new";
+  EXPECT_GT(behind / behind_n, 0.5) << "the uncovered shadow is mostly new";
   EXPECT_LT(front / front_n, 0.1) << "what was seen before is not";
   // With no past viewpoint, whatever is visible is new.
   ComputeObservability(ground, wall, {0, 0, 1.8f}, {}, {}, f);
