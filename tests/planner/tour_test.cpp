@@ -86,10 +86,10 @@ TEST(Tour, ExactMatchesBruteForceOpenClosedAndFixedEnd) {
   EXPECT_EQ(instances, 108);
 }
 
-TEST(Tour, ThirteenSitesAreSolvedExactly) {
+TEST(Tour, TheRobotAndThirteenSitesAreSolvedExactly) {
   std::mt19937 rng(3);
   TourProblem p;
-  p.cost = EuclideanCosts(13, rng);
+  p.cost = EuclideanCosts(14, rng);
   const Tour t = SolveTour(p);
   ExpectValid(t, p);
   EXPECT_TRUE(t.optimal);

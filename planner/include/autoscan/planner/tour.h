@@ -16,7 +16,7 @@ struct TourProblem {
 };
 
 struct TourParams {
-  int exact_max_nodes = 16;   // Held-Karp (exact) up to this many nodes (at most 20): O(2^n n^2)
+  int exact_max_nodes = 14;   // Held-Karp (exact) up to this many nodes (at most 20): O(2^n n^2)
   int max_passes = 50;        // improvement passes of the heuristic beyond that (deterministic)
   double time_limit_s = 1.0;  // safety cap on the heuristic; hitting it is reported
 };
