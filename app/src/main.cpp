@@ -201,6 +201,18 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   guidance_cmd->add_option("--nms-radius", cloud.site.nms_radius, "Site NMS radius r_n [m]")
       ->capture_default_str();
+  guidance_cmd
+      ->add_option("--smoothing-sigma", cloud.guidance.smoothing_sigma,
+                   "Gaussian of the smoothed observability rho~ [m]")
+      ->capture_default_str();
+  guidance_cmd->add_option("--min-tau", cloud.site.min_tau, "Sites below this tau are dropped")
+      ->capture_default_str();
+  guidance_cmd
+      ->add_option("--open-area-phi-m", cloud.site.open_area_phi_m,
+                   "A site is open-area (OA) above this phi_m (or with rho~ = 1)")
+      ->capture_default_str();
+  guidance_cmd->add_option("--graph-k", cloud.site.graph_k, "Neighbours in the site graph")
+      ->capture_default_str();
 
   RenderOptions render_opts;
   CLI::App* render_cmd = app.add_subcommand(

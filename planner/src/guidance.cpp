@@ -180,8 +180,12 @@ std::vector<Site> ExtractSites(const std::vector<Eigen::Vector3f>& ground,
       field.rho_smooth.size() != ground.size()) {
     throw PlannerInputError("sites: the field must have tau, phi_m and rho~ per ground point");
   }
-  if (!(params.nms_radius > 0.0f) || params.graph_k < 1) {
-    throw PlannerInputError("sites: nms_radius must be positive and graph_k at least 1");
+  if (!(params.nms_radius > 0.0f) || params.graph_k < 1 || !(params.min_tau >= 0.0f) ||
+      !(params.min_tau <= 1.0f) || !(params.open_area_phi_m >= 0.0f) ||
+      !(params.open_area_phi_m <= 1.0f)) {
+    throw PlannerInputError(
+        "sites: nms_radius must be positive, graph_k at least 1, min_tau and open_area_phi_m in "
+        "[0, 1]");
   }
   std::vector<std::size_t> order(ground.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
