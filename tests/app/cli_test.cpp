@@ -346,6 +346,8 @@ TEST(Cli, CloudCommandsKeepEveryPointAndAddTheirFields) {
        "max_slope_deg"},
       {"cloud guidance " + dir.Path("p.xyz") + " --robot 0,0 -o " + dir.Path("x.pcd"),
        "give x,y,z"},
+      {"cloud guidance " + dir.Path("p.xyz") + " --robot 0,0,0 --min-tau 2 -o " + dir.Path("x.pcd"),
+       "min_tau and open_area_phi_m in [0, 1]"},
   };
   for (const auto& [args, expected] : bad) {
     const Result r = RunAutoscan(args);
