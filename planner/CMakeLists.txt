@@ -10,6 +10,7 @@ autoscan_add_module(planner
   src/scan_planner.cpp
   src/scan_map.cpp
   src/tour.cpp
+  src/tracker.cpp
   src/visibility.cpp
 )
 # nanoflann (header-only kd-tree) stays private: it does not appear in the public headers.

@@ -1,0 +1,79 @@
+#pragma once
+/// Path tracking: pure pursuit (Coulter 1992) with the regulations of nav2's Regulated Pure
+/// Pursuit: lookahead scaled with speed and clamped, speed cut on tight curves and near the goal,
+/// rotation in place toward a path that starts behind, and a forward collision check.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "autoscan/planner/point_index.h"
+
+namespace autoscan::planner {
+
+struct TrackerParams {
+  double speed = 1.0;           // desired forward speed [m/s]
+  double lookahead_time = 1.2;  // lookahead = speed x this [s] ...
+  double min_lookahead = 0.6;   // ... clamped to [min, max] [m]
+  double max_lookahead = 2.5;
+  double slow_radius =
+      1.5;                 // curves tighter than this radius scale the speed by r / slow_radius [m]
+  double min_speed = 0.2;  // the regulations never go below this (until the goal) [m/s]
+  double approach_distance = 1.5;  // within this of the goal the speed falls in proportion [m]
+  double goal_tolerance = 0.25;    // arrived within this of the path's end [m]
+  double rotate_angle = 0.8;       // rotate in place when the path heads more than this away [rad]
+  double rotate_speed = 0.8;       // yaw rate of that rotation [rad/s]
+  double max_yaw_rate = 1.5;       // [rad/s]
+  double collision_time = 1.0;     // forward check: the arc driven in this time [s] ...
+  double collision_radius = 0.45;  // ... must keep this far from obstacle points [m]
+};
+
+/// A planar robot pose: position [m] and heading [rad].
+struct TrackerPose {
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+  double yaw = 0.0;
+};
+
+struct TrackerCommand {
+  double v = 0.0, w = 0.0;                           // forward speed [m/s] and yaw rate [rad/s]
+  double curvature = 0.0;                            // of the pursuit arc [1/m]
+  double lookahead = 0.0;                            // distance used [m]
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();  // the lookahead point
+  std::size_t progress = 0;                          // index of the path segment the robot is on
+  bool rotating = false;                             // turning in place toward the path
+  bool blocked = false;                              // the forward check found an obstacle: stopped
+  bool arrived = false;                              // within goal_tolerance of the end: stopped
+};
+
+/// Lookahead distance for a speed: speed x lookahead_time clamped to [min, max].
+double LookaheadDistance(double speed, const TrackerParams& params);
+/// Pure pursuit curvature to a point given in the robot frame: 2 y / l^2 (Coulter 1992).
+double PursuitCurvature(const Eigen::Vector2d& target_in_robot);
+/// The point `lookahead` metres ahead along the path from the projection of `position` onto
+/// the path at or after segment `from`; the end of the path when it is shorter. `segment` gets
+/// the index of the segment the projection lies on.
+Eigen::Vector2d LookaheadPoint(const std::vector<Eigen::Vector2d>& path,
+                               const Eigen::Vector2d& position, double lookahead, std::size_t from,
+                               std::size_t* segment);
+/// Distance from a point to the path (the nearest segment) [m].
+double CrossTrackError(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& position);
+/// Speed after the regulations: curvature (v x r / slow_radius below slow_radius) and approach
+/// (v x remaining / approach_distance within approach_distance), never below min_speed.
+double RegulatedSpeed(double curvature, double remaining, const TrackerParams& params);
+
+/// Keeps the robot's progress along one path between calls (so a path that crosses itself is
+/// followed in order). Throws PlannerInputError for a path with fewer than 2 points or bad params.
+class PurePursuit {
+ public:
+  PurePursuit(std::vector<Eigen::Vector2d> path, const TrackerParams& params = {});
+  /// The command for the current pose. `obstacles` (may be null) feeds the forward check: the
+  /// obstacle points the robot could hit (between the ground and its height), flattened to z = 0.
+  TrackerCommand Compute(const TrackerPose& pose, const PointIndex* obstacles = nullptr);
+  const std::vector<Eigen::Vector2d>& path() const { return path_; }
+
+ private:
+  std::vector<Eigen::Vector2d> path_;
+  TrackerParams params_;
+  std::size_t progress_ = 0;
+};
+
+}  // namespace autoscan::planner

@@ -1,0 +1,152 @@
+#include "autoscan/planner/tracker.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "autoscan/planner/planner_error.h"
+
+namespace autoscan::planner {
+namespace {
+
+// Projection of p onto segment [a, b] as a fraction in [0, 1].
+double Project(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d ab = b - a;
+  const double n = ab.squaredNorm();
+  return n > 0.0 ? std::clamp((p - a).dot(ab) / n, 0.0, 1.0) : 0.0;
+}
+
+}  // namespace
+
+double LookaheadDistance(double speed, const TrackerParams& p) {
+  return std::clamp(std::abs(speed) * p.lookahead_time, p.min_lookahead, p.max_lookahead);
+}
+
+double PursuitCurvature(const Eigen::Vector2d& t) {
+  const double l2 = t.squaredNorm();
+  return l2 > 1e-12 ? 2.0 * t.y() / l2 : 0.0;
+}
+
+double CrossTrackError(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& q) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double s = Project(path[i], path[i + 1], q);
+    best = std::min(best, (path[i] + s * (path[i + 1] - path[i]) - q).norm());
+  }
+  if (path.size() == 1) best = (path[0] - q).norm();
+  return best;
+}
+
+Eigen::Vector2d LookaheadPoint(const std::vector<Eigen::Vector2d>& path,
+                               const Eigen::Vector2d& position, double lookahead, std::size_t from,
+                               std::size_t* segment) {
+  // The nearest projection at or after `from`, searched over the next few metres of path so
+  // that a path passing near itself later is not jumped to.
+  std::size_t best_segment = std::min(from, path.size() - 2);
+  double best_s = 0.0, best_d = std::numeric_limits<double>::infinity(), walked = 0.0;
+  for (std::size_t i = best_segment; i + 1 < path.size(); ++i) {
+    const double s = Project(path[i], path[i + 1], position);
+    const double d = (path[i] + s * (path[i + 1] - path[i]) - position).norm();
+    if (d < best_d) {
+      best_d = d;
+      best_segment = i;
+      best_s = s;
+    }
+    walked += (path[i + 1] - path[i]).norm();
+    if (walked > 2.0 * lookahead + best_d + 1.0) break;
+  }
+  if (segment != nullptr) *segment = best_segment;
+  // Walk `lookahead` along the path from the projection.
+  Eigen::Vector2d at = path[best_segment] + best_s * (path[best_segment + 1] - path[best_segment]);
+  double left = lookahead;
+  for (std::size_t i = best_segment; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d next = path[i + 1];
+    const double d = (next - at).norm();
+    if (d >= left) return at + (next - at) * (left / d);
+    left -= d;
+    at = next;
+  }
+  return path.back();
+}
+
+double RegulatedSpeed(double curvature, double remaining, const TrackerParams& p) {
+  double v = p.speed;
+  const double radius = std::abs(curvature) > 1e-9 ? 1.0 / std::abs(curvature) : 1e9;
+  if (radius < p.slow_radius) v *= radius / p.slow_radius;
+  if (remaining < p.approach_distance) v = std::min(v, p.speed * remaining / p.approach_distance);
+  return std::max(v, std::min(p.min_speed, p.speed));
+}
+
+PurePursuit::PurePursuit(std::vector<Eigen::Vector2d> path, const TrackerParams& params)
+    : path_(std::move(path)), params_(params) {
+  if (path_.size() < 2) throw PlannerInputError("tracker: a path needs at least 2 points");
+  for (const Eigen::Vector2d& q : path_) {
+    if (!q.allFinite()) throw PlannerInputError("tracker: the path has a non-finite point");
+  }
+  const TrackerParams& p = params_;
+  if (!(p.speed > 0) || !(p.lookahead_time > 0) || !(p.min_lookahead > 0) ||
+      !(p.max_lookahead >= p.min_lookahead) || !(p.slow_radius > 0) || !(p.min_speed >= 0) ||
+      !(p.approach_distance > 0) || !(p.goal_tolerance > 0) || !(p.rotate_angle > 0) ||
+      !(p.rotate_speed > 0) || !(p.max_yaw_rate > 0) || !(p.collision_time >= 0) ||
+      !(p.collision_radius >= 0)) {
+    throw PlannerInputError(
+        "tracker params: speeds, times and distances must be positive (max_lookahead >= "
+        "min_lookahead)");
+  }
+}
+
+TrackerCommand PurePursuit::Compute(const TrackerPose& pose, const PointIndex* obstacles) {
+  TrackerCommand c;
+  const double remaining_to_end = (path_.back() - pose.p).norm();
+  c.lookahead = LookaheadDistance(params_.speed, params_);
+  c.target = LookaheadPoint(path_, pose.p, c.lookahead, progress_, &progress_);
+  c.progress = progress_;
+  if (progress_ + 2 >= path_.size() && remaining_to_end < params_.goal_tolerance) {
+    c.arrived = true;
+    return c;
+  }
+  const Eigen::Rotation2Dd R_WR(pose.yaw);
+  const Eigen::Vector2d target_R = R_WR.inverse() * (c.target - pose.p);
+  const double bearing = std::atan2(target_R.y(), target_R.x());
+  if (std::abs(bearing) > params_.rotate_angle) {
+    // The path heads away (or starts behind): turn toward it first.
+    c.rotating = true;
+    c.w = std::copysign(params_.rotate_speed, bearing);
+    return c;
+  }
+  c.curvature = PursuitCurvature(target_R);
+  // Remaining path length from the projection, for the approach regulation.
+  double remaining = (path_[progress_ + 1] - pose.p).norm();
+  for (std::size_t i = progress_ + 1; i + 1 < path_.size(); ++i)
+    remaining += (path_[i + 1] - path_[i]).norm();
+  c.v = RegulatedSpeed(c.curvature, std::min(remaining, remaining_to_end + c.lookahead), params_);
+  c.w = std::clamp(c.v * c.curvature, -params_.max_yaw_rate, params_.max_yaw_rate);
+  c.v = std::abs(c.curvature) > 1e-9 ? std::min(c.v, std::abs(c.w / c.curvature)) : c.v;
+  // Forward check: the arc the command drives in collision_time.
+  if (obstacles != nullptr && obstacles->size() > 0 && params_.collision_time > 0) {
+    const int steps = 10;
+    for (int k = 1; k <= steps; ++k) {
+      const double t = params_.collision_time * k / steps;
+      const double yaw = c.w * t;
+      const Eigen::Vector2d local =
+          std::abs(c.w) > 1e-9
+              ? Eigen::Vector2d(c.v / c.w * std::sin(yaw), c.v / c.w * (1.0 - std::cos(yaw)))
+              : Eigen::Vector2d(c.v * t, 0.0);
+      const Eigen::Vector2d q = pose.p + R_WR * local;
+      // The index holds obstacle points flattened to z = 0 (see the header).
+      float d = 0.0f;
+      obstacles->Nearest(
+          Eigen::Vector3f(static_cast<float>(q.x()), static_cast<float>(q.y()), 0.0f), &d);
+      if (d < params_.collision_radius) {
+        c.blocked = true;
+        c.v = 0.0;
+        c.w = 0.0;
+        break;
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace autoscan::planner

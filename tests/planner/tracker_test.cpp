@@ -1,0 +1,112 @@
+// Pure pursuit: the plain functions, and a kinematic unicycle that must reach the analytic
+// steady state (pure pursuit on a circle settles on the circle itself).
+
+#include "autoscan/planner/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "autoscan/planner/planner_error.h"
+
+namespace autoscan::planner {
+namespace {
+
+std::vector<Eigen::Vector2d> Circle(double radius, double step) {
+  std::vector<Eigen::Vector2d> path;
+  const int n = static_cast<int>(2 * std::numbers::pi * radius / step);
+  for (int i = 0; i <= n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n - std::numbers::pi / 2;  // from (0, -R), CCW
+    path.emplace_back(radius * std::cos(a), radius * std::sin(a) + radius);
+  }
+  return path;
+}
+
+// Drives a unicycle at 50 Hz; returns the largest and RMS cross-track error once the robot has
+// covered `settle` metres.
+std::pair<double, double> DriveUnicycle(PurePursuit& tracker, TrackerPose pose, double seconds,
+                                        double settle) {
+  double max_error = 0, sum2 = 0, travelled = 0;
+  int n = 0;
+  const double dt = 0.02;
+  for (double t = 0; t < seconds; t += dt) {
+    const TrackerCommand c = tracker.Compute(pose);
+    if (c.arrived) break;
+    pose.p +=
+        c.v * dt *
+        Eigen::Vector2d(std::cos(pose.yaw + 0.5 * c.w * dt), std::sin(pose.yaw + 0.5 * c.w * dt));
+    pose.yaw += c.w * dt;
+    travelled += c.v * dt;
+    if (travelled > settle) {
+      const double e = CrossTrackError(tracker.path(), pose.p);
+      max_error = std::max(max_error, e);
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  return {max_error, n > 0 ? std::sqrt(sum2 / n) : 0.0};
+}
+
+TEST(Tracker, PlainFunctions) {
+  const TrackerParams p;
+  EXPECT_DOUBLE_EQ(LookaheadDistance(1.0, p), 1.2);
+  EXPECT_DOUBLE_EQ(LookaheadDistance(0.1, p), 0.6);   // clamped up
+  EXPECT_DOUBLE_EQ(LookaheadDistance(10.0, p), 2.5);  // clamped down
+  EXPECT_DOUBLE_EQ(PursuitCurvature({2, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(PursuitCurvature({1, 1}), 1.0);  // 2 y / l^2 = 2 / 2
+  EXPECT_DOUBLE_EQ(PursuitCurvature({1, -1}), -1.0);
+  EXPECT_DOUBLE_EQ(RegulatedSpeed(0.0, 100.0, p), 1.0);
+  EXPECT_NEAR(RegulatedSpeed(1.0, 100.0, p), 1.0 / 1.5, 1e-12);  // a 1 m radius: slowed
+  EXPECT_NEAR(RegulatedSpeed(0.0, 0.75, p), 0.5, 1e-12);         // half way into the approach
+  EXPECT_NEAR(RegulatedSpeed(0.0, 0.01, p), 0.2, 1e-12);         // never below min_speed
+  std::size_t segment = 99;
+  const Eigen::Vector2d q = LookaheadPoint({{0, 0}, {10, 0}, {10, 10}}, {3, 1}, 2.0, 0, &segment);
+  EXPECT_EQ(segment, 0u);
+  EXPECT_TRUE(q.isApprox(Eigen::Vector2d(5, 0)));
+  EXPECT_TRUE(LookaheadPoint({{0, 0}, {10, 0}, {10, 10}}, {9, 0}, 3.0, 0, &segment)
+                  .isApprox(Eigen::Vector2d(10, 2)));  // around the corner
+  EXPECT_TRUE(
+      LookaheadPoint({{0, 0}, {1, 0}}, {0.5, 0}, 3.0, 0, &segment).isApprox(Eigen::Vector2d(1, 0)));
+  EXPECT_NEAR(CrossTrackError({{0, 0}, {10, 0}}, {4, -0.3}), 0.3, 1e-12);
+}
+
+TEST(Tracker, UnicycleSettlesOnACircleAndALine) {
+  PurePursuit circle(Circle(5.0, 0.05));
+  const auto [circle_max, circle_rms] = DriveUnicycle(circle, {{0, 0}, 0.0}, 25.0, 1.2);
+  std::printf("unicycle on a 5 m circle: max %.4f m, RMS %.4f m\n", circle_max, circle_rms);
+  EXPECT_LT(circle_max, 0.02);  // the analytic steady state is on the circle itself
+  PurePursuit line({{0, 0}, {40, 0}});
+  const auto [line_max, line_rms] = DriveUnicycle(line, {{0, 1.0}, 0.0}, 40.0, 8.0);
+  std::printf("unicycle on a line from 1 m off: max %.4f m, RMS %.4f m after 8 m\n", line_max,
+              line_rms);
+  EXPECT_LT(line_max, 0.01);
+}
+
+TEST(Tracker, RotatesTowardAPathBehindAndStopsAtTheEnd) {
+  PurePursuit behind({{0, 0}, {-5, 0}});
+  const TrackerCommand turn = behind.Compute({{0, 0}, 0.0});
+  EXPECT_TRUE(turn.rotating);
+  EXPECT_EQ(turn.v, 0.0);
+  EXPECT_NE(turn.w, 0.0);
+  PurePursuit end({{0, 0}, {5, 0}});
+  EXPECT_TRUE(end.Compute({{4.9, 0.0}, 0.0}).arrived);
+  const TrackerCommand approach = end.Compute({{4.0, 0.0}, 0.0});
+  EXPECT_FALSE(approach.arrived);
+  EXPECT_LT(approach.v, 1.0);  // slowing for the goal
+}
+
+TEST(Tracker, ForwardCheckStopsBeforeAnObstacle) {
+  PurePursuit tracker({{0, 0}, {10, 0}});
+  const PointIndex post(std::vector<Eigen::Vector3f>{{0.8f, 0.0f, 0.0f}});  // flattened
+  const TrackerCommand c = tracker.Compute({{0, 0}, 0.0}, &post);
+  EXPECT_TRUE(c.blocked);
+  EXPECT_EQ(c.v, 0.0);
+  const PointIndex aside(std::vector<Eigen::Vector3f>{{0.8f, 3.0f, 0.0f}});
+  EXPECT_FALSE(tracker.Compute({{0, 0}, 0.0}, &aside).blocked);
+  EXPECT_THROW(PurePursuit({{0, 0}}), PlannerInputError);
+  EXPECT_THROW(PurePursuit({{0, 0}, {1, 0}}, {.speed = -1.0}), PlannerInputError);
+}
+
+}  // namespace
+}  // namespace autoscan::planner
