@@ -15,6 +15,7 @@ add_library(autoscan_app STATIC
   src/plan_files.cpp
   src/render_command.cpp
   src/scene_builder.cpp
+  src/track_command.cpp
   src/trial_log.cpp
   src/trial_recorder.cpp
   src/version.cpp

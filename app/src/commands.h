@@ -7,11 +7,24 @@
 #include "autoscan/planner/fractal.h"
 #include "autoscan/planner/ground.h"
 #include "autoscan/planner/guidance.h"
+#include "autoscan/planner/tracker.h"
 #include "autoscan/render/display_cloud.h"
 #include "autoscan/sim/lidar_spec.h"
 #include "autoscan/sim/world_spec.h"
 
 namespace autoscan::app {
+
+struct TrackOptions {
+  std::string world;
+  std::string path;        // CSV with x,y[,z] columns; the robot starts on its first point
+  std::string out;         // output folder
+  bool overwrite = false;  // replace a non-empty output folder
+  bool quiet = false;
+  double timeout = 300.0;  // simulated seconds before giving up
+  double rate = 50.0;      // tracker rate [Hz]
+  planner::TrackerParams tracker;
+};
+int RunTrack(const TrackOptions& options);
 
 struct CloudOptions {
   std::string action;     // ground, visibility, fractal or guidance

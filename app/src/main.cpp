@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -144,6 +145,42 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   scan_cmd->add_option("--threads", scan.threads, "Ray-casting threads (0: every core)")
       ->capture_default_str();
+
+  TrackOptions track;
+  CLI::App* track_cmd = app.add_subcommand(
+      "track", "Drive a given path with the pure-pursuit tracker and write its error series");
+  track_cmd->add_option("world", track.world, "World YAML file")->required();
+  track_cmd
+      ->add_option("--path", track.path, "Path CSV (x,y[,z]); the robot starts on its first point")
+      ->required();
+  track_cmd
+      ->add_option("--out", track.out, "Output folder: tracking.csv, trajectory.tum, summary.json")
+      ->required();
+  track_cmd->add_flag("--overwrite", track.overwrite, "Replace a non-empty output folder");
+  track_cmd->add_flag("--quiet", track.quiet, "No summary line on stderr");
+  track_cmd->add_option("--timeout", track.timeout, "Simulated seconds before giving up")
+      ->capture_default_str();
+  track_cmd->add_option("--tracker.rate", track.rate, "Tracker rate [Hz]")->capture_default_str();
+  const std::vector<std::tuple<std::string, double*, std::string>> tracker_flags = {
+      {"--tracker.speed", &track.tracker.speed, "Desired speed [m/s]"},
+      {"--tracker.lookahead-time", &track.tracker.lookahead_time, "Lookahead = speed x this [s]"},
+      {"--tracker.min-lookahead", &track.tracker.min_lookahead, "Shortest lookahead [m]"},
+      {"--tracker.max-lookahead", &track.tracker.max_lookahead, "Longest lookahead [m]"},
+      {"--tracker.slow-radius", &track.tracker.slow_radius,
+       "Curves tighter than this slow down [m]"},
+      {"--tracker.min-speed", &track.tracker.min_speed, "Slowest regulated speed [m/s]"},
+      {"--tracker.approach", &track.tracker.approach_distance,
+       "Slow down within this of the goal [m]"},
+      {"--tracker.goal-tolerance", &track.tracker.goal_tolerance,
+       "Arrived within this of the end [m]"},
+      {"--tracker.rotate-angle", &track.tracker.rotate_angle,
+       "Rotate in place beyond this bearing [rad]"},
+      {"--tracker.rotate-speed", &track.tracker.rotate_speed, "Yaw rate of that rotation [rad/s]"},
+      {"--tracker.max-yaw-rate", &track.tracker.max_yaw_rate, "Largest yaw rate [rad/s]"},
+  };
+  for (const auto& [flag, value, help] : tracker_flags) {
+    track_cmd->add_option(flag, *value, help)->capture_default_str();
+  }
 
   CloudOptions cloud;
   CLI::App* cloud_cmd = app.add_subcommand(
@@ -289,6 +326,7 @@ int main(int argc, char** argv) {
     if (*planner_bench_cmd) return RunBenchPlanner(bench_planner);
     if (*scan_cmd) return RunScan(scan);
     if (*cloud_cmd) return RunCloud(cloud);
+    if (*track_cmd) return RunTrack(track);
     if (*render_cmd) return RunRender(render_opts);
     if (*calibrate_cmd) return RunCalibrate(calibrate);
     if (*terrain_cmd) return RunMeshTerrain(terrain_world, terrain_out);

@@ -53,7 +53,8 @@ Eigen::Vector2d LookaheadPoint(const std::vector<Eigen::Vector2d>& path,
       best_segment = i;
       best_s = s;
     }
-    walked += (path[i + 1] - path[i]).norm();
+    // Search on while the path beyond the first segment is still within reach.
+    if (i > from) walked += (path[i + 1] - path[i]).norm();
     if (walked > 2.0 * lookahead + best_d + 1.0) break;
   }
   if (segment != nullptr) *segment = best_segment;

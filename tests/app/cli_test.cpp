@@ -357,6 +357,43 @@ TEST(Cli, CloudCommandsKeepEveryPointAndAddTheirFields) {
   }
 }
 
+TEST(Cli, TrackDrivesAPathAndWritesItsErrors) {
+  test::ScratchDir dir;
+  {
+    std::ofstream path(dir.Path("l.csv"));
+    path << "x,y\n0,0\n6,0\n10,3\n";
+  }
+  const Result r = RunAutoscan("track " + World("flat") + " --path " + dir.Path("l.csv") +
+                               " --quiet --out " + dir.Path("t"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream summary_file(dir.Path("t/summary.json"));
+  const nlohmann::json s = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(s["status"], "arrived");
+  EXPECT_LT(s["cross_track_max_m"].get<double>(), 0.3);
+  EXPECT_GT(s["distance_m"].get<double>(), 10.0);
+  EXPECT_GT(s["energy_j"].get<double>(), 0.0);
+  std::ifstream csv(dir.Path("t/tracking.csv"));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "t,x,y,yaw,v_cmd,w_cmd,v,w,cross_track,heading_error,speed_error,progress,rotating,"
+            "blocked");
+  EXPECT_TRUE(fs::exists(dir.Path("t/trajectory.tum")));
+  std::ofstream(dir.Path("one.csv")) << "x,y\n0,0\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--path " + dir.Path("l.csv") + " --tracker.speed -1", "tracker params"},
+      {"--path " + dir.Path("one.csv"), "at least 2 points"},
+      {"--path " + dir.Path("none.csv"), "file not found"},
+      {"--path " + dir.Path("l.csv") + " --tracker.rate 0", "--tracker.rate must be > 0"},
+  };
+  for (const auto& [args, expected] : bad) {
+    const Result b = RunAutoscan("track " + World("flat") + " " + args + " --out " + dir.Path("x"));
+    EXPECT_EQ(b.code, 2) << args << b.output;
+    EXPECT_NE(b.output.find(expected), std::string::npos) << args << ": " << b.output;
+    EXPECT_FALSE(fs::exists(dir.Path("x")));
+  }
+}
+
 TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
   test::ScratchDir dir;
   const Result r = RunAutoscan(

@@ -69,6 +69,9 @@ TEST(Tracker, PlainFunctions) {
   EXPECT_TRUE(
       LookaheadPoint({{0, 0}, {1, 0}}, {0.5, 0}, 3.0, 0, &segment).isApprox(Eigen::Vector2d(1, 0)));
   EXPECT_NEAR(CrossTrackError({{0, 0}, {10, 0}}, {4, -0.3}), 0.3, 1e-12);
+  // Past the end of a long first segment the projection moves on to the next one.
+  LookaheadPoint({{0, 0}, {6, 0}, {10, 3}}, {7.0, 0.8}, 1.2, 0, &segment);
+  EXPECT_EQ(segment, 1u);
 }
 
 TEST(Tracker, UnicycleSettlesOnACircleAndALine) {
