@@ -4,6 +4,7 @@ autoscan_add_module(sim
   src/lidar.cpp
   src/lidar_spec.cpp
   src/mesh.cpp
+  src/ground_truth.cpp
   src/pcd_reader.cpp
   src/point_cloud_io.cpp
   src/pose.cpp

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "autoscan/planner/scan_planner.h"
+#include "autoscan/planner/tracker.h"
 #include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
@@ -82,7 +83,8 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   if (!(o.plan_every > 0)) throw sim::InputError("--plan-every must be > 0 seconds");
   const sim::WorldSpec spec = sim::LoadWorldSpec(world);
   const std::vector<CourseSegment> course = ParseCourse(o.course, spec.robot.drive);
-  const double seconds = CourseDuration(course);
+  const double seconds = o.closed_loop ? o.seconds : CourseDuration(course);
+  if (!(seconds > 0)) throw sim::InputError("--seconds must be > 0");
   const sim::LidarSpec lidar_spec = SensorFor(spec, "");
   sim::Simulation simulation(spec);
   simulation.Settle();
@@ -90,9 +92,11 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   const Eigen::Isometry3d X_RL = sim::LidarMount(lidar_spec, simulation.vehicle().model());
   planner::ScanPlanner scan_planner;
   std::printf(
-      "bench planner: %s, %s, scans of a %.0f s scripted drive (--cmd) recorded in the "
-      "simulator, a plan every %.1f s, one thread\n",
-      world.c_str(), lidar_spec.name.c_str(), seconds, o.plan_every);
+      "bench planner: %s, %s, scans of a %.0f s %s in the simulator, a plan every %.1f s, one "
+      "thread\n",
+      world.c_str(), lidar_spec.name.c_str(), seconds,
+      o.closed_loop ? "drive along the plans (pure pursuit, 0.8 m/s)" : "scripted drive (--cmd)",
+      o.plan_every);
   // The stages of StageTimes, in its order.
   const char* names[] = {"ground", "distance", "medial",  "observability", "sites",
                          "tour",   "geodesic", "fractal", "refinement",    "total"};
@@ -109,11 +113,27 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   std::vector<sim::SemanticClass> last_labels;
   std::size_t segment = 0;
   double segment_end = start + course.front().duration;
+  // --closed-loop: the tracker drives each new plan at 50 Hz instead of the script.
+  std::unique_ptr<planner::PurePursuit> tracker;
+  double next_track = start;
   while (simulation.time() - start < seconds - 0.5 * simulation.world().step()) {
-    while (simulation.time() >= segment_end && segment + 1 < course.size()) {
-      segment_end += course[++segment].duration;
+    if (!o.closed_loop) {
+      while (simulation.time() >= segment_end && segment + 1 < course.size()) {
+        segment_end += course[++segment].duration;
+      }
+      simulation.vehicle().SetCommand(course[segment].twist);
+    } else if (simulation.time() >= next_track - 1e-9) {
+      next_track += 1.0 / 50.0;
+      sim::Twist command;
+      if (tracker) {
+        const Eigen::Isometry3d& X = simulation.vehicle().state().X_WR;
+        const planner::TrackerCommand c = tracker->Compute(
+            {X.translation().head<2>(), std::atan2(X.linear()(1, 0), X.linear()(0, 0))});
+        if (c.arrived) tracker.reset();
+        command = {c.v, c.w};
+      }
+      simulation.vehicle().SetCommand(command);
     }
-    simulation.vehicle().SetCommand(course[segment].twist);
     simulation.Step();
     const Eigen::Isometry3d X_WL = simulation.vehicle().state().X_WR * X_RL;
     if (lidar.Update(X_WL, simulation.time())) {
@@ -140,6 +160,16 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
       area_obstacles.push_back(static_cast<double>(r.area_obstacles));
       map_points.push_back(static_cast<double>(scan_planner.map().size()));
       statuses.push_back(planner::PlanStatusName(r.status));
+      if (o.closed_loop) {
+        std::vector<Eigen::Vector2d> path;
+        for (const Eigen::Vector3f& q : r.path) path.push_back(q.head<2>().cast<double>());
+        if (r.status == planner::PlanStatus::kPath && path.size() >= 2) {
+          tracker =
+              std::make_unique<planner::PurePursuit>(path, planner::TrackerParams{.speed = 0.8});
+        } else {
+          tracker.reset();
+        }
+      }
       // Quality, outside the timed stages: the ground split on the last revolution against its
       // labels, and GHPR from the viewpoint 8 s back against ray casts.
       const std::vector<bool> ground = planner::SegmentGround(last_points);

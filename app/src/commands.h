@@ -119,9 +119,11 @@ struct BenchPlannerOptions {
   std::string world;  // default: worlds/valley.yaml in the data folder
   // The scripted drive whose scans are replayed: the demo's loop on the default world.
   std::string course = "0.8,0,5;0.8,-0.2,15.7;0.8,0,10;0.8,-0.2,15.7;0.8,0,5;0,0.8,4;0,0,1";
-  double plan_every = 2.0;  // simulated seconds between planning cycles
-  std::string json;         // optional JSON report file
-  bool quiet = false;       // no per-cycle lines on stderr
+  double plan_every = 2.0;   // simulated seconds between planning cycles
+  bool closed_loop = false;  // drive along the plans with the tracker instead of the script
+  double seconds = 90.0;     // simulated seconds of a closed-loop drive
+  std::string json;          // optional JSON report file
+  bool quiet = false;        // no per-cycle lines on stderr
 };
 int RunBenchPlanner(const BenchPlannerOptions& options);
 

@@ -108,6 +108,12 @@ int main(int argc, char** argv) {
   planner_bench_cmd->add_option("--json", bench_planner.json,
                                 "Also write the figures to this JSON file");
   planner_bench_cmd->add_flag("--quiet", bench_planner.quiet, "No per-cycle lines on stderr");
+  planner_bench_cmd->add_flag(
+      "--closed-loop", bench_planner.closed_loop,
+      "Drive along the plans with the pure-pursuit tracker instead of --cmd");
+  planner_bench_cmd
+      ->add_option("--seconds", bench_planner.seconds, "Simulated seconds of a closed-loop drive")
+      ->capture_default_str();
 
   CLI::App* lidar_bench_cmd =
       bench_cmd->add_subcommand("lidar",

@@ -2,6 +2,7 @@
 #include <map>
 #include <numbers>
 
+#include "autoscan/sim/ground_truth.h"
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/simulation.h"
 #include "commands.h"
@@ -72,6 +73,12 @@ int RunWorldCheck(const WorldCheckOptions& o) {
   } else {
     std::printf("region: polygon of %zu corners, area %.1f m^2\n", r.polygon.size(), r.Area());
   }
+  const std::size_t drivable = sim::DrivableCells(world).size();
+  std::printf(
+      "drivable: %.1f m^2 of the region (%.0f %%): 0.25 m cells outside object footprints "
+      "(what stands below 0.8 m above the terrain)\n",
+      0.0625 * static_cast<double>(drivable),
+      100.0 * 0.0625 * static_cast<double>(drivable) / r.Area());
   const sim::LidarSpec lidar = SensorFor(spec, "");
   std::printf("sensor: %s (%s): %zu channels, %d columns at %.1f Hz, %.2f-%.0f m, %.0f rays/s\n",
               lidar.name.c_str(), lidar.source.c_str(), lidar.channels.size(),

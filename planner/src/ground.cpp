@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <unordered_map>
 
 #include "autoscan/planner/planner_error.h"
 
@@ -42,9 +43,12 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   // Each cell's lowest return, with where it is.
   std::vector<Eigen::Vector3f> lowest(static_cast<std::size_t>(nx) * ny,
                                       Eigen::Vector3f(0.0f, 0.0f, inf));
+  std::vector<float> highest(lowest.size(), -inf);
   for (const Eigen::Vector3f& q : points) {
-    Eigen::Vector3f& l = lowest[cell_of(q)];
+    const std::size_t c = cell_of(q);
+    Eigen::Vector3f& l = lowest[c];
     if (q.z() < l.z()) l = q;
+    highest[c] = std::max(highest[c], q.z());
   }
   // The envelope at each cell's lowest return: the least (lowest return + slope x distance) over
   // the cells within the window.
@@ -71,8 +75,13 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   // through the lowest returns of the ground cells among it and its 8 neighbours gives the local
   // ground height, so that the lower part of a wall is not ground merely because the slope
   // allowance reaches it; with fewer than 3 ground cells around, the envelope alone decides.
+  // A ground cell also has to be flat inside: all its returns within 2 x tolerance (plus what
+  // the steepest ground rises across a cell) of its lowest, so that cells holding a wall or a
+  // trunk do not shape the plane.
+  const float flat = 2.0f * p.tolerance + slope * p.cell * std::numbers::sqrt2_v<float>;
   auto on_envelope = [&](std::size_t k) {
-    return lowest[k].z() != inf && lowest[k].z() <= envelope[k] + p.tolerance;
+    return lowest[k].z() != inf && lowest[k].z() <= envelope[k] + p.tolerance &&
+           highest[k] - lowest[k].z() <= flat;
   };
   struct Plane {
     bool valid = false;
@@ -129,6 +138,26 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
       e = std::min(e, plane.coeff.x() + plane.coeff.y() * d.x() + plane.coeff.z() * d.y());
     }
     ground[i] = q.z() <= e + p.tolerance;
+  }
+  // The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
+  // structure standing on it. A ground point with returns in its fine column (column_cell wide)
+  // between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
+  if (p.column_cell > 0.0f) {
+    std::unordered_map<std::uint64_t, std::vector<float>> columns;
+    auto column_of = [&](const Eigen::Vector3f& q) {
+      const auto cx = static_cast<std::int64_t>(std::floor(q.x() / p.column_cell));
+      const auto cy = static_cast<std::int64_t>(std::floor(q.y() / p.column_cell));
+      return (static_cast<std::uint64_t>(cx + (1 << 30)) << 32) ^
+             static_cast<std::uint64_t>(cy + (1 << 30));
+    };
+    for (const Eigen::Vector3f& q : points) columns[column_of(q)].push_back(q.z());
+    for (auto& [key, zs] : columns) std::sort(zs.begin(), zs.end());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!ground[i]) continue;
+      const std::vector<float>& zs = columns[column_of(points[i])];
+      const auto above = std::upper_bound(zs.begin(), zs.end(), points[i].z() + p.column_height);
+      if (above != zs.end() && *above <= points[i].z() + 1.0f) ground[i] = false;
+    }
   }
   return ground;
 }

@@ -59,7 +59,8 @@ const char* PlanStatusName(PlanStatus status) {
 
 ScanPlanner::ScanPlanner(const PlannerParams& params) : params_(params), map_(params.map) {
   if (!(params_.planning_voxel > 0.0f) || !(params_.obstacle_voxel > 0.0f) ||
-      !(params_.graph_voxel > 0.0f) || !(params_.quality_voxel > 0.0f) || params_.history_k < 0 ||
+      !(params_.graph_voxel > 0.0f) || !(params_.quality_voxel > 0.0f) ||
+      !(params_.blind_radius >= 0.0f) || params_.history_k < 0 ||
       !(params_.history_spacing > 0.0) || !(params_.reach_radius > 0.0f) ||
       !(params_.tau_floor > 0.0f)) {
     throw PlannerInputError(
@@ -96,11 +97,13 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   std::vector<MapPoint>& mp = map_.points();
   const std::vector<Eigen::Vector3f> positions = map_.Positions();
 
-  // Ground split around the robot (2 sigma: the planning area and what shapes it).
+  // Ground split around the robot: the planning area and a margin of sigma / 2 whose obstacles
+  // shape phi_m at the area's rim (an obstacle farther out could only lower phi_m of rim points
+  // whose nearest obstacle is more than sigma / 2 away).
   auto stage = Clock::now();
   std::vector<std::size_t> near;
   for (std::size_t i = 0; i < mp.size(); ++i) {
-    if (Horizontal(positions[i], robot) <= 2.0f * sigma) near.push_back(i);
+    if (Horizontal(positions[i], robot) <= 1.5f * sigma) near.push_back(i);
   }
   {
     std::vector<Eigen::Vector3f> pts;
@@ -214,6 +217,15 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   std::vector<Eigen::Vector3f> graph_nodes, graph_obstacles;
   for (const std::size_t i : Thin(positions, all_ground, params_.graph_voxel))
     graph_nodes.push_back(positions[i]);
+  // The ground under and around the robot is out of the LiDAR's view (closer than the lowest
+  // beam reaches) but the robot stands on it: fill that disc with nodes at the robot's height.
+  // They still have to keep the clearance from obstacle points.
+  for (float dx = -params_.blind_radius; dx <= params_.blind_radius; dx += params_.graph_voxel) {
+    for (float dy = -params_.blind_radius; dy <= params_.blind_radius; dy += params_.graph_voxel) {
+      if (std::hypot(dx, dy) <= params_.blind_radius)
+        graph_nodes.push_back(robot + Eigen::Vector3f(dx, dy, 0.0f));
+    }
+  }
   for (const std::size_t i : Thin(positions, all_obstacles, params_.obstacle_voxel))
     graph_obstacles.push_back(positions[i]);
   const GroundGraph graph(graph_nodes, graph_obstacles, params_.geodesic);

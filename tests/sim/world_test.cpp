@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/ground_truth.h"
 #include "autoscan/sim/simulation.h"
 #include "test_support.h"
 
@@ -114,6 +115,24 @@ TEST(Spawn, NoWheelsIsAClearError) {
   const std::string e = ErrorOf<InputError>([&] { Simulation s(spec); });
   EXPECT_NE(e.find("cart.urdf: robot 'cart' has no wheels"), std::string::npos) << e;
   EXPECT_NE(e.find("type=\"continuous\""), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace autoscan::sim
+
+namespace autoscan::sim {
+namespace {
+
+TEST(GroundTruth, DrivableCellsLeaveOutObjectFootprintsButNotCrowns) {
+  const World streets(LoadWorldSpec(test::SourcePath("worlds/bench/streets.yaml")));
+  // 44 x 44 m region less four 14 x 14 m blocks; the two kerb trees take only their trunks.
+  const double area = 0.0625 * static_cast<double>(DrivableCells(streets).size());
+  EXPECT_NEAR(area, 44.0 * 44.0 - 4 * 14.0 * 14.0, 1.0);
+  const std::vector<Eigen::Vector2d> cells = DrivableCells(streets, 0.5);
+  for (const Eigen::Vector2d& c : cells) {
+    EXPECT_FALSE(std::abs(c.x() - 10) < 6.9 && std::abs(c.y() - 10) < 6.9) << c.transpose();
+  }
+  EXPECT_THROW(DrivableCells(streets, 0.0), InputError);
 }
 
 }  // namespace

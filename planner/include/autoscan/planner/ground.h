@@ -5,8 +5,10 @@
 /// return; the envelope there is the least (lowest return + tan(max_slope) x horizontal distance)
 /// over the cells within `window`, and at a point the least (envelope + slope x distance) over
 /// its own and the 8 neighbouring cells' lowest returns. A point is ground when it lies within
-/// `tolerance` of the envelope. Canopy and walls sit above the envelope that their neighbours'
-/// visible ground sets; sloped terrain up to max_slope stays under its own lowest returns.
+/// `tolerance` of the envelope, and nothing stands on it in its fine column up to 1 m (the foot
+/// of a wall sits as low as the ground beside it; a canopy higher up leaves the ground below).
+/// Canopy and walls sit above the envelope that their neighbours' visible ground sets; sloped
+/// terrain up to max_slope stays under its own lowest returns.
 
 #include <Eigen/Core>
 #include <vector>
@@ -18,6 +20,8 @@ struct GroundParams {
   float max_slope_deg = 30.0f;  // steepest ground slope the envelope follows [deg]
   float window = 3.0f;          // envelope radius [m]
   float tolerance = 0.15f;      // height above the envelope still ground [m]
+  float column_cell = 0.2f;     // a ground point with returns in its column of this width ...
+  float column_height = 0.3f;   // ... between this and 1 m above it is obstacle [m] (0 cell: off)
 };
 
 /// One flag per point, true for ground. Throws PlannerInputError for non-positive sizes, a slope
