@@ -20,7 +20,7 @@ struct PlannerParams {
   MapParams map;
   float planning_voxel = 0.25f;  // ground points of the field and the path graph [m]
   float obstacle_voxel = 0.2f;   // obstacle points for phi_m, occlusion and clearance [m]
-  float graph_voxel = 0.5f;      // ground points of the path graph over the whole map [m]
+  float graph_voxel = 0.7f;      // ground points of the path graph over the whole map [m]
   float quality_voxel = 0.75f;   // one box-counting query per voxel along the path [m]
   float blind_radius = 3.0f;  // ground around the robot the LiDAR cannot see, taken as drivable [m]
   GroundParams ground;
