@@ -4,21 +4,10 @@
 #include <string>
 
 #include "autoscan/planner/planner_error.h"
+#include "voxel_key.h"
 
 namespace autoscan::planner {
-namespace {
-
-// 21 bits per axis around the origin: +-104 km at 0.1 m.
-std::uint64_t VoxelKey(const Eigen::Vector3f& p, float voxel) {
-  std::uint64_t key = 0;
-  for (int k = 0; k < 3; ++k) {
-    const auto cell = static_cast<std::int64_t>(std::floor(p[k] / voxel));
-    key = (key << 21) | (static_cast<std::uint64_t>(cell + (1 << 20)) & 0x1FFFFFu);
-  }
-  return key;
-}
-
-}  // namespace
+using detail::VoxelKey;
 
 ScanMap::ScanMap(const MapParams& params) : params_(params) {
   if (!(params_.voxel > 0.0f) || !std::isfinite(params_.voxel)) {

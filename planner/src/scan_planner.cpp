@@ -7,23 +7,17 @@
 #include <unordered_set>
 
 #include "autoscan/planner/planner_error.h"
+#include "voxel_key.h"
 
 namespace autoscan::planner {
 namespace {
+
+using detail::VoxelKey;
 
 using Clock = std::chrono::steady_clock;
 
 double Ms(Clock::time_point since) {
   return 1e3 * std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-std::uint64_t VoxelKey(const Eigen::Vector3f& p, float voxel) {
-  std::uint64_t key = 0;
-  for (int k = 0; k < 3; ++k) {
-    const auto cell = static_cast<std::int64_t>(std::floor(p[k] / voxel));
-    key = (key << 21) | (static_cast<std::uint64_t>(cell + (1 << 20)) & 0x1FFFFFu);
-  }
-  return key;
 }
 
 // One point per voxel (the first in order): indices into `points`.

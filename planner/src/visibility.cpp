@@ -10,18 +10,12 @@ extern "C" {
 #include <unordered_map>
 
 #include "autoscan/planner/planner_error.h"
+#include "voxel_key.h"
 
 namespace autoscan::planner {
 namespace {
 
-std::uint64_t VoxelKey(const Eigen::Vector3f& p, float voxel) {
-  std::uint64_t key = 0;
-  for (int k = 0; k < 3; ++k) {
-    const auto cell = static_cast<std::int64_t>(std::floor(p[k] / voxel));
-    key = (key << 21) | (static_cast<std::uint64_t>(cell + (1 << 20)) & 0x1FFFFFu);
-  }
-  return key;
-}
+using detail::VoxelKey;
 
 // Indices (into coords / 3) of the hull's vertices; false when qhull fails.
 bool HullVertices(std::vector<double>& coords, std::vector<bool>& on_hull) {
