@@ -126,25 +126,24 @@ void ComputeTau(const std::vector<Eigen::Vector3f>& ground, const GuidanceParams
       const double u = k * cell / params.smoothing_sigma;
       kernel[k + reach] = std::exp(-0.5 * u * u);
     }
+    // One pass of the kernel along an axis: `lines` lines of `length` cells, `step` apart
+    // within a line and `across` apart between lines.
+    auto pass = [&](const std::vector<double>& in, std::vector<double>& out, int lines, int length,
+                    std::size_t step, std::size_t across) {
+      std::fill(out.begin(), out.end(), 0.0);
+      for (int l = 0; l < lines; ++l) {
+        for (int i = 0; i < length; ++i) {
+          double& o = out[l * across + i * step];
+          for (int k = std::max(-reach, -i); k <= std::min(reach, length - 1 - i); ++k) {
+            o += kernel[k + reach] * in[l * across + (i + k) * step];
+          }
+        }
+      }
+    };
     auto blur = [&](std::vector<double>& grid) {
-      std::vector<double> tmp(grid.size(), 0.0);
-      for (int y = 0; y < ny; ++y)
-        for (int x = 0; x < nx; ++x)
-          for (int k = -reach; k <= reach; ++k) {
-            const int xx = x + k;
-            if (xx >= 0 && xx < nx)
-              tmp[static_cast<std::size_t>(y) * nx + x] +=
-                  kernel[k + reach] * grid[static_cast<std::size_t>(y) * nx + xx];
-          }
-      std::fill(grid.begin(), grid.end(), 0.0);
-      for (int y = 0; y < ny; ++y)
-        for (int x = 0; x < nx; ++x)
-          for (int k = -reach; k <= reach; ++k) {
-            const int yy = y + k;
-            if (yy >= 0 && yy < ny)
-              grid[static_cast<std::size_t>(y) * nx + x] +=
-                  kernel[k + reach] * tmp[static_cast<std::size_t>(yy) * nx + x];
-          }
+      std::vector<double> along_x(grid.size());
+      pass(grid, along_x, ny, nx, 1, static_cast<std::size_t>(nx));
+      pass(along_x, grid, nx, ny, static_cast<std::size_t>(nx), 1);
     };
     blur(sum);
     blur(count);

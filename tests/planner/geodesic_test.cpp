@@ -7,16 +7,10 @@
 #include <cmath>
 
 #include "autoscan/planner/planner_error.h"
+#include "synthetic_scenes.h"
 
 namespace autoscan::planner {
 namespace {
-
-std::vector<Eigen::Vector3f> Grid(float half, float step) {
-  std::vector<Eigen::Vector3f> g;
-  for (float x = -half; x <= half + 1e-4f; x += step)
-    for (float y = -half; y <= half + 1e-4f; y += step) g.emplace_back(x, y, 0.0f);
-  return g;
-}
 
 std::vector<Eigen::Vector3f> Wall(float y0, float y1) {  // along x = 0, 0..2 m high
   std::vector<Eigen::Vector3f> w;
@@ -26,7 +20,7 @@ std::vector<Eigen::Vector3f> Wall(float y0, float y1) {  // along x = 0, 0..2 m 
 }
 
 TEST(Geodesic, StraightAcrossOpenGround) {
-  const GroundGraph graph(Grid(10, 0.5f), {});
+  const GroundGraph graph(test::FlatGrid(10, 0.5f), {});
   const GeodesicPath p = graph.Find({-5, 0, 0}, {5, 0, 0});
   ASSERT_EQ(p.status, PathStatus::kFound);
   EXPECT_NEAR(p.length, 10.0, 1e-4);
@@ -36,7 +30,7 @@ TEST(Geodesic, StraightAcrossOpenGround) {
 
 TEST(Geodesic, GoesAroundAWallKeepingClearance) {
   const std::vector<Eigen::Vector3f> wall = Wall(-5.0f, 10.0f);
-  const GroundGraph graph(Grid(10, 0.25f), wall);
+  const GroundGraph graph(test::FlatGrid(10, 0.25f), wall);
   const GeodesicPath p = graph.Find({-5, 0, 0}, {5, 0, 0});
   ASSERT_EQ(p.status, PathStatus::kFound);
   // Around the wall's end at y = -5 with 1 m to spare: at least via (0, -6).
@@ -49,7 +43,7 @@ TEST(Geodesic, GoesAroundAWallKeepingClearance) {
 }
 
 TEST(Geodesic, DijkstraAgreesWithAStar) {
-  const GroundGraph graph(Grid(10, 0.5f), Wall(-5.0f, 10.0f));
+  const GroundGraph graph(test::FlatGrid(10, 0.5f), Wall(-5.0f, 10.0f));
   const long source = graph.Attach({-5, 0, 0});
   ASSERT_GE(source, 0);
   const std::vector<float> d = graph.DistancesFrom(source);
@@ -63,21 +57,21 @@ TEST(Geodesic, DijkstraAgreesWithAStar) {
 }
 
 TEST(Geodesic, BlockedAndUnreachableAreStatuses) {
-  const GroundGraph graph(Grid(10, 0.5f), Wall(-11.0f, 11.0f));  // cuts the ground in two
+  const GroundGraph graph(test::FlatGrid(10, 0.5f), Wall(-11.0f, 11.0f));  // cuts the ground in two
   EXPECT_EQ(graph.Find({-5, 0, 0}, {5, 0, 0}).status, PathStatus::kUnreachable);
   // On the wall, with no clear ground point within max_edge when 2 m of clearance are asked.
-  const GroundGraph wide(Grid(10, 0.5f), Wall(-11.0f, 11.0f), {.clearance = 2.0f});
+  const GroundGraph wide(test::FlatGrid(10, 0.5f), Wall(-11.0f, 11.0f), {.clearance = 2.0f});
   EXPECT_EQ(wide.Find({0, 0, 0}, {5, 0, 0}).status, PathStatus::kStartBlocked);
   EXPECT_EQ(graph.Find({-5, 0, 0}, {50, 0, 0}).status, PathStatus::kGoalBlocked);  // off the map
   EXPECT_STREQ(PathStatusName(PathStatus::kUnreachable), "unreachable");
   const GroundGraph empty({}, {});
   EXPECT_EQ(empty.Find({0, 0, 0}, {1, 0, 0}).status, PathStatus::kStartBlocked);
-  EXPECT_THROW(GroundGraph(Grid(1, 0.5f), {}, {.k = 0}), PlannerInputError);
+  EXPECT_THROW(GroundGraph(test::FlatGrid(1, 0.5f), {}, {.k = 0}), PlannerInputError);
   EXPECT_THROW(graph.Find({NAN, 0, 0}, {1, 0, 0}), PlannerInputError);
 }
 
 TEST(Geodesic, StepsTooHighAreNotEdges) {
-  std::vector<Eigen::Vector3f> ground = Grid(5, 0.5f);
+  std::vector<Eigen::Vector3f> ground = test::FlatGrid(5, 0.5f);
   for (auto& p : ground) {
     if (p.x() > 0.1f) p.z() = 1.0f;  // a 1 m ledge along x = 0
   }

@@ -7,16 +7,10 @@
 #include <cmath>
 
 #include "autoscan/planner/planner_error.h"
+#include "synthetic_scenes.h"
 
 namespace autoscan::planner {
 namespace {
-
-std::vector<Eigen::Vector3f> GroundGrid(float half, float step) {
-  std::vector<Eigen::Vector3f> g;
-  for (float x = -half; x <= half + 1e-4f; x += step)
-    for (float y = -half; y <= half + 1e-4f; y += step) g.emplace_back(x, y, 0.0f);
-  return g;
-}
 
 TEST(Guidance, ExplorabilityFollowsEquationsTwoToFour) {
   const std::vector<Eigen::Vector3f> ground = {{0, 0, 0}, {12, 0, 0}, {0, 3, 0}, {-30, 0, 0}};
@@ -35,7 +29,7 @@ TEST(Guidance, ExplorabilityFollowsEquationsTwoToFour) {
 
 // A wall at x = 5 (|y| <= 3): first seen from the origin, then from (8, 6), which looks behind it.
 TEST(Guidance, ObservabilityMarksWhatIsNewlySeen) {
-  const std::vector<Eigen::Vector3f> ground = GroundGrid(12.0f, 0.25f);
+  const std::vector<Eigen::Vector3f> ground = test::FlatGrid(12.0f, 0.25f);
   std::vector<Eigen::Vector3f> wall;
   for (float y = -3; y <= 3; y += 0.1f)
     for (float z = 0.05f; z <= 2.5f; z += 0.1f) wall.emplace_back(5.0f, y, z);
@@ -63,7 +57,7 @@ TEST(Guidance, ObservabilityMarksWhatIsNewlySeen) {
 }
 
 TEST(Guidance, TauBlendsPhiAndSmoothedRho) {
-  const std::vector<Eigen::Vector3f> ground = GroundGrid(5.0f, 0.5f);
+  const std::vector<Eigen::Vector3f> ground = test::FlatGrid(5.0f, 0.5f);
   GuidanceField f;
   f.phi.assign(ground.size(), 0.4f);
   f.rho.assign(ground.size(), 0.0f);
@@ -84,7 +78,7 @@ TEST(Guidance, TauBlendsPhiAndSmoothedRho) {
 }
 
 TEST(Sites, NonMaximumSuppressionKeepsPeaksFartherThanTheRadius) {
-  const std::vector<Eigen::Vector3f> ground = GroundGrid(15.0f, 0.5f);
+  const std::vector<Eigen::Vector3f> ground = test::FlatGrid(15.0f, 0.5f);
   GuidanceField f;
   const Eigen::Vector3f a(-8, 0, 0), b(8, 0, 0), c(-8, 3, 0);  // c is within 6 m of a
   for (const Eigen::Vector3f& p : ground) {
