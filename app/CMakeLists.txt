@@ -16,17 +16,24 @@ add_library(autoscan_app STATIC
   src/render_command.cpp
   src/scene_builder.cpp
   src/track_command.cpp
+  src/trial.cpp
+  src/trial_budget.cpp
   src/trial_log.cpp
+  src/trial_metrics.cpp
+  src/trial_outputs.cpp
+  src/trial_params.cpp
+  src/trial_setup.cpp
+  src/bench_trials_command.cpp
   src/trial_recorder.cpp
   src/version.cpp
   src/world_check_command.cpp
 )
 target_include_directories(autoscan_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(autoscan_app PUBLIC autoscan::sim autoscan::render autoscan::planner PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(autoscan_app PUBLIC autoscan::sim autoscan::render autoscan::planner nlohmann_json::nlohmann_json)
 target_compile_definitions(autoscan_app PRIVATE AUTOSCAN_VERSION="${PROJECT_VERSION}")
 autoscan_set_warnings(autoscan_app)
 
-add_executable(autoscan src/main.cpp)
+add_executable(autoscan src/main.cpp src/run_cli.cpp)
 target_link_libraries(autoscan PRIVATE autoscan_app CLI11::CLI11)
 autoscan_set_warnings(autoscan)
 install(TARGETS autoscan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,6 +5,7 @@ autoscan_add_module(sim
   src/lidar_spec.cpp
   src/mesh.cpp
   src/ground_truth.cpp
+  src/surface_distance.cpp
   src/pcd_reader.cpp
   src/point_cloud_io.cpp
   src/pose.cpp

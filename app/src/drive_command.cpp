@@ -158,12 +158,12 @@ int RunDrive(const DriveOptions& o) {
     slip_sum += vehicle.state().slip;
     ++step;
     if (simulation.time() - course_start >= next_log - 1e-9) {
-      rows.push_back({simulation.time(), vehicle.state()});
+      rows.push_back({simulation.time(), vehicle.state(), {}});
       next_log += log_period;
     }
   };
 
-  rows.push_back({simulation.time(), vehicle.state()});
+  rows.push_back({simulation.time(), vehicle.state(), {}});
   const double settle_time = simulation.Settle();
   course_start = simulation.time();
   next_log = log_period;
@@ -196,7 +196,7 @@ int RunDrive(const DriveOptions& o) {
       }
     }
   }
-  rows.push_back({simulation.time(), vehicle.state()});
+  rows.push_back({simulation.time(), vehicle.state(), {}});
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   const double wall =

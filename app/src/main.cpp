@@ -1,4 +1,5 @@
-// The autoscan command: scripted drives, world checks, benchmarks and mesh tools.
+// The autoscan command: closed-loop trials, scripted drives, world checks, benchmarks and mesh
+// tools.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "autoscan/render/render_errors.h"
 #include "autoscan/sim/errors.h"
 #include "commands.h"
+#include "run_cli.h"
 
 namespace {
 
@@ -25,6 +27,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", VersionString());
   app.require_subcommand(1);
   app.get_formatter()->column_width(34);
+
+  RunCli run;
+  AddRunCommand(app, run);
 
   DriveOptions drive;
   CLI::App* drive_cmd = app.add_subcommand(
@@ -114,6 +119,9 @@ int main(int argc, char** argv) {
   planner_bench_cmd
       ->add_option("--seconds", bench_planner.seconds, "Simulated seconds of a closed-loop drive")
       ->capture_default_str();
+
+  BenchTrialsCli bench_trials;
+  AddBenchTrialsCommand(*bench_cmd, bench_trials);
 
   CLI::App* lidar_bench_cmd =
       bench_cmd->add_subcommand("lidar",
@@ -321,6 +329,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*run.command) return RunRunCli(run);
+    if (*bench_trials.command) return RunBenchTrialsCli(bench_trials);
     if (*drive_cmd) return RunDrive(drive);
     if (*check_cmd) {
       check.spawn = !no_spawn;

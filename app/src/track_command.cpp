@@ -93,7 +93,7 @@ int RunTrack(const TrackOptions& o) {
       sum_se2 += se * se;
       max_ct = std::max(max_ct, ct);
       ++samples;
-      rows.push_back({simulation.time(), vehicle.state()});
+      rows.push_back({simulation.time(), vehicle.state(), {}});
     }
     simulation.Step();
     slip_sum += vehicle.state().slip;
@@ -111,7 +111,7 @@ int RunTrack(const TrackOptions& o) {
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  rows.push_back({simulation.time(), vehicle.state()});
+  rows.push_back({simulation.time(), vehicle.state(), {}});
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const double n = samples > 0 ? static_cast<double>(samples) : 1.0;

@@ -16,11 +16,14 @@ void Append(std::string& out, const char* format, double v) {
 }  // namespace
 
 std::string TimelineCsv(const std::vector<TimelineRow>& rows,
-                        const std::vector<sim::WheelInfo>& wheels) {
+                        const std::vector<sim::WheelInfo>& wheels,
+                        const std::vector<std::string>& extra_columns) {
   std::string out = "t,x,y,z,roll,pitch,yaw,v,w,v_cmd,w_cmd";
   for (const auto& w : wheels) out += ",speed_" + w.joint;
   for (const auto& w : wheels) out += ",torque_" + w.joint;
-  out += ",slip,energy,distance,odom_x,odom_y,odom_yaw,penetration\n";
+  out += ",slip,energy,distance,odom_x,odom_y,odom_yaw,penetration";
+  for (const std::string& c : extra_columns) out += "," + c;
+  out += '\n';
   for (const TimelineRow& r : rows) {
     const sim::VehicleState& s = r.state;
     const Eigen::Vector3d p = s.X_WR.translation();
@@ -35,6 +38,9 @@ std::string TimelineCsv(const std::vector<TimelineRow>& rows,
     for (double v : {s.slip, s.energy, s.distance, s.odometry.x, s.odometry.y, s.odometry.yaw,
                      s.max_penetration}) {
       Append(out, ",%.6g", v);
+    }
+    for (std::size_t i = 0; i < extra_columns.size(); ++i) {
+      Append(out, ",%.6g", i < r.extra.size() ? r.extra[i] : 0.0);
     }
     out += '\n';
   }

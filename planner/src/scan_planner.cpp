@@ -181,7 +181,9 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     });
   };
   for (Site& s : fresh) {
-    if (Horizontal(s.p, robot) < params_.reach_radius || near_visited(s.p)) continue;
+    if (Horizontal(s.p, robot) < params_.reach_radius || near_visited(s.p) || Blacklisted(s.p)) {
+      continue;
+    }
     s.point = area[s.point];  // from planning-area index to map index
     active.push_back(s);
   }
@@ -357,6 +359,19 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   }
   result.ms.total = Ms(start);
   return result;
+}
+
+void ScanPlanner::Blacklist(const Eigen::Vector3f& p) {
+  blacklist_.push_back(p);
+  active_.erase(std::remove_if(active_.begin(), active_.end(),
+                               [&](const Site& s) { return Blacklisted(s.p); }),
+                active_.end());
+}
+
+bool ScanPlanner::Blacklisted(const Eigen::Vector3f& p) const {
+  const float radius = 0.5f * params_.sites.nms_radius;
+  return std::any_of(blacklist_.begin(), blacklist_.end(),
+                     [&](const Eigen::Vector3f& b) { return Horizontal(b, p) < radius; });
 }
 
 }  // namespace autoscan::planner

@@ -61,19 +61,53 @@ struct LeafCaster : btDbvt::ICollide {
 
 struct RayCaster::Impl {
   Impl(const World& w, int threads)
-      : world(w.impl()), pool(threads), stacks(static_cast<std::size_t>(threads)) {}
+      : world(w.impl()), pool(threads), stacks(static_cast<std::size_t>(threads)) {
+    for (const WorldBody& body : w.bodies()) {
+      for (const Eigen::Vector3d& v : body.mesh_W.vertices) {
+        lo = lo.cwiseMin(v.cast<float>());
+        hi = hi.cwiseMax(v.cast<float>());
+      }
+    }
+    lo.array() -= 0.05f;  // beyond Bullet's collision margins
+    hi.array() += 0.05f;
+  }
+
+  // The part [enter, exit] (as fractions) of a ray inside the static world's bounds (slab test);
+  // false when it misses them. No static body lies outside, so nothing beyond can be hit.
+  bool ClipToWorld(const Ray& ray, float& enter, float& exit) const {
+    enter = 0.0f;
+    exit = 1.0f;
+    for (int k = 0; k < 3; ++k) {
+      const float d = ray.to[k] - ray.from[k];
+      if (d == 0.0f) {
+        if (ray.from[k] < lo[k] || ray.from[k] > hi[k]) return false;
+        continue;
+      }
+      float a = (lo[k] - ray.from[k]) / d, b = (hi[k] - ray.from[k]) / d;
+      if (a > b) std::swap(a, b);
+      enter = std::max(enter, a);
+      exit = std::min(exit, b);
+    }
+    return enter <= exit;
+  }
 
   void CastSegmented(const Ray& ray, btAlignedObjectArray<const btDbvtNode*>& stack,
                      RayHit& out) const {
     const Eigen::Vector3f span = ray.to - ray.from;
     const float length = span.norm();
-    float start = 0.0f;
+    float enter = 0.0f, exit = 1.0f;
+    if (!ClipToWorld(ray, enter, exit)) {
+      out = RayHit{};
+      return;
+    }
+    float start = enter * length;
+    const float last = exit * length;
     for (const float end : kSegmentEnds) {
-      const float stop = std::min(end, length);
+      const float stop = std::min(end, last);
       if (stop <= start) continue;
       const Ray piece{ray.from + span * (start / length), ray.from + span * (stop / length)};
       CastOne(piece, stack, out);
-      if (out.body >= 0 || stop >= length) {
+      if (out.body >= 0 || stop >= last) {
         if (out.body >= 0) out.fraction = (start + out.fraction * (stop - start)) / length;
         return;
       }
@@ -106,6 +140,7 @@ struct RayCaster::Impl {
   }
 
   const World::Impl& world;
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
   detail::ThreadPool pool;
   std::vector<btAlignedObjectArray<const btDbvtNode*>> stacks;  // one traversal stack per thread
 };

@@ -365,14 +365,25 @@ void Vehicle::Measure(double dt) {
   o.yaw = WrapAngle(o.yaw + odom.w * dt);
 
   double depth = 0.0;
+  state_.touching.clear();
   btDispatcher& dispatcher = *im.dynamics.getDispatcher();
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
     const bool robot0 = im.IsRobot(manifold->getBody0());
     const bool robot1 = im.IsRobot(manifold->getBody1());
     if (robot0 == robot1) continue;
+    bool touches = false;
     for (int c = 0; c < manifold->getNumContacts(); ++c) {
-      depth = std::max(depth, -static_cast<double>(manifold->getContactPoint(c).getDistance()));
+      const double distance = manifold->getContactPoint(c).getDistance();
+      depth = std::max(depth, -distance);
+      touches = touches || distance <= 0.0;
+    }
+    const int body =
+        im.world.impl().StaticIndex(robot0 ? manifold->getBody1() : manifold->getBody0());
+    if (touches && body >= 0 &&
+        im.world.bodies()[static_cast<std::size_t>(body)].semantic != SemanticClass::kGround &&
+        std::find(state_.touching.begin(), state_.touching.end(), body) == state_.touching.end()) {
+      state_.touching.push_back(body);
     }
   }
   state_.max_penetration = depth;

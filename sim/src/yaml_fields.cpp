@@ -32,6 +32,26 @@ std::string FormatNumber(double v) {
 }
 
 }  // namespace
+}  // namespace autoscan::sim::detail
+
+namespace autoscan::sim {
+
+std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const std::string& c : candidates) {
+    const std::size_t d = detail::EditDistance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace autoscan::sim
+
+namespace autoscan::sim::detail {
 
 YAML::Node LoadYamlFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
@@ -52,19 +72,6 @@ std::string LocateNode(const YAML::Node& node, const std::string& file) {
   const YAML::Mark mark = node.Mark();
   if (mark.is_null() || mark.line < 0) return file;
   return file + ":" + std::to_string(mark.line + 1);
-}
-
-std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (const std::string& c : candidates) {
-    const std::size_t d = EditDistance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best;
 }
 
 std::string NumberRule::Describe() const {

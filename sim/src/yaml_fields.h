@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "autoscan/sim/did_you_mean.h"
+
 namespace autoscan::sim::detail {
 
 /// Parses a YAML file; throws InputError "file:line:col: malformed YAML: ..." on syntax errors
@@ -63,8 +65,7 @@ class Fields {
   std::string where_;
 };
 
-/// Closest candidate by edit distance, or empty when nothing is close.
-std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates);
+using sim::DidYouMean;
 
 /// "file:line" of a node (1-based line), or just the file when the node has no mark.
 std::string LocateNode(const YAML::Node& node, const std::string& file);

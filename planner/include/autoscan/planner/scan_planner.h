@@ -77,13 +77,20 @@ class ScanPlanner {
   /// Confidence 1 - tau per map point (1 where no field was computed): what map.pcd carries.
   std::vector<float> Confidence() const;
   const std::vector<Eigen::Vector3f>& visited() const { return visited_; }
+  /// Gives up on a site the robot could not reach (a stall): no site is proposed within half the
+  /// NMS radius of `p` again, and active ones there are dropped.
+  void Blacklist(const Eigen::Vector3f& p);
+  const std::vector<Eigen::Vector3f>& blacklisted() const { return blacklist_; }
 
  private:
   PlannerParams params_;
   ScanMap map_;
   std::vector<std::pair<double, Eigen::Vector3f>> viewpoints_;  // (t, sensor position)
   std::vector<Site> active_;
+  bool Blacklisted(const Eigen::Vector3f& p) const;
+
   std::vector<Eigen::Vector3f> visited_;
+  std::vector<Eigen::Vector3f> blacklist_;
   std::vector<bool> field_set_;  // per map point: tau was computed at least once
 };
 

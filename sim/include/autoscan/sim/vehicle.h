@@ -60,6 +60,9 @@ struct VehicleState {
   Pose2 odometry;                    // wheel odometry since spawn, starting at the spawn pose
   double max_penetration = 0.0;      // deepest robot-world contact in the last step [m], >= 0
   bool upright = true;               // chassis z axis points up
+  /// World bodies (indices into World::bodies()) of a class other than ground that the robot
+  /// touches in the last step (a contact at or below zero distance): collisions, for metrics.
+  std::vector<int> touching;
 };
 
 /// The robot in a World. Create with Spawn; step through Simulation (or Apply + World::Step +

@@ -1,0 +1,549 @@
+#include "trial.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "autoscan/planner/planner_error.h"
+#include "autoscan/sim/atomic_file.h"
+#include "autoscan/sim/did_you_mean.h"
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/lidar.h"
+#include "autoscan/sim/simulation.h"
+#include "commands.h"
+#include "output_dir.h"
+#include "trial_budget.h"
+#include "trial_log.h"
+#include "trial_metrics.h"
+#include "trial_outputs.h"
+#include "trial_setup.h"
+
+namespace autoscan::app {
+namespace {
+
+std::atomic<bool> g_run_interrupted{false};
+extern "C" void OnRunInterrupt(int) { g_run_interrupted = true; }
+
+double Yaw(const Eigen::Isometry3d& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
+
+double Horizontal(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  return static_cast<double>((a - b).head<2>().norm());
+}
+
+// What the robot is doing, as logged in timeline.csv's `mode` column.
+enum class Mode { kWaiting = 0, kTracking = 1, kRotating = 2, kBlocked = 3, kBackingOff = 4 };
+
+// The plan being driven.
+struct ActivePlan {
+  std::unique_ptr<planner::PurePursuit> tracker;
+  Eigen::Vector3f target = Eigen::Vector3f::Zero();
+  double length = 0;          // [m]
+  double best_distance = 0;   // closest the robot came to the target so far [m]
+  double last_progress = 0;   // sim time of the last stall_progress gain [s]
+  double blocked_since = -1;  // sim time the forward check first stopped it, -1: not blocked
+  double adopted_at = 0;      // the robot's odometer when it was adopted [m]
+};
+
+// Summary statistics of a series.
+struct Spread {
+  double median = 0, p95 = 0, max = 0;
+};
+
+Spread SpreadOf(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  const std::size_t k95 = std::min(
+      v.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) - 1);
+  return {v[v.size() / 2], v[k95], v.back()};
+}
+
+class Trial {
+ public:
+  explicit Trial(const TrialOptions& o)
+      : o_(o), p_(o.params), budget_(o.budget, o.params.idle_power_w) {}
+
+  nlohmann::json Run();
+
+ private:
+  void Setup();
+  void OnRevolution();
+  void Plan(bool forced);
+  void Track();
+  void CheckFaults();
+  void Log();
+  void Progress();
+  nlohmann::json Finish();
+  void End(const std::string& status, const std::string& reason) {
+    if (status_.empty()) {
+      status_ = status;
+      reason_ = reason;
+    }
+  }
+  double Now() const { return simulation_->time() - start_; }
+  Eigen::Vector3f RobotPosition() const {
+    return simulation_->vehicle().state().X_WR.translation().cast<float>();
+  }
+  std::vector<std::string> OverlayLines() const;
+
+  const TrialOptions& o_;
+  const TrialParams& p_;
+  BudgetMeter budget_;
+  sim::WorldSpec spec_;
+  std::unique_ptr<TrialRecorder> recorder_;
+  std::unique_ptr<StagedOutputDir> out_;
+  std::unique_ptr<sim::Simulation> simulation_;
+  std::unique_ptr<sim::Lidar> lidar_;
+  Eigen::Isometry3d X_RL_ = Eigen::Isometry3d::Identity();
+  std::unique_ptr<planner::ScanPlanner> planner_;
+  std::unique_ptr<Coverage> coverage_;
+  TrialOutputs outputs_;
+  ActivePlan plan_;
+  std::unique_ptr<planner::PointIndex> obstacles_;
+  std::chrono::steady_clock::time_point wall_start_;
+  double start_ = 0, start_distance_ = 0, start_energy_ = 0;
+  double next_track_ = 0, next_plan_ = 0, next_log_ = 0, next_progress_ = 10;
+  double backoff_until_ = -1;
+  bool replan_ = true;  // plan after the next revolution
+  int unreachable_ = 0;
+  Mode mode_ = Mode::kWaiting;
+  std::string status_, reason_;
+  std::vector<std::vector<double>> stage_ms_ = std::vector<std::vector<double>>(10);
+  long plans_ = 0, adopted_ = 0, revolutions_ = 0, collisions_ = 0, stalls_ = 0, blocks_ = 0;
+  double contact_time_ = 0;
+  std::vector<int> touching_;
+  nlohmann::json collision_events_ = nlohmann::json::array();
+  nlohmann::json faults_ = nlohmann::json::array();
+  double time_to_90_ = -1, distance_to_90_ = -1;
+  std::vector<TimelineRow> rows_;
+  std::vector<Eigen::Vector2d> driven_;
+  std::string last_plan_status_ = "none";
+};
+
+void Trial::Setup() {
+  if (o_.planner != "paper") {
+    const std::string guess = sim::DidYouMean(o_.planner, {"paper"});
+    throw sim::InputError("--planner " + o_.planner + ": unknown planner" +
+                          (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                          "; the planners are: paper");
+  }
+  ValidateParams(p_);
+  // Rendering first: without an EGL display nothing else is worth doing.
+  if (!o_.recorder.video.empty() || o_.recorder.snapshot_every > 0) {
+    if (!(o_.recorder.snapshot_every >= 0)) {
+      throw sim::InputError("--snapshot-every must be >= 0 seconds");
+    }
+    recorder_ = std::make_unique<TrialRecorder>(o_.recorder);
+  }
+  spec_ = sim::LoadWorldSpec(o_.world);
+  CheckSpawnInRegion(spec_);
+  sim::LidarSpec lidar_spec = SensorFor(spec_, "");
+  const sim::RobotModel robot = sim::LoadRobotFor(spec_);
+  if (o_.seed > 0) {
+    const sim::World probe(spec_);
+    spec_.robot.spawn = DrawSpawn(probe, o_.seed);
+    lidar_spec.seed += o_.seed;
+  }
+  CheckTrialFolder(o_.out, o_.force);
+  out_ = std::make_unique<StagedOutputDir>(o_.out, true);
+  if (recorder_ && o_.recorder.snapshot_every > 0) {
+    std::filesystem::create_directories(out_->File("snapshots"));
+    recorder_->SetSnapshotDir(out_->File("snapshots"));
+  }
+  simulation_ = std::make_unique<sim::Simulation>(spec_, robot);
+  simulation_->Settle();
+  lidar_ = std::make_unique<sim::Lidar>(simulation_->world(), lidar_spec, o_.threads);
+  X_RL_ = sim::LidarMount(lidar_spec, simulation_->vehicle().model());
+  planner_ = std::make_unique<planner::ScanPlanner>(p_.planner);
+  coverage_ = std::make_unique<Coverage>(simulation_->world(), p_.coverage_cell, p_.coverage_range);
+  outputs_.sensor = lidar_spec.name;
+  start_ = simulation_->time();
+  start_distance_ = simulation_->vehicle().state().distance;
+  start_energy_ = simulation_->vehicle().state().energy;
+  next_track_ = next_log_ = start_;
+}
+
+std::vector<std::string> Trial::OverlayLines() const {
+  char coverage[96], budget[96], plan[96];
+  std::snprintf(coverage, sizeof coverage, "COVERAGE %.1f %% IOU %.2f", 100 * coverage_->Fraction(),
+                coverage_->IoU());
+  std::snprintf(budget, sizeof budget, "BUDGET %.1f / %.0f %s  COLLISIONS %ld", budget_.used(),
+                budget_.limit(), budget_.unit(), collisions_);
+  std::snprintf(plan, sizeof plan, "PLAN %s", last_plan_status_.c_str());
+  return {coverage, budget, plan};
+}
+
+void Trial::OnRevolution() {
+  const sim::LidarScan& scan = lidar_->revolution();
+  ++revolutions_;
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(scan.points.size());
+  for (const sim::LidarPoint& p : scan.points) points.push_back(p.p_W);
+  const Eigen::Isometry3d X_WL = simulation_->vehicle().state().X_WR * X_RL_;
+  planner_->Integrate(points, X_WL.translation().cast<float>(), simulation_->time());
+  coverage_->Add(scan.points);
+  if (time_to_90_ < 0 && coverage_->Fraction() >= 0.9) {
+    time_to_90_ = Now();
+    distance_to_90_ = simulation_->vehicle().state().distance - start_distance_;
+  }
+  if (recorder_) recorder_->AddPoints(simulation_->world(), points);
+  if (replan_ || simulation_->time() >= next_plan_) Plan(replan_);
+}
+
+void Trial::Plan(bool forced) {
+  replan_ = false;
+  next_plan_ = simulation_->time() + p_.plan_period;
+  const Eigen::Vector3f robot = RobotPosition();
+  planner::PlanResult r;
+  try {
+    r = planner_->Plan(robot, simulation_->time(), budget_.RemainingMetres());
+  } catch (const std::exception& e) {
+    End("planner error", e.what());
+    return;
+  }
+  ++plans_;
+  const planner::StageTimes& s = r.ms;
+  const double values[] = {s.ground, s.distance, s.medial,  s.observability, s.sites,
+                           s.tour,   s.geodesic, s.fractal, s.refinement,    s.total};
+  for (int k = 0; k < 10; ++k) stage_ms_[static_cast<std::size_t>(k)].push_back(values[k]);
+  last_plan_status_ = planner::PlanStatusName(r.status);
+  outputs_.AddSites(Now(), r.sites, planner_->visited());
+  switch (r.status) {
+    case planner::PlanStatus::kDoneNoSites:
+      End("completed", r.reason);
+      return;
+    case planner::PlanStatus::kDoneBudget:
+      End("budget", r.reason);
+      return;
+    case planner::PlanStatus::kNoReachableSite:
+      if (!plan_.tracker && ++unreachable_ >= p_.max_unreachable) {
+        End("stuck", r.reason + " (" + std::to_string(unreachable_) + " plans in a row)");
+      }
+      replan_ = !plan_.tracker;
+      return;
+    case planner::PlanStatus::kPath:
+      break;
+  }
+  unreachable_ = 0;
+  const planner::Site& target = r.sites[static_cast<std::size_t>(r.target)];
+  const double floor = p_.planner.tau_floor;
+  // A periodic plan replaces the current one when it leads to the same site (a path over fresher
+  // ground), when the current target is gone from the active set, or when it costs clearly less.
+  // Sites move a little between cycles as the field changes: within half the NMS radius of the
+  // current target a site counts as the same one.
+  const double same = 0.5 * p_.planner.sites.nms_radius;
+  bool adopt = forced || !plan_.tracker || Horizontal(target.p, plan_.target) < same;
+  if (!adopt) {
+    const auto current = std::find_if(r.sites.begin(), r.sites.end(), [&](const planner::Site& x) {
+      return Horizontal(x.p, plan_.target) < same;
+    });
+    const double left =
+        std::max(0.0, plan_.length - (simulation_->vehicle().state().distance - plan_.adopted_at));
+    adopt = current == r.sites.end() ||
+            r.length / std::max<double>(floor, target.tau) <
+                p_.better_plan * left / std::max<double>(floor, current->tau);
+  }
+  if (!adopt) return;
+  std::vector<Eigen::Vector2d> path;
+  for (const Eigen::Vector3f& q : r.path) path.push_back(q.head<2>().cast<double>());
+  if (path.size() < 2) path.push_back(path.back() + Eigen::Vector2d(0.01, 0));
+  const bool same_target = plan_.tracker && Horizontal(target.p, plan_.target) < same;
+  plan_.tracker = std::make_unique<planner::PurePursuit>(path, p_.tracker);
+  if (!same_target) {
+    plan_.best_distance = Horizontal(RobotPosition(), target.p);
+    plan_.last_progress = simulation_->time();
+  }
+  plan_.target = target.p;
+  plan_.length = r.length;
+  plan_.blocked_since = -1;
+  plan_.adopted_at = simulation_->vehicle().state().distance;
+  ++adopted_;
+  outputs_.AddPlan(Now(), r.path);
+  // Obstacle points for the tracker's forward check: off the ground, up to the robot's height.
+  std::vector<Eigen::Vector3f> obstacles;
+  for (const planner::MapPoint& m : planner_->map().points()) {
+    if (m.ground || Horizontal(m.p, robot) > 8.0) continue;
+    const float dz = m.p.z() - robot.z();
+    if (dz < -0.3f || dz > static_cast<float>(p_.obstacle_height)) continue;
+    obstacles.emplace_back(m.p.x(), m.p.y(), 0.0f);
+  }
+  obstacles_ = std::make_unique<planner::PointIndex>(std::move(obstacles));
+  if (recorder_) {
+    std::vector<std::pair<Eigen::Vector3f, std::string>> sites;
+    for (const planner::Site& x : r.sites) sites.emplace_back(x.p, planner::SiteKindName(x.kind));
+    for (const Eigen::Vector3f& v : planner_->visited()) sites.emplace_back(v, "visited");
+    recorder_->SetPlan(r.path, std::move(sites));
+  }
+}
+
+void Trial::Track() {
+  next_track_ += 1.0 / p_.tracker_hz;
+  sim::Twist command;
+  const double t = simulation_->time();
+  if (t < backoff_until_) {
+    mode_ = Mode::kBackingOff;
+    command = {-p_.backoff_speed, 0.0};
+  } else if (plan_.tracker) {
+    const Eigen::Isometry3d& X = simulation_->vehicle().state().X_WR;
+    const planner::TrackerCommand c =
+        plan_.tracker->Compute({X.translation().head<2>(), Yaw(X)}, obstacles_.get());
+    command = {c.v, c.w};
+    mode_ = c.blocked ? Mode::kBlocked : c.rotating ? Mode::kRotating : Mode::kTracking;
+    const double distance = Horizontal(RobotPosition(), plan_.target);
+    if (distance < plan_.best_distance - p_.stall_progress) {
+      plan_.best_distance = distance;
+      plan_.last_progress = t;
+    }
+    if (c.arrived) {  // the site is reached: the next plan retires it
+      plan_.tracker.reset();
+      replan_ = true;
+      mode_ = Mode::kWaiting;
+      command = {};
+    } else if (c.blocked) {
+      if (plan_.blocked_since < 0) {
+        plan_.blocked_since = t;
+        ++blocks_;
+      }
+      if (t - plan_.blocked_since >= p_.blocked_seconds) replan_ = true;
+    } else {
+      plan_.blocked_since = -1;
+    }
+    if (plan_.tracker && t - plan_.last_progress > p_.stall_seconds) {
+      ++stalls_;
+      faults_.push_back({{"t", Now()},
+                         {"fault", "no progress"},
+                         {"site", {plan_.target.x(), plan_.target.y(), plan_.target.z()}},
+                         {"action", "backed off, blacklisted the site, replanned"}});
+      planner_->Blacklist(plan_.target);
+      plan_.tracker.reset();
+      backoff_until_ = t + p_.backoff_seconds;
+      replan_ = true;
+      command = {-p_.backoff_speed, 0.0};
+      mode_ = Mode::kBackingOff;
+    }
+  } else {
+    mode_ = Mode::kWaiting;
+  }
+  simulation_->vehicle().SetCommand(command);
+}
+
+void Trial::CheckFaults() {
+  const sim::VehicleState& s = simulation_->vehicle().state();
+  const double dt = simulation_->world().step();
+  if (!s.touching.empty()) contact_time_ += dt;
+  for (const int body : s.touching) {
+    if (std::find(touching_.begin(), touching_.end(), body) != touching_.end()) continue;
+    ++collisions_;
+    const std::string& name = simulation_->world().bodies()[static_cast<std::size_t>(body)].name;
+    collision_events_.push_back({{"t", Now()}, {"body", name}});
+  }
+  touching_ = s.touching;
+  if (!s.upright) End("flipped", "the chassis turned over at t = " + std::to_string(Now()) + " s");
+  const Eigen::Vector3d p = s.X_WR.translation();
+  const std::optional<double> ground = simulation_->world().TerrainHeight(p.x(), p.y());
+  if (!ground || p.z() < *ground - 1.0) {
+    End("fell", "the robot left the terrain at t = " + std::to_string(Now()) + " s");
+  }
+  budget_.Update(Now(), s.distance - start_distance_, s.energy - start_energy_);
+  if (budget_.exhausted()) {
+    End("budget", std::string("the ") + budget_.kind() + " budget is used up");
+  }
+  if (g_run_interrupted) End("interrupted", "stopped by a signal at t = " + std::to_string(Now()));
+}
+
+void Trial::Log() {
+  next_log_ += 1.0 / p_.log_hz;
+  const sim::VehicleState& s = simulation_->vehicle().state();
+  rows_.push_back({simulation_->time() - start_,
+                   s,
+                   {budget_.energy_j(), budget_.used(), coverage_->Fraction(), coverage_->IoU(),
+                    static_cast<double>(collisions_), plan_.target.x(), plan_.target.y(),
+                    static_cast<double>(static_cast<int>(mode_))}});
+}
+
+void Trial::Progress() {
+  next_progress_ += 10.0;
+  if (o_.quiet) return;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  std::fprintf(
+      stderr,
+      "autoscan run: t %5.0f s  coverage %5.1f %%  distance %6.1f m  budget %.1f/%.0f %s  "
+      "planner %.0f ms  %.1fx real time\n",
+      Now(), 100 * coverage_->Fraction(), simulation_->vehicle().state().distance - start_distance_,
+      budget_.used(), budget_.limit(), budget_.unit(),
+      stage_ms_[9].empty() ? 0.0 : SpreadOf(stage_ms_[9]).median, wall > 0 ? Now() / wall : 0.0);
+}
+
+nlohmann::json Trial::Run() {
+  Setup();
+  wall_start_ = std::chrono::steady_clock::now();
+  sim::Simulation& simulation = *simulation_;
+  lidar_->Update(simulation.vehicle().state().X_WR * X_RL_, simulation.time());
+  Log();
+  driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
+  while (status_.empty()) {
+    if (simulation.time() >= next_track_ - 1e-9) Track();
+    simulation.Step();
+    driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
+    if (lidar_->Update(simulation.vehicle().state().X_WR * X_RL_, simulation.time())) {
+      OnRevolution();
+    }
+    CheckFaults();
+    if (recorder_) recorder_->Update(simulation, OverlayLines());
+    if (simulation.time() >= next_log_ - 1e-9) Log();
+    if (Now() >= next_progress_) Progress();
+  }
+  Log();
+  return Finish();
+}
+
+nlohmann::json Trial::Finish() {
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  const sim::VehicleState& end = simulation_->vehicle().state();
+  const std::vector<float> confidence = planner_->Confidence();
+  std::vector<Eigen::Vector3f> map_points;
+  map_points.reserve(planner_->map().size());
+  for (const planner::MapPoint& m : planner_->map().points()) map_points.push_back(m.p);
+  const sim::SurfaceDistance truth(simulation_->world());
+  std::vector<int> bodies;
+  const Accuracy accuracy = ScanAccuracy(map_points, truth, 2.0, &bodies);
+  std::vector<int> labels(bodies.size(), -1);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (bodies[i] >= 0) {
+      labels[i] = static_cast<int>(
+          simulation_->world().bodies()[static_cast<std::size_t>(bodies[i])].semantic);
+    }
+  }
+  const char* stages[] = {"ground", "distance", "medial",  "observability", "sites",
+                          "tour",   "geodesic", "fractal", "refinement",    "total"};
+  nlohmann::json planner_ms;
+  for (int k = 0; k < 10; ++k) {
+    const Spread m = SpreadOf(stage_ms_[static_cast<std::size_t>(k)]);
+    planner_ms[stages[k]] = {{"median", m.median}, {"p95", m.p95}, {"max", m.max}};
+  }
+  const double sim_time = Now();
+  nlohmann::json metrics = {
+      {"kind", "autoscan trial"},
+      {"autoscan_version", VersionString()},
+      {"world", spec_.file},
+      {"robot", simulation_->vehicle().model().source_file},
+      {"sensor", outputs_.sensor},
+      {"planner", o_.planner},
+      {"seed", o_.seed},
+      {"spawn",
+       {{"x", spec_.robot.spawn.x}, {"y", spec_.robot.spawn.y}, {"yaw", spec_.robot.spawn.yaw}}},
+      {"status", status_},
+      {"reason", reason_},
+      {"budget",
+       {{"kind", budget_.kind()},
+        {"unit", budget_.unit()},
+        {"limit", budget_.limit()},
+        {"used", budget_.used()}}},
+      {"sim_time_s", sim_time},
+      {"distance_m", end.distance - start_distance_},
+      {"energy",
+       {{"motor_j", end.energy - start_energy_},
+        {"idle_j", p_.idle_power_w * sim_time},
+        {"total_wh", budget_.energy_j() / 3600.0}}},
+      {"coverage",
+       {{"fraction", coverage_->Fraction()},
+        {"iou", coverage_->IoU()},
+        {"cell_m", coverage_->cell()},
+        {"drivable_cells", coverage_->truth_cells()},
+        {"scanned_cells", coverage_->scanned_cells()},
+        {"time_to_90_s", time_to_90_ < 0 ? nlohmann::json() : nlohmann::json(time_to_90_)},
+        {"distance_to_90_m",
+         distance_to_90_ < 0 ? nlohmann::json() : nlohmann::json(distance_to_90_)}}},
+      {"accuracy",
+       {{"points", accuracy.points},
+        {"hausdorff_m", accuracy.hausdorff},
+        {"rmse_m", accuracy.rmse},
+        {"p95_m", accuracy.p95},
+        {"mean_m", accuracy.mean}}},
+      {"integrated_curvature_rad", IntegratedCurvature(driven_)},
+      {"collisions",
+       {{"count", collisions_}, {"contact_time_s", contact_time_}, {"events", collision_events_}}},
+      {"faults", {{"stalls", stalls_}, {"blocked", blocks_}, {"events", faults_}}},
+      {"plans", {{"cycles", plans_}, {"adopted", adopted_}, {"last_status", last_plan_status_}}},
+      {"sites",
+       {{"visited", planner_->visited().size()}, {"blacklisted", planner_->blacklisted().size()}}},
+      {"revolutions", revolutions_},
+      {"map_points", map_points.size()},
+      {"end_state",
+       {{"x", end.X_WR.translation().x()},
+        {"y", end.X_WR.translation().y()},
+        {"z", end.X_WR.translation().z()},
+        {"yaw", Yaw(end.X_WR)},
+        {"upright", end.upright}}},
+      {"params", ParamsJson(p_)},
+      // Wall-clock figures: everything outside "compute" is a function of the inputs and seed.
+      {"compute",
+       {{"wall_time_s", wall},
+        {"real_time_factor", wall > 0 ? sim_time / wall : 0.0},
+        {"planner_ms", planner_ms}}},
+  };
+  TrialOutputs::WriteMap(out_->File("map.pcd"), planner_->map(), confidence, labels);
+  sim::WriteFileAtomically(out_->File("timeline.csv"),
+                           TimelineCsv(rows_, simulation_->vehicle().wheels(),
+                                       {"energy_total_j", "budget_used", "coverage", "iou",
+                                        "collisions", "target_x", "target_y", "mode"}));
+  sim::WriteFileAtomically(out_->File("trajectory.tum"), TrajectoryTum(rows_));
+  outputs_.WritePlans(out_->File("plan.csv"), out_->File("sites.csv"));
+  if (recorder_) {
+    recorder_->Close();
+    metrics["video"] = {{"file", o_.recorder.video},
+                        {"frames", recorder_->frames()},
+                        {"snapshots", recorder_->snapshots()},
+                        {"points_drawn", recorder_->display_cloud().size()}};
+  }
+  sim::WriteFileAtomically(out_->File("metrics.json"), metrics.dump(2) + "\n");
+  out_->Commit();
+  return metrics;
+}
+
+}  // namespace
+
+bool TrialEndedNormally(const std::string& status) {
+  return status == "completed" || status == "budget";
+}
+
+nlohmann::json RunTrial(const TrialOptions& options) {
+  g_run_interrupted = false;
+  std::signal(SIGINT, OnRunInterrupt);
+  std::signal(SIGTERM, OnRunInterrupt);
+  Trial trial(options);
+  nlohmann::json metrics;
+  try {
+    metrics = trial.Run();
+  } catch (...) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    throw;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  return metrics;
+}
+
+int RunRunCommand(const TrialOptions& options) {
+  const nlohmann::json m = RunTrial(options);
+  if (!options.quiet) {
+    std::fprintf(stderr,
+                 "autoscan run: %s (%s) after %.0f s: coverage %.1f %% (IoU %.3f), %.1f m, "
+                 "%.2f Wh, %ld collisions, %.1fx real time -> %s\n",
+                 m["status"].get<std::string>().c_str(), m["reason"].get<std::string>().c_str(),
+                 m["sim_time_s"].get<double>(), 100 * m["coverage"]["fraction"].get<double>(),
+                 m["coverage"]["iou"].get<double>(), m["distance_m"].get<double>(),
+                 m["energy"]["total_wh"].get<double>(), m["collisions"]["count"].get<long>(),
+                 m["compute"]["real_time_factor"].get<double>(), options.out.c_str());
+  }
+  return TrialEndedNormally(m["status"].get<std::string>()) ? 0 : 3;
+}
+
+}  // namespace autoscan::app

@@ -1,0 +1,84 @@
+#include "trial_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace autoscan::app {
+
+Coverage::Coverage(const sim::World& world, double cell, double range)
+    : region_(world.spec().region), cell_(cell), range_(range) {
+  for (const Eigen::Vector2d& c : sim::DrivableCells(world, cell)) truth_.insert(Key(c.x(), c.y()));
+}
+
+std::uint64_t Coverage::Key(double x, double y) const {
+  const auto ix = static_cast<std::int64_t>(std::floor(x / cell_));
+  const auto iy = static_cast<std::int64_t>(std::floor(y / cell_));
+  return (static_cast<std::uint64_t>(ix) << 32) ^ (static_cast<std::uint64_t>(iy) & 0xFFFFFFFFu);
+}
+
+void Coverage::Add(const std::vector<sim::LidarPoint>& points) {
+  for (const sim::LidarPoint& p : points) {
+    if (p.label != sim::SemanticClass::kGround || p.range > range_) continue;
+    const std::uint64_t key = Key(p.p_W.x(), p.p_W.y());
+    if (scanned_.count(key) != 0) continue;
+    // The cell's centre must be in the region, as DrivableCells asks of its cells.
+    const Eigen::Vector2d centre((std::floor(p.p_W.x() / cell_) + 0.5) * cell_,
+                                 (std::floor(p.p_W.y() / cell_) + 0.5) * cell_);
+    if (!region_.Contains(centre)) continue;
+    scanned_.insert(key);
+    hit_ += truth_.count(key);
+  }
+}
+
+double Coverage::Fraction() const {
+  return truth_.empty() ? 0.0 : static_cast<double>(hit_) / static_cast<double>(truth_.size());
+}
+
+double Coverage::IoU() const {
+  const std::size_t united = truth_.size() + scanned_.size() - hit_;
+  return united == 0 ? 0.0 : static_cast<double>(hit_) / static_cast<double>(united);
+}
+
+Accuracy ScanAccuracy(const std::vector<Eigen::Vector3f>& points, const sim::SurfaceDistance& truth,
+                      double max, std::vector<int>* bodies) {
+  if (bodies != nullptr) bodies->assign(points.size(), -1);
+  Accuracy a;
+  a.points = points.size();
+  if (points.empty()) return a;
+  std::vector<double> d;
+  d.reserve(points.size());
+  double sum = 0, sum2 = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    d.push_back(truth(points[i].cast<double>(), max, bodies ? &(*bodies)[i] : nullptr));
+    sum += d.back();
+    sum2 += d.back() * d.back();
+  }
+  const double n = static_cast<double>(d.size());
+  a.mean = sum / n;
+  a.rmse = std::sqrt(sum2 / n);
+  const std::size_t k95 = std::min(d.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * n)) - 1);
+  std::nth_element(d.begin(), d.begin() + static_cast<long>(k95), d.end());
+  a.p95 = d[k95];
+  a.hausdorff = *std::max_element(d.begin(), d.end());
+  return a;
+}
+
+double IntegratedCurvature(const std::vector<Eigen::Vector2d>& path, double step) {
+  if (path.empty()) return 0.0;
+  Eigen::Vector2d last = path.front();
+  double heading = 0.0, total = 0.0;
+  bool have_heading = false;
+  for (const Eigen::Vector2d& p : path) {
+    const Eigen::Vector2d d = p - last;
+    if (d.norm() < step) continue;
+    const double h = std::atan2(d.y(), d.x());
+    if (have_heading) total += std::abs(std::remainder(h - heading, 2.0 * std::numbers::pi));
+    heading = h;
+    have_heading = true;
+    last = p;
+  }
+  return total;
+}
+
+}  // namespace autoscan::app

@@ -1,0 +1,61 @@
+// Ground truth for metrics: distances to the true surfaces and which body they belong to, and
+// contacts of the robot with objects.
+
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/ground_truth.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "autoscan/sim/simulation.h"
+#include "autoscan/sim/world_spec.h"
+#include "test_support.h"
+
+namespace autoscan::sim {
+namespace {
+
+WorldSpec Yard() { return LoadWorldSpec(test::SourcePath("tests/data/trial_yard.yaml")); }
+
+TEST(SurfaceDistance, IsTheExactDistanceToTheNearestSurface) {
+  const World world(Yard());
+  const SurfaceDistance truth(world);
+  int body = -2;
+  // Above the open plane: the height.
+  EXPECT_NEAR(truth({3.0, 0.0, 0.37}, 2.0, &body), 0.37, 1e-9);
+  EXPECT_EQ(body, 0);
+  EXPECT_NEAR(truth({3.0, 0.0, -0.05}), 0.05, 1e-9);
+  // In front of the north shed's south face (y = 6.5), half a metre up: 0.4 m away.
+  EXPECT_NEAR(truth({0.0, 6.1, 1.5}, 2.0, &body), 0.4, 1e-6);
+  EXPECT_EQ(world.bodies()[static_cast<std::size_t>(body)].name, "shed_north");
+  // Beyond the cap nothing is found.
+  EXPECT_DOUBLE_EQ(truth({3.0, 0.0, 5.0}, 2.0, &body), 2.0);
+  EXPECT_EQ(body, -1);
+  // A point beyond one cell still finds the surface within the cap (the wider search).
+  EXPECT_NEAR(truth({3.0, 0.0, 1.7}, 2.0), 1.7, 1e-9);
+  EXPECT_THROW(SurfaceDistance bad(world, 0.0), InputError);
+}
+
+TEST(VehicleContacts, DrivingIntoAShedTouchesIt) {
+  Simulation simulation(Yard());
+  simulation.Settle();
+  EXPECT_TRUE(simulation.vehicle().state().touching.empty());  // the plane is ground
+  // Face the north shed (6.5 m north) and drive into it.
+  WorldSpec spec = Yard();
+  spec.robot.spawn = {0.0, 3.0, M_PI / 2};
+  Simulation toward(spec);
+  toward.Settle();
+  toward.vehicle().SetCommand({0.8, 0.0});
+  bool touched = false;
+  for (int i = 0; i < 240 * 8 && !touched; ++i) {
+    toward.Step();
+    for (const int b : toward.vehicle().state().touching) {
+      touched =
+          touched || toward.world().bodies()[static_cast<std::size_t>(b)].name == "shed_north";
+    }
+  }
+  EXPECT_TRUE(touched);
+}
+
+}  // namespace
+}  // namespace autoscan::sim
