@@ -35,6 +35,21 @@ double Horizontal(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return static_cast<double>((a - b).head<2>().norm());
 }
 
+// The world's region as the planner's polygon (a disc as a 72-gon inside it).
+std::vector<Eigen::Vector2f> RegionPolygon(const sim::RegionSpec& region) {
+  std::vector<Eigen::Vector2f> polygon;
+  if (region.kind == sim::RegionSpec::Kind::kPolygon) {
+    for (const Eigen::Vector2d& q : region.polygon) polygon.push_back(q.cast<float>());
+    return polygon;
+  }
+  for (int i = 0; i < 72; ++i) {
+    const double a = 2.0 * M_PI * i / 72.0;
+    polygon.push_back(
+        (region.center + region.radius * Eigen::Vector2d(std::cos(a), std::sin(a))).cast<float>());
+  }
+  return polygon;
+}
+
 // What the robot is doing, as logged in timeline.csv's `mode` column.
 enum class Mode { kWaiting = 0, kTracking = 1, kRotating = 2, kBlocked = 3, kBackingOff = 4 };
 
@@ -158,7 +173,9 @@ void Trial::Setup() {
   simulation_->Settle();
   lidar_ = std::make_unique<sim::Lidar>(simulation_->world(), lidar_spec, o_.threads);
   X_RL_ = sim::LidarMount(lidar_spec, simulation_->vehicle().model());
-  planner_ = std::make_unique<planner::ScanPlanner>(p_.planner);
+  planner::PlannerParams planner_params = p_.planner;
+  planner_params.region = RegionPolygon(spec_.region);
+  planner_ = std::make_unique<planner::ScanPlanner>(planner_params);
   coverage_ = std::make_unique<Coverage>(simulation_->world(), p_.coverage_cell, p_.coverage_range);
   outputs_.sensor = lidar_spec.name;
   start_ = simulation_->time();

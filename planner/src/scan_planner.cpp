@@ -181,7 +181,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     });
   };
   for (Site& s : fresh) {
-    if (Horizontal(s.p, robot) < params_.reach_radius || near_visited(s.p) || Blacklisted(s.p)) {
+    if (Horizontal(s.p, robot) < params_.reach_radius || near_visited(s.p) || Blacklisted(s.p) ||
+        !InRegion(s.p)) {
       continue;
     }
     s.point = area[s.point];  // from planning-area index to map index
@@ -366,6 +367,19 @@ void ScanPlanner::Blacklist(const Eigen::Vector3f& p) {
   active_.erase(std::remove_if(active_.begin(), active_.end(),
                                [&](const Site& s) { return Blacklisted(s.p); }),
                 active_.end());
+}
+
+bool ScanPlanner::InRegion(const Eigen::Vector3f& p) const {
+  const std::vector<Eigen::Vector2f>& r = params_.region;
+  if (r.size() < 3) return true;
+  bool inside = false;  // even-odd rule
+  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+    if ((r[i].y() > p.y()) != (r[j].y() > p.y()) &&
+        p.x() < (r[j].x() - r[i].x()) * (p.y() - r[i].y()) / (r[j].y() - r[i].y()) + r[i].x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
 }
 
 bool ScanPlanner::Blacklisted(const Eigen::Vector3f& p) const {

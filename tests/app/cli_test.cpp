@@ -521,3 +521,66 @@ TEST(Cli, MeshHuskyRegeneratesTheShippedMeshes) {
 
 }  // namespace
 }  // namespace autoscan
+
+namespace autoscan {
+namespace {
+
+TEST(Cli, RunRefusesBadInputWithOneLineAndExitTwo) {
+  test::ScratchDir dir;
+  const std::string yard = test::SourcePath("tests/data/trial_yard.yaml");
+  const std::string outside = test::SourcePath("tests/data/trial_yard_spawn_outside.yaml");
+  const std::string not_trial = dir.Path("notes");
+  fs::create_directories(not_trial);
+  dir.Write("notes/todo.txt", "keep me\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"run " + yard + " --planner papr", "unknown planner (did you mean 'paper'?)"},
+      {"run " + yard + " --param tracker.sped=1", "did you mean 'tracker.speed'?"},
+      {"run " + yard + " --param tracker.speed=fast", "is not a finite number"},
+      {"run " + yard + " --budget-s 0", "--budget-s: must be a positive number"},
+      {"run " + yard + " --budget-wh -2", "--budget-wh: must be a positive number"},
+      {"run " + yard + " --budget-m 10 --budget-s 10", "excludes"},
+      {"run " + outside, "robot.spawn (15.000000, 0.000000) is outside the region"},
+      {"run " + dir.Path("missing.yaml"), "missing.yaml: file not found"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const std::string out = dir.Path("out");
+    const Result r = RunAutoscan(args + " --out " + out);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << args;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  }
+  // A folder that is not a trial folder is never written into, --force or not.
+  for (const char* force : {"", " --force"}) {
+    const Result r = RunAutoscan("run " + yard + " --out " + not_trial + force);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("is not a trial folder"), std::string::npos) << r.output;
+  }
+  EXPECT_TRUE(fs::exists(dir.Path("notes/todo.txt")));
+}
+
+TEST(Cli, RunWritesATrialFolderAndReplacesItOnlyWithForce) {
+  test::ScratchDir dir;
+  const std::string yard = test::SourcePath("tests/data/trial_yard.yaml");
+  const std::string out = dir.Path("trial");
+  const Result r = RunAutoscan("run " + yard + " --budget-m 20 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("autoscan run: "), std::string::npos) << r.output;
+  const auto metrics = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
+  EXPECT_TRUE(metrics["status"] == "budget" || metrics["status"] == "completed")
+      << metrics["reason"];
+  const Result again = RunAutoscan("run " + yard + " --budget-m 20 --out " + out);
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.output.find("pass --force"), std::string::npos) << again.output;
+  const Result forced = RunAutoscan("run " + yard + " --budget-m 3 --quiet --force --out " + out);
+  EXPECT_EQ(forced.code, 0) << forced.output;
+  EXPECT_TRUE(forced.output.empty()) << forced.output;  // --quiet: nothing on stderr
+  const auto replaced = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
+  EXPECT_EQ(replaced["budget"]["kind"], "distance");
+  EXPECT_GT(metrics["distance_m"].get<double>(), 0.5);
+  const Result help = RunAutoscan("run --help");
+  EXPECT_NE(help.output.find("planner.nms-radius"), std::string::npos) << help.output;
+}
+
+}  // namespace
+}  // namespace autoscan

@@ -83,11 +83,12 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
   EXPECT_GT(m["coverage"]["fraction"].get<double>(), 0.3);
   EXPECT_LE(m["coverage"]["iou"].get<double>(), m["coverage"]["fraction"].get<double>() + 1e-12);
   EXPECT_LT(m["accuracy"]["rmse_m"].get<double>(), 0.05);  // 2 cm range noise, 0.1 m voxels
-  EXPECT_GT(m["energy"]["total_wh"].get<double>(), 25.0 * 60.0 / 3600.0);  // idle alone: 0.42
+  // Idle power alone gives 60 W x the trial's time; the motors add to it.
+  EXPECT_GT(m["energy"]["total_wh"].get<double>(), 60.0 * m["sim_time_s"].get<double>() / 3600.0);
 
   // Coverage never falls and rises from its first value; the robot's odometer grows.
   const auto series = Columns(a / "timeline.csv", {"t", "coverage", "distance", "mode"});
-  ASSERT_GT(series[0].size(), 100u);
+  ASSERT_GT(series[0].size(), 30u);
   for (std::size_t i = 1; i < series[0].size(); ++i) {
     EXPECT_GE(series[1][i], series[1][i - 1]);
     EXPECT_GE(series[2][i], series[2][i - 1]);

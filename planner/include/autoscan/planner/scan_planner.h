@@ -35,6 +35,9 @@ struct PlannerParams {
   double history_spacing = 8.0;  // [s] between them
   float reach_radius = 1.5f;     // a site this close to the robot is visited [m]
   float tau_floor = 0.5f;        // TSP leg cost d / max(tau_floor, tau) (see the note in plan)
+  /// The prescribed scan region (the paper's "prescribed region"), corners in order: sites are
+  /// only proposed inside it. Empty: anywhere.
+  std::vector<Eigen::Vector2f> region;
 };
 
 enum class PlanStatus { kPath, kDoneNoSites, kDoneBudget, kNoReachableSite };
@@ -88,6 +91,7 @@ class ScanPlanner {
   std::vector<std::pair<double, Eigen::Vector3f>> viewpoints_;  // (t, sensor position)
   std::vector<Site> active_;
   bool Blacklisted(const Eigen::Vector3f& p) const;
+  bool InRegion(const Eigen::Vector3f& p) const;
 
   std::vector<Eigen::Vector3f> visited_;
   std::vector<Eigen::Vector3f> blacklist_;
