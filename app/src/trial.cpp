@@ -147,12 +147,8 @@ void Trial::Setup() {
                           "; the planners are: paper");
   }
   ValidateParams(p_);
-  // Rendering first: without an EGL display nothing else is worth doing.
-  if (!o_.recorder.video.empty() || o_.recorder.snapshot_every > 0) {
-    if (!(o_.recorder.snapshot_every >= 0)) {
-      throw sim::InputError("--snapshot-every must be >= 0 seconds");
-    }
-    recorder_ = std::make_unique<TrialRecorder>(o_.recorder);
+  if (!(o_.recorder.snapshot_every >= 0)) {
+    throw sim::InputError("--snapshot-every must be >= 0 seconds");
   }
   spec_ = sim::LoadWorldSpec(o_.world);
   CheckSpawnInRegion(spec_);
@@ -165,6 +161,18 @@ void Trial::Setup() {
   }
   CheckTrialFolder(o_.out, o_.force);
   out_ = std::make_unique<StagedOutputDir>(o_.out, true);
+  // The recorder before the physics: without an EGL display nothing else is worth doing. A video
+  // inside the trial folder is written into the staged folder and moves with it.
+  if (!o_.recorder.video.empty() || o_.recorder.snapshot_every > 0) {
+    RecorderOptions r = o_.recorder;
+    if (!r.video.empty()) {
+      const std::filesystem::path inside =
+          std::filesystem::absolute(r.video).lexically_normal().lexically_relative(
+              std::filesystem::absolute(o_.out).lexically_normal());
+      if (!inside.empty() && *inside.begin() != "..") r.video = out_->File(inside.string());
+    }
+    recorder_ = std::make_unique<TrialRecorder>(r);
+  }
   if (recorder_ && o_.recorder.snapshot_every > 0) {
     std::filesystem::create_directories(out_->File("snapshots"));
     recorder_->SetSnapshotDir(out_->File("snapshots"));
