@@ -13,6 +13,6 @@ cmake --preset release >/dev/null
 cmake --build --preset release
 out=${1:-runs/valley-trial}
 ./build/release/app/autoscan run worlds/valley.yaml --out "$out" --force \
-  --video "$out/video.mp4" --snapshot-every 30
+  --video "$out/video.mp4" --fps 5 --snapshot-every 30
 echo "outputs: $out/metrics.json $out/timeline.csv $out/trajectory.tum $out/map.pcd" \
   "$out/plan.csv $out/sites.csv $out/snapshots/ $out/video.mp4"
