@@ -6,6 +6,7 @@
 
 #include "autoscan/sim/world.h"
 #include "bullet_world.h"
+#include "ray_tiles.h"
 #include "thread_pool.h"
 
 namespace autoscan::sim {
@@ -13,9 +14,6 @@ namespace {
 
 /// Rays per task: large enough that scheduling costs little, small enough to balance.
 constexpr int kRaysPerTask = 256;
-/// Ends of the pieces a segmented ray is cast in [m] (DESIGN.md: 0-12, 12-40, 40-200 m measured
-/// 1.35 M rays/s on 2 threads against 0.97 M whole).
-constexpr std::array<float, 3> kSegmentEnds = {12.0f, 40.0f, 1e30f};
 
 btVector3 Bt(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -62,19 +60,35 @@ struct LeafCaster : btDbvt::ICollide {
 struct RayCaster::Impl {
   Impl(const World& w, int threads)
       : world(w.impl()), pool(threads), stacks(static_cast<std::size_t>(threads)) {
-    for (const WorldBody& body : w.bodies()) {
-      for (const Eigen::Vector3d& v : body.mesh_W.vertices) {
-        lo = lo.cwiseMin(v.cast<float>());
-        hi = hi.cwiseMax(v.cast<float>());
+    for (std::size_t b = 0; b < world.statics.size(); ++b) {
+      const StaticBullet& body = world.statics[b];
+      btVector3 min, max;
+      body.object->getCollisionShape()->getAabb(body.object->getWorldTransform(), min, max);
+      // Beyond Bullet's collision margins.
+      const Eigen::Vector3f margin = Eigen::Vector3f::Constant(0.05f);
+      const Box box{Eigen::Vector3f(min.x(), min.y(), min.z()) - margin,
+                    Eigen::Vector3f(max.x(), max.y(), max.z()) + margin, body.object.get()};
+      lo = lo.cwiseMin(box.lo);
+      hi = hi.cwiseMax(box.hi);
+      if (world.bodies[b].is_terrain) {
+        terrain = std::make_unique<detail::RayTiles>(world.bodies[b].mesh_W, static_cast<int>(b));
+      } else {
+        boxes.push_back(box);
       }
     }
-    lo.array() -= 0.05f;  // beyond Bullet's collision margins
-    hi.array() += 0.05f;
+    // With a terrain, its tiles list the objects standing on them.
+    if (terrain) {
+      for (const Box& box : boxes) {
+        terrain->AddObject(box.object, Bt(box.lo), Bt(box.hi));
+      }
+      boxes.clear();
+    }
   }
 
-  // The part [enter, exit] (as fractions) of a ray inside the static world's bounds (slab test);
-  // false when it misses them. No static body lies outside, so nothing beyond can be hit.
-  bool ClipToWorld(const Ray& ray, float& enter, float& exit) const {
+  // The part [enter, exit] (as fractions) of a ray inside the box [lo, hi] (slab test); false
+  // when it misses the box.
+  static bool Clip(const Ray& ray, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
+                   float& enter, float& exit) {
     enter = 0.0f;
     exit = 1.0f;
     for (int k = 0; k < 3; ++k) {
@@ -91,28 +105,34 @@ struct RayCaster::Impl {
     return enter <= exit;
   }
 
-  void CastSegmented(const Ray& ray, btAlignedObjectArray<const btDbvtNode*>& stack,
-                     RayHit& out) const {
-    const Eigen::Vector3f span = ray.to - ray.from;
-    const float length = span.norm();
+  // The terrain tile by tile, front to back, then each object whose box the ray crosses before
+  // the closest hit so far, all within the world's bounds.
+  void CastTiled(const Ray& ray, RayHit& out) const {
     float enter = 0.0f, exit = 1.0f;
-    if (!ClipToWorld(ray, enter, exit)) {
+    // No static body lies outside the world's bounds, so nothing beyond them can be hit.
+    if (!Clip(ray, lo, hi, enter, exit)) {
       out = RayHit{};
       return;
     }
-    float start = enter * length;
-    const float last = exit * length;
-    for (const float end : kSegmentEnds) {
-      const float stop = std::min(end, last);
-      if (stop <= start) continue;
-      const Ray piece{ray.from + span * (start / length), ray.from + span * (stop / length)};
-      CastOne(piece, stack, out);
-      if (out.body >= 0 || stop >= last) {
-        if (out.body >= 0) out.fraction = (start + out.fraction * (stop - start)) / length;
-        return;
+    const Eigen::Vector3f span = ray.to - ray.from;
+    const Ray piece{ray.from + span * enter, ray.from + span * exit};
+    const btVector3 from = Bt(piece.from), to = Bt(piece.to);
+    ClosestStatic result(from, to);
+    if (terrain) terrain->Cast(from, to, result);
+    const btTransform from_X(btQuaternion::getIdentity(), from);
+    const btTransform to_X(btQuaternion::getIdentity(), to);
+    for (const Box& box : boxes) {
+      float box_enter = 0.0f, box_exit = 1.0f;
+      if (!Clip(piece, box.lo, box.hi, box_enter, box_exit) ||
+          box_enter >= result.m_closestHitFraction) {
+        continue;
       }
-      start = stop;
+      btCollisionWorld::rayTestSingle(from_X, to_X, const_cast<btCollisionObject*>(box.object),
+                                      box.object->getCollisionShape(),
+                                      box.object->getWorldTransform(), result);
     }
+    out = ToHit(result, world);
+    if (out.body >= 0) out.fraction = enter + out.fraction * (exit - enter);
   }
 
   void CastOne(const Ray& ray, btAlignedObjectArray<const btDbvtNode*>& stack, RayHit& out) const {
@@ -140,6 +160,12 @@ struct RayCaster::Impl {
   }
 
   const World::Impl& world;
+  struct Box {
+    Eigen::Vector3f lo, hi;
+    const btCollisionObject* object;
+  };
+  std::vector<Box> boxes;                     // the objects' world boxes
+  std::unique_ptr<detail::RayTiles> terrain;  // the terrain, tiled for rays
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
   detail::ThreadPool pool;
   std::vector<btAlignedObjectArray<const btDbvtNode*>> stacks;  // one traversal stack per thread
@@ -166,7 +192,7 @@ void RayCaster::Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mo
       if (mode == Mode::kExact) {
         impl_->CastOne(rays[i], stack, hits[i]);
       } else {
-        impl_->CastSegmented(rays[i], stack, hits[i]);
+        impl_->CastTiled(rays[i], hits[i]);
       }
     }
   });

@@ -119,15 +119,15 @@ TEST(RayCaster, MatchesCollisionWorldRayTestForAnyThreadCount) {
   int hits = 0;
   for (const RayHit& h : reference) hits += h.body >= 0;
   EXPECT_GT(hits, 5000);  // the scene is really hit
-  std::vector<RayHit> segmented_one_thread;
-  RayCaster(world, 1).Cast(rays, segmented_one_thread, RayCaster::Mode::kSegmented);
+  std::vector<RayHit> tiled_one_thread;
+  RayCaster(world, 1).Cast(rays, tiled_one_thread, RayCaster::Mode::kTiled);
   for (int threads : {1, 2, 3, 8}) {
     RayCaster caster(world, threads);
-    std::vector<RayHit> exact, segmented;
+    std::vector<RayHit> exact, tiled;
     caster.Cast(rays, exact, RayCaster::Mode::kExact);
-    caster.Cast(rays, segmented, RayCaster::Mode::kSegmented);
+    caster.Cast(rays, tiled, RayCaster::Mode::kTiled);
     ASSERT_EQ(exact.size(), reference.size());
-    ASSERT_EQ(segmented.size(), reference.size());
+    ASSERT_EQ(tiled.size(), reference.size());
     for (std::size_t i = 0; i < exact.size(); ++i) {
       // Whole rays: bit for bit what btCollisionWorld::rayTest says.
       ASSERT_EQ(exact[i].body, reference[i].body) << "ray " << i << ", " << threads << " threads";
@@ -135,13 +135,11 @@ TEST(RayCaster, MatchesCollisionWorldRayTestForAnyThreadCount) {
           << "ray " << i << ", " << threads << " threads";
       ASSERT_EQ(exact[i].normal, reference[i].normal) << "ray " << i;
       // Pieces: the same body, the range within float rounding, and no dependence on threads.
-      ASSERT_EQ(segmented[i].body, reference[i].body)
-          << "ray " << i << ", " << threads << " threads";
+      ASSERT_EQ(tiled[i].body, reference[i].body) << "ray " << i << ", " << threads << " threads";
       const double length = (rays[i].to - rays[i].from).norm();
-      ASSERT_NEAR(segmented[i].fraction * length, reference[i].fraction * length, kPieceRangeTol)
+      ASSERT_NEAR(tiled[i].fraction * length, reference[i].fraction * length, kPieceRangeTol)
           << "ray " << i;
-      ASSERT_EQ(segmented[i].fraction, segmented_one_thread[i].fraction)
-          << "ray " << i << ", " << threads;
+      ASSERT_EQ(tiled[i].fraction, tiled_one_thread[i].fraction) << "ray " << i << ", " << threads;
     }
   }
 }

@@ -41,17 +41,19 @@ class RayCaster {
   enum class Mode {
     /// Each ray whole: bit-identical to btCollisionWorld::rayTest.
     kExact,
-    /// Each ray in pieces of [0, 12], [12, 40] and [40, end] m, stopping at the first piece that
-    /// hits. Bullet's tree walks do not shorten a ray as hits are found, so short pieces visit
-    /// far fewer nodes. The same body is hit; the range differs from kExact only by float
-    /// rounding of the piece's parametrisation (below 0.1 mm at 200 m).
-    kSegmented,
+    /// The terrain cut into 2.5 m tiles, each its own Bullet BVH, visited front to back under the
+    /// ray and skipped when the ray passes above or below it, stopping after the first tile
+    /// that hits; objects by their boxes, skipped when they start beyond the closest hit; all
+    /// clipped to the world's bounds. Bullet's tree walks do not shorten a ray as hits are
+    /// found, so this visits far fewer nodes. The same body is hit; the range differs from
+    /// kExact only by float rounding (below 0.1 mm at 200 m).
+    kTiled,
   };
 
   /// hits[i] = closest static hit of rays[i]; `hits` is resized to match (reuse it to avoid
   /// allocations). The world must not be stepped meanwhile. The result does not depend on the
   /// thread count, bit for bit.
-  void Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode = Mode::kSegmented);
+  void Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode = Mode::kTiled);
   /// The same through btCollisionWorld::rayTest on one thread: the reference and the baseline.
   void CastWithCollisionWorld(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const;
 

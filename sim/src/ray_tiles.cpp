@@ -1,0 +1,195 @@
+#include "ray_tiles.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace autoscan::sim::detail {
+
+struct RayTiles::Tile {
+  std::vector<int> objects;         // indices into objects_
+  std::vector<int> indices;         // 3 per triangle, into positions
+  std::vector<btScalar> positions;  // 3 per vertex, world frame
+  std::unique_ptr<btTriangleIndexVertexArray> arrays;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+  std::unique_ptr<btCollisionObject> object;
+  float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
+};
+
+namespace {
+
+// Whether the segment from -> to crosses the box [lo, hi] (slab test); `enter` gets the fraction
+// at which it enters (0 when it starts inside).
+bool Crosses(const btVector3& from, const btVector3& to, const btVector3& lo, const btVector3& hi,
+             double& enter) {
+  enter = 0.0;
+  double exit = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = to[k] - from[k];
+    if (d == 0.0) {
+      if (from[k] < lo[k] || from[k] > hi[k]) return false;
+      continue;
+    }
+    double a = (lo[k] - from[k]) / d, b = (hi[k] - from[k]) / d;
+    if (a > b) std::swap(a, b);
+    enter = std::max(enter, a);
+    exit = std::min(exit, b);
+  }
+  return enter <= exit;
+}
+
+}  // namespace
+
+RayTiles::~RayTiles() = default;
+
+RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : size_(tile) {
+  if (mesh_W.triangles.empty()) return;
+  double x1 = -1e300, y1 = -1e300;
+  x0_ = y0_ = 1e300;
+  for (const Eigen::Vector3d& v : mesh_W.vertices) {
+    x0_ = std::min(x0_, v.x());
+    y0_ = std::min(y0_, v.y());
+    x1 = std::max(x1, v.x());
+    y1 = std::max(y1, v.y());
+  }
+  nx_ = std::max(1L, static_cast<long>(std::ceil((x1 - x0_) / size_)));
+  ny_ = std::max(1L, static_cast<long>(std::ceil((y1 - y0_) / size_)));
+  tiles_.resize(static_cast<std::size_t>(nx_ * ny_));
+  const auto cell = [&](double v, double origin, long n) {
+    return std::clamp(static_cast<long>(std::floor((v - origin) / size_)), 0L, n - 1);
+  };
+  for (const auto& t : mesh_W.triangles) {
+    const Eigen::Vector3d &a = mesh_W.vertices[t[0]], &b = mesh_W.vertices[t[1]],
+                          &c = mesh_W.vertices[t[2]];
+    const long ix0 = cell(std::min({a.x(), b.x(), c.x()}), x0_, nx_);
+    const long ix1 = cell(std::max({a.x(), b.x(), c.x()}), x0_, nx_);
+    const long iy0 = cell(std::min({a.y(), b.y(), c.y()}), y0_, ny_);
+    const long iy1 = cell(std::max({a.y(), b.y(), c.y()}), y0_, ny_);
+    for (long ix = ix0; ix <= ix1; ++ix) {
+      for (long iy = iy0; iy <= iy1; ++iy) {
+        Tile& p = Make(ix, iy);
+        for (const Eigen::Vector3d* v : {&a, &b, &c}) {
+          p.indices.push_back(static_cast<int>(p.positions.size() / 3));
+          for (int k = 0; k < 3; ++k) p.positions.push_back(static_cast<btScalar>((*v)[k]));
+          p.z_lo = std::min(p.z_lo, static_cast<float>(v->z()));
+          p.z_hi = std::max(p.z_hi, static_cast<float>(v->z()));
+        }
+      }
+    }
+  }
+  for (std::unique_ptr<Tile>& p : tiles_) {
+    if (!p || p->indices.empty()) continue;
+    const int triangles = static_cast<int>(p->indices.size() / 3);
+    p->arrays = std::make_unique<btTriangleIndexVertexArray>(
+        triangles, p->indices.data(), 3 * sizeof(int), static_cast<int>(p->positions.size() / 3),
+        p->positions.data(), 3 * sizeof(btScalar));
+    p->shape = std::make_unique<btBvhTriangleMeshShape>(p->arrays.get(), false, true);
+    p->object = std::make_unique<btCollisionObject>();
+    p->object->setCollisionShape(p->shape.get());
+    p->object->setUserIndex(user_index);
+    p->object->setCollisionFlags(p->object->getCollisionFlags() |
+                                 btCollisionObject::CF_STATIC_OBJECT);
+  }
+}
+
+RayTiles::Tile& RayTiles::Make(long ix, long iy) {
+  std::unique_ptr<Tile>& tile = tiles_[static_cast<std::size_t>(iy * nx_ + ix)];
+  if (!tile) tile = std::make_unique<Tile>();
+  return *tile;
+}
+
+void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
+                         const btVector3& hi) {
+  const int index = static_cast<int>(objects_.size());
+  objects_.push_back({object, lo, hi});
+  const auto cell = [&](double v, double origin, long n) {
+    return std::clamp(static_cast<long>(std::floor((v - origin) / size_)), 0L, n - 1);
+  };
+  if (lo.x() < x0_ || lo.y() < y0_ || hi.x() > x0_ + static_cast<double>(nx_) * size_ ||
+      hi.y() > y0_ + static_cast<double>(ny_) * size_) {
+    overhanging_.push_back(index);
+  }
+  for (long ix = cell(lo.x(), x0_, nx_); ix <= cell(hi.x(), x0_, nx_); ++ix) {
+    for (long iy = cell(lo.y(), y0_, ny_); iy <= cell(hi.y(), y0_, ny_); ++iy) {
+      Make(ix, iy).objects.push_back(index);
+    }
+  }
+}
+
+const RayTiles::Tile* RayTiles::At(long ix, long iy) const {
+  if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return nullptr;
+  return tiles_[static_cast<std::size_t>(iy * nx_ + ix)].get();
+}
+
+void RayTiles::Cast(const btVector3& from, const btVector3& to,
+                    btCollisionWorld::RayResultCallback& result) const {
+  if (tiles_.empty()) return;
+  const btTransform from_X(btQuaternion::getIdentity(), from);
+  const btTransform to_X(btQuaternion::getIdentity(), to);
+  const double dx = to.x() - from.x(), dy = to.y() - from.y(), dz = to.z() - from.z();
+  // Grid walk (Amanatides and Woo) over the tiles under the segment, parameter s in [0, 1].
+  long ix = static_cast<long>(std::floor((from.x() - x0_) / size_));
+  long iy = static_cast<long>(std::floor((from.y() - y0_) / size_));
+  const long step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double delta_x = dx != 0 ? size_ / std::abs(dx) : inf;
+  const double delta_y = dy != 0 ? size_ / std::abs(dy) : inf;
+  double next_x = dx != 0 ? ((x0_ + (ix + (dx > 0 ? 1 : 0)) * size_) - from.x()) / dx : inf;
+  double next_y = dy != 0 ? ((y0_ + (iy + (dy > 0 ? 1 : 0)) * size_) - from.y()) / dy : inf;
+  double s_in = 0.0;
+  // Objects already asked for this ray (past the array's size one may be asked twice: harmless).
+  std::array<int, 32> asked;
+  std::size_t n_asked = 0;
+  const auto ask = [&](int o) {
+    if (std::find(asked.begin(), asked.begin() + static_cast<long>(n_asked), o) !=
+        asked.begin() + static_cast<long>(n_asked)) {
+      return;
+    }
+    if (n_asked < asked.size()) asked[n_asked++] = o;
+    const Object& object = objects_[static_cast<std::size_t>(o)];
+    double enter = 0.0;
+    if (!Crosses(from, to, object.lo, object.hi, enter) || enter >= result.m_closestHitFraction) {
+      return;
+    }
+    btCollisionWorld::rayTestSingle(from_X, to_X, const_cast<btCollisionObject*>(object.object),
+                                    object.object->getCollisionShape(),
+                                    object.object->getWorldTransform(), result);
+  };
+  // Leaving the grid: the parts of objects reaching past it are still ahead.
+  const auto leave = [&] {
+    for (const int o : overhanging_) ask(o);
+  };
+  // Slack on the height test and on the stop: Bullet's margins and float rounding.
+  constexpr double kSlack = 0.05;
+  while (s_in <= 1.0) {
+    const double s_out = std::min({next_x, next_y, 1.0});
+    if (const Tile* tile = At(ix, iy)) {
+      const double za = from.z() + dz * s_in, zb = from.z() + dz * s_out;
+      if (tile->object && std::max(za, zb) >= tile->z_lo - kSlack &&
+          std::min(za, zb) <= tile->z_hi + kSlack) {
+        btCollisionWorld::rayTestSingle(from_X, to_X, tile->object.get(), tile->shape.get(),
+                                        tile->object->getWorldTransform(), result);
+      }
+      for (const int o : tile->objects) ask(o);
+    }
+    // Everything in later tiles lies beyond this one's exit.
+    if (result.hasHit() && result.m_closestHitFraction <= s_out) return;
+    if (s_out >= 1.0) return leave();
+    if (next_x < next_y) {
+      ix += step_x;
+      next_x += delta_x;
+    } else {
+      iy += step_y;
+      next_y += delta_y;
+    }
+    s_in = s_out;
+    // Outside the grid in the direction of travel: nothing more to find.
+    if ((ix < 0 && step_x < 0) || (ix >= nx_ && step_x > 0) || (iy < 0 && step_y < 0) ||
+        (iy >= ny_ && step_y > 0)) {
+      return leave();
+    }
+  }
+}
+
+}  // namespace autoscan::sim::detail

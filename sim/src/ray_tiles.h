@@ -1,0 +1,49 @@
+#pragma once
+// A large static mesh (the terrain) cut into square tiles for ray casting: each tile is its own
+// Bullet BVH triangle mesh, and lists the objects whose boxes stand on it. A ray visits the tiles
+// under it front to back (a 2D grid walk), skipping tiles whose height range it passes above or
+// below, asking the objects listed there whose boxes it crosses, and stopping after the first
+// tile in which it hits before leaving it. Bullet's single BVH over the whole terrain has no such
+// early exit: a long grazing ray walks every node its box overlaps.
+
+#include <btBulletCollisionCommon.h>
+
+#include <memory>
+#include <vector>
+
+#include "autoscan/sim/mesh.h"
+
+namespace autoscan::sim::detail {
+
+class RayTiles {
+ public:
+  /// Tiles of `tile` metres over the mesh's x-y bounds; hits report `user_index` as their body.
+  RayTiles(const TriangleMesh& mesh_W, int user_index, double tile = 2.5);
+  ~RayTiles();
+  RayTiles(const RayTiles&) = delete;
+  RayTiles& operator=(const RayTiles&) = delete;
+
+  /// Lists a static object in the tiles its box covers, so that Cast asks it in turn, once per
+  /// ray, when the ray also crosses its box.
+  void AddObject(const btCollisionObject* object, const btVector3& lo, const btVector3& hi);
+
+  /// Casts from -> to (world frame) into `result`, which keeps the closest hit.
+  void Cast(const btVector3& from, const btVector3& to,
+            btCollisionWorld::RayResultCallback& result) const;
+
+ private:
+  struct Tile;
+  struct Object {
+    const btCollisionObject* object;
+    btVector3 lo, hi;
+  };
+  const Tile* At(long ix, long iy) const;
+  Tile& Make(long ix, long iy);
+  std::vector<Object> objects_;
+  std::vector<int> overhanging_;  // objects whose boxes reach past the grid: asked on leaving it
+  double x0_ = 0, y0_ = 0, size_ = 5.0;
+  long nx_ = 0, ny_ = 0;
+  std::vector<std::unique_ptr<Tile>> tiles_;  // nx * ny, null where no triangle lies
+};
+
+}  // namespace autoscan::sim::detail
