@@ -28,7 +28,9 @@ void AddTrialFlags(CLI::App& cmd, TrialFlags& flags) {
   m->excludes(s)->excludes(wh);
   s->excludes(wh);
   cmd.add_option("--param", flags.params, "key=value, repeatable; the keys are listed below")
-      ->take_all();
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd.footer("Params (--param key=value; key, default, meaning):\n" + ParamHelp());
 }
 
@@ -87,7 +89,10 @@ void AddBenchTrialsCommand(CLI::App& bench, BenchTrialsCli& cli) {
       "curvature, collisions, planner ms and wall time, as CSV and Markdown");
   cli.command = cmd;
   cmd->add_option("--seeds", b.seeds, "Seeds 1..N per scene (drawn spawns)")->capture_default_str();
-  cmd->add_option("--world", b.worlds, "Scenes to run instead of worlds/bench/*.yaml (repeatable)");
+  cmd->add_option("--world", b.worlds, "Scenes to run instead of worlds/bench/*.yaml (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--out", b.out, "Folder for the trial folders, table.csv and table.md")
       ->capture_default_str();
   cmd->add_flag("--force", b.force, "Replace earlier trial folders");

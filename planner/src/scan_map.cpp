@@ -21,19 +21,20 @@ std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, dou
   std::size_t merged = 0;
   for (const Eigen::Vector3f& p : points_W) {
     if (!p.allFinite()) continue;
-    const auto [it, added] =
-        index_.try_emplace(VoxelKey(p, params_.voxel), static_cast<std::uint32_t>(points_.size()));
+    bool added = false;
+    const std::uint32_t index = index_.FindOrAdd(VoxelKey(p, params_.voxel),
+                                                 static_cast<std::uint32_t>(points_.size()), added);
     if (added) {
       points_.push_back({});
       points_.back().first_seen = t;
       last_scan_.push_back(0);
     }
-    MapPoint& m = points_[it->second];
+    MapPoint& m = points_[index];
     ++m.hits;
     m.p += (p - m.p) / static_cast<float>(m.hits);  // running centroid
     m.last_seen = t;
-    if (last_scan_[it->second] != scan) {
-      last_scan_[it->second] = scan;
+    if (last_scan_[index] != scan) {
+      last_scan_[index] = scan;
       ++m.scans;
     }
     ++merged;

@@ -572,11 +572,14 @@ TEST(Cli, RunWritesATrialFolderAndReplacesItOnlyWithForce) {
   const Result again = RunAutoscan("run " + yard + " --budget-m 20 --out " + out);
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.output.find("pass --force"), std::string::npos) << again.output;
-  const Result forced = RunAutoscan("run " + yard + " --budget-m 3 --quiet --force --out " + out);
+  const Result forced = RunAutoscan("run --param tracker.speed=0.8 --param trial.plan-period=3 " +
+                                    yard + " --budget-m 3 --quiet --force --out " + out);
   EXPECT_EQ(forced.code, 0) << forced.output;
   EXPECT_TRUE(forced.output.empty()) << forced.output;  // --quiet: nothing on stderr
   const auto replaced = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
   EXPECT_EQ(replaced["budget"]["kind"], "distance");
+  EXPECT_EQ(replaced["params"]["tracker.speed"], 0.8);
+  EXPECT_EQ(replaced["params"]["trial.plan-period"], 3.0);
   EXPECT_GT(metrics["distance_m"].get<double>(), 0.5);
   const Result help = RunAutoscan("run --help");
   EXPECT_NE(help.output.find("planner.nms-radius"), std::string::npos) << help.output;

@@ -6,8 +6,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 #include <vector>
+
+#include "autoscan/planner/voxel_index.h"
 
 namespace autoscan::planner {
 
@@ -50,7 +51,7 @@ class ScanMap {
   MapParams params_;
   std::vector<MapPoint> points_;
   std::vector<std::uint32_t> last_scan_;  // per voxel: the scan that last counted it
-  std::unordered_map<std::uint64_t, std::uint32_t> index_;
+  detail::VoxelIndex index_;
   std::size_t scans_ = 0;
 };
 
