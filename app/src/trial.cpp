@@ -61,7 +61,8 @@ struct ActivePlan {
   double best_distance = 0;   // closest the robot came to the target so far [m]
   double last_progress = 0;   // sim time of the last stall_progress gain [s]
   double blocked_since = -1;  // sim time the forward check first stopped it, -1: not blocked
-  double adopted_at = 0;      // the robot's odometer when it was adopted [m]
+  bool retreat = false;       // backing off along the driven path, not toward a site
+  double adopted_time = 0;    // sim time its target was first adopted [s]
 };
 
 // Summary statistics of a series.
@@ -89,6 +90,7 @@ class Trial {
   void OnRevolution();
   void Plan(bool forced);
   void Track();
+  void Retreat(const std::string& why);
   void CheckFaults();
   void Log();
   void Progress();
@@ -125,6 +127,7 @@ class Trial {
   double backoff_until_ = -1;
   bool replan_ = true;  // plan after the next revolution
   int unreachable_ = 0;
+  long retreat_from_ = -1;  // index into driven_ where the last retreat ended, -1: none
   Mode mode_ = Mode::kWaiting;
   std::string status_, reason_;
   std::vector<std::vector<double>> stage_ms_ = std::vector<std::vector<double>>(10);
@@ -245,32 +248,42 @@ void Trial::Plan(bool forced) {
       End("budget", r.reason);
       return;
     case planner::PlanStatus::kNoReachableSite:
-      if (!plan_.tracker && ++unreachable_ >= p_.max_unreachable) {
-        End("stuck", r.reason + " (" + std::to_string(unreachable_) + " plans in a row)");
+      // While driving, keep driving. Stopped, back off along the way the robot came (always
+      // drivable, and new scans from there may connect the ground again), further each time.
+      if (!plan_.tracker) {
+        if (++unreachable_ >= p_.max_unreachable) {
+          End("stuck", r.reason + " (" + std::to_string(unreachable_) + " plans in a row)");
+        } else {
+          Retreat(r.reason);
+        }
       }
-      replan_ = !plan_.tracker;
       return;
     case planner::PlanStatus::kPath:
       break;
   }
   unreachable_ = 0;
+  retreat_from_ = -1;
   const planner::Site& target = r.sites[static_cast<std::size_t>(r.target)];
   const double floor = p_.planner.tau_floor;
   // A periodic plan replaces the current one when it leads to the same site (a path over fresher
-  // ground), when the current target is gone from the active set, or when it costs clearly less.
-  // Sites move a little between cycles as the field changes: within half the NMS radius of the
-  // current target a site counts as the same one.
+  // ground), when the current target is gone from the active set, or, once the current target
+  // has been driven to for trial.commit-seconds, when it costs clearly less than the straight
+  // line to the current target (a lower bound of its path): without that commitment two sites
+  // of nearly equal cost take turns and the robot dithers between them. Sites move a little
+  // between cycles as the field changes: within half the NMS radius of the current target a site
+  // counts as the same one.
   const double same = 0.5 * p_.planner.sites.nms_radius;
-  bool adopt = forced || !plan_.tracker || Horizontal(target.p, plan_.target) < same;
+  bool adopt =
+      forced || !plan_.tracker || plan_.retreat || Horizontal(target.p, plan_.target) < same;
   if (!adopt) {
     const auto current = std::find_if(r.sites.begin(), r.sites.end(), [&](const planner::Site& x) {
       return Horizontal(x.p, plan_.target) < same;
     });
-    const double left =
-        std::max(0.0, plan_.length - (simulation_->vehicle().state().distance - plan_.adopted_at));
+    const bool committed = simulation_->time() - plan_.adopted_time < p_.commit_seconds;
     adopt = current == r.sites.end() ||
-            r.length / std::max<double>(floor, target.tau) <
-                p_.better_plan * left / std::max<double>(floor, current->tau);
+            (!committed && r.length / std::max<double>(floor, target.tau) <
+                               p_.better_plan * Horizontal(RobotPosition(), plan_.target) /
+                                   std::max<double>(floor, current->tau));
   }
   if (!adopt) return;
   std::vector<Eigen::Vector2d> path;
@@ -281,11 +294,12 @@ void Trial::Plan(bool forced) {
   if (!same_target) {
     plan_.best_distance = Horizontal(RobotPosition(), target.p);
     plan_.last_progress = simulation_->time();
+    plan_.adopted_time = simulation_->time();
   }
   plan_.target = target.p;
+  plan_.retreat = false;
   plan_.length = r.length;
   plan_.blocked_since = -1;
-  plan_.adopted_at = simulation_->vehicle().state().distance;
   ++adopted_;
   outputs_.AddPlan(Now(), r.path);
   // Obstacle points for the tracker's forward check: off the ground, up to the robot's height.
@@ -305,6 +319,33 @@ void Trial::Plan(bool forced) {
   }
 }
 
+void Trial::Retreat(const std::string& why) {
+  long i = retreat_from_ >= 0 ? retreat_from_ : static_cast<long>(driven_.size()) - 1;
+  std::vector<Eigen::Vector2d> path = {RobotPosition().head<2>().cast<double>()};
+  double run = 0;
+  for (; i > 0 && run < p_.retreat_distance; --i) {
+    run += (driven_[static_cast<std::size_t>(i)] - driven_[static_cast<std::size_t>(i - 1)]).norm();
+    if ((driven_[static_cast<std::size_t>(i - 1)] - path.back()).norm() >= 0.25) {
+      path.push_back(driven_[static_cast<std::size_t>(i - 1)]);
+    }
+  }
+  retreat_from_ = i;
+  if (path.size() < 2) {
+    replan_ = true;  // nowhere to go back to: plan again after the next revolution
+    return;
+  }
+  plan_.tracker = std::make_unique<planner::PurePursuit>(path, p_.tracker);
+  plan_.target = Eigen::Vector3f(static_cast<float>(path.back().x()),
+                                 static_cast<float>(path.back().y()), RobotPosition().z());
+  plan_.retreat = true;
+  plan_.best_distance = Horizontal(RobotPosition(), plan_.target);
+  plan_.last_progress = plan_.adopted_time = simulation_->time();
+  faults_.push_back({{"t", Now()},
+                     {"fault", "no reachable site"},
+                     {"reason", why},
+                     {"action", "backed off along the driven path, replanning"}});
+}
+
 void Trial::Track() {
   next_track_ += 1.0 / p_.tracker_hz;
   sim::Twist command;
@@ -319,6 +360,14 @@ void Trial::Track() {
     command = {c.v, c.w};
     mode_ = c.blocked ? Mode::kBlocked : c.rotating ? Mode::kRotating : Mode::kTracking;
     const double distance = Horizontal(RobotPosition(), plan_.target);
+    if (distance < p_.planner.reach_radius) {  // the target is reached wherever its site went
+      if (!plan_.retreat) planner_->MarkVisited(plan_.target);
+      plan_.tracker.reset();
+      replan_ = true;
+      mode_ = Mode::kWaiting;
+      simulation_->vehicle().SetCommand({});
+      return;
+    }
     if (distance < plan_.best_distance - p_.stall_progress) {
       plan_.best_distance = distance;
       plan_.last_progress = t;
@@ -343,7 +392,7 @@ void Trial::Track() {
                          {"fault", "no progress"},
                          {"site", {plan_.target.x(), plan_.target.y(), plan_.target.z()}},
                          {"action", "backed off, blacklisted the site, replanned"}});
-      planner_->Blacklist(plan_.target);
+      if (!plan_.retreat) planner_->Blacklist(plan_.target);
       plan_.tracker.reset();
       backoff_until_ = t + p_.backoff_seconds;
       replan_ = true;

@@ -18,7 +18,7 @@ void TrialOutputs::AddSites(double t, const std::vector<planner::Site>& sites,
     sites_csv_ += row;
   }
   for (const Eigen::Vector3f& v : visited) {
-    std::snprintf(row, sizeof row, "%.3f,%ld,%.3f,%.3f,%.3f,,visited\n", t, i++, v.x(), v.y(),
+    std::snprintf(row, sizeof row, "%.3f,%ld,%.3f,%.3f,%.3f,0,visited\n", t, i++, v.x(), v.y(),
                   v.z());
     sites_csv_ += row;
   }

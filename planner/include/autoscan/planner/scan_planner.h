@@ -80,6 +80,9 @@ class ScanPlanner {
   /// Confidence 1 - tau per map point (1 where no field was computed): what map.pcd carries.
   std::vector<float> Confidence() const;
   const std::vector<Eigen::Vector3f>& visited() const { return visited_; }
+  /// Records a site as visited (the robot came within reach of it): no site is proposed within
+  /// the reach radius of `p` again.
+  void MarkVisited(const Eigen::Vector3f& p) { visited_.push_back(p); }
   /// Gives up on a site the robot could not reach (a stall): no site is proposed within half the
   /// NMS radius of `p` again, and active ones there are dropped.
   void Blacklist(const Eigen::Vector3f& p);
