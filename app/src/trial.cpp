@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "autoscan/planner/planner_error.h"
@@ -133,7 +134,7 @@ class Trial {
   std::vector<std::vector<double>> stage_ms_ = std::vector<std::vector<double>>(10);
   long plans_ = 0, adopted_ = 0, revolutions_ = 0, collisions_ = 0, stalls_ = 0, blocks_ = 0;
   double contact_time_ = 0;
-  std::vector<int> touching_;
+  std::map<int, double> last_touch_;  // body -> sim time it was last touched
   nlohmann::json collision_events_ = nlohmann::json::array();
   nlohmann::json faults_ = nlohmann::json::array();
   double time_to_90_ = -1, distance_to_90_ = -1;
@@ -409,13 +410,17 @@ void Trial::CheckFaults() {
   const sim::VehicleState& s = simulation_->vehicle().state();
   const double dt = simulation_->world().step();
   if (!s.touching.empty()) contact_time_ += dt;
+  // One collision per contact episode: contacts flicker on and off between steps while the robot
+  // grinds along a body, so a body touched again within a second continues the same episode.
   for (const int body : s.touching) {
-    if (std::find(touching_.begin(), touching_.end(), body) != touching_.end()) continue;
+    const auto last = last_touch_.find(body);
+    const bool continues = last != last_touch_.end() && simulation_->time() - last->second < 1.0;
+    last_touch_[body] = simulation_->time();
+    if (continues) continue;
     ++collisions_;
     const std::string& name = simulation_->world().bodies()[static_cast<std::size_t>(body)].name;
     collision_events_.push_back({{"t", Now()}, {"body", name}});
   }
-  touching_ = s.touching;
   if (!s.upright) End("flipped", "the chassis turned over at t = " + std::to_string(Now()) + " s");
   const Eigen::Vector3d p = s.X_WR.translation();
   const std::optional<double> ground = simulation_->world().TerrainHeight(p.x(), p.y());
