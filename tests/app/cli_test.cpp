@@ -48,6 +48,19 @@ std::size_t CountLines(const std::string& path) {
   return n;
 }
 
+// Each (arguments, expected message) case exits 2 with one line holding the message, and leaves
+// no `out` behind.
+void ExpectRefused(const std::vector<std::pair<std::string, std::string>>& cases,
+                   const std::string& out) {
+  for (const auto& [args, expected] : cases) {
+    const Result r = RunAutoscan(args + " --out " + out);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << args;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+  }
+}
+
 TEST(Cli, VersionAndHelp) {
   const Result v = RunAutoscan("--version");
   EXPECT_EQ(v.code, 0);
@@ -122,14 +135,7 @@ TEST(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
       {"drive " + World("flat") + " --cmd 1,0,1 --log-hz 0", "--log-hz"},
       {"drive " + World("flat") + " --cmd 1,0,1 --bogus", "bogus"},
   };
-  for (const auto& [args, expected] : cases) {
-    const std::string out = dir.Path("out");
-    const Result r = RunAutoscan(args + " --out " + out);
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
-    EXPECT_FALSE(fs::exists(out)) << args;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
-  }
+  ExpectRefused(cases, dir.Path("out"));
   // Nothing but the seven input files is left in the folder.
   std::size_t entries = 0;
   for (const auto& entry : fs::directory_iterator(dir.path()))
@@ -542,14 +548,7 @@ TEST(Cli, RunRefusesBadInputWithOneLineAndExitTwo) {
       {"run " + outside, "robot.spawn (15.000000, 0.000000) is outside the region"},
       {"run " + dir.Path("missing.yaml"), "missing.yaml: file not found"},
   };
-  for (const auto& [args, expected] : cases) {
-    const std::string out = dir.Path("out");
-    const Result r = RunAutoscan(args + " --out " + out);
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
-    EXPECT_FALSE(fs::exists(out)) << args;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
-  }
+  ExpectRefused(cases, dir.Path("out"));
   // A folder that is not a trial folder is never written into, --force or not.
   for (const char* force : {"", " --force"}) {
     const Result r = RunAutoscan("run " + yard + " --out " + not_trial + force);
