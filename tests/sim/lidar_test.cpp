@@ -144,6 +144,39 @@ TEST(RayCaster, MatchesCollisionWorldRayTestForAnyThreadCount) {
   }
 }
 
+// A shed that reaches 2 m past the terrain's edge: the tiled caster lists it in the border tiles
+// and must still find the part beyond them, which a ray reaches only after leaving the grid.
+TEST(RayCaster, FindsObjectsReachingPastTheTerrain) {
+  WorldSpec w = FlatWorld(20.0);  // x, y in [-10, 10]
+  ObjectSpec shed;
+  shed.name = "shed";
+  shed.position = {9.0, 0.0, 0.0};
+  shed.size = {6, 2, 3};  // x in [6, 12]
+  w.objects.push_back(shed);
+  const World world(w);
+  std::vector<Ray> rays = {{{8.0f, 9.9f, 1.0f}, {11.5f, 0.0f, 1.0f}}};
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 2000; ++i) {
+    const auto u = [&rng](float lo, float hi) {
+      return lo + (hi - lo) * static_cast<float>(rng() >> 40) * 0x1.0p-24f;
+    };
+    rays.push_back({{u(-9, 9), u(-9, 9), u(0.5, 3)}, {u(10, 14), u(-3, 3), u(0, 3)}});
+  }
+  std::vector<RayHit> reference, tiled;
+  RayCaster caster(world, 2);
+  caster.CastWithCollisionWorld(rays, reference);
+  caster.Cast(rays, tiled, RayCaster::Mode::kTiled);
+  ASSERT_EQ(reference[0].body, 1);  // the shed, beyond x = 10
+  int shed_hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    ASSERT_EQ(tiled[i].body, reference[i].body) << "ray " << i;
+    const double length = (rays[i].to - rays[i].from).norm();
+    ASSERT_NEAR(tiled[i].fraction * length, reference[i].fraction * length, kPieceRangeTol);
+    shed_hits += reference[i].body == 1;
+  }
+  EXPECT_GT(shed_hits, 100);
+}
+
 TEST(Lidar, RangesInsideABoxRoomAreAnalytic) {
   WorldSpec w = FlatWorld();
   ObjectSpec room;
