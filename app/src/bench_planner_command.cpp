@@ -16,22 +16,10 @@
 #include "autoscan/sim/simulation.h"
 #include "command_script.h"
 #include "commands.h"
+#include "spread.h"
 
 namespace autoscan::app {
 namespace {
-
-struct Summary {
-  double median = 0, p95 = 0, max = 0;
-};
-
-Summary Summarise(std::vector<double> v) {
-  if (v.empty()) return {};
-  std::sort(v.begin(), v.end());
-  const auto at = [&](double q) {
-    return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * v.size())) - 1)];
-  };
-  return {v[v.size() / 2], at(0.95), v.back()};
-}
 
 // True-positive, false-positive and false-negative counts of a binary estimate.
 struct Confusion {
@@ -97,9 +85,7 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
       world.c_str(), lidar_spec.name.c_str(), seconds,
       o.closed_loop ? "drive along the plans (pure pursuit, 0.8 m/s)" : "scripted drive (--cmd)",
       o.plan_every);
-  // The stages of StageTimes, in its order.
-  const char* names[] = {"ground", "distance", "medial",  "observability", "sites",
-                         "tour",   "geodesic", "fractal", "refinement",    "total"};
+  const auto& names = planner::StageTimes::kNames;
   std::vector<std::vector<double>> ms(10);
   std::vector<double> area_ground, area_obstacles, map_points;
   std::vector<std::string> statuses;
@@ -153,9 +139,8 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
       const Eigen::Vector3f robot = simulation.vehicle().state().X_WR.translation().cast<float>();
       const planner::PlanResult r = scan_planner.Plan(robot, simulation.time(), 1e9);
       const planner::StageTimes& s = r.ms;
-      const double values[] = {s.ground, s.distance, s.medial,  s.observability, s.sites,
-                               s.tour,   s.geodesic, s.fractal, s.refinement,    s.total};
-      for (int k = 0; k < 10; ++k) ms[k].push_back(values[k]);
+      const std::array<double, 10> values = s.Values();
+      for (std::size_t k = 0; k < values.size(); ++k) ms[k].push_back(values[k]);
       area_ground.push_back(static_cast<double>(r.area_ground));
       area_obstacles.push_back(static_cast<double>(r.area_obstacles));
       map_points.push_back(static_cast<double>(scan_planner.map().size()));
@@ -196,12 +181,11 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   std::printf("  %-14s %9s %9s %9s   (ms over %zu planning cycles)\n", "stage", "median", "p95",
               "max", ms[9].size());
   for (int k = 0; k < 10; ++k) {
-    const Summary m = Summarise(ms[k]);
+    const Spread m = SpreadOf(ms[k]);
     std::printf("  %-14s %9.1f %9.1f %9.1f\n", names[k], m.median, m.p95, m.max);
     report["ms"][names[k]] = {{"median", m.median}, {"p95", m.p95}, {"max", m.max}};
   }
-  const Summary g = Summarise(area_ground), ob = Summarise(area_obstacles),
-                mp = Summarise(map_points);
+  const Spread g = SpreadOf(area_ground), ob = SpreadOf(area_obstacles), mp = SpreadOf(map_points);
   std::printf(
       "  planning area: median %.0f ground and %.0f obstacle points; map %.0f-%.0f voxels\n",
       g.median, ob.median, map_points.empty() ? 0.0 : map_points.front(), mp.max);

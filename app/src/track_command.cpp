@@ -10,6 +10,7 @@
 #include "autoscan/planner/tracker.h"
 #include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/pose.h"
 #include "autoscan/sim/simulation.h"
 #include "commands.h"
 #include "output_dir.h"
@@ -22,7 +23,7 @@ namespace {
 std::atomic<bool> g_track_interrupted{false};
 extern "C" void OnTrackInterrupt(int) { g_track_interrupted = true; }
 
-double Yaw(const Eigen::Isometry3d& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
+double Yaw(const Eigen::Isometry3d& X) { return sim::RpyFromRotation(X.linear()).z(); }
 
 double Wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 

@@ -15,9 +15,11 @@
 #include "autoscan/sim/did_you_mean.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
+#include "autoscan/sim/pose.h"
 #include "autoscan/sim/simulation.h"
 #include "commands.h"
 #include "output_dir.h"
+#include "spread.h"
 #include "trial_budget.h"
 #include "trial_log.h"
 #include "trial_metrics.h"
@@ -30,7 +32,7 @@ namespace {
 std::atomic<bool> g_run_interrupted{false};
 extern "C" void OnRunInterrupt(int) { g_run_interrupted = true; }
 
-double Yaw(const Eigen::Isometry3d& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
+double Yaw(const Eigen::Isometry3d& X) { return sim::RpyFromRotation(X.linear()).z(); }
 
 double Horizontal(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return static_cast<double>((a - b).head<2>().norm());
@@ -65,19 +67,6 @@ struct ActivePlan {
   bool retreat = false;       // backing off along the driven path, not toward a site
   double adopted_time = 0;    // sim time its target was first adopted [s]
 };
-
-// Summary statistics of a series.
-struct Spread {
-  double median = 0, p95 = 0, max = 0;
-};
-
-Spread SpreadOf(std::vector<double> v) {
-  if (v.empty()) return {};
-  std::sort(v.begin(), v.end());
-  const std::size_t k95 = std::min(
-      v.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) - 1);
-  return {v[v.size() / 2], v[k95], v.back()};
-}
 
 class Trial {
  public:
@@ -189,7 +178,6 @@ void Trial::Setup() {
   planner_params.region = RegionPolygon(spec_.region);
   planner_ = std::make_unique<planner::ScanPlanner>(planner_params);
   coverage_ = std::make_unique<Coverage>(simulation_->world(), p_.coverage_cell, p_.coverage_range);
-  outputs_.sensor = lidar_spec.name;
   start_ = simulation_->time();
   start_distance_ = simulation_->vehicle().state().distance;
   start_energy_ = simulation_->vehicle().state().energy;
@@ -235,10 +223,8 @@ void Trial::Plan(bool forced) {
     return;
   }
   ++plans_;
-  const planner::StageTimes& s = r.ms;
-  const double values[] = {s.ground, s.distance, s.medial,  s.observability, s.sites,
-                           s.tour,   s.geodesic, s.fractal, s.refinement,    s.total};
-  for (int k = 0; k < 10; ++k) stage_ms_[static_cast<std::size_t>(k)].push_back(values[k]);
+  const std::array<double, 10> values = r.ms.Values();
+  for (std::size_t k = 0; k < values.size(); ++k) stage_ms_[k].push_back(values[k]);
   last_plan_status_ = planner::PlanStatusName(r.status);
   outputs_.AddSites(Now(), r.sites, planner_->visited());
   switch (r.status) {
@@ -499,12 +485,11 @@ nlohmann::json Trial::Finish() {
           simulation_->world().bodies()[static_cast<std::size_t>(bodies[i])].semantic);
     }
   }
-  const char* stages[] = {"ground", "distance", "medial",  "observability", "sites",
-                          "tour",   "geodesic", "fractal", "refinement",    "total"};
   nlohmann::json planner_ms;
-  for (int k = 0; k < 10; ++k) {
-    const Spread m = SpreadOf(stage_ms_[static_cast<std::size_t>(k)]);
-    planner_ms[stages[k]] = {{"median", m.median}, {"p95", m.p95}, {"max", m.max}};
+  for (std::size_t k = 0; k < stage_ms_.size(); ++k) {
+    const Spread m = SpreadOf(stage_ms_[k]);
+    planner_ms[planner::StageTimes::kNames[k]] = {
+        {"median", m.median}, {"p95", m.p95}, {"max", m.max}};
   }
   const double sim_time = Now();
   nlohmann::json metrics = {
@@ -512,7 +497,7 @@ nlohmann::json Trial::Finish() {
       {"autoscan_version", VersionString()},
       {"world", spec_.file},
       {"robot", simulation_->vehicle().model().source_file},
-      {"sensor", outputs_.sensor},
+      {"sensor", lidar_->spec().name},
       {"planner", o_.planner},
       {"seed", o_.seed},
       {"spawn",

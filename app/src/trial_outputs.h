@@ -13,8 +13,6 @@ namespace autoscan::app {
 
 class TrialOutputs {
  public:
-  std::string sensor;  // the LiDAR's name, for metrics.json
-
   /// One plan cycle's active sites and the visited ones, at trial time t.
   void AddSites(double t, const std::vector<planner::Site>& sites,
                 const std::vector<Eigen::Vector3f>& visited);

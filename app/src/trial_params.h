@@ -23,7 +23,7 @@ struct TrialParams {
   double backoff_seconds = 2.0;   // after a stall: reverse for this long [s] ...
   double backoff_speed = 0.3;     // ... at this speed [m/s]
   double blocked_seconds = 1.0;   // stopped by the forward check this long: replan [s]
-  int max_unreachable = 10;      // plans in a row with no reachable site while stopped: end
+  int max_unreachable = 10;       // plans in a row with no reachable site while stopped: end
   double retreat_distance = 5.0;  // each of those backs off this far along the driven path [m]
   double obstacle_height = 1.0;   // forward check: obstacle points up to this above the base [m]
   double idle_power_w = 60.0;     // constant draw on top of the wheel motors [W]

@@ -85,24 +85,9 @@ struct RayCaster::Impl {
     }
   }
 
-  // The part [enter, exit] (as fractions) of a ray inside the box [lo, hi] (slab test); false
-  // when it misses the box.
   static bool Clip(const Ray& ray, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
                    float& enter, float& exit) {
-    enter = 0.0f;
-    exit = 1.0f;
-    for (int k = 0; k < 3; ++k) {
-      const float d = ray.to[k] - ray.from[k];
-      if (d == 0.0f) {
-        if (ray.from[k] < lo[k] || ray.from[k] > hi[k]) return false;
-        continue;
-      }
-      float a = (lo[k] - ray.from[k]) / d, b = (hi[k] - ray.from[k]) / d;
-      if (a > b) std::swap(a, b);
-      enter = std::max(enter, a);
-      exit = std::min(exit, b);
-    }
-    return enter <= exit;
+    return detail::ClipToBox(ray.from, ray.to, lo, hi, enter, exit);
   }
 
   // The terrain tile by tile, front to back, then each object whose box the ray crosses before

@@ -17,30 +17,6 @@ struct RayTiles::Tile {
   float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
 };
 
-namespace {
-
-// Whether the segment from -> to crosses the box [lo, hi] (slab test); `enter` gets the fraction
-// at which it enters (0 when it starts inside).
-bool Crosses(const btVector3& from, const btVector3& to, const btVector3& lo, const btVector3& hi,
-             double& enter) {
-  enter = 0.0;
-  double exit = 1.0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = to[k] - from[k];
-    if (d == 0.0) {
-      if (from[k] < lo[k] || from[k] > hi[k]) return false;
-      continue;
-    }
-    double a = (lo[k] - from[k]) / d, b = (hi[k] - from[k]) / d;
-    if (a > b) std::swap(a, b);
-    enter = std::max(enter, a);
-    exit = std::min(exit, b);
-  }
-  return enter <= exit;
-}
-
-}  // namespace
-
 RayTiles::~RayTiles() = default;
 
 RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : size_(tile) {
@@ -148,8 +124,9 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
     }
     if (n_asked < asked.size()) asked[n_asked++] = o;
     const Object& object = objects_[static_cast<std::size_t>(o)];
-    double enter = 0.0;
-    if (!Crosses(from, to, object.lo, object.hi, enter) || enter >= result.m_closestHitFraction) {
+    double enter = 0.0, exit = 1.0;
+    if (!ClipToBox(from, to, object.lo, object.hi, enter, exit) ||
+        enter >= result.m_closestHitFraction) {
       return;
     }
     btCollisionWorld::rayTestSingle(from_X, to_X, const_cast<btCollisionObject*>(object.object),

@@ -8,12 +8,35 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include <algorithm>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "autoscan/sim/mesh.h"
 
 namespace autoscan::sim::detail {
+
+/// Slab test of the segment from -> to against the box [lo, hi]: false when it misses, else
+/// `enter` and `exit` get the fractions along the segment inside the box (enter 0 when it
+/// starts inside). Arithmetic in S on the coordinates' differences.
+template <class V, class S>
+bool ClipToBox(const V& from, const V& to, const V& lo, const V& hi, S& enter, S& exit) {
+  enter = S(0);
+  exit = S(1);
+  for (int k = 0; k < 3; ++k) {
+    const S d = to[k] - from[k];
+    if (d == S(0)) {
+      if (from[k] < lo[k] || from[k] > hi[k]) return false;
+      continue;
+    }
+    S a = (lo[k] - from[k]) / d, b = (hi[k] - from[k]) / d;
+    if (a > b) std::swap(a, b);
+    enter = std::max(enter, a);
+    exit = std::min(exit, b);
+  }
+  return enter <= exit;
+}
 
 class RayTiles {
  public:

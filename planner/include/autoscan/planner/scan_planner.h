@@ -3,6 +3,7 @@
 /// site from the guidance field, the online TSP over the sites and the geodesic, refined path.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,14 @@ const char* PlanStatusName(PlanStatus status);
 struct StageTimes {
   double ground = 0, distance = 0, medial = 0, observability = 0, sites = 0, tour = 0, geodesic = 0,
          fractal = 0, refinement = 0, total = 0;
+  /// The stages' names and values, in the order above.
+  static constexpr std::array<const char*, 10> kNames = {
+      "ground", "distance", "medial",  "observability", "sites",
+      "tour",   "geodesic", "fractal", "refinement",    "total"};
+  std::array<double, 10> Values() const {
+    return {ground, distance, medial,  observability, sites,
+            tour,   geodesic, fractal, refinement,    total};
+  }
 };
 
 struct PlanResult {

@@ -1,0 +1,23 @@
+#pragma once
+// Median, p95 and maximum of a series (timings of benchmarks and trials).
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace autoscan::app {
+
+struct Spread {
+  double median = 0, p95 = 0, max = 0;
+};
+
+/// All zero for an empty series; p95 is the ceil(0.95 n)-th smallest value.
+inline Spread SpreadOf(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  const std::size_t k95 = std::min(
+      v.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) - 1);
+  return {v[v.size() / 2], v[k95], v.back()};
+}
+
+}  // namespace autoscan::app
