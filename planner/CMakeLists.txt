@@ -2,6 +2,7 @@
 # nothing from sim/, so it runs on a real robot's scans unchanged.
 autoscan_add_module(planner
   src/fractal.cpp
+  src/frontier.cpp
   src/geodesic.cpp
   src/ground.cpp
   src/guidance.cpp

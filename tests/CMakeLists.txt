@@ -38,6 +38,7 @@ autoscan_add_test(planner_fractal_test planner/fractal_test.cpp autoscan::planne
 autoscan_add_test(planner_ground_test planner/ground_test.cpp autoscan::planner)
 autoscan_add_test(planner_visibility_test planner/visibility_test.cpp autoscan::planner)
 autoscan_add_test(planner_guidance_test planner/guidance_test.cpp autoscan::planner)
+autoscan_add_test(planner_frontier_test planner/frontier_test.cpp autoscan::planner)
 autoscan_add_test(planner_geodesic_test planner/geodesic_test.cpp autoscan::planner)
 autoscan_add_test(planner_refine_test planner/refine_test.cpp autoscan::planner)
 autoscan_add_test(planner_scan_planner_test planner/scan_planner_test.cpp autoscan::planner)

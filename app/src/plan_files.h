@@ -11,7 +11,7 @@ namespace autoscan::app {
 struct SiteRecord {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();  // [m]; z NaN when the file has no z column
   double tau = 0.0;                             // reward in [0, 1]; 0 without a tau column
-  std::string kind;                             // "OA", "BE", "visited" or empty
+  std::string kind;                             // "OA", "BE", "FR", "visited" or empty
 };
 
 /// A comma-separated file with a header row. Throws sim::InputError for a missing file, an empty

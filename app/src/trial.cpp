@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -28,6 +29,10 @@
 
 namespace autoscan::app {
 namespace {
+
+// Obstacle points this close to the robot's centre line decide which way it backs out of a stall:
+// half its width (0.67 m) and a margin [m].
+constexpr double kBackoffHalfWidth = 0.55;
 
 std::atomic<bool> g_run_interrupted{false};
 extern "C" void OnRunInterrupt(int) { g_run_interrupted = true; }
@@ -61,7 +66,7 @@ struct ActivePlan {
   std::unique_ptr<planner::PurePursuit> tracker;
   Eigen::Vector3f target = Eigen::Vector3f::Zero();
   double length = 0;          // [m]
-  double best_distance = 0;   // closest the robot came to the target so far [m]
+  double best_distance = 0;   // least path left to the target so far [m]
   double last_progress = 0;   // sim time of the last stall_progress gain [s]
   double blocked_since = -1;  // sim time the forward check first stopped it, -1: not blocked
   bool retreat = false;       // backing off along the driven path, not toward a site
@@ -115,7 +120,8 @@ class Trial {
   double start_ = 0, start_distance_ = 0, start_energy_ = 0;
   double next_track_ = 0, next_plan_ = 0, next_log_ = 0, next_progress_ = 10;
   double backoff_until_ = -1;
-  bool replan_ = true;  // plan after the next revolution
+  double backoff_direction_ = -1;  // +1 forward, -1 reverse
+  bool replan_ = true;             // plan after the next revolution
   int unreachable_ = 0;
   long retreat_from_ = -1;  // index into driven_ where the last retreat ended, -1: none
   Mode mode_ = Mode::kWaiting;
@@ -279,7 +285,7 @@ void Trial::Plan(bool forced) {
   const bool same_target = plan_.tracker && Horizontal(target.p, plan_.target) < same;
   plan_.tracker = std::make_unique<planner::PurePursuit>(path, p_.tracker);
   if (!same_target) {
-    plan_.best_distance = Horizontal(RobotPosition(), target.p);
+    plan_.best_distance = std::numeric_limits<double>::infinity();
     plan_.last_progress = simulation_->time();
     plan_.adopted_time = simulation_->time();
   }
@@ -325,7 +331,7 @@ void Trial::Retreat(const std::string& why) {
   plan_.target = Eigen::Vector3f(static_cast<float>(path.back().x()),
                                  static_cast<float>(path.back().y()), RobotPosition().z());
   plan_.retreat = true;
-  plan_.best_distance = Horizontal(RobotPosition(), plan_.target);
+  plan_.best_distance = std::numeric_limits<double>::infinity();
   plan_.last_progress = plan_.adopted_time = simulation_->time();
   faults_.push_back({{"t", Now()},
                      {"fault", "no reachable site"},
@@ -339,7 +345,7 @@ void Trial::Track() {
   const double t = simulation_->time();
   if (t < backoff_until_) {
     mode_ = Mode::kBackingOff;
-    command = {-p_.backoff_speed, 0.0};
+    command = {backoff_direction_ * p_.backoff_speed, 0.0};
   } else if (plan_.tracker) {
     const Eigen::Isometry3d& X = simulation_->vehicle().state().X_WR;
     const planner::TrackerCommand c =
@@ -355,8 +361,9 @@ void Trial::Track() {
       simulation_->vehicle().SetCommand({});
       return;
     }
-    if (distance < plan_.best_distance - p_.stall_progress) {
-      plan_.best_distance = distance;
+    // Progress is path left to drive: a path around a building first leads away from its site.
+    if (c.remaining < plan_.best_distance - p_.stall_progress) {
+      plan_.best_distance = c.remaining;
       plan_.last_progress = t;
     }
     if (c.arrived) {  // the site is reached: the next plan retires it
@@ -382,8 +389,11 @@ void Trial::Track() {
       if (!plan_.retreat) planner_->Blacklist(plan_.target);
       plan_.tracker.reset();
       backoff_until_ = t + p_.backoff_seconds;
+      // Away from the obstacle it is stuck on: forward when that lies behind.
+      backoff_direction_ = planner::EscapeDirection({X.translation().head<2>(), Yaw(X)},
+                                                    obstacles_.get(), kBackoffHalfWidth, 3.0);
       replan_ = true;
-      command = {-p_.backoff_speed, 0.0};
+      command = {backoff_direction_ * p_.backoff_speed, 0.0};
       mode_ = Mode::kBackingOff;
     }
   } else {

@@ -171,7 +171,17 @@ GuidanceField ComputeGuidance(const std::vector<Eigen::Vector3f>& ground,
   return field;
 }
 
-std::string SiteKindName(SiteKind kind) { return kind == SiteKind::kOpenArea ? "OA" : "BE"; }
+std::string SiteKindName(SiteKind kind) {
+  switch (kind) {
+    case SiteKind::kOpenArea:
+      return "OA";
+    case SiteKind::kBranchEntry:
+      return "BE";
+    case SiteKind::kFrontier:
+      return "FR";
+  }
+  return "?";
+}
 
 std::vector<Site> ExtractSites(const std::vector<Eigen::Vector3f>& ground,
                                const GuidanceField& field, const SiteParams& params) {

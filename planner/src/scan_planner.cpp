@@ -51,15 +51,18 @@ const char* PlanStatusName(PlanStatus status) {
   return "?";
 }
 
-ScanPlanner::ScanPlanner(const PlannerParams& params) : params_(params), map_(params.map) {
+ScanPlanner::ScanPlanner(const PlannerParams& params)
+    : params_(params), map_(params.map), frontier_(params.frontier.cell) {
   if (!(params_.planning_voxel > 0.0f) || !(params_.obstacle_voxel > 0.0f) ||
       !(params_.graph_voxel > 0.0f) || !(params_.quality_voxel > 0.0f) ||
       !(params_.blind_radius >= 0.0f) || params_.history_k < 0 ||
       !(params_.history_spacing > 0.0) || !(params_.reach_radius > 0.0f) ||
-      !(params_.tau_floor > 0.0f)) {
+      !(params_.tau_floor > 0.0f) || !(params_.frontier.reward_radius > 0.0f) ||
+      params_.frontier.min_cells < 0) {
     throw PlannerInputError(
-        "planner params: planning_voxel, obstacle_voxel, history_spacing, reach_radius and "
-        "tau_floor must be positive, history_k >= 0");
+        "planner params: planning_voxel, obstacle_voxel, history_spacing, reach_radius, "
+        "tau_floor and the frontier reward radius must be positive, history_k and the frontier "
+        "min_cells >= 0");
   }
 }
 
@@ -104,7 +107,15 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     pts.reserve(near.size());
     for (const std::size_t i : near) pts.push_back(positions[i]);
     const std::vector<bool> ground = SegmentGround(pts, params_.ground);
-    for (std::size_t k = 0; k < near.size(); ++k) mp[near[k]].ground = ground[k];
+    for (std::size_t k = 0; k < near.size(); ++k) {
+      mp[near[k]].ground = ground[k];
+      mp[near[k]].labelled = true;
+      if (ground[k]) {
+        frontier_.MarkGround(pts[k]);
+      } else {
+        frontier_.MarkObstacle(pts[k]);
+      }
+    }
   }
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
   for (const std::size_t i : near) {
@@ -170,7 +181,22 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
 
   // Sites: re-evaluated inside the planning area, kept outside it, retired once reached.
   stage = Clock::now();
-  std::vector<Site> fresh = ExtractSites(ground_pts, field, params_.sites);
+  // Points the ground split has not seen yet (never within 1.5 sigma of the robot at a plan) are
+  // neither: counted as obstacles they would fence the scanned ground's rim off.
+  std::vector<std::size_t> all_ground, all_obstacles;
+  for (std::size_t i = 0; i < mp.size(); ++i) {
+    if (mp[i].labelled) (mp[i].ground ? all_ground : all_obstacles).push_back(i);
+  }
+  std::vector<Eigen::Vector3f> graph_obstacles;
+  for (const std::size_t i : Thin(positions, all_obstacles, params_.obstacle_voxel))
+    graph_obstacles.push_back(positions[i]);
+  // With the frontier reward on, a site lives while it has unscanned ground near it, whatever its
+  // tau: in passages narrower than about 2 sigma phi_m stays low, and once rho~ fades (the ground
+  // was seen from the past viewpoints) tau drops below min_tau before the robot gets there, so
+  // the passage beyond is never entered (courtyard: the 5 m band behind the north wing).
+  SiteParams extract = params_.sites;
+  if (params_.frontier.min_cells > 0) extract.min_tau = 0.0f;
+  std::vector<Site> fresh = ExtractSites(ground_pts, field, extract);
   std::vector<Site> active;
   for (const Site& s : active_) {
     if (Horizontal(s.p, robot) > sigma) active.push_back(s);
@@ -196,8 +222,9 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
       ++it;
     }
   }
-  active_ = active;
+  active_ = KeepRewarding(active, PointIndex(graph_obstacles));
   result.sites = active_;
+  result.frontier_cells = frontier_cells_;
   result.ms.sites = Ms(stage);
   if (active_.empty()) {
     result.status = PlanStatus::kDoneNoSites;
@@ -208,10 +235,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
 
   // The path graph over the whole scanned ground, and geodesic distances from the robot.
   stage = Clock::now();
-  std::vector<std::size_t> all_ground, all_obstacles;
-  for (std::size_t i = 0; i < mp.size(); ++i)
-    (mp[i].ground ? all_ground : all_obstacles).push_back(i);
-  std::vector<Eigen::Vector3f> graph_nodes, graph_obstacles;
+  std::vector<Eigen::Vector3f> graph_nodes;
   for (const std::size_t i : Thin(positions, all_ground, params_.graph_voxel))
     graph_nodes.push_back(positions[i]);
   // The ground under and around the robot is out of the LiDAR's view (closer than the lowest
@@ -223,8 +247,6 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
         graph_nodes.push_back(robot + Eigen::Vector3f(dx, dy, 0.0f));
     }
   }
-  for (const std::size_t i : Thin(positions, all_obstacles, params_.obstacle_voxel))
-    graph_obstacles.push_back(positions[i]);
   const GroundGraph graph(graph_nodes, graph_obstacles, params_.geodesic);
   const long robot_node = graph.Attach(robot);
   const std::vector<float> from_robot = graph.DistancesFrom(robot_node);
@@ -281,6 +303,23 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
         std::to_string(active_.size()) + " sites, none reachable over the scanned ground";
     result.ms.total = Ms(start);
     return result;
+  }
+  // A target the remaining budget cannot reach gives way to the nearest site: the run ends only
+  // when no site is within the budget (the tour's first leg may be long while a site is close).
+  const auto geodesic_to = [&](int s) {
+    return static_cast<double>(from_robot[static_cast<std::size_t>(site_node[s])]);
+  };
+  if (geodesic_to(result.target) > remaining_budget) {
+    int nearest = result.target;
+    for (const std::vector<int>* ids : {&reachable_oa, &reachable_be}) {
+      for (const int s : *ids) {
+        if (geodesic_to(s) < geodesic_to(nearest)) nearest = s;
+      }
+    }
+    if (nearest != result.target && geodesic_to(nearest) <= remaining_budget) {
+      result.target = nearest;
+      result.tour.clear();
+    }
   }
 
   stage = Clock::now();
@@ -360,6 +399,61 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   }
   result.ms.total = Ms(start);
   return result;
+}
+
+std::vector<Site> ScanPlanner::KeepRewarding(std::vector<Site> sites, const PointIndex& obstacles) {
+  // Unknown cells near a site the robot reached are out of the LiDAR's view from there (under or
+  // inside an obstacle), and those at an obstacle's foot, closer to it than min_clearance, are
+  // mostly shadow the robot cannot get into: neither rewards anything.
+  const float dismiss = params_.frontier.dismiss_radius;
+  std::vector<FrontierCell> frontier = frontier_.Frontier([&](const Eigen::Vector2f& c) {
+    const Eigen::Vector3f p(c.x(), c.y(), 0.0f);
+    return InRegion(p) &&
+           std::none_of(visited_.begin(), visited_.end(),
+                        [&](const Eigen::Vector3f& v) { return Horizontal(v, p) < dismiss; });
+  });
+  std::vector<float> clearance(frontier.size(), std::numeric_limits<float>::infinity());
+  if (obstacles.size() > 0) {
+    for (std::size_t k = 0; k < frontier.size(); ++k)
+      obstacles.Nearest(frontier[k].ground, &clearance[k]);
+  }
+  {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < frontier.size(); ++k) {
+      if (clearance[k] < params_.frontier.min_clearance) continue;
+      frontier[kept] = frontier[k];
+      clearance[kept++] = clearance[k];
+    }
+    frontier.resize(kept);
+    clearance.resize(kept);
+  }
+  frontier_cells_ = frontier.size();
+  const float radius = params_.frontier.reward_radius;
+  for (Site& s : sites) s.frontier = CountWithin(frontier, s.p.head<2>(), radius);
+  if (params_.frontier.min_cells == 0) return sites;
+  std::erase_if(sites, [&](const Site& s) { return s.frontier < params_.frontier.min_cells; });
+  // Frontier that no site is near gets its own, on the ground cell it borders: the guidance
+  // field only proposes sites within sigma of the robot, so ground first seen from farther away
+  // (beyond a corner, along a passage) would otherwise be left behind for good. Not where the
+  // robot could not stand: closer to an obstacle than the path clearance.
+  for (std::size_t k = 0; k < frontier.size(); ++k) {
+    const FrontierCell& c = frontier[k];
+    const bool covered = std::any_of(sites.begin(), sites.end(), [&](const Site& s) {
+      return (s.p.head<2>() - c.centre).norm() <= radius;
+    });
+    if (covered || clearance[k] < params_.geodesic.clearance || Blacklisted(c.ground) ||
+        std::any_of(visited_.begin(), visited_.end(), [&](const Eigen::Vector3f& v) {
+          return Horizontal(v, c.ground) < params_.reach_radius;
+        })) {
+      continue;
+    }
+    Site s;
+    s.p = c.ground;
+    s.kind = SiteKind::kFrontier;
+    s.frontier = CountWithin(frontier, s.p.head<2>(), radius);
+    if (s.frontier >= params_.frontier.min_cells) sites.push_back(s);
+  }
+  return sites;
 }
 
 void ScanPlanner::Blacklist(const Eigen::Vector3f& p) {

@@ -79,6 +79,33 @@ double RegulatedSpeed(double curvature, double remaining, const TrackerParams& p
   return std::max(v, std::min(p.min_speed, p.speed));
 }
 
+AlongClearance ClearanceAlong(const TrackerPose& pose, const PointIndex* obstacles,
+                              double half_width, double reach) {
+  AlongClearance c{reach, reach};
+  if (obstacles == nullptr || obstacles->size() == 0) return c;
+  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  const Eigen::Vector2d left(-heading.y(), heading.x());
+  const Eigen::Vector3f centre(static_cast<float>(pose.p.x()), static_cast<float>(pose.p.y()),
+                               0.0f);
+  for (const std::size_t i : obstacles->Radius(centre, static_cast<float>(reach))) {
+    const Eigen::Vector2d d = obstacles->points()[i].head<2>().cast<double>() - pose.p;
+    if (std::abs(d.dot(left)) > half_width) continue;
+    const double along = d.dot(heading);
+    if (along >= 0) {
+      c.ahead = std::min(c.ahead, along);
+    } else {
+      c.behind = std::min(c.behind, -along);
+    }
+  }
+  return c;
+}
+
+int EscapeDirection(const TrackerPose& pose, const PointIndex* obstacles, double half_width,
+                    double reach) {
+  const AlongClearance c = ClearanceAlong(pose, obstacles, half_width, reach);
+  return c.behind < c.ahead ? 1 : -1;
+}
+
 PurePursuit::PurePursuit(std::vector<Eigen::Vector2d> path, const TrackerParams& params)
     : path_(std::move(path)), params_(params) {
   if (path_.size() < 2) throw PlannerInputError("tracker: a path needs at least 2 points");
@@ -90,7 +117,7 @@ PurePursuit::PurePursuit(std::vector<Eigen::Vector2d> path, const TrackerParams&
       !(p.max_lookahead >= p.min_lookahead) || !(p.slow_radius > 0) || !(p.min_speed >= 0) ||
       !(p.approach_distance > 0) || !(p.goal_tolerance > 0) || !(p.rotate_angle > 0) ||
       !(p.rotate_speed > 0) || !(p.max_yaw_rate > 0) || !(p.collision_time >= 0) ||
-      !(p.collision_radius >= 0)) {
+      !(p.rotate_clearance >= 0) || !(p.escape_speed >= 0) || !(p.collision_radius >= 0)) {
     throw PlannerInputError(
         "tracker params: speeds, times and distances must be positive (max_lookahead >= "
         "min_lookahead)");
@@ -107,6 +134,11 @@ TrackerCommand PurePursuit::Compute(const TrackerPose& pose, const PointIndex* o
     c.arrived = true;
     return c;
   }
+  // Remaining path length from the projection: the approach regulation, and progress for callers.
+  double remaining = (path_[progress_ + 1] - pose.p).norm();
+  for (std::size_t i = progress_ + 1; i + 1 < path_.size(); ++i)
+    remaining += (path_[i + 1] - path_[i]).norm();
+  c.remaining = remaining;
   const Eigen::Rotation2Dd R_WR(pose.yaw);
   const Eigen::Vector2d target_R = R_WR.inverse() * (c.target - pose.p);
   const double bearing = std::atan2(target_R.y(), target_R.x());
@@ -114,13 +146,18 @@ TrackerCommand PurePursuit::Compute(const TrackerPose& pose, const PointIndex* o
     // The path heads away (or starts behind): turn toward it first.
     c.rotating = true;
     c.w = std::copysign(params_.rotate_speed, bearing);
+    if (params_.rotate_clearance > 0) {
+      const double r = params_.rotate_clearance;
+      const AlongClearance near = ClearanceAlong(pose, obstacles, r, 2.0 * r);
+      if (near.ahead < r && near.behind > near.ahead && near.behind >= r) {
+        c.v = -params_.escape_speed;
+      } else if (near.behind < r && near.ahead > near.behind && near.ahead >= r) {
+        c.v = params_.escape_speed;
+      }
+    }
     return c;
   }
   c.curvature = PursuitCurvature(target_R);
-  // Remaining path length from the projection, for the approach regulation.
-  double remaining = (path_[progress_ + 1] - pose.p).norm();
-  for (std::size_t i = progress_ + 1; i + 1 < path_.size(); ++i)
-    remaining += (path_[i + 1] - path_[i]).norm();
   c.v = RegulatedSpeed(c.curvature, std::min(remaining, remaining_to_end + c.lookahead), params_);
   c.w = std::clamp(c.v * c.curvature, -params_.max_yaw_rate, params_.max_yaw_rate);
   c.v = std::abs(c.curvature) > 1e-9 ? std::min(c.v, std::abs(c.w / c.curvature)) : c.v;

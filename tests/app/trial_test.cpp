@@ -54,7 +54,7 @@ TrialOptions ShortTrial(const fs::path& out, int threads) {
   TrialOptions o;
   o.world = test::SourcePath("tests/data/trial_yard.yaml");
   o.seed = 2;
-  o.budget = {BudgetKind::kTime, 25.0};
+  o.budget = {BudgetKind::kTime, 60.0};
   o.out = out.string();
   o.threads = threads;
   o.quiet = true;

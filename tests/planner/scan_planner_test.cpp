@@ -117,5 +117,56 @@ TEST(ScanPlanner, BudgetAndEmptyMapEndTheRun) {
   EXPECT_THROW(ScanPlanner{bad}, PlannerInputError);
 }
 
+// One scan from 1.2 m above the origin, one plan from the origin.
+PlanResult PlanOnce(const PlannerParams& params) {
+  const Eigen::Vector3f sensor(0, 0, 1.2f);
+  ScanPlanner planner(params);
+  planner.Integrate(TheScene().Scan(sensor), sensor, 0.0);
+  return planner.Plan({0, 0, 0}, 0.0, 1000.0);
+}
+
+// The region x in [-10, 5], |y| <= 10 lies within the sensor's 15 m from the origin and in front
+// of the wall: one scan sees all of it, so no site has unscanned ground near it.
+TEST(ScanPlanner, SitesRetireOnceTheirGroundIsScanned) {
+  PlannerParams params;
+  params.region = {{-10, -10}, {5, -10}, {5, 10}, {-10, 10}};
+  const PlanResult r = PlanOnce(params);
+  EXPECT_EQ(r.status, PlanStatus::kDoneNoSites) << r.reason;
+  EXPECT_EQ(r.frontier_cells, 0u);
+  // The paper's rule alone (tau >= min_tau) keeps sites there.
+  params.frontier.min_cells = 0;
+  const PlanResult p = PlanOnce(params);
+  EXPECT_EQ(p.status, PlanStatus::kPath) << p.reason;
+  EXPECT_FALSE(p.sites.empty());
+}
+
+// Guidance sites lie within sigma = 12 m of the robot; with a 2 m reward radius none of them
+// reaches the rim of what the 15 m sensor saw, which gets frontier sites of its own, on scanned
+// ground.
+TEST(ScanPlanner, FrontierFarFromEveryGuidanceSiteGetsItsOwnSite) {
+  PlannerParams params;
+  params.frontier.reward_radius = 2.0f;
+  params.frontier.min_cells = 1;
+  const PlanResult r = PlanOnce(params);
+  ASSERT_EQ(r.status, PlanStatus::kPath) << r.reason;
+  EXPECT_GT(r.frontier_cells, 100u);
+  int frontier_sites = 0;
+  for (const Site& s : r.sites) {
+    EXPECT_GE(s.frontier, params.frontier.min_cells);
+    if (s.kind != SiteKind::kFrontier) {
+      EXPECT_LE(s.p.head<2>().norm(), 12.0f + 1e-3f);
+      continue;
+    }
+    ++frontier_sites;
+    EXPECT_STREQ(SiteKindName(s.kind).c_str(), "FR");
+    // Beside unscanned ground: at the rim of the 15 m disc, or the wall's shadow.
+    const bool rim = s.p.head<2>().norm() > 13.0f && s.p.head<2>().norm() < 15.5f;
+    const bool shadow = s.p.x() > 6.0f && std::abs(s.p.y()) < 8.0f;
+    EXPECT_TRUE(rim || shadow) << s.p.transpose();
+    EXPECT_NEAR(s.p.z(), 0.0f, 1e-4f);
+  }
+  EXPECT_GE(frontier_sites, 20);  // the rim is 94 m long, one site per 4 m of it at most
+}
+
 }  // namespace
 }  // namespace autoscan::planner

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/point_index.h"
 
 namespace autoscan::planner {
 namespace {
@@ -109,6 +110,53 @@ TEST(Tracker, ForwardCheckStopsBeforeAnObstacle) {
   EXPECT_FALSE(tracker.Compute({{0, 0}, 0.0}, &aside).blocked);
   EXPECT_THROW(PurePursuit({{0, 0}}), PlannerInputError);
   EXPECT_THROW(PurePursuit({{0, 0}, {1, 0}}, {.speed = -1.0}), PlannerInputError);
+}
+
+TEST(Tracker, ReportsThePathLengthLeft) {
+  // An L: 6 m east, then 4 m north.
+  PurePursuit tracker({{0, 0}, {6, 0}, {6, 4}});
+  EXPECT_NEAR(tracker.Compute({{2, 0.1}, 0.0}).remaining, 8.0, 0.02);
+  EXPECT_NEAR(tracker.Compute({{6, 1}, std::numbers::pi / 2}).remaining, 3.0, 0.02);
+  // Turning in place toward a path behind still reports it.
+  PurePursuit behind({{0, 0}, {-5, 0}});
+  const TrackerCommand c = behind.Compute({{0, 0}, 0.0});
+  EXPECT_TRUE(c.rotating);
+  EXPECT_NEAR(c.remaining, 5.0, 1e-6);
+}
+
+TEST(Tracker, TurningInPlaceMovesAwayFromANearObstacle) {
+  // The path starts behind the robot: it turns in place.
+  const std::vector<Eigen::Vector2d> path = {{0, 0}, {-5, 0}};
+  const TrackerPose pose{{0, 0}, 0.0};
+  PurePursuit free(path);
+  EXPECT_EQ(free.Compute(pose).v, 0.0);
+  const PointIndex ahead({{0.6f, 0.0f, 0.0f}});
+  PurePursuit near(path);
+  const TrackerCommand c = near.Compute(pose, &ahead);
+  EXPECT_TRUE(c.rotating);
+  EXPECT_DOUBLE_EQ(c.v, -TrackerParams{}.escape_speed);
+  EXPECT_NE(c.w, 0.0);
+  const PointIndex behind({{-0.5f, 0.2f, 0.0f}});
+  EXPECT_DOUBLE_EQ(PurePursuit(path).Compute(pose, &behind).v, TrackerParams{}.escape_speed);
+  // Boxed in on both sides: it only turns.
+  const PointIndex both({{0.6f, 0.0f, 0.0f}, {-0.7f, 0.0f, 0.0f}});
+  EXPECT_EQ(PurePursuit(path).Compute(pose, &both).v, 0.0);
+  // Off: rotate_clearance 0.
+  EXPECT_EQ(PurePursuit(path, {.rotate_clearance = 0.0}).Compute(pose, &ahead).v, 0.0);
+}
+
+TEST(Tracker, EscapeDirectionBacksAwayFromTheNearerObstacle) {
+  const TrackerPose pose{{0, 0}, 0.0};
+  EXPECT_EQ(EscapeDirection(pose, nullptr, 0.5, 3.0), -1);
+  const PointIndex ahead({{1.0f, 0.1f, 0.0f}});
+  EXPECT_EQ(EscapeDirection(pose, &ahead, 0.5, 3.0), -1);
+  const PointIndex behind({{-0.8f, -0.2f, 0.0f}, {2.5f, 0.0f, 0.0f}});
+  EXPECT_EQ(EscapeDirection(pose, &behind, 0.5, 3.0), 1);
+  // Beside the robot, off its centre line, or out of reach: reverse as usual.
+  const PointIndex aside({{-0.5f, 1.0f, 0.0f}, {-4.0f, 0.0f, 0.0f}});
+  EXPECT_EQ(EscapeDirection(pose, &aside, 0.5, 3.0), -1);
+  // Heading west, the same point behind the robot is ahead of it.
+  EXPECT_EQ(EscapeDirection({{0, 0}, std::numbers::pi}, &behind, 0.5, 3.0), -1);
 }
 
 }  // namespace

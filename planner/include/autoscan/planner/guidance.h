@@ -68,14 +68,16 @@ GuidanceField ComputeGuidance(const std::vector<Eigen::Vector3f>& ground,
                               const GuidanceParams& params = {});
 
 /// A visit site.
-enum class SiteKind { kOpenArea, kBranchEntry };
-std::string SiteKindName(SiteKind kind);  // "OA" or "BE"
+/// kFrontier: a site ScanPlanner adds beside unscanned ground that no guidance site is near.
+enum class SiteKind { kOpenArea, kBranchEntry, kFrontier };
+std::string SiteKindName(SiteKind kind);  // "OA", "BE" or "FR"
 
 struct Site {
   Eigen::Vector3f p = Eigen::Vector3f::Zero();
   std::size_t point = 0;  // index of the ground point it sits on
   float tau = 0.0f, phi_m = 0.0f, rho_smooth = 0.0f;
   SiteKind kind = SiteKind::kBranchEntry;
+  int frontier = 0;  // frontier cells within the reward radius (set by ScanPlanner)
   std::vector<std::size_t> neighbours;  // kNN site graph
 };
 

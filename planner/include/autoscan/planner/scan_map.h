@@ -18,7 +18,8 @@ struct MapPoint {
   std::uint32_t hits = 0;                       // returns merged
   std::uint32_t scans = 0;                      // scans that saw it ("times seen")
   double first_seen = 0.0, last_seen = 0.0;     // [s]
-  bool ground = false;                          // from the ground/obstacle split
+  bool ground = false;                          // from the ground/obstacle split ...
+  bool labelled = false;                        // ... once it has run on this point
   float phi = 1.0f;  // explorability, Eq. (4), the minimum over time (starts at its maximum, 1)
   float rho = 0.0f;  // observability (newly observed), 0 or 1
   float rho_smooth = 0.0f;                                    // rho~, Gaussian-smoothed

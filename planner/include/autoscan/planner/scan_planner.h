@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "autoscan/planner/fractal.h"
+#include "autoscan/planner/frontier.h"
 #include "autoscan/planner/geodesic.h"
 #include "autoscan/planner/ground.h"
 #include "autoscan/planner/guidance.h"
+#include "autoscan/planner/point_index.h"
 #include "autoscan/planner/refine.h"
 #include "autoscan/planner/scan_map.h"
 #include "autoscan/planner/tour.h"
@@ -31,6 +33,7 @@ struct PlannerParams {
   TourParams tour;
   FractalParams fractal;
   RefineParams refine;
+  FrontierParams frontier;  // sites with no unscanned ground near them retire (min_cells 0: off)
   bool refine_path = true;
   int history_k = 2;             // past viewpoints for rho (the paper's k)
   double history_spacing = 8.0;  // [s] between them
@@ -65,9 +68,10 @@ struct PlanResult {
   std::vector<Eigen::Vector3f> shortest;  // the geodesic before refinement
   double length = 0.0;                    // of `path` [m]
   bool refined = false;
-  std::vector<Site> sites;  // the active set after this cycle
-  int target = -1;          // index into sites
-  std::vector<int> tour;    // BE visiting order (indices into sites) when the TSP ran
+  std::vector<Site> sites;         // the active set after this cycle
+  int target = -1;                 // index into sites
+  std::vector<int> tour;           // BE visiting order (indices into sites) when the TSP ran
+  std::size_t frontier_cells = 0;  // unknown cells beside scanned ground, inside the region
   StageTimes ms;
   std::size_t area_ground = 0, area_obstacles = 0;  // points in the planning area
 };
@@ -103,11 +107,15 @@ class ScanPlanner {
   std::vector<std::pair<double, Eigen::Vector3f>> viewpoints_;  // (t, sensor position)
   std::vector<Site> active_;
   bool Blacklisted(const Eigen::Vector3f& p) const;
+  /// Sets each site's frontier count and drops those with fewer than frontier.min_cells.
+  std::vector<Site> KeepRewarding(std::vector<Site> sites, const PointIndex& obstacles);
   bool InRegion(const Eigen::Vector3f& p) const;
 
   std::vector<Eigen::Vector3f> visited_;
   std::vector<Eigen::Vector3f> blacklist_;
   std::vector<bool> field_set_;  // per map point: tau was computed at least once
+  FrontierGrid frontier_;
+  std::size_t frontier_cells_ = 0;
 };
 
 }  // namespace autoscan::planner

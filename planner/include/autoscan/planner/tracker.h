@@ -22,6 +22,11 @@ struct TrackerParams {
   double goal_tolerance = 0.25;    // arrived within this of the path's end [m]
   double rotate_angle = 0.8;       // rotate in place when the path heads more than this away [rad]
   double rotate_speed = 0.8;       // yaw rate of that rotation [rad/s]
+  // Turning in place with an obstacle point closer than this ahead of or behind the robot's
+  // centre (within this of its centre line), it also drives away from it, as long as the other
+  // side is clearer: skid steer slides while it turns, downhill on a slope [m] ...
+  double rotate_clearance = 0.9;
+  double escape_speed = 0.3;       // ... at this speed [m/s]
   double max_yaw_rate = 1.5;       // [rad/s]
   double collision_time = 1.0;     // forward check: the arc driven in this time [s] ...
   double collision_radius = 0.45;  // ... must keep this far from obstacle points [m]
@@ -39,9 +44,10 @@ struct TrackerCommand {
   double lookahead = 0.0;                            // distance used [m]
   Eigen::Vector2d target = Eigen::Vector2d::Zero();  // the lookahead point
   std::size_t progress = 0;                          // index of the path segment the robot is on
-  bool rotating = false;                             // turning in place toward the path
-  bool blocked = false;                              // the forward check found an obstacle: stopped
-  bool arrived = false;                              // within goal_tolerance of the end: stopped
+  double remaining = 0.0;  // path length left from the robot's segment [m] (0 once arrived)
+  bool rotating = false;   // turning in place toward the path
+  bool blocked = false;    // the forward check found an obstacle: stopped
+  bool arrived = false;    // within goal_tolerance of the end: stopped
 };
 
 /// Lookahead distance for a speed: speed x lookahead_time clamped to [min, max].
@@ -59,6 +65,19 @@ double CrossTrackError(const std::vector<Eigen::Vector2d>& path, const Eigen::Ve
 /// Speed after the regulations: curvature (v x r / slow_radius below slow_radius) and approach
 /// (v x remaining / approach_distance within approach_distance), never below min_speed.
 double RegulatedSpeed(double curvature, double remaining, const TrackerParams& params);
+
+/// The nearest obstacle points (flattened to z = 0) ahead of and behind the robot's centre, along
+/// its heading, among those within `half_width` of its centre line and `reach` of its centre;
+/// `reach` where there is none.
+struct AlongClearance {
+  double ahead = 0.0, behind = 0.0;  // [m]
+};
+AlongClearance ClearanceAlong(const TrackerPose& pose, const PointIndex* obstacles,
+                              double half_width, double reach);
+/// Which way to back out of a stall: -1 (reverse) unless an obstacle point lies closer behind
+/// the robot than ahead of it (ClearanceAlong); then +1. Reverse when there are no obstacles.
+int EscapeDirection(const TrackerPose& pose, const PointIndex* obstacles, double half_width,
+                    double reach);
 
 /// Keeps the robot's progress along one path between calls (so a path that crosses itself is
 /// followed in order). Throws PlannerInputError for a path with fewer than 2 points or bad params.

@@ -1,0 +1,69 @@
+#pragma once
+/// What the map has seen of the ground, on a 2D grid of cells: cells holding ground points,
+/// cells holding only obstacle points, and unknown cells. The frontier is the unknown cells
+/// beside a ground cell. A visit site is worth its trip while frontier cells lie near it: the
+/// paper's online TSP deletes sites "that are either visited or become rewardless" (abstract,
+/// Sec. IV-B), and the guidance field alone (Eq. 6) does not say when a site has nothing left to
+/// show, since phi depends on distances to the robot's past positions and to obstacles, not on
+/// what was scanned.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+namespace autoscan::planner {
+
+struct FrontierParams {
+  float cell = 0.5f;            // grid cell [m]
+  float reward_radius = 6.0f;   // frontier cells this close to a site are its reward [m]
+  int min_cells = 4;            // a site with fewer frontier cells near it is retired
+  float dismiss_radius = 3.0f;  // frontier this close to a reached site no longer counts [m]
+  float min_clearance = 0.5f;   // nor frontier whose ground cell is closer to an obstacle [m]
+};
+
+/// An unknown cell beside scanned ground, and the ground cell it borders (its centre, at the
+/// lowest ground height seen in it).
+struct FrontierCell {
+  Eigen::Vector2f centre = Eigen::Vector2f::Zero();
+  Eigen::Vector3f ground = Eigen::Vector3f::Zero();
+};
+
+class FrontierGrid {
+ public:
+  /// Throws PlannerInputError unless cell > 0.
+  explicit FrontierGrid(float cell = 0.5f);
+
+  void MarkGround(const Eigen::Vector3f& p);
+  void MarkObstacle(const Eigen::Vector3f& p);
+  bool IsGround(const Eigen::Vector2f& p) const;
+  bool IsKnown(const Eigen::Vector2f& p) const;
+
+  /// The unknown cells with a ground cell among their four neighbours, for which `keep` holds
+  /// (all when empty), ordered by cell (deterministic).
+  std::vector<FrontierCell> Frontier(
+      const std::function<bool(const Eigen::Vector2f&)>& keep = {}) const;
+
+  float cell() const { return cell_; }
+  std::size_t known_cells() const { return cells_.size(); }
+
+ private:
+  static constexpr std::uint8_t kGround = 1, kObstacle = 2;
+  std::uint64_t Key(long ix, long iy) const;
+  long Index(float v) const;
+  void Mark(const Eigen::Vector3f& p, std::uint8_t flag);
+  struct Cell {
+    std::uint8_t flags = 0;
+    float ground_z = 0.0f;  // lowest ground point seen in the cell
+  };
+  const Cell* Find(long ix, long iy) const;
+  std::uint8_t Flags(long ix, long iy) const;
+  float cell_;
+  std::unordered_map<std::uint64_t, Cell> cells_;
+};
+
+/// How many of `cells` lie within `radius` of p (horizontally).
+int CountWithin(const std::vector<FrontierCell>& cells, const Eigen::Vector2f& p, float radius);
+
+}  // namespace autoscan::planner

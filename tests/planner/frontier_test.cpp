@@ -1,0 +1,80 @@
+#include "autoscan/planner/frontier.h"
+
+#include <gtest/gtest.h>
+
+#include "autoscan/planner/planner_error.h"
+
+namespace autoscan::planner {
+namespace {
+
+TEST(FrontierGrid, FrontierIsTheUnknownRimOfTheGround) {
+  FrontierGrid grid(1.0f);
+  // A 3 x 3 block of ground cells (0..2, 0..2) and one obstacle cell to its east at (3, 1).
+  for (int x = 0; x < 3; ++x) {
+    for (int y = 0; y < 3; ++y) grid.MarkGround({x + 0.5f, y + 0.5f, 0.0f});
+  }
+  grid.MarkObstacle({3.5f, 1.5f, 1.0f});
+  EXPECT_TRUE(grid.IsGround({1.2f, 1.7f}));
+  EXPECT_FALSE(grid.IsGround({3.5f, 1.5f}));
+  EXPECT_TRUE(grid.IsKnown({3.5f, 1.5f}));
+  const std::vector<FrontierCell> frontier = grid.Frontier();
+  // 3 per side, less the obstacle cell on the east side.
+  ASSERT_EQ(frontier.size(), 11u);
+  for (const FrontierCell& f : frontier) {
+    const Eigen::Vector2f& c = f.centre;
+    EXPECT_FALSE(grid.IsKnown(c)) << c.transpose();
+    const bool beside =
+        grid.IsGround(c + Eigen::Vector2f(1, 0)) || grid.IsGround(c - Eigen::Vector2f(1, 0)) ||
+        grid.IsGround(c + Eigen::Vector2f(0, 1)) || grid.IsGround(c - Eigen::Vector2f(0, 1));
+    EXPECT_TRUE(beside) << c.transpose();
+  }
+  // Cells behind an obstacle cell, or only diagonal to ground, are not frontier.
+  for (const FrontierCell& f : frontier) {
+    const Eigen::Vector2f& c = f.centre;
+    EXPECT_FALSE(c.isApprox(Eigen::Vector2f(4.5f, 1.5f)));
+    EXPECT_FALSE(c.isApprox(Eigen::Vector2f(-0.5f, -0.5f)));
+  }
+}
+
+TEST(FrontierGrid, NegativeCoordinatesAndTheKeepFilter) {
+  FrontierGrid grid(0.5f);
+  grid.MarkGround({-10.1f, -3.2f, 0.0f});
+  EXPECT_EQ(grid.Frontier().size(), 4u);
+  const auto west = grid.Frontier([](const Eigen::Vector2f& c) { return c.x() < -10.25f; });
+  ASSERT_EQ(west.size(), 1u);
+  EXPECT_NEAR(west[0].centre.x(), -10.75f, 1e-5f);
+  EXPECT_NEAR(west[0].centre.y(), -3.25f, 1e-5f);
+  // It borders the ground cell, at the height seen there.
+  EXPECT_TRUE(west[0].ground.isApprox(Eigen::Vector3f(-10.25f, -3.25f, 0.0f)));
+  // Filling the four cells leaves the frontier one ring further out.
+  for (const FrontierCell& f : grid.Frontier()) grid.MarkGround({f.centre.x(), f.centre.y(), 0.0f});
+  EXPECT_EQ(grid.Frontier().size(), 8u);
+}
+
+TEST(FrontierGrid, CountWithinCountsByHorizontalDistance) {
+  std::vector<FrontierCell> cells;
+  for (const Eigen::Vector2f c : {Eigen::Vector2f(0, 0), Eigen::Vector2f(3, 0),
+                                  Eigen::Vector2f(0, 4), Eigen::Vector2f(10, 10)}) {
+    cells.push_back({c, {}});
+  }
+  EXPECT_EQ(CountWithin(cells, {0, 0}, 4.0f), 3);
+  EXPECT_EQ(CountWithin(cells, {0, 0}, 3.5f), 2);
+  EXPECT_EQ(CountWithin(cells, {20, 20}, 1.0f), 0);
+}
+
+TEST(FrontierGrid, GroundHeightIsTheLowestSeen) {
+  FrontierGrid grid(1.0f);
+  grid.MarkObstacle({0.5f, 0.5f, 3.0f});
+  grid.MarkGround({0.5f, 0.5f, 0.8f});
+  grid.MarkGround({0.2f, 0.7f, 0.3f});
+  grid.MarkGround({0.7f, 0.2f, 0.6f});
+  for (const FrontierCell& f : grid.Frontier()) EXPECT_FLOAT_EQ(f.ground.z(), 0.3f);
+}
+
+TEST(FrontierGrid, RefusesABadCell) {
+  EXPECT_THROW(FrontierGrid(0.0f), PlannerInputError);
+  EXPECT_THROW(FrontierGrid(std::nanf("")), PlannerInputError);
+}
+
+}  // namespace
+}  // namespace autoscan::planner
