@@ -15,12 +15,15 @@ struct BenchTrialsOptions {
   bool force = false;                     // replace earlier trial folders
   TrialBudget budget;
   TrialParams params;
-  int threads = 0;
+  int threads = 0;  // ray-casting threads per trial (0: the cores shared out among the jobs)
+  int jobs = 1;     // trials at once, each in a process of its own
   bool quiet = false;
 };
 
-/// Runs the suite; prints the Markdown table and writes table.csv and table.md into `out`.
-/// Returns 0 when every trial ended normally, 3 otherwise.
+/// Runs the suite, `jobs` trials at a time (forked worker processes: each trial's World, Bullet
+/// and caches are its own); prints the Markdown table, in scene and seed order whatever order the
+/// trials end in, and writes table.csv and table.md into `out`. Returns 0 when every trial ended
+/// normally, 3 otherwise. Throws InputError when a trial could not run (its error is printed).
 int RunBenchTrials(const BenchTrialsOptions& options);
 
 }  // namespace autoscan::app

@@ -96,7 +96,11 @@ void AddBenchTrialsCommand(CLI::App& bench, BenchTrialsCli& cli) {
   cmd->add_option("--out", b.out, "Folder for the trial folders, table.csv and table.md")
       ->capture_default_str();
   cmd->add_flag("--force", b.force, "Replace earlier trial folders");
-  cmd->add_option("--threads", b.threads, "Ray-casting threads (0: every core)")
+  cmd->add_option("--jobs", b.jobs, "Trials at once, each in a process of its own")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--threads", b.threads,
+                  "Ray-casting threads per trial (0: the cores shared out among the jobs)")
       ->capture_default_str();
   cmd->add_flag("--quiet", b.quiet, "No per-trial lines on stderr");
   AddTrialFlags(*cmd, cli.flags);

@@ -584,5 +584,36 @@ TEST(Cli, RunWritesATrialFolderAndReplacesItOnlyWithForce) {
   EXPECT_NE(help.output.find("planner.nms-radius"), std::string::npos) << help.output;
 }
 
+// Two seeds of a short trial as two worker processes: one row each, in seed order, and the same
+// trial folders as `autoscan run` writes.
+TEST(Cli, BenchTrialsRunsJobsInParallelAndTabulatesInOrder) {
+  test::ScratchDir dir;
+  const std::string yard = test::SourcePath("tests/data/trial_yard.yaml");
+  const std::string out = dir.Path("suite");
+  const Result r =
+      RunAutoscan("bench trials --world " + yard + " --seeds 2 --jobs 2 --budget-s 6 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream csv(out + "/table.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(csv, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].rfind("scene,seed,status,coverage_%", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("trial_yard,1,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("trial_yard,2,", 0), 0u) << rows[2];
+  for (const char* seed : {"1", "2"}) {
+    const auto m = nlohmann::json::parse(
+        std::ifstream(out + "/trial_yard-seed" + std::string(seed) + "/metrics.json"));
+    EXPECT_EQ(m["kind"], "autoscan trial");
+    EXPECT_EQ(m["seed"], std::stoi(seed));
+  }
+  EXPECT_TRUE(fs::exists(out + "/table.md"));
+  // An existing folder is refused before any trial starts.
+  const Result again = RunAutoscan("bench trials --world " + yard + " --seeds 1 --out " + out);
+  EXPECT_EQ(again.code, 2) << again.output;
+  EXPECT_NE(again.output.find("pass --force"), std::string::npos) << again.output;
+  const Result no_jobs = RunAutoscan("bench trials --world " + yard + " --jobs 0 --out " + out);
+  EXPECT_EQ(no_jobs.code, 2) << no_jobs.output;
+}
+
 }  // namespace
 }  // namespace autoscan
