@@ -53,9 +53,11 @@ TEST(FrontierGrid, NegativeCoordinatesAndTheKeepFilter) {
 
 TEST(FrontierGrid, CountWithinCountsByHorizontalDistance) {
   std::vector<FrontierCell> cells;
-  for (const Eigen::Vector2f c : {Eigen::Vector2f(0, 0), Eigen::Vector2f(3, 0),
-                                  Eigen::Vector2f(0, 4), Eigen::Vector2f(10, 10)}) {
-    cells.push_back({c, {}});
+  for (const Eigen::Vector2f& c : {Eigen::Vector2f(0, 0), Eigen::Vector2f(3, 0),
+                                   Eigen::Vector2f(0, 4), Eigen::Vector2f(10, 10)}) {
+    FrontierCell f;
+    f.centre = c;
+    cells.push_back(f);
   }
   EXPECT_EQ(CountWithin(cells, {0, 0}, 4.0f), 3);
   EXPECT_EQ(CountWithin(cells, {0, 0}, 3.5f), 2);
