@@ -10,7 +10,7 @@ objects:
   - {name: library, type: box, class: building, position: [-15, 12, -0.5], yaw_deg: -15, size: [9, 9, 8]}
   - {name: workshop, type: box, class: building, position: [-12, -14, -0.5], size: [14, 6, 4]}
   - {name: garden_wall, type: wall, position: [12, -12, 0], yaw_deg: 90, length: 12, height: 1.8, thickness: 0.3}
-  - {name: fountain, type: cylinder, class: other, position: [0, 12, 0], radius: 2.0, height: 1.0}
+  - {name: fountain, type: cylinder, class: other, position: [0, 12, -0.4], radius: 2.0, height: 1.4}
   - {name: oak_1, type: tree, position: [5, -6, 0], height: 7, crown_radius: 2.0, trunk_radius: 0.25}
   - {name: oak_2, type: tree, position: [-4, 4, 0], height: 6, crown_radius: 1.8}
   - {name: pine_1, type: tree, position: [20, -2, 0], height: 9, crown_radius: 1.5}

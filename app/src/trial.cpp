@@ -245,7 +245,10 @@ void Trial::Plan(bool forced) {
       // drivable, and new scans from there may connect the ground again), further each time.
       if (!plan_.tracker) {
         if (++unreachable_ >= p_.max_unreachable) {
-          End("stuck", r.reason + " (" + std::to_string(unreachable_) + " plans in a row)");
+          // The robot still drives (it backed off each time), but the sites left stay out of
+          // reach of the scanned ground: nothing is left that it can visit.
+          End("completed", "no reachable site left: " + r.reason + " (" +
+                               std::to_string(unreachable_) + " plans in a row)");
         } else {
           Retreat(r.reason);
         }
