@@ -201,14 +201,9 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   for (const Site& s : active_) {
     if (Horizontal(s.p, robot) > sigma) active.push_back(s);
   }
-  auto near_visited = [&](const Eigen::Vector3f& p) {
-    return std::any_of(visited_.begin(), visited_.end(), [&](const Eigen::Vector3f& v) {
-      return Horizontal(v, p) < params_.reach_radius;
-    });
-  };
   for (Site& s : fresh) {
-    if (Horizontal(s.p, robot) < params_.reach_radius || near_visited(s.p) || Blacklisted(s.p) ||
-        !InRegion(s.p)) {
+    if (Horizontal(s.p, robot) < params_.reach_radius || NearVisited(s.p, params_.reach_radius) ||
+        Blacklisted(s.p) || !InRegion(s.p)) {
       continue;
     }
     s.point = area[s.point];  // from planning-area index to map index
@@ -405,12 +400,9 @@ std::vector<Site> ScanPlanner::KeepRewarding(std::vector<Site> sites, const Poin
   // Unknown cells near a site the robot reached are out of the LiDAR's view from there (under or
   // inside an obstacle), and those at an obstacle's foot, closer to it than min_clearance, are
   // mostly shadow the robot cannot get into: neither rewards anything.
-  const float dismiss = params_.frontier.dismiss_radius;
   std::vector<FrontierCell> frontier = frontier_.Frontier([&](const Eigen::Vector2f& c) {
     const Eigen::Vector3f p(c.x(), c.y(), 0.0f);
-    return InRegion(p) &&
-           std::none_of(visited_.begin(), visited_.end(),
-                        [&](const Eigen::Vector3f& v) { return Horizontal(v, p) < dismiss; });
+    return InRegion(p) && !NearVisited(p, params_.frontier.dismiss_radius);
   });
   std::vector<float> clearance(frontier.size(), std::numeric_limits<float>::infinity());
   if (obstacles.size() > 0) {
@@ -442,9 +434,7 @@ std::vector<Site> ScanPlanner::KeepRewarding(std::vector<Site> sites, const Poin
       return (s.p.head<2>() - c.centre).norm() <= radius;
     });
     if (covered || clearance[k] < params_.geodesic.clearance || Blacklisted(c.ground) ||
-        std::any_of(visited_.begin(), visited_.end(), [&](const Eigen::Vector3f& v) {
-          return Horizontal(v, c.ground) < params_.reach_radius;
-        })) {
+        NearVisited(c.ground, params_.reach_radius)) {
       continue;
     }
     Site s;
@@ -474,6 +464,11 @@ bool ScanPlanner::InRegion(const Eigen::Vector3f& p) const {
     }
   }
   return inside;
+}
+
+bool ScanPlanner::NearVisited(const Eigen::Vector3f& p, float radius) const {
+  return std::any_of(visited_.begin(), visited_.end(),
+                     [&](const Eigen::Vector3f& v) { return Horizontal(v, p) < radius; });
 }
 
 bool ScanPlanner::Blacklisted(const Eigen::Vector3f& p) const {

@@ -107,6 +107,8 @@ class ScanPlanner {
   std::vector<std::pair<double, Eigen::Vector3f>> viewpoints_;  // (t, sensor position)
   std::vector<Site> active_;
   bool Blacklisted(const Eigen::Vector3f& p) const;
+  /// A visited site lies within `radius` of p (horizontally).
+  bool NearVisited(const Eigen::Vector3f& p, float radius) const;
   /// Sets each site's frontier count and drops those with fewer than frontier.min_cells.
   std::vector<Site> KeepRewarding(std::vector<Site> sites, const PointIndex& obstacles);
   bool InRegion(const Eigen::Vector3f& p) const;
