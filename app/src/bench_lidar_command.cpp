@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/world.h"
+#include "autoscan/sim/world_spec.h"
 #include "commands.h"
 
 namespace autoscan::app {
@@ -74,23 +76,43 @@ sim::WorldSpec BenchWorld(const std::string& tree_file) {
 
 int RunBenchLidar(const BenchLidarOptions& o) {
   if (o.revolutions < 1) throw sim::InputError("--revolutions must be >= 1");
-  const std::string tree_file = (std::filesystem::temp_directory_path() /
-                                 ("autoscan_bench_tree_" + std::to_string(::getpid()) + ".obj"))
-                                    .string();
-  const sim::TriangleMesh tree = DetailedTree();
-  sim::WriteObj(tree, tree_file);
-  const sim::World world(BenchWorld(tree_file));
-  std::filesystem::remove(tree_file);
   const sim::LidarSpec spec = sim::LoadLidarSpec(
       (std::filesystem::path(sim::DataDir()) / "robots/sensors/pandar40p.yaml").string());
-  std::printf(
-      "bench lidar: %zu triangles (terrain %zu, trees %zu each), Pandar40P full revolutions of %d "
-      "rays\n",
-      world.TriangleCount(), world.bodies()[0].mesh_W.triangles.size(), tree.triangles.size(),
-      spec.ColumnsPerRevolution() * static_cast<int>(spec.channels.size()));
+  const int rays_per_revolution =
+      spec.ColumnsPerRevolution() * static_cast<int>(spec.channels.size());
+  std::unique_ptr<sim::World> loaded;
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+  if (o.world.empty()) {
+    const std::string tree_file = (std::filesystem::temp_directory_path() /
+                                   ("autoscan_bench_tree_" + std::to_string(::getpid()) + ".obj"))
+                                      .string();
+    const sim::TriangleMesh tree = DetailedTree();
+    sim::WriteObj(tree, tree_file);
+    loaded = std::make_unique<sim::World>(BenchWorld(tree_file));
+    std::filesystem::remove(tree_file);
+    std::printf(
+        "bench lidar: %zu triangles (terrain %zu, trees %zu each), Pandar40P full revolutions of "
+        "%d rays\n",
+        loaded->TriangleCount(), loaded->bodies()[0].mesh_W.triangles.size(), tree.triangles.size(),
+        rays_per_revolution);
+  } else {
+    const sim::WorldSpec world_spec = sim::LoadWorldSpec(o.world);
+    loaded = std::make_unique<sim::World>(world_spec);
+    at = {world_spec.robot.spawn.x, world_spec.robot.spawn.y};
+    std::printf(
+        "bench lidar: %s, %zu triangles, Pandar40P full revolutions of %d rays from the "
+        "spawn point\n",
+        o.world.c_str(), loaded->TriangleCount(), rays_per_revolution);
+  }
+  const sim::World& world = *loaded;
+  const std::optional<double> ground = world.TerrainHeight(at.x(), at.y());
+  if (!ground) {
+    throw sim::InputError(o.world + ": robot.spawn lies off the terrain; move it onto the terrain");
+  }
 
-  // The rays of one revolution from 1 m above the terrain at the centre.
-  const Eigen::Vector3f origin(0.0f, 0.0f, static_cast<float>(*world.TerrainHeight(0, 0) + 1.0));
+  // The rays of one revolution from 1 m above the terrain at the centre (or the spawn point).
+  const Eigen::Vector3f origin(static_cast<float>(at.x()), static_cast<float>(at.y()),
+                               static_cast<float>(*ground + 1.0));
   std::vector<sim::Ray> rays;
   for (int c = 0; c < spec.ColumnsPerRevolution(); ++c) {
     for (const sim::LidarChannel& ch : spec.channels) {

@@ -130,6 +130,7 @@ int RunBenchPlanner(const BenchPlannerOptions& options);
 struct BenchLidarOptions {
   int revolutions = 5;  // timed revolutions per configuration; the median is reported
   std::string json;     // optional JSON report file
+  std::string world;    // a world file to cast in, from its spawn point; empty: the built-in scene
 };
 int RunBenchLidar(const BenchLidarOptions& options);
 

@@ -130,6 +130,9 @@ int main(int argc, char** argv) {
   lidar_bench_cmd
       ->add_option("--revolutions", bench_lidar.revolutions, "Timed revolutions per configuration")
       ->capture_default_str();
+  lidar_bench_cmd->add_option(
+      "--world", bench_lidar.world,
+      "Cast in this world, from 1 m above its spawn point, instead of the built-in scene");
   lidar_bench_cmd->add_option("--json", bench_lidar.json,
                               "Also write the figures to this JSON file");
 

@@ -21,6 +21,7 @@
 #include "commands.h"
 #include "output_dir.h"
 #include "spread.h"
+#include "stage_clock.h"
 #include "trial_budget.h"
 #include "trial_log.h"
 #include "trial_metrics.h"
@@ -117,6 +118,7 @@ class Trial {
   ActivePlan plan_;
   std::unique_ptr<planner::PointIndex> obstacles_;
   std::chrono::steady_clock::time_point wall_start_;
+  StageClock clock_;
   double start_ = 0, start_distance_ = 0, start_energy_ = 0;
   double next_track_ = 0, next_plan_ = 0, next_log_ = 0, next_progress_ = 10;
   double backoff_until_ = -1;
@@ -182,6 +184,7 @@ void Trial::Setup() {
   X_RL_ = sim::LidarMount(lidar_spec, simulation_->vehicle().model());
   planner::PlannerParams planner_params = p_.planner;
   planner_params.region = RegionPolygon(spec_.region);
+  planner_params.threads = lidar_->threads();
   planner_ = std::make_unique<planner::ScanPlanner>(planner_params);
   coverage_ = std::make_unique<Coverage>(simulation_->world(), p_.coverage_cell, p_.coverage_range);
   start_ = simulation_->time();
@@ -207,14 +210,26 @@ void Trial::OnRevolution() {
   points.reserve(scan.points.size());
   for (const sim::LidarPoint& p : scan.points) points.push_back(p.p_W);
   const Eigen::Isometry3d X_WL = simulation_->vehicle().state().X_WR * X_RL_;
-  planner_->Integrate(points, X_WL.translation().cast<float>(), simulation_->time());
-  coverage_->Add(scan.points);
+  {
+    const StageClock::Scope timed(clock_, StageClock::kMap);
+    planner_->Integrate(points, X_WL.translation().cast<float>(), simulation_->time());
+  }
+  {
+    const StageClock::Scope timed(clock_, StageClock::kCoverage);
+    coverage_->Add(scan.points);
+  }
   if (time_to_90_ < 0 && coverage_->Fraction() >= 0.9) {
     time_to_90_ = Now();
     distance_to_90_ = simulation_->vehicle().state().distance - start_distance_;
   }
-  if (recorder_) recorder_->AddPoints(simulation_->world(), points);
-  if (replan_ || simulation_->time() >= next_plan_) Plan(replan_);
+  if (recorder_) {
+    const StageClock::Scope timed(clock_, StageClock::kRecorder);
+    recorder_->AddPoints(simulation_->world(), points);
+  }
+  if (replan_ || simulation_->time() >= next_plan_) {
+    const StageClock::Scope timed(clock_, StageClock::kPlanner);
+    Plan(replan_);
+  }
 }
 
 void Trial::Plan(bool forced) {
@@ -465,14 +480,23 @@ nlohmann::json Trial::Run() {
   Log();
   driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
   while (status_.empty()) {
-    if (simulation.time() >= next_track_ - 1e-9) Track();
-    simulation.Step();
-    driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
-    if (lidar_->Update(simulation.vehicle().state().X_WR * X_RL_, simulation.time())) {
-      OnRevolution();
+    {
+      const StageClock::Scope timed(clock_, StageClock::kPhysics);
+      if (simulation.time() >= next_track_ - 1e-9) Track();
+      simulation.Step();
     }
+    driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
+    bool revolution = false;
+    {
+      const StageClock::Scope timed(clock_, StageClock::kLidar);
+      revolution = lidar_->Update(simulation.vehicle().state().X_WR * X_RL_, simulation.time());
+    }
+    if (revolution) OnRevolution();
     CheckFaults();
-    if (recorder_) recorder_->Update(simulation, OverlayLines());
+    if (recorder_) {
+      const StageClock::Scope timed(clock_, StageClock::kRecorder);
+      recorder_->Update(simulation, OverlayLines());
+    }
     if (simulation.time() >= next_log_ - 1e-9) Log();
     if (Now() >= next_progress_) Progress();
   }
@@ -563,7 +587,8 @@ nlohmann::json Trial::Finish() {
       {"compute",
        {{"wall_time_s", wall},
         {"real_time_factor", wall > 0 ? sim_time / wall : 0.0},
-        {"planner_ms", planner_ms}}},
+        {"planner_ms", planner_ms},
+        {"stage_wall_s", clock_.Json()}}},
   };
   TrialOutputs::WriteMap(out_->File("map.pcd"), planner_->map(), confidence, labels);
   sim::WriteFileAtomically(out_->File("timeline.csv"),

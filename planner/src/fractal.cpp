@@ -8,6 +8,7 @@
 #include <string>
 
 #include "autoscan/planner/planner_error.h"
+#include "parallel.h"
 
 namespace autoscan::planner {
 
@@ -39,7 +40,7 @@ std::vector<float> BoxCountingDimension(const PointIndex& index,
 
 std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
                                           const std::vector<Eigen::Vector3f>& centres,
-                                          const FractalParams& params) {
+                                          const FractalParams& params, int threads) {
   const int levels = FractalLevels(params);
   const float half = 0.5f * params.finest_box * std::ldexp(1.0f, levels);  // cube half-side
   // x = log(1 / eps_k) is the same ladder for every point: precompute its mean and spread.
@@ -56,54 +57,60 @@ std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
   const float cell = 0.5f * params.finest_box;
   const std::uint32_t side = 1u << (levels + 1);
   const int bits = levels + 1;  // per axis: a level's box index is at most 2^(levels-k) + 1
-  std::vector<bool> occupied(std::size_t{1} << (3 * bits), false);
-  std::vector<std::uint32_t> set_keys;
-  std::vector<std::array<std::uint32_t, 3>> cells;
-  for (std::size_t q = 0; q < centres.size(); ++q) {
-    const Eigen::Vector3f centre = centres[q];
-    const Eigen::Vector3f corner = centre.array() - half;
-    cells.clear();
-    for (const std::size_t i : index.Radius(centre, half * std::sqrt(3.0f))) {
-      const Eigen::Vector3f local = (points[i] - corner) / cell;
-      if ((local.array() < 0.0f).any()) continue;
-      const std::array<std::uint32_t, 3> c = {static_cast<std::uint32_t>(local.x()),
-                                              static_cast<std::uint32_t>(local.y()),
-                                              static_cast<std::uint32_t>(local.z())};
-      if (c[0] < side && c[1] < side && c[2] < side) cells.push_back(c);
-    }
-    if (cells.size() < 2) continue;
-    // C(P, eps_k): the fewest occupied boxes over the 8 grids shifted by 0 or half a box per
-    // axis. A surface lying on a box boundary would otherwise count twice at the fine levels
-    // where noise spreads it over both sides, and bias the slope low.
-    std::vector<double> y(levels);
-    double y_mean = 0.0;
-    for (int k = 0; k < levels; ++k) {
-      std::size_t fewest = cells.size();
-      for (int shift = 0; shift < 8; ++shift) {
-        std::size_t count = 0;
-        for (const auto& c : cells) {
-          std::uint32_t key = 0;
-          for (int a = 0; a < 3; ++a) {
-            const std::uint32_t offset = (shift >> a) & 1 ? (1u << k) : 0u;
-            key = (key << bits) | ((c[a] + offset) >> (k + 1));
-          }
-          if (!occupied[key]) {
-            occupied[key] = true;
-            set_keys.push_back(key);
-            ++count;
-          }
-        }
-        for (const std::uint32_t key : set_keys) occupied[key] = false;
-        set_keys.clear();
-        fewest = std::min(fewest, count);
+  // Contiguous blocks of centres, one scratch grid per block.
+  constexpr int kBlock = 64;
+  const int blocks = static_cast<int>((centres.size() + kBlock - 1) / kBlock);
+  detail::ParallelFor(threads, blocks, [&](int block) {
+    std::vector<bool> occupied(std::size_t{1} << (3 * bits), false);
+    std::vector<std::uint32_t> set_keys;
+    std::vector<std::array<std::uint32_t, 3>> cells;
+    const std::size_t end = std::min(centres.size(), static_cast<std::size_t>(block + 1) * kBlock);
+    for (std::size_t q = static_cast<std::size_t>(block) * kBlock; q < end; ++q) {
+      const Eigen::Vector3f centre = centres[q];
+      const Eigen::Vector3f corner = centre.array() - half;
+      cells.clear();
+      for (const std::size_t i : index.Radius(centre, half * std::sqrt(3.0f))) {
+        const Eigen::Vector3f local = (points[i] - corner) / cell;
+        if ((local.array() < 0.0f).any()) continue;
+        const std::array<std::uint32_t, 3> c = {static_cast<std::uint32_t>(local.x()),
+                                                static_cast<std::uint32_t>(local.y()),
+                                                static_cast<std::uint32_t>(local.z())};
+        if (c[0] < side && c[1] < side && c[2] < side) cells.push_back(c);
       }
-      y[k] = std::log(static_cast<double>(fewest));
-      y_mean += y[k] / levels;
+      if (cells.size() < 2) continue;
+      // C(P, eps_k): the fewest occupied boxes over the 8 grids shifted by 0 or half a box per
+      // axis. A surface lying on a box boundary would otherwise count twice at the fine levels
+      // where noise spreads it over both sides, and bias the slope low.
+      std::vector<double> y(levels);
+      double y_mean = 0.0;
+      for (int k = 0; k < levels; ++k) {
+        std::size_t fewest = cells.size();
+        for (int shift = 0; shift < 8; ++shift) {
+          std::size_t count = 0;
+          for (const auto& c : cells) {
+            std::uint32_t key = 0;
+            for (int a = 0; a < 3; ++a) {
+              const std::uint32_t offset = (shift >> a) & 1 ? (1u << k) : 0u;
+              key = (key << bits) | ((c[a] + offset) >> (k + 1));
+            }
+            if (!occupied[key]) {
+              occupied[key] = true;
+              set_keys.push_back(key);
+              ++count;
+            }
+          }
+          for (const std::uint32_t key : set_keys) occupied[key] = false;
+          set_keys.clear();
+          fewest = std::min(fewest, count);
+        }
+        y[k] = std::log(static_cast<double>(fewest));
+        y_mean += y[k] / levels;
+      }
+      double cov = 0.0;
+      for (int k = 0; k < levels; ++k) cov += (x[k] - x_mean) * (y[k] - y_mean);
+      result[q] = static_cast<float>(cov / x_var);
     }
-    double cov = 0.0;
-    for (int k = 0; k < levels; ++k) cov += (x[k] - x_mean) * (y[k] - y_mean);
-    result[q] = static_cast<float>(cov / x_var);
-  }
+  });
   return result;
 }
 

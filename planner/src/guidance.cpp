@@ -7,6 +7,7 @@
 
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/point_index.h"
+#include "parallel.h"
 
 namespace autoscan::planner {
 namespace {
@@ -71,19 +72,24 @@ void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
                           const std::vector<Eigen::Vector3f>& obstacles,
                           const Eigen::Vector3f& viewpoint,
                           const std::vector<Eigen::Vector3f>& past_viewpoints,
-                          const GuidanceParams& params, GuidanceField& field) {
+                          const GuidanceParams& params, GuidanceField& field, int threads) {
   CheckParams(params);
   CheckFinite(viewpoint, "the viewpoint");
+  for (const Eigen::Vector3f& past : past_viewpoints) CheckFinite(past, "a past viewpoint");
   std::vector<Eigen::Vector3f> all = ground;
   all.insert(all.end(), obstacles.begin(), obstacles.end());
-  const Visibility now = VisibleFrom(all, viewpoint, params.visibility);
+  // Hull 0 from the current viewpoint, then one per past viewpoint: independent of each other.
+  std::vector<Visibility> seen(past_viewpoints.size() + 1);
+  detail::ParallelFor(threads, static_cast<int>(seen.size()), [&](int k) {
+    seen[static_cast<std::size_t>(k)] =
+        VisibleFrom(all, k == 0 ? viewpoint : past_viewpoints[static_cast<std::size_t>(k - 1)],
+                    params.visibility);
+  });
   field.rho.assign(ground.size(), 0.0f);
-  for (std::size_t i = 0; i < ground.size(); ++i) field.rho[i] = now.visible[i] ? 1.0f : 0.0f;
-  for (const Eigen::Vector3f& past : past_viewpoints) {
-    CheckFinite(past, "a past viewpoint");
-    const Visibility then = VisibleFrom(all, past, params.visibility);
+  for (std::size_t i = 0; i < ground.size(); ++i) field.rho[i] = seen[0].visible[i] ? 1.0f : 0.0f;
+  for (std::size_t k = 1; k < seen.size(); ++k) {
     for (std::size_t i = 0; i < ground.size(); ++i) {
-      if (then.visible[i]) field.rho[i] = 0.0f;  // seen before: not new
+      if (seen[k].visible[i]) field.rho[i] = 0.0f;  // seen before: not new
     }
   }
 }

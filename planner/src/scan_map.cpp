@@ -19,11 +19,28 @@ ScanMap::ScanMap(const MapParams& params) : params_(params) {
 std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, double t) {
   const auto scan = static_cast<std::uint32_t>(++scans_);
   std::size_t merged = 0;
-  for (const Eigen::Vector3f& p : points_W) {
-    if (!p.allFinite()) continue;
+  // Keys first, then a look ahead: each point's slot is fetched kAhead points before its turn and
+  // its map point (when already there) half as far ahead, so the lookups overlap their misses.
+  constexpr std::size_t kAhead = 8;
+  keys_.resize(points_W.size());
+  for (std::size_t i = 0; i < points_W.size(); ++i) {
+    keys_[i] = points_W[i].allFinite() ? VoxelKey(points_W[i], params_.voxel) : kNoKey;
+  }
+  for (std::size_t i = 0; i < points_W.size(); ++i) {
+    if (i + kAhead < keys_.size() && keys_[i + kAhead] != kNoKey) {
+      index_.Prefetch(keys_[i + kAhead]);
+    }
+    if (i + kAhead / 2 < keys_.size() && keys_[i + kAhead / 2] != kNoKey) {
+      if (const std::uint32_t* ahead = index_.Peek(keys_[i + kAhead / 2])) {
+        __builtin_prefetch(&points_[*ahead]);
+        __builtin_prefetch(&last_scan_[*ahead]);
+      }
+    }
+    if (keys_[i] == kNoKey) continue;
+    const Eigen::Vector3f& p = points_W[i];
     bool added = false;
-    const std::uint32_t index = index_.FindOrAdd(VoxelKey(p, params_.voxel),
-                                                 static_cast<std::uint32_t>(points_.size()), added);
+    const std::uint32_t index =
+        index_.FindOrAdd(keys_[i], static_cast<std::uint32_t>(points_.size()), added);
     if (added) {
       points_.push_back({});
       points_.back().first_seen = t;

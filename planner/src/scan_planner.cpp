@@ -168,7 +168,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   for (const Eigen::Vector3f& o : obstacle_pts) {
     if (Horizontal(o, robot) <= sigma + 1.0f) occluders.push_back(o);
   }
-  ComputeObservability(ground_pts, occluders, viewpoint, past, params_.guidance, field);
+  ComputeObservability(ground_pts, occluders, viewpoint, past, params_.guidance, field,
+                       params_.threads);
   ComputeTau(ground_pts, params_.guidance, field);
   for (std::size_t k = 0; k < area.size(); ++k) {
     MapPoint& m = mp[area[k]];
@@ -367,7 +368,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     }
     const PointIndex local_index(local);
     const std::vector<float> dimension =
-        BoxCountingDimensionAt(local_index, candidates, params_.fractal);
+        BoxCountingDimensionAt(local_index, candidates, params_.fractal, params_.threads);
     for (std::size_t q = 0; q < query_ids.size(); ++q) mp[query_ids[q]].dimension = dimension[q];
     result.ms.fractal = Ms(stage);
     stage = Clock::now();

@@ -73,44 +73,69 @@ Lidar::~Lidar() = default;
 
 int Lidar::threads() const { return caster_.threads(); }
 
-void Lidar::CastColumns(int first, int last, std::uint64_t index, const Eigen::Isometry3d& X_WL,
-                        double time, LidarScan& out) {
+void Lidar::CastSegments(std::uint64_t index, const std::vector<Segment>& segments,
+                         LidarScan& out) {
+  if (segments.empty()) return;
   const std::size_t channels = spec_.channels.size();
-  const std::size_t begin = static_cast<std::size_t>(first) * channels;
-  const std::size_t end = static_cast<std::size_t>(last) * channels;
-  const Eigen::Matrix3f R = X_WL.linear().cast<float>();
-  const Eigen::Vector3f origin = X_WL.translation().cast<float>();
-  const auto max_range = static_cast<float>(spec_.max_range);
-  rays_.resize(end - begin);
-  for (std::size_t k = begin; k < end; ++k) {
-    rays_[k - begin] = {origin, origin + R * (directions_[k] * max_range)};
+  const std::size_t begin = static_cast<std::size_t>(segments.front().first) * channels;
+  const std::size_t end = static_cast<std::size_t>(segments.back().last) * channels;
+  struct Pose {
+    Eigen::Matrix3f R;
+    Eigen::Vector3f origin;
+    double time;
+  };
+  std::vector<Pose> poses;
+  poses.reserve(segments.size());
+  segment_of_.assign(static_cast<std::size_t>(segments.back().last), 0);
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Segment& g = segments[s];
+    poses.push_back({g.X_WL.linear().cast<float>(), g.X_WL.translation().cast<float>(), g.time});
+    for (int c = g.first; c < g.last; ++c) segment_of_[static_cast<std::size_t>(c)] = s;
   }
-  caster_.Cast(rays_, hits_);
-  out.rays += rays_.size();
+  const auto pose_of = [&](std::size_t k) -> const Pose& {
+    return poses[segment_of_[k / channels]];
+  };
+  const auto max_range = static_cast<float>(spec_.max_range);
   const auto& bodies = world_.bodies();
-  for (std::size_t k = begin; k < end; ++k) {
-    const RayHit& hit = hits_[k - begin];
-    if (hit.body < 0) continue;
-    const double true_range = static_cast<double>(hit.fraction) * spec_.max_range;
-    if (true_range < spec_.min_range) continue;
-    const int column = static_cast<int>(k / channels);
-    const int channel = static_cast<int>(k % channels);
-    const RayRandom random = DrawFor(spec_.seed, index, column, channel);
-    const double drop =
-        spec_.dropout + (spec_.dropout_at_max_range - spec_.dropout) * true_range / spec_.max_range;
-    if (random.uniform < drop) continue;
-    const double range = true_range + spec_.range_noise * random.gaussian;
-    if (range <= 0.0) continue;
-    LidarPoint p;
-    p.p_L = directions_[k] * static_cast<float>(range);
-    p.p_W = R * p.p_L + origin;
-    p.range = static_cast<float>(range);
-    p.azimuth = azimuths_[k];
-    p.intensity = std::abs((R * directions_[k]).dot(hit.normal));
-    p.ring = static_cast<std::uint16_t>(channel);
-    p.time = time;
-    p.label = bodies[static_cast<std::size_t>(hit.body)].semantic;
-    out.points.push_back(p);
+  returns_.resize(end - begin);
+  // Each ray's noise and dropout depend only on its key, so they are drawn on the casting threads.
+  caster_.Cast(
+      static_cast<int>(end - begin),
+      [&](int i) {
+        const std::size_t k = begin + static_cast<std::size_t>(i);
+        const Pose& pose = pose_of(k);
+        return Ray{pose.origin, pose.origin + pose.R * (directions_[k] * max_range)};
+      },
+      [&](int i, const RayHit& hit) {
+        Return& r = returns_[static_cast<std::size_t>(i)];
+        r.valid = false;
+        if (hit.body < 0) return;
+        const double true_range = static_cast<double>(hit.fraction) * spec_.max_range;
+        if (true_range < spec_.min_range) return;
+        const std::size_t k = begin + static_cast<std::size_t>(i);
+        const int column = static_cast<int>(k / channels);
+        const int channel = static_cast<int>(k % channels);
+        const RayRandom random = DrawFor(spec_.seed, index, column, channel);
+        const double drop = spec_.dropout + (spec_.dropout_at_max_range - spec_.dropout) *
+                                                true_range / spec_.max_range;
+        if (random.uniform < drop) return;
+        const double range = true_range + spec_.range_noise * random.gaussian;
+        if (range <= 0.0) return;
+        const Pose& pose = pose_of(k);
+        LidarPoint& p = r.point;
+        p.p_L = directions_[k] * static_cast<float>(range);
+        p.p_W = pose.R * p.p_L + pose.origin;
+        p.range = static_cast<float>(range);
+        p.azimuth = azimuths_[k];
+        p.intensity = std::abs((pose.R * directions_[k]).dot(hit.normal));
+        p.ring = static_cast<std::uint16_t>(channel);
+        p.time = pose.time;
+        p.label = bodies[static_cast<std::size_t>(hit.body)].semantic;
+        r.valid = true;
+      });
+  out.rays += end - begin;
+  for (const Return& r : returns_) {
+    if (r.valid) out.points.push_back(r.point);
   }
 }
 
@@ -120,7 +145,7 @@ void Lidar::Sweep(const Eigen::Isometry3d& X_WL, double time, LidarScan& out) {
   out.index = sweeps_;
   out.start_time = out.end_time = time;
   // Sweeps draw from their own key space so that they never repeat a revolution's noise.
-  CastColumns(0, spec_.ColumnsPerRevolution(), ~sweeps_, X_WL, time, out);
+  CastSegments(~sweeps_, {{0, spec_.ColumnsPerRevolution(), X_WL, time}}, out);
   ++sweeps_;
 }
 
@@ -146,10 +171,14 @@ bool Lidar::Update(const Eigen::Isometry3d& X_WL, double time) {
     const int last =
         std::clamp(static_cast<int>(std::floor(until + 1e-9)) + 1, next_column_ + 1, columns);
     if (next_column_ == 0) current_.start_time = time;
-    CastColumns(next_column_, last, revolution_, X_WL, time, current_);
+    pending_.push_back({next_column_, last, X_WL, time});
     current_.end_time = time;
     next_column_ = last;
     if (next_column_ == columns) {
+      // The static world does not change between steps: the revolution's columns are cast in
+      // one batch at its end, each from the pose and time of the step it fell due in.
+      CastSegments(revolution_, pending_, current_);
+      pending_.clear();
       current_.index = revolution_;
       std::swap(finished_, current_);
       current_.points.clear();

@@ -168,17 +168,26 @@ int RayCaster::threads() const { return impl_->pool.size(); }
 
 void RayCaster::Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode) {
   hits.resize(rays.size());
-  const int n = static_cast<int>(rays.size());
+  Cast(
+      static_cast<int>(rays.size()), [&](int i) { return rays[static_cast<std::size_t>(i)]; },
+      [&](int i, const RayHit& hit) { hits[static_cast<std::size_t>(i)] = hit; }, mode);
+}
+
+void RayCaster::Cast(int n, const std::function<Ray(int)>& make,
+                     const std::function<void(int, const RayHit&)>& take, Mode mode) {
   const int tasks = (n + kRaysPerTask - 1) / kRaysPerTask;
   impl_->pool.Run(tasks, [&](int task, int thread) {
     auto& stack = impl_->stacks[static_cast<std::size_t>(thread)];
     const int end = std::min(n, (task + 1) * kRaysPerTask);
+    RayHit hit;
     for (int i = task * kRaysPerTask; i < end; ++i) {
+      const Ray ray = make(i);
       if (mode == Mode::kExact) {
-        impl_->CastOne(rays[i], stack, hits[i]);
+        impl_->CastOne(ray, stack, hit);
       } else {
-        impl_->CastTiled(rays[i], hits[i]);
+        impl_->CastTiled(ray, hit);
       }
+      take(i, hit);
     }
   });
 }

@@ -5,7 +5,55 @@
 #include <cmath>
 #include <limits>
 
+#include "BulletCollision/NarrowPhaseCollision/btRaycastCallback.h"
+
 namespace autoscan::sim::detail {
+
+/// How far [m] a piece of a ray reaches past the tile or box it is cut for.
+constexpr double kPieceSlack = 0.01;
+
+namespace {
+
+// Bullet's triangle test on one piece of a ray; hits go to the whole ray's result callback.
+struct PieceCallback : btTriangleRaycastCallback {
+  PieceCallback(const btVector3& a, const btVector3& b, double first, double last,
+                const btCollisionObject& body, btCollisionWorld::RayResultCallback& closest)
+      : btTriangleRaycastCallback(a, b, closest.m_flags),
+        s0(first),
+        s1(last),
+        object(body),
+        result(closest) {
+    m_hitFraction =
+        static_cast<btScalar>(std::min(1.0, (result.m_closestHitFraction - s0) / (s1 - s0)));
+  }
+  btScalar reportHit(const btVector3& normal, btScalar fraction, int part, int triangle) override {
+    btCollisionWorld::LocalShapeInfo shape_info{part, triangle};
+    const auto s = static_cast<btScalar>(s0 + static_cast<double>(fraction) * (s1 - s0));
+    if (s >= result.m_closestHitFraction) return m_hitFraction;
+    btCollisionWorld::LocalRayResult hit(&object, &shape_info, normal, s);
+    // The identity transform: the mesh's frame is the world frame.
+    result.addSingleResult(hit, true);
+    return fraction;
+  }
+  double s0, s1;  // the piece, as fractions of the whole segment
+  const btCollisionObject& object;
+  btCollisionWorld::RayResultCallback& result;
+};
+
+}  // namespace
+
+void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
+               const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
+               btCollisionWorld::RayResultCallback& result) {
+  s0 = std::max(0.0, s0);
+  s1 = std::min(1.0, s1);
+  if (s1 <= s0 || s0 >= result.m_closestHitFraction) return;
+  const btVector3 a = from.lerp(to, static_cast<btScalar>(s0));
+  const btVector3 b = from.lerp(to, static_cast<btScalar>(s1));
+  PieceCallback callback(a, b, s0, s1, object, result);
+  // performRaycast only reads the tree; Bullet declares it non-const.
+  const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&callback, a, b);
+}
 
 struct RayTiles::Tile {
   std::vector<int> objects;         // indices into objects_
@@ -78,7 +126,14 @@ RayTiles::Tile& RayTiles::Make(long ix, long iy) {
 void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
                          const btVector3& hi) {
   const int index = static_cast<int>(objects_.size());
-  objects_.push_back({object, lo, hi});
+  const btCollisionShape* shape = object->getCollisionShape();
+  const btTransform& X = object->getWorldTransform();
+  const bool identity = X.getOrigin().isZero() && X.getBasis() == btMatrix3x3::getIdentity();
+  objects_.push_back({object,
+                      identity && shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE
+                          ? static_cast<const btBvhTriangleMeshShape*>(shape)
+                          : nullptr,
+                      lo, hi});
   const auto cell = [&](double v, double origin, long n) {
     return std::clamp(static_cast<long>(std::floor((v - origin) / size_)), 0L, n - 1);
   };
@@ -101,9 +156,10 @@ const RayTiles::Tile* RayTiles::At(long ix, long iy) const {
 void RayTiles::Cast(const btVector3& from, const btVector3& to,
                     btCollisionWorld::RayResultCallback& result) const {
   if (tiles_.empty()) return;
-  const btTransform from_X(btQuaternion::getIdentity(), from);
-  const btTransform to_X(btQuaternion::getIdentity(), to);
   const double dx = to.x() - from.x(), dy = to.y() - from.y(), dz = to.z() - from.z();
+  // Pieces reach this far (as a fraction of the segment) past the tile or box they are cut for:
+  // Bullet's margins and float rounding.
+  const double slack = kPieceSlack / std::max(1e-9, std::sqrt(dx * dx + dy * dy + dz * dz));
   // Grid walk (Amanatides and Woo) over the tiles under the segment, parameter s in [0, 1].
   long ix = static_cast<long>(std::floor((from.x() - x0_) / size_));
   long iy = static_cast<long>(std::floor((from.y() - y0_) / size_));
@@ -129,9 +185,14 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
         enter >= result.m_closestHitFraction) {
       return;
     }
-    btCollisionWorld::rayTestSingle(from_X, to_X, const_cast<btCollisionObject*>(object.object),
-                                    object.object->getCollisionShape(),
-                                    object.object->getWorldTransform(), result);
+    if (object.mesh != nullptr) {
+      CastPiece(from, to, enter - slack, exit + slack, *object.object, *object.mesh, result);
+      return;
+    }
+    btCollisionWorld::rayTestSingle(
+        btTransform(btQuaternion::getIdentity(), from),
+        btTransform(btQuaternion::getIdentity(), to), const_cast<btCollisionObject*>(object.object),
+        object.object->getCollisionShape(), object.object->getWorldTransform(), result);
   };
   // Leaving the grid: the parts of objects reaching past it are still ahead.
   const auto leave = [&] {
@@ -145,8 +206,7 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
       const double za = from.z() + dz * s_in, zb = from.z() + dz * s_out;
       if (tile->object && std::max(za, zb) >= tile->z_lo - kSlack &&
           std::min(za, zb) <= tile->z_hi + kSlack) {
-        btCollisionWorld::rayTestSingle(from_X, to_X, tile->object.get(), tile->shape.get(),
-                                        tile->object->getWorldTransform(), result);
+        CastPiece(from, to, s_in - slack, s_out + slack, *tile->object, *tile->shape, result);
       }
       for (const int o : tile->objects) ask(o);
     }

@@ -38,6 +38,15 @@ bool ClipToBox(const V& from, const V& to, const V& lo, const V& hi, S& enter, S
   return enter <= exit;
 }
 
+/// Casts the piece [s0, s1] of the segment from -> to against a static triangle mesh whose world
+/// transform is the identity, through Bullet's BVH walk and triangle test, and reports a hit
+/// closer than result.m_closestHitFraction at its fraction along the whole segment. A short
+/// piece lets the BVH walk reject nodes by its box, and skipping btCollisionWorld::rayTestSingle
+/// skips its per-call setup (a sphere shape, a transform inverse, a bridge callback).
+void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
+               const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
+               btCollisionWorld::RayResultCallback& result);
+
 class RayTiles {
  public:
   /// Tiles of `tile` metres over the mesh's x-y bounds; hits report `user_index` as their body.
@@ -58,6 +67,7 @@ class RayTiles {
   struct Tile;
   struct Object {
     const btCollisionObject* object;
+    const btBvhTriangleMeshShape* mesh;  // its shape when a mesh at the identity, else null
     btVector3 lo, hi;
   };
   const Tile* At(long ix, long iy) const;

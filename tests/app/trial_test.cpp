@@ -86,6 +86,18 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
   // Idle power alone gives 60 W x the trial's time; the motors add to it.
   EXPECT_GT(m["energy"]["total_wh"].get<double>(), 60.0 * m["sim_time_s"].get<double>() / 3600.0);
 
+  // Where the wall time went: every stage, none negative, together within the whole run.
+  const nlohmann::json& stages = m["compute"]["stage_wall_s"];
+  double staged = 0;
+  for (const char* stage : {"physics", "lidar", "map", "coverage", "planner", "video"}) {
+    ASSERT_TRUE(stages.contains(stage)) << stage;
+    EXPECT_GE(stages[stage].get<double>(), 0.0) << stage;
+    staged += stages[stage].get<double>();
+  }
+  EXPECT_GT(stages["lidar"].get<double>(), 0.0);
+  EXPECT_GT(stages["planner"].get<double>(), 0.0);
+  EXPECT_LE(staged, m["compute"]["wall_time_s"].get<double>());
+
   // Coverage never falls and rises from its first value; the robot's odometer grows.
   const auto series = Columns(a / "timeline.csv", {"t", "coverage", "distance", "mode"});
   ASSERT_GT(series[0].size(), 30u);

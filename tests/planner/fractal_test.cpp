@@ -59,6 +59,23 @@ TEST(Fractal, DensePlaneIsTwoEvenTiltedOrNoisy) {
   }
 }
 
+// Several hundred centres over blocks of 64, one to five threads: the same dimensions, bit for
+// bit, and each centre's own (a block boundary must not shift results between centres).
+TEST(Fractal, ThreadsDoNotChangeTheDimensions) {
+  const PointIndex index(Plane(0.05f, 2.0f, Eigen::Matrix3f::Identity(), 0.01f, 3));
+  std::vector<Eigen::Vector3f> centres;
+  for (int i = 0; i < 300; ++i) centres.emplace_back(-1.5f + 0.01f * i, 0.3f, 0.0f);
+  centres.emplace_back(40.0f, 40.0f, 0.0f);  // far from every point: 0
+  const std::vector<float> one = BoxCountingDimensionAt(index, centres, {}, 1);
+  for (const int threads : {2, 3, 5}) {
+    EXPECT_EQ(BoxCountingDimensionAt(index, centres, {}, threads), one) << threads;
+  }
+  const std::vector<float> single = BoxCountingDimensionAt(index, {centres[130]}, {}, 1);
+  EXPECT_EQ(one[130], single[0]);
+  EXPECT_NEAR(one[130], 2.0f, 0.1f);
+  EXPECT_EQ(one.back(), 0.0f);
+}
+
 TEST(Fractal, LineIsOneAndFilledCubeIsThree) {
   std::vector<Eigen::Vector3f> line;
   for (float x = -2; x <= 2; x += 0.01f) line.emplace_back(x, 0.0f, 0.0f);

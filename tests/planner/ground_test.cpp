@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "autoscan/planner/planner_error.h"
@@ -90,6 +91,48 @@ TEST(ScanMap, MemoryIsBoundedByTheVoxelNotTheScans) {
     EXPECT_TRUE(((m.p / 0.1f).array() - cell.array() < 1.0f).all());
   }
   EXPECT_THROW(ScanMap({.voxel = -1.0f}), PlannerInputError);
+}
+
+// Many voxels, each hit by several returns spread through one batch, NaNs among them: every
+// voxel's hit count, centroid and scan count match a plain recount, so the look-ahead lookups
+// never lose or misplace a return (the hash table grows several times within the batch).
+TEST(ScanMap, LargeBatchesMatchAPlainRecount) {
+  ScanMap map({.voxel = 0.1f});
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> cell(0, 199);
+  std::uniform_real_distribution<float> inside(0.01f, 0.09f);
+  struct Expected {
+    std::uint32_t hits = 0, scans = 0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int last_scan = -1;
+  };
+  std::map<std::pair<int, int>, Expected> expected;
+  for (int scan = 0; scan < 3; ++scan) {
+    std::vector<Eigen::Vector3f> points;
+    for (int i = 0; i < 60000; ++i) {
+      const int x = cell(rng), y = cell(rng);
+      points.emplace_back(0.1f * x + inside(rng), 0.1f * y + inside(rng), 0.05f);
+      Expected& e = expected[{x, y}];
+      ++e.hits;
+      e.sum += points.back().cast<double>();
+      if (e.last_scan != scan) {
+        e.last_scan = scan;
+        ++e.scans;
+      }
+      if (i % 1000 == 0) points.emplace_back(NAN, 0.0f, 0.0f);
+    }
+    EXPECT_EQ(map.Integrate(points, scan), 60000u);
+  }
+  ASSERT_EQ(map.size(), expected.size());
+  for (const MapPoint& m : map.points()) {
+    const auto x = static_cast<int>(std::floor(m.p.x() / 0.1f));
+    const auto y = static_cast<int>(std::floor(m.p.y() / 0.1f));
+    const auto it = expected.find({x, y});
+    ASSERT_NE(it, expected.end()) << m.p.transpose();
+    EXPECT_EQ(m.hits, it->second.hits);
+    EXPECT_EQ(m.scans, it->second.scans);
+    EXPECT_LT((m.p.cast<double>() - it->second.sum / it->second.hits).norm(), 1e-4);
+  }
 }
 
 }  // namespace

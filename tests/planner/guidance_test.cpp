@@ -49,6 +49,17 @@ TEST(Guidance, ObservabilityMarksWhatIsNewlySeen) {
   }
   EXPECT_GT(behind / behind_n, 0.5) << "the uncovered shadow is mostly new";
   EXPECT_LT(front / front_n, 0.1) << "what was seen before is not";
+  // The hulls on several threads, and a second past viewpoint: rho the same, bit for bit.
+  for (const int threads : {1, 2, 3}) {
+    GuidanceField a, b;
+    ComputeObservability(ground, wall, {8, 6, 1.8f}, {{0, 0, 1.8f}, {-4, 2, 1.8f}}, {}, a, 1);
+    ComputeObservability(ground, wall, {8, 6, 1.8f}, {{0, 0, 1.8f}, {-4, 2, 1.8f}}, {}, b,
+                         threads);
+    EXPECT_EQ(a.rho, b.rho) << threads;
+    double fewer = 0;
+    for (std::size_t i = 0; i < ground.size(); ++i) fewer += f.rho[i] - a.rho[i];
+    EXPECT_GE(fewer, 0.0) << "a further past viewpoint can only take away new points";
+  }
   // With no past viewpoint, whatever is visible is new.
   ComputeObservability(ground, wall, {0, 0, 1.8f}, {}, {}, f);
   double seen = 0;

@@ -144,6 +144,43 @@ TEST(RayCaster, MatchesCollisionWorldRayTestForAnyThreadCount) {
   }
 }
 
+// The per-ray form: each ray is made and taken exactly once, on whichever thread, and its hit is
+// the one the batch form gives.
+TEST(RayCaster, PerRayCallbacksSeeEachRayOnceWithTheBatchHit) {
+  const World world(LoadWorldSpec(test::SourcePath("worlds/valley.yaml")));
+  std::vector<Ray> rays;
+  for (int i = 0; i < 3000; ++i) {
+    const double a = 0.01 * i;
+    rays.push_back({{0.0f, 0.0f, 3.0f},
+                    {static_cast<float>(40 * std::cos(a)), static_cast<float>(40 * std::sin(a)),
+                     static_cast<float>(-6 + 0.003 * i)}});
+  }
+  RayCaster caster(world, 3);
+  std::vector<RayHit> batch;
+  caster.Cast(rays, batch);
+  std::vector<int> made(rays.size(), 0), taken(rays.size(), 0);
+  std::vector<RayHit> hits(rays.size());
+  caster.Cast(
+      static_cast<int>(rays.size()),
+      [&](int i) {
+        ++made[static_cast<std::size_t>(i)];
+        return rays[static_cast<std::size_t>(i)];
+      },
+      [&](int i, const RayHit& hit) {
+        ++taken[static_cast<std::size_t>(i)];
+        hits[static_cast<std::size_t>(i)] = hit;
+      });
+  int returns = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    ASSERT_EQ(made[i], 1) << "ray " << i;
+    ASSERT_EQ(taken[i], 1) << "ray " << i;
+    ASSERT_EQ(hits[i].body, batch[i].body) << "ray " << i;
+    ASSERT_EQ(hits[i].fraction, batch[i].fraction) << "ray " << i;
+    returns += hits[i].body >= 0;
+  }
+  EXPECT_GT(returns, 1000);
+}
+
 // A shed that reaches 2 m past the terrain's edge: the tiled caster lists it in the border tiles
 // and must still find the part beyond them, which a ray reaches only after leaving the grid.
 TEST(RayCaster, FindsObjectsReachingPastTheTerrain) {

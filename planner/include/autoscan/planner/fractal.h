@@ -29,10 +29,11 @@ std::vector<float> BoxCountingDimension(const PointIndex& index,
                                         const std::vector<std::size_t>& queries,
                                         const FractalParams& params = {});
 
-/// The same at arbitrary centres (which need not be points of the index).
+/// The same at arbitrary centres (which need not be points of the index), the centres shared
+/// among `threads` threads (the result does not depend on their number).
 std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
                                           const std::vector<Eigen::Vector3f>& centres,
-                                          const FractalParams& params = {});
+                                          const FractalParams& params = {}, int threads = 1);
 
 /// The same for every point of the index.
 std::vector<float> BoxCountingDimension(const PointIndex& index, const FractalParams& params = {});

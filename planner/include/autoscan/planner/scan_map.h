@@ -53,6 +53,8 @@ class ScanMap {
   std::vector<MapPoint> points_;
   std::vector<std::uint32_t> last_scan_;  // per voxel: the scan that last counted it
   detail::VoxelIndex index_;
+  static constexpr std::uint64_t kNoKey = ~std::uint64_t{0};  // a point that is not finite
+  std::vector<std::uint64_t> keys_;                           // reused: one batch's voxel keys
   std::size_t scans_ = 0;
 };
 

@@ -39,6 +39,9 @@ struct PlannerParams {
   double history_spacing = 8.0;  // [s] between them
   float reach_radius = 1.5f;     // a site this close to the robot is visited [m]
   float tau_floor = 0.5f;        // TSP leg cost d / max(tau_floor, tau) (see the note in plan)
+  /// Threads for the stages that split (GHPR per viewpoint, box counting): the plan is the same
+  /// whatever their number.
+  int threads = 1;
   /// The prescribed scan region (the paper's "prescribed region"), corners in order: sites are
   /// only proposed inside it. Empty: anywhere.
   std::vector<Eigen::Vector2f> region;

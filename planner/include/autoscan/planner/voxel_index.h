@@ -13,49 +13,58 @@ class VoxelIndex {
   /// The value stored for `key`, or `value` after storing it there when the key is new
   /// (`added` then set).
   std::uint32_t FindOrAdd(std::uint64_t key, std::uint32_t value, bool& added) {
-    if (2 * (size_ + 1) > keys_.size()) Grow();
+    if (2 * (size_ + 1) > slots_.size()) Grow();
     std::size_t slot = Slot(key);
-    while (keys_[slot] != kEmpty) {
-      if (keys_[slot] == key) {
+    while (slots_[slot].key != kEmpty) {
+      if (slots_[slot].key == key) {
         added = false;
-        return values_[slot];
+        return slots_[slot].value;
       }
       slot = (slot + 1) & mask_;
     }
-    keys_[slot] = key;
-    values_[slot] = value;
+    slots_[slot] = {key, value};
     ++size_;
     added = true;
     return value;
+  }
+  /// The value stored for `key` when its home slot holds it, else nullptr: a cheap look ahead.
+  const std::uint32_t* Peek(std::uint64_t key) const {
+    if (slots_.empty()) return nullptr;
+    const Entry& e = slots_[Slot(key)];
+    return e.key == key ? &e.value : nullptr;
+  }
+  /// Asks the CPU to fetch the slot where `key` would be, for a FindOrAdd or Peek soon after.
+  void Prefetch(std::uint64_t key) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[Slot(key)]);
   }
   std::size_t size() const { return size_; }
 
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // VoxelKey uses 63 bits
+  struct Entry {  // key and value side by side: one cache miss per lookup
+    std::uint64_t key = kEmpty;
+    std::uint32_t value = 0;
+  };
   std::size_t Slot(std::uint64_t key) const {
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_) & mask_;
   }
   void Grow() {
-    const std::vector<std::uint64_t> keys = std::move(keys_);
-    const std::vector<std::uint32_t> values = std::move(values_);
-    const std::size_t capacity = keys.empty() ? 1024 : 2 * keys.size();
-    keys_.assign(capacity, kEmpty);
-    values_.assign(capacity, 0);
+    const std::vector<Entry> old = std::move(slots_);
+    const std::size_t capacity = old.empty() ? 1024 : 2 * old.size();
+    slots_.assign(capacity, Entry{});
     mask_ = capacity - 1;
     shift_ = 64;
     for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
     size_ = 0;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (keys[i] == kEmpty) continue;
-      std::size_t slot = Slot(keys[i]);
-      while (keys_[slot] != kEmpty) slot = (slot + 1) & mask_;
-      keys_[slot] = keys[i];
-      values_[slot] = values[i];
+    for (const Entry& e : old) {
+      if (e.key == kEmpty) continue;
+      std::size_t slot = Slot(e.key);
+      while (slots_[slot].key != kEmpty) slot = (slot + 1) & mask_;
+      slots_[slot] = e;
       ++size_;
     }
   }
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::uint32_t> values_;
+  std::vector<Entry> slots_;
   std::size_t mask_ = 0, size_ = 0;
   int shift_ = 64;
 };

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 #include "autoscan/sim/lidar_scan.h"
 #include "autoscan/sim/lidar_spec.h"
@@ -21,7 +22,8 @@ Eigen::Isometry3d LidarMount(const LidarSpec& spec, const RobotModel& robot);
 /// - Sweep(): every column of a revolution from one pose (tools, tests);
 /// - Update() after each physics step: the columns that fell due since the last call are cast
 ///   from the sensor pose of that step and stamped with its time, so a scan taken while moving
-///   shows motion distortion. A finished revolution is handed out whole.
+///   shows motion distortion. A finished revolution is handed out whole (its rays are cast in
+///   one batch when it ends, each from its own step's pose).
 /// Noise and dropout draw from a counter-based generator keyed by (seed, revolution, column,
 /// channel): the same seed gives the same scan whatever the thread count.
 class Lidar {
@@ -44,17 +46,28 @@ class Lidar {
   const LidarScan& revolution() const { return finished_; }
 
  private:
-  // Casts columns [first, last) of revolution `index` from X_WL, appending returns to `out`.
-  void CastColumns(int first, int last, std::uint64_t index, const Eigen::Isometry3d& X_WL,
-                   double time, LidarScan& out);
+  // Columns [first, last) due at `time`, from the sensor pose X_WL then.
+  struct Segment {
+    int first = 0, last = 0;
+    Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
+    double time = 0.0;
+  };
+  // Casts the segments' columns (contiguous, in order) of revolution `index`, each from its
+  // segment's pose, appending the returns to `out` in column order.
+  void CastSegments(std::uint64_t index, const std::vector<Segment>& segments, LidarScan& out);
 
   const World& world_;
   LidarSpec spec_;
   RayCaster caster_;
   std::vector<Eigen::Vector3f> directions_;  // per (column, channel) in the sensor frame, unit
   std::vector<float> azimuths_;              // per (column, channel) [rad]
-  std::vector<Ray> rays_;                    // reused buffers
-  std::vector<RayHit> hits_;
+  struct Return {                            // one ray's point, when it returns
+    LidarPoint point;
+    bool valid = false;
+  };
+  std::vector<Return> returns_;          // reused buffer, one per ray of a batch
+  std::vector<std::size_t> segment_of_;  // reused buffer: per column, its segment
+  std::vector<Segment> pending_;         // this revolution's columns due so far, not yet cast
   LidarScan current_;
   LidarScan finished_;
   bool started_ = false;

@@ -2,6 +2,7 @@
 /// Parallel ray casts against a World's static bodies (terrain and objects; robots excluded).
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -54,6 +55,12 @@ class RayCaster {
   /// allocations). The world must not be stepped meanwhile. The result does not depend on the
   /// thread count, bit for bit.
   void Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode = Mode::kTiled);
+  /// Casts rays 0 .. n-1 over the pool: ray i is made by make(i) and its hit handed to
+  /// take(i, hit), both on the thread that casts it, so that per-ray work before and after the
+  /// cast runs in parallel too. Calls for different i run concurrently: each may write only what
+  /// belongs to its own i. The same results whatever the thread count.
+  void Cast(int n, const std::function<Ray(int)>& make,
+            const std::function<void(int, const RayHit&)>& take, Mode mode = Mode::kTiled);
   /// The same through btCollisionWorld::rayTest on one thread: the reference and the baseline.
   void CastWithCollisionWorld(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const;
 

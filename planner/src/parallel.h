@@ -1,0 +1,46 @@
+#pragma once
+// A fork-join loop for the planner's independent per-item stages (box counting per query, GHPR
+// per viewpoint). Results written per item do not depend on which thread ran it, so a plan is
+// the same whatever the thread count.
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace autoscan::planner::detail {
+
+/// Runs body(k) once for every k in [0, n), on the calling thread and up to threads - 1 helpers.
+/// The first exception a body throws is rethrown here once every thread has stopped.
+template <class Body>
+void ParallelFor(int threads, int n, const Body& body) {
+  threads = std::clamp(threads, 1, std::max(1, n));
+  if (threads == 1) {
+    for (int k = 0; k < n; ++k) body(k);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto work = [&] {
+    for (int k = next++; k < n; k = next++) {
+      try {
+        body(k);
+      } catch (...) {
+        const std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = n;  // no new items
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> helpers;
+    for (int t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace autoscan::planner::detail
