@@ -263,7 +263,8 @@ void Trial::Plan(bool forced) {
           // The robot still drives (it backed off each time), but the sites left stay out of
           // reach of the scanned ground: nothing is left that it can visit.
           End("completed", "no reachable site left: " + r.reason + " (" +
-                               std::to_string(unreachable_) + " plans in a row)");
+                               std::to_string(unreachable_) +
+                               " plans since the last site reached)");
         } else {
           Retreat(r.reason);
         }
@@ -272,7 +273,6 @@ void Trial::Plan(bool forced) {
     case planner::PlanStatus::kPath:
       break;
   }
-  unreachable_ = 0;
   retreat_from_ = -1;
   const planner::Site& target = r.sites[static_cast<std::size_t>(r.target)];
   const double floor = p_.planner.tau_floor;
@@ -372,7 +372,10 @@ void Trial::Track() {
     mode_ = c.blocked ? Mode::kBlocked : c.rotating ? Mode::kRotating : Mode::kTracking;
     const double distance = Horizontal(RobotPosition(), plan_.target);
     if (distance < p_.planner.reach_radius) {  // the target is reached wherever its site went
-      if (!plan_.retreat) planner_->MarkVisited(plan_.target);
+      if (!plan_.retreat) {
+        planner_->MarkVisited(plan_.target);
+        unreachable_ = 0;
+      }
       plan_.tracker.reset();
       replan_ = true;
       mode_ = Mode::kWaiting;
@@ -385,6 +388,7 @@ void Trial::Track() {
       plan_.last_progress = t;
     }
     if (c.arrived) {  // the site is reached: the next plan retires it
+      if (!plan_.retreat) unreachable_ = 0;
       plan_.tracker.reset();
       replan_ = true;
       mode_ = Mode::kWaiting;

@@ -92,7 +92,8 @@ std::vector<Param> Table(TrialParams& p) {
       {"trial.backoff-seconds", &p.backoff_seconds, 0, true, "reverse after a stall [s]"},
       {"trial.backoff-speed", &p.backoff_speed, 0, true, "[m/s]"},
       {"trial.blocked-seconds", &p.blocked_seconds, 0, false, "blocked this long: replan [s]"},
-      {"trial.max-unreachable", &p.max_unreachable, 0, false, "no-path plans in a row: end completed"},
+      {"trial.max-unreachable", &p.max_unreachable, 0, false,
+       "no-path plans since a site was last reached: end completed"},
       {"trial.retreat-distance", &p.retreat_distance, 0, false,
        "back-off when no site is "
        "reachable [m]"},
