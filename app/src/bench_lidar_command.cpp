@@ -158,6 +158,7 @@ int RunBenchLidar(const BenchLidarOptions& o) {
               o.revolutions);
   if (!o.json.empty()) {
     const nlohmann::json report = {{"benchmark", "lidar"},
+                                   {"world", o.world.empty() ? "built-in" : o.world},
                                    {"triangles", world.TriangleCount()},
                                    {"rays_per_revolution", rays.size()},
                                    {"baseline_rays_per_s", baseline},

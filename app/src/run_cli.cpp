@@ -51,7 +51,9 @@ void AddRunCommand(CLI::App& app, RunCli& cli) {
       ->capture_default_str();
   cmd->add_option("--out", t.out, "Trial folder (default: runs/WORLD-seedN)");
   cmd->add_flag("--force", t.force, "Replace an existing trial folder");
-  cmd->add_option("--threads", t.threads, "Ray-casting threads (0: every core)")
+  cmd->add_option("--threads", t.threads,
+                  "Ray-casting threads, also the planner's for GHPR and box counting (0: every "
+                  "core)")
       ->capture_default_str();
   cmd->add_flag("--quiet", t.quiet, "No progress lines on stderr");
   RecorderOptions& r = t.recorder;

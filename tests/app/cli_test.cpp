@@ -221,6 +221,26 @@ TEST(Cli, DriveSavesEachRevolution) {
   EXPECT_EQ(m["lidar"]["revolutions"], 10);
 }
 
+TEST(Cli, BenchLidarCastsInAGivenWorldOrSaysWhyNot) {
+  test::ScratchDir dir;
+  const std::string json = dir.Path("lidar.json");
+  const Result r = RunAutoscan("bench lidar --revolutions 1 --world " +
+                               test::SourcePath("tests/data/trial_yard.yaml") + " --json " + json);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("trial_yard.yaml"), std::string::npos) << r.output;
+  std::ifstream in(json);
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["world"], test::SourcePath("tests/data/trial_yard.yaml"));
+  EXPECT_EQ(m["rays_per_revolution"], 72000);  // Pandar40P: 40 channels x 1,800 columns
+  for (const char* rate : {"baseline_rays_per_s", "rays_per_s_1_thread", "rays_per_s_2_threads"}) {
+    EXPECT_GT(m[rate].get<double>(), 0.0) << rate;
+  }
+  const Result missing = RunAutoscan("bench lidar --world " + dir.Path("nowhere.yaml"));
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("nowhere.yaml"), std::string::npos) << missing.output;
+  EXPECT_EQ(std::count(missing.output.begin(), missing.output.end(), '\n'), 1) << missing.output;
+}
+
 TEST(Cli, RenderWritesAPngOrRefusesBadInput) {
   test::ScratchDir dir;
   const Result ok =
