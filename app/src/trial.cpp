@@ -277,24 +277,24 @@ void Trial::Plan(bool forced) {
   const planner::Site& target = r.sites[static_cast<std::size_t>(r.target)];
   const double floor = p_.planner.tau_floor;
   // A periodic plan replaces the current one when it leads to the same site (a path over fresher
-  // ground), when the current target is gone from the active set, or, once the current target
-  // has been driven to for trial.commit-seconds, when it costs clearly less than the straight
-  // line to the current target (a lower bound of its path): without that commitment two sites
-  // of nearly equal cost take turns and the robot dithers between them. Sites move a little
-  // between cycles as the field changes: within half the NMS radius of the current target a site
-  // counts as the same one.
+  // ground), or, once the current target has been driven to for trial.commit-seconds, when the
+  // target is gone from the active set or the plan costs clearly less than the straight line to
+  // the current target (a lower bound of its path). Without that commitment two sites of nearly
+  // equal cost take turns and the robot dithers between them; BE sites also come and go from one
+  // cycle to the next as the field changes, and dropping a target as soon as it vanished had the
+  // robot turn back and forth on one spot for minutes. Sites move a little between cycles: within
+  // half the NMS radius of the current target a site counts as the same one.
   const double same = 0.5 * p_.planner.sites.nms_radius;
   bool adopt =
       forced || !plan_.tracker || plan_.retreat || Horizontal(target.p, plan_.target) < same;
-  if (!adopt) {
+  if (!adopt && simulation_->time() - plan_.adopted_time >= p_.commit_seconds) {
     const auto current = std::find_if(r.sites.begin(), r.sites.end(), [&](const planner::Site& x) {
       return Horizontal(x.p, plan_.target) < same;
     });
-    const bool committed = simulation_->time() - plan_.adopted_time < p_.commit_seconds;
     adopt = current == r.sites.end() ||
-            (!committed && r.length / std::max<double>(floor, target.tau) <
-                               p_.better_plan * Horizontal(RobotPosition(), plan_.target) /
-                                   std::max<double>(floor, current->tau));
+            r.length / std::max<double>(floor, target.tau) <
+                p_.better_plan * Horizontal(RobotPosition(), plan_.target) /
+                    std::max<double>(floor, current->tau);
   }
   if (!adopt) return;
   std::vector<Eigen::Vector2d> path;

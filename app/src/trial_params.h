@@ -17,7 +17,7 @@ struct TrialParams {
   double plan_period = 2.0;      // [s] between periodic replans (also on reach, block, stall)
   double better_plan = 0.8;      // a periodic plan replaces the current one when its cost is
                                  // below this fraction of the current one's (after commit)
-  double commit_seconds = 8.0;   // a new target is kept at least this long unless it vanishes [s]
+  double commit_seconds = 8.0;   // a new target is kept at least this long, even if it vanishes [s]
   double stall_seconds = 10.0;   // no progress toward the target for this long is a stall [s]
   double stall_progress = 0.5;   // ... where progress is getting this much closer [m]
   double backoff_seconds = 2.0;  // after a stall: reverse for this long [s] ...
