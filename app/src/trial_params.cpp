@@ -67,6 +67,8 @@ std::vector<Param> Table(TrialParams& p) {
       {"planner.ground-cell", &pl.ground.cell, 0, false, "ground split grid [m]"},
       {"planner.ground-max-slope", &pl.ground.max_slope_deg, 0, false, "steepest ground [deg]"},
       {"planner.ground-tolerance", &pl.ground.tolerance, 0, false, "height above envelope [m]"},
+      {"planner.ground-wide-window", &pl.ground.wide_window, 0, true,
+       "coarse envelope reach against wide roofs [m]"},
       {"tracker.speed", &t.speed, 0, false, "forward speed [m/s]"},
       {"tracker.lookahead-time", &t.lookahead_time, 0, false, "lookahead = speed x this [s]"},
       {"tracker.min-lookahead", &t.min_lookahead, 0, false, "[m]"},

@@ -12,13 +12,82 @@
 
 namespace autoscan::planner {
 
+namespace {
+
+// A flat roof wider than twice the window has nothing lower within the window of its middle, so
+// the envelope takes it for ground. A coarse grid (cells of `window`, each keeping its lowest
+// return) carries the envelope out to wide_window: a ground cell whose lowest return stands
+// higher above a coarse cell's lowest than the slope allows over their distance is not ground,
+// nor are its points. Per fine cell (its lowest return stands for it), a bound that can only keep
+// more points as ground than a per-point test would.
+void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundParams& p, float slope,
+                     std::vector<bool>& ground) {
+  const float inf = std::numeric_limits<float>::infinity();
+  Eigen::Vector2f lo(inf, inf), hi(-inf, -inf);
+  for (const Eigen::Vector3f& q : points) {
+    lo = lo.cwiseMin(q.head<2>());
+    hi = hi.cwiseMax(q.head<2>());
+  }
+  const auto grid = [&](float size, int& nx, int& ny) {
+    nx = static_cast<int>((hi.x() - lo.x()) / size) + 1;
+    ny = static_cast<int>((hi.y() - lo.y()) / size) + 1;
+  };
+  int nx = 0, ny = 0, mx = 0, my = 0;
+  grid(p.cell, nx, ny);
+  grid(p.window, mx, my);
+  const auto index = [&](const Eigen::Vector3f& q, float size, int n_x, int n_y, int& cx, int& cy) {
+    cx = std::min(n_x - 1, static_cast<int>((q.x() - lo.x()) / size));
+    cy = std::min(n_y - 1, static_cast<int>((q.y() - lo.y()) / size));
+    return static_cast<std::size_t>(cy) * n_x + cx;
+  };
+  std::vector<Eigen::Vector3f> fine(static_cast<std::size_t>(nx) * ny, Eigen::Vector3f(0, 0, inf));
+  std::vector<Eigen::Vector3f> coarse(static_cast<std::size_t>(mx) * my,
+                                      Eigen::Vector3f(0, 0, inf));
+  int cx = 0, cy = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& q = points[i];
+    Eigen::Vector3f& c = coarse[index(q, p.window, mx, my, cx, cy)];
+    if (q.z() < c.z()) c = q;
+    if (!ground[i]) continue;
+    Eigen::Vector3f& f = fine[index(q, p.cell, nx, ny, cx, cy)];
+    if (q.z() < f.z()) f = q;
+  }
+  const int reach = static_cast<int>(std::ceil(p.wide_window / p.window));
+  std::vector<float> allowed(fine.size(), inf);  // highest ground at each fine cell's lowest
+  for (std::size_t k = 0; k < fine.size(); ++k) {
+    const Eigen::Vector3f& f = fine[k];
+    if (f.z() == inf) continue;
+    index(f, p.window, mx, my, cx, cy);
+    float a = inf;
+    for (int y = std::max(0, cy - reach); y <= std::min(my - 1, cy + reach); ++y) {
+      for (int x = std::max(0, cx - reach); x <= std::min(mx - 1, cx + reach); ++x) {
+        const Eigen::Vector3f& l = coarse[static_cast<std::size_t>(y) * mx + x];
+        if (l.z() == inf) continue;
+        const float d = (l.head<2>() - f.head<2>()).norm();
+        if (d <= p.wide_window) a = std::min(a, l.z() + slope * d);
+      }
+    }
+    allowed[k] = a;
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!ground[i]) continue;
+    const Eigen::Vector3f& q = points[i];
+    const std::size_t k = index(q, p.cell, nx, ny, cx, cy);
+    const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
+    if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = false;
+  }
+}
+
+}  // namespace
+
 std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, const GroundParams& p) {
   const auto positive = [](float v) { return v > 0.0f && std::isfinite(v); };
   if (!positive(p.cell) || !positive(p.window) || !(p.tolerance >= 0.0f) ||
-      !std::isfinite(p.tolerance) || !(p.max_slope_deg > 0.0f && p.max_slope_deg <= 89.0f)) {
+      !std::isfinite(p.tolerance) || !(p.max_slope_deg > 0.0f && p.max_slope_deg <= 89.0f) ||
+      !(p.wide_window >= 0.0f) || !std::isfinite(p.wide_window)) {
     throw PlannerInputError(
         "ground params: cell, window and tolerance must be positive and finite, max_slope_deg in "
-        "(0, 89]");
+        "(0, 89], wide_window 0 or more");
   }
   std::vector<bool> ground(points.size(), false);
   if (points.empty()) return ground;
@@ -139,6 +208,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
     }
     ground[i] = q.z() <= e + p.tolerance;
   }
+  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, ground);
   // The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
   // structure standing on it. A ground point with returns in its fine column (column_cell wide)
   // between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.

@@ -63,11 +63,48 @@ TEST(Ground, PrecisionAndRecallOnSlopesWallsAndCanopy) {
   EXPECT_GT(recall, 0.95);
 }
 
+// The flat tops of a 6 m monument (radius 3 m) and a 14 x 14 m block, seen from afar with no
+// wall returns below their rims, beside flat ground: the window alone (3 m) finds nothing lower
+// near the middle of either top, the wide envelope does.
+TEST(Ground, WideFlatRoofsAreNotGround) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-25.0f, 25.0f);
+  Labelled s;
+  const auto in_block = [](float x, float y) { return x > 4 && x < 18 && y > 4 && y < 18; };
+  for (int i = 0; i < 60000; ++i) {
+    const float x = u(rng), y = u(rng);
+    if (std::hypot(x + 10, y + 10) < 3.0f) {
+      s.Add({x, y, 6.0f}, false);  // the monument's top
+    } else if (in_block(x, y)) {
+      s.Add({x, y, 8.0f}, false);  // the block's roof
+    } else {
+      s.Add({x, y, 0.0f}, true);
+    }
+  }
+  const auto roof_ground = [&](const std::vector<bool>& g) {
+    int n = 0, ground_kept = 0, ground_n = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (s.ground[i]) {
+        ground_kept += g[i];
+        ++ground_n;
+      } else {
+        n += g[i];
+      }
+    }
+    EXPECT_GT(ground_kept, 0.99 * ground_n);
+    return n;
+  };
+  EXPECT_EQ(roof_ground(SegmentGround(s.points)), 0);
+  // Without the wide envelope the middles of both tops pass for ground.
+  EXPECT_GT(roof_ground(SegmentGround(s.points, {.wide_window = 0.0f})), 1000);
+}
+
 TEST(Ground, BadInputIsRejected) {
   EXPECT_TRUE(SegmentGround({}).empty());
   EXPECT_THROW(SegmentGround({{0, NAN, 0}}), PlannerInputError);
   EXPECT_THROW(SegmentGround({{0, 0, 0}}, {.cell = 0.0f}), PlannerInputError);
   EXPECT_THROW(SegmentGround({{0, 0, 0}}, {.max_slope_deg = 90.0f}), PlannerInputError);
+  EXPECT_THROW(SegmentGround({{0, 0, 0}}, {.wide_window = NAN}), PlannerInputError);
 }
 
 TEST(ScanMap, MemoryIsBoundedByTheVoxelNotTheScans) {

@@ -19,9 +19,12 @@ struct GroundParams {
   float cell = 0.5f;            // grid cell [m]
   float max_slope_deg = 30.0f;  // steepest ground slope the envelope follows [deg]
   float window = 3.0f;          // envelope radius [m]
-  float tolerance = 0.15f;      // height above the envelope still ground [m]
-  float column_cell = 0.2f;     // a ground point with returns in its column of this width ...
-  float column_height = 0.3f;   // ... between this and 1 m above it is obstacle [m] (0 cell: off)
+  /// A flat roof wider than 2 x window is its own envelope; the envelope also reaches this far
+  /// on a coarse grid (cells of `window`) so that such roofs are not ground [m] (0: off).
+  float wide_window = 10.0f;
+  float tolerance = 0.15f;     // height above the envelope still ground [m]
+  float column_cell = 0.2f;    // a ground point with returns in its column of this width ...
+  float column_height = 0.3f;  // ... between this and 1 m above it is obstacle [m] (0 cell: off)
 };
 
 /// One flag per point, true for ground. Throws PlannerInputError for non-positive sizes, a slope
