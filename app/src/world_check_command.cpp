@@ -11,6 +11,7 @@ namespace autoscan::app {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kFloatingWarning = 0.05;  // [m] a gap under an object worth a warning
 
 const char* TerrainKind(sim::TerrainSpec::Kind k) {
   switch (k) {
@@ -63,6 +64,13 @@ int RunWorldCheck(const WorldCheckOptions& o) {
     const std::string label =
         "  " + bodies[i].name + " [" + sim::SemanticClassName(bodies[i].semantic) + "]";
     PrintBounds(label.c_str(), sim::ComputeBounds(bodies[i].mesh_W));
+    const double gap = sim::FloatingGap(world, bodies[i].mesh_W);
+    if (gap > kFloatingWarning) {
+      std::printf(
+          "  warning: %s stands up to %.3f m above the terrain at its base; lower its "
+          "position z by at least that (rays pass under it, the robot could too)\n",
+          bodies[i].name.c_str(), gap);
+    }
   }
   std::printf("triangles: %zu in all\n", world.TriangleCount());
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "autoscan/sim/errors.h"
 
@@ -42,6 +43,19 @@ bool InsideConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2
 }
 
 }  // namespace
+
+double FloatingGap(const World& world, const TriangleMesh& mesh) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : mesh.vertices) lowest = std::min(lowest, v.z());
+  double gap = 0.0;
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    if (v.z() > lowest + 0.01) continue;
+    if (const std::optional<double> ground = world.TerrainHeight(v.x(), v.y())) {
+      gap = std::max(gap, v.z() - *ground);
+    }
+  }
+  return gap;
+}
 
 std::vector<Eigen::Vector2d> DrivableCells(const World& world, double cell, double clearance) {
   if (!(cell > 0.0) || !(clearance > 0.0)) {

@@ -1,13 +1,13 @@
 // Ground truth for metrics: distances to the true surfaces and which body they belong to, and
 // contacts of the robot with objects.
 
-#include "autoscan/sim/errors.h"
 #include "autoscan/sim/ground_truth.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "autoscan/sim/errors.h"
 #include "autoscan/sim/simulation.h"
 #include "autoscan/sim/world_spec.h"
 #include "test_support.h"
@@ -34,6 +34,26 @@ TEST(SurfaceDistance, IsTheExactDistanceToTheNearestSurface) {
   // A point beyond one cell still finds the surface within the cap (the wider search).
   EXPECT_NEAR(truth({3.0, 0.0, 1.7}, 2.0), 1.7, 1e-9);
   EXPECT_THROW(SurfaceDistance bad(world, 0.0), InputError);
+}
+
+// A 4 m box on terrain sloping 10 degrees along +x, placed at the terrain height of its centre:
+// its downhill edge floats 2 tan(10 deg) = 0.353 m; sunk by that much, nothing floats.
+TEST(FloatingGap, IsHowFarABaseStandsAboveTheSlope) {
+  WorldSpec w;
+  w.terrain.kind = TerrainSpec::Kind::kHeightfield;
+  w.terrain.heightfield.size_x = w.terrain.heightfield.size_y = 30.0;
+  w.terrain.heightfield.resolution = 0.5;
+  w.terrain.heightfield.relief = 0.0;
+  w.terrain.heightfield.slope_deg = 10.0;
+  ObjectSpec box;
+  box.name = "box";
+  box.size = {4, 4, 2};
+  w.objects.push_back(box);
+  const double expected = 2.0 * std::tan(10.0 * M_PI / 180.0);
+  EXPECT_NEAR(FloatingGap(World(w), World(w).bodies()[1].mesh_W), expected, 0.01);
+  w.objects[0].position.z() = -expected - 0.01;
+  const World sunk(w);
+  EXPECT_EQ(FloatingGap(sunk, sunk.bodies()[1].mesh_W), 0.0);
 }
 
 TEST(VehicleContacts, DrivingIntoAShedTouchesIt) {

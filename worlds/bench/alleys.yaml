@@ -10,7 +10,7 @@ objects:
   - {name: row_3, type: box, class: building, position: [0, 4.75, -0.5], size: [30, 6, 9]}
   - {name: row_4, type: box, class: building, position: [0, 14.25, -0.5], size: [30, 6, 10]}
   - {name: bin_1, type: box, class: other, position: [6, 0.9, 0], size: [1.0, 0.6, 1.2]}
-  - {name: bin_2, type: box, class: other, position: [-8, -9.5, 0], size: [1.0, 0.6, 1.2]}
+  - {name: bin_2, type: box, class: other, position: [-8, -9.5, -0.1], size: [1.0, 0.6, 1.3]}
 robot:
   spawn: {x: -12, y: 0, yaw_deg: 0}
 sensor: pandar40p

@@ -17,9 +17,9 @@ objects:
   - {name: tree_10, type: tree, position: [11.6, 0.9, 0], height: 5.9, crown_radius: 1.4}
   - {name: tree_11, type: tree, position: [-7.8, -1.6, 0], height: 5.3, crown_radius: 1.9}
   - {name: tree_12, type: tree, position: [9.1, -19.5, 0], height: 8.4, crown_radius: 1.7}
-  - {name: bench_1, type: box, class: other, position: [10.0, 0.0, 0], yaw_deg: 90, size: [2.0, 0.6, 0.5]}
+  - {name: bench_1, type: box, class: other, position: [10.0, 0.0, -0.1], yaw_deg: 90, size: [2.0, 0.6, 0.6]}
   - {name: bench_2, type: box, class: other, position: [5.0, 8.7, 0], yaw_deg: 150, size: [2.0, 0.6, 0.5]}
-  - {name: bench_3, type: box, class: other, position: [-5.0, 8.7, 0], yaw_deg: 210, size: [2.0, 0.6, 0.5]}
+  - {name: bench_3, type: box, class: other, position: [-5.0, 8.7, -0.1], yaw_deg: 210, size: [2.0, 0.6, 0.6]}
   - {name: bench_4, type: box, class: other, position: [-10.0, 0.0, 0], yaw_deg: 270, size: [2.0, 0.6, 0.5]}
   - {name: bench_5, type: box, class: other, position: [-5.0, -8.7, 0], yaw_deg: 330, size: [2.0, 0.6, 0.5]}
   - {name: bench_6, type: box, class: other, position: [5.0, -8.7, 0], yaw_deg: 390, size: [2.0, 0.6, 0.5]}

@@ -19,6 +19,12 @@ namespace autoscan::sim {
 std::vector<Eigen::Vector2d> DrivableCells(const World& world, double cell = 0.25,
                                            double clearance = 0.8);
 
+/// How far the base of an object's mesh stands above the terrain at most [m]: over the vertices
+/// within 1 cm of the mesh's lowest, the largest height above the terrain under them (0 when
+/// none stands above it or over it). An object placed at the terrain height of its centre on a
+/// slope floats where the ground falls away, and grazing rays pass under it.
+double FloatingGap(const World& world, const TriangleMesh& mesh);
+
 /// Distance from a point to the nearest triangle of any world body (terrain and objects): the
 /// scanning-accuracy metric's ground truth. Triangles are bucketed in a uniform 3D grid.
 class SurfaceDistance {
