@@ -21,13 +21,9 @@ namespace {
 // nor are its points. Per fine cell (its lowest return stands for it), a bound that can only keep
 // more points as ground than a per-point test would.
 void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundParams& p, float slope,
+                     const Eigen::Vector2f& lo, const Eigen::Vector2f& hi,
                      std::vector<bool>& ground) {
   const float inf = std::numeric_limits<float>::infinity();
-  Eigen::Vector2f lo(inf, inf), hi(-inf, -inf);
-  for (const Eigen::Vector3f& q : points) {
-    lo = lo.cwiseMin(q.head<2>());
-    hi = hi.cwiseMax(q.head<2>());
-  }
   const auto grid = [&](float size, int& nx, int& ny) {
     nx = static_cast<int>((hi.x() - lo.x()) / size) + 1;
     ny = static_cast<int>((hi.y() - lo.y()) / size) + 1;
@@ -208,7 +204,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
     }
     ground[i] = q.z() <= e + p.tolerance;
   }
-  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, ground);
+  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, lo, hi, ground);
   // The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
   // structure standing on it. A ground point with returns in its fine column (column_cell wide)
   // between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
