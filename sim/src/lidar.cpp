@@ -98,40 +98,46 @@ void Lidar::CastSegments(std::uint64_t index, const std::vector<Segment>& segmen
   const auto max_range = static_cast<float>(spec_.max_range);
   const auto& bodies = world_.bodies();
   returns_.resize(end - begin);
-  // Each ray's noise and dropout depend only on its key, so they are drawn on the casting threads.
+  // Ray i's return: its noise and dropout depend only on its key, so they are drawn on the
+  // casting threads.
+  const auto take = [&](int i, const RayHit& hit) {
+    Return& r = returns_[static_cast<std::size_t>(i)];
+    r.valid = false;
+    if (hit.body < 0) return;
+    const double true_range = static_cast<double>(hit.fraction) * spec_.max_range;
+    if (true_range < spec_.min_range) return;
+    const std::size_t k = begin + static_cast<std::size_t>(i);
+    const int column = static_cast<int>(k / channels);
+    const int channel = static_cast<int>(k % channels);
+    const RayRandom random = DrawFor(spec_.seed, index, column, channel);
+    const double drop =
+        spec_.dropout + (spec_.dropout_at_max_range - spec_.dropout) * true_range / spec_.max_range;
+    if (random.uniform < drop) return;
+    const double range = true_range + spec_.range_noise * random.gaussian;
+    if (range <= 0.0) return;
+    const Pose& pose = pose_of(k);
+    LidarPoint& p = r.point;
+    p.p_L = directions_[k] * static_cast<float>(range);
+    p.p_W = pose.R * p.p_L + pose.origin;
+    p.range = static_cast<float>(range);
+    p.azimuth = azimuths_[k];
+    p.intensity = std::abs((pose.R * directions_[k]).dot(hit.normal));
+    p.ring = static_cast<std::uint16_t>(channel);
+    p.time = pose.time;
+    p.label = bodies[static_cast<std::size_t>(hit.body)].semantic;
+    r.valid = true;
+  };
   caster_.Cast(
       static_cast<int>(end - begin),
-      [&](int i) {
-        const std::size_t k = begin + static_cast<std::size_t>(i);
-        const Pose& pose = pose_of(k);
-        return Ray{pose.origin, pose.origin + pose.R * (directions_[k] * max_range)};
+      [&](int first, int last, Ray* rays) {
+        for (int i = first; i < last; ++i) {
+          const std::size_t k = begin + static_cast<std::size_t>(i);
+          const Pose& pose = pose_of(k);
+          rays[i - first] = {pose.origin, pose.origin + pose.R * (directions_[k] * max_range)};
+        }
       },
-      [&](int i, const RayHit& hit) {
-        Return& r = returns_[static_cast<std::size_t>(i)];
-        r.valid = false;
-        if (hit.body < 0) return;
-        const double true_range = static_cast<double>(hit.fraction) * spec_.max_range;
-        if (true_range < spec_.min_range) return;
-        const std::size_t k = begin + static_cast<std::size_t>(i);
-        const int column = static_cast<int>(k / channels);
-        const int channel = static_cast<int>(k % channels);
-        const RayRandom random = DrawFor(spec_.seed, index, column, channel);
-        const double drop = spec_.dropout + (spec_.dropout_at_max_range - spec_.dropout) *
-                                                true_range / spec_.max_range;
-        if (random.uniform < drop) return;
-        const double range = true_range + spec_.range_noise * random.gaussian;
-        if (range <= 0.0) return;
-        const Pose& pose = pose_of(k);
-        LidarPoint& p = r.point;
-        p.p_L = directions_[k] * static_cast<float>(range);
-        p.p_W = pose.R * p.p_L + pose.origin;
-        p.range = static_cast<float>(range);
-        p.azimuth = azimuths_[k];
-        p.intensity = std::abs((pose.R * directions_[k]).dot(hit.normal));
-        p.ring = static_cast<std::uint16_t>(channel);
-        p.time = pose.time;
-        p.label = bodies[static_cast<std::size_t>(hit.body)].semantic;
-        r.valid = true;
+      [&](int first, int last, const RayHit* hits) {
+        for (int i = first; i < last; ++i) take(i, hits[i - first]);
       });
   out.rays += end - begin;
   for (const Return& r : returns_) {

@@ -169,26 +169,33 @@ int RayCaster::threads() const { return impl_->pool.size(); }
 void RayCaster::Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode) {
   hits.resize(rays.size());
   Cast(
-      static_cast<int>(rays.size()), [&](int i) { return rays[static_cast<std::size_t>(i)]; },
-      [&](int i, const RayHit& hit) { hits[static_cast<std::size_t>(i)] = hit; }, mode);
+      static_cast<int>(rays.size()),
+      [&](int begin, int end, Ray* block) {
+        std::copy(rays.begin() + begin, rays.begin() + end, block);
+      },
+      [&](int begin, int end, const RayHit* block) {
+        std::copy(block, block + (end - begin), hits.begin() + begin);
+      },
+      mode);
 }
 
-void RayCaster::Cast(int n, const std::function<Ray(int)>& make,
-                     const std::function<void(int, const RayHit&)>& take, Mode mode) {
+void RayCaster::Cast(int n, const MakeRays& make, const TakeHits& take, Mode mode) {
   const int tasks = (n + kRaysPerTask - 1) / kRaysPerTask;
   impl_->pool.Run(tasks, [&](int task, int thread) {
     auto& stack = impl_->stacks[static_cast<std::size_t>(thread)];
-    const int end = std::min(n, (task + 1) * kRaysPerTask);
-    RayHit hit;
-    for (int i = task * kRaysPerTask; i < end; ++i) {
-      const Ray ray = make(i);
+    const int begin = task * kRaysPerTask, end = std::min(n, begin + kRaysPerTask);
+    std::array<Ray, kRaysPerTask> rays;
+    std::array<RayHit, kRaysPerTask> hits;
+    make(begin, end, rays.data());
+    for (int i = 0; i < end - begin; ++i) {
+      const auto k = static_cast<std::size_t>(i);
       if (mode == Mode::kExact) {
-        impl_->CastOne(ray, stack, hit);
+        impl_->CastOne(rays[k], stack, hits[k]);
       } else {
-        impl_->CastTiled(ray, hit);
+        impl_->CastTiled(rays[k], hits[k]);
       }
-      take(i, hit);
     }
+    take(begin, end, hits.data());
   });
 }
 

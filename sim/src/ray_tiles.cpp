@@ -102,7 +102,9 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
       }
     }
   }
-  for (std::unique_ptr<Tile>& p : tiles_) {
+  cells_.resize(tiles_.size());
+  for (std::size_t k = 0; k < tiles_.size(); ++k) {
+    const std::unique_ptr<Tile>& p = tiles_[k];
     if (!p || p->indices.empty()) continue;
     const int triangles = static_cast<int>(p->indices.size() / 3);
     p->arrays = std::make_unique<btTriangleIndexVertexArray>(
@@ -114,6 +116,10 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
     p->object->setUserIndex(user_index);
     p->object->setCollisionFlags(p->object->getCollisionFlags() |
                                  btCollisionObject::CF_STATIC_OBJECT);
+    cells_[k].z_lo = p->z_lo;
+    cells_[k].z_hi = p->z_hi;
+    cells_[k].object = p->object.get();
+    cells_[k].shape = p->shape.get();
   }
 }
 
@@ -143,14 +149,13 @@ void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
   }
   for (long ix = cell(lo.x(), x0_, nx_); ix <= cell(hi.x(), x0_, nx_); ++ix) {
     for (long iy = cell(lo.y(), y0_, ny_); iy <= cell(hi.y(), y0_, ny_); ++iy) {
-      Make(ix, iy).objects.push_back(index);
+      std::vector<int>& listed = Make(ix, iy).objects;
+      listed.push_back(index);
+      Cell& slot = cells_[static_cast<std::size_t>(iy * nx_ + ix)];
+      slot.objects = listed.data();
+      slot.n_objects = static_cast<int>(listed.size());
     }
   }
-}
-
-const RayTiles::Tile* RayTiles::At(long ix, long iy) const {
-  if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return nullptr;
-  return tiles_[static_cast<std::size_t>(iy * nx_ + ix)].get();
 }
 
 void RayTiles::Cast(const btVector3& from, const btVector3& to,
@@ -202,13 +207,14 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
   constexpr double kSlack = 0.05;
   while (s_in <= 1.0) {
     const double s_out = std::min({next_x, next_y, 1.0});
-    if (const Tile* tile = At(ix, iy)) {
+    if (ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_) {
+      const Cell& cell = cells_[static_cast<std::size_t>(iy * nx_ + ix)];
       const double za = from.z() + dz * s_in, zb = from.z() + dz * s_out;
-      if (tile->object && std::max(za, zb) >= tile->z_lo - kSlack &&
-          std::min(za, zb) <= tile->z_hi + kSlack) {
-        CastPiece(from, to, s_in - slack, s_out + slack, *tile->object, *tile->shape, result);
+      if (cell.shape != nullptr && std::max(za, zb) >= cell.z_lo - kSlack &&
+          std::min(za, zb) <= cell.z_hi + kSlack) {
+        CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, *cell.shape, result);
       }
-      for (const int o : tile->objects) ask(o);
+      for (int j = 0; j < cell.n_objects; ++j) ask(cell.objects[j]);
     }
     // Everything in later tiles lies beyond this one's exit.
     if (result.hasHit() && result.m_closestHitFraction <= s_out) return;

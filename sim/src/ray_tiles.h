@@ -9,6 +9,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -65,18 +66,28 @@ class RayTiles {
 
  private:
   struct Tile;
+  // What the grid walk reads of a tile, packed so that a ray's walk reads one small slot per
+  // tile: its height range (empty: lo > hi), its mesh (null where no triangle lies) and the
+  // objects listed on it.
+  struct Cell {
+    float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
+    const btCollisionObject* object = nullptr;
+    const btBvhTriangleMeshShape* shape = nullptr;
+    const int* objects = nullptr;  // indices into objects_
+    int n_objects = 0;
+  };
   struct Object {
     const btCollisionObject* object;
     const btBvhTriangleMeshShape* mesh;  // its shape when a mesh at the identity, else null
     btVector3 lo, hi;
   };
-  const Tile* At(long ix, long iy) const;
   Tile& Make(long ix, long iy);
   std::vector<Object> objects_;
   std::vector<int> overhanging_;  // objects whose boxes reach past the grid: asked on leaving it
   double x0_ = 0, y0_ = 0, size_ = 5.0;
   long nx_ = 0, ny_ = 0;
-  std::vector<std::unique_ptr<Tile>> tiles_;  // nx * ny, null where no triangle lies
+  std::vector<std::unique_ptr<Tile>> tiles_;  // nx * ny, null where nothing lies
+  std::vector<Cell> cells_;                   // nx * ny
 };
 
 }  // namespace autoscan::sim::detail

@@ -144,9 +144,9 @@ TEST(RayCaster, MatchesCollisionWorldRayTestForAnyThreadCount) {
   }
 }
 
-// The per-ray form: each ray is made and taken exactly once, on whichever thread, and its hit is
+// The block form: each ray is made and taken exactly once, on whichever thread, and its hit is
 // the one the batch form gives.
-TEST(RayCaster, PerRayCallbacksSeeEachRayOnceWithTheBatchHit) {
+TEST(RayCaster, BlockCallbacksSeeEachRayOnceWithTheBatchHit) {
   const World world(LoadWorldSpec(test::SourcePath("worlds/valley.yaml")));
   std::vector<Ray> rays;
   for (int i = 0; i < 3000; ++i) {
@@ -162,13 +162,17 @@ TEST(RayCaster, PerRayCallbacksSeeEachRayOnceWithTheBatchHit) {
   std::vector<RayHit> hits(rays.size());
   caster.Cast(
       static_cast<int>(rays.size()),
-      [&](int i) {
-        ++made[static_cast<std::size_t>(i)];
-        return rays[static_cast<std::size_t>(i)];
+      [&](int begin, int end, Ray* block) {
+        for (int i = begin; i < end; ++i) {
+          ++made[static_cast<std::size_t>(i)];
+          block[i - begin] = rays[static_cast<std::size_t>(i)];
+        }
       },
-      [&](int i, const RayHit& hit) {
-        ++taken[static_cast<std::size_t>(i)];
-        hits[static_cast<std::size_t>(i)] = hit;
+      [&](int begin, int end, const RayHit* block) {
+        for (int i = begin; i < end; ++i) {
+          ++taken[static_cast<std::size_t>(i)];
+          hits[static_cast<std::size_t>(i)] = block[i - begin];
+        }
       });
   int returns = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {

@@ -55,12 +55,16 @@ class RayCaster {
   /// allocations). The world must not be stepped meanwhile. The result does not depend on the
   /// thread count, bit for bit.
   void Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode = Mode::kTiled);
-  /// Casts rays 0 .. n-1 over the pool: ray i is made by make(i) and its hit handed to
-  /// take(i, hit), both on the thread that casts it, so that per-ray work before and after the
-  /// cast runs in parallel too. Calls for different i run concurrently: each may write only what
-  /// belongs to its own i. The same results whatever the thread count.
-  void Cast(int n, const std::function<Ray(int)>& make,
-            const std::function<void(int, const RayHit&)>& take, Mode mode = Mode::kTiled);
+  /// Fills rays[0 .. end - begin) with rays begin .. end - 1.
+  using MakeRays = std::function<void(int begin, int end, Ray* rays)>;
+  /// Receives hits[0 .. end - begin), the hits of rays begin .. end - 1.
+  using TakeHits = std::function<void(int begin, int end, const RayHit* hits)>;
+  /// Casts rays 0 .. n-1 over the pool in blocks: each block's rays are made by `make` and its
+  /// hits handed to `take`, both on the thread that casts it, so that per-ray work before and
+  /// after the cast runs in parallel too (one call per block, not per ray, keeps that work
+  /// inlined). Calls for different blocks run concurrently: each may write only what belongs to
+  /// its own rays. The same results whatever the thread count.
+  void Cast(int n, const MakeRays& make, const TakeHits& take, Mode mode = Mode::kTiled);
   /// The same through btCollisionWorld::rayTest on one thread: the reference and the baseline.
   void CastWithCollisionWorld(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const;
 
