@@ -83,13 +83,17 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
   const auto cell = [&](double v, double origin, long n) {
     return std::clamp(static_cast<long>(std::floor((v - origin) / size_)), 0L, n - 1);
   };
+  // The last tile a triangle reaches into: one whose edge it only touches is not reached.
+  const auto last = [&](double v, double origin, long n) {
+    return std::clamp(static_cast<long>(std::ceil((v - origin) / size_)) - 1, 0L, n - 1);
+  };
   for (const auto& t : mesh_W.triangles) {
     const Eigen::Vector3d &a = mesh_W.vertices[t[0]], &b = mesh_W.vertices[t[1]],
                           &c = mesh_W.vertices[t[2]];
     const long ix0 = cell(std::min({a.x(), b.x(), c.x()}), x0_, nx_);
-    const long ix1 = cell(std::max({a.x(), b.x(), c.x()}), x0_, nx_);
+    const long ix1 = std::max(ix0, last(std::max({a.x(), b.x(), c.x()}), x0_, nx_));
     const long iy0 = cell(std::min({a.y(), b.y(), c.y()}), y0_, ny_);
-    const long iy1 = cell(std::max({a.y(), b.y(), c.y()}), y0_, ny_);
+    const long iy1 = std::max(iy0, last(std::max({a.y(), b.y(), c.y()}), y0_, ny_));
     for (long ix = ix0; ix <= ix1; ++ix) {
       for (long iy = iy0; iy <= iy1; ++iy) {
         Tile& p = Make(ix, iy);
