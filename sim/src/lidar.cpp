@@ -19,6 +19,31 @@ std::uint64_t Mix(std::uint64_t x) {
 
 double Unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
+// The standard normal quantile (inverse CDF) for p in (0, 1), by P. J. Acklam's rational
+// approximations (relative error below 1.2e-9): one polynomial ratio in the central 95 %, and one
+// in sqrt(-2 log p) in each tail, so most draws need no logarithm or cosine (Box-Muller needs
+// both for every draw, and they were a tenth of the LiDAR's time outside Bullet).
+double NormalQuantile(double p) {
+  constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                          1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                          6.680131188771972e+01, -1.328068155288572e+01};
+  constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                          -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                          3.754408661907416e+00};
+  constexpr double kTail = 0.02425;
+  const auto tail = [&](double q) {  // the lower tail's quantile, q = sqrt(-2 log p)
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+  };
+  if (p < kTail) return tail(std::sqrt(-2.0 * std::log(p)));
+  if (p > 1.0 - kTail) return -tail(std::sqrt(-2.0 * std::log(1.0 - p)));
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
+}
+
 struct RayRandom {
   double gaussian;  // standard normal
   double uniform;   // in [0, 1)
@@ -27,11 +52,9 @@ struct RayRandom {
 RayRandom DrawFor(std::uint64_t seed, std::uint64_t revolution, int column, int channel) {
   std::uint64_t key = Mix(seed ^ Mix(revolution ^ Mix((static_cast<std::uint64_t>(column) << 16) ^
                                                       static_cast<std::uint64_t>(channel))));
-  const std::uint64_t a = Mix(key), b = Mix(key + 1), c = Mix(key + 2);
-  // Box-Muller; 1 - u keeps the logarithm finite.
-  const double g =
-      std::sqrt(-2.0 * std::log(1.0 - Unit(a))) * std::cos(2.0 * std::numbers::pi * Unit(b));
-  return {g, Unit(c)};
+  // The gaussian by inversion of a uniform strictly inside (0, 1).
+  const double p = (static_cast<double>(Mix(key) >> 11) + 0.5) * 0x1.0p-53;
+  return {NormalQuantile(p), Unit(Mix(key + 1))};
 }
 
 }  // namespace

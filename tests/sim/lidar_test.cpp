@@ -334,17 +334,22 @@ TEST(Lidar, NoiseAndDropoutFollowTheSpec) {
   // Match each noisy return to its exact twin by ray (ring and azimuth identify the ray).
   std::map<std::pair<int, float>, float> truth;
   for (const LidarPoint& p : b.points) truth[{p.ring, p.azimuth}] = p.range;
-  double sum = 0, sum2 = 0;
+  double sum = 0, sum2 = 0, within_1 = 0, within_2 = 0;
   for (const LidarPoint& p : a.points) {
     const double e = p.range - truth.at({p.ring, p.azimuth});
     sum += e;
     sum2 += e * e;
+    within_1 += std::abs(e) < 0.05;
+    within_2 += std::abs(e) < 0.10;
   }
   const double n = static_cast<double>(a.points.size());
   const double sigma = std::sqrt(sum2 / n - (sum / n) * (sum / n));
   std::printf("noise: sigma %.4f m (set 0.05) over %.0f returns, dropout %.4f (set 0.3)\n", sigma,
               n, 1 - kept);
-  EXPECT_NEAR(sigma, 0.05, 0.005);   // within 10 % of sigma
+  EXPECT_NEAR(sigma, 0.05, 0.005);  // within 10 % of sigma
+  // Normal, not merely of the right spread: 68.3 % within one sigma, 95.4 % within two.
+  EXPECT_NEAR(within_1 / n, 0.683, 0.01);
+  EXPECT_NEAR(within_2 / n, 0.954, 0.005);
   EXPECT_NEAR(1 - kept, 0.3, 0.02);  // within 2 points of the probability
 }
 
