@@ -218,7 +218,9 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
       ++it;
     }
   }
-  active_ = KeepRewarding(active, PointIndex(graph_obstacles));
+  // One obstacle index for the cycle: frontier clearance, the path graph and the refinement.
+  const PointIndex obstacle_index(std::move(graph_obstacles));
+  active_ = KeepRewarding(active, obstacle_index);
   result.sites = active_;
   result.frontier_cells = frontier_cells_;
   result.ms.sites = Ms(stage);
@@ -243,7 +245,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
         graph_nodes.push_back(robot + Eigen::Vector3f(dx, dy, 0.0f));
     }
   }
-  const GroundGraph graph(graph_nodes, graph_obstacles, params_.geodesic);
+  const GroundGraph graph(std::move(graph_nodes), obstacle_index, params_.geodesic);
   const long robot_node = graph.Attach(robot);
   const std::vector<float> from_robot = graph.DistancesFrom(robot_node);
   std::vector<long> site_node(active_.size());
@@ -372,10 +374,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     for (std::size_t q = 0; q < query_ids.size(); ++q) mp[query_ids[q]].dimension = dimension[q];
     result.ms.fractal = Ms(stage);
     stage = Clock::now();
-    const PointIndex obstacle_index(graph_obstacles);
-    const PointIndex ground_index(graph_nodes);
     const RefinedPath refined = RefinePath(shortest.points, candidates, dimension, obstacle_index,
-                                           ground_index, params_.refine);
+                                           graph.ground(), params_.refine);
     result.path = refined.points;
     result.length = refined.length;
     result.refined = refined.refined;

@@ -33,6 +33,9 @@ class GroundGraph {
   /// Throws PlannerInputError for k < 1 or non-positive lengths.
   GroundGraph(std::vector<Eigen::Vector3f> ground, const std::vector<Eigen::Vector3f>& obstacles,
               const GeodesicParams& params = {});
+  /// The same with the obstacles already indexed (a planning cycle shares one index).
+  GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& obstacles,
+              const GeodesicParams& params = {});
   ~GroundGraph();
   GroundGraph(GroundGraph&&) noexcept;
 
@@ -47,6 +50,8 @@ class GroundGraph {
   std::vector<float> DistancesFrom(long source) const;
 
   std::size_t nodes() const;
+  /// The nodes, indexed (node i is point i).
+  const PointIndex& ground() const { return ground_; }
   std::size_t edges() const;
   /// Whether ground point i keeps the clearance.
   bool Clear(std::size_t i) const;
