@@ -344,8 +344,10 @@ TEST(Lidar, NoiseAndDropoutFollowTheSpec) {
   }
   const double n = static_cast<double>(a.points.size());
   const double sigma = std::sqrt(sum2 / n - (sum / n) * (sum / n));
-  std::printf("noise: sigma %.4f m (set 0.05) over %.0f returns, dropout %.4f (set 0.3)\n", sigma,
-              n, 1 - kept);
+  std::printf(
+      "noise: sigma %.4f m (set 0.05) over %.0f returns, %.3f within 1 sigma, %.3f within 2, "
+      "dropout %.4f (set 0.3)\n",
+      sigma, n, within_1 / n, within_2 / n, 1 - kept);
   EXPECT_NEAR(sigma, 0.05, 0.005);  // within 10 % of sigma
   // Normal, not merely of the right spread: 68.3 % within one sigma, 95.4 % within two.
   EXPECT_NEAR(within_1 / n, 0.683, 0.01);
