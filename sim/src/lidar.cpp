@@ -1,5 +1,6 @@
 #include "autoscan/sim/lidar.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -52,8 +53,10 @@ struct RayRandom {
 RayRandom DrawFor(std::uint64_t seed, std::uint64_t revolution, int column, int channel) {
   std::uint64_t key = Mix(seed ^ Mix(revolution ^ Mix((static_cast<std::uint64_t>(column) << 16) ^
                                                       static_cast<std::uint64_t>(channel))));
-  // The gaussian by inversion of a uniform strictly inside (0, 1).
-  const double p = (static_cast<double>(Mix(key) >> 11) + 0.5) * 0x1.0p-53;
+  // The gaussian by inversion of a uniform strictly inside (0, 1): the largest 53-bit value plus
+  // one half would round up to 1 (an infinite quantile), so the top is held just below it.
+  const double p =
+      std::min((static_cast<double>(Mix(key) >> 11) + 0.5) * 0x1.0p-53, 1.0 - 0x1.0p-53);
   return {NormalQuantile(p), Unit(Mix(key + 1))};
 }
 
