@@ -14,6 +14,23 @@ namespace autoscan::planner {
 
 namespace {
 
+// The slope envelope at `at`: the least (lowest return + slope x horizontal distance) over the
+// cells of `lowest` (an nx x ny grid of each cell's lowest return, z infinite where empty) within
+// `reach` cells of (cx, cy) and `radius` metres of `at`; infinite when there is none.
+float EnvelopeAt(const std::vector<Eigen::Vector3f>& lowest, int nx, int ny, int cx, int cy,
+                 int reach, float radius, float slope, const Eigen::Vector3f& at) {
+  float e = std::numeric_limits<float>::infinity();
+  for (int y = std::max(0, cy - reach); y <= std::min(ny - 1, cy + reach); ++y) {
+    for (int x = std::max(0, cx - reach); x <= std::min(nx - 1, cx + reach); ++x) {
+      const Eigen::Vector3f& l = lowest[static_cast<std::size_t>(y) * nx + x];
+      if (l.z() == std::numeric_limits<float>::infinity()) continue;
+      const float d = (l.head<2>() - at.head<2>()).norm();
+      if (d <= radius) e = std::min(e, l.z() + slope * d);
+    }
+  }
+  return e;
+}
+
 // A flat roof wider than twice the window has nothing lower within the window of its middle, so
 // the envelope takes it for ground. A coarse grid (cells of `window`, each keeping its lowest
 // return) carries the envelope out to wide_window: a ground cell whose lowest return stands
@@ -54,16 +71,7 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
     const Eigen::Vector3f& f = fine[k];
     if (f.z() == inf) continue;
     index(f, p.window, mx, my, cx, cy);
-    float a = inf;
-    for (int y = std::max(0, cy - reach); y <= std::min(my - 1, cy + reach); ++y) {
-      for (int x = std::max(0, cx - reach); x <= std::min(mx - 1, cx + reach); ++x) {
-        const Eigen::Vector3f& l = coarse[static_cast<std::size_t>(y) * mx + x];
-        if (l.z() == inf) continue;
-        const float d = (l.head<2>() - f.head<2>()).norm();
-        if (d <= p.wide_window) a = std::min(a, l.z() + slope * d);
-      }
-    }
-    allowed[k] = a;
+    allowed[k] = EnvelopeAt(coarse, mx, my, cx, cy, reach, p.wide_window, slope, f);
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!ground[i]) continue;
@@ -124,16 +132,9 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
     for (int cx = 0; cx < nx; ++cx) {
       const Eigen::Vector3f& here = lowest[static_cast<std::size_t>(cy) * nx + cx];
       if (here.z() == inf) continue;
-      float e = here.z();
-      for (int y = std::max(0, cy - reach); y <= std::min(ny - 1, cy + reach); ++y) {
-        for (int x = std::max(0, cx - reach); x <= std::min(nx - 1, cx + reach); ++x) {
-          const Eigen::Vector3f& l = lowest[static_cast<std::size_t>(y) * nx + x];
-          if (l.z() == inf) continue;
-          const float d = (l.head<2>() - here.head<2>()).norm();
-          if (d <= p.window) e = std::min(e, l.z() + slope * d);
-        }
-      }
-      envelope[static_cast<std::size_t>(cy) * nx + cx] = e;
+      // The cell itself is among those within the window (at distance 0): e <= its lowest.
+      envelope[static_cast<std::size_t>(cy) * nx + cx] =
+          EnvelopeAt(lowest, nx, ny, cx, cy, reach, p.window, slope, here);
     }
   }
   // Cells whose lowest return lies on the envelope are ground cells. Around each cell, a plane
