@@ -5,54 +5,83 @@
 #include <cmath>
 #include <limits>
 
-#include "BulletCollision/NarrowPhaseCollision/btRaycastCallback.h"
+#include "grid_walk.h"
 
 namespace autoscan::sim::detail {
 
 /// How far [m] a piece of a ray reaches past the tile or box it is cut for.
 constexpr double kPieceSlack = 0.01;
 
+/// Meshes of at most this many triangles (boxes, walls) are tested triangle by triangle: a BVH
+/// walk over so few costs more than the tests it saves.
+constexpr int kSmallMesh = 16;
+
 namespace {
 
-// Bullet's triangle test on one piece of a ray; hits go to the whole ray's result callback.
-struct PieceCallback : btTriangleRaycastCallback {
-  PieceCallback(const btVector3& a, const btVector3& b, double first, double last,
-                const btCollisionObject& body, btCollisionWorld::RayResultCallback& closest)
-      : btTriangleRaycastCallback(a, b, closest.m_flags),
-        s0(first),
-        s1(last),
-        object(body),
-        result(closest) {
-    m_hitFraction =
-        static_cast<btScalar>(std::min(1.0, (result.m_closestHitFraction - s0) / (s1 - s0)));
+// Collects a mesh's triangles, 3 corners each, in its frame.
+struct CornerCollector : btTriangleCallback {
+  void processTriangle(btVector3* triangle, int, int) override {
+    corners.insert(corners.end(), triangle, triangle + 3);
   }
-  btScalar reportHit(const btVector3& normal, btScalar fraction, int part, int triangle) override {
-    btCollisionWorld::LocalShapeInfo shape_info{part, triangle};
-    const auto s = static_cast<btScalar>(s0 + static_cast<double>(fraction) * (s1 - s0));
-    if (s >= result.m_closestHitFraction) return m_hitFraction;
-    btCollisionWorld::LocalRayResult hit(&object, &shape_info, normal, s);
-    // The identity transform: the mesh's frame is the world frame.
-    result.addSingleResult(hit, true);
-    return fraction;
-  }
-  double s0, s1;  // the piece, as fractions of the whole segment
-  const btCollisionObject& object;
-  btCollisionWorld::RayResultCallback& result;
+  std::vector<btVector3> corners;
 };
 
 }  // namespace
 
+PieceCallback::PieceCallback(const btVector3& a, const btVector3& b, double first, double last,
+                             const btCollisionObject& body,
+                             btCollisionWorld::RayResultCallback& closest)
+    : btTriangleRaycastCallback(a, b, closest.m_flags),
+      s0(first),
+      s1(last),
+      object(body),
+      result(closest) {
+  m_hitFraction =
+      static_cast<btScalar>(std::min(1.0, (result.m_closestHitFraction - s0) / (s1 - s0)));
+}
+
+btScalar PieceCallback::reportHit(const btVector3& normal, btScalar fraction, int part,
+                                  int triangle) {
+  btCollisionWorld::LocalShapeInfo shape_info{part, triangle};
+  const auto s = static_cast<btScalar>(s0 + static_cast<double>(fraction) * (s1 - s0));
+  if (s >= result.m_closestHitFraction) return m_hitFraction;
+  btCollisionWorld::LocalRayResult hit(&object, &shape_info, normal, s);
+  // The identity transform: the mesh's frame is the world frame.
+  result.addSingleResult(hit, true);
+  return fraction;
+}
+
+std::optional<PieceCallback> PieceCallback::Of(const btVector3& from, const btVector3& to,
+                                               double s0, double s1,
+                                               const btCollisionObject& object,
+                                               btCollisionWorld::RayResultCallback& result) {
+  s0 = std::max(0.0, s0);
+  s1 = std::min(1.0, s1);
+  if (s1 <= s0 || s0 >= result.m_closestHitFraction) return std::nullopt;
+  return std::optional<PieceCallback>(std::in_place, from.lerp(to, static_cast<btScalar>(s0)),
+                                      from.lerp(to, static_cast<btScalar>(s1)), s0, s1, object,
+                                      result);
+}
+
 void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
                const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
                btCollisionWorld::RayResultCallback& result) {
-  s0 = std::max(0.0, s0);
-  s1 = std::min(1.0, s1);
-  if (s1 <= s0 || s0 >= result.m_closestHitFraction) return;
-  const btVector3 a = from.lerp(to, static_cast<btScalar>(s0));
-  const btVector3 b = from.lerp(to, static_cast<btScalar>(s1));
-  PieceCallback callback(a, b, s0, s1, object, result);
+  std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
+  if (!piece) return;
   // performRaycast only reads the tree; Bullet declares it non-const.
-  const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&callback, a, b);
+  const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&*piece, piece->m_from, piece->m_to);
+}
+
+void CastTriangles(const btVector3& from, const btVector3& to, double s0, double s1,
+                   const btCollisionObject& object, const std::vector<btVector3>& corners,
+                   btCollisionWorld::RayResultCallback& result) {
+  std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
+  if (!piece) return;
+  std::array<btVector3, 3> triangle;
+  for (std::size_t t = 0; 3 * t < corners.size(); ++t) {
+    std::copy_n(corners.begin() + static_cast<long>(3 * t), 3, triangle.begin());
+    piece->processTriangle(triangle.data(), 0, static_cast<int>(t));
+  }
 }
 
 struct RayTiles::Tile {
@@ -107,9 +136,24 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
     }
   }
   cells_.resize(tiles_.size());
+  grid_ = RayGrid::Of(mesh_W);
+  if (grid_) {
+    grid_object_ = std::make_unique<btCollisionObject>();
+    grid_object_->setUserIndex(user_index);
+    grid_object_->setCollisionFlags(grid_object_->getCollisionFlags() |
+                                    btCollisionObject::CF_STATIC_OBJECT);
+  }
   for (std::size_t k = 0; k < tiles_.size(); ++k) {
     const std::unique_ptr<Tile>& p = tiles_[k];
     if (!p || p->indices.empty()) continue;
+    cells_[k].z_lo = p->z_lo;
+    cells_[k].z_hi = p->z_hi;
+    if (grid_) {  // the tile is only a height range and a list of objects
+      cells_[k].object = grid_object_.get();
+      p->indices.clear();
+      p->positions.clear();
+      continue;
+    }
     const int triangles = static_cast<int>(p->indices.size() / 3);
     p->arrays = std::make_unique<btTriangleIndexVertexArray>(
         triangles, p->indices.data(), 3 * sizeof(int), static_cast<int>(p->positions.size() / 3),
@@ -120,8 +164,6 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
     p->object->setUserIndex(user_index);
     p->object->setCollisionFlags(p->object->getCollisionFlags() |
                                  btCollisionObject::CF_STATIC_OBJECT);
-    cells_[k].z_lo = p->z_lo;
-    cells_[k].z_hi = p->z_hi;
     cells_[k].object = p->object.get();
     cells_[k].shape = p->shape.get();
   }
@@ -139,11 +181,18 @@ void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
   const btCollisionShape* shape = object->getCollisionShape();
   const btTransform& X = object->getWorldTransform();
   const bool identity = X.getOrigin().isZero() && X.getBasis() == btMatrix3x3::getIdentity();
-  objects_.push_back({object,
-                      identity && shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE
-                          ? static_cast<const btBvhTriangleMeshShape*>(shape)
-                          : nullptr,
-                      lo, hi});
+  const auto* mesh = identity && shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE
+                         ? static_cast<const btBvhTriangleMeshShape*>(shape)
+                         : nullptr;
+  objects_.push_back({object, mesh, lo, hi, {}});
+  if (mesh != nullptr && mesh->getMeshInterface()->getNumSubParts() == 1) {
+    CornerCollector collector;
+    const btVector3 big(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+    mesh->processAllTriangles(&collector, -big, big);
+    // Triangle t of the collected list must be triangle t of the mesh, as the BVH reports it.
+    const int triangles = static_cast<int>(collector.corners.size() / 3);
+    if (triangles <= kSmallMesh) objects_.back().corners = std::move(collector.corners);
+  }
   const auto cell = [&](double v, double origin, long n) {
     return std::clamp(static_cast<long>(std::floor((v - origin) / size_)), 0L, n - 1);
   };
@@ -169,15 +218,8 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
   // Pieces reach this far (as a fraction of the segment) past the tile or box they are cut for:
   // Bullet's margins and float rounding.
   const double slack = kPieceSlack / std::max(1e-9, std::sqrt(dx * dx + dy * dy + dz * dz));
-  // Grid walk (Amanatides and Woo) over the tiles under the segment, parameter s in [0, 1].
-  long ix = static_cast<long>(std::floor((from.x() - x0_) / size_));
-  long iy = static_cast<long>(std::floor((from.y() - y0_) / size_));
-  const long step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double delta_x = dx != 0 ? size_ / std::abs(dx) : inf;
-  const double delta_y = dy != 0 ? size_ / std::abs(dy) : inf;
-  double next_x = dx != 0 ? ((x0_ + (ix + (dx > 0 ? 1 : 0)) * size_) - from.x()) / dx : inf;
-  double next_y = dy != 0 ? ((y0_ + (iy + (dy > 0 ? 1 : 0)) * size_) - from.y()) / dy : inf;
+  // The tiles under the segment, parameter s in [0, 1].
+  GridWalk walk(from.x(), from.y(), dx, dy, x0_, y0_, size_, size_);
   double s_in = 0.0;
   // Objects already asked for this ray (past the array's size one may be asked twice: harmless).
   std::array<int, 32> asked;
@@ -192,6 +234,10 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
     double enter = 0.0, exit = 1.0;
     if (!ClipToBox(from, to, object.lo, object.hi, enter, exit) ||
         enter >= result.m_closestHitFraction) {
+      return;
+    }
+    if (!object.corners.empty()) {
+      CastTriangles(from, to, enter - slack, exit + slack, *object.object, object.corners, result);
       return;
     }
     if (object.mesh != nullptr) {
@@ -210,32 +256,26 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
   // Slack on the height test and on the stop: Bullet's margins and float rounding.
   constexpr double kSlack = 0.05;
   while (s_in <= 1.0) {
-    const double s_out = std::min({next_x, next_y, 1.0});
-    if (ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_) {
-      const Cell& cell = cells_[static_cast<std::size_t>(iy * nx_ + ix)];
+    const double s_out = walk.Exit();
+    if (walk.Inside(nx_, ny_)) {
+      const Cell& cell = cells_[static_cast<std::size_t>(walk.j * nx_ + walk.i)];
       const double za = from.z() + dz * s_in, zb = from.z() + dz * s_out;
-      if (cell.shape != nullptr && std::max(za, zb) >= cell.z_lo - kSlack &&
-          std::min(za, zb) <= cell.z_hi + kSlack) {
-        CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, *cell.shape, result);
+      if (std::max(za, zb) >= cell.z_lo - kSlack && std::min(za, zb) <= cell.z_hi + kSlack) {
+        if (cell.shape != nullptr) {
+          CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, *cell.shape, result);
+        } else if (grid_) {
+          grid_->CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, result);
+        }
       }
       for (int j = 0; j < cell.n_objects; ++j) ask(cell.objects[j]);
     }
     // Everything in later tiles lies beyond this one's exit.
     if (result.hasHit() && result.m_closestHitFraction <= s_out) return;
     if (s_out >= 1.0) return leave();
-    if (next_x < next_y) {
-      ix += step_x;
-      next_x += delta_x;
-    } else {
-      iy += step_y;
-      next_y += delta_y;
-    }
+    walk.Step();
     s_in = s_out;
     // Outside the grid in the direction of travel: nothing more to find.
-    if ((ix < 0 && step_x < 0) || (ix >= nx_ && step_x > 0) || (iy < 0 && step_y < 0) ||
-        (iy >= ny_ && step_y > 0)) {
-      return leave();
-    }
+    if (walk.Gone(nx_, ny_)) return leave();
   }
 }
 

@@ -4,17 +4,21 @@
 // under it front to back (a 2D grid walk), skipping tiles whose height range it passes above or
 // below, asking the objects listed there whose boxes it crosses, and stopping after the first
 // tile in which it hits before leaving it. Bullet's single BVH over the whole terrain has no such
-// early exit: a long grazing ray walks every node its box overlaps.
+// early exit: a long grazing ray walks every node its box overlaps. A terrain laid out on a
+// regular height grid has no BVH per tile: a RayGrid casts it cell by cell.
 
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include "BulletCollision/NarrowPhaseCollision/btRaycastCallback.h"
 #include "autoscan/sim/mesh.h"
+#include "ray_grid.h"
 
 namespace autoscan::sim::detail {
 
@@ -39,6 +43,22 @@ bool ClipToBox(const V& from, const V& to, const V& lo, const V& hi, S& enter, S
   return enter <= exit;
 }
 
+/// Bullet's triangle test on the piece [s0, s1] of a ray (fractions of the whole segment, ends
+/// a and b); hits go to the whole ray's callback at their fraction along it.
+struct PieceCallback : btTriangleRaycastCallback {
+  PieceCallback(const btVector3& a, const btVector3& b, double first, double last,
+                const btCollisionObject& body, btCollisionWorld::RayResultCallback& closest);
+  /// The callback for the piece [s0, s1] clamped to [0, 1]; none when that is empty or starts
+  /// past the closest hit so far.
+  static std::optional<PieceCallback> Of(const btVector3& from, const btVector3& to, double s0,
+                                         double s1, const btCollisionObject& object,
+                                         btCollisionWorld::RayResultCallback& result);
+  btScalar reportHit(const btVector3& normal, btScalar fraction, int part, int triangle) override;
+  double s0, s1;
+  const btCollisionObject& object;
+  btCollisionWorld::RayResultCallback& result;
+};
+
 /// Casts the piece [s0, s1] of the segment from -> to against a static triangle mesh whose world
 /// transform is the identity, through Bullet's BVH walk and triangle test, and reports a hit
 /// closer than result.m_closestHitFraction at its fraction along the whole segment. A short
@@ -47,6 +67,11 @@ bool ClipToBox(const V& from, const V& to, const V& lo, const V& hi, S& enter, S
 void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
                const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
                btCollisionWorld::RayResultCallback& result);
+
+/// As CastPiece, testing each triangle of a small mesh (`corners`: 3 per triangle) in turn.
+void CastTriangles(const btVector3& from, const btVector3& to, double s0, double s1,
+                   const btCollisionObject& object, const std::vector<btVector3>& corners,
+                   btCollisionWorld::RayResultCallback& result);
 
 class RayTiles {
  public:
@@ -72,22 +97,26 @@ class RayTiles {
   struct Cell {
     float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
     const btCollisionObject* object = nullptr;
-    const btBvhTriangleMeshShape* shape = nullptr;
-    const int* objects = nullptr;  // indices into objects_
+    const btBvhTriangleMeshShape* shape = nullptr;  // null on a grid terrain
+    const int* objects = nullptr;                   // indices into objects_
     int n_objects = 0;
   };
   struct Object {
     const btCollisionObject* object;
     const btBvhTriangleMeshShape* mesh;  // its shape when a mesh at the identity, else null
     btVector3 lo, hi;
+    // A small mesh's triangles, 3 corners each: tested one by one, without the BVH walk.
+    std::vector<btVector3> corners;
   };
   Tile& Make(long ix, long iy);
   std::vector<Object> objects_;
   std::vector<int> overhanging_;  // objects whose boxes reach past the grid: asked on leaving it
   double x0_ = 0, y0_ = 0, size_ = 5.0;
   long nx_ = 0, ny_ = 0;
-  std::vector<std::unique_ptr<Tile>> tiles_;  // nx * ny, null where nothing lies
-  std::vector<Cell> cells_;                   // nx * ny
+  std::vector<std::unique_ptr<Tile>> tiles_;        // nx * ny, null where nothing lies
+  std::vector<Cell> cells_;                         // nx * ny
+  std::unique_ptr<RayGrid> grid_;                   // the terrain's height grid, if it is one
+  std::unique_ptr<btCollisionObject> grid_object_;  // what a hit on the grid reports
 };
 
 }  // namespace autoscan::sim::detail

@@ -103,8 +103,12 @@ TEST(LidarSpec, BadSpecsAreClearErrors) {
             std::string::npos);
 }
 
-TEST(RayCaster, MatchesCollisionWorldRayTestForAnyThreadCount) {
-  const World world(LoadWorldSpec(test::SourcePath("worlds/valley.yaml")));
+// A mesh terrain (its tiles cast through Bullet BVHs) and a heightfield one with buildings (its
+// tiles cast cell by cell on the height grid).
+class RayCasterOn : public testing::TestWithParam<std::string> {};
+
+TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
+  const World world(LoadWorldSpec(test::SourcePath(GetParam())));
   std::mt19937_64 rng(3);
   auto u = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
@@ -143,6 +147,13 @@ TEST(RayCaster, MatchesCollisionWorldRayTestForAnyThreadCount) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Worlds, RayCasterOn,
+                         testing::Values("worlds/valley.yaml", "worlds/bench/streets.yaml"),
+                         [](const testing::TestParamInfo<std::string>& world) {
+                           return world.param == "worlds/valley.yaml" ? std::string("MeshTerrain")
+                                                                      : std::string("GridTerrain");
+                         });
 
 // The block form: each ray is made and taken exactly once, on whichever thread, and its hit is
 // the one the batch form gives.

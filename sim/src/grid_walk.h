@@ -1,0 +1,50 @@
+#pragma once
+// Amanatides and Woo's walk over the cells of a regular 2D grid under a segment, front to back.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace autoscan::sim::detail {
+
+/// The cells under the segment p + t * e, t in [0, 1], of the grid with its corner at (x0, y0)
+/// and cells of size_x by size_y: (i, j) is the current cell, Exit() the t at which the segment
+/// leaves it, Step() moves on to the next one.
+struct GridWalk {
+  GridWalk(double px, double py, double ex, double ey, double x0, double y0, double size_x,
+           double size_y)
+      : i(static_cast<long>(std::floor((px - x0) / size_x))),
+        j(static_cast<long>(std::floor((py - y0) / size_y))),
+        step_i(ex > 0 ? 1 : -1),
+        step_j(ey > 0 ? 1 : -1) {
+    const double inf = std::numeric_limits<double>::infinity();
+    delta_i = ex != 0 ? size_x / std::abs(ex) : inf;
+    delta_j = ey != 0 ? size_y / std::abs(ey) : inf;
+    next_i = ex != 0 ? ((x0 + static_cast<double>(i + (ex > 0 ? 1 : 0)) * size_x) - px) / ex : inf;
+    next_j = ey != 0 ? ((y0 + static_cast<double>(j + (ey > 0 ? 1 : 0)) * size_y) - py) / ey : inf;
+  }
+  double Exit() const { return std::min({next_i, next_j, 1.0}); }
+  void Step() {
+    if (next_i < next_j) {
+      i += step_i;
+      next_i += delta_i;
+    } else {
+      j += step_j;
+      next_j += delta_j;
+    }
+  }
+  bool Inside(long cells_x, long cells_y) const {
+    return i >= 0 && j >= 0 && i < cells_x && j < cells_y;
+  }
+  /// Outside the grid and moving away from it: no cell is left to visit.
+  bool Gone(long cells_x, long cells_y) const {
+    return (i < 0 && step_i < 0) || (i >= cells_x && step_i > 0) || (j < 0 && step_j < 0) ||
+           (j >= cells_y && step_j > 0);
+  }
+
+  long i, j;
+  long step_i, step_j;
+  double delta_i = 0, delta_j = 0, next_i = 0, next_j = 0;
+};
+
+}  // namespace autoscan::sim::detail

@@ -1,0 +1,40 @@
+#pragma once
+// A terrain mesh laid out on a regular height grid (as Heightfield::ToMesh lays one out), cast
+// cell by cell: a ray piece visits the grid cells under it front to back (a 2D grid walk), skips
+// those whose height range it passes above or below, hands the two triangles of each other cell
+// to Bullet's triangle test and stops in the first cell it hits in. On such a terrain this takes
+// the place of each tile's BVH walk, which tests a node box at every level down to the triangles
+// and costs about twice as much per terrain ray.
+
+#include <btBulletCollisionCommon.h>
+
+#include <memory>
+#include <vector>
+
+#include "autoscan/sim/mesh.h"
+
+namespace autoscan::sim::detail {
+
+class RayGrid {
+ public:
+  /// The grid of the mesh, or null when it is not laid out on one. A grid has nx * ny >= 4 nodes,
+  /// row-major (x fastest) at constant spacings dx, dy > 0, and two triangles per cell in row-major
+  /// cell order: (a, b, d) then (a, d, c), with a the cell's lowest node, b = a + x, c = a + y and
+  /// d = c + x.
+  static std::unique_ptr<RayGrid> Of(const TriangleMesh& mesh_W);
+
+  /// Casts the piece [s0, s1] of the segment from -> to (world frame) into `result`, reporting
+  /// `object` and the mesh's triangle index for a hit closer than its closest so far.
+  void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
+                 const btCollisionObject& object,
+                 btCollisionWorld::RayResultCallback& result) const;
+
+ private:
+  RayGrid() = default;
+  long nx_ = 0, ny_ = 0;  // nodes
+  double x0_ = 0, y0_ = 0, dx_ = 1, dy_ = 1;
+  std::vector<btVector3> nodes_;    // row-major, as the mesh's vertices in btScalar
+  std::vector<float> z_lo_, z_hi_;  // per cell, row-major: its nodes' height range
+};
+
+}  // namespace autoscan::sim::detail
