@@ -72,14 +72,36 @@ void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
   const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&*piece, piece->m_from, piece->m_to);
 }
 
+SmallMesh::SmallMesh(std::vector<btVector3> triangle_corners)
+    : corners(std::move(triangle_corners)) {
+  for (std::size_t t = 0; 3 * t + 2 < corners.size(); ++t) {
+    const btVector3* c = &corners[3 * t];
+    const Eigen::Vector3d a(c[0].x(), c[0].y(), c[0].z()), b(c[1].x(), c[1].y(), c[1].z()),
+        e(c[2].x(), c[2].y(), c[2].z());
+    Eigen::Vector3d n = (b - a).cross(e - a);
+    // A degenerate triangle has no plane to reject by: every piece goes to Bullet's test.
+    n = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+    planes.push_back({n.x(), n.y(), n.z(), n.dot(a)});
+  }
+}
+
 void CastTriangles(const btVector3& from, const btVector3& to, double s0, double s1,
-                   const btCollisionObject& object, const std::vector<btVector3>& corners,
+                   const btCollisionObject& object, const SmallMesh& mesh,
                    btCollisionWorld::RayResultCallback& result) {
   std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
   if (!piece) return;
+  // Far beyond the rounding of the piece's ends and of Bullet's own plane test [m].
+  constexpr double kPlaneSlack = 1e-4;
+  const btVector3 &a = piece->m_from, &b = piece->m_to;
   std::array<btVector3, 3> triangle;
-  for (std::size_t t = 0; 3 * t < corners.size(); ++t) {
-    std::copy_n(corners.begin() + static_cast<long>(3 * t), 3, triangle.begin());
+  for (std::size_t t = 0; t < mesh.planes.size(); ++t) {
+    const SmallMesh::Plane& q = mesh.planes[t];
+    const double da = q.nx * a.x() + q.ny * a.y() + q.nz * a.z() - q.d;
+    const double db = q.nx * b.x() + q.ny * b.y() + q.nz * b.z() - q.d;
+    if ((da > kPlaneSlack && db > kPlaneSlack) || (da < -kPlaneSlack && db < -kPlaneSlack)) {
+      continue;
+    }
+    std::copy_n(mesh.corners.begin() + static_cast<long>(3 * t), 3, triangle.begin());
     piece->processTriangle(triangle.data(), 0, static_cast<int>(t));
   }
 }
@@ -184,14 +206,16 @@ void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
   const auto* mesh = identity && shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE
                          ? static_cast<const btBvhTriangleMeshShape*>(shape)
                          : nullptr;
-  objects_.push_back({object, mesh, lo, hi, {}});
+  objects_.push_back({object, mesh, lo, hi, nullptr});
   if (mesh != nullptr && mesh->getMeshInterface()->getNumSubParts() == 1) {
     CornerCollector collector;
     const btVector3 big(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
     mesh->processAllTriangles(&collector, -big, big);
     // Triangle t of the collected list must be triangle t of the mesh, as the BVH reports it.
     const int triangles = static_cast<int>(collector.corners.size() / 3);
-    if (triangles <= kSmallMesh) objects_.back().corners = std::move(collector.corners);
+    if (triangles <= kSmallMesh) {
+      objects_.back().small = std::make_unique<SmallMesh>(std::move(collector.corners));
+    }
   }
   const auto cell = [&](double v, double origin, long n) {
     return std::clamp(static_cast<long>(std::floor((v - origin) / size_)), 0L, n - 1);
@@ -236,8 +260,8 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
         enter >= result.m_closestHitFraction) {
       return;
     }
-    if (!object.corners.empty()) {
-      CastTriangles(from, to, enter - slack, exit + slack, *object.object, object.corners, result);
+    if (object.small) {
+      CastTriangles(from, to, enter - slack, exit + slack, *object.object, *object.small, result);
       return;
     }
     if (object.mesh != nullptr) {

@@ -68,9 +68,21 @@ void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
                const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
                btCollisionWorld::RayResultCallback& result);
 
-/// As CastPiece, testing each triangle of a small mesh (`corners`: 3 per triangle) in turn.
+/// A small mesh's triangles, tested one by one without a BVH walk: their corners and planes.
+struct SmallMesh {
+  /// `corners`: 3 per triangle, in the frame rays are cast in.
+  explicit SmallMesh(std::vector<btVector3> corners);
+  std::vector<btVector3> corners;
+  struct Plane {
+    double nx, ny, nz, d;  // unit normal n and offset: n . x = d on the plane
+  };
+  std::vector<Plane> planes;  // one per triangle
+};
+
+/// As CastPiece, testing each triangle of a small mesh in turn, except those whose plane both
+/// ends of the piece lie clearly on one side of: Bullet's triangle test rejects those first.
 void CastTriangles(const btVector3& from, const btVector3& to, double s0, double s1,
-                   const btCollisionObject& object, const std::vector<btVector3>& corners,
+                   const btCollisionObject& object, const SmallMesh& mesh,
                    btCollisionWorld::RayResultCallback& result);
 
 class RayTiles {
@@ -105,8 +117,7 @@ class RayTiles {
     const btCollisionObject* object;
     const btBvhTriangleMeshShape* mesh;  // its shape when a mesh at the identity, else null
     btVector3 lo, hi;
-    // A small mesh's triangles, 3 corners each: tested one by one, without the BVH walk.
-    std::vector<btVector3> corners;
+    std::unique_ptr<SmallMesh> small;  // its triangles when a small mesh at the identity
   };
   Tile& Make(long ix, long iy);
   std::vector<Object> objects_;

@@ -129,6 +129,8 @@ TEST(RayTiles, SmallMeshTrianglesOneByOneFindTheBvhHits) {
                            static_cast<btScalar>(box.vertices[v].z()));
     }
   }
+  const SmallMesh small(std::move(corners));
+  ASSERT_EQ(small.planes.size(), 12u);
   // Within 1 mm of two of the box's faces: on an edge.
   const auto on_edge = [&](const btVector3& p) {
     int near = 0;
@@ -147,7 +149,7 @@ TEST(RayTiles, SmallMeshTrianglesOneByOneFindTheBvhHits) {
     const btVector3 end = from + 3.0 * (inside - from);
     Closest reference(from, end), one_by_one(from, end);
     CastPiece(from, end, 0.0, 1.0, bvh.object, *bvh.shape, reference);
-    CastTriangles(from, end, 0.0, 1.0, bvh.object, corners, one_by_one);
+    CastTriangles(from, end, 0.0, 1.0, bvh.object, small, one_by_one);
     // Every triangle the BVH walk tests is tested one by one too.
     if (reference.hasHit()) {
       ASSERT_TRUE(one_by_one.hasHit()) << "ray " << i;
