@@ -18,10 +18,14 @@ struct GridWalk {
         step_i(ex > 0 ? 1 : -1),
         step_j(ey > 0 ? 1 : -1) {
     const double inf = std::numeric_limits<double>::infinity();
-    delta_i = ex != 0 ? size_x / std::abs(ex) : inf;
-    delta_j = ey != 0 ? size_y / std::abs(ey) : inf;
-    next_i = ex != 0 ? ((x0 + static_cast<double>(i + (ex > 0 ? 1 : 0)) * size_x) - px) / ex : inf;
-    next_j = ey != 0 ? ((y0 + static_cast<double>(j + (ey > 0 ? 1 : 0)) * size_y) - py) / ey : inf;
+    // One division per axis: the walk runs for every ray and every piece of one.
+    const double inv_x = ex != 0 ? 1.0 / ex : 0.0, inv_y = ey != 0 ? 1.0 / ey : 0.0;
+    delta_i = ex != 0 ? size_x * std::abs(inv_x) : inf;
+    delta_j = ey != 0 ? size_y * std::abs(inv_y) : inf;
+    next_i =
+        ex != 0 ? ((x0 + static_cast<double>(i + (ex > 0 ? 1 : 0)) * size_x) - px) * inv_x : inf;
+    next_j =
+        ey != 0 ? ((y0 + static_cast<double>(j + (ey > 0 ? 1 : 0)) * size_y) - py) * inv_y : inf;
   }
   double Exit() const { return std::min({next_i, next_j, 1.0}); }
   void Step() {

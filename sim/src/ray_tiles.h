@@ -35,7 +35,8 @@ bool ClipToBox(const V& from, const V& to, const V& lo, const V& hi, S& enter, S
       if (from[k] < lo[k] || from[k] > hi[k]) return false;
       continue;
     }
-    S a = (lo[k] - from[k]) / d, b = (hi[k] - from[k]) / d;
+    const S inverse = S(1) / d;
+    S a = (lo[k] - from[k]) * inverse, b = (hi[k] - from[k]) * inverse;
     if (a > b) std::swap(a, b);
     enter = std::max(enter, a);
     exit = std::min(exit, b);
