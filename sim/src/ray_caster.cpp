@@ -15,6 +15,10 @@ namespace {
 /// Rays per task: large enough that scheduling costs little, small enough to balance.
 constexpr int kRaysPerTask = 256;
 
+/// How far [m] the boxes that decide which bodies a ray asks reach past the bodies: beyond
+/// Bullet's collision margins.
+constexpr double kBoxMargin = 0.05;
+
 btVector3 Bt(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
 // Closest static hit; the same filter in both casting paths, so both see the same bodies.
@@ -64,8 +68,7 @@ struct RayCaster::Impl {
       const StaticBullet& body = world.statics[b];
       btVector3 min, max;
       body.object->getCollisionShape()->getAabb(body.object->getWorldTransform(), min, max);
-      // Beyond Bullet's collision margins.
-      const Eigen::Vector3f margin = Eigen::Vector3f::Constant(0.05f);
+      const Eigen::Vector3f margin = Eigen::Vector3f::Constant(static_cast<float>(kBoxMargin));
       const Box box{Eigen::Vector3f(min.x(), min.y(), min.z()) - margin,
                     Eigen::Vector3f(max.x(), max.y(), max.z()) + margin, body.object.get()};
       lo = lo.cwiseMin(box.lo);
@@ -79,7 +82,9 @@ struct RayCaster::Impl {
     // With a terrain, its tiles list the objects standing on them.
     if (terrain) {
       for (const Box& box : boxes) {
-        terrain->AddObject(box.object, Bt(box.lo), Bt(box.hi));
+        const int b = world.StaticIndex(box.object);
+        terrain->AddBody(world.bodies[static_cast<std::size_t>(b)].mesh_W, box.object, b,
+                         Bt(box.lo), Bt(box.hi), kBoxMargin);
       }
       boxes.clear();
     }

@@ -12,9 +12,13 @@ namespace autoscan::sim::detail {
 /// How far [m] a piece of a ray reaches past the tile or box it is cut for.
 constexpr double kPieceSlack = 0.01;
 
-/// Meshes of at most this many triangles (boxes, walls) are tested triangle by triangle: a BVH
-/// walk over so few costs more than the tests it saves.
-constexpr int kSmallMesh = 16;
+/// Bodies of more separate pieces than this are listed whole (AddBody).
+constexpr std::size_t kMaxPieces = 8;
+
+/// Meshes of at most this many triangles (boxes, walls, a tree's trunk or crown) are tested
+/// triangle by triangle: a BVH walk over so few costs more than the tests it saves (measured:
+/// 16 and 40 both faster than the BVH on boxes, 40 faster than 16 on trees).
+constexpr int kSmallMesh = 40;
 
 namespace {
 
@@ -106,13 +110,22 @@ void CastTriangles(const btVector3& from, const btVector3& to, double s0, double
   }
 }
 
+RayMesh::RayMesh(std::vector<btScalar> corners, int user_index) : positions(std::move(corners)) {
+  indices.resize(positions.size() / 3);
+  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<int>(i);
+  arrays = std::make_unique<btTriangleIndexVertexArray>(
+      static_cast<int>(indices.size() / 3), indices.data(), 3 * sizeof(int),
+      static_cast<int>(indices.size()), positions.data(), 3 * sizeof(btScalar));
+  shape = std::make_unique<btBvhTriangleMeshShape>(arrays.get(), false, true);
+  object.setCollisionShape(shape.get());
+  object.setUserIndex(user_index);
+  object.setCollisionFlags(object.getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+}
+
 struct RayTiles::Tile {
-  std::vector<int> objects;         // indices into objects_
-  std::vector<int> indices;         // 3 per triangle, into positions
-  std::vector<btScalar> positions;  // 3 per vertex, world frame
-  std::unique_ptr<btTriangleIndexVertexArray> arrays;
-  std::unique_ptr<btBvhTriangleMeshShape> shape;
-  std::unique_ptr<btCollisionObject> object;
+  std::vector<int> objects;       // indices into objects_
+  std::vector<btScalar> corners;  // 3 per triangle corner, world frame
+  std::unique_ptr<RayMesh> mesh;
   float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
 };
 
@@ -149,8 +162,7 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
       for (long iy = iy0; iy <= iy1; ++iy) {
         Tile& p = Make(ix, iy);
         for (const Eigen::Vector3d* v : {&a, &b, &c}) {
-          p.indices.push_back(static_cast<int>(p.positions.size() / 3));
-          for (int k = 0; k < 3; ++k) p.positions.push_back(static_cast<btScalar>((*v)[k]));
+          for (int k = 0; k < 3; ++k) p.corners.push_back(static_cast<btScalar>((*v)[k]));
           p.z_lo = std::min(p.z_lo, static_cast<float>(v->z()));
           p.z_hi = std::max(p.z_hi, static_cast<float>(v->z()));
         }
@@ -167,27 +179,17 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
   }
   for (std::size_t k = 0; k < tiles_.size(); ++k) {
     const std::unique_ptr<Tile>& p = tiles_[k];
-    if (!p || p->indices.empty()) continue;
+    if (!p || p->corners.empty()) continue;
     cells_[k].z_lo = p->z_lo;
     cells_[k].z_hi = p->z_hi;
     if (grid_) {  // the tile is only a height range and a list of objects
       cells_[k].object = grid_object_.get();
-      p->indices.clear();
-      p->positions.clear();
+      p->corners = {};
       continue;
     }
-    const int triangles = static_cast<int>(p->indices.size() / 3);
-    p->arrays = std::make_unique<btTriangleIndexVertexArray>(
-        triangles, p->indices.data(), 3 * sizeof(int), static_cast<int>(p->positions.size() / 3),
-        p->positions.data(), 3 * sizeof(btScalar));
-    p->shape = std::make_unique<btBvhTriangleMeshShape>(p->arrays.get(), false, true);
-    p->object = std::make_unique<btCollisionObject>();
-    p->object->setCollisionShape(p->shape.get());
-    p->object->setUserIndex(user_index);
-    p->object->setCollisionFlags(p->object->getCollisionFlags() |
-                                 btCollisionObject::CF_STATIC_OBJECT);
-    cells_[k].object = p->object.get();
-    cells_[k].shape = p->shape.get();
+    p->mesh = std::make_unique<RayMesh>(std::move(p->corners), user_index);
+    cells_[k].object = &p->mesh->object;
+    cells_[k].shape = p->mesh->shape.get();
   }
 }
 
@@ -232,6 +234,49 @@ void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
       slot.objects = listed.data();
       slot.n_objects = static_cast<int>(listed.size());
     }
+  }
+}
+
+void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* object, int user_index,
+                       const btVector3& lo, const btVector3& hi, double margin) {
+  // Connected pieces: vertices joined by the triangles' edges (union-find).
+  std::vector<std::uint32_t> root(mesh_W.vertices.size());
+  for (std::uint32_t v = 0; v < root.size(); ++v) root[v] = v;
+  const auto find = [&](std::uint32_t v) {
+    while (root[v] != v) v = root[v] = root[root[v]];
+    return v;
+  };
+  for (const auto& t : mesh_W.triangles) {
+    root[find(t[1])] = find(t[0]);
+    root[find(t[2])] = find(t[0]);
+  }
+  std::vector<std::uint32_t> pieces;  // the pieces' roots, in the order of their first triangle
+  for (const auto& t : mesh_W.triangles) {
+    if (std::find(pieces.begin(), pieces.end(), find(t[0])) == pieces.end()) {
+      pieces.push_back(find(t[0]));
+      // Many pieces (a mesh file whose triangles share no vertices): one box for the body.
+      if (pieces.size() > kMaxPieces) return AddObject(object, lo, hi);
+    }
+  }
+  if (pieces.size() < 2) return AddObject(object, lo, hi);
+  for (const std::uint32_t piece : pieces) {
+    std::vector<btScalar> corners;
+    btVector3 piece_lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), piece_hi = -piece_lo;
+    for (const auto& t : mesh_W.triangles) {
+      if (find(t[0]) != piece) continue;
+      for (const std::uint32_t v : t) {
+        const btVector3 p(static_cast<btScalar>(mesh_W.vertices[v].x()),
+                          static_cast<btScalar>(mesh_W.vertices[v].y()),
+                          static_cast<btScalar>(mesh_W.vertices[v].z()));
+        corners.insert(corners.end(), {p.x(), p.y(), p.z()});
+        piece_lo.setMin(p);
+        piece_hi.setMax(p);
+      }
+    }
+    const btVector3 grow(static_cast<btScalar>(margin), static_cast<btScalar>(margin),
+                         static_cast<btScalar>(margin));
+    pieces_.push_back(std::make_unique<RayMesh>(std::move(corners), user_index));
+    AddObject(&pieces_.back()->object, piece_lo - grow, piece_hi + grow);
   }
 }
 

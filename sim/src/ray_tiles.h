@@ -86,6 +86,18 @@ void CastTriangles(const btVector3& from, const btVector3& to, double s0, double
                    const btCollisionObject& object, const SmallMesh& mesh,
                    btCollisionWorld::RayResultCallback& result);
 
+/// Triangles as a static Bullet BVH mesh of their own at the identity, hits reporting
+/// `user_index` as their body.
+struct RayMesh {
+  /// `corners`: 3 per triangle, 3 coordinates each, world frame.
+  RayMesh(std::vector<btScalar> corners, int user_index);
+  std::vector<btScalar> positions;  // 3 per vertex, world frame
+  std::vector<int> indices;         // 3 per triangle, into positions
+  std::unique_ptr<btTriangleIndexVertexArray> arrays;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+  btCollisionObject object;
+};
+
 class RayTiles {
  public:
   /// Tiles of `tile` metres over the mesh's x-y bounds; hits report `user_index` as their body.
@@ -97,6 +109,11 @@ class RayTiles {
   /// Lists a static object in the tiles its box covers, so that Cast asks it in turn, once per
   /// ray, when the ray also crosses its box.
   void AddObject(const btCollisionObject* object, const btVector3& lo, const btVector3& hi);
+  /// Lists a static body whose mesh (world frame) is `object`'s: one made of a few separate
+  /// pieces (a tree's trunk and crown) is listed piece by piece, each with its own box grown by
+  /// `margin`, so that a ray crossing the body's box but not a piece's skips that piece.
+  void AddBody(const TriangleMesh& mesh_W, const btCollisionObject* object, int user_index,
+               const btVector3& lo, const btVector3& hi, double margin);
 
   /// Casts from -> to (world frame) into `result`, which keeps the closest hit.
   void Cast(const btVector3& from, const btVector3& to,
@@ -122,6 +139,7 @@ class RayTiles {
   };
   Tile& Make(long ix, long iy);
   std::vector<Object> objects_;
+  std::vector<std::unique_ptr<RayMesh>> pieces_;  // the separate pieces of bodies
   std::vector<int> overhanging_;  // objects whose boxes reach past the grid: asked on leaving it
   double x0_ = 0, y0_ = 0, size_ = 5.0;
   long nx_ = 0, ny_ = 0;

@@ -103,8 +103,8 @@ TEST(LidarSpec, BadSpecsAreClearErrors) {
             std::string::npos);
 }
 
-// A mesh terrain (its tiles cast through Bullet BVHs) and a heightfield one with buildings (its
-// tiles cast cell by cell on the height grid).
+// A mesh terrain (its tiles cast through Bullet BVHs), a heightfield one with buildings (its
+// tiles cast cell by cell on the height grid) and a forest (trees cast trunk and crown apart).
 class RayCasterOn : public testing::TestWithParam<std::string> {};
 
 TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
@@ -149,10 +149,13 @@ TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, RayCasterOn,
-                         testing::Values("worlds/valley.yaml", "worlds/bench/streets.yaml"),
+                         testing::Values("worlds/valley.yaml", "worlds/bench/streets.yaml",
+                                         "worlds/bench/forest_trail.yaml"),
                          [](const testing::TestParamInfo<std::string>& world) {
                            return world.param == "worlds/valley.yaml" ? std::string("MeshTerrain")
-                                                                      : std::string("GridTerrain");
+                                  : world.param == "worlds/bench/streets.yaml"
+                                      ? std::string("GridTerrain")
+                                      : std::string("Forest");
                          });
 
 // The block form: each ray is made and taken exactly once, on whichever thread, and its hit is
