@@ -291,10 +291,10 @@ void Trial::Plan(bool forced) {
     const auto current = std::find_if(r.sites.begin(), r.sites.end(), [&](const planner::Site& x) {
       return Horizontal(x.p, plan_.target) < same;
     });
-    adopt = current == r.sites.end() ||
-            r.length / std::max<double>(floor, target.tau) <
-                p_.better_plan * Horizontal(RobotPosition(), plan_.target) /
-                    std::max<double>(floor, current->tau);
+    adopt = current == r.sites.end() || r.length / std::max<double>(floor, target.tau) <
+                                            p_.better_plan *
+                                                Horizontal(RobotPosition(), plan_.target) /
+                                                std::max<double>(floor, current->tau);
   }
   if (!adopt) return;
   std::vector<Eigen::Vector2d> path;
@@ -518,7 +518,7 @@ nlohmann::json Trial::Finish() {
   for (const planner::MapPoint& m : planner_->map().points()) map_points.push_back(m.p);
   const sim::SurfaceDistance truth(simulation_->world());
   std::vector<int> bodies;
-  const Accuracy accuracy = ScanAccuracy(map_points, truth, 2.0, &bodies);
+  const Accuracy accuracy = ScanAccuracy(map_points, truth, 2.0, &bodies, lidar_->threads());
   std::vector<int> labels(bodies.size(), -1);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (bodies[i] >= 0) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 namespace autoscan::app {
 
@@ -41,18 +42,29 @@ double Coverage::IoU() const {
 }
 
 Accuracy ScanAccuracy(const std::vector<Eigen::Vector3f>& points, const sim::SurfaceDistance& truth,
-                      double max, std::vector<int>* bodies) {
+                      double max, std::vector<int>* bodies, int threads) {
   if (bodies != nullptr) bodies->assign(points.size(), -1);
   Accuracy a;
   a.points = points.size();
   if (points.empty()) return a;
-  std::vector<double> d;
-  d.reserve(points.size());
+  std::vector<double> d(points.size());
+  const auto measure = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      d[i] = truth(points[i].cast<double>(), max, bodies ? &(*bodies)[i] : nullptr);
+    }
+  };
+  {
+    const auto n = static_cast<std::size_t>(std::max(1, threads));
+    std::vector<std::jthread> helpers;
+    for (std::size_t t = 1; t < n; ++t) {
+      helpers.emplace_back(measure, t * points.size() / n, (t + 1) * points.size() / n);
+    }
+    measure(0, points.size() / n);
+  }
   double sum = 0, sum2 = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    d.push_back(truth(points[i].cast<double>(), max, bodies ? &(*bodies)[i] : nullptr));
-    sum += d.back();
-    sum2 += d.back() * d.back();
+  for (const double x : d) {
+    sum += x;
+    sum2 += x * x;
   }
   const double n = static_cast<double>(d.size());
   a.mean = sum / n;

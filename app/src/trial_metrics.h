@@ -43,9 +43,10 @@ struct Accuracy {
 };
 
 /// Every point's distance to the nearest true surface (capped at `max`); `bodies` (may be null)
-/// gets each point's nearest world body (-1: none within max).
+/// gets each point's nearest world body (-1: none within max). The distances are found on
+/// `threads` threads and summed in point order: the same figures for any number.
 Accuracy ScanAccuracy(const std::vector<Eigen::Vector3f>& points, const sim::SurfaceDistance& truth,
-                      double max = 2.0, std::vector<int>* bodies = nullptr);
+                      double max = 2.0, std::vector<int>* bodies = nullptr, int threads = 1);
 
 /// Integrated absolute curvature of a driven path [rad]: the sum of the absolute heading changes
 /// of the direction of travel between samples taken every `step` metres along it.

@@ -70,6 +70,14 @@ TEST(ScanAccuracy, SummarisesDistancesToTheSurface) {
   for (int i = 1; i <= 100; ++i) sum2 += 1e-6 * i * i;
   EXPECT_NEAR(a.rmse, std::sqrt(sum2 / 100), 1e-6);
   EXPECT_EQ(bodies.front(), 0);
+  // Found on 3 threads: the same figures, bit for bit.
+  std::vector<int> bodies3;
+  const Accuracy b = ScanAccuracy(points, truth, 2.0, &bodies3, 3);
+  EXPECT_EQ(b.hausdorff, a.hausdorff);
+  EXPECT_EQ(b.p95, a.p95);
+  EXPECT_EQ(b.mean, a.mean);
+  EXPECT_EQ(b.rmse, a.rmse);
+  EXPECT_EQ(bodies3, bodies);
 }
 
 TEST(IntegratedCurvature, IsTheTurningOfTheDrivenPath) {
