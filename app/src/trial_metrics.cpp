@@ -9,35 +9,61 @@ namespace autoscan::app {
 
 Coverage::Coverage(const sim::World& world, double cell, double range)
     : region_(world.spec().region), cell_(cell), range_(range) {
-  for (const Eigen::Vector2d& c : sim::DrivableCells(world, cell)) truth_.insert(Key(c.x(), c.y()));
+  Eigen::Vector2d lo = region_.center - Eigen::Vector2d::Constant(region_.radius);
+  Eigen::Vector2d hi = region_.center + Eigen::Vector2d::Constant(region_.radius);
+  if (region_.kind == sim::RegionSpec::Kind::kPolygon && !region_.polygon.empty()) {
+    lo = hi = region_.polygon.front();
+    for (const Eigen::Vector2d& q : region_.polygon) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+  }
+  x0_ = static_cast<long>(std::floor(lo.x() / cell_)) - 1;
+  y0_ = static_cast<long>(std::floor(lo.y() / cell_)) - 1;
+  nx_ = static_cast<long>(std::floor(hi.x() / cell_)) + 2 - x0_;
+  ny_ = static_cast<long>(std::floor(hi.y() / cell_)) + 2 - y0_;
+  state_.assign(static_cast<std::size_t>(nx_ * ny_), kOutside);
+  for (const Eigen::Vector2d& c : sim::DrivableCells(world, cell)) {
+    const long k = Index(c.x(), c.y());
+    if (k >= 0 && (state_[static_cast<std::size_t>(k)] & kDrivable) == 0) {
+      state_[static_cast<std::size_t>(k)] |= kDrivable;
+      ++truths_;
+    }
+  }
 }
 
-std::uint64_t Coverage::Key(double x, double y) const {
-  const auto ix = static_cast<std::int64_t>(std::floor(x / cell_));
-  const auto iy = static_cast<std::int64_t>(std::floor(y / cell_));
-  return (static_cast<std::uint64_t>(ix) << 32) ^ (static_cast<std::uint64_t>(iy) & 0xFFFFFFFFu);
+long Coverage::Index(double x, double y) const {
+  const double fx = std::floor(x / cell_) - static_cast<double>(x0_);
+  const double fy = std::floor(y / cell_) - static_cast<double>(y0_);
+  if (!(fx >= 0 && fy >= 0 && fx < static_cast<double>(nx_) && fy < static_cast<double>(ny_))) {
+    return -1;  // off the grid: no cell there has its centre in the region
+  }
+  return static_cast<long>(fy) * nx_ + static_cast<long>(fx);
 }
 
 void Coverage::Add(const std::vector<sim::LidarPoint>& points) {
   for (const sim::LidarPoint& p : points) {
     if (p.label != sim::SemanticClass::kGround || p.range > range_) continue;
-    const std::uint64_t key = Key(p.p_W.x(), p.p_W.y());
-    if (scanned_.count(key) != 0) continue;
+    const long k = Index(p.p_W.x(), p.p_W.y());
+    if (k < 0) continue;
+    std::uint8_t& state = state_[static_cast<std::size_t>(k)];
+    if ((state & kScanned) != 0) continue;
     // The cell's centre must be in the region, as DrivableCells asks of its cells.
     const Eigen::Vector2d centre((std::floor(p.p_W.x() / cell_) + 0.5) * cell_,
                                  (std::floor(p.p_W.y() / cell_) + 0.5) * cell_);
     if (!region_.Contains(centre)) continue;
-    scanned_.insert(key);
-    hit_ += truth_.count(key);
+    state |= kScanned;
+    ++scanned_;
+    hit_ += (state & kDrivable) != 0;
   }
 }
 
 double Coverage::Fraction() const {
-  return truth_.empty() ? 0.0 : static_cast<double>(hit_) / static_cast<double>(truth_.size());
+  return truths_ == 0 ? 0.0 : static_cast<double>(hit_) / static_cast<double>(truths_);
 }
 
 double Coverage::IoU() const {
-  const std::size_t united = truth_.size() + scanned_.size() - hit_;
+  const std::size_t united = truths_ + scanned_ - hit_;
   return united == 0 ? 0.0 : static_cast<double>(hit_) / static_cast<double>(united);
 }
 

@@ -4,7 +4,6 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <unordered_set>
 #include <vector>
 
 #include "autoscan/sim/ground_truth.h"
@@ -24,15 +23,20 @@ class Coverage {
   double Fraction() const;
   /// |scanned and drivable| / |scanned or drivable|.
   double IoU() const;
-  std::size_t truth_cells() const { return truth_.size(); }
-  std::size_t scanned_cells() const { return scanned_.size(); }
+  std::size_t truth_cells() const { return truths_; }
+  std::size_t scanned_cells() const { return scanned_; }
   double cell() const { return cell_; }
 
  private:
-  std::uint64_t Key(double x, double y) const;
+  // The cells over the region's bounding box, one more all round: every cell whose centre lies
+  // in the region. A point's cell is its coordinates divided by the cell, floored.
+  long Index(double x, double y) const;
+  enum State : std::uint8_t { kOutside = 0, kDrivable = 1, kScanned = 2 };  // bits
   const sim::RegionSpec& region_;
   double cell_, range_;
-  std::unordered_set<std::uint64_t> truth_, scanned_;
+  long x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;  // first cell and cell counts
+  std::vector<std::uint8_t> state_;         // nx * ny, row-major in y
+  std::size_t truths_ = 0, scanned_ = 0;
   std::size_t hit_ = 0;  // scanned cells that are drivable
 };
 
