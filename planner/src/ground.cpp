@@ -6,7 +6,6 @@
 #include <limits>
 #include <numbers>
 #include <string>
-#include <unordered_map>
 
 #include "autoscan/planner/planner_error.h"
 
@@ -80,6 +79,64 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
     const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
     if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = false;
   }
+}
+
+// Each point's column (square cells of `cell` metres) and, per column c, the heights of its
+// points sorted in zs[start[c], start[c + 1]).
+struct Columns {
+  std::vector<std::uint32_t> of;     // per point
+  std::vector<std::uint32_t> start;  // per column, and one past the last
+  std::vector<float> zs;
+};
+
+Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
+                        const Eigen::Vector2f& lo, const Eigen::Vector2f& hi) {
+  Columns out;
+  out.of.resize(points.size());
+  out.zs.resize(points.size());
+  const auto column_x = [&](const Eigen::Vector3f& q) {
+    return static_cast<long>(std::floor(q.x() / cell));
+  };
+  const auto column_y = [&](const Eigen::Vector3f& q) {
+    return static_cast<long>(std::floor(q.y() / cell));
+  };
+  const long x0 = static_cast<long>(std::floor(lo.x() / cell));
+  const long y0 = static_cast<long>(std::floor(lo.y() / cell));
+  const long nx = static_cast<long>(std::floor(hi.x() / cell)) - x0 + 1;
+  const long ny = static_cast<long>(std::floor(hi.y() / cell)) - y0 + 1;
+  if (static_cast<double>(nx) * static_cast<double>(ny) <= 8.0 * points.size() + 1024.0) {
+    // A counting sort over the columns of the points' bounds.
+    out.start.assign(static_cast<std::size_t>(nx * ny) + 1, 0);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      out.of[i] =
+          static_cast<std::uint32_t>((column_y(points[i]) - y0) * nx + column_x(points[i]) - x0);
+      ++out.start[out.of[i] + 1];
+    }
+    for (std::size_t c = 1; c < out.start.size(); ++c) out.start[c] += out.start[c - 1];
+    std::vector<std::uint32_t> fill(out.start.begin(), out.start.end() - 1);
+    for (std::size_t i = 0; i < points.size(); ++i) out.zs[fill[out.of[i]]++] = points[i].z();
+  } else {
+    // Points spread far apart: the occupied columns only, by sorting the points' column keys.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      keyed[i] = {(static_cast<std::uint64_t>(column_y(points[i]) - y0) << 32) |
+                      static_cast<std::uint64_t>(column_x(points[i]) - x0),
+                  static_cast<std::uint32_t>(i)};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t n = 0; n < keyed.size(); ++n) {
+      if (n == 0 || keyed[n].first != keyed[n - 1].first) {
+        out.start.push_back(static_cast<std::uint32_t>(n));
+      }
+      out.of[keyed[n].second] = static_cast<std::uint32_t>(out.start.size() - 1);
+      out.zs[n] = points[keyed[n].second].z();
+    }
+    out.start.push_back(static_cast<std::uint32_t>(points.size()));
+  }
+  for (std::size_t c = 0; c + 1 < out.start.size(); ++c) {
+    std::sort(out.zs.begin() + out.start[c], out.zs.begin() + out.start[c + 1]);
+  }
+  return out;
 }
 
 }  // namespace
@@ -210,20 +267,16 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   // structure standing on it. A ground point with returns in its fine column (column_cell wide)
   // between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
   if (p.column_cell > 0.0f) {
-    std::unordered_map<std::uint64_t, std::vector<float>> columns;
-    auto column_of = [&](const Eigen::Vector3f& q) {
-      const auto cx = static_cast<std::int64_t>(std::floor(q.x() / p.column_cell));
-      const auto cy = static_cast<std::int64_t>(std::floor(q.y() / p.column_cell));
-      return (static_cast<std::uint64_t>(cx + (1 << 30)) << 32) ^
-             static_cast<std::uint64_t>(cy + (1 << 30));
-    };
-    for (const Eigen::Vector3f& q : points) columns[column_of(q)].push_back(q.z());
-    for (auto& [key, zs] : columns) std::sort(zs.begin(), zs.end());
+    const Columns columns = SortIntoColumns(points, p.column_cell, lo, hi);
+    const std::vector<std::uint32_t>& column = columns.of;
+    const std::vector<std::uint32_t>& start = columns.start;
+    const std::vector<float>& zs = columns.zs;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (!ground[i]) continue;
-      const std::vector<float>& zs = columns[column_of(points[i])];
-      const auto above = std::upper_bound(zs.begin(), zs.end(), points[i].z() + p.column_height);
-      if (above != zs.end() && *above <= points[i].z() + 1.0f) ground[i] = false;
+      const auto end = zs.begin() + start[column[i] + 1];
+      const auto above =
+          std::upper_bound(zs.begin() + start[column[i]], end, points[i].z() + p.column_height);
+      if (above != end && *above <= points[i].z() + 1.0f) ground[i] = false;
     }
   }
   return ground;

@@ -99,6 +99,30 @@ TEST(Ground, WideFlatRoofsAreNotGround) {
   EXPECT_GT(roof_ground(SegmentGround(s.points, {.wide_window = 0.0f})), 1000);
 }
 
+// A trunk's foot lies as low as the ground around it; the returns above it in its column make it
+// obstacle. The columns are counted over the points' bounds, or, for points spread far apart (a
+// patch 2 km off), sorted by column: the same labels either way.
+TEST(Ground, TrunkFootIsObstacleWithNearOrFarPoints) {
+  Labelled s;
+  for (int i = -20; i <= 20; ++i) {
+    for (int j = -20; j <= 20; ++j) s.Add({0.1f * i + 0.05f, 0.1f * j + 0.05f, 0.0f}, true);
+  }
+  const std::size_t foot = s.points.size();
+  s.Add({0.03f, 0.03f, 0.0f}, false);
+  for (int k = 1; k <= 20; ++k) s.Add({0.04f, 0.04f, 0.1f * k}, false);  // the trunk, 2 m
+  const std::vector<bool> near = SegmentGround(s.points);
+  std::vector<Eigen::Vector3f> far = s.points;
+  for (int k = 0; k < 5; ++k) far.push_back({2000.0f + 0.1f * k, 0.0f, 0.0f});
+  const std::vector<bool> with_far = SegmentGround(far);
+  EXPECT_FALSE(near[foot]);
+  int ground = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    ASSERT_EQ(with_far[i], near[i]) << "point " << i;
+    ground += near[i] && s.ground[i];
+  }
+  EXPECT_GT(ground, 1600);  // of 1681: the ground around stays ground
+}
+
 TEST(Ground, BadInputIsRejected) {
   EXPECT_TRUE(SegmentGround({}).empty());
   EXPECT_THROW(SegmentGround({{0, NAN, 0}}), PlannerInputError);
