@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <unordered_set>
 
 #include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/voxel_index.h"
 #include "voxel_key.h"
 
 namespace autoscan::planner {
@@ -23,10 +23,12 @@ double Ms(Clock::time_point since) {
 // One point per voxel (the first in order): indices into `points`.
 std::vector<std::size_t> Thin(const std::vector<Eigen::Vector3f>& points,
                               const std::vector<std::size_t>& candidates, float voxel) {
-  std::unordered_set<std::uint64_t> seen;
+  detail::VoxelIndex seen;  // open addressing: no allocation per voxel
   std::vector<std::size_t> kept;
   for (const std::size_t i : candidates) {
-    if (seen.insert(VoxelKey(points[i], voxel)).second) kept.push_back(i);
+    bool added = false;
+    seen.FindOrAdd(VoxelKey(points[i], voxel), 0, added);
+    if (added) kept.push_back(i);
   }
   return kept;
 }
