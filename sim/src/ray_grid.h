@@ -1,5 +1,5 @@
 #pragma once
-// A terrain mesh laid out on a regular height grid (as Heightfield::ToMesh lays one out), cast
+// A terrain mesh laid out on a regular height grid (a heightfield, or a mesh file of one), cast
 // cell by cell: a ray piece visits the grid cells under it front to back (a 2D grid walk), skips
 // those whose height range it passes above or below, hands the two triangles of each other cell
 // to Bullet's triangle test and stops in the first cell it hits in. On such a terrain this takes
@@ -8,6 +8,7 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -17,10 +18,10 @@ namespace autoscan::sim::detail {
 
 class RayGrid {
  public:
-  /// The grid of the mesh, or null when it is not laid out on one. A grid has nx * ny >= 4 nodes,
-  /// row-major (x fastest) at constant spacings dx, dy > 0, and two triangles per cell in row-major
-  /// cell order: (a, b, d) then (a, d, c), with a the cell's lowest node, b = a + x, c = a + y and
-  /// d = c + x.
+  /// The grid of the mesh, or null when it is not laid out on one: its vertices, in any order,
+  /// are the nx * ny >= 4 nodes of a regular x-y grid (constant spacings, one vertex per node),
+  /// and each cell is covered by exactly two of its triangles, in any order and winding, that
+  /// split it along one diagonal.
   static std::unique_ptr<RayGrid> Of(const TriangleMesh& mesh_W);
 
   /// Casts the piece [s0, s1] of the segment from -> to (world frame) into `result`, reporting
@@ -33,8 +34,10 @@ class RayGrid {
   RayGrid() = default;
   long nx_ = 0, ny_ = 0;  // nodes
   double x0_ = 0, y0_ = 0, dx_ = 1, dy_ = 1;
-  std::vector<btVector3> nodes_;    // row-major, as the mesh's vertices in btScalar
-  std::vector<float> z_lo_, z_hi_;  // per cell, row-major: its nodes' height range
+  std::vector<btVector3> corners_;       // per cell, row-major: its two triangles' corners
+  std::vector<std::uint32_t> triangle_;  // per cell: the mesh's index of its first triangle
+  std::vector<std::uint32_t> second_;    // per cell: ... and of its second
+  std::vector<float> z_lo_, z_hi_;       // per cell, row-major: its nodes' height range
 };
 
 }  // namespace autoscan::sim::detail

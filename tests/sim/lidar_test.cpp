@@ -103,12 +103,24 @@ TEST(LidarSpec, BadSpecsAreClearErrors) {
             std::string::npos);
 }
 
-// A mesh terrain (its tiles cast through Bullet BVHs), a heightfield one with buildings (its
-// tiles cast cell by cell on the height grid) and a forest (trees cast trunk and crown apart).
+// A third-party mesh terrain (its tiles cast through Bullet BVHs), a mesh-file terrain on a
+// height grid and a heightfield one with buildings (both cast cell by cell on the grid), and a
+// forest (trees cast trunk and crown apart).
 class RayCasterOn : public testing::TestWithParam<std::string> {};
 
+WorldSpec WorldFor(const std::string& name, const test::ScratchDir& dir) {
+  if (name != "agriculture") return LoadWorldSpec(test::SourcePath(name));
+  // Clearpath's agriculture world, placed as its launch files do.
+  return LoadWorldSpec(dir.Write(
+      "agriculture.yaml", "terrain:\n  mesh: {file: " +
+                              test::ReferencePath("worlds/agriculture/agriculture_world.dae") +
+                              ", rpy_deg: [0, 0, 180]}\nrobot:\n  urdf: " +
+                              test::SourcePath("robots/husky/husky.urdf") + "\n"));
+}
+
 TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
-  const World world(LoadWorldSpec(test::SourcePath(GetParam())));
+  test::ScratchDir dir;
+  const World world(WorldFor(GetParam(), dir));
   std::mt19937_64 rng(3);
   auto u = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
@@ -148,15 +160,18 @@ TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
   }
 }
 
+std::string WorldName(const testing::TestParamInfo<std::string>& world) {
+  if (world.param == "agriculture") return "MeshTerrain";
+  if (world.param == "worlds/valley.yaml") return "GridMeshFile";
+  if (world.param == "worlds/bench/streets.yaml") return "Heightfield";
+  return "Forest";
+}
+
 INSTANTIATE_TEST_SUITE_P(Worlds, RayCasterOn,
-                         testing::Values("worlds/valley.yaml", "worlds/bench/streets.yaml",
+                         testing::Values("agriculture", "worlds/valley.yaml",
+                                         "worlds/bench/streets.yaml",
                                          "worlds/bench/forest_trail.yaml"),
-                         [](const testing::TestParamInfo<std::string>& world) {
-                           return world.param == "worlds/valley.yaml" ? std::string("MeshTerrain")
-                                  : world.param == "worlds/bench/streets.yaml"
-                                      ? std::string("GridTerrain")
-                                      : std::string("Forest");
-                         });
+                         WorldName);
 
 // The block form: each ray is made and taken exactly once, on whichever thread, and its hit is
 // the one the batch form gives.

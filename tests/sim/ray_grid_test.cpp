@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "autoscan/sim/heightfield.h"
@@ -56,24 +57,64 @@ HeightfieldParams Hills() {
   return p;
 }
 
+// The hills as a mesh file may come: vertices in another order (as a loader's welding leaves
+// them), triangles in another order, some wound the other way, some cells split along the other
+// diagonal.
+TriangleMesh Shuffled(const TriangleMesh& grid, int nx) {
+  std::mt19937 rng(2);
+  std::vector<std::uint32_t> order(grid.vertices.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::shuffle(order.begin(), order.end(), rng);
+  std::vector<std::uint32_t> where(order.size());
+  TriangleMesh out;
+  for (std::uint32_t k = 0; k < order.size(); ++k) {
+    out.vertices.push_back(grid.vertices[order[k]]);
+    where[order[k]] = k;
+  }
+  for (std::size_t t = 0; t + 1 < grid.triangles.size(); t += 2) {
+    const std::uint32_t a = grid.triangles[t][0], b = a + 1, c = a + static_cast<std::uint32_t>(nx),
+                        d = c + 1;
+    if (t % 6 == 0) {  // the other diagonal, b-c
+      out.triangles.push_back({where[a], where[b], where[c]});
+      out.triangles.push_back({where[c], where[d], where[b]});
+    } else if (t % 6 == 2) {  // wound the other way
+      out.triangles.push_back({where[a], where[d], where[b]});
+      out.triangles.push_back({where[c], where[d], where[a]});
+    } else {
+      out.triangles.push_back({where[a], where[b], where[d]});
+      out.triangles.push_back({where[a], where[d], where[c]});
+    }
+  }
+  std::shuffle(out.triangles.begin(), out.triangles.end(), rng);
+  return out;
+}
+
 TEST(RayGrid, RecognisesOnlyAHeightGrid) {
   const TriangleMesh hills = Heightfield(Hills()).ToMesh();
   EXPECT_NE(RayGrid::Of(hills), nullptr);
+  EXPECT_NE(RayGrid::Of(Shuffled(hills, Heightfield(Hills()).nodes_x())), nullptr);
   TriangleMesh moved = hills;
   moved.vertices[40].x() += 0.01;  // a node off its grid line
   EXPECT_EQ(RayGrid::Of(moved), nullptr);
-  TriangleMesh flipped = hills;
-  flipped.triangles[10] = {flipped.triangles[10][0], flipped.triangles[10][2],
-                           flipped.triangles[10][1]};
-  EXPECT_EQ(RayGrid::Of(flipped), nullptr);
+  TriangleMesh wide = hills;
+  wide.triangles[10][2] += 2;  // a triangle reaching over two cells
+  EXPECT_EQ(RayGrid::Of(wide), nullptr);
+  TriangleMesh twice = hills;
+  twice.triangles[11] = twice.triangles[10];  // a cell covered by one triangle twice
+  EXPECT_EQ(RayGrid::Of(twice), nullptr);
   TriangleMesh fewer = hills;
   fewer.triangles.pop_back();
   EXPECT_EQ(RayGrid::Of(fewer), nullptr);
   EXPECT_EQ(RayGrid::Of(MakeBox({1, 2, 3})), nullptr);
 }
 
-TEST(RayGrid, FindsTheHitsOfBulletsBvhWalk) {
-  const TriangleMesh hills = Heightfield(Hills()).ToMesh();
+class RayGridOf : public testing::TestWithParam<bool> {};
+
+// The heightfield's mesh as it is, and shuffled as a mesh file may come.
+TEST_P(RayGridOf, FindsTheHitsOfBulletsBvhWalk) {
+  const Heightfield field(Hills());
+  const TriangleMesh hills =
+      GetParam() ? Shuffled(field.ToMesh(), field.nodes_x()) : field.ToMesh();
   const std::unique_ptr<RayGrid> grid = RayGrid::Of(hills);
   ASSERT_NE(grid, nullptr);
   const BvhMesh bvh(hills);
@@ -81,7 +122,7 @@ TEST(RayGrid, FindsTheHitsOfBulletsBvhWalk) {
   const auto u = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
   };
-  int hits = 0, misses = 0;
+  int hits = 0, misses = 0, other_triangle = 0;
   for (int i = 0; i < 20000; ++i) {
     // Rays from above the hills, grazing to steep, some leaving the grid, some vertical.
     const btVector3 from(u(-18, 18), u(-12, 12), u(2, 8));
@@ -100,19 +141,33 @@ TEST(RayGrid, FindsTheHitsOfBulletsBvhWalk) {
       continue;
     }
     ++hits;
-    // The same triangle through the same test on the same piece: bit for bit.
-    ASSERT_EQ(whole.triangle, reference.triangle) << "ray " << i;
-    ASSERT_EQ(whole.m_closestHitFraction, reference.m_closestHitFraction) << "ray " << i;
-    ASSERT_EQ(whole.m_hitNormalWorld, reference.m_hitNormalWorld) << "ray " << i;
-    ASSERT_EQ(pieces.triangle, reference.triangle) << "ray " << i;
+    const double length = (to - from).length();
+    // The same triangle through the same test on the same piece: bit for bit. Except where the
+    // ray passes within Bullet's edge tolerance of a neighbouring cell's triangle, whose hit just
+    // beyond its edge the BVH walk may see first (a micrometre closer, say): the walk stops in the
+    // first cell it hits in.
+    if (whole.triangle != reference.triangle) {
+      ++other_triangle;
+      ASSERT_NEAR(whole.m_closestHitFraction * length, reference.m_closestHitFraction * length,
+                  1e-4)
+          << "ray " << i;
+    } else {
+      ASSERT_EQ(whole.m_closestHitFraction, reference.m_closestHitFraction) << "ray " << i;
+      ASSERT_EQ(whole.m_hitNormalWorld, reference.m_hitNormalWorld) << "ray " << i;
+    }
     // Other pieces re-parametrise the hit: float rounding.
-    ASSERT_NEAR(pieces.m_closestHitFraction * (to - from).length(),
-                reference.m_closestHitFraction * (to - from).length(), 1e-4)
+    ASSERT_NEAR(pieces.m_closestHitFraction * length, reference.m_closestHitFraction * length, 1e-4)
         << "ray " << i;
   }
   EXPECT_GT(hits, 4000);
   EXPECT_GT(misses, 4000);
+  EXPECT_LE(other_triangle, hits / 1000);
 }
+
+INSTANTIATE_TEST_SUITE_P(Meshes, RayGridOf, testing::Values(false, true),
+                         [](const testing::TestParamInfo<bool>& shuffled) {
+                           return shuffled.param ? std::string("Shuffled") : std::string("AsBuilt");
+                         });
 
 // Bullet's triangle test takes hits up to a relative 1e-4 outside a triangle's edges; a BVH walk
 // sees only triangles whose boxes the ray crosses, so on a box edge it may find the other face,
