@@ -124,7 +124,7 @@ RayMesh::RayMesh(std::vector<btScalar> corners, int user_index) : positions(std:
 
 struct RayTiles::Tile {
   std::vector<int> objects;       // indices into objects_
-  std::vector<btScalar> corners;  // 3 per triangle corner, world frame
+  std::vector<btScalar> corners;  // 3 per triangle corner, world frame (none on a grid)
   std::unique_ptr<RayMesh> mesh;
   float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
 };
@@ -151,6 +151,8 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
   const auto last = [&](double v, double origin, long n) {
     return std::clamp(static_cast<long>(std::ceil((v - origin) / size_)) - 1, 0L, n - 1);
   };
+  // On a height grid the tiles keep only their height ranges; else each its triangles' corners.
+  grid_ = RayGrid::Of(mesh_W);
   for (const auto& t : mesh_W.triangles) {
     const Eigen::Vector3d &a = mesh_W.vertices[t[0]], &b = mesh_W.vertices[t[1]],
                           &c = mesh_W.vertices[t[2]];
@@ -162,7 +164,9 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
       for (long iy = iy0; iy <= iy1; ++iy) {
         Tile& p = Make(ix, iy);
         for (const Eigen::Vector3d* v : {&a, &b, &c}) {
-          for (int k = 0; k < 3; ++k) p.corners.push_back(static_cast<btScalar>((*v)[k]));
+          if (!grid_) {
+            for (int k = 0; k < 3; ++k) p.corners.push_back(static_cast<btScalar>((*v)[k]));
+          }
           p.z_lo = std::min(p.z_lo, static_cast<float>(v->z()));
           p.z_hi = std::max(p.z_hi, static_cast<float>(v->z()));
         }
@@ -170,7 +174,6 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
     }
   }
   cells_.resize(tiles_.size());
-  grid_ = RayGrid::Of(mesh_W);
   if (grid_) {
     grid_object_ = std::make_unique<btCollisionObject>();
     grid_object_->setUserIndex(user_index);
@@ -179,12 +182,11 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : si
   }
   for (std::size_t k = 0; k < tiles_.size(); ++k) {
     const std::unique_ptr<Tile>& p = tiles_[k];
-    if (!p || p->corners.empty()) continue;
+    if (!p || p->z_lo > p->z_hi) continue;  // no triangle reaches into it
     cells_[k].z_lo = p->z_lo;
     cells_[k].z_hi = p->z_hi;
     if (grid_) {  // the tile is only a height range and a list of objects
       cells_[k].object = grid_object_.get();
-      p->corners = {};
       continue;
     }
     p->mesh = std::make_unique<RayMesh>(std::move(p->corners), user_index);
