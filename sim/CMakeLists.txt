@@ -10,6 +10,7 @@ autoscan_add_module(sim
   src/point_cloud_io.cpp
   src/pose.cpp
   src/ray_caster.cpp
+  src/ray_convex.cpp
   src/ray_grid.cpp
   src/ray_tiles.cpp
   src/robot_model.cpp

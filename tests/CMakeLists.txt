@@ -30,6 +30,8 @@ autoscan_add_test(sim_lidar_test sim/lidar_test.cpp)
 # The ray caster's internals, against Bullet's own BVH walk.
 autoscan_add_test(sim_ray_grid_test sim/ray_grid_test.cpp PkgConfig::BULLET)
 target_include_directories(sim_ray_grid_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+autoscan_add_test(sim_ray_convex_test sim/ray_convex_test.cpp PkgConfig::BULLET)
+target_include_directories(sim_ray_convex_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 autoscan_add_test(sim_point_cloud_io_test sim/point_cloud_io_test.cpp)
 autoscan_add_test(sim_ground_truth_test sim/ground_truth_test.cpp)
 autoscan_add_test(render_renderer_test render/renderer_test.cpp autoscan::render)

@@ -90,17 +90,12 @@ struct RayCaster::Impl {
     }
   }
 
-  static bool Clip(const Ray& ray, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi,
-                   float& enter, float& exit) {
-    return detail::ClipToBox(ray.from, ray.to, lo, hi, enter, exit);
-  }
-
   // The terrain tile by tile, front to back, then each object whose box the ray crosses before
   // the closest hit so far, all within the world's bounds.
   void CastTiled(const Ray& ray, RayHit& out) const {
     float enter = 0.0f, exit = 1.0f;
     // No static body lies outside the world's bounds, so nothing beyond them can be hit.
-    if (!Clip(ray, lo, hi, enter, exit)) {
+    if (!detail::SegmentSlabs<Eigen::Vector3f, float>(ray.from, ray.to).Clip(lo, hi, enter, exit)) {
       out = RayHit{};
       return;
     }
@@ -111,9 +106,10 @@ struct RayCaster::Impl {
     if (terrain) terrain->Cast(from, to, result);
     const btTransform from_X(btQuaternion::getIdentity(), from);
     const btTransform to_X(btQuaternion::getIdentity(), to);
+    const detail::SegmentSlabs<Eigen::Vector3f, float> slabs(piece.from, piece.to);
     for (const Box& box : boxes) {
       float box_enter = 0.0f, box_exit = 1.0f;
-      if (!Clip(piece, box.lo, box.hi, box_enter, box_exit) ||
+      if (!slabs.Clip(box.lo, box.hi, box_enter, box_exit) ||
           box_enter >= result.m_closestHitFraction) {
         continue;
       }

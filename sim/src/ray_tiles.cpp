@@ -210,14 +210,15 @@ void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
   const auto* mesh = identity && shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE
                          ? static_cast<const btBvhTriangleMeshShape*>(shape)
                          : nullptr;
-  objects_.push_back({object, mesh, lo, hi, nullptr});
+  objects_.push_back({object, mesh, lo, hi, nullptr, nullptr});
   if (mesh != nullptr && mesh->getMeshInterface()->getNumSubParts() == 1) {
     CornerCollector collector;
     const btVector3 big(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
     mesh->processAllTriangles(&collector, -big, big);
     // Triangle t of the collected list must be triangle t of the mesh, as the BVH reports it.
     const int triangles = static_cast<int>(collector.corners.size() / 3);
-    if (triangles <= kSmallMesh) {
+    objects_.back().convex = ConvexSolid::Of(collector.corners);
+    if (!objects_.back().convex && triangles <= kSmallMesh) {
       objects_.back().small = std::make_unique<SmallMesh>(std::move(collector.corners));
     }
   }
@@ -292,19 +293,24 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
   // The tiles under the segment, parameter s in [0, 1].
   GridWalk walk(from.x(), from.y(), dx, dy, x0_, y0_, size_, size_);
   double s_in = 0.0;
-  // Objects already asked for this ray (past the array's size one may be asked twice: harmless).
-  std::array<int, 32> asked;
+  const SegmentSlabs<btVector3, double> slabs(from, to);
+  // Objects whose boxes this ray crosses, already asked (an object stands on several tiles; past
+  // the array's size one may be asked twice: harmless).
+  std::array<int, 16> asked;
   std::size_t n_asked = 0;
   const auto ask = [&](int o) {
+    const Object& object = objects_[static_cast<std::size_t>(o)];
+    double enter = 0.0, exit = 1.0;
+    if (!slabs.Clip(object.lo, object.hi, enter, exit) || enter >= result.m_closestHitFraction) {
+      return;
+    }
     if (std::find(asked.begin(), asked.begin() + static_cast<long>(n_asked), o) !=
         asked.begin() + static_cast<long>(n_asked)) {
       return;
     }
     if (n_asked < asked.size()) asked[n_asked++] = o;
-    const Object& object = objects_[static_cast<std::size_t>(o)];
-    double enter = 0.0, exit = 1.0;
-    if (!ClipToBox(from, to, object.lo, object.hi, enter, exit) ||
-        enter >= result.m_closestHitFraction) {
+    if (object.convex) {
+      object.convex->Cast(from, to, *object.object, result);
       return;
     }
     if (object.small) {

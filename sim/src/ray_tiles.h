@@ -2,10 +2,11 @@
 // A large static mesh (the terrain) cut into square tiles for ray casting: each tile is its own
 // Bullet BVH triangle mesh, and lists the objects whose boxes stand on it. A ray visits the tiles
 // under it front to back (a 2D grid walk), skipping tiles whose height range it passes above or
-// below, asking the objects listed there whose boxes it crosses, and stopping after the first
-// tile in which it hits before leaving it. Bullet's single BVH over the whole terrain has no such
-// early exit: a long grazing ray walks every node its box overlaps. A terrain laid out on a
-// regular height grid has no BVH per tile: a RayGrid casts it cell by cell.
+// below, asking the objects listed there whose boxes it crosses (a closed convex one as the
+// planes of its faces, ray_convex.h), and stopping after the first tile in which it hits before
+// leaving it. Bullet's single BVH over the whole terrain has no such early exit: a long grazing
+// ray walks every node its box overlaps. A terrain laid out on a regular height grid has no BVH
+// per tile: a RayGrid casts it cell by cell.
 
 #include <btBulletCollisionCommon.h>
 
@@ -18,31 +19,43 @@
 
 #include "BulletCollision/NarrowPhaseCollision/btRaycastCallback.h"
 #include "autoscan/sim/mesh.h"
+#include "ray_convex.h"
 #include "ray_grid.h"
 
 namespace autoscan::sim::detail {
 
-/// Slab test of the segment from -> to against the box [lo, hi]: false when it misses, else
-/// `enter` and `exit` get the fractions along the segment inside the box (enter 0 when it
-/// starts inside). Arithmetic in S on the coordinates' differences.
+/// Slab tests of the segment from -> to against boxes, its inverse direction computed once (the
+/// segment is tested against every box listed under it). Clip is false when the segment misses
+/// the box [lo, hi], else `enter` and `exit` get the fractions along it inside the box (enter 0
+/// when it starts inside). Arithmetic in S on the coordinates' differences.
 template <class V, class S>
-bool ClipToBox(const V& from, const V& to, const V& lo, const V& hi, S& enter, S& exit) {
-  enter = S(0);
-  exit = S(1);
-  for (int k = 0; k < 3; ++k) {
-    const S d = to[k] - from[k];
-    if (d == S(0)) {
-      if (from[k] < lo[k] || from[k] > hi[k]) return false;
-      continue;
+struct SegmentSlabs {
+  SegmentSlabs(const V& start, const V& end) : from(start) {
+    for (int k = 0; k < 3; ++k) {
+      const S d = S(end[k]) - S(start[k]);
+      parallel[k] = d == S(0);
+      inverse[k] = parallel[k] ? S(0) : S(1) / d;
     }
-    const S inverse = S(1) / d;
-    S a = (lo[k] - from[k]) * inverse, b = (hi[k] - from[k]) * inverse;
-    if (a > b) std::swap(a, b);
-    enter = std::max(enter, a);
-    exit = std::min(exit, b);
   }
-  return enter <= exit;
-}
+  bool Clip(const V& lo, const V& hi, S& enter, S& exit) const {
+    enter = S(0);
+    exit = S(1);
+    for (int k = 0; k < 3; ++k) {
+      if (parallel[k]) {
+        if (from[k] < lo[k] || from[k] > hi[k]) return false;
+        continue;
+      }
+      S a = (S(lo[k]) - S(from[k])) * inverse[k], b = (S(hi[k]) - S(from[k])) * inverse[k];
+      if (a > b) std::swap(a, b);
+      enter = std::max(enter, a);
+      exit = std::min(exit, b);
+    }
+    return enter <= exit;
+  }
+  V from;
+  S inverse[3];
+  bool parallel[3];
+};
 
 /// Bullet's triangle test on the piece [s0, s1] of a ray (fractions of the whole segment, ends
 /// a and b); hits go to the whole ray's callback at their fraction along it.
@@ -135,7 +148,8 @@ class RayTiles {
     const btCollisionObject* object;
     const btBvhTriangleMeshShape* mesh;  // its shape when a mesh at the identity, else null
     btVector3 lo, hi;
-    std::unique_ptr<SmallMesh> small;  // its triangles when a small mesh at the identity
+    std::unique_ptr<SmallMesh> small;     // its triangles when a small mesh at the identity
+    std::unique_ptr<ConvexSolid> convex;  // its faces' planes when a closed convex mesh there
   };
   Tile& Make(long ix, long iy);
   std::vector<Object> objects_;

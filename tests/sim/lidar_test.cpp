@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -104,8 +105,8 @@ TEST(LidarSpec, BadSpecsAreClearErrors) {
 }
 
 // A third-party mesh terrain (its tiles cast through Bullet BVHs), a mesh-file terrain on a
-// height grid and a heightfield one with buildings (both cast cell by cell on the grid), and a
-// forest (trees cast trunk and crown apart).
+// height grid and a heightfield one with buildings (both cast cell by cell on the grid, the
+// buildings as convex solids), and a forest (trunks and crowns cast apart, as convex solids).
 class RayCasterOn : public testing::TestWithParam<std::string> {};
 
 WorldSpec WorldFor(const std::string& name, const test::ScratchDir& dir) {
@@ -116,6 +117,25 @@ WorldSpec WorldFor(const std::string& name, const test::ScratchDir& dir) {
                               test::ReferencePath("worlds/agriculture/agriculture_world.dae") +
                               ", rpy_deg: [0, 0, 180]}\nrobot:\n  urdf: " +
                               test::SourcePath("robots/husky/husky.urdf") + "\n"));
+}
+
+// Whether rayTest's answer for the ray changes (another body or another face) when the ray is
+// moved by a millimetre along an axis: the ray grazes an edge.
+bool GrazesAnEdge(const World& world, const Ray& ray, const RayHit& hit) {
+  std::vector<Ray> moved;
+  for (int k = 0; k < 3; ++k) {
+    for (const float shift : {-1e-3f, 1e-3f}) {
+      Ray m = ray;
+      m.from[k] += shift;
+      m.to[k] += shift;
+      moved.push_back(m);
+    }
+  }
+  std::vector<RayHit> hits;
+  RayCaster(world, 1).CastWithCollisionWorld(moved, hits);
+  return std::any_of(hits.begin(), hits.end(), [&](const RayHit& h) {
+    return h.body != hit.body || (h.normal - hit.normal).norm() > 1e-3f;
+  });
 }
 
 TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
@@ -137,6 +157,26 @@ TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
   EXPECT_GT(hits, 5000);  // the scene is really hit
   std::vector<RayHit> tiled_one_thread;
   RayCaster(world, 1).Cast(rays, tiled_one_thread, RayCaster::Mode::kTiled);
+  ASSERT_EQ(tiled_one_thread.size(), reference.size());
+  // Pieces and solids: the same body, the range within float rounding. Bullet's triangle test
+  // takes hits up to a relative 1e-4 outside a triangle's edges (up to a millimetre on a crown's
+  // or a wall's large triangles), a convex solid's planes none: only a ray grazing an edge may
+  // find another face or pass by.
+  int grazing = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const RayHit &tiled = tiled_one_thread[i], &whole = reference[i];
+    const double length = (rays[i].to - rays[i].from).norm();
+    if (tiled.body == whole.body &&
+        std::abs(tiled.fraction * length - whole.fraction * length) <= kPieceRangeTol) {
+      continue;
+    }
+    ++grazing;
+    ASSERT_TRUE(GrazesAnEdge(world, rays[i], whole))
+        << "ray " << i << ": body " << tiled.body << " at " << tiled.fraction * length
+        << " m, rayTest body " << whole.body << " at " << whole.fraction * length << " m";
+  }
+  std::printf("%d of %zu rays graze an edge and differ\n", grazing, rays.size());
+  EXPECT_LE(grazing, static_cast<int>(rays.size() / 2000));
   for (int threads : {1, 2, 3, 8}) {
     RayCaster caster(world, threads);
     std::vector<RayHit> exact, tiled;
@@ -150,12 +190,10 @@ TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
       ASSERT_EQ(exact[i].fraction, reference[i].fraction)
           << "ray " << i << ", " << threads << " threads";
       ASSERT_EQ(exact[i].normal, reference[i].normal) << "ray " << i;
-      // Pieces: the same body, the range within float rounding, and no dependence on threads.
-      ASSERT_EQ(tiled[i].body, reference[i].body) << "ray " << i << ", " << threads << " threads";
-      const double length = (rays[i].to - rays[i].from).norm();
-      ASSERT_NEAR(tiled[i].fraction * length, reference[i].fraction * length, kPieceRangeTol)
-          << "ray " << i;
+      // Tiled: no dependence on threads.
+      ASSERT_EQ(tiled[i].body, tiled_one_thread[i].body) << "ray " << i << ", " << threads;
       ASSERT_EQ(tiled[i].fraction, tiled_one_thread[i].fraction) << "ray " << i << ", " << threads;
+      ASSERT_EQ(tiled[i].normal, tiled_one_thread[i].normal) << "ray " << i << ", " << threads;
     }
   }
 }

@@ -10,41 +10,10 @@
 
 #include "autoscan/sim/heightfield.h"
 #include "ray_tiles.h"
+#include "sim/ray_test_support.h"
 
 namespace autoscan::sim::detail {
 namespace {
-
-// A mesh as one Bullet BVH at the identity, the reference the faster paths must agree with.
-struct BvhMesh {
-  explicit BvhMesh(const TriangleMesh& mesh) {
-    for (const Eigen::Vector3d& v : mesh.vertices) {
-      for (int k = 0; k < 3; ++k) positions.push_back(static_cast<btScalar>(v[k]));
-    }
-    for (const auto& t : mesh.triangles) {
-      for (int k = 0; k < 3; ++k) indices.push_back(static_cast<int>(t[k]));
-    }
-    arrays = std::make_unique<btTriangleIndexVertexArray>(
-        static_cast<int>(mesh.triangles.size()), indices.data(), 3 * sizeof(int),
-        static_cast<int>(mesh.vertices.size()), positions.data(), 3 * sizeof(btScalar));
-    shape = std::make_unique<btBvhTriangleMeshShape>(arrays.get(), false, true);
-    object.setCollisionShape(shape.get());
-  }
-  std::vector<btScalar> positions;
-  std::vector<int> indices;
-  std::unique_ptr<btTriangleIndexVertexArray> arrays;
-  std::unique_ptr<btBvhTriangleMeshShape> shape;
-  btCollisionObject object;
-};
-
-// Keeps the triangle index of the closest hit as well.
-struct Closest : btCollisionWorld::ClosestRayResultCallback {
-  using ClosestRayResultCallback::ClosestRayResultCallback;
-  btScalar addSingleResult(btCollisionWorld::LocalRayResult& hit, bool world) override {
-    triangle = hit.m_localShapeInfo->m_triangleIndex;
-    return ClosestRayResultCallback::addSingleResult(hit, world);
-  }
-  int triangle = -1;
-};
 
 HeightfieldParams Hills() {
   HeightfieldParams p;
@@ -176,15 +145,7 @@ TEST(RayTiles, SmallMeshTrianglesOneByOneFindTheBvhHits) {
   const Eigen::Vector3d size(4, 3, 2);
   TriangleMesh box = MakeBox(size);
   const BvhMesh bvh(box);
-  std::vector<btVector3> corners;
-  for (const auto& t : box.triangles) {
-    for (const std::uint32_t v : t) {
-      corners.emplace_back(static_cast<btScalar>(box.vertices[v].x()),
-                           static_cast<btScalar>(box.vertices[v].y()),
-                           static_cast<btScalar>(box.vertices[v].z()));
-    }
-  }
-  const SmallMesh small(std::move(corners));
+  const SmallMesh small(Corners(box));
   ASSERT_EQ(small.planes.size(), 12u);
   // Within 1 mm of two of the box's faces: on an edge.
   const auto on_edge = [&](const btVector3& p) {

@@ -1,0 +1,59 @@
+#pragma once
+// What the tests of the ray caster's internals share: Bullet's own BVH walk over a mesh, the
+// reference the faster paths must agree with, and a callback that keeps the triangle it hit.
+
+#include <btBulletCollisionCommon.h>
+
+#include <memory>
+#include <vector>
+
+#include "autoscan/sim/mesh.h"
+
+namespace autoscan::sim::detail {
+
+// A mesh as one Bullet BVH at the identity, the reference the faster paths must agree with.
+struct BvhMesh {
+  explicit BvhMesh(const TriangleMesh& mesh) {
+    for (const Eigen::Vector3d& v : mesh.vertices) {
+      for (int k = 0; k < 3; ++k) positions.push_back(static_cast<btScalar>(v[k]));
+    }
+    for (const auto& t : mesh.triangles) {
+      for (int k = 0; k < 3; ++k) indices.push_back(static_cast<int>(t[k]));
+    }
+    arrays = std::make_unique<btTriangleIndexVertexArray>(
+        static_cast<int>(mesh.triangles.size()), indices.data(), 3 * sizeof(int),
+        static_cast<int>(mesh.vertices.size()), positions.data(), 3 * sizeof(btScalar));
+    shape = std::make_unique<btBvhTriangleMeshShape>(arrays.get(), false, true);
+    object.setCollisionShape(shape.get());
+  }
+  std::vector<btScalar> positions;
+  std::vector<int> indices;
+  std::unique_ptr<btTriangleIndexVertexArray> arrays;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+  btCollisionObject object;
+};
+
+// Keeps the triangle index of the closest hit as well.
+struct Closest : btCollisionWorld::ClosestRayResultCallback {
+  using ClosestRayResultCallback::ClosestRayResultCallback;
+  btScalar addSingleResult(btCollisionWorld::LocalRayResult& hit, bool world) override {
+    triangle = hit.m_localShapeInfo->m_triangleIndex;
+    return ClosestRayResultCallback::addSingleResult(hit, world);
+  }
+  int triangle = -1;
+};
+
+/// The mesh's triangles, 3 corners each, as the caster keeps them.
+inline std::vector<btVector3> Corners(const TriangleMesh& mesh) {
+  std::vector<btVector3> corners;
+  for (const auto& t : mesh.triangles) {
+    for (const std::uint32_t v : t) {
+      corners.emplace_back(static_cast<btScalar>(mesh.vertices[v].x()),
+                           static_cast<btScalar>(mesh.vertices[v].y()),
+                           static_cast<btScalar>(mesh.vertices[v].z()));
+    }
+  }
+  return corners;
+}
+
+}  // namespace autoscan::sim::detail
