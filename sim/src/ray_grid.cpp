@@ -99,8 +99,7 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
     }
     covered[c] |= used;
   }
-  g.z_lo_.resize(cells);
-  g.z_hi_.resize(cells);
+  g.z_.resize(cells);
   for (std::size_t c = 0; c < cells; ++c) {
     if (covered[c] != 0b1111 || g.second_[c] == kNone) return nullptr;
     float lo = std::numeric_limits<float>::max(), hi = -lo;
@@ -108,8 +107,7 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
       lo = std::min(lo, static_cast<float>(g.corners_[6 * c + k].z()));
       hi = std::max(hi, static_cast<float>(g.corners_[6 * c + k].z()));
     }
-    g.z_lo_[c] = lo;
-    g.z_hi_[c] = hi;
+    g.z_[c] = {lo, hi};
   }
   return grid;
 }
@@ -134,7 +132,8 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
     if (walk.Inside(cells_x, cells_y)) {
       const auto k = static_cast<std::size_t>(walk.j * cells_x + walk.i);
       const double za = a.z() + ez * t_in, zb = a.z() + ez * t_out;
-      if (std::max(za, zb) >= z_lo_[k] - kSlack && std::min(za, zb) <= z_hi_[k] + kSlack) {
+      const Heights& z = z_[k];
+      if (std::max(za, zb) >= z.lo - kSlack && std::min(za, zb) <= z.hi + kSlack) {
         btVector3 triangle[3] = {corners_[6 * k], corners_[6 * k + 1], corners_[6 * k + 2]};
         piece->processTriangle(triangle, 0, static_cast<int>(triangle_[k]));
         triangle[0] = corners_[6 * k + 3];

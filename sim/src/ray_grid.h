@@ -37,7 +37,10 @@ class RayGrid {
   std::vector<btVector3> corners_;       // per cell, row-major: its two triangles' corners
   std::vector<std::uint32_t> triangle_;  // per cell: the mesh's index of its first triangle
   std::vector<std::uint32_t> second_;    // per cell: ... and of its second
-  std::vector<float> z_lo_, z_hi_;       // per cell, row-major: its nodes' height range
+  struct Heights {
+    float lo, hi;
+  };
+  std::vector<Heights> z_;  // per cell, row-major: its nodes' height range, side by side
 };
 
 }  // namespace autoscan::sim::detail

@@ -45,10 +45,10 @@ struct SegmentSlabs {
         if (from[k] < lo[k] || from[k] > hi[k]) return false;
         continue;
       }
-      S a = (S(lo[k]) - S(from[k])) * inverse[k], b = (S(hi[k]) - S(from[k])) * inverse[k];
-      if (a > b) std::swap(a, b);
-      enter = std::max(enter, a);
-      exit = std::min(exit, b);
+      // Without branches on the order of a and b: which is nearer varies from box to box.
+      const S a = (S(lo[k]) - S(from[k])) * inverse[k], b = (S(hi[k]) - S(from[k])) * inverse[k];
+      enter = std::max(enter, std::min(a, b));
+      exit = std::min(exit, std::max(a, b));
     }
     return enter <= exit;
   }
