@@ -63,7 +63,10 @@ struct LeafCaster : btDbvt::ICollide {
 
 struct RayCaster::Impl {
   Impl(const World& w, int threads)
-      : world(w.impl()), pool(threads), stacks(static_cast<std::size_t>(threads)) {
+      : world(w.impl()),
+        pool(threads),
+        stacks(static_cast<std::size_t>(threads)),
+        asked_per_thread(static_cast<std::size_t>(threads)) {
     for (std::size_t b = 0; b < world.statics.size(); ++b) {
       const StaticBullet& body = world.statics[b];
       btVector3 min, max;
@@ -92,7 +95,7 @@ struct RayCaster::Impl {
 
   // The terrain tile by tile, front to back, then each object whose box the ray crosses before
   // the closest hit so far, all within the world's bounds.
-  void CastTiled(const Ray& ray, RayHit& out) const {
+  void CastTiled(const Ray& ray, detail::RayTiles::Asked& asked, RayHit& out) const {
     float enter = 0.0f, exit = 1.0f;
     // No static body lies outside the world's bounds, so nothing beyond them can be hit.
     if (!detail::SegmentSlabs<Eigen::Vector3f, float>(ray.from, ray.to).Clip(lo, hi, enter, exit)) {
@@ -103,7 +106,7 @@ struct RayCaster::Impl {
     const Ray piece{ray.from + span * enter, ray.from + span * exit};
     const btVector3 from = Bt(piece.from), to = Bt(piece.to);
     ClosestStatic result(from, to);
-    if (terrain) terrain->Cast(from, to, result);
+    if (terrain) terrain->Cast(from, to, result, asked);
     const btTransform from_X(btQuaternion::getIdentity(), from);
     const btTransform to_X(btQuaternion::getIdentity(), to);
     const detail::SegmentSlabs<Eigen::Vector3f, float> slabs(piece.from, piece.to);
@@ -155,6 +158,7 @@ struct RayCaster::Impl {
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
   detail::ThreadPool pool;
   std::vector<btAlignedObjectArray<const btDbvtNode*>> stacks;  // one traversal stack per thread
+  std::vector<detail::RayTiles::Asked> asked_per_thread;        // which objects each ray asked
 };
 
 RayCaster::RayCaster(const World& world, int threads) {
@@ -193,7 +197,8 @@ void RayCaster::Cast(int n, const MakeRays& make, const TakeHits& take, Mode mod
       if (mode == Mode::kExact) {
         impl_->CastOne(rays[k], stack, hits[k]);
       } else {
-        impl_->CastTiled(rays[k], hits[k]);
+        impl_->CastTiled(rays[k], impl_->asked_per_thread[static_cast<std::size_t>(thread)],
+                         hits[k]);
       }
     }
     take(begin, end, hits.data());

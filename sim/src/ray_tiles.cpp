@@ -284,8 +284,12 @@ void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* obje
 }
 
 void RayTiles::Cast(const btVector3& from, const btVector3& to,
-                    btCollisionWorld::RayResultCallback& result) const {
+                    btCollisionWorld::RayResultCallback& result, Asked& asked) const {
   if (tiles_.empty()) return;
+  if (asked.by_ray.size() != objects_.size() || ++asked.ray == 0) {
+    asked.by_ray.assign(objects_.size(), 0);
+    asked.ray = 1;
+  }
   const double dx = to.x() - from.x(), dy = to.y() - from.y(), dz = to.z() - from.z();
   // Pieces reach this far (as a fraction of the segment) past the tile or box they are cut for:
   // Bullet's margins and float rounding.
@@ -294,21 +298,17 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
   GridWalk walk(from.x(), from.y(), dx, dy, x0_, y0_, size_, size_);
   double s_in = 0.0;
   const SegmentSlabs<btVector3, double> slabs(from, to);
-  // Objects whose boxes this ray crosses, already asked (an object stands on several tiles; past
-  // the array's size one may be asked twice: harmless).
-  std::array<int, 16> asked;
-  std::size_t n_asked = 0;
+  // Each object once per ray: asked again, its box would still be where it was, and the closest
+  // hit only nearer.
   const auto ask = [&](int o) {
+    std::uint32_t& last = asked.by_ray[static_cast<std::size_t>(o)];
+    if (last == asked.ray) return;
+    last = asked.ray;
     const Object& object = objects_[static_cast<std::size_t>(o)];
     double enter = 0.0, exit = 1.0;
     if (!slabs.Clip(object.lo, object.hi, enter, exit) || enter >= result.m_closestHitFraction) {
       return;
     }
-    if (std::find(asked.begin(), asked.begin() + static_cast<long>(n_asked), o) !=
-        asked.begin() + static_cast<long>(n_asked)) {
-      return;
-    }
-    if (n_asked < asked.size()) asked[n_asked++] = o;
     if (object.convex) {
       object.convex->Cast(from, to, *object.object, result);
       return;

@@ -11,6 +11,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -128,9 +129,18 @@ class RayTiles {
   void AddBody(const TriangleMesh& mesh_W, const btCollisionObject* object, int user_index,
                const btVector3& lo, const btVector3& hi, double margin);
 
-  /// Casts from -> to (world frame) into `result`, which keeps the closest hit.
-  void Cast(const btVector3& from, const btVector3& to,
-            btCollisionWorld::RayResultCallback& result) const;
+  /// What one casting thread keeps between rays: per object, the number of the last ray that
+  /// asked it, so that an object standing on several of the tiles under a ray is asked once
+  /// without a search.
+  struct Asked {
+    std::vector<std::uint32_t> by_ray;
+    std::uint32_t ray = 0;
+  };
+
+  /// Casts from -> to (world frame) into `result`, which keeps the closest hit; `asked` is the
+  /// calling thread's own.
+  void Cast(const btVector3& from, const btVector3& to, btCollisionWorld::RayResultCallback& result,
+            Asked& asked) const;
 
  private:
   struct Tile;
