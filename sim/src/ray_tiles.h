@@ -131,8 +131,9 @@ class RayTiles {
 
   /// What one casting thread keeps between rays: per object, the number of the last ray that
   /// asked it, so that an object standing on several of the tiles under a ray is asked once
-  /// without a search.
-  struct Asked {
+  /// without a search. A cache line of its own: the threads' counters side by side made the line
+  /// bounce between the cores on every ray.
+  struct alignas(64) Asked {
     std::vector<std::uint32_t> by_ray;
     std::uint32_t ray = 0;
   };
