@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "grid_walk.h"
-#include "ray_tiles.h"
 
 namespace autoscan::sim::detail {
 
@@ -63,10 +62,10 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
   g.dy_ = dy;
   const auto cells = static_cast<std::size_t>((nx - 1) * (ny - 1));
   constexpr std::uint32_t kNone = ~std::uint32_t{0};
-  g.triangle_.assign(cells, kNone);
-  g.second_.assign(cells, kNone);
+  g.faces_.assign(2 * cells, Face{0, 0, 0, 0, kNone});
+  g.split_.assign(cells, 0);
   std::vector<std::uint8_t> covered(cells, 0);  // per cell: the corners its triangles use (bits)
-  g.corners_.resize(6 * cells);
+  g.z_.assign(cells, {std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()});
   for (std::size_t t = 0; t < mesh_W.triangles.size(); ++t) {
     const auto& tri = mesh_W.triangles[t];
     long i = nx, j = ny;
@@ -81,33 +80,47 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
       if (di > 1 || dj > 1) return nullptr;  // not within one cell
       used |= static_cast<std::uint8_t>(1u << (2 * dj + di));
     }
-    // Three corners of the cell, one of the two diagonals among them.
-    if (used != 0b0111 && used != 0b1011 && used != 0b1101 && used != 0b1110) return nullptr;
-    const auto c = static_cast<std::size_t>(j * (nx - 1) + i);
-    std::uint32_t& slot = g.triangle_[c] == kNone ? g.triangle_[c] : g.second_[c];
-    if (slot != kNone) return nullptr;  // a third triangle in the cell
-    slot = static_cast<std::uint32_t>(t);
-    const std::size_t first = 6 * c + (&slot == &g.triangle_[c] ? 0 : 3);
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& p = v[tri[static_cast<std::size_t>(k)]];
-      g.corners_[first + static_cast<std::size_t>(k)] = btVector3(
-          static_cast<btScalar>(p.x()), static_cast<btScalar>(p.y()), static_cast<btScalar>(p.z()));
+    // Three corners of the cell (bit 2 dj + di), one of the two diagonals among them: along
+    // (0,0)-(1,1) the halves u >= v {00, 10, 11} and u <= v {00, 01, 11}; along (1,0)-(0,1)
+    // u + v <= 1 {00, 10, 01} and u + v >= 1 {10, 01, 11}.
+    int half = 0, split = 0;
+    switch (used) {
+      case 0b1011:
+        half = 0, split = 0;
+        break;
+      case 0b1101:
+        half = 1, split = 0;
+        break;
+      case 0b0111:
+        half = 0, split = 1;
+        break;
+      case 0b1110:
+        half = 1, split = 1;
+        break;
+      default:
+        return nullptr;
     }
-    // The two triangles must split the cell: all four corners, each missing another one.
-    if (covered[c] != 0 && ((covered[c] | used) != 0b1111 || (covered[c] & used) == 0b1111)) {
+    const auto c = static_cast<std::size_t>(j * (nx - 1) + i);
+    Face& face = g.faces_[2 * c + static_cast<std::size_t>(half)];
+    if (face.triangle != kNone) return nullptr;  // a second triangle on one half
+    // The two triangles must split the cell along one diagonal.
+    if (covered[c] != 0 && g.split_[c] != split) return nullptr;
+    g.split_[c] = static_cast<std::uint8_t>(split);
+    covered[c] |= used;
+    const Eigen::Vector3d &p0 = v[tri[0]], &p1 = v[tri[1]], &p2 = v[tri[2]];
+    Eigen::Vector3d n = (p1 - p0).cross(p2 - p0).normalized();
+    if (n.z() < 0) n = -n;  // over a half cell the plane is never vertical
+    face = {n.x(), n.y(), n.z(), n.dot(p0), static_cast<std::uint32_t>(t)};
+    for (const Eigen::Vector3d* p : {&p0, &p1, &p2}) {
+      g.z_[c].lo = std::min(g.z_[c].lo, static_cast<float>(p->z()));
+      g.z_[c].hi = std::max(g.z_[c].hi, static_cast<float>(p->z()));
+    }
+  }
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (covered[c] != 0b1111 || g.faces_[2 * c].triangle == kNone ||
+        g.faces_[2 * c + 1].triangle == kNone) {
       return nullptr;
     }
-    covered[c] |= used;
-  }
-  g.z_.resize(cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    if (covered[c] != 0b1111 || g.second_[c] == kNone) return nullptr;
-    float lo = std::numeric_limits<float>::max(), hi = -lo;
-    for (std::size_t k = 0; k < 6; ++k) {
-      lo = std::min(lo, static_cast<float>(g.corners_[6 * c + k].z()));
-      hi = std::max(hi, static_cast<float>(g.corners_[6 * c + k].z()));
-    }
-    g.z_[c] = {lo, hi};
   }
   return grid;
 }
@@ -115,40 +128,69 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
 void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
                         const btCollisionObject& object,
                         btCollisionWorld::RayResultCallback& result) const {
-  std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
-  if (!piece) return;
-  const btVector3 &a = piece->m_from, &b = piece->m_to;
-  s0 = piece->s0;
-  s1 = piece->s1;
-  // The cells under the piece, parameter t in [0, 1] along it.
-  const double ez = b.z() - a.z();
-  GridWalk walk(a.x(), a.y(), b.x() - a.x(), b.y() - a.y(), x0_, y0_, dx_, dy_);
-  // Slack on the height test [m]: float rounding of the piece's ends.
+  s0 = std::max(0.0, s0);
+  s1 = std::min(1.0, s1);
+  if (s1 <= s0 || s0 >= result.m_closestHitFraction) return;
+  // The piece a + t e, t in [0, 1], in double from the whole segment's ends.
+  const double span = s1 - s0;
+  const double dx = to.x() - from.x(), dy = to.y() - from.y(), dz = to.z() - from.z();
+  const double ax = from.x() + s0 * dx, ay = from.y() + s0 * dy, az = from.z() + s0 * dz;
+  const double ex = span * dx, ey = span * dy, ez = span * dz;
+  GridWalk walk(ax, ay, ex, ey, x0_, y0_, dx_, dy_);
+  // Slack on the height test [m]: rounding of the piece's ends.
   constexpr double kSlack = 0.01;
+  // Slack on the half-cell test, in cells: rounding where two triangles meet.
+  constexpr double kEdge = 1e-9;
+  const double to_u = 1.0 / dx_, to_v = 1.0 / dy_;
   const long cells_x = nx_ - 1, cells_y = ny_ - 1;
+  // The nearest crossing so far, in t: a hit must come before the closest one of the whole ray.
+  double best = (static_cast<double>(result.m_closestHitFraction) - s0) / span;
+  const Face* hit = nullptr;
   double t_in = 0.0;
   while (true) {
     const double t_out = walk.Exit();
     if (walk.Inside(cells_x, cells_y)) {
       const auto k = static_cast<std::size_t>(walk.j * cells_x + walk.i);
-      const double za = a.z() + ez * t_in, zb = a.z() + ez * t_out;
+      const double za = az + ez * t_in, zb = az + ez * t_out;
       const Heights& z = z_[k];
       if (std::max(za, zb) >= z.lo - kSlack && std::min(za, zb) <= z.hi + kSlack) {
-        btVector3 triangle[3] = {corners_[6 * k], corners_[6 * k + 1], corners_[6 * k + 2]};
-        piece->processTriangle(triangle, 0, static_cast<int>(triangle_[k]));
-        triangle[0] = corners_[6 * k + 3];
-        triangle[1] = corners_[6 * k + 4];
-        triangle[2] = corners_[6 * k + 5];
-        piece->processTriangle(triangle, 0, static_cast<int>(second_[k]));
+        // Each half's plane, where the piece crosses it, and whether that is over the half.
+        const double cx = x0_ + static_cast<double>(walk.i) * dx_;
+        const double cy = y0_ + static_cast<double>(walk.j) * dy_;
+        for (std::size_t half = 0; half < 2; ++half) {
+          const Face& f = faces_[2 * k + half];
+          const double approach = f.nx * ex + f.ny * ey + f.nz * ez;
+          if (approach == 0.0) continue;
+          const double t = (f.d - (f.nx * ax + f.ny * ay + f.nz * az)) / approach;
+          if (!(t >= 0.0 && t <= 1.0 && t < best)) continue;
+          const double u = (ax + t * ex - cx) * to_u, v = (ay + t * ey - cy) * to_v;
+          if (u < -kEdge || u > 1.0 + kEdge || v < -kEdge || v > 1.0 + kEdge) continue;
+          const double side = split_[k] == 0 ? u - v : 1.0 - u - v;  // >= 0 on half 0
+          if (half == 0 ? side < -kEdge : side > kEdge) continue;
+          best = t;
+          hit = &f;
+        }
       }
     } else if (walk.Gone(cells_x, cells_y)) {
-      return;
+      break;
     }
     // Everything in later cells lies beyond this one's exit.
-    if (t_out >= 1.0 || result.m_closestHitFraction <= s0 + t_out * (s1 - s0)) return;
+    if (t_out >= 1.0 || best <= t_out) break;
     walk.Step();
     t_in = t_out;
   }
+  if (hit == nullptr) return;
+  const auto fraction = static_cast<btScalar>(s0 + best * span);
+  if (fraction >= result.m_closestHitFraction) return;
+  // The normal on the side the ray comes from, as Bullet's triangle test reports it.
+  const double sign = hit->nx * ax + hit->ny * ay + hit->nz * az - hit->d >= 0.0 ? 1.0 : -1.0;
+  const btVector3 normal(static_cast<btScalar>(sign * hit->nx),
+                         static_cast<btScalar>(sign * hit->ny),
+                         static_cast<btScalar>(sign * hit->nz));
+  btCollisionWorld::LocalShapeInfo shape_info{0, static_cast<int>(hit->triangle)};
+  btCollisionWorld::LocalRayResult local(&object, &shape_info, normal, fraction);
+  // The identity transform: the mesh's frame is the world frame.
+  result.addSingleResult(local, true);
 }
 
 }  // namespace autoscan::sim::detail

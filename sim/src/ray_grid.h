@@ -1,10 +1,13 @@
 #pragma once
 // A terrain mesh laid out on a regular height grid (a heightfield, or a mesh file of one), cast
 // cell by cell: a ray piece visits the grid cells under it front to back (a 2D grid walk), skips
-// those whose height range it passes above or below, hands the two triangles of each other cell
-// to Bullet's triangle test and stops in the first cell it hits in. On such a terrain this takes
-// the place of each tile's BVH walk, which tests a node box at every level down to the triangles
-// and costs about twice as much per terrain ray.
+// those whose height range it passes above or below, and stops in the first cell it hits in. In
+// each other cell it meets the planes of the cell's two triangles, each of which covers half of
+// the cell seen from above: a crossing over its half is a hit. That is the triangle test for a
+// triangle whose outline from above is known, in double precision: Bullet's general test
+// (btTriangleRaycastCallback) works its edges out from cross products for every triangle. On
+// such a terrain this takes the place of each tile's BVH walk, which tests a node box at every
+// level down to the triangles and costs about twice as much per terrain ray.
 
 #include <btBulletCollisionCommon.h>
 
@@ -34,9 +37,12 @@ class RayGrid {
   RayGrid() = default;
   long nx_ = 0, ny_ = 0;  // nodes
   double x0_ = 0, y0_ = 0, dx_ = 1, dy_ = 1;
-  std::vector<btVector3> corners_;       // per cell, row-major: its two triangles' corners
-  std::vector<std::uint32_t> triangle_;  // per cell: the mesh's index of its first triangle
-  std::vector<std::uint32_t> second_;    // per cell: ... and of its second
+  struct Face {
+    double nx, ny, nz, d;    // the triangle's plane: unit normal (upward) n, n . x = d on it
+    std::uint32_t triangle;  // the mesh's index of the triangle
+  };
+  std::vector<Face> faces_;          // per cell, row-major: its halves 0 and 1 (split_)
+  std::vector<std::uint8_t> split_;  // per cell: 0 along (0,0)-(1,1), 1 along (1,0)-(0,1)
   struct Heights {
     float lo, hi;
   };

@@ -53,19 +53,6 @@ TEST(ConvexSolid, RejectsOpenConcaveAndSeparateMeshes) {
   EXPECT_EQ(ConvexSolid::Of(Corners(flat)), nullptr);
 }
 
-// The distance from p to the nearest edge of the mesh's triangles.
-double DistanceToAnEdge(const std::vector<btVector3>& corners, const btVector3& p) {
-  double nearest = 1e300;
-  for (std::size_t k = 0; k < corners.size(); ++k) {
-    const btVector3& a = corners[k];
-    const btVector3& b = corners[k % 3 == 2 ? k - 2 : k + 1];
-    const btVector3 e = b - a;
-    const btScalar s = std::clamp((p - a).dot(e) / e.length2(), btScalar(0), btScalar(1));
-    nearest = std::min(nearest, static_cast<double>((a + s * e - p).length()));
-  }
-  return nearest;
-}
-
 class ConvexSolidOf : public testing::TestWithParam<int> {};
 
 // Rays from outside and from inside, some ending short of the solid: the hits of Bullet's

@@ -80,18 +80,23 @@ TEST(RayGrid, RecognisesOnlyAHeightGrid) {
 class RayGridOf : public testing::TestWithParam<bool> {};
 
 // The heightfield's mesh as it is, and shuffled as a mesh file may come.
-TEST_P(RayGridOf, FindsTheHitsOfBulletsBvhWalk) {
+// The half-cell test in double precision against Bullet's triangle test (through its BVH walk)
+// on the same triangles: the same triangle, the hit on the same plane up to Bullet's float
+// rounding, except where a ray passes within Bullet's edge tolerance of an edge, where either
+// may take the neighbouring triangle or, at the grid's rim, miss.
+TEST_P(RayGridOf, FindsTheHitsOfBulletsTriangleTest) {
   const Heightfield field(Hills());
   const TriangleMesh hills =
       GetParam() ? Shuffled(field.ToMesh(), field.nodes_x()) : field.ToMesh();
   const std::unique_ptr<RayGrid> grid = RayGrid::Of(hills);
   ASSERT_NE(grid, nullptr);
   const BvhMesh bvh(hills);
+  const std::vector<btVector3> corners = Corners(hills);
   std::mt19937_64 rng(9);
   const auto u = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
   };
-  int hits = 0, misses = 0, other_triangle = 0;
+  int hits = 0, misses = 0, on_an_edge = 0;
   for (int i = 0; i < 20000; ++i) {
     // Rays from above the hills, grazing to steep, some leaving the grid, some vertical.
     const btVector3 from(u(-18, 18), u(-12, 12), u(2, 8));
@@ -100,37 +105,34 @@ TEST_P(RayGridOf, FindsTheHitsOfBulletsBvhWalk) {
     Closest reference(from, to), whole(from, to), pieces(from, to);
     CastPiece(from, to, 0.0, 1.0, bvh.object, *bvh.shape, reference);
     grid->CastPiece(from, to, 0.0, 1.0, bvh.object, whole);
-    // In two pieces that overlap, as the tile walk casts them.
+    // In two pieces that overlap, as the tile walk casts them: the same hit.
     grid->CastPiece(from, to, 0.0, 0.41, bvh.object, pieces);
     grid->CastPiece(from, to, 0.39, 1.0, bvh.object, pieces);
-    ASSERT_EQ(whole.hasHit(), reference.hasHit()) << "ray " << i;
-    ASSERT_EQ(pieces.hasHit(), reference.hasHit()) << "ray " << i;
-    if (!reference.hasHit()) {
-      ++misses;
+    const double length = (to - from).length();
+    ASSERT_EQ(pieces.hasHit(), whole.hasHit()) << "ray " << i;
+    if (whole.hasHit()) {
+      ASSERT_EQ(pieces.triangle, whole.triangle) << "ray " << i;
+      ASSERT_NEAR(pieces.m_closestHitFraction * length, whole.m_closestHitFraction * length, 1e-5)
+          << "ray " << i;
+    }
+    const bool same = reference.hasHit() == whole.hasHit() &&
+                      (!reference.hasHit() ||
+                       (whole.triangle == reference.triangle &&
+                        (whole.m_hitNormalWorld - reference.m_hitNormalWorld).length() < 1e-5 &&
+                        std::abs(reference.m_hitNormalWorld.dot(
+                            whole.m_hitPointWorld - reference.m_hitPointWorld)) < 1e-4));
+    if (!same) {
+      ++on_an_edge;
+      const btVector3 p = reference.hasHit() ? reference.m_hitPointWorld : whole.m_hitPointWorld;
+      ASSERT_LT(DistanceToAnEdge(corners, p), 1e-3) << "ray " << i;
       continue;
     }
-    ++hits;
-    const double length = (to - from).length();
-    // The same triangle through the same test on the same piece: bit for bit. Except where the
-    // ray passes within Bullet's edge tolerance of a neighbouring cell's triangle, whose hit just
-    // beyond its edge the BVH walk may see first (a micrometre closer, say): the walk stops in the
-    // first cell it hits in.
-    if (whole.triangle != reference.triangle) {
-      ++other_triangle;
-      ASSERT_NEAR(whole.m_closestHitFraction * length, reference.m_closestHitFraction * length,
-                  1e-4)
-          << "ray " << i;
-    } else {
-      ASSERT_EQ(whole.m_closestHitFraction, reference.m_closestHitFraction) << "ray " << i;
-      ASSERT_EQ(whole.m_hitNormalWorld, reference.m_hitNormalWorld) << "ray " << i;
-    }
-    // Other pieces re-parametrise the hit: float rounding.
-    ASSERT_NEAR(pieces.m_closestHitFraction * length, reference.m_closestHitFraction * length, 1e-4)
-        << "ray " << i;
+    ++(reference.hasHit() ? hits : misses);
   }
+  std::printf("%d hits, %d misses, %d on an edge\n", hits, misses, on_an_edge);
   EXPECT_GT(hits, 4000);
   EXPECT_GT(misses, 4000);
-  EXPECT_LE(other_triangle, hits / 1000);
+  EXPECT_LE(on_an_edge, hits / 1000);
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, RayGridOf, testing::Values(false, true),

@@ -4,6 +4,7 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -54,6 +55,19 @@ inline std::vector<btVector3> Corners(const TriangleMesh& mesh) {
     }
   }
   return corners;
+}
+
+/// The distance from p to the nearest edge of the triangles (3 corners each).
+inline double DistanceToAnEdge(const std::vector<btVector3>& corners, const btVector3& p) {
+  double nearest = 1e300;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const btVector3& a = corners[k];
+    const btVector3& b = corners[k % 3 == 2 ? k - 2 : k + 1];
+    const btVector3 e = b - a;
+    const btScalar s = std::clamp((p - a).dot(e) / e.length2(), btScalar(0), btScalar(1));
+    nearest = std::min(nearest, static_cast<double>((a + s * e - p).length()));
+  }
+  return nearest;
 }
 
 }  // namespace autoscan::sim::detail
