@@ -92,16 +92,9 @@ TEST_P(ConvexSolidOf, FindsTheTriangleTestsHits) {
     Closest reference(from, to), planes(from, to);
     CastTriangles(from, to, 0.0, 1.0, object, triangles, reference);
     solid->Cast(from, to, object, planes);
-    // The same face, and the hit on its plane (a grazing ray may meet it far along itself).
-    const bool same = reference.hasHit() == planes.hasHit() &&
-                      (!reference.hasHit() ||
-                       ((planes.m_hitNormalWorld - reference.m_hitNormalWorld).length() < 1e-5 &&
-                        std::abs(reference.m_hitNormalWorld.dot(
-                            planes.m_hitPointWorld - reference.m_hitPointWorld)) < 1e-4));
-    if (!same) {
+    if (!SameFace(reference, planes)) {
       ++on_an_edge;
-      const btVector3 p = reference.hasHit() ? reference.m_hitPointWorld : planes.m_hitPointWorld;
-      ASSERT_LT(DistanceToAnEdge(corners, p), 1e-3) << "ray " << i;
+      ASSERT_TRUE(NearAnEdge(corners, reference, planes)) << "ray " << i;
       continue;
     }
     if (!reference.hasHit()) {

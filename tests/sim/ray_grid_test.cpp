@@ -115,16 +115,9 @@ TEST_P(RayGridOf, FindsTheHitsOfBulletsTriangleTest) {
       ASSERT_NEAR(pieces.m_closestHitFraction * length, whole.m_closestHitFraction * length, 1e-5)
           << "ray " << i;
     }
-    const bool same = reference.hasHit() == whole.hasHit() &&
-                      (!reference.hasHit() ||
-                       (whole.triangle == reference.triangle &&
-                        (whole.m_hitNormalWorld - reference.m_hitNormalWorld).length() < 1e-5 &&
-                        std::abs(reference.m_hitNormalWorld.dot(
-                            whole.m_hitPointWorld - reference.m_hitPointWorld)) < 1e-4));
-    if (!same) {
+    if (!SameFace(reference, whole) || whole.triangle != reference.triangle) {
       ++on_an_edge;
-      const btVector3 p = reference.hasHit() ? reference.m_hitPointWorld : whole.m_hitPointWorld;
-      ASSERT_LT(DistanceToAnEdge(corners, p), 1e-3) << "ray " << i;
+      ASSERT_TRUE(NearAnEdge(corners, reference, whole)) << "ray " << i;
       continue;
     }
     ++(reference.hasHit() ? hits : misses);

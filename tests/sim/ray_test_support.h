@@ -5,6 +5,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -68,6 +69,24 @@ inline double DistanceToAnEdge(const std::vector<btVector3>& corners, const btVe
     nearest = std::min(nearest, static_cast<double>((a + s * e - p).length()));
   }
   return nearest;
+}
+
+/// Whether two casts of one ray found the same face: both none, or the same normal and the hits
+/// within 0.1 mm of the reference's plane (a grazing ray may meet the plane far along itself).
+inline bool SameFace(const Closest& reference, const Closest& other) {
+  if (reference.hasHit() != other.hasHit()) return false;
+  return !reference.hasHit() ||
+         ((other.m_hitNormalWorld - reference.m_hitNormalWorld).length() < 1e-5 &&
+          std::abs(reference.m_hitNormalWorld.dot(other.m_hitPointWorld -
+                                                  reference.m_hitPointWorld)) < 1e-4);
+}
+
+/// Whether the hit of either cast (the reference's when it has one) lies within 1 mm of an edge
+/// of the triangles: where Bullet's edge tolerance lets the two ways differ.
+inline bool NearAnEdge(const std::vector<btVector3>& corners, const Closest& reference,
+                       const Closest& other) {
+  const btVector3& p = reference.hasHit() ? reference.m_hitPointWorld : other.m_hitPointWorld;
+  return DistanceToAnEdge(corners, p) < 1e-3;
 }
 
 }  // namespace autoscan::sim::detail
