@@ -107,6 +107,14 @@ struct RayCaster::Impl {
     const btVector3 from = Bt(piece.from), to = Bt(piece.to);
     ClosestStatic result(from, to);
     if (terrain) terrain->Cast(from, to, result, asked);
+    if (!boxes.empty()) CastBoxes(piece, result);
+    out = ToHit(result, world);
+    if (out.body >= 0) out.fraction = enter + out.fraction * (exit - enter);
+  }
+
+  // Without a terrain: each object whose box the piece crosses before the closest hit so far.
+  void CastBoxes(const Ray& piece, ClosestStatic& result) const {
+    const btVector3 from = Bt(piece.from), to = Bt(piece.to);
     const btTransform from_X(btQuaternion::getIdentity(), from);
     const btTransform to_X(btQuaternion::getIdentity(), to);
     const detail::SegmentSlabs<Eigen::Vector3f, float> slabs(piece.from, piece.to);
@@ -120,8 +128,6 @@ struct RayCaster::Impl {
                                       box.object->getCollisionShape(),
                                       box.object->getWorldTransform(), result);
     }
-    out = ToHit(result, world);
-    if (out.body >= 0) out.fraction = enter + out.fraction * (exit - enter);
   }
 
   void CastOne(const Ray& ray, btAlignedObjectArray<const btDbvtNode*>& stack, RayHit& out) const {

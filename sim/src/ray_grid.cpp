@@ -60,6 +60,8 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
   g.y0_ = y0;
   g.dx_ = dx;
   g.dy_ = dy;
+  g.to_u_ = 1.0 / dx;
+  g.to_v_ = 1.0 / dy;
   const auto cells = static_cast<std::size_t>((nx - 1) * (ny - 1));
   constexpr std::uint32_t kNone = ~std::uint32_t{0};
   g.faces_.assign(2 * cells, Face{0, 0, 0, 0, kNone});
@@ -141,7 +143,6 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
   constexpr double kSlack = 0.01;
   // Slack on the half-cell test, in cells: rounding where two triangles meet.
   constexpr double kEdge = 1e-9;
-  const double to_u = 1.0 / dx_, to_v = 1.0 / dy_;
   const long cells_x = nx_ - 1, cells_y = ny_ - 1;
   // The nearest crossing so far, in t: a hit must come before the closest one of the whole ray.
   double best = (static_cast<double>(result.m_closestHitFraction) - s0) / span;
@@ -163,7 +164,7 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
           if (approach == 0.0) continue;
           const double t = (f.d - (f.nx * ax + f.ny * ay + f.nz * az)) / approach;
           if (!(t >= 0.0 && t <= 1.0 && t < best)) continue;
-          const double u = (ax + t * ex - cx) * to_u, v = (ay + t * ey - cy) * to_v;
+          const double u = (ax + t * ex - cx) * to_u_, v = (ay + t * ey - cy) * to_v_;
           if (u < -kEdge || u > 1.0 + kEdge || v < -kEdge || v > 1.0 + kEdge) continue;
           const double side = split_[k] == 0 ? u - v : 1.0 - u - v;  // >= 0 on half 0
           if (half == 0 ? side < -kEdge : side > kEdge) continue;

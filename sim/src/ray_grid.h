@@ -37,6 +37,7 @@ class RayGrid {
   RayGrid() = default;
   long nx_ = 0, ny_ = 0;  // nodes
   double x0_ = 0, y0_ = 0, dx_ = 1, dy_ = 1;
+  double to_u_ = 1, to_v_ = 1;  // 1 / dx_, 1 / dy_: metres to cells
   struct Face {
     double nx, ny, nz, d;    // the triangle's plane: unit normal (upward) n, n . x = d on it
     std::uint32_t triangle;  // the mesh's index of the triangle
