@@ -34,6 +34,9 @@ class StageClock {
     std::chrono::steady_clock::time_point start_;
   };
 
+  /// Adds wall time measured elsewhere (on another thread) to one stage.
+  void Add(Stage stage, double seconds) { seconds_[stage] += seconds; }
+
   double seconds(Stage stage) const { return seconds_[stage]; }
 
   /// {"physics": s, "lidar": s, ...}: wall seconds per stage.

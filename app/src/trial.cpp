@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <limits>
 #include <map>
 #include <memory>
@@ -84,6 +85,7 @@ class Trial {
  private:
   void Setup();
   void OnRevolution();
+  void AwaitMap();
   void Plan(bool forced);
   void Track();
   void Retreat(const std::string& why);
@@ -138,6 +140,12 @@ class Trial {
   std::vector<TimelineRow> rows_;
   std::vector<Eigen::Vector2d> driven_;
   std::string last_plan_status_ = "none";
+  // The last revolution's points go into the planner's map on a thread of their own while the
+  // simulation drives on and casts the next revolution. Whatever asks the planner anything waits
+  // for that first (AwaitMap): the planner sees the same map, built in the same order, as when
+  // each scan is integrated in place. Its result is the integration's wall seconds. Last among
+  // the members: destroyed first, it waits for a running integration while the planner exists.
+  std::future<double> integrating_;
 };
 
 void Trial::Setup() {
@@ -211,10 +219,6 @@ void Trial::OnRevolution() {
   for (const sim::LidarPoint& p : scan.points) points.push_back(p.p_W);
   const Eigen::Isometry3d X_WL = simulation_->vehicle().state().X_WR * X_RL_;
   {
-    const StageClock::Scope timed(clock_, StageClock::kMap);
-    planner_->Integrate(points, X_WL.translation().cast<float>(), simulation_->time());
-  }
-  {
     const StageClock::Scope timed(clock_, StageClock::kCoverage);
     coverage_->Add(scan.points);
   }
@@ -226,13 +230,28 @@ void Trial::OnRevolution() {
     const StageClock::Scope timed(clock_, StageClock::kRecorder);
     recorder_->AddPoints(simulation_->world(), points);
   }
+  AwaitMap();  // one scan at a time, in order
+  integrating_ =
+      std::async(std::launch::async, [this, points = std::move(points),
+                                      sensor = Eigen::Vector3f(X_WL.translation().cast<float>()),
+                                      t = simulation_->time()] {
+        const auto start = std::chrono::steady_clock::now();
+        planner_->Integrate(points, sensor, t);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      });
   if (replan_ || simulation_->time() >= next_plan_) {
+    AwaitMap();  // outside the planner's stage: the map's own time counts as the map's
     const StageClock::Scope timed(clock_, StageClock::kPlanner);
     Plan(replan_);
   }
 }
 
+void Trial::AwaitMap() {
+  if (integrating_.valid()) clock_.Add(StageClock::kMap, integrating_.get());
+}
+
 void Trial::Plan(bool forced) {
+  AwaitMap();
   replan_ = false;
   next_plan_ = simulation_->time() + p_.plan_period;
   const Eigen::Vector3f robot = RobotPosition();
@@ -373,6 +392,7 @@ void Trial::Track() {
     const double distance = Horizontal(RobotPosition(), plan_.target);
     if (distance < p_.planner.reach_radius) {  // the target is reached wherever its site went
       if (!plan_.retreat) {
+        AwaitMap();
         planner_->MarkVisited(plan_.target);
         unreachable_ = 0;
       }
@@ -408,6 +428,7 @@ void Trial::Track() {
                          {"fault", "no progress"},
                          {"site", {plan_.target.x(), plan_.target.y(), plan_.target.z()}},
                          {"action", "backed off, blacklisted the site, replanned"}});
+      AwaitMap();
       if (!plan_.retreat) planner_->Blacklist(plan_.target);
       plan_.tracker.reset();
       backoff_until_ = t + p_.backoff_seconds;
@@ -509,6 +530,7 @@ nlohmann::json Trial::Run() {
 }
 
 nlohmann::json Trial::Finish() {
+  AwaitMap();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   const sim::VehicleState& end = simulation_->vehicle().state();
