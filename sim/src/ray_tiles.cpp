@@ -15,9 +15,10 @@ constexpr double kPieceSlack = 0.01;
 /// Bodies of more separate pieces than this are listed whole (AddBody).
 constexpr std::size_t kMaxPieces = 8;
 
-/// Meshes of at most this many triangles (boxes, walls, a tree's trunk or crown) are tested
-/// triangle by triangle: a BVH walk over so few costs more than the tests it saves (measured:
-/// 16 and 40 both faster than the BVH on boxes, 40 faster than 16 on trees).
+/// Meshes of at most this many triangles that close no convex solid (those are cast as planes)
+/// are tested triangle by triangle: a BVH walk over so few costs more than the tests it saves
+/// (measured, before the convex solids: 16 and 40 both faster than the BVH on boxes, 40 faster
+/// than 16 on trees).
 constexpr int kSmallMesh = 40;
 
 namespace {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
 
 #include "autoscan/sim/point_cloud_io.h"
 #include "plan_files.h"
@@ -86,17 +87,21 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
   // Idle power alone gives 60 W x the trial's time; the motors add to it.
   EXPECT_GT(m["energy"]["total_wh"].get<double>(), 60.0 * m["sim_time_s"].get<double>() / 3600.0);
 
-  // Where the wall time went: every stage, none negative, together within the whole run.
+  // Where the wall time went: every stage, none negative. The main loop's stages together lie
+  // within the whole run; the map's, on a thread of its own alongside the ray casting, too.
   const nlohmann::json& stages = m["compute"]["stage_wall_s"];
+  const double wall = m["compute"]["wall_time_s"].get<double>();
   double staged = 0;
   for (const char* stage : {"physics", "lidar", "map", "coverage", "planner", "video"}) {
     ASSERT_TRUE(stages.contains(stage)) << stage;
     EXPECT_GE(stages[stage].get<double>(), 0.0) << stage;
-    staged += stages[stage].get<double>();
+    if (std::string(stage) != "map") staged += stages[stage].get<double>();
   }
   EXPECT_GT(stages["lidar"].get<double>(), 0.0);
   EXPECT_GT(stages["planner"].get<double>(), 0.0);
-  EXPECT_LE(staged, m["compute"]["wall_time_s"].get<double>());
+  EXPECT_GT(stages["map"].get<double>(), 0.0);
+  EXPECT_LE(staged, wall);
+  EXPECT_LE(stages["map"].get<double>(), wall);
 
   // Coverage never falls and rises from its first value; the robot's odometer grows.
   const auto series = Columns(a / "timeline.csv", {"t", "coverage", "distance", "mode"});
