@@ -66,7 +66,6 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
   constexpr std::uint32_t kNone = ~std::uint32_t{0};
   g.faces_.assign(2 * cells, Face{0, 0, 0, 0, kNone});
   g.split_.assign(cells, 0);
-  std::vector<std::uint8_t> covered(cells, 0);  // per cell: the corners its triangles use (bits)
   g.z_.assign(cells, {std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()});
   for (std::size_t t = 0; t < mesh_W.triangles.size(); ++t) {
     const auto& tri = mesh_W.triangles[t];
@@ -85,30 +84,18 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
     // Three corners of the cell (bit 2 dj + di), one of the two diagonals among them: along
     // (0,0)-(1,1) the halves u >= v {00, 10, 11} and u <= v {00, 01, 11}; along (1,0)-(0,1)
     // u + v <= 1 {00, 10, 01} and u + v >= 1 {10, 01, 11}.
-    int half = 0, split = 0;
-    switch (used) {
-      case 0b1011:
-        half = 0, split = 0;
-        break;
-      case 0b1101:
-        half = 1, split = 0;
-        break;
-      case 0b0111:
-        half = 0, split = 1;
-        break;
-      case 0b1110:
-        half = 1, split = 1;
-        break;
-      default:
-        return nullptr;
-    }
+    if (used != 0b1011 && used != 0b1101 && used != 0b0111 && used != 0b1110) return nullptr;
+    const int split = used == 0b0111 || used == 0b1110 ? 1 : 0;
+    const int half = used == 0b1101 || used == 0b1110 ? 1 : 0;
     const auto c = static_cast<std::size_t>(j * (nx - 1) + i);
     Face& face = g.faces_[2 * c + static_cast<std::size_t>(half)];
     if (face.triangle != kNone) return nullptr;  // a second triangle on one half
     // The two triangles must split the cell along one diagonal.
-    if (covered[c] != 0 && g.split_[c] != split) return nullptr;
+    if (g.faces_[2 * c + static_cast<std::size_t>(1 - half)].triangle != kNone &&
+        g.split_[c] != split) {
+      return nullptr;
+    }
     g.split_[c] = static_cast<std::uint8_t>(split);
-    covered[c] |= used;
     const Eigen::Vector3d &p0 = v[tri[0]], &p1 = v[tri[1]], &p2 = v[tri[2]];
     Eigen::Vector3d n = (p1 - p0).cross(p2 - p0).normalized();
     if (n.z() < 0) n = -n;  // over a half cell the plane is never vertical
@@ -119,8 +106,8 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
     }
   }
   for (std::size_t c = 0; c < cells; ++c) {
-    if (covered[c] != 0b1111 || g.faces_[2 * c].triangle == kNone ||
-        g.faces_[2 * c + 1].triangle == kNone) {
+    // Both halves of one split: all four corners.
+    if (g.faces_[2 * c].triangle == kNone || g.faces_[2 * c + 1].triangle == kNone) {
       return nullptr;
     }
   }

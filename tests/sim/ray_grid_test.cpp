@@ -71,6 +71,15 @@ TEST(RayGrid, RecognisesOnlyAHeightGrid) {
   TriangleMesh twice = hills;
   twice.triangles[11] = twice.triangles[10];  // a cell covered by one triangle twice
   EXPECT_EQ(RayGrid::Of(twice), nullptr);
+  TriangleMesh crossed = hills;
+  {
+    // The cell's second triangle along the other diagonal: {b, c, d} instead of {a, d, c}.
+    const std::uint32_t a = crossed.triangles[10][0], b = crossed.triangles[10][1],
+                        d = crossed.triangles[10][2], c = crossed.triangles[11][2];
+    crossed.triangles[11] = {b, c, d};
+    ASSERT_EQ(crossed.triangles[11][0], a + 1);  // b is a's neighbour along x
+  }
+  EXPECT_EQ(RayGrid::Of(crossed), nullptr);
   TriangleMesh fewer = hills;
   fewer.triangles.pop_back();
   EXPECT_EQ(RayGrid::Of(fewer), nullptr);
