@@ -44,8 +44,20 @@ PointIndex::PointIndex(std::vector<Eigen::Vector3f> points) : points_(std::move(
 }
 
 PointIndex::~PointIndex() = default;
-PointIndex::PointIndex(PointIndex&& other) noexcept = default;
-PointIndex& PointIndex::operator=(PointIndex&& other) noexcept = default;
+
+// The tree reads the points through its adaptor, which must follow them to their new owner (the
+// moved vector keeps its buffer, so the tree's indices stay valid).
+PointIndex::PointIndex(PointIndex&& other) noexcept
+    : points_(std::move(other.points_)), tree_(std::move(other.tree_)) {
+  if (tree_) tree_->adaptor.points = &points_;
+}
+
+PointIndex& PointIndex::operator=(PointIndex&& other) noexcept {
+  points_ = std::move(other.points_);
+  tree_ = std::move(other.tree_);
+  if (tree_) tree_->adaptor.points = &points_;
+  return *this;
+}
 
 long PointIndex::Nearest(const Eigen::Vector3f& q, float* distance) const {
   if (points_.empty()) return -1;

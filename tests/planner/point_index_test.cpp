@@ -1,0 +1,99 @@
+// The kd-tree's answers against a brute-force search, and after the index has moved.
+
+#include "autoscan/planner/point_index.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <random>
+
+#include "autoscan/planner/planner_error.h"
+
+namespace autoscan::planner {
+namespace {
+
+std::vector<Eigen::Vector3f> RandomCloud(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-5.0f, 5.0f);
+  std::vector<Eigen::Vector3f> points(n);
+  for (Eigen::Vector3f& p : points) p = {u(rng), u(rng), 0.2f * u(rng)};
+  return points;
+}
+
+std::size_t BruteNearest(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& q) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if ((points[i] - q).squaredNorm() < (points[best] - q).squaredNorm()) best = i;
+  }
+  return best;
+}
+
+// Checks every kind of query on `index` over `points` at a few random places.
+void ExpectAnswersLikeBruteForce(const PointIndex& index,
+                                 const std::vector<Eigen::Vector3f>& points) {
+  ASSERT_EQ(index.size(), points.size());
+  const std::vector<Eigen::Vector3f> queries = RandomCloud(50, 7);
+  for (const Eigen::Vector3f& q : queries) {
+    float d = -1.0f;
+    const long nearest = index.Nearest(q, &d);
+    ASSERT_GE(nearest, 0);
+    EXPECT_EQ(static_cast<std::size_t>(nearest), BruteNearest(points, q));
+    EXPECT_NEAR(d, (points[static_cast<std::size_t>(nearest)] - q).norm(), 1e-5f);
+
+    const std::vector<std::size_t> knn = index.Knn(q, 5);
+    ASSERT_EQ(knn.size(), 5u);
+    EXPECT_EQ(knn.front(), static_cast<std::size_t>(nearest));
+    for (std::size_t k = 1; k < knn.size(); ++k) {
+      EXPECT_LE((points[knn[k - 1]] - q).norm(), (points[knn[k]] - q).norm());
+    }
+
+    const float radius = 1.0f;
+    std::vector<std::size_t> within = index.Radius(q, radius);
+    std::vector<std::size_t> expected;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if ((points[i] - q).norm() <= radius) expected.push_back(i);
+    }
+    std::sort(within.begin(), within.end());
+    EXPECT_EQ(within, expected);
+  }
+}
+
+TEST(PointIndex, AnswersLikeABruteForceSearch) {
+  const std::vector<Eigen::Vector3f> points = RandomCloud(2000, 1);
+  const PointIndex index(points);
+  ExpectAnswersLikeBruteForce(index, points);
+}
+
+TEST(PointIndex, StillAnswersAfterItMovesAndItsSourceIsGone) {
+  const std::vector<Eigen::Vector3f> points = RandomCloud(2000, 2);
+  auto source = std::make_unique<PointIndex>(points);
+  const PointIndex moved(std::move(*source));
+  source.reset();
+  ExpectAnswersLikeBruteForce(moved, points);
+
+  PointIndex assigned(RandomCloud(10, 3));
+  {
+    PointIndex temporary(points);
+    assigned = std::move(temporary);
+  }
+  ExpectAnswersLikeBruteForce(assigned, points);
+}
+
+TEST(PointIndex, AnEmptySetHasNoNearestPoint) {
+  const PointIndex index({});
+  EXPECT_EQ(index.Nearest({0, 0, 0}), -1);
+  EXPECT_TRUE(index.Knn({0, 0, 0}, 3).empty());
+  EXPECT_TRUE(index.Radius({0, 0, 0}, 1.0f).empty());
+}
+
+TEST(PointIndex, RejectsAPointThatIsNotFinite) {
+  std::vector<Eigen::Vector3f> points = RandomCloud(10, 4);
+  points[3].y() = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(PointIndex{points}, PlannerInputError);
+}
+
+}  // namespace
+}  // namespace autoscan::planner
