@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "autoscan/planner/planner_error.h"
@@ -35,6 +36,45 @@ std::vector<std::size_t> Thin(const std::vector<Eigen::Vector3f>& points,
 
 float Horizontal(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return (a - b).head<2>().norm();
+}
+
+// The cycle's obstacle index (frontier clearance, the path graph, the refinement) and the path
+// graph over the whole scanned ground. Both depend only on the ground split, so they are built
+// beside the guidance field.
+struct CycleGraph {
+  PointIndex obstacles;
+  GroundGraph graph;
+  double ms = 0.0;  // the build's own time
+};
+
+CycleGraph BuildCycleGraph(const std::vector<MapPoint>& mp,
+                           const std::vector<Eigen::Vector3f>& positions,
+                           const Eigen::Vector3f& robot, const PlannerParams& params) {
+  const auto start = Clock::now();
+  // Points the ground split has not seen yet (never within 1.5 sigma of the robot at a plan) are
+  // neither: counted as obstacles they would fence the scanned ground's rim off.
+  std::vector<std::size_t> all_ground, all_obstacles;
+  for (std::size_t i = 0; i < mp.size(); ++i) {
+    if (mp[i].labelled) (mp[i].ground ? all_ground : all_obstacles).push_back(i);
+  }
+  std::vector<Eigen::Vector3f> graph_obstacles;
+  for (const std::size_t i : Thin(positions, all_obstacles, params.obstacle_voxel))
+    graph_obstacles.push_back(positions[i]);
+  PointIndex obstacles(std::move(graph_obstacles));
+  std::vector<Eigen::Vector3f> graph_nodes;
+  for (const std::size_t i : Thin(positions, all_ground, params.graph_voxel))
+    graph_nodes.push_back(positions[i]);
+  // The ground under and around the robot is out of the LiDAR's view (closer than the lowest
+  // beam reaches) but the robot stands on it: fill that disc with nodes at the robot's height.
+  // They still have to keep the clearance from obstacle points.
+  for (float dx = -params.blind_radius; dx <= params.blind_radius; dx += params.graph_voxel) {
+    for (float dy = -params.blind_radius; dy <= params.blind_radius; dy += params.graph_voxel) {
+      if (std::hypot(dx, dy) <= params.blind_radius)
+        graph_nodes.push_back(robot + Eigen::Vector3f(dx, dy, 0.0f));
+    }
+  }
+  GroundGraph graph(std::move(graph_nodes), obstacles, params.geodesic);
+  return {std::move(obstacles), std::move(graph), Ms(start)};
 }
 
 }  // namespace
@@ -133,6 +173,11 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   result.area_ground = ground_pts.size();
   result.area_obstacles = obstacle_pts.size();
   result.ms.ground = Ms(stage);
+  // The graph on a thread of its own while the field is computed (inline for one thread). It
+  // reads the labels and positions, which the field's stages leave as they are.
+  std::future<CycleGraph> graph_build =
+      std::async(params_.threads > 1 ? std::launch::async : std::launch::deferred,
+                 [&] { return BuildCycleGraph(mp, positions, robot, params_); });
 
   // Guidance field: Eq. (2), (3), (4) with phi kept at its minimum over time.
   GuidanceField field;
@@ -184,15 +229,6 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
 
   // Sites: re-evaluated inside the planning area, kept outside it, retired once reached.
   stage = Clock::now();
-  // Points the ground split has not seen yet (never within 1.5 sigma of the robot at a plan) are
-  // neither: counted as obstacles they would fence the scanned ground's rim off.
-  std::vector<std::size_t> all_ground, all_obstacles;
-  for (std::size_t i = 0; i < mp.size(); ++i) {
-    if (mp[i].labelled) (mp[i].ground ? all_ground : all_obstacles).push_back(i);
-  }
-  std::vector<Eigen::Vector3f> graph_obstacles;
-  for (const std::size_t i : Thin(positions, all_obstacles, params_.obstacle_voxel))
-    graph_obstacles.push_back(positions[i]);
   // With the frontier reward on, a site lives while it has unscanned ground near it, whatever its
   // tau: in passages narrower than about 2 sigma phi_m stays low, and once rho~ fades (the ground
   // was seen from the past viewpoints) tau drops below min_tau before the robot gets there, so
@@ -220,12 +256,15 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
       ++it;
     }
   }
-  // One obstacle index for the cycle: frontier clearance, the path graph and the refinement.
-  const PointIndex obstacle_index(std::move(graph_obstacles));
+  result.ms.sites = Ms(stage);
+  const CycleGraph built = graph_build.get();
+  const PointIndex& obstacle_index = built.obstacles;
+  const GroundGraph& graph = built.graph;
+  stage = Clock::now();
   active_ = KeepRewarding(active, obstacle_index);
   result.sites = active_;
   result.frontier_cells = frontier_cells_;
-  result.ms.sites = Ms(stage);
+  result.ms.sites += Ms(stage);
   if (active_.empty()) {
     result.status = PlanStatus::kDoneNoSites;
     result.reason = "no visit sites left in the active set";
@@ -233,21 +272,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     return result;
   }
 
-  // The path graph over the whole scanned ground, and geodesic distances from the robot.
+  // Geodesic distances from the robot over the graph built beside the field.
   stage = Clock::now();
-  std::vector<Eigen::Vector3f> graph_nodes;
-  for (const std::size_t i : Thin(positions, all_ground, params_.graph_voxel))
-    graph_nodes.push_back(positions[i]);
-  // The ground under and around the robot is out of the LiDAR's view (closer than the lowest
-  // beam reaches) but the robot stands on it: fill that disc with nodes at the robot's height.
-  // They still have to keep the clearance from obstacle points.
-  for (float dx = -params_.blind_radius; dx <= params_.blind_radius; dx += params_.graph_voxel) {
-    for (float dy = -params_.blind_radius; dy <= params_.blind_radius; dy += params_.graph_voxel) {
-      if (std::hypot(dx, dy) <= params_.blind_radius)
-        graph_nodes.push_back(robot + Eigen::Vector3f(dx, dy, 0.0f));
-    }
-  }
-  const GroundGraph graph(std::move(graph_nodes), obstacle_index, params_.geodesic);
   const long robot_node = graph.Attach(robot);
   const std::vector<float> from_robot = graph.DistancesFrom(robot_node);
   std::vector<long> site_node(active_.size());
@@ -259,7 +285,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     (active_[s].kind == SiteKind::kOpenArea ? reachable_oa : reachable_be)
         .push_back(static_cast<int>(s));
   }
-  result.ms.geodesic = Ms(stage);
+  result.ms.geodesic = built.ms + Ms(stage);
 
   // OA sites greedily (nearest by geodesic), else the online TSP over BE sites. The paper writes
   // the leg cost as d / (1 - tau) (Eq. 8) while its code uses the confidence 1 - tau as the

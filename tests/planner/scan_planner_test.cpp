@@ -83,20 +83,38 @@ TEST(ScanPlanner, PlansAClearPathToASite) {
   EXPECT_GT(computed, 1000);
 }
 
-TEST(ScanPlanner, SameInputsGiveTheSamePlan) {
-  auto run = [] {
-    ScanPlanner planner;
-    for (const float x : {0.0f, 2.0f}) {
+// The same scans give the same plan, bit for bit, on one thread (every stage in turn) or
+// several (the hulls, the box counting and the path graph beside the field).
+TEST(ScanPlanner, SameInputsGiveTheSamePlanWhateverTheThreads) {
+  auto run = [](int threads) {
+    PlannerParams params;
+    params.threads = threads;
+    ScanPlanner planner(params);
+    std::vector<PlanResult> plans;
+    for (const float x : {0.0f, 2.0f, 4.0f}) {
       const Eigen::Vector3f sensor(x, 1.0f, 1.2f);
       planner.Integrate(TheScene().Scan(sensor), sensor, x * 4.0);
+      plans.push_back(planner.Plan({x, 1.0f, 0.0f}, x * 4.0, 1000.0));
     }
-    return planner.Plan({2.0f, 1.0f, 0.0f}, 8.0, 1000.0);
+    return plans;
   };
-  const PlanResult a = run(), b = run();
-  ASSERT_EQ(a.status, PlanStatus::kPath);
-  EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.target, b.target);
-  EXPECT_EQ(a.sites.size(), b.sites.size());
+  const std::vector<PlanResult> one = run(1);
+  for (const int threads : {1, 2, 3}) {
+    const std::vector<PlanResult> other = run(threads);
+    ASSERT_EQ(other.size(), one.size());
+    for (std::size_t k = 0; k < one.size(); ++k) {
+      ASSERT_EQ(one[k].status, PlanStatus::kPath) << k;
+      EXPECT_EQ(other[k].status, one[k].status) << threads << " threads, cycle " << k;
+      EXPECT_EQ(other[k].path, one[k].path) << threads << " threads, cycle " << k;
+      EXPECT_EQ(other[k].shortest, one[k].shortest) << threads << " threads, cycle " << k;
+      EXPECT_EQ(other[k].target, one[k].target) << threads << " threads, cycle " << k;
+      ASSERT_EQ(other[k].sites.size(), one[k].sites.size()) << threads << " threads, cycle " << k;
+      for (std::size_t s = 0; s < one[k].sites.size(); ++s) {
+        EXPECT_EQ(other[k].sites[s].p, one[k].sites[s].p);
+        EXPECT_EQ(other[k].sites[s].frontier, one[k].sites[s].frontier);
+      }
+    }
+  }
 }
 
 TEST(ScanPlanner, BudgetAndEmptyMapEndTheRun) {

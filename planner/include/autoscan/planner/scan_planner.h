@@ -39,8 +39,9 @@ struct PlannerParams {
   double history_spacing = 8.0;  // [s] between them
   float reach_radius = 1.5f;     // a site this close to the robot is visited [m]
   float tau_floor = 0.5f;        // TSP leg cost d / max(tau_floor, tau) (see the note in plan)
-  /// Threads for the stages that split (GHPR per viewpoint, box counting): the plan is the same
-  /// whatever their number.
+  /// Threads for the stages that split (GHPR per viewpoint, box counting) and for the path graph,
+  /// built beside the guidance field from 2 threads on: the plan is the same whatever their
+  /// number.
   int threads = 1;
   /// The prescribed scan region (the paper's "prescribed region"), corners in order: sites are
   /// only proposed inside it. Empty: anywhere.
@@ -50,7 +51,9 @@ struct PlannerParams {
 enum class PlanStatus { kPath, kDoneNoSites, kDoneBudget, kNoReachableSite };
 const char* PlanStatusName(PlanStatus status);
 
-/// Milliseconds per stage of one Plan() call (the paper's Table II).
+/// Milliseconds per stage of one Plan() call (the paper's Table II). `geodesic` includes the
+/// build of the path graph and the cycle's obstacle index, timed on the thread that builds them
+/// beside the field's stages: with more than one thread the stages can sum to more than `total`.
 struct StageTimes {
   double ground = 0, distance = 0, medial = 0, observability = 0, sites = 0, tour = 0, geodesic = 0,
          fractal = 0, refinement = 0, total = 0;
