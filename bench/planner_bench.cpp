@@ -58,11 +58,10 @@ void BM_BoxCounting(benchmark::State& state) {
   std::vector<Eigen::Vector3f> plane;
   for (float x = -6; x <= 6; x += 0.1f)
     for (float y = -6; y <= 6; y += 0.1f) plane.emplace_back(x, y, 0.0f);
-  const autoscan::planner::PointIndex index(plane);
   std::vector<std::size_t> queries;
   for (std::size_t i = 0; i < plane.size(); i += plane.size() / 500) queries.push_back(i);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(autoscan::planner::BoxCountingDimension(index, queries).data());
+    benchmark::DoNotOptimize(autoscan::planner::BoxCountingDimension(plane, queries).data());
   }
 }
 BENCHMARK(BM_BoxCounting)->Unit(benchmark::kMillisecond);

@@ -146,8 +146,7 @@ int RunCloud(const CloudOptions& o) {
       if (v.degenerate) std::printf("visibility: degenerate hull; every point marked visible\n");
       cloud.Set("visible", AsFloats(v.visible));
     } else if (o.action == "fractal") {
-      const planner::PointIndex index(cloud.points);
-      cloud.Set("dimension", planner::BoxCountingDimension(index, o.fractal));
+      cloud.Set("dimension", planner::BoxCountingDimension(cloud.points, o.fractal));
     } else if (o.action == "guidance") {
       Guidance(o, cloud);
     } else {

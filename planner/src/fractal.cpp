@@ -11,6 +11,99 @@
 #include "parallel.h"
 
 namespace autoscan::planner {
+namespace {
+
+// The points bucketed on cells of the neighbourhood cube's side, so a cube's points are found in
+// the few cells it overlaps: a dense grid over the points' bounds when that is at most a few
+// cells per point, else only the occupied cells, sorted by key.
+class CubeBuckets {
+ public:
+  CubeBuckets(const std::vector<Eigen::Vector3f>& points, float cell) : cell_(cell) {
+    if (points.empty()) return;
+    Eigen::Vector3f lo = points[0], hi = lo;
+    for (const Eigen::Vector3f& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    origin_ = lo;
+    for (int a = 0; a < 3; ++a) {
+      const double n = std::floor(static_cast<double>(hi[a] - lo[a]) / cell) + 1.0;
+      if (n > kAxisCells) {
+        throw PlannerInputError(
+            "box counting: the points span " + std::to_string(hi[a] - lo[a]) +
+            " m along one axis, over 2^21 neighbourhood cubes; split the cloud");
+      }
+      n_[a] = static_cast<std::uint64_t>(n);
+    }
+    dense_ = static_cast<double>(n_[0]) * static_cast<double>(n_[1]) * static_cast<double>(n_[2]) <=
+             4.0 * static_cast<double>(points.size()) + 4096.0;
+    std::vector<std::uint64_t> key(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) key[i] = Key(Cell(points[i]));
+    if (!dense_) {
+      occupied_ = key;
+      std::sort(occupied_.begin(), occupied_.end());
+      occupied_.erase(std::unique(occupied_.begin(), occupied_.end()), occupied_.end());
+      for (std::uint64_t& k : key) k = Slot(k);
+    }
+    // A counting sort of the point indices by slot.
+    start_.assign((dense_ ? n_[0] * n_[1] * n_[2] : occupied_.size()) + 1, 0);
+    for (const std::uint64_t k : key) ++start_[k + 1];
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    order_.resize(points.size());
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      order_[fill[key[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  /// Calls f(i) for every point i in the cells that overlap the box [lo, hi] (and maybe more).
+  template <class F>
+  void ForEachIn(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, const F& f) const {
+    if (order_.empty()) return;
+    const std::array<std::uint64_t, 3> a = Cell(lo), b = Cell(hi);
+    for (std::uint64_t x = a[0]; x <= b[0]; ++x) {
+      for (std::uint64_t y = a[1]; y <= b[1]; ++y) {
+        for (std::uint64_t z = a[2]; z <= b[2]; ++z) {
+          const std::uint64_t slot = dense_ ? Key({x, y, z}) : Slot(Key({x, y, z}));
+          if (slot == kNone) continue;
+          for (std::uint32_t k = start_[slot]; k < start_[slot + 1]; ++k) f(order_[k]);
+        }
+      }
+    }
+  }
+
+ private:
+  static constexpr double kAxisCells = 1 << 21;
+  static constexpr std::uint64_t kNone = ~std::uint64_t{0};
+
+  // The cell of q, clamped to the grid (monotone in each coordinate).
+  std::array<std::uint64_t, 3> Cell(const Eigen::Vector3f& q) const {
+    std::array<std::uint64_t, 3> c{};
+    for (int a = 0; a < 3; ++a) {
+      const float f = std::floor((q[a] - origin_[a]) / cell_);
+      c[a] = f <= 0.0f ? 0 : std::min(n_[a] - 1, static_cast<std::uint64_t>(f));
+    }
+    return c;
+  }
+  std::uint64_t Key(const std::array<std::uint64_t, 3>& c) const {
+    return (c[0] * n_[1] + c[1]) * n_[2] + c[2];
+  }
+  // The position of an occupied cell's key, or kNone.
+  std::uint64_t Slot(std::uint64_t key) const {
+    const auto it = std::lower_bound(occupied_.begin(), occupied_.end(), key);
+    return it != occupied_.end() && *it == key ? static_cast<std::uint64_t>(it - occupied_.begin())
+                                               : kNone;
+  }
+
+  float cell_;
+  Eigen::Vector3f origin_ = Eigen::Vector3f::Zero();
+  std::array<std::uint64_t, 3> n_{1, 1, 1};
+  bool dense_ = true;
+  std::vector<std::uint64_t> occupied_;  // sparse: the occupied cells' keys, ascending
+  std::vector<std::uint32_t> start_;     // per slot: where its points start in order_
+  std::vector<std::uint32_t> order_;     // point indices by slot
+};
+
+}  // namespace
 
 int FractalLevels(const FractalParams& p) {
   if (!(p.finest_box > 0.0f) || !std::isfinite(p.finest_box) || !(p.radius > 0.0f) ||
@@ -29,19 +122,31 @@ int FractalLevels(const FractalParams& p) {
   return std::max(levels, 2);
 }
 
-std::vector<float> BoxCountingDimension(const PointIndex& index,
+std::vector<float> BoxCountingDimension(const std::vector<Eigen::Vector3f>& points,
                                         const std::vector<std::size_t>& queries,
                                         const FractalParams& params) {
   std::vector<Eigen::Vector3f> centres;
   centres.reserve(queries.size());
-  for (const std::size_t q : queries) centres.push_back(index.points()[q]);
-  return BoxCountingDimensionAt(index, centres, params);
+  for (const std::size_t q : queries) {
+    if (q >= points.size()) {
+      throw PlannerInputError("box counting: query " + std::to_string(q) + " is not one of the " +
+                              std::to_string(points.size()) + " points");
+    }
+    centres.push_back(points[q]);
+  }
+  return BoxCountingDimensionAt(points, centres, params);
 }
 
-std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
+std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& points,
                                           const std::vector<Eigen::Vector3f>& centres,
                                           const FractalParams& params, int threads) {
   const int levels = FractalLevels(params);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) {
+      throw PlannerInputError("box counting: point " + std::to_string(i) +
+                              " is not finite; drop NaN and infinite points first");
+    }
+  }
   const float half = 0.5f * params.finest_box * std::ldexp(1.0f, levels);  // cube half-side
   // x = log(1 / eps_k) is the same ladder for every point: precompute its mean and spread.
   std::vector<double> x(levels);
@@ -50,8 +155,13 @@ std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
   double x_var = 0.0;
   for (const double v : x) x_var += (v - x_mean) * (v - x_mean);
 
-  const std::vector<Eigen::Vector3f>& points = index.points();
   std::vector<float> result(centres.size(), 0.0f);
+  // Each cube's points, within its circumscribed sphere (a strict test on the squared distance,
+  // summed axis by axis) and then inside the cube.
+  const CubeBuckets buckets(points, 2.0f * half);
+  const float sphere = half * std::sqrt(3.0f);
+  const float sphere2 = sphere * sphere;
+  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(0.02f * half);
   // Neighbours' cells on a grid of half the finest box, so that every level can also be counted
   // on a grid shifted by half its box along any axis.
   const float cell = 0.5f * params.finest_box;
@@ -69,14 +179,21 @@ std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
       const Eigen::Vector3f centre = centres[q];
       const Eigen::Vector3f corner = centre.array() - half;
       cells.clear();
-      for (const std::size_t i : index.Radius(centre, half * std::sqrt(3.0f))) {
+      const Eigen::Vector3f reach = Eigen::Vector3f::Constant(half) + margin;
+      buckets.ForEachIn(centre - reach, centre + reach, [&](std::uint32_t i) {
+        float d2 = 0.0f;
+        for (int a = 0; a < 3; ++a) {
+          const float d = centre[a] - points[i][a];
+          d2 += d * d;
+        }
+        if (!(d2 < sphere2)) return;
         const Eigen::Vector3f local = (points[i] - corner) / cell;
-        if ((local.array() < 0.0f).any()) continue;
+        if ((local.array() < 0.0f).any()) return;
         const std::array<std::uint32_t, 3> c = {static_cast<std::uint32_t>(local.x()),
                                                 static_cast<std::uint32_t>(local.y()),
                                                 static_cast<std::uint32_t>(local.z())};
         if (c[0] < side && c[1] < side && c[2] < side) cells.push_back(c);
-      }
+      });
       if (cells.size() < 2) continue;
       // C(P, eps_k): the fewest occupied boxes over the 8 grids shifted by 0 or half a box per
       // axis. A surface lying on a box boundary would otherwise count twice at the fine levels
@@ -114,10 +231,11 @@ std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
   return result;
 }
 
-std::vector<float> BoxCountingDimension(const PointIndex& index, const FractalParams& params) {
-  std::vector<std::size_t> all(index.size());
+std::vector<float> BoxCountingDimension(const std::vector<Eigen::Vector3f>& points,
+                                        const FractalParams& params) {
+  std::vector<std::size_t> all(points.size());
   std::iota(all.begin(), all.end(), std::size_t{0});
-  return BoxCountingDimension(index, all, params);
+  return BoxCountingDimension(points, all, params);
 }
 
 }  // namespace autoscan::planner

@@ -396,9 +396,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     for (const Eigen::Vector3f& q : positions) {
       if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) local.push_back(q);
     }
-    const PointIndex local_index(local);
     const std::vector<float> dimension =
-        BoxCountingDimensionAt(local_index, candidates, params_.fractal, params_.threads);
+        BoxCountingDimensionAt(local, candidates, params_.fractal, params_.threads);
     for (std::size_t q = 0; q < query_ids.size(); ++q) mp[query_ids[q]].dimension = dimension[q];
     result.ms.fractal = Ms(stage);
     stage = Clock::now();

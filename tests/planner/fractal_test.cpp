@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/point_index.h"
 
 namespace autoscan::planner {
 namespace {
@@ -22,7 +23,7 @@ std::vector<float> CentreDimensions(const std::vector<Eigen::Vector3f>& cloud,
     queries.push_back(i);
     if (queries.size() == 20) break;
   }
-  return BoxCountingDimension(index, queries, p);
+  return BoxCountingDimension(cloud, queries, p);
 }
 
 std::vector<Eigen::Vector3f> Plane(float spacing, float size, const Eigen::Matrix3f& R, float noise,
@@ -62,18 +63,69 @@ TEST(Fractal, DensePlaneIsTwoEvenTiltedOrNoisy) {
 // Several hundred centres over blocks of 64, one to five threads: the same dimensions, bit for
 // bit, and each centre's own (a block boundary must not shift results between centres).
 TEST(Fractal, ThreadsDoNotChangeTheDimensions) {
-  const PointIndex index(Plane(0.05f, 2.0f, Eigen::Matrix3f::Identity(), 0.01f, 3));
+  const std::vector<Eigen::Vector3f> plane =
+      Plane(0.05f, 2.0f, Eigen::Matrix3f::Identity(), 0.01f, 3);
   std::vector<Eigen::Vector3f> centres;
   for (int i = 0; i < 300; ++i) centres.emplace_back(-1.5f + 0.01f * i, 0.3f, 0.0f);
   centres.emplace_back(40.0f, 40.0f, 0.0f);  // far from every point: 0
-  const std::vector<float> one = BoxCountingDimensionAt(index, centres, {}, 1);
+  const std::vector<float> one = BoxCountingDimensionAt(plane, centres, {}, 1);
   for (const int threads : {2, 3, 5}) {
-    EXPECT_EQ(BoxCountingDimensionAt(index, centres, {}, threads), one) << threads;
+    EXPECT_EQ(BoxCountingDimensionAt(plane, centres, {}, threads), one) << threads;
   }
-  const std::vector<float> single = BoxCountingDimensionAt(index, {centres[130]}, {}, 1);
+  const std::vector<float> single = BoxCountingDimensionAt(plane, {centres[130]}, {}, 1);
   EXPECT_EQ(one[130], single[0]);
   EXPECT_NEAR(one[130], 2.0f, 0.1f);
   EXPECT_EQ(one.back(), 0.0f);
+}
+
+// A bumpy surface with scattered points above it: dimensions between 1 and 3 that change with
+// every point a cube gains or loses.
+std::vector<Eigen::Vector3f> BumpySurface(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < 20000; ++i) {
+    const float x = u(rng), y = u(rng);
+    points.emplace_back(x, y, 0.3f * std::sin(2.0f * x) * std::cos(3.0f * y));
+  }
+  for (int i = 0; i < 3000; ++i) points.emplace_back(u(rng), u(rng), 0.5f + 0.3f * u(rng));
+  return points;
+}
+
+// Each cube sees every point in it: the whole cloud gives what the cloud cut down (by brute
+// force) to the points within the cube's circumscribed sphere gives, at centres on and between
+// the bucket boundaries.
+TEST(Fractal, EachCubeSeesEveryPointInIt) {
+  const std::vector<Eigen::Vector3f> cloud = BumpySurface(5);
+  const FractalParams p;
+  const float half = 0.5f * p.finest_box * std::ldexp(1.0f, FractalLevels(p));
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<float> u(-2.5f, 2.5f);
+  std::vector<Eigen::Vector3f> centres;
+  for (int i = 0; i < 40; ++i) centres.emplace_back(u(rng), u(rng), 0.2f * u(rng));
+  for (int k = -3; k <= 3; ++k) centres.emplace_back(k * half, -k * half, 0.0f);
+  const std::vector<float> whole = BoxCountingDimensionAt(cloud, centres, p);
+  int between = 0;
+  for (std::size_t c = 0; c < centres.size(); ++c) {
+    std::vector<Eigen::Vector3f> near;
+    for (const Eigen::Vector3f& q : cloud) {
+      if ((q - centres[c]).norm() <= 1.01f * half * std::sqrt(3.0f)) near.push_back(q);
+    }
+    EXPECT_EQ(BoxCountingDimensionAt(near, {centres[c]}, p)[0], whole[c]) << c;
+    between += whole[c] > 1.2f && whole[c] < 2.8f;
+  }
+  EXPECT_GT(between, 20);  // the dimensions are sensitive to what each cube holds
+}
+
+// Points far apart leave most of the bounds empty: only the occupied cells are kept, and the
+// dimensions stay bit for bit those of the compact cloud.
+TEST(Fractal, AFarPointChangesNoDimension) {
+  std::vector<Eigen::Vector3f> cloud = BumpySurface(7);
+  std::vector<Eigen::Vector3f> centres(cloud.begin(), cloud.begin() + 200);
+  const std::vector<float> compact = BoxCountingDimensionAt(cloud, centres);
+  cloud.emplace_back(20000.0f, -15000.0f, 800.0f);
+  EXPECT_EQ(BoxCountingDimensionAt(cloud, centres), compact);
+  EXPECT_EQ(BoxCountingDimensionAt(cloud, {cloud.back()})[0], 0.0f);  // alone in its cube
 }
 
 TEST(Fractal, LineIsOneAndFilledCubeIsThree) {
@@ -95,10 +147,11 @@ TEST(Fractal, SparsePlaneIsClearlyBelowTwo) {
 }
 
 TEST(Fractal, LonePointIsZero) {
-  const PointIndex index({{0, 0, 0}, {5, 5, 5}});
-  const std::vector<float> d = BoxCountingDimension(index);
+  const std::vector<float> d = BoxCountingDimension({{0, 0, 0}, {5, 5, 5}});
   EXPECT_EQ(d, (std::vector<float>{0.0f, 0.0f}));
-  EXPECT_THROW(PointIndex({{0, NAN, 0}}), PlannerInputError);
+  EXPECT_TRUE(BoxCountingDimension({}).empty());
+  EXPECT_THROW(BoxCountingDimension({{0, NAN, 0}}), PlannerInputError);
+  EXPECT_THROW(BoxCountingDimension({{0, 0, 0}}, std::vector<std::size_t>{1}), PlannerInputError);
 }
 
 }  // namespace

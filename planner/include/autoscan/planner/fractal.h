@@ -3,9 +3,8 @@
 /// D = lim log C(P, eps) / log(1 / eps), estimated as the least-squares slope of log C against
 /// log(1 / eps) over a ladder of box sizes (Sec. V-A).
 
+#include <Eigen/Core>
 #include <vector>
-
-#include "autoscan/planner/point_index.h"
 
 namespace autoscan::planner {
 
@@ -22,20 +21,23 @@ int FractalLevels(const FractalParams& params);
 /// Box-counting dimension of the points in the cube of side finest_box * 2^K centred on each
 /// queried point, counting boxes on a grid anchored at the cube's corner, so that a plane
 /// through the centre gives exactly 2, a line 1 and a filled volume 3 once sampled finer than
-/// finest_box; sparse or partial surfaces fall below 2. O(k log k) per point for k neighbours.
+/// finest_box; sparse or partial surfaces fall below 2. O(k) per level for the k points in a cube.
 /// Each level counts the fewest boxes over grids shifted by half a box per axis, which keeps
-/// noisy surfaces at their dimension. A point with no neighbour gets 0.
-std::vector<float> BoxCountingDimension(const PointIndex& index,
+/// noisy surfaces at their dimension. A point with no neighbour gets 0. The points are bucketed
+/// on cells of the cube's side, so a query reads the few cells its cube overlaps. Throws
+/// PlannerInputError for a point that is not finite or a query that is not a point's index.
+std::vector<float> BoxCountingDimension(const std::vector<Eigen::Vector3f>& points,
                                         const std::vector<std::size_t>& queries,
                                         const FractalParams& params = {});
 
-/// The same at arbitrary centres (which need not be points of the index), the centres shared
-/// among `threads` threads (the result does not depend on their number).
-std::vector<float> BoxCountingDimensionAt(const PointIndex& index,
+/// The same at arbitrary centres (which need not be among the points), the centres shared among
+/// `threads` threads (the result does not depend on their number).
+std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& points,
                                           const std::vector<Eigen::Vector3f>& centres,
                                           const FractalParams& params = {}, int threads = 1);
 
-/// The same for every point of the index.
-std::vector<float> BoxCountingDimension(const PointIndex& index, const FractalParams& params = {});
+/// The same for every point.
+std::vector<float> BoxCountingDimension(const std::vector<Eigen::Vector3f>& points,
+                                        const FractalParams& params = {});
 
 }  // namespace autoscan::planner
