@@ -168,14 +168,11 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
   const std::uint32_t side = 1u << (levels + 1);
   const int bits = levels + 1;  // per axis: a level's box index is at most 2^(levels-k) + 1
   // Contiguous blocks of centres, one scratch grid per block.
-  constexpr int kBlock = 64;
-  const int blocks = static_cast<int>((centres.size() + kBlock - 1) / kBlock);
-  detail::ParallelFor(threads, blocks, [&](int block) {
+  detail::ParallelForBlocks(threads, centres.size(), 64, [&](std::size_t begin, std::size_t end) {
     std::vector<bool> occupied(std::size_t{1} << (3 * bits), false);
     std::vector<std::uint32_t> set_keys;
     std::vector<std::array<std::uint32_t, 3>> cells;
-    const std::size_t end = std::min(centres.size(), static_cast<std::size_t>(block + 1) * kBlock);
-    for (std::size_t q = static_cast<std::size_t>(block) * kBlock; q < end; ++q) {
+    for (std::size_t q = begin; q < end; ++q) {
       const Eigen::Vector3f centre = centres[q];
       const Eigen::Vector3f corner = centre.array() - half;
       cells.clear();

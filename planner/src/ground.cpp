@@ -8,10 +8,16 @@
 #include <string>
 
 #include "autoscan/planner/planner_error.h"
+#include "parallel.h"
 
 namespace autoscan::planner {
 
 namespace {
+
+using Flags = std::vector<std::uint8_t>;  // per point; bytes, so threads can set their own
+
+// Points (or cells) per block shared among the threads.
+constexpr std::size_t kBlock = 4096;
 
 // The slope envelope at `at`: the least (lowest return + slope x horizontal distance) over the
 // cells of `lowest` (an nx x ny grid of each cell's lowest return, z infinite where empty) within
@@ -37,8 +43,8 @@ float EnvelopeAt(const std::vector<Eigen::Vector3f>& lowest, int nx, int ny, int
 // nor are its points. Per fine cell (its lowest return stands for it), a bound that can only keep
 // more points as ground than a per-point test would.
 void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundParams& p, float slope,
-                     const Eigen::Vector2f& lo, const Eigen::Vector2f& hi,
-                     std::vector<bool>& ground) {
+                     const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, int threads,
+                     Flags& ground) {
   const float inf = std::numeric_limits<float>::infinity();
   const auto grid = [&](float size, int& nx, int& ny) {
     nx = static_cast<int>((hi.x() - lo.x()) / size) + 1;
@@ -66,19 +72,26 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
   }
   const int reach = static_cast<int>(std::ceil(p.wide_window / p.window));
   std::vector<float> allowed(fine.size(), inf);  // highest ground at each fine cell's lowest
-  for (std::size_t k = 0; k < fine.size(); ++k) {
-    const Eigen::Vector3f& f = fine[k];
-    if (f.z() == inf) continue;
-    index(f, p.window, mx, my, cx, cy);
-    allowed[k] = EnvelopeAt(coarse, mx, my, cx, cy, reach, p.wide_window, slope, f);
-  }
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!ground[i]) continue;
-    const Eigen::Vector3f& q = points[i];
-    const std::size_t k = index(q, p.cell, nx, ny, cx, cy);
-    const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
-    if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = false;
-  }
+  detail::ParallelForBlocks(threads, fine.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    int bx = 0, by = 0;
+    for (std::size_t k = begin; k < end; ++k) {
+      const Eigen::Vector3f& f = fine[k];
+      if (f.z() == inf) continue;
+      index(f, p.window, mx, my, bx, by);
+      allowed[k] = EnvelopeAt(coarse, mx, my, bx, by, reach, p.wide_window, slope, f);
+    }
+  });
+  detail::ParallelForBlocks(
+      threads, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+        int px = 0, py = 0;
+        for (std::size_t i = begin; i < end; ++i) {
+          if (!ground[i]) continue;
+          const Eigen::Vector3f& q = points[i];
+          const std::size_t k = index(q, p.cell, nx, ny, px, py);
+          const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
+          if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = 0;
+        }
+      });
 }
 
 // Each point's column (square cells of `cell` metres) and, per column c, the heights of its
@@ -141,7 +154,8 @@ Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
 
 }  // namespace
 
-std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, const GroundParams& p) {
+std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, const GroundParams& p,
+                                int threads) {
   const auto positive = [](float v) { return v > 0.0f && std::isfinite(v); };
   if (!positive(p.cell) || !positive(p.window) || !(p.tolerance >= 0.0f) ||
       !std::isfinite(p.tolerance) || !(p.max_slope_deg > 0.0f && p.max_slope_deg <= 89.0f) ||
@@ -150,8 +164,8 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
         "ground params: cell, window and tolerance must be positive and finite, max_slope_deg in "
         "(0, 89], wide_window 0 or more");
   }
-  std::vector<bool> ground(points.size(), false);
-  if (points.empty()) return ground;
+  if (points.empty()) return {};
+  Flags ground(points.size(), 0);
   Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
   Eigen::Vector2f hi = -lo;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -185,7 +199,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   const float slope = std::tan(p.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   const int reach = static_cast<int>(std::ceil(p.window / p.cell));
   std::vector<float> envelope(lowest.size(), inf);
-  for (int cy = 0; cy < ny; ++cy) {
+  detail::ParallelFor(threads, ny, [&](int cy) {
     for (int cx = 0; cx < nx; ++cx) {
       const Eigen::Vector3f& here = lowest[static_cast<std::size_t>(cy) * nx + cx];
       if (here.z() == inf) continue;
@@ -193,7 +207,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
       envelope[static_cast<std::size_t>(cy) * nx + cx] =
           EnvelopeAt(lowest, nx, ny, cx, cy, reach, p.window, slope, here);
     }
-  }
+  });
   // Cells whose lowest return lies on the envelope are ground cells. Around each cell, a plane
   // through the lowest returns of the ground cells among it and its 8 neighbours gives the local
   // ground height, so that the lower part of a wall is not ground merely because the slope
@@ -212,7 +226,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
     Eigen::Vector2f origin = Eigen::Vector2f::Zero();
   };
   std::vector<Plane> planes(lowest.size());
-  for (int cy = 0; cy < ny; ++cy) {
+  detail::ParallelFor(threads, ny, [&](int cy) {
     for (int cx = 0; cx < nx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
       if (lowest[c].z() == inf) continue;
@@ -241,8 +255,8 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
         plane.valid = true;
       }
     }
-  }
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  });
+  const auto split = [&](std::size_t i) {
     const Eigen::Vector3f& q = points[i];
     const std::size_t c = cell_of(q);
     const int cx = static_cast<int>(c % nx), cy = static_cast<int>(c / nx);
@@ -261,8 +275,12 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
       e = std::min(e, plane.coeff.x() + plane.coeff.y() * d.x() + plane.coeff.z() * d.y());
     }
     ground[i] = q.z() <= e + p.tolerance;
-  }
-  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, lo, hi, ground);
+  };
+  detail::ParallelForBlocks(threads, points.size(), kBlock,
+                            [&](std::size_t begin, std::size_t end) {
+                              for (std::size_t i = begin; i < end; ++i) split(i);
+                            });
+  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, lo, hi, threads, ground);
   // The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
   // structure standing on it. A ground point with returns in its fine column (column_cell wide)
   // between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
@@ -271,15 +289,18 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
     const std::vector<std::uint32_t>& column = columns.of;
     const std::vector<std::uint32_t>& start = columns.start;
     const std::vector<float>& zs = columns.zs;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (!ground[i]) continue;
-      const auto end = zs.begin() + start[column[i] + 1];
-      const auto above =
-          std::upper_bound(zs.begin() + start[column[i]], end, points[i].z() + p.column_height);
-      if (above != end && *above <= points[i].z() + 1.0f) ground[i] = false;
-    }
+    detail::ParallelForBlocks(
+        threads, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+          for (std::size_t i = begin; i < end; ++i) {
+            if (!ground[i]) continue;
+            const auto last = zs.begin() + start[column[i] + 1];
+            const auto above = std::upper_bound(zs.begin() + start[column[i]], last,
+                                                points[i].z() + p.column_height);
+            if (above != last && *above <= points[i].z() + 1.0f) ground[i] = 0;
+          }
+        });
   }
-  return ground;
+  return std::vector<bool>(ground.begin(), ground.end());
 }
 
 }  // namespace autoscan::planner

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstddef>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -41,6 +42,17 @@ void ParallelFor(int threads, int n, const Body& body) {
     work();
   }
   if (error) std::rethrow_exception(error);
+}
+
+/// Runs body(begin, end) over [0, n) in contiguous blocks of `block` items, the blocks shared as
+/// ParallelFor shares its items.
+template <class Body>
+void ParallelForBlocks(int threads, std::size_t n, std::size_t block, const Body& body) {
+  const int blocks = static_cast<int>((n + block - 1) / block);
+  ParallelFor(threads, blocks, [&](int b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * block;
+    body(begin, std::min(n, begin + block));
+  });
 }
 
 }  // namespace autoscan::planner::detail

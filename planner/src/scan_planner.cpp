@@ -148,7 +148,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     std::vector<Eigen::Vector3f> pts;
     pts.reserve(near.size());
     for (const std::size_t i : near) pts.push_back(positions[i]);
-    const std::vector<bool> ground = SegmentGround(pts, params_.ground);
+    const std::vector<bool> ground = SegmentGround(pts, params_.ground, params_.threads);
     for (std::size_t k = 0; k < near.size(); ++k) {
       mp[near[k]].ground = ground[k];
       mp[near[k]].labelled = true;

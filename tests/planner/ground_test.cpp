@@ -99,6 +99,20 @@ TEST(Ground, WideFlatRoofsAreNotGround) {
   EXPECT_GT(roof_ground(SegmentGround(s.points, {.wide_window = 0.0f})), 1000);
 }
 
+// The cells and points are shared among threads: the same flags, bit for bit, on 1 to 4 threads
+// (with the wide-roof pass and the column test, each of which splits its own loop).
+TEST(Ground, ThreadsDoNotChangeTheSplit) {
+  const Labelled s = Scene();
+  const std::vector<bool> one = SegmentGround(s.points, {}, 1);
+  for (const int threads : {2, 3, 4}) {
+    EXPECT_EQ(SegmentGround(s.points, {}, threads), one) << threads;
+  }
+  int ground = 0, obstacle = 0;
+  for (std::size_t i = 0; i < one.size(); ++i) (one[i] ? ground : obstacle) += 1;
+  EXPECT_GT(ground, 35000);
+  EXPECT_GT(obstacle, 7000);
+}
+
 // A trunk's foot lies as low as the ground around it; the returns above it in its column make it
 // obstacle. The columns are counted over the points' bounds, or, for points spread far apart (a
 // patch 2 km off), sorted by column: the same labels either way.
