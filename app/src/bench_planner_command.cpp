@@ -78,13 +78,15 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   simulation.Settle();
   sim::Lidar lidar(simulation.world(), lidar_spec);
   const Eigen::Isometry3d X_RL = sim::LidarMount(lidar_spec, simulation.vehicle().model());
-  planner::ScanPlanner scan_planner;
+  planner::PlannerParams planner_params;
+  planner_params.threads = o.threads;
+  planner::ScanPlanner scan_planner(planner_params);
   std::printf(
-      "bench planner: %s, %s, scans of a %.0f s %s in the simulator, a plan every %.1f s, one "
-      "thread\n",
+      "bench planner: %s, %s, scans of a %.0f s %s in the simulator, a plan every %.1f s, %d "
+      "planner thread%s\n",
       world.c_str(), lidar_spec.name.c_str(), seconds,
       o.closed_loop ? "drive along the plans (pure pursuit, 0.8 m/s)" : "scripted drive (--cmd)",
-      o.plan_every);
+      o.plan_every, o.threads, o.threads == 1 ? "" : "s");
   const auto& names = planner::StageTimes::kNames;
   std::vector<std::vector<double>> ms(10);
   std::vector<double> area_ground, area_obstacles, map_points;
@@ -202,6 +204,7 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
     by_class += " " + name + " " + std::to_string(count);
   if (!by_class.empty())
     std::printf("  obstacle points taken for ground, by class:%s\n", by_class.c_str());
+  report["threads"] = o.threads;
   report["ground_precision"] = ground_score.Precision();
   report["ground_recall"] = ground_score.Recall();
   report["visibility_precision"] = visibility_score.Precision();

@@ -122,6 +122,7 @@ struct BenchPlannerOptions {
   double plan_every = 2.0;   // simulated seconds between planning cycles
   bool closed_loop = false;  // drive along the plans with the tracker instead of the script
   double seconds = 90.0;     // simulated seconds of a closed-loop drive
+  int threads = 1;           // the planner's threads (PlannerParams::threads)
   std::string json;          // optional JSON report file
   bool quiet = false;        // no per-cycle lines on stderr
 };

@@ -119,6 +119,12 @@ int main(int argc, char** argv) {
   planner_bench_cmd
       ->add_option("--seconds", bench_planner.seconds, "Simulated seconds of a closed-loop drive")
       ->capture_default_str();
+  planner_bench_cmd
+      ->add_option("--threads", bench_planner.threads,
+                   "The planner's threads (GHPR, box counting, ground split, path graph); the "
+                   "plans are the same whatever their number")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
 
   BenchTrialsCli bench_trials;
   AddBenchTrialsCommand(*bench_cmd, bench_trials);
