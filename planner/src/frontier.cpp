@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "autoscan/planner/planner_error.h"
 
@@ -26,15 +27,60 @@ std::uint64_t FrontierGrid::Key(long ix, long iy) const {
 
 long FrontierGrid::Index(float v) const { return static_cast<long>(std::floor(v / cell_)); }
 
-void FrontierGrid::Mark(const Eigen::Vector3f& p, std::uint8_t flag) {
+void FrontierGrid::MarkOne(const Eigen::Vector3f& p, std::uint8_t flag) {
   if (!p.allFinite()) return;
   Cell& c = cells_[Key(Index(p.x()), Index(p.y()))];
   if (flag == kGround && ((c.flags & kGround) == 0 || p.z() < c.ground_z)) c.ground_z = p.z();
   c.flags |= flag;
 }
 
-void FrontierGrid::MarkGround(const Eigen::Vector3f& p) { Mark(p, kGround); }
-void FrontierGrid::MarkObstacle(const Eigen::Vector3f& p) { Mark(p, kObstacle); }
+void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points,
+                        const std::vector<bool>& ground) {
+  if (ground.size() != points.size()) {
+    throw PlannerInputError("frontier: one ground flag per point is needed");
+  }
+  long x0 = std::numeric_limits<long>::max(), y0 = x0, x1 = std::numeric_limits<long>::min();
+  long y1 = x1;
+  for (const Eigen::Vector3f& p : points) {
+    if (!p.allFinite()) continue;
+    const long ix = Index(p.x()), iy = Index(p.y());
+    x0 = std::min(x0, ix);
+    x1 = std::max(x1, ix);
+    y0 = std::min(y0, iy);
+    y1 = std::max(y1, iy);
+  }
+  if (x0 > x1) return;  // no finite point
+  const double nx = static_cast<double>(x1 - x0) + 1.0, ny = static_cast<double>(y1 - y0) + 1.0;
+  if (nx * ny > 4.0 * static_cast<double>(points.size()) + 1024.0) {
+    for (std::size_t i = 0; i < points.size(); ++i)
+      MarkOne(points[i], ground[i] ? kGround : kObstacle);
+    return;
+  }
+  // The batch's cells on a dense grid over its bounds: flags or-ed, the lowest ground kept (the
+  // first of equal heights, as one-by-one marking keeps it).
+  const long width = x1 - x0 + 1;
+  std::vector<Cell> batch(static_cast<std::size_t>(width * (y1 - y0 + 1)));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& p = points[i];
+    if (!p.allFinite()) continue;
+    Cell& b = batch[static_cast<std::size_t>((Index(p.y()) - y0) * width + Index(p.x()) - x0)];
+    if (ground[i] && ((b.flags & kGround) == 0 || p.z() < b.ground_z)) b.ground_z = p.z();
+    b.flags |= ground[i] ? kGround : kObstacle;
+  }
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    const Cell& b = batch[k];
+    if (b.flags == 0) continue;
+    const long ix = x0 + static_cast<long>(k) % width, iy = y0 + static_cast<long>(k) / width;
+    Cell& c = cells_[Key(ix, iy)];
+    if ((b.flags & kGround) != 0 && ((c.flags & kGround) == 0 || b.ground_z < c.ground_z)) {
+      c.ground_z = b.ground_z;
+    }
+    c.flags |= b.flags;
+  }
+}
+
+void FrontierGrid::MarkGround(const Eigen::Vector3f& p) { MarkOne(p, kGround); }
+void FrontierGrid::MarkObstacle(const Eigen::Vector3f& p) { MarkOne(p, kObstacle); }
 
 const FrontierGrid::Cell* FrontierGrid::Find(long ix, long iy) const {
   const auto it = cells_.find(Key(ix, iy));

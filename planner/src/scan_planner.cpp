@@ -152,12 +152,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     for (std::size_t k = 0; k < near.size(); ++k) {
       mp[near[k]].ground = ground[k];
       mp[near[k]].labelled = true;
-      if (ground[k]) {
-        frontier_.MarkGround(pts[k]);
-      } else {
-        frontier_.MarkObstacle(pts[k]);
-      }
     }
+    frontier_.Mark(pts, ground);
   }
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
   for (const std::size_t i : near) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "autoscan/planner/planner_error.h"
 
 namespace autoscan::planner {
@@ -71,6 +73,51 @@ TEST(FrontierGrid, GroundHeightIsTheLowestSeen) {
   grid.MarkGround({0.2f, 0.7f, 0.3f});
   grid.MarkGround({0.7f, 0.2f, 0.6f});
   for (const FrontierCell& f : grid.Frontier()) EXPECT_FLOAT_EQ(f.ground.z(), 0.3f);
+}
+
+// Random ground and obstacle points in batches, some compact and one spread far apart (marked
+// point by point inside): the same cells, frontier and ground heights as marking them one by one.
+TEST(FrontierGrid, BatchesMarkWhatOneByOneMarks) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-6.0f, 6.0f), z(-1.0f, 1.0f);
+  FrontierGrid batched(0.5f), single(0.5f);
+  for (int round = 0; round < 4; ++round) {
+    std::vector<Eigen::Vector3f> points;
+    std::vector<bool> ground;
+    for (int i = 0; i < 3000; ++i) {
+      points.emplace_back(u(rng) + round, u(rng), z(rng));
+      ground.push_back(rng() % 3 != 0);
+    }
+    points.emplace_back(NAN, 0.0f, 0.0f);
+    ground.push_back(true);
+    if (round == 3) {
+      points.emplace_back(5000.0f, -7000.0f, 2.0f);  // a batch spread far apart
+      ground.push_back(true);
+    }
+    batched.Mark(points, ground);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (ground[i]) {
+        single.MarkGround(points[i]);
+      } else {
+        single.MarkObstacle(points[i]);
+      }
+    }
+    ASSERT_EQ(batched.known_cells(), single.known_cells()) << round;
+    const std::vector<FrontierCell> a = batched.Frontier(), b = single.Frontier();
+    ASSERT_EQ(a.size(), b.size()) << round;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].centre, b[k].centre);
+      EXPECT_EQ(a[k].ground, b[k].ground);  // the lowest ground of the cell it borders
+    }
+    for (float x = -7.0f; x <= 10.0f; x += 0.5f) {
+      for (float y = -7.0f; y <= 7.0f; y += 0.5f) {
+        EXPECT_EQ(batched.IsGround({x, y}), single.IsGround({x, y}));
+        EXPECT_EQ(batched.IsKnown({x, y}), single.IsKnown({x, y}));
+      }
+    }
+  }
+  EXPECT_GT(single.known_cells(), 500u);
+  EXPECT_THROW(batched.Mark(std::vector<Eigen::Vector3f>{{0, 0, 0}}, {}), PlannerInputError);
 }
 
 TEST(FrontierGrid, RefusesABadCell) {

@@ -37,6 +37,10 @@ class FrontierGrid {
 
   void MarkGround(const Eigen::Vector3f& p);
   void MarkObstacle(const Eigen::Vector3f& p);
+  /// Marks each point as ground (its flag set) or obstacle: the same grid as marking them one by
+  /// one, with one map update per cell the batch touches. Throws PlannerInputError unless there
+  /// is one flag per point.
+  void Mark(const std::vector<Eigen::Vector3f>& points, const std::vector<bool>& ground);
   bool IsGround(const Eigen::Vector2f& p) const;
   bool IsKnown(const Eigen::Vector2f& p) const;
 
@@ -52,7 +56,7 @@ class FrontierGrid {
   static constexpr std::uint8_t kGround = 1, kObstacle = 2;
   std::uint64_t Key(long ix, long iy) const;
   long Index(float v) const;
-  void Mark(const Eigen::Vector3f& p, std::uint8_t flag);
+  void MarkOne(const Eigen::Vector3f& p, std::uint8_t flag);
   struct Cell {
     std::uint8_t flags = 0;
     float ground_z = 0.0f;  // lowest ground point seen in the cell
