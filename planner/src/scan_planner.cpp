@@ -8,6 +8,7 @@
 
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/voxel_index.h"
+#include "parallel.h"
 #include "voxel_key.h"
 
 namespace autoscan::planner {
@@ -305,14 +306,16 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
       problem.cost(0, j) = leg(from_robot[static_cast<std::size_t>(site_node[reachable_be[j - 1]])],
                                reachable_be[j - 1]);
     }
-    for (int i = 1; i < n; ++i) {
+    // One Dijkstra per site, each filling its own row.
+    detail::ParallelFor(params_.threads, n - 1, [&](int row) {
+      const int i = row + 1;
       const std::vector<float> from = graph.DistancesFrom(site_node[reachable_be[i - 1]]);
       for (int j = 1; j < n; ++j) {
         if (i == j) continue;
         problem.cost(i, j) = leg(from[static_cast<std::size_t>(site_node[reachable_be[j - 1]])],
                                  reachable_be[j - 1]);
       }
-    }
+    });
     const Tour tour = SolveTour(problem, params_.tour);
     for (std::size_t k = 1; k < tour.order.size(); ++k)
       result.tour.push_back(reachable_be[tour.order[k] - 1]);
