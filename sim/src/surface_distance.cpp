@@ -48,14 +48,15 @@ SurfaceDistance::SurfaceDistance(const World& world, double cell) : cell_(cell) 
   for (std::size_t b = 0; b < world.bodies().size(); ++b) {
     const TriangleMesh& m = world.bodies()[b].mesh_W;
     for (const auto& t : m.triangles) {
+      const Eigen::Vector3d &a = m.vertices[t[0]], &u = m.vertices[t[1]], &v = m.vertices[t[2]];
       triangles_.push_back(
-          {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]], static_cast<int>(b)});
+          {a, u, v, a.cwiseMin(u).cwiseMin(v), a.cwiseMax(u).cwiseMax(v), static_cast<int>(b)});
     }
   }
   for (std::size_t i = 0; i < triangles_.size(); ++i) {
     const Triangle& t = triangles_[i];
-    const Eigen::Vector3d lo = t.a.cwiseMin(t.b).cwiseMin(t.c) / cell_;
-    const Eigen::Vector3d hi = t.a.cwiseMax(t.b).cwiseMax(t.c) / cell_;
+    const Eigen::Vector3d lo = t.lo / cell_;
+    const Eigen::Vector3d hi = t.hi / cell_;
     for (long x = std::lround(std::floor(lo.x())); x <= std::lround(std::floor(hi.x())); ++x) {
       for (long y = std::lround(std::floor(lo.y())); y <= std::lround(std::floor(hi.y())); ++y) {
         for (long z = std::lround(std::floor(lo.z())); z <= std::lround(std::floor(hi.z())); ++z) {
@@ -71,16 +72,22 @@ double SurfaceDistance::Search(const Eigen::Vector3d& p, long reach, double best
   const long cx = std::lround(std::floor(p.x() / cell_));
   const long cy = std::lround(std::floor(p.y() / cell_));
   const long cz = std::lround(std::floor(p.z() / cell_));
+  double bound = (best + 1e-9) * (best + 1e-9);
   for (long x = cx - reach; x <= cx + reach; ++x) {
     for (long y = cy - reach; y <= cy + reach; ++y) {
       for (long z = cz - reach; z <= cz + reach; ++z) {
         const auto it = cells_.find(Key(x, y, z));
         if (it == cells_.end()) continue;
+        // A triangle whose box lies farther than the best so far (by more than rounding can
+        // move the exact distance below the box's) cannot be nearer.
         for (const std::uint32_t i : it->second) {
           const Triangle& t = triangles_[i];
+          const Eigen::Vector3d out = (t.lo - p).cwiseMax(p - t.hi).cwiseMax(0.0);
+          if (out.squaredNorm() >= bound) continue;
           const double d = (ClosestOnTriangle(p, t.a, t.b, t.c) - p).norm();
           if (d < best) {
             best = d;
+            bound = (best + 1e-9) * (best + 1e-9);
             body = t.body;
           }
         }

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/simulation.h"
@@ -34,6 +36,66 @@ TEST(SurfaceDistance, IsTheExactDistanceToTheNearestSurface) {
   // A point beyond one cell still finds the surface within the cap (the wider search).
   EXPECT_NEAR(truth({3.0, 0.0, 1.7}, 2.0), 1.7, 1e-9);
   EXPECT_THROW(SurfaceDistance bad(world, 0.0), InputError);
+}
+
+// Distance from p to segment ab.
+double ToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double s = std::clamp((p - a).dot(ab) / std::max(1e-300, ab.squaredNorm()), 0.0, 1.0);
+  return (a + s * ab - p).norm();
+}
+
+// Distance from p to triangle abc: to its plane where p projects inside it, else to its edges.
+double ToTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                  const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  double best = std::min({ToSegment(p, a, b), ToSegment(p, b, c), ToSegment(p, c, a)});
+  if (n.squaredNorm() > 0) {
+    const Eigen::Vector3d q = p - n * (p - a).dot(n) / n.squaredNorm();
+    const bool inside = (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
+                        (a - c).cross(q - c).dot(n) >= 0;
+    if (inside) best = std::min(best, (q - p).norm());
+  }
+  return best;
+}
+
+// Points all over the yard, near and above its surfaces: the distance found through the cells is
+// the least over every triangle of the world, and the body is that triangle's (where no other
+// body comes within 1e-6 m of the same distance).
+TEST(SurfaceDistance, MatchesABruteForceSearchOverEveryTriangle) {
+  const World world(Yard());
+  const SurfaceDistance truth(world);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-9.0, 9.0), h(-0.3, 2.5);
+  int found = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d p(u(rng), u(rng), h(rng));
+    double best = 2.0, second = 2.0;
+    int best_body = -1;
+    for (std::size_t b = 0; b < world.bodies().size(); ++b) {
+      const TriangleMesh& m = world.bodies()[b].mesh_W;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& t : m.triangles) {
+        nearest =
+            std::min(nearest, ToTriangle(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]));
+      }
+      if (nearest < best) {
+        second = best;
+        best = nearest;
+        best_body = static_cast<int>(b);
+      } else {
+        second = std::min(second, nearest);
+      }
+    }
+    int body = -2;
+    const double d = truth(p, 2.0, &body);
+    EXPECT_NEAR(d, best, 1e-9) << p.transpose();
+    if (second - best > 1e-6) {
+      EXPECT_EQ(body, best_body) << p.transpose();
+    }
+    found += best < 2.0;
+  }
+  EXPECT_GT(found, 300);
 }
 
 // A 4 m box on terrain sloping 10 degrees along +x, placed at the terrain height of its centre:

@@ -38,6 +38,7 @@ class SurfaceDistance {
  private:
   struct Triangle {
     Eigen::Vector3d a, b, c;
+    Eigen::Vector3d lo, hi;  // its bounding box
     int body;
   };
   std::uint64_t Key(long x, long y, long z) const;
