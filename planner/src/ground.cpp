@@ -103,7 +103,7 @@ struct Columns {
 };
 
 Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
-                        const Eigen::Vector2f& lo, const Eigen::Vector2f& hi) {
+                        const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, int threads) {
   Columns out;
   out.of.resize(points.size());
   out.zs.resize(points.size());
@@ -146,9 +146,13 @@ Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
     }
     out.start.push_back(static_cast<std::uint32_t>(points.size()));
   }
-  for (std::size_t c = 0; c + 1 < out.start.size(); ++c) {
-    std::sort(out.zs.begin() + out.start[c], out.zs.begin() + out.start[c + 1]);
-  }
+  // Each column's heights sorted on their own (the columns' ranges do not overlap).
+  detail::ParallelForBlocks(
+      threads, out.start.size() - 1, kBlock, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t c = begin; c < end; ++c) {
+          std::sort(out.zs.begin() + out.start[c], out.zs.begin() + out.start[c + 1]);
+        }
+      });
   return out;
 }
 
@@ -285,7 +289,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   // structure standing on it. A ground point with returns in its fine column (column_cell wide)
   // between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
   if (p.column_cell > 0.0f) {
-    const Columns columns = SortIntoColumns(points, p.column_cell, lo, hi);
+    const Columns columns = SortIntoColumns(points, p.column_cell, lo, hi, threads);
     const std::vector<std::uint32_t>& column = columns.of;
     const std::vector<std::uint32_t>& start = columns.start;
     const std::vector<float>& zs = columns.zs;
