@@ -52,8 +52,8 @@ void AddRunCommand(CLI::App& app, RunCli& cli) {
   cmd->add_option("--out", t.out, "Trial folder (default: runs/WORLD-seedN)");
   cmd->add_flag("--force", t.force, "Replace an existing trial folder");
   cmd->add_option("--threads", t.threads,
-                  "Ray-casting threads, also the planner's for GHPR and box counting (0: every "
-                  "core)")
+                  "Ray-casting threads, also the planner's (GHPR, box counting, ground split, "
+                  "TSP rows, path graph; 0: every core)")
       ->capture_default_str();
   cmd->add_flag("--quiet", t.quiet, "No progress lines on stderr");
   RecorderOptions& r = t.recorder;
