@@ -59,11 +59,4 @@ std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, dou
   return merged;
 }
 
-std::vector<Eigen::Vector3f> ScanMap::Positions() const {
-  std::vector<Eigen::Vector3f> out;
-  out.reserve(points_.size());
-  for (const MapPoint& m : points_) out.push_back(m.p);
-  return out;
-}
-
 }  // namespace autoscan::planner

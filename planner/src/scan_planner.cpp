@@ -135,16 +135,25 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   PlanResult result;
   const float sigma = params_.guidance.sigma;
   std::vector<MapPoint>& mp = map_.points();
-  const std::vector<Eigen::Vector3f> positions = map_.Positions();
 
   // Ground split around the robot: the planning area and a margin of sigma / 2 whose obstacles
   // shape phi_m at the area's rim (an obstacle farther out could only lower phi_m of rim points
-  // whose nearest obstacle is more than sigma / 2 away).
+  // whose nearest obstacle is more than sigma / 2 away). Every voxel's position and those near,
+  // in map order, from blocks of the map on the planner's threads.
   auto stage = Clock::now();
+  constexpr std::size_t kBlock = 1 << 16;
+  std::vector<Eigen::Vector3f> positions(mp.size());
+  std::vector<std::vector<std::size_t>> near_in((mp.size() + kBlock - 1) / kBlock);
+  detail::ParallelForBlocks(params_.threads, mp.size(), kBlock, [&](std::size_t b, std::size_t e) {
+    std::vector<std::size_t>& mine = near_in[b / kBlock];
+    for (std::size_t i = b; i < e; ++i) {
+      positions[i] = mp[i].p;
+      if (Horizontal(positions[i], robot) <= 1.5f * sigma) mine.push_back(i);
+    }
+  });
   std::vector<std::size_t> near;
-  for (std::size_t i = 0; i < mp.size(); ++i) {
-    if (Horizontal(positions[i], robot) <= 1.5f * sigma) near.push_back(i);
-  }
+  for (const std::vector<std::size_t>& block : near_in)
+    near.insert(near.end(), block.begin(), block.end());
   {
     std::vector<Eigen::Vector3f> pts;
     pts.reserve(near.size());

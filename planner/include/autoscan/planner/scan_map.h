@@ -45,8 +45,6 @@ class ScanMap {
   std::size_t size() const { return points_.size(); }
   std::size_t scans() const { return scans_; }
   const MapParams& params() const { return params_; }
-  /// Every voxel's position, in map order.
-  std::vector<Eigen::Vector3f> Positions() const;
 
  private:
   MapParams params_;
