@@ -161,7 +161,8 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
   const CubeBuckets buckets(points, 2.0f * half);
   const float sphere = half * std::sqrt(3.0f);
   const float sphere2 = sphere * sphere;
-  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(0.02f * half);
+  // How far from a centre its cube's cells are read: the half side and a margin for rounding.
+  const Eigen::Vector3f reach = Eigen::Vector3f::Constant(1.02f * half);
   // Neighbours' cells on a grid of half the finest box, so that every level can also be counted
   // on a grid shifted by half its box along any axis.
   const float cell = 0.5f * params.finest_box;
@@ -176,7 +177,6 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
       const Eigen::Vector3f centre = centres[q];
       const Eigen::Vector3f corner = centre.array() - half;
       cells.clear();
-      const Eigen::Vector3f reach = Eigen::Vector3f::Constant(half) + margin;
       buckets.ForEachIn(centre - reach, centre + reach, [&](std::uint32_t i) {
         float d2 = 0.0f;
         for (int a = 0; a < 3; ++a) {
