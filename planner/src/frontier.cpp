@@ -27,11 +27,16 @@ std::uint64_t FrontierGrid::Key(long ix, long iy) const {
 
 long FrontierGrid::Index(float v) const { return static_cast<long>(std::floor(v / cell_)); }
 
+void FrontierGrid::Merge(Cell& into, std::uint8_t flags, float ground_z) {
+  if ((flags & kGround) != 0 && ((into.flags & kGround) == 0 || ground_z < into.ground_z)) {
+    into.ground_z = ground_z;
+  }
+  into.flags |= flags;
+}
+
 void FrontierGrid::MarkOne(const Eigen::Vector3f& p, std::uint8_t flag) {
   if (!p.allFinite()) return;
-  Cell& c = cells_[Key(Index(p.x()), Index(p.y()))];
-  if (flag == kGround && ((c.flags & kGround) == 0 || p.z() < c.ground_z)) c.ground_z = p.z();
-  c.flags |= flag;
+  Merge(cells_[Key(Index(p.x()), Index(p.y()))], flag, p.z());
 }
 
 void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points,
@@ -63,19 +68,14 @@ void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points,
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite()) continue;
-    Cell& b = batch[static_cast<std::size_t>((Index(p.y()) - y0) * width + Index(p.x()) - x0)];
-    if (ground[i] && ((b.flags & kGround) == 0 || p.z() < b.ground_z)) b.ground_z = p.z();
-    b.flags |= ground[i] ? kGround : kObstacle;
+    Merge(batch[static_cast<std::size_t>((Index(p.y()) - y0) * width + Index(p.x()) - x0)],
+          ground[i] ? kGround : kObstacle, p.z());
   }
   for (std::size_t k = 0; k < batch.size(); ++k) {
     const Cell& b = batch[k];
     if (b.flags == 0) continue;
     const long ix = x0 + static_cast<long>(k) % width, iy = y0 + static_cast<long>(k) / width;
-    Cell& c = cells_[Key(ix, iy)];
-    if ((b.flags & kGround) != 0 && ((c.flags & kGround) == 0 || b.ground_z < c.ground_z)) {
-      c.ground_z = b.ground_z;
-    }
-    c.flags |= b.flags;
+    Merge(cells_[Key(ix, iy)], b.flags, b.ground_z);
   }
 }
 

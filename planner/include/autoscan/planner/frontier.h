@@ -61,6 +61,8 @@ class FrontierGrid {
     std::uint8_t flags = 0;
     float ground_z = 0.0f;  // lowest ground point seen in the cell
   };
+  /// Or-s `flags` into a cell and keeps the lower ground height (the cell's on a tie).
+  static void Merge(Cell& into, std::uint8_t flags, float ground_z);
   const Cell* Find(long ix, long iy) const;
   std::uint8_t Flags(long ix, long iy) const;
   float cell_;
