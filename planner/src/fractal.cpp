@@ -8,6 +8,7 @@
 #include <string>
 
 #include "autoscan/planner/planner_error.h"
+#include "buckets.h"
 #include "parallel.h"
 
 namespace autoscan::planner {
@@ -35,37 +36,28 @@ class CubeBuckets {
       }
       n_[a] = static_cast<std::uint64_t>(n);
     }
-    dense_ = static_cast<double>(n_[0]) * static_cast<double>(n_[1]) * static_cast<double>(n_[2]) <=
-             4.0 * static_cast<double>(points.size()) + 4096.0;
+    const bool dense =
+        static_cast<double>(n_[0]) * static_cast<double>(n_[1]) * static_cast<double>(n_[2]) <=
+        4.0 * static_cast<double>(points.size()) + 4096.0;
     std::vector<std::uint64_t> key(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) key[i] = Key(Cell(points[i]));
-    if (!dense_) {
-      occupied_ = key;
-      std::sort(occupied_.begin(), occupied_.end());
-      occupied_.erase(std::unique(occupied_.begin(), occupied_.end()), occupied_.end());
-      for (std::uint64_t& k : key) k = Slot(k);
-    }
-    // A counting sort of the point indices by slot.
-    start_.assign((dense_ ? n_[0] * n_[1] * n_[2] : occupied_.size()) + 1, 0);
-    for (const std::uint64_t k : key) ++start_[k + 1];
-    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-    order_.resize(points.size());
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      order_[fill[key[i]]++] = static_cast<std::uint32_t>(i);
+    buckets_ = detail::GroupByKey(key, dense ? n_[0] * n_[1] * n_[2] : 0);
   }
 
   /// Calls f(i) for every point i in the cells that overlap the box [lo, hi] (and maybe more).
   template <class F>
   void ForEachIn(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, const F& f) const {
-    if (order_.empty()) return;
+    if (buckets_.order.empty()) return;
     const std::array<std::uint64_t, 3> a = Cell(lo), b = Cell(hi);
     for (std::uint64_t x = a[0]; x <= b[0]; ++x) {
       for (std::uint64_t y = a[1]; y <= b[1]; ++y) {
         for (std::uint64_t z = a[2]; z <= b[2]; ++z) {
-          const std::uint64_t slot = dense_ ? Key({x, y, z}) : Slot(Key({x, y, z}));
-          if (slot == kNone) continue;
-          for (std::uint32_t k = start_[slot]; k < start_[slot + 1]; ++k) f(order_[k]);
+          const long g = buckets_.Find(Key({x, y, z}));
+          if (g < 0) continue;
+          const auto slot = static_cast<std::size_t>(g);
+          for (std::uint32_t k = buckets_.start[slot]; k < buckets_.start[slot + 1]; ++k) {
+            f(buckets_.order[k]);
+          }
         }
       }
     }
@@ -73,7 +65,6 @@ class CubeBuckets {
 
  private:
   static constexpr double kAxisCells = 1 << 21;
-  static constexpr std::uint64_t kNone = ~std::uint64_t{0};
 
   // The cell of q, clamped to the grid (monotone in each coordinate).
   std::array<std::uint64_t, 3> Cell(const Eigen::Vector3f& q) const {
@@ -87,20 +78,10 @@ class CubeBuckets {
   std::uint64_t Key(const std::array<std::uint64_t, 3>& c) const {
     return (c[0] * n_[1] + c[1]) * n_[2] + c[2];
   }
-  // The position of an occupied cell's key, or kNone.
-  std::uint64_t Slot(std::uint64_t key) const {
-    const auto it = std::lower_bound(occupied_.begin(), occupied_.end(), key);
-    return it != occupied_.end() && *it == key ? static_cast<std::uint64_t>(it - occupied_.begin())
-                                               : kNone;
-  }
-
   float cell_;
   Eigen::Vector3f origin_ = Eigen::Vector3f::Zero();
   std::array<std::uint64_t, 3> n_{1, 1, 1};
-  bool dense_ = true;
-  std::vector<std::uint64_t> occupied_;  // sparse: the occupied cells' keys, ascending
-  std::vector<std::uint32_t> start_;     // per slot: where its points start in order_
-  std::vector<std::uint32_t> order_;     // point indices by slot
+  detail::Buckets buckets_;  // the points by cell
 };
 
 }  // namespace

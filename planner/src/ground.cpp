@@ -8,6 +8,7 @@
 #include <string>
 
 #include "autoscan/planner/planner_error.h"
+#include "buckets.h"
 #include "parallel.h"
 
 namespace autoscan::planner {
@@ -105,7 +106,6 @@ struct Columns {
 Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
                         const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, int threads) {
   Columns out;
-  out.of.resize(points.size());
   out.zs.resize(points.size());
   const auto column_x = [&](const Eigen::Vector3f& q) {
     return static_cast<long>(std::floor(q.x() / cell));
@@ -117,35 +117,20 @@ Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
   const long y0 = static_cast<long>(std::floor(lo.y() / cell));
   const long nx = static_cast<long>(std::floor(hi.x() / cell)) - x0 + 1;
   const long ny = static_cast<long>(std::floor(hi.y() / cell)) - y0 + 1;
-  if (static_cast<double>(nx) * static_cast<double>(ny) <= 8.0 * points.size() + 1024.0) {
-    // A counting sort over the columns of the points' bounds.
-    out.start.assign(static_cast<std::size_t>(nx * ny) + 1, 0);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      out.of[i] =
-          static_cast<std::uint32_t>((column_y(points[i]) - y0) * nx + column_x(points[i]) - x0);
-      ++out.start[out.of[i] + 1];
-    }
-    for (std::size_t c = 1; c < out.start.size(); ++c) out.start[c] += out.start[c - 1];
-    std::vector<std::uint32_t> fill(out.start.begin(), out.start.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i) out.zs[fill[out.of[i]]++] = points[i].z();
-  } else {
-    // Points spread far apart: the occupied columns only, by sorting the points' column keys.
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      keyed[i] = {(static_cast<std::uint64_t>(column_y(points[i]) - y0) << 32) |
-                      static_cast<std::uint64_t>(column_x(points[i]) - x0),
-                  static_cast<std::uint32_t>(i)};
-    }
-    std::sort(keyed.begin(), keyed.end());
-    for (std::size_t n = 0; n < keyed.size(); ++n) {
-      if (n == 0 || keyed[n].first != keyed[n - 1].first) {
-        out.start.push_back(static_cast<std::uint32_t>(n));
-      }
-      out.of[keyed[n].second] = static_cast<std::uint32_t>(out.start.size() - 1);
-      out.zs[n] = points[keyed[n].second].z();
-    }
-    out.start.push_back(static_cast<std::uint32_t>(points.size()));
+  // Over the columns of the points' bounds, or the occupied ones only for points spread apart.
+  const bool dense =
+      static_cast<double>(nx) * static_cast<double>(ny) <= 8.0 * points.size() + 1024.0;
+  std::vector<std::uint64_t> key(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto x = static_cast<std::uint64_t>(column_x(points[i]) - x0);
+    const auto y = static_cast<std::uint64_t>(column_y(points[i]) - y0);
+    key[i] = dense ? y * static_cast<std::uint64_t>(nx) + x : (y << 32) | x;
   }
+  detail::Buckets columns =
+      detail::GroupByKey(key, dense ? static_cast<std::uint64_t>(nx * ny) : 0);
+  for (std::size_t n = 0; n < points.size(); ++n) out.zs[n] = points[columns.order[n]].z();
+  out.of = std::move(columns.of);
+  out.start = std::move(columns.start);
   // Each column's heights sorted on their own (the columns' ranges do not overlap).
   detail::ParallelForBlocks(
       threads, out.start.size() - 1, kBlock, [&](std::size_t begin, std::size_t end) {

@@ -1,0 +1,53 @@
+#pragma once
+// Items grouped by an integer key, as a counting sort: over a dense key range when that is small
+// enough to allocate, else over the distinct keys only (points spread far apart). The ground
+// split's columns and the box counting's cubes are both found this way.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace autoscan::planner::detail {
+
+struct Buckets {
+  std::vector<std::uint32_t> of;     // per item: its group
+  std::vector<std::uint32_t> start;  // per group: where its items start in `order`; and the end
+  std::vector<std::uint32_t> order;  // item indices by group, in item order within each group
+  std::vector<std::uint64_t> keys;   // when sparse: each group's key, ascending; else empty
+
+  /// The group of `key` (the key itself when dense), or -1 when no item has it.
+  long Find(std::uint64_t key) const {
+    if (keys.empty()) return key + 1 < start.size() ? static_cast<long>(key) : -1;
+    const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+    return it != keys.end() && *it == key ? static_cast<long>(it - keys.begin()) : -1;
+  }
+};
+
+/// Groups items by key[i]: with dense > 0 every key is below it and group g holds key g; with
+/// dense 0 the groups are the distinct keys, ascending.
+inline Buckets GroupByKey(const std::vector<std::uint64_t>& key, std::uint64_t dense) {
+  Buckets b;
+  b.of.resize(key.size());
+  if (dense > 0) {
+    for (std::size_t i = 0; i < key.size(); ++i) b.of[i] = static_cast<std::uint32_t>(key[i]);
+    b.start.assign(dense + 1, 0);
+  } else {
+    b.keys = key;
+    std::sort(b.keys.begin(), b.keys.end());
+    b.keys.erase(std::unique(b.keys.begin(), b.keys.end()), b.keys.end());
+    for (std::size_t i = 0; i < key.size(); ++i) {
+      b.of[i] = static_cast<std::uint32_t>(std::lower_bound(b.keys.begin(), b.keys.end(), key[i]) -
+                                           b.keys.begin());
+    }
+    b.start.assign(b.keys.size() + 1, 0);
+  }
+  for (const std::uint32_t g : b.of) ++b.start[g + 1];
+  for (std::size_t g = 1; g < b.start.size(); ++g) b.start[g] += b.start[g - 1];
+  b.order.resize(key.size());
+  std::vector<std::uint32_t> fill(b.start.begin(), b.start.end() - 1);
+  for (std::size_t i = 0; i < key.size(); ++i)
+    b.order[fill[b.of[i]]++] = static_cast<std::uint32_t>(i);
+  return b;
+}
+
+}  // namespace autoscan::planner::detail
