@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(autoscan VERSION 0.1.0 DESCRIPTION "Testbed for autonomous outdoor LiDAR scanning" LANGUAGES CXX)
 
 include(GNUInstallDirs)
-include(cmake/Warnings.cmake)
+include(cmake/CompileOptions.cmake)
 include(cmake/Module.cmake)
 
 option(AUTOSCAN_BUILD_TESTS "Build the GoogleTest suite" ON)

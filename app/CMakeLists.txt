@@ -31,9 +31,9 @@ add_library(autoscan_app STATIC
 target_include_directories(autoscan_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(autoscan_app PUBLIC autoscan::sim autoscan::render autoscan::planner nlohmann_json::nlohmann_json)
 target_compile_definitions(autoscan_app PRIVATE AUTOSCAN_VERSION="${PROJECT_VERSION}")
-autoscan_set_warnings(autoscan_app)
+autoscan_set_compile_options(autoscan_app)
 
 add_executable(autoscan src/main.cpp src/run_cli.cpp)
 target_link_libraries(autoscan PRIVATE autoscan_app CLI11::CLI11)
-autoscan_set_warnings(autoscan)
+autoscan_set_compile_options(autoscan)
 install(TARGETS autoscan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

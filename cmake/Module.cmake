@@ -10,7 +10,7 @@ function(autoscan_add_module name)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  autoscan_set_warnings(${target})
+  autoscan_set_compile_options(${target})
   install(TARGETS ${target} EXPORT autoscanTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -15,7 +15,7 @@ function(autoscan_add_test name source)
     AUTOSCAN_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AUTOSCAN_TEST_REFERENCE_DIR="${AUTOSCAN_REFERENCE_DIR}"
     AUTOSCAN_TEST_BINARY="$<TARGET_FILE:autoscan>")
-  autoscan_set_warnings(${name})
+  autoscan_set_compile_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
