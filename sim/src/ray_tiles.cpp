@@ -124,7 +124,7 @@ RayMesh::RayMesh(std::vector<btScalar> corners, int user_index) : positions(std:
 }
 
 struct RayTiles::Tile {
-  std::vector<int> objects;       // indices into objects_
+  std::vector<Listed> objects;
   std::vector<btScalar> corners;  // 3 per triangle corner, world frame (none on a grid)
   std::unique_ptr<RayMesh> mesh;
   float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
@@ -232,8 +232,8 @@ void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
   }
   for (long ix = cell(lo.x(), x0_, nx_); ix <= cell(hi.x(), x0_, nx_); ++ix) {
     for (long iy = cell(lo.y(), y0_, ny_); iy <= cell(hi.y(), y0_, ny_); ++iy) {
-      std::vector<int>& listed = Make(ix, iy).objects;
-      listed.push_back(index);
+      std::vector<Listed>& listed = Make(ix, iy).objects;
+      listed.push_back({index, lo.z(), hi.z()});
       Cell& slot = cells_[static_cast<std::size_t>(iy * nx_ + ix)];
       slot.objects = listed.data();
       slot.n_objects = static_cast<int>(listed.size());
@@ -345,7 +345,11 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
           grid_->CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, result);
         }
       }
-      for (int j = 0; j < cell.n_objects; ++j) ask(cell.objects[j]);
+      const double ray_lo = std::min(za, zb) - kSlack, ray_hi = std::max(za, zb) + kSlack;
+      for (int j = 0; j < cell.n_objects; ++j) {
+        const Listed& listed = cell.objects[j];
+        if (ray_hi >= listed.z_lo && ray_lo <= listed.z_hi) ask(listed.object);
+      }
     }
     // Everything in later tiles lies beyond this one's exit.
     if (result.hasHit() && result.m_closestHitFraction <= s_out) return;

@@ -145,6 +145,13 @@ class RayTiles {
 
  private:
   struct Tile;
+  // An object listed on a tile, with its box's height range: a ray passing above or below that
+  // within the tile skips the object there without reading it (it is still asked in another
+  // tile of its box that the ray crosses at its height).
+  struct Listed {
+    int object;        // index into objects_
+    float z_lo, z_hi;  // its box's height range [m]
+  };
   // What the grid walk reads of a tile, packed so that a ray's walk reads one small slot per
   // tile: its height range (empty: lo > hi), its mesh (null where no triangle lies) and the
   // objects listed on it.
@@ -152,7 +159,7 @@ class RayTiles {
     float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
     const btCollisionObject* object = nullptr;
     const btBvhTriangleMeshShape* shape = nullptr;  // null on a grid terrain
-    const int* objects = nullptr;                   // indices into objects_
+    const Listed* objects = nullptr;
     int n_objects = 0;
   };
   struct Object {
