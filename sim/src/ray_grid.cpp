@@ -64,7 +64,8 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
   g.to_v_ = 1.0 / dy;
   const auto cells = static_cast<std::size_t>((nx - 1) * (ny - 1));
   constexpr std::uint32_t kNone = ~std::uint32_t{0};
-  g.faces_.assign(2 * cells, Face{0, 0, 0, 0, kNone});
+  g.faces_.assign(cells, CellFaces{});
+  g.triangles_.assign(2 * cells, kNone);
   g.split_.assign(cells, 0);
   g.z_.assign(cells, {std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()});
   for (std::size_t t = 0; t < mesh_W.triangles.size(); ++t) {
@@ -88,18 +89,18 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
     const int split = used == 0b0111 || used == 0b1110 ? 1 : 0;
     const int half = used == 0b1101 || used == 0b1110 ? 1 : 0;
     const auto c = static_cast<std::size_t>(j * (nx - 1) + i);
-    Face& face = g.faces_[2 * c + static_cast<std::size_t>(half)];
-    if (face.triangle != kNone) return nullptr;  // a second triangle on one half
+    std::uint32_t& triangle = g.triangles_[2 * c + static_cast<std::size_t>(half)];
+    if (triangle != kNone) return nullptr;  // a second triangle on one half
     // The two triangles must split the cell along one diagonal.
-    if (g.faces_[2 * c + static_cast<std::size_t>(1 - half)].triangle != kNone &&
-        g.split_[c] != split) {
+    if (g.triangles_[2 * c + static_cast<std::size_t>(1 - half)] != kNone && g.split_[c] != split) {
       return nullptr;
     }
     g.split_[c] = static_cast<std::uint8_t>(split);
     const Eigen::Vector3d &p0 = v[tri[0]], &p1 = v[tri[1]], &p2 = v[tri[2]];
     Eigen::Vector3d n = (p1 - p0).cross(p2 - p0).normalized();
     if (n.z() < 0) n = -n;  // over a half cell the plane is never vertical
-    face = {n.x(), n.y(), n.z(), n.dot(p0), static_cast<std::uint32_t>(t)};
+    g.faces_[c].half[half] = {n.x(), n.y(), n.z(), n.dot(p0)};
+    triangle = static_cast<std::uint32_t>(t);
     for (const Eigen::Vector3d* p : {&p0, &p1, &p2}) {
       g.z_[c].lo = std::min(g.z_[c].lo, static_cast<float>(p->z()));
       g.z_[c].hi = std::max(g.z_[c].hi, static_cast<float>(p->z()));
@@ -107,7 +108,7 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
   }
   for (std::size_t c = 0; c < cells; ++c) {
     // Both halves of one split: all four corners.
-    if (g.faces_[2 * c].triangle == kNone || g.faces_[2 * c + 1].triangle == kNone) {
+    if (g.triangles_[2 * c] == kNone || g.triangles_[2 * c + 1] == kNone) {
       return nullptr;
     }
   }
@@ -134,6 +135,7 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
   // The nearest crossing so far, in t: a hit must come before the closest one of the whole ray.
   double best = (static_cast<double>(result.m_closestHitFraction) - s0) / span;
   const Face* hit = nullptr;
+  std::size_t hit_index = 0;  // into triangles_
   double t_in = 0.0;
   while (true) {
     const double t_out = walk.Exit();
@@ -146,7 +148,7 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
         const double cx = x0_ + static_cast<double>(walk.i) * dx_;
         const double cy = y0_ + static_cast<double>(walk.j) * dy_;
         for (std::size_t half = 0; half < 2; ++half) {
-          const Face& f = faces_[2 * k + half];
+          const Face& f = faces_[k].half[half];
           const double approach = f.nx * ex + f.ny * ey + f.nz * ez;
           if (approach == 0.0) continue;
           const double t = (f.d - (f.nx * ax + f.ny * ay + f.nz * az)) / approach;
@@ -157,6 +159,7 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
           if (half == 0 ? side < -kEdge : side > kEdge) continue;
           best = t;
           hit = &f;
+          hit_index = 2 * k + half;
         }
       }
     } else if (walk.Gone(cells_x, cells_y)) {
@@ -175,7 +178,7 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
   const btVector3 normal(static_cast<btScalar>(sign * hit->nx),
                          static_cast<btScalar>(sign * hit->ny),
                          static_cast<btScalar>(sign * hit->nz));
-  btCollisionWorld::LocalShapeInfo shape_info{0, static_cast<int>(hit->triangle)};
+  btCollisionWorld::LocalShapeInfo shape_info{0, static_cast<int>(triangles_[hit_index])};
   btCollisionWorld::LocalRayResult local(&object, &shape_info, normal, fraction);
   // The identity transform: the mesh's frame is the world frame.
   result.addSingleResult(local, true);

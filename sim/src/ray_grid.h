@@ -39,11 +39,15 @@ class RayGrid {
   double x0_ = 0, y0_ = 0, dx_ = 1, dy_ = 1;
   double to_u_ = 1, to_v_ = 1;  // 1 / dx_, 1 / dy_: metres to cells
   struct Face {
-    double nx, ny, nz, d;    // the triangle's plane: unit normal (upward) n, n . x = d on it
-    std::uint32_t triangle;  // the mesh's index of the triangle
+    double nx, ny, nz, d;  // the triangle's plane: unit normal (upward) n, n . x = d on it
   };
-  std::vector<Face> faces_;          // per cell, row-major: its halves 0 and 1 (split_)
-  std::vector<std::uint8_t> split_;  // per cell: 0 along (0,0)-(1,1), 1 along (1,0)-(0,1)
+  // A cell's two planes on one cache line: a ray entering the cell near the ground reads both.
+  struct alignas(64) CellFaces {
+    Face half[2];
+  };
+  std::vector<CellFaces> faces_;          // per cell, row-major: its halves 0 and 1 (split_)
+  std::vector<std::uint32_t> triangles_;  // per cell, 2 per cell: the mesh's index of each half
+  std::vector<std::uint8_t> split_;       // per cell: 0 along (0,0)-(1,1), 1 along (1,0)-(0,1)
   struct Heights {
     float lo, hi;
   };
