@@ -27,6 +27,15 @@ struct GridWalk {
     next_j =
         ey != 0 ? ((y0 + static_cast<double>(j + (ey > 0 ? 1 : 0)) * size_y) - py) * inv_y : inf;
   }
+  /// Moves on to the cell the segment is in at t, its crossings computed from the segment's start
+  /// as the constructor computes them: a walk that has nothing to look for before t starts there.
+  void SkipTo(double t, double px, double py, double ex, double ey, double x0, double y0,
+              double size_x, double size_y) {
+    i = static_cast<long>(std::floor((px + t * ex - x0) / size_x));
+    j = static_cast<long>(std::floor((py + t * ey - y0) / size_y));
+    if (ex != 0) next_i = ((x0 + static_cast<double>(i + (ex > 0 ? 1 : 0)) * size_x) - px) / ex;
+    if (ey != 0) next_j = ((y0 + static_cast<double>(j + (ey > 0 ? 1 : 0)) * size_y) - py) / ey;
+  }
   double Exit() const { return std::min({next_i, next_j, 1.0}); }
   void Step() {
     if (next_i < next_j) {

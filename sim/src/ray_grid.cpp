@@ -117,7 +117,8 @@ std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
 
 void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
                         const btCollisionObject& object,
-                        btCollisionWorld::RayResultCallback& result) const {
+                        btCollisionWorld::RayResultCallback& result, double band_lo,
+                        double band_hi) const {
   s0 = std::max(0.0, s0);
   s1 = std::min(1.0, s1);
   if (s1 <= s0 || s0 >= result.m_closestHitFraction) return;
@@ -136,9 +137,21 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
   double best = (static_cast<double>(result.m_closestHitFraction) - s0) / span;
   const Face* hit = nullptr;
   std::size_t hit_index = 0;  // into triangles_
-  double t_in = 0.0;
+  // Only where the piece is within the band of heights, with the height test's slack, can a
+  // cell's heights meet it: the walk starts where it enters the band and stops where it leaves.
+  double t_in = 0.0, t_last = 1.0;
+  if (ez != 0.0) {
+    const double ta = (band_lo - kSlack - az) / ez, tb = (band_hi + kSlack - az) / ez;
+    const double t_first = std::max(0.0, std::min(ta, tb));
+    t_last = std::min(1.0, std::max(ta, tb));
+    if (t_first > t_last) return;
+    if (t_first > 0.0) {
+      walk.SkipTo(t_first, ax, ay, ex, ey, x0_, y0_, dx_, dy_);
+      t_in = t_first;
+    }
+  }
   while (true) {
-    const double t_out = walk.Exit();
+    const double t_out = std::min(walk.Exit(), t_last);
     if (walk.Inside(cells_x, cells_y)) {
       const auto k = static_cast<std::size_t>(walk.j * cells_x + walk.i);
       const double za = az + ez * t_in, zb = az + ez * t_out;
@@ -152,7 +165,7 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
           const double approach = f.nx * ex + f.ny * ey + f.nz * ez;
           if (approach == 0.0) continue;
           const double t = (f.d - (f.nx * ax + f.ny * ay + f.nz * az)) / approach;
-          if (!(t >= 0.0 && t <= 1.0 && t < best)) continue;
+          if (!(t >= 0.0 && t <= t_last && t < best)) continue;
           const double u = (ax + t * ex - cx) * to_u_, v = (ay + t * ey - cy) * to_v_;
           if (u < -kEdge || u > 1.0 + kEdge || v < -kEdge || v > 1.0 + kEdge) continue;
           const double side = split_[k] == 0 ? u - v : 1.0 - u - v;  // >= 0 on half 0
@@ -166,7 +179,7 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
       break;
     }
     // Everything in later cells lies beyond this one's exit.
-    if (t_out >= 1.0 || best <= t_out) break;
+    if (t_out >= t_last || best <= t_out) break;
     walk.Step();
     t_in = t_out;
   }

@@ -12,6 +12,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -28,10 +29,13 @@ class RayGrid {
   static std::unique_ptr<RayGrid> Of(const TriangleMesh& mesh_W);
 
   /// Casts the piece [s0, s1] of the segment from -> to (world frame) into `result`, reporting
-  /// `object` and the mesh's triangle index for a hit closer than its closest so far.
+  /// `object` and the mesh's triangle index for a hit closer than its closest so far. Cells are
+  /// looked at only where the piece is within [band_lo, band_hi] in height: a caller that knows
+  /// the terrain's heights there (a tile's range) saves the walk over the cells above them.
   void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
-                 const btCollisionObject& object,
-                 btCollisionWorld::RayResultCallback& result) const;
+                 const btCollisionObject& object, btCollisionWorld::RayResultCallback& result,
+                 double band_lo = -std::numeric_limits<double>::infinity(),
+                 double band_hi = std::numeric_limits<double>::infinity()) const;
 
  private:
   RayGrid() = default;

@@ -342,7 +342,8 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
         if (cell.shape != nullptr) {
           CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, *cell.shape, result);
         } else if (grid_) {
-          grid_->CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, result);
+          grid_->CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, result, cell.z_lo,
+                           cell.z_hi);
         }
       }
       const double ray_lo = std::min(za, zb) - kSlack, ray_hi = std::max(za, zb) + kSlack;

@@ -137,6 +137,48 @@ TEST_P(RayGridOf, FindsTheHitsOfBulletsTriangleTest) {
   EXPECT_LE(on_an_edge, hits / 1000);
 }
 
+// A band of heights that holds the terrain's only spares the walk the cells above and below it:
+// the same hits, bit for bit, whole and in pieces. A band beside the terrain finds nothing.
+TEST_P(RayGridOf, AHeightBandHoldingTheTerrainChangesNoHit) {
+  const Heightfield field(Hills());
+  const TriangleMesh hills =
+      GetParam() ? Shuffled(field.ToMesh(), field.nodes_x()) : field.ToMesh();
+  const std::unique_ptr<RayGrid> grid = RayGrid::Of(hills);
+  ASSERT_NE(grid, nullptr);
+  double lo = hills.vertices[0].z(), hi = lo;
+  for (const Eigen::Vector3d& v : hills.vertices) {
+    lo = std::min(lo, v.z());
+    hi = std::max(hi, v.z());
+  }
+  const BvhMesh bvh(hills);
+  std::mt19937_64 rng(12);
+  const auto u = [&rng](double a, double b) {
+    return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  int hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // From above the hills, from within their heights and from below them; some vertical.
+    const btVector3 from(u(-18, 18), u(-12, 12), i % 3 == 0 ? u(lo, hi) : u(hi, hi + 6));
+    const btVector3 to = i % 50 == 0 ? from - btVector3(0, 0, 20)
+                                     : from + btVector3(u(-40, 40), u(-40, 40), u(-12, 6));
+    Closest free(from, to), banded(from, to), pieces(from, to), beside(from, to);
+    grid->CastPiece(from, to, 0.0, 1.0, bvh.object, free);
+    grid->CastPiece(from, to, 0.0, 1.0, bvh.object, banded, lo, hi);
+    grid->CastPiece(from, to, 0.0, 0.41, bvh.object, pieces, lo, hi);
+    grid->CastPiece(from, to, 0.39, 1.0, bvh.object, pieces, lo, hi);
+    grid->CastPiece(from, to, 0.0, 1.0, bvh.object, beside, hi + 1.0, hi + 2.0);
+    ASSERT_EQ(banded.hasHit(), free.hasHit()) << "ray " << i;
+    ASSERT_EQ(pieces.hasHit(), free.hasHit()) << "ray " << i;
+    EXPECT_FALSE(beside.hasHit()) << "ray " << i;
+    if (!free.hasHit()) continue;
+    ++hits;
+    ASSERT_EQ(banded.triangle, free.triangle) << "ray " << i;
+    ASSERT_EQ(banded.m_closestHitFraction, free.m_closestHitFraction) << "ray " << i;
+    ASSERT_EQ(pieces.triangle, free.triangle) << "ray " << i;
+  }
+  EXPECT_GT(hits, 3000);
+}
+
 INSTANTIATE_TEST_SUITE_P(Meshes, RayGridOf, testing::Values(false, true),
                          [](const testing::TestParamInfo<bool>& shuffled) {
                            return shuffled.param ? std::string("Shuffled") : std::string("AsBuilt");
