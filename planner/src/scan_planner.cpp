@@ -154,6 +154,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   std::vector<std::size_t> near;
   for (const std::vector<std::size_t>& block : near_in)
     near.insert(near.end(), block.begin(), block.end());
+  std::future<CycleGraph> graph_build;
   {
     std::vector<Eigen::Vector3f> pts;
     pts.reserve(near.size());
@@ -163,6 +164,11 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
       mp[near[k]].ground = ground[k];
       mp[near[k]].labelled = true;
     }
+    // The graph on a thread of its own from here on, while the planning area is gathered and the
+    // field computed (inline for one thread). It reads the labels and positions, which nothing
+    // after this changes.
+    graph_build = std::async(params_.threads > 1 ? std::launch::async : std::launch::deferred,
+                             [&] { return BuildCycleGraph(mp, positions, robot, params_); });
     frontier_.Mark(pts, ground);
   }
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
@@ -179,11 +185,6 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   result.area_ground = ground_pts.size();
   result.area_obstacles = obstacle_pts.size();
   result.ms.ground = Ms(stage);
-  // The graph on a thread of its own while the field is computed (inline for one thread). It
-  // reads the labels and positions, which the field's stages leave as they are.
-  std::future<CycleGraph> graph_build =
-      std::async(params_.threads > 1 ? std::launch::async : std::launch::deferred,
-                 [&] { return BuildCycleGraph(mp, positions, robot, params_); });
 
   // Guidance field: Eq. (2), (3), (4) with phi kept at its minimum over time.
   GuidanceField field;
