@@ -17,10 +17,13 @@ namespace {
 
 using detail::VoxelKey;
 
-// Indices (into coords / 3) of the hull's vertices; false when qhull fails.
+// Indices (into coords / 3) of the hull's vertices; false when qhull fails. 'Q5' skips the check
+// of the outer planes once the hull is built (a search for each point's best facet, a seventh of
+// the time on GHPR's nearly cospherical images): it sets the facets' outer offsets, never which
+// points are vertices.
 bool HullVertices(std::vector<double>& coords, std::vector<bool>& on_hull) {
   const int n = static_cast<int>(coords.size() / 3);
-  for (const char* options : {"qhull Qt", "qhull Qt QJ"}) {
+  for (const char* options : {"qhull Qt Q5", "qhull Qt QJ Q5"}) {
     qhT qh_storage;
     qhT* qh = &qh_storage;
     FILE* sink = std::fopen("/dev/null", "w");
