@@ -16,6 +16,7 @@ add_library(autoscan_app STATIC
   src/render_command.cpp
   src/scene_builder.cpp
   src/track_command.cpp
+  src/map_worker.cpp
   src/trial.cpp
   src/trial_budget.cpp
   src/trial_log.cpp

@@ -53,6 +53,7 @@ autoscan_add_test(app_command_script_test app/command_script_test.cpp autoscan_a
 autoscan_add_test(app_scene_test app/scene_test.cpp autoscan_app)
 autoscan_add_test(app_trial_metrics_test app/trial_metrics_test.cpp autoscan_app)
 autoscan_add_test(app_trial_test app/trial_test.cpp autoscan_app)
+autoscan_add_test(app_map_worker_test app/map_worker_test.cpp autoscan_app)
 autoscan_add_test(app_tracking_test app/tracking_test.cpp autoscan::planner)
 autoscan_add_test(app_cli_test app/cli_test.cpp nlohmann_json::nlohmann_json autoscan::render)
 add_dependencies(app_cli_test autoscan)

@@ -7,7 +7,6 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <limits>
 #include <map>
 #include <memory>
@@ -20,6 +19,7 @@
 #include "autoscan/sim/pose.h"
 #include "autoscan/sim/simulation.h"
 #include "commands.h"
+#include "map_worker.h"
 #include "output_dir.h"
 #include "spread.h"
 #include "stage_clock.h"
@@ -140,12 +140,12 @@ class Trial {
   std::vector<TimelineRow> rows_;
   std::vector<Eigen::Vector2d> driven_;
   std::string last_plan_status_ = "none";
-  // The last revolution's points go into the planner's map on a thread of their own while the
-  // simulation drives on and casts the next revolution. Whatever asks the planner anything waits
-  // for that first (AwaitMap): the planner sees the same map, built in the same order, as when
-  // each scan is integrated in place. Its result is the integration's wall seconds. Last among
-  // the members: destroyed first, it waits for a running integration while the planner exists.
-  std::future<double> integrating_;
+  // Each revolution's points go into the planner's map on a thread of their own, in order, while
+  // the simulation drives on and casts the next revolutions. Whatever asks the planner anything
+  // drains that queue first (AwaitMap): the planner sees the same map, built in the same order,
+  // as when each scan is integrated in place. Last among the members: destroyed first, it runs
+  // the merges still queued while the planner exists.
+  MapWorker map_worker_;
 };
 
 void Trial::Setup() {
@@ -230,15 +230,9 @@ void Trial::OnRevolution() {
     const StageClock::Scope timed(clock_, StageClock::kRecorder);
     recorder_->AddPoints(simulation_->world(), points);
   }
-  AwaitMap();  // one scan at a time, in order
-  integrating_ =
-      std::async(std::launch::async, [this, points = std::move(points),
-                                      sensor = Eigen::Vector3f(X_WL.translation().cast<float>()),
-                                      t = simulation_->time()] {
-        const auto start = std::chrono::steady_clock::now();
-        planner_->Integrate(points, sensor, t);
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      });
+  map_worker_.Push([this, points = std::move(points),
+                    sensor = Eigen::Vector3f(X_WL.translation().cast<float>()),
+                    t = simulation_->time()] { planner_->Integrate(points, sensor, t); });
   if (replan_ || simulation_->time() >= next_plan_) {
     AwaitMap();  // outside the planner's stage: the map's own time counts as the map's
     const StageClock::Scope timed(clock_, StageClock::kPlanner);
@@ -246,9 +240,7 @@ void Trial::OnRevolution() {
   }
 }
 
-void Trial::AwaitMap() {
-  if (integrating_.valid()) clock_.Add(StageClock::kMap, integrating_.get());
-}
+void Trial::AwaitMap() { clock_.Add(StageClock::kMap, map_worker_.Drain()); }
 
 void Trial::Plan(bool forced) {
   AwaitMap();
