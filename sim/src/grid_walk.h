@@ -33,8 +33,10 @@ struct GridWalk {
               double size_x, double size_y) {
     i = static_cast<long>(std::floor((px + t * ex - x0) / size_x));
     j = static_cast<long>(std::floor((py + t * ey - y0) / size_y));
-    if (ex != 0) next_i = ((x0 + static_cast<double>(i + (ex > 0 ? 1 : 0)) * size_x) - px) / ex;
-    if (ey != 0) next_j = ((y0 + static_cast<double>(j + (ey > 0 ? 1 : 0)) * size_y) - py) / ey;
+    if (ex != 0)
+      next_i = ((x0 + static_cast<double>(i + (ex > 0 ? 1 : 0)) * size_x) - px) * (1.0 / ex);
+    if (ey != 0)
+      next_j = ((y0 + static_cast<double>(j + (ey > 0 ? 1 : 0)) * size_y) - py) * (1.0 / ey);
   }
   double Exit() const { return std::min({next_i, next_j, 1.0}); }
   void Step() {

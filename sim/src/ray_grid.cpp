@@ -135,8 +135,8 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
   const long cells_x = nx_ - 1, cells_y = ny_ - 1;
   // The nearest crossing so far, in t: a hit must come before the closest one of the whole ray.
   double best = (static_cast<double>(result.m_closestHitFraction) - s0) / span;
-  const Face* hit = nullptr;
-  std::size_t hit_index = 0;  // into triangles_
+  constexpr std::size_t kNoHit = ~std::size_t{0};
+  std::size_t hit = kNoHit;  // the half hit, 2 per cell: into triangles_
   // Only where the piece is within the band of heights, with the height test's slack, can a
   // cell's heights meet it: the walk starts where it enters the band and stops where it leaves.
   double t_in = 0.0, t_last = 1.0;
@@ -171,8 +171,7 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
           const double side = split_[k] == 0 ? u - v : 1.0 - u - v;  // >= 0 on half 0
           if (half == 0 ? side < -kEdge : side > kEdge) continue;
           best = t;
-          hit = &f;
-          hit_index = 2 * k + half;
+          hit = 2 * k + half;
         }
       }
     } else if (walk.Gone(cells_x, cells_y)) {
@@ -183,15 +182,15 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
     walk.Step();
     t_in = t_out;
   }
-  if (hit == nullptr) return;
+  if (hit == kNoHit) return;
   const auto fraction = static_cast<btScalar>(s0 + best * span);
   if (fraction >= result.m_closestHitFraction) return;
   // The normal on the side the ray comes from, as Bullet's triangle test reports it.
-  const double sign = hit->nx * ax + hit->ny * ay + hit->nz * az - hit->d >= 0.0 ? 1.0 : -1.0;
-  const btVector3 normal(static_cast<btScalar>(sign * hit->nx),
-                         static_cast<btScalar>(sign * hit->ny),
-                         static_cast<btScalar>(sign * hit->nz));
-  btCollisionWorld::LocalShapeInfo shape_info{0, static_cast<int>(triangles_[hit_index])};
+  const Face& f = faces_[hit / 2].half[hit % 2];
+  const double sign = f.nx * ax + f.ny * ay + f.nz * az - f.d >= 0.0 ? 1.0 : -1.0;
+  const btVector3 normal(static_cast<btScalar>(sign * f.nx), static_cast<btScalar>(sign * f.ny),
+                         static_cast<btScalar>(sign * f.nz));
+  btCollisionWorld::LocalShapeInfo shape_info{0, static_cast<int>(triangles_[hit])};
   btCollisionWorld::LocalRayResult local(&object, &shape_info, normal, fraction);
   // The identity transform: the mesh's frame is the world frame.
   result.addSingleResult(local, true);
