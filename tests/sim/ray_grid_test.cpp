@@ -86,17 +86,21 @@ TEST(RayGrid, RecognisesOnlyAHeightGrid) {
   EXPECT_EQ(RayGrid::Of(MakeBox({1, 2, 3})), nullptr);
 }
 
-class RayGridOf : public testing::TestWithParam<bool> {};
-
 // The heightfield's mesh as it is, and shuffled as a mesh file may come.
+class RayGridOf : public testing::TestWithParam<bool> {
+ protected:
+  static TriangleMesh HillsMesh(bool shuffled) {
+    const Heightfield field(Hills());
+    return shuffled ? Shuffled(field.ToMesh(), field.nodes_x()) : field.ToMesh();
+  }
+};
+
 // The half-cell test in double precision against Bullet's triangle test (through its BVH walk)
 // on the same triangles: the same triangle, the hit on the same plane up to Bullet's float
 // rounding, except where a ray passes within Bullet's edge tolerance of an edge, where either
 // may take the neighbouring triangle or, at the grid's rim, miss.
 TEST_P(RayGridOf, FindsTheHitsOfBulletsTriangleTest) {
-  const Heightfield field(Hills());
-  const TriangleMesh hills =
-      GetParam() ? Shuffled(field.ToMesh(), field.nodes_x()) : field.ToMesh();
+  const TriangleMesh hills = HillsMesh(GetParam());
   const std::unique_ptr<RayGrid> grid = RayGrid::Of(hills);
   ASSERT_NE(grid, nullptr);
   const BvhMesh bvh(hills);
@@ -140,9 +144,7 @@ TEST_P(RayGridOf, FindsTheHitsOfBulletsTriangleTest) {
 // A band of heights that holds the terrain's only spares the walk the cells above and below it:
 // the same hits, bit for bit, whole and in pieces. A band beside the terrain finds nothing.
 TEST_P(RayGridOf, AHeightBandHoldingTheTerrainChangesNoHit) {
-  const Heightfield field(Hills());
-  const TriangleMesh hills =
-      GetParam() ? Shuffled(field.ToMesh(), field.nodes_x()) : field.ToMesh();
+  const TriangleMesh hills = HillsMesh(GetParam());
   const std::unique_ptr<RayGrid> grid = RayGrid::Of(hills);
   ASSERT_NE(grid, nullptr);
   double lo = hills.vertices[0].z(), hi = lo;
