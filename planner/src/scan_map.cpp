@@ -21,7 +21,10 @@ std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, dou
   std::size_t merged = 0;
   // Keys first, then a look ahead: each point's slot is fetched kAhead points before its turn and
   // its map point (when already there) half as far ahead, so the lookups overlap their misses.
-  constexpr std::size_t kAhead = 8;
+  // A miss takes about 250 ns on the 2-core machine the benchmarks run on, some thirty points'
+  // work, and a big map misses on almost every lookup: 16 integrated the 1479 scans of a
+  // forest_trail trial about a tenth faster than 8 (24 no faster than 16).
+  constexpr std::size_t kAhead = 16;
   keys_.resize(points_W.size());
   for (std::size_t i = 0; i < points_W.size(); ++i) {
     keys_[i] = points_W[i].allFinite() ? VoxelKey(points_W[i], params_.voxel) : kNoKey;
