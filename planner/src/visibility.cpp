@@ -20,10 +20,13 @@ using detail::VoxelKey;
 // Indices (into coords / 3) of the hull's vertices; false when qhull fails. 'Q5' skips the check
 // of the outer planes once the hull is built (a search for each point's best facet, a seventh of
 // the time on GHPR's nearly cospherical images): it sets the facets' outer offsets, never which
-// points are vertices.
+// points are vertices. 'Q0' first: no merging of nearly coplanar facets, about a tenth faster
+// again; qhull stops with a precision error where that would matter, and the merging and then
+// the joggled runs follow. Over 2579 hulls of the bench scenes' and the valley's trials, 'Q0'
+// never stopped and gave the vertices of the merged hull each time.
 bool HullVertices(std::vector<double>& coords, std::vector<bool>& on_hull) {
   const int n = static_cast<int>(coords.size() / 3);
-  for (const char* options : {"qhull Qt Q5", "qhull Qt QJ Q5"}) {
+  for (const char* options : {"qhull Q0 Q5", "qhull Qt Q5", "qhull Qt QJ Q5"}) {
     qhT qh_storage;
     qhT* qh = &qh_storage;
     FILE* sink = std::fopen("/dev/null", "w");
