@@ -49,6 +49,8 @@ autoscan_add_test(planner_geodesic_test planner/geodesic_test.cpp autoscan::plan
 autoscan_add_test(planner_refine_test planner/refine_test.cpp autoscan::planner)
 autoscan_add_test(planner_scan_planner_test planner/scan_planner_test.cpp autoscan::planner)
 autoscan_add_test(planner_tracker_test planner/tracker_test.cpp autoscan::planner)
+autoscan_add_test(planner_parallel_test planner/parallel_test.cpp)
+target_include_directories(planner_parallel_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 autoscan_add_test(app_command_script_test app/command_script_test.cpp autoscan_app)
 autoscan_add_test(app_scene_test app/scene_test.cpp autoscan_app)
 autoscan_add_test(app_trial_metrics_test app/trial_metrics_test.cpp autoscan_app)

@@ -55,4 +55,25 @@ void ParallelForBlocks(int threads, std::size_t n, std::size_t block, const Body
   });
 }
 
+/// The k in [0, n) for which keep(k) holds, in increasing order, tested in blocks of `block` on
+/// the planner's threads: the same list whatever their number. keep is called once for each k,
+/// so it may also fill a per-item output.
+template <class Keep>
+std::vector<std::size_t> ParallelFilter(int threads, std::size_t n, std::size_t block,
+                                        const Keep& keep) {
+  std::vector<std::vector<std::size_t>> kept((n + block - 1) / block);
+  ParallelForBlocks(threads, n, block, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::size_t>& mine = kept[begin / block];
+    for (std::size_t k = begin; k < end; ++k) {
+      if (keep(k)) mine.push_back(k);
+    }
+  });
+  std::size_t total = 0;
+  for (const std::vector<std::size_t>& part : kept) total += part.size();
+  std::vector<std::size_t> out;
+  out.reserve(total);
+  for (const std::vector<std::size_t>& part : kept) out.insert(out.end(), part.begin(), part.end());
+  return out;
+}
+
 }  // namespace autoscan::planner::detail

@@ -143,17 +143,11 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   auto stage = Clock::now();
   constexpr std::size_t kBlock = 1 << 16;
   std::vector<Eigen::Vector3f> positions(mp.size());
-  std::vector<std::vector<std::size_t>> near_in((mp.size() + kBlock - 1) / kBlock);
-  detail::ParallelForBlocks(params_.threads, mp.size(), kBlock, [&](std::size_t b, std::size_t e) {
-    std::vector<std::size_t>& mine = near_in[b / kBlock];
-    for (std::size_t i = b; i < e; ++i) {
-      positions[i] = mp[i].p;
-      if (Horizontal(positions[i], robot) <= 1.5f * sigma) mine.push_back(i);
-    }
-  });
-  std::vector<std::size_t> near;
-  for (const std::vector<std::size_t>& block : near_in)
-    near.insert(near.end(), block.begin(), block.end());
+  const std::vector<std::size_t> near =
+      detail::ParallelFilter(params_.threads, mp.size(), kBlock, [&](std::size_t i) {
+        positions[i] = mp[i].p;
+        return Horizontal(positions[i], robot) <= 1.5f * sigma;
+      });
   std::future<CycleGraph> graph_build;
   {
     std::vector<Eigen::Vector3f> pts;
@@ -378,15 +372,15 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     stage = Clock::now();
     const float band = params_.refine.search_radius;
     const PointIndex path_index(shortest.points);
-    std::vector<Eigen::Vector3f> near_path;
-    std::vector<std::size_t> near_path_ids;
-    for (const std::vector<std::size_t>* ids : {&area, &obstacle_ids}) {
-      for (const std::size_t i : *ids) {
-        float d = 0.0f;
-        path_index.Nearest(positions[i], &d);
-        if (d <= band) near_path_ids.push_back(i);
-      }
-    }
+    std::vector<std::size_t> area_and_obstacles = area;
+    area_and_obstacles.insert(area_and_obstacles.end(), obstacle_ids.begin(), obstacle_ids.end());
+    std::vector<std::size_t> near_path_ids = detail::ParallelFilter(
+        params_.threads, area_and_obstacles.size(), kBlock / 16, [&](std::size_t k) {
+          float d = 0.0f;
+          path_index.Nearest(positions[area_and_obstacles[k]], &d);
+          return d <= band;
+        });
+    for (std::size_t& k : near_path_ids) k = area_and_obstacles[k];
     std::vector<std::size_t> query_ids = Thin(positions, near_path_ids, params_.quality_voxel);
     std::vector<Eigen::Vector3f> candidates;
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
@@ -396,14 +390,18 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
       lo = lo.cwiseMin(positions[i]);
       hi = hi.cwiseMax(positions[i]);
     }
-    std::vector<Eigen::Vector3f> local;  // map voxels that shape the dimensions
     // A query's cube reaches finest_box 2^(K-1) sqrt(3) from its centre.
     const float reach = params_.fractal.finest_box *
                         std::ldexp(1.0f, FractalLevels(params_.fractal) - 1) * std::sqrt(3.0f);
     lo.array() -= reach;
     hi.array() += reach;
-    for (const Eigen::Vector3f& q : positions) {
-      if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) local.push_back(q);
+    std::vector<Eigen::Vector3f> local;  // map voxels that shape the dimensions
+    for (const std::size_t i :
+         detail::ParallelFilter(params_.threads, positions.size(), kBlock, [&](std::size_t i) {
+           const Eigen::Vector3f& q = positions[i];
+           return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
+         })) {
+      local.push_back(positions[i]);
     }
     const std::vector<float> dimension =
         BoxCountingDimensionAt(local, candidates, params_.fractal, params_.threads);
