@@ -141,7 +141,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   // whose nearest obstacle is more than sigma / 2 away). Every voxel's position and those near,
   // in map order, from blocks of the map on the planner's threads.
   auto stage = Clock::now();
-  constexpr std::size_t kBlock = 1 << 16;
+  constexpr std::size_t kBlock = 1 << 16;    // map voxels per block of a pass over the map
+  constexpr std::size_t kQueryBlock = 4096;  // points per block of nearest-point queries
   std::vector<Eigen::Vector3f> positions(mp.size());
   const std::vector<std::size_t> near =
       detail::ParallelFilter(params_.threads, mp.size(), kBlock, [&](std::size_t i) {
@@ -375,7 +376,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     std::vector<std::size_t> area_and_obstacles = area;
     area_and_obstacles.insert(area_and_obstacles.end(), obstacle_ids.begin(), obstacle_ids.end());
     std::vector<std::size_t> near_path_ids = detail::ParallelFilter(
-        params_.threads, area_and_obstacles.size(), kBlock / 16, [&](std::size_t k) {
+        params_.threads, area_and_obstacles.size(), kQueryBlock, [&](std::size_t k) {
           float d = 0.0f;
           path_index.Nearest(positions[area_and_obstacles[k]], &d);
           return d <= band;
