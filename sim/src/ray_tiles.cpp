@@ -237,6 +237,8 @@ void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
       Cell& slot = cells_[static_cast<std::size_t>(iy * nx_ + ix)];
       slot.objects = listed.data();
       slot.n_objects = static_cast<int>(listed.size());
+      slot.objects_z_lo = std::min(slot.objects_z_lo, static_cast<float>(lo.z()));
+      slot.objects_z_hi = std::max(slot.objects_z_hi, static_cast<float>(hi.z()));
     }
   }
 }
@@ -347,9 +349,11 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
         }
       }
       const double ray_lo = std::min(za, zb) - kSlack, ray_hi = std::max(za, zb) + kSlack;
-      for (int j = 0; j < cell.n_objects; ++j) {
-        const Listed& listed = cell.objects[j];
-        if (ray_hi >= listed.z_lo && ray_lo <= listed.z_hi) ask(listed.object);
+      if (ray_hi >= cell.objects_z_lo && ray_lo <= cell.objects_z_hi) {
+        for (int j = 0; j < cell.n_objects; ++j) {
+          const Listed& listed = cell.objects[j];
+          if (ray_hi >= listed.z_lo && ray_lo <= listed.z_hi) ask(listed.object);
+        }
       }
     }
     // Everything in later tiles lies beyond this one's exit.

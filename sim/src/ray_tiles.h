@@ -153,14 +153,17 @@ class RayTiles {
     float z_lo, z_hi;  // its box's height range [m]
   };
   // What the grid walk reads of a tile, packed so that a ray's walk reads one small slot per
-  // tile: its height range (empty: lo > hi), its mesh (null where no triangle lies) and the
-  // objects listed on it.
+  // tile: its height range (empty: lo > hi), its mesh (null where no triangle lies), the objects
+  // listed on it and the height range of all their boxes: a ray passing above or below that
+  // skips the list at once (most tiles a ray crosses hold none of their objects at its height).
   struct Cell {
     float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
     const btCollisionObject* object = nullptr;
     const btBvhTriangleMeshShape* shape = nullptr;  // null on a grid terrain
     const Listed* objects = nullptr;
     int n_objects = 0;
+    float objects_z_lo = std::numeric_limits<float>::max();
+    float objects_z_hi = -std::numeric_limits<float>::max();
   };
   struct Object {
     const btCollisionObject* object;
