@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <thread>
 
 #include "autoscan/sim/world.h"
@@ -19,6 +20,10 @@ constexpr int kRaysPerTask = 256;
 /// Bullet's collision margins.
 constexpr double kBoxMargin = 0.05;
 
+/// How far from 1 the squared length of a hit's normal may be for it to count as unit: a few
+/// float roundings.
+constexpr btScalar kUnitSlack = 1e-6f;
+
 btVector3 Bt(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
 // Closest static hit; the same filter in both casting paths, so both see the same bodies.
@@ -35,8 +40,13 @@ RayHit ToHit(const ClosestStatic& c, const World::Impl& w) {
   if (!c.hasHit()) return hit;
   hit.fraction = c.m_closestHitFraction;
   hit.body = w.StaticIndex(c.m_collisionObject);
-  const btVector3 n = c.m_hitNormalWorld.normalized();
-  hit.normal = {n.x(), n.y(), n.z()};
+  // The height grid's and the convex solids' planes report unit normals (to float rounding), and
+  // most hits are on them; Bullet's triangle test reports its edges' cross product. Only a normal
+  // that is not unit yet pays for a square root and a division.
+  const btVector3& n = c.m_hitNormalWorld;
+  const btScalar length2 = n.length2();
+  const btVector3 unit = std::abs(length2 - btScalar(1)) <= kUnitSlack ? n : n / std::sqrt(length2);
+  hit.normal = {unit.x(), unit.y(), unit.z()};
   return hit;
 }
 
