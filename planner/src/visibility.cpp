@@ -7,9 +7,9 @@ extern "C" {
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <unordered_map>
 
 #include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/voxel_index.h"
 #include "voxel_key.h"
 
 namespace autoscan::planner {
@@ -65,14 +65,14 @@ Visibility VisibleFrom(const std::vector<Eigen::Vector3f>& points, const Eigen::
   // One representative per voxel (the first point in it), or every finite point.
   std::vector<std::size_t> representative(points.size(), SIZE_MAX);
   std::vector<std::size_t> hull_points;
-  std::unordered_map<std::uint64_t, std::size_t> voxels;
+  detail::VoxelIndex voxels;  // open addressing: no allocation per voxel
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) continue;
     if (params.voxel > 0.0f) {
-      const auto [it, added] =
-          voxels.try_emplace(VoxelKey(points[i], params.voxel), hull_points.size());
+      bool added = false;
+      representative[i] = voxels.FindOrAdd(VoxelKey(points[i], params.voxel),
+                                           static_cast<std::uint32_t>(hull_points.size()), added);
       if (added) hull_points.push_back(i);
-      representative[i] = it->second;
     } else {
       representative[i] = hull_points.size();
       hull_points.push_back(i);
