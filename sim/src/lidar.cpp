@@ -45,20 +45,22 @@ double NormalQuantile(double p) {
          (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
 }
 
-struct RayRandom {
-  double gaussian;  // standard normal
-  double uniform;   // in [0, 1)
-};
-
-RayRandom DrawFor(std::uint64_t seed, std::uint64_t revolution, int column, int channel) {
-  std::uint64_t key = Mix(seed ^ Mix(revolution ^ Mix((static_cast<std::uint64_t>(column) << 16) ^
-                                                      static_cast<std::uint64_t>(channel))));
-  // The gaussian by inversion of a uniform strictly inside (0, 1): the largest 53-bit value plus
-  // one half would round up to 1 (an infinite quantile), so the top is held just below it.
-  const double p =
-      std::min((static_cast<double>(Mix(key) >> 11) + 0.5) * 0x1.0p-53, 1.0 - 0x1.0p-53);
-  return {NormalQuantile(p), Unit(Mix(key + 1))};
+// Ray (revolution, column, channel)'s key, from which its draws come.
+std::uint64_t RayKey(std::uint64_t seed, std::uint64_t revolution, int column, int channel) {
+  return Mix(seed ^ Mix(revolution ^ Mix((static_cast<std::uint64_t>(column) << 16) ^
+                                         static_cast<std::uint64_t>(channel))));
 }
+
+// The ray's standard normal draw, by inversion of a uniform strictly inside (0, 1): the largest
+// 53-bit value plus one half would round up to 1 (an infinite quantile), so the top is held just
+// below it.
+double GaussianOf(std::uint64_t key) {
+  return NormalQuantile(
+      std::min((static_cast<double>(Mix(key) >> 11) + 0.5) * 0x1.0p-53, 1.0 - 0x1.0p-53));
+}
+
+// The ray's uniform draw in [0, 1), for dropout: drawn only where a dropout can happen.
+double UniformOf(std::uint64_t key) { return Unit(Mix(key + 1)); }
 
 }  // namespace
 
@@ -135,11 +137,11 @@ void Lidar::CastSegments(std::uint64_t index, const std::vector<Segment>& segmen
     const std::size_t k = begin + static_cast<std::size_t>(i);
     const int column = static_cast<int>(k / channels);
     const int channel = static_cast<int>(k % channels);
-    const RayRandom random = DrawFor(spec_.seed, index, column, channel);
+    const std::uint64_t key = RayKey(spec_.seed, index, column, channel);
     const double drop =
         spec_.dropout + (spec_.dropout_at_max_range - spec_.dropout) * true_range / spec_.max_range;
-    if (random.uniform < drop) return;
-    const double range = true_range + spec_.range_noise * random.gaussian;
+    if (drop > 0.0 && UniformOf(key) < drop) return;
+    const double range = true_range + spec_.range_noise * GaussianOf(key);
     if (range <= 0.0) return;
     const Pose& pose = pose_of(k);
     LidarPoint& p = r.point;
