@@ -7,26 +7,38 @@
 
 namespace autoscan::sim::detail {
 
-/// The cells under the segment p + t * e, t in [0, 1], of the grid with its corner at (x0, y0)
-/// and cells of size_x by size_y: (i, j) is the current cell, Exit() the t at which the segment
-/// leaves it, Step() moves on to the next one.
-struct GridWalk {
-  GridWalk(double px, double py, double ex, double ey, double x0, double y0, double size_x,
-           double size_y)
-      : step_i(ex > 0 ? 1 : -1), step_j(ey > 0 ? 1 : -1) {
-    const double inf = std::numeric_limits<double>::infinity();
-    // One division per axis: the walk runs for every ray and every piece of one.
-    const double inv_x = ex != 0 ? 1.0 / ex : 0.0, inv_y = ey != 0 ? 1.0 / ey : 0.0;
-    delta_i = ex != 0 ? size_x * std::abs(inv_x) : inf;
-    delta_j = ey != 0 ? size_y * std::abs(inv_y) : inf;
-    next_i = next_j = inf;  // an axis the segment does not move along is never crossed
-    Enter(px, py, px, py, ex, ey, inv_x, inv_y, x0, y0, size_x, size_y);
+/// The segment p + s d, s in [0, 1], in double, with the reciprocals of its direction worked out
+/// once (0 along an axis it does not move along): a ray's tile walk, its walks over the height
+/// grid's cells in each tile and its slab tests against the boxes under it all share them, and
+/// all speak of points along it by the same parameter s.
+struct RaySegment {
+  RaySegment(double px, double py, double pz, double qx, double qy, double qz)
+      : p{px, py, pz}, d{qx - px, qy - py, qz - pz} {
+    for (int k = 0; k < 3; ++k) inv[k] = d[k] != 0.0 ? 1.0 / d[k] : 0.0;
   }
-  /// Moves on to the cell the segment is in at t, its crossings computed from the segment's start
-  /// as the constructor computes them: a walk that has nothing to look for before t starts there.
-  void SkipTo(double t, double px, double py, double ex, double ey, double x0, double y0,
-              double size_x, double size_y) {
-    Enter(px + t * ex, py + t * ey, px, py, ex, ey, 1.0 / ex, 1.0 / ey, x0, y0, size_x, size_y);
+  double p[3], d[3], inv[3];
+};
+
+/// The cells under a segment from s onwards, of the grid with its corner at (x0, y0) and cells
+/// of size_x by size_y (reciprocals inv_x, inv_y): (i, j) is the current cell, Exit() the s at
+/// which the segment leaves it, Step() moves on to the next one. Where the segment's point at s
+/// lies on a cell's edge within rounding, the walk may start in either cell.
+struct GridWalk {
+  GridWalk(const RaySegment& g, double s, double x0, double y0, double size_x, double size_y,
+           double inv_x, double inv_y)
+      : step_i(g.d[0] > 0 ? 1 : -1), step_j(g.d[1] > 0 ? 1 : -1) {
+    const double inf = std::numeric_limits<double>::infinity();
+    delta_i = g.d[0] != 0 ? size_x * std::abs(g.inv[0]) : inf;
+    delta_j = g.d[1] != 0 ? size_y * std::abs(g.inv[1]) : inf;
+    i = static_cast<long>(std::floor((g.p[0] + s * g.d[0] - x0) * inv_x));
+    j = static_cast<long>(std::floor((g.p[1] + s * g.d[1] - y0) * inv_y));
+    // An axis the segment does not move along is never crossed.
+    next_i = g.d[0] != 0
+                 ? (x0 + static_cast<double>(i + (g.d[0] > 0 ? 1 : 0)) * size_x - g.p[0]) * g.inv[0]
+                 : inf;
+    next_j = g.d[1] != 0
+                 ? (y0 + static_cast<double>(j + (g.d[1] > 0 ? 1 : 0)) * size_y - g.p[1]) * g.inv[1]
+                 : inf;
   }
   double Exit() const { return std::min({next_i, next_j, 1.0}); }
   void Step() {
@@ -50,17 +62,6 @@ struct GridWalk {
   long i = 0, j = 0;
   long step_i, step_j;
   double delta_i = 0, delta_j = 0, next_i = 0, next_j = 0;
-
- private:
-  // Into the cell holding (qx, qy), a point of the segment from (px, py): its crossings as
-  // parameters of the segment (inv_x, inv_y: 1 / ex, 1 / ey, read only where those are not 0).
-  void Enter(double qx, double qy, double px, double py, double ex, double ey, double inv_x,
-             double inv_y, double x0, double y0, double size_x, double size_y) {
-    i = static_cast<long>(std::floor((qx - x0) / size_x));
-    j = static_cast<long>(std::floor((qy - y0) / size_y));
-    if (ex != 0) next_i = ((x0 + static_cast<double>(i + (ex > 0 ? 1 : 0)) * size_x) - px) * inv_x;
-    if (ey != 0) next_j = ((y0 + static_cast<double>(j + (ey > 0 ? 1 : 0)) * size_y) - py) * inv_y;
-  }
 };
 
 }  // namespace autoscan::sim::detail

@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "grid_walk.h"
-
 namespace autoscan::sim::detail {
 
 std::unique_ptr<RayGrid> RayGrid::Of(const TriangleMesh& mesh_W) {
@@ -119,42 +117,43 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
                         const btCollisionObject& object,
                         btCollisionWorld::RayResultCallback& result, double band_lo,
                         double band_hi) const {
+  CastPiece(RaySegment(from.x(), from.y(), from.z(), to.x(), to.y(), to.z()), s0, s1, object,
+            result, band_lo, band_hi);
+}
+
+void RayGrid::CastPiece(const RaySegment& g, double s0, double s1, const btCollisionObject& object,
+                        btCollisionWorld::RayResultCallback& result, double band_lo,
+                        double band_hi) const {
   s0 = std::max(0.0, s0);
   s1 = std::min(1.0, s1);
   if (s1 <= s0 || s0 >= result.m_closestHitFraction) return;
-  // The piece a + t e, t in [0, 1], in double from the whole segment's ends.
-  const double span = s1 - s0;
-  const double dx = to.x() - from.x(), dy = to.y() - from.y(), dz = to.z() - from.z();
-  const double ax = from.x() + s0 * dx, ay = from.y() + s0 * dy, az = from.z() + s0 * dz;
-  const double ex = span * dx, ey = span * dy, ez = span * dz;
-  GridWalk walk(ax, ay, ex, ey, x0_, y0_, dx_, dy_);
   // Slack on the height test [m]: rounding of the piece's ends.
   constexpr double kSlack = 0.01;
   // Slack on the half-cell test, in cells: rounding where two triangles meet.
   constexpr double kEdge = 1e-9;
   const long cells_x = nx_ - 1, cells_y = ny_ - 1;
-  // The nearest crossing so far, in t: a hit must come before the closest one of the whole ray.
-  double best = (static_cast<double>(result.m_closestHitFraction) - s0) / span;
-  constexpr std::size_t kNoHit = ~std::size_t{0};
-  std::size_t hit = kNoHit;  // the half hit, 2 per cell: into triangles_
   // Only where the piece is within the band of heights, with the height test's slack, can a
   // cell's heights meet it: the walk starts where it enters the band and stops where it leaves.
-  double t_in = 0.0, t_last = 1.0;
-  if (ez != 0.0) {
-    const double ta = (band_lo - kSlack - az) / ez, tb = (band_hi + kSlack - az) / ez;
-    const double t_first = std::max(0.0, std::min(ta, tb));
-    t_last = std::min(1.0, std::max(ta, tb));
-    if (t_first > t_last) return;
-    if (t_first > 0.0) {
-      walk.SkipTo(t_first, ax, ay, ex, ey, x0_, y0_, dx_, dy_);
-      t_in = t_first;
-    }
+  double s_first = s0, s_last = s1;
+  if (g.d[2] != 0.0) {
+    const double sa = (band_lo - kSlack - g.p[2]) * g.inv[2];
+    const double sb = (band_hi + kSlack - g.p[2]) * g.inv[2];
+    s_first = std::max(s0, std::min(sa, sb));
+    s_last = std::min(s1, std::max(sa, sb));
+    if (s_first > s_last) return;
   }
+  GridWalk walk(g, s_first, x0_, y0_, dx_, dy_, to_u_, to_v_);
+  // The nearest crossing so far: a hit must come before the closest one of the whole ray.
+  double best = result.m_closestHitFraction;
+  double best_approach = 0.0;
+  constexpr std::size_t kNoHit = ~std::size_t{0};
+  std::size_t hit = kNoHit;  // the half hit, 2 per cell: into triangles_
+  double s_in = s_first;
   while (true) {
-    const double t_out = std::min(walk.Exit(), t_last);
+    const double s_out = std::min(walk.Exit(), s_last);
     if (walk.Inside(cells_x, cells_y)) {
       const auto k = static_cast<std::size_t>(walk.j * cells_x + walk.i);
-      const double za = az + ez * t_in, zb = az + ez * t_out;
+      const double za = g.p[2] + g.d[2] * s_in, zb = g.p[2] + g.d[2] * s_out;
       const Heights& z = z_[k];
       if (std::max(za, zb) >= z.lo - kSlack && std::min(za, zb) <= z.hi + kSlack) {
         // Each half's plane, where the piece crosses it, and whether that is over the half.
@@ -162,15 +161,17 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
         const double cy = y0_ + static_cast<double>(walk.j) * dy_;
         for (std::size_t half = 0; half < 2; ++half) {
           const Face& f = faces_[k].half[half];
-          const double approach = f.nx * ex + f.ny * ey + f.nz * ez;
+          const double approach = f.nx * g.d[0] + f.ny * g.d[1] + f.nz * g.d[2];
           if (approach == 0.0) continue;
-          const double t = (f.d - (f.nx * ax + f.ny * ay + f.nz * az)) / approach;
-          if (!(t >= 0.0 && t <= t_last && t < best)) continue;
-          const double u = (ax + t * ex - cx) * to_u_, v = (ay + t * ey - cy) * to_v_;
+          const double s = (f.d - (f.nx * g.p[0] + f.ny * g.p[1] + f.nz * g.p[2])) / approach;
+          if (!(s >= s0 && s <= s_last && s < best)) continue;
+          const double u = (g.p[0] + s * g.d[0] - cx) * to_u_;
+          const double v = (g.p[1] + s * g.d[1] - cy) * to_v_;
           if (u < -kEdge || u > 1.0 + kEdge || v < -kEdge || v > 1.0 + kEdge) continue;
           const double side = split_[k] == 0 ? u - v : 1.0 - u - v;  // >= 0 on half 0
           if (half == 0 ? side < -kEdge : side > kEdge) continue;
-          best = t;
+          best = s;
+          best_approach = approach;
           hit = 2 * k + half;
         }
       }
@@ -178,16 +179,17 @@ void RayGrid::CastPiece(const btVector3& from, const btVector3& to, double s0, d
       break;
     }
     // Everything in later cells lies beyond this one's exit.
-    if (t_out >= t_last || best <= t_out) break;
+    if (s_out >= s_last || best <= s_out) break;
     walk.Step();
-    t_in = t_out;
+    s_in = s_out;
   }
   if (hit == kNoHit) return;
-  const auto fraction = static_cast<btScalar>(s0 + best * span);
+  const auto fraction = static_cast<btScalar>(best);
   if (fraction >= result.m_closestHitFraction) return;
-  // The normal on the side the ray comes from, as Bullet's triangle test reports it.
+  // The normal on the side the ray comes from, as Bullet's triangle test reports it: against the
+  // ray's direction.
   const Face& f = faces_[hit / 2].half[hit % 2];
-  const double sign = f.nx * ax + f.ny * ay + f.nz * az - f.d >= 0.0 ? 1.0 : -1.0;
+  const double sign = best_approach < 0.0 ? 1.0 : -1.0;
   const btVector3 normal(static_cast<btScalar>(sign * f.nx), static_cast<btScalar>(sign * f.ny),
                          static_cast<btScalar>(sign * f.nz));
   btCollisionWorld::LocalShapeInfo shape_info{0, static_cast<int>(triangles_[hit])};

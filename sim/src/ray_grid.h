@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "autoscan/sim/mesh.h"
+#include "grid_walk.h"
 
 namespace autoscan::sim::detail {
 
@@ -36,6 +37,9 @@ class RayGrid {
                  const btCollisionObject& object, btCollisionWorld::RayResultCallback& result,
                  double band_lo = -std::numeric_limits<double>::infinity(),
                  double band_hi = std::numeric_limits<double>::infinity()) const;
+  /// As above on a segment whose reciprocals its caller worked out once for all its pieces.
+  void CastPiece(const RaySegment& segment, double s0, double s1, const btCollisionObject& object,
+                 btCollisionWorld::RayResultCallback& result, double band_lo, double band_hi) const;
 
  private:
   RayGrid() = default;

@@ -132,7 +132,8 @@ struct RayTiles::Tile {
 
 RayTiles::~RayTiles() = default;
 
-RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile) : size_(tile) {
+RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile)
+    : size_(tile), inv_size_(1.0 / tile) {
   if (mesh_W.triangles.empty()) return;
   double x1 = -1e300, y1 = -1e300;
   x0_ = y0_ = 1e300;
@@ -293,14 +294,17 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
     asked.by_ray.assign(objects_.size(), 0);
     asked.ray = 1;
   }
-  const double dx = to.x() - from.x(), dy = to.y() - from.y(), dz = to.z() - from.z();
+  const RaySegment segment(from.x(), from.y(), from.z(), to.x(), to.y(), to.z());
+  const double dz = segment.d[2];
   // Pieces reach this far (as a fraction of the segment) past the tile or box they are cut for:
   // Bullet's margins and float rounding.
-  const double slack = kPieceSlack / std::max(1e-9, std::sqrt(dx * dx + dy * dy + dz * dz));
+  const double slack =
+      kPieceSlack / std::max(1e-9, std::sqrt(segment.d[0] * segment.d[0] +
+                                             segment.d[1] * segment.d[1] + dz * dz));
   // The tiles under the segment, parameter s in [0, 1].
-  GridWalk walk(from.x(), from.y(), dx, dy, x0_, y0_, size_, size_);
+  GridWalk walk(segment, 0.0, x0_, y0_, size_, size_, inv_size_, inv_size_);
   double s_in = 0.0;
-  const SegmentSlabs<btVector3, double> slabs(from, to);
+  const SegmentSlabs<btVector3, double> slabs(from, segment.inv);
   // Each object once per ray: asked again, its box would still be where it was, and the closest
   // hit only nearer.
   const auto ask = [&](int o) {
@@ -339,12 +343,12 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
     const double s_out = walk.Exit();
     if (walk.Inside(nx_, ny_)) {
       const Cell& cell = cells_[static_cast<std::size_t>(walk.j * nx_ + walk.i)];
-      const double za = from.z() + dz * s_in, zb = from.z() + dz * s_out;
+      const double za = segment.p[2] + dz * s_in, zb = segment.p[2] + dz * s_out;
       if (std::max(za, zb) >= cell.z_lo - kSlack && std::min(za, zb) <= cell.z_hi + kSlack) {
         if (cell.shape != nullptr) {
           CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, *cell.shape, result);
         } else if (grid_) {
-          grid_->CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, result, cell.z_lo,
+          grid_->CastPiece(segment, s_in - slack, s_out + slack, *cell.object, result, cell.z_lo,
                            cell.z_hi);
         }
       }

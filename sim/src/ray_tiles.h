@@ -38,6 +38,14 @@ struct SegmentSlabs {
       inverse[k] = parallel[k] ? S(0) : S(1) / d;
     }
   }
+  /// The same tests with the reciprocals of the segment's direction given (0 along an axis it
+  /// does not move along), as a RaySegment holds them.
+  SegmentSlabs(const V& start, const S (&inverse_of)[3]) : from(start) {
+    for (int k = 0; k < 3; ++k) {
+      parallel[k] = inverse_of[k] == S(0);
+      inverse[k] = inverse_of[k];
+    }
+  }
   bool Clip(const V& lo, const V& hi, S& enter, S& exit) const {
     enter = S(0);
     exit = S(1);
@@ -176,7 +184,7 @@ class RayTiles {
   std::vector<Object> objects_;
   std::vector<std::unique_ptr<RayMesh>> pieces_;  // the separate pieces of bodies
   std::vector<int> overhanging_;  // objects whose boxes reach past the grid: asked on leaving it
-  double x0_ = 0, y0_ = 0, size_ = 5.0;
+  double x0_ = 0, y0_ = 0, size_ = 5.0, inv_size_ = 0.2;  // inv_size_ = 1 / size_
   long nx_ = 0, ny_ = 0;
   std::vector<std::unique_ptr<Tile>> tiles_;        // nx * ny, null where nothing lies
   std::vector<Cell> cells_;                         // nx * ny
