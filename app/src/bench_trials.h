@@ -8,6 +8,12 @@
 
 namespace autoscan::app {
 
+/// The suite's targets, as the summary checks them per scene: every seed's trial at least this
+/// coverage [%] of the ground truth's drivable cells with no collision, and the seeds' median
+/// real-time factor (wall time without video) at least this.
+constexpr double kSuiteCoverageTarget = 90.0;
+constexpr double kSuiteRealTimeTarget = 5.0;
+
 struct BenchTrialsOptions {
   std::vector<std::string> worlds;        // default: every worlds/bench/*.yaml, sorted
   int seeds = 3;                          // seeds 1..N (drawn spawns)
@@ -22,7 +28,8 @@ struct BenchTrialsOptions {
 
 /// Runs the suite, `jobs` trials at a time (forked worker processes: each trial's World, Bullet
 /// and caches are its own); prints the Markdown table, in scene and seed order whatever order the
-/// trials end in, and writes table.csv and table.md into `out`. Returns 0 when every trial ended
+/// trials end in, and a summary per scene against the targets above, and writes them into `out`
+/// as table.csv, table.md, summary.csv and summary.md. Returns 0 when every trial ended
 /// normally, 3 otherwise. Throws InputError when a trial could not run (its error is printed).
 int RunBenchTrials(const BenchTrialsOptions& options);
 

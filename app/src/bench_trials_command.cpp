@@ -16,6 +16,7 @@
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world_spec.h"
 #include "bench_trials.h"
+#include "spread.h"
 #include "trial_setup.h"
 
 namespace autoscan::app {
@@ -116,6 +117,74 @@ void RunJobs(const std::vector<Job>& all, int jobs, bool quiet) {
   }
 }
 
+// A table as CSV and as Markdown (an empty cell shown as "-" there).
+struct Table {
+  explicit Table(const std::vector<std::string>& header) {
+    md = "|";
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      csv += (i ? "," : "") + header[i];
+      md += " " + header[i] + " |";
+    }
+    csv += "\n";
+    md += "\n|";
+    for (std::size_t i = 0; i < header.size(); ++i) md += "---|";
+    md += "\n";
+  }
+  void Add(const std::vector<std::string>& cells) {
+    md += "|";
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      csv += (i ? "," : "") + cells[i];
+      md += " " + (cells[i].empty() ? std::string("-") : cells[i]) + " |";
+    }
+    csv += "\n";
+    md += "\n";
+  }
+  void Write(const fs::path& dir, const std::string& name) const {
+    sim::WriteFileAtomically((dir / (name + ".csv")).string(), csv);
+    sim::WriteFileAtomically((dir / (name + ".md")).string(), md);
+  }
+  std::string csv, md;
+};
+
+// One scene's trials against the suite's targets.
+struct SceneTally {
+  int seeds = 0, normal = 0;
+  long collisions = 0;
+  double coverage_min = 100.0;  // [%]
+  std::vector<double> real_time;
+  std::vector<int> short_seeds;  // seeds below the coverage target
+};
+
+std::vector<std::string> SummaryCells(const std::string& scene, const SceneTally& t) {
+  const double median = MedianOf(t.real_time);
+  const double slowest = *std::min_element(t.real_time.begin(), t.real_time.end());
+  std::string missed;
+  const auto miss = [&](const std::string& what) { missed += (missed.empty() ? "" : "; ") + what; };
+  if (t.normal < t.seeds) miss("trials ended abnormally");
+  if (!t.short_seeds.empty()) {
+    std::string seeds;
+    for (const int seed : t.short_seeds) seeds += (seeds.empty() ? "" : "/") + std::to_string(seed);
+    char what[96];
+    std::snprintf(what, sizeof what, "coverage below %.0f %% (seed%s %s)", kSuiteCoverageTarget,
+                  t.short_seeds.size() > 1 ? "s" : "", seeds.c_str());
+    miss(what);
+  }
+  if (t.collisions > 0) miss("collisions");
+  if (median < kSuiteRealTimeTarget) {
+    char what[64];
+    std::snprintf(what, sizeof what, "median below %.0fx real time", kSuiteRealTimeTarget);
+    miss(what);
+  }
+  return {scene,
+          std::to_string(t.seeds),
+          std::to_string(t.normal),
+          Number(t.coverage_min, "%.1f"),
+          std::to_string(t.collisions),
+          Number(median, "%.1f"),
+          Number(slowest, "%.1f"),
+          missed.empty() ? "met" : "missed: " + missed};
+}
+
 nlohmann::json ReadMetrics(const std::string& folder) {
   const std::string file = (fs::path(folder) / "metrics.json").string();
   std::ifstream in(file);
@@ -161,66 +230,43 @@ int RunBenchTrials(const BenchTrialsOptions& o) {
       jobs.push_back(std::move(job));
     }
   }
-  const std::vector<std::string> header = {"scene",
-                                           "seed",
-                                           "status",
-                                           "coverage_%",
-                                           "iou",
-                                           "dist_to_90_m",
-                                           "time_s",
-                                           "distance_m",
-                                           "curvature_rad",
-                                           "collisions",
-                                           "planner_median_ms",
-                                           "planner_p95_ms",
-                                           "wall_s",
-                                           "real_time_x"};
-  std::string csv, md = "|";
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    csv += (i ? "," : "") + header[i];
-    md += " " + header[i] + " |";
-  }
-  csv += "\n";
-  md += "\n|";
-  for (std::size_t i = 0; i < header.size(); ++i) md += "---|";
-  md += "\n";
+  Table table({"scene", "seed", "status", "coverage_%", "iou", "dist_to_90_m", "time_s",
+               "distance_m", "curvature_rad", "collisions", "planner_median_ms", "planner_p95_ms",
+               "wall_s", "real_time_x"});
   fs::create_directories(o.out);
   RunJobs(jobs, o.jobs, o.quiet);
   bool all_normal = true;
+  std::vector<std::pair<std::string, SceneTally>> scenes;  // in the table's order
   for (const Job& job : jobs) {
-    const std::string& scene = job.scene;
-    const int seed = job.seed;
-    {
-      const nlohmann::json m = ReadMetrics(job.trial.out);
-      all_normal = all_normal && TrialEndedNormally(m["status"].get<std::string>());
-      const nlohmann::json& c = m["compute"];
-      const std::vector<std::string> cells = {
-          scene,
-          std::to_string(seed),
-          m["status"].get<std::string>(),
-          Number(100.0 * m["coverage"]["fraction"].get<double>(), "%.1f"),
-          Number(m["coverage"]["iou"], "%.3f"),
-          Number(m["coverage"]["distance_to_90_m"], "%.0f"),
-          Number(m["sim_time_s"], "%.0f"),
-          Number(m["distance_m"], "%.0f"),
-          Number(m["integrated_curvature_rad"], "%.1f"),
-          std::to_string(m["collisions"]["count"].get<long>()),
-          Number(c["planner_ms"]["total"]["median"], "%.0f"),
-          Number(c["planner_ms"]["total"]["p95"], "%.0f"),
-          Number(c["wall_time_s"], "%.0f"),
-          Number(c["real_time_factor"], "%.1f")};
-      std::string md_row = "|";
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        csv += (i ? "," : "") + cells[i];
-        md_row += " " + (cells[i].empty() ? std::string("-") : cells[i]) + " |";
-      }
-      csv += "\n";
-      md += md_row + "\n";
-    }
+    const nlohmann::json m = ReadMetrics(job.trial.out);
+    const bool normal = TrialEndedNormally(m["status"].get<std::string>());
+    all_normal = all_normal && normal;
+    const nlohmann::json& c = m["compute"];
+    const double coverage = 100.0 * m["coverage"]["fraction"].get<double>();
+    const long collisions = m["collisions"]["count"].get<long>();
+    table.Add({job.scene, std::to_string(job.seed), m["status"].get<std::string>(),
+               Number(coverage, "%.1f"), Number(m["coverage"]["iou"], "%.3f"),
+               Number(m["coverage"]["distance_to_90_m"], "%.0f"), Number(m["sim_time_s"], "%.0f"),
+               Number(m["distance_m"], "%.0f"), Number(m["integrated_curvature_rad"], "%.1f"),
+               std::to_string(collisions), Number(c["planner_ms"]["total"]["median"], "%.0f"),
+               Number(c["planner_ms"]["total"]["p95"], "%.0f"), Number(c["wall_time_s"], "%.0f"),
+               Number(c["real_time_factor"], "%.1f")});
+    if (scenes.empty() || scenes.back().first != job.scene)
+      scenes.emplace_back(job.scene, SceneTally{});
+    SceneTally& t = scenes.back().second;
+    ++t.seeds;
+    t.normal += normal ? 1 : 0;
+    t.collisions += collisions;
+    t.coverage_min = std::min(t.coverage_min, coverage);
+    if (coverage < kSuiteCoverageTarget) t.short_seeds.push_back(job.seed);
+    t.real_time.push_back(c["real_time_factor"].get<double>());
   }
-  sim::WriteFileAtomically((fs::path(o.out) / "table.csv").string(), csv);
-  sim::WriteFileAtomically((fs::path(o.out) / "table.md").string(), md);
-  std::printf("%s", md.c_str());
+  Table summary({"scene", "seeds", "ended_normally", "coverage_min_%", "collisions",
+                 "real_time_x_median", "real_time_x_min", "targets"});
+  for (const auto& [scene, tally] : scenes) summary.Add(SummaryCells(scene, tally));
+  table.Write(o.out, "table");
+  summary.Write(o.out, "summary");
+  std::printf("%s\n%s", table.md.c_str(), summary.md.c_str());
   return all_normal ? 0 : 3;
 }
 

@@ -20,4 +20,12 @@ inline Spread SpreadOf(std::vector<double> v) {
   return {v[v.size() / 2], v[k95], v.back()};
 }
 
+/// The median proper: the mean of the middle two of an even count (0 for an empty series).
+inline double MedianOf(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 }  // namespace autoscan::app

@@ -627,6 +627,45 @@ TEST(Cli, BenchTrialsRunsJobsInParallelAndTabulatesInOrder) {
     EXPECT_EQ(m["seed"], std::stoi(seed));
   }
   EXPECT_TRUE(fs::exists(out + "/table.md"));
+  // The summary: one row for the scene, its worst coverage and the seeds short of the target
+  // as the table gives them, and the targets missed named.
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> split;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) split.push_back(cell);
+    return split;
+  };
+  std::vector<std::string> short_seeds;
+  double coverage_min = 100.0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double coverage = std::stod(cells(rows[i])[3]);
+    coverage_min = std::min(coverage_min, coverage);
+    if (coverage < 90.0) short_seeds.push_back(cells(rows[i])[1]);
+  }
+  std::ifstream summary_csv(out + "/summary.csv");
+  std::vector<std::string> summary;
+  for (std::string line; std::getline(summary_csv, line);) summary.push_back(line);
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0],
+            "scene,seeds,ended_normally,coverage_min_%,collisions,real_time_x_median,"
+            "real_time_x_min,targets");
+  const std::vector<std::string> scene = cells(summary[1]);
+  ASSERT_EQ(scene.size(), 8u) << summary[1];
+  EXPECT_EQ(scene[0], "trial_yard");
+  EXPECT_EQ(scene[1], "2");
+  EXPECT_EQ(scene[2], "2");
+  EXPECT_NEAR(std::stod(scene[3]), coverage_min, 1e-9);
+  EXPECT_LE(std::stod(scene[6]), std::stod(scene[5]));
+  if (short_seeds.empty()) {
+    EXPECT_EQ(scene[7].find("coverage"), std::string::npos) << scene[7];
+  } else {
+    const std::string seeds = short_seeds.size() == 1
+                                  ? "seed " + short_seeds[0]
+                                  : "seeds " + short_seeds[0] + "/" + short_seeds[1];
+    EXPECT_NE(scene[7].find("missed: coverage below 90 % (" + seeds + ")"), std::string::npos)
+        << scene[7];
+  }
+  EXPECT_NE(r.output.find("| trial_yard | 2 | 2 |"), std::string::npos) << r.output;
   // An existing folder is refused before any trial starts.
   const Result again = RunAutoscan("bench trials --world " + yard + " --seeds 1 --out " + out);
   EXPECT_EQ(again.code, 2) << again.output;
