@@ -88,14 +88,16 @@ void AddBenchTrialsCommand(CLI::App& bench, BenchTrialsCli& cli) {
   CLI::App* cmd = bench.add_subcommand(
       "trials",
       "The benchmark suite (worlds/bench) over seeds: one table of coverage, IoU, distance, "
-      "curvature, collisions, planner ms and wall time, as CSV and Markdown");
+      "curvature, collisions, planner ms and wall time, then a summary per scene against the "
+      "suite's targets (90 % coverage and 0 collisions on every seed, a median of 5x real "
+      "time), as CSV and Markdown");
   cli.command = cmd;
   cmd->add_option("--seeds", b.seeds, "Seeds 1..N per scene (drawn spawns)")->capture_default_str();
   cmd->add_option("--world", b.worlds, "Scenes to run instead of worlds/bench/*.yaml (repeatable)")
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("--out", b.out, "Folder for the trial folders, table.csv and table.md")
+  cmd->add_option("--out", b.out, "Folder for the trial folders, table.csv/.md and summary.csv/.md")
       ->capture_default_str();
   cmd->add_flag("--force", b.force, "Replace earlier trial folders");
   cmd->add_option("--jobs", b.jobs, "Trials at once, each in a process of its own")
