@@ -1,6 +1,7 @@
 #pragma once
 // Paths and scratch files for the tests.
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,6 +17,18 @@ inline std::string SourcePath(const std::string& relative) {
 inline std::string ReferencePath(const std::string& relative) {
   return (std::filesystem::path(AUTOSCAN_TEST_REFERENCE_DIR) / relative).string();
 }
+
+/// Whether the third-party reference files (Clearpath's Husky and worlds) are beside the project:
+/// on the team's machines and in CI, not in a user's clone.
+inline bool HaveReferenceFiles() {
+  return std::filesystem::is_directory(AUTOSCAN_TEST_REFERENCE_DIR);
+}
+
+/// Skips a test of the third-party reference files, with a one-line reason, where they are absent.
+#define AUTOSCAN_SKIP_WITHOUT_REFERENCE_FILES()                                               \
+  if (!::autoscan::test::HaveReferenceFiles())                                                \
+  GTEST_SKIP() << "the third-party reference files (../shared/reference beside the project) " \
+                  "are not here; the tests of the project's own files cover the same loaders"
 
 /// A fresh folder under the system temp dir, removed with the object.
 class ScratchDir {

@@ -8,7 +8,7 @@ packages=(
   libbullet-dev liburdfdom-dev libtinyxml-dev libassimp-dev libeigen3-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
+  libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libqhull-dev libnanoflann-dev
 )

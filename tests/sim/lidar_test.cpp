@@ -13,6 +13,7 @@
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/simulation.h"
 #include "test_support.h"
+#include "third_party_files.h"
 
 namespace autoscan::sim {
 namespace {
@@ -110,6 +111,19 @@ TEST(LidarSpec, BadSpecsAreClearErrors) {
 class RayCasterOn : public testing::TestWithParam<std::string> {};
 
 WorldSpec WorldFor(const std::string& name, const test::ScratchDir& dir) {
+  if (name == "irregular") {
+    // A terrain mesh that is no grid (jittered vertices, random diagonals), as surveyed or
+    // hand-modelled terrain comes, with a few boxes on it.
+    WriteObj(test::IrregularTerrain(60.0, 48, 6.0, 11), dir.Path("irregular.obj"), "test");
+    return LoadWorldSpec(
+        dir.Write("irregular.yaml",
+                  "terrain:\n  mesh: {file: irregular.obj}\nobjects:\n"
+                  "  - {name: shed, type: box, size: [4, 3, 2.5], position: [6, -4, 0]}\n"
+                  "  - {name: wall, type: box, size: [0.3, 12, 2], position: [-8, 5, 0], rpy_deg: "
+                  "[0, 0, 30]}\n"
+                  "robot:\n  urdf: " +
+                      test::SourcePath("robots/husky/husky.urdf") + "\n"));
+  }
   if (name != "agriculture") return LoadWorldSpec(test::SourcePath(name));
   // Clearpath's agriculture world, placed as its launch files do.
   return LoadWorldSpec(dir.Write(
@@ -139,6 +153,7 @@ bool GrazesAnEdge(const World& world, const Ray& ray, const RayHit& hit) {
 }
 
 TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
+  if (GetParam() == "agriculture") AUTOSCAN_SKIP_WITHOUT_REFERENCE_FILES();
   test::ScratchDir dir;
   const World world(WorldFor(GetParam(), dir));
   std::mt19937_64 rng(3);
@@ -199,14 +214,15 @@ TEST_P(RayCasterOn, MatchesCollisionWorldRayTestForAnyThreadCount) {
 }
 
 std::string WorldName(const testing::TestParamInfo<std::string>& world) {
-  if (world.param == "agriculture") return "MeshTerrain";
+  if (world.param == "agriculture") return "ReferenceMeshTerrain";
+  if (world.param == "irregular") return "IrregularMeshTerrain";
   if (world.param == "worlds/valley.yaml") return "GridMeshFile";
   if (world.param == "worlds/bench/streets.yaml") return "Heightfield";
   return "Forest";
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, RayCasterOn,
-                         testing::Values("agriculture", "worlds/valley.yaml",
+                         testing::Values("irregular", "agriculture", "worlds/valley.yaml",
                                          "worlds/bench/streets.yaml",
                                          "worlds/bench/forest_trail.yaml"),
                          WorldName);

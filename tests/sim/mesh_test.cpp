@@ -6,12 +6,15 @@
 
 #include "autoscan/sim/errors.h"
 #include "test_support.h"
+#include "third_party_files.h"
 
 namespace autoscan::sim {
 namespace {
 
 /// Round-off of a few float operations on metre-sized values [m].
 constexpr double kGeomTol = 1e-9;
+/// assimp keeps vertices as float: metre-sized values round at about 1e-7 m.
+constexpr double kFloatTol = 1e-6;
 /// Published dimensions are given to 0.1 mm; mesh files carry a little more slack [m].
 constexpr double kMeshTol = 2e-3;
 
@@ -67,7 +70,29 @@ TEST(MeshIo, ScaleAndUpAxisApply) {
   EXPECT_NEAR(b.Size().z(), 0.02, kGeomTol);
 }
 
-TEST(MeshIo, ColladaStaysZUpInMetres) {
+TEST(MeshIo, ColladaInCentimetresStaysZUpWithItsNodeTransform) {
+  // As Gazebo-style model libraries write them: a Z-up document in centimetres whose node scales
+  // the part 2x along x, turns it 90 degrees about z and lifts it. A 10 x 40 x 30 cm box becomes
+  // 0.4 x 0.2 x 0.3 m centred on (1, 0, 0.5) m. Had the up axis been applied, the 0.2 m would
+  // show along z; without the unit, every figure 100 times larger; without the node, the box
+  // would keep its own size at the origin.
+  test::ScratchDir dir;
+  const std::string file = dir.Write(
+      "part.dae", test::ColladaDocument(MakeBox({10.0, 40.0, 30.0}), 0.01,
+                                        "<translate>100 0 50</translate><rotate>0 0 1 90</rotate>"
+                                        "<scale>2 1 1</scale>"));
+  const Bounds3 b = ComputeBounds(LoadMesh(file));
+  EXPECT_NEAR(b.Size().x(), 0.4, kFloatTol);
+  EXPECT_NEAR(b.Size().y(), 0.2, kFloatTol);
+  EXPECT_NEAR(b.Size().z(), 0.3, kFloatTol);
+  const Eigen::Vector3d centre = 0.5 * (b.min + b.max);
+  EXPECT_NEAR(centre.x(), 1.0, kFloatTol);
+  EXPECT_NEAR(centre.y(), 0.0, kFloatTol);
+  EXPECT_NEAR(centre.z(), 0.5, kFloatTol);
+}
+
+TEST(MeshIo, ReferenceColladaStaysZUpInMetres) {
+  AUTOSCAN_SKIP_WITHOUT_REFERENCE_FILES();
   // Clearpath's wheel: radius 0.17775 m, width 0.1143 m, spinning about y. Had assimp
   // rotated the Z-up file to Y-up, the wheel's width would show along z.
   const Bounds3 b = ComputeBounds(LoadMesh(test::ReferencePath("husky/meshes/wheel.dae")));
@@ -76,7 +101,8 @@ TEST(MeshIo, ColladaStaysZUpInMetres) {
   EXPECT_NEAR(b.Size().y(), 0.1143, 0.01);  // tread bulges past the nominal width
 }
 
-TEST(MeshIo, AgricultureWorldLoadsAtItsPublishedSize) {
+TEST(MeshIo, ReferenceAgricultureWorldLoadsAtItsPublishedSize) {
+  AUTOSCAN_SKIP_WITHOUT_REFERENCE_FILES();
   // Published: about 120 x 160 m with 18 m of relief.
   const Bounds3 b =
       ComputeBounds(LoadMesh(test::ReferencePath("worlds/agriculture/agriculture_world.dae")));

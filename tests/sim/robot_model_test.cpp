@@ -53,7 +53,63 @@ TEST(OwnHusky, HasClearpathsFigures) {
   EXPECT_TRUE(base.visuals.at(0).rgba.isApprox(Eigen::Vector4d(0.95, 0.76, 0.05, 1.0), 1e-6));
 }
 
+// A robot written the way xacro-made descriptions leave it when nobody expanded them: an
+// `$(optenv ...)` and a `${...}` left in attributes, on known lines.
+constexpr char kUnexpandedXacroUrdf[] = R"xml(<?xml version="1.0"?>
+<robot name="rover" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <link name="base_link">
+    <collision><geometry><box size="0.8 0.5 0.2"/></geometry></collision>
+    <inertial><mass value="30"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+  </link>
+  <link name="imu_link"/>
+  <joint name="imu_joint" type="fixed">
+    <parent link="base_link"/>
+    <child link="imu_link"/>
+    <origin xyz="${imu_offset} 0 0.149" rpy="$(optenv ROVER_IMU_RPY 0 -1.5708 3.1416)"/>
+  </joint>
+</robot>
+)xml";
+constexpr int kUnexpandedXacroLine = 11;  // the <origin> line above
+
+TEST(UrdfLoader, UnexpandedXacroTextNamesTheLineTheJointAndTheFix) {
+  test::ScratchDir dir;
+  const std::string file = dir.Write("rover.urdf", kUnexpandedXacroUrdf);
+  const std::string e = ErrorOf<InputError>([&] { LoadUrdf(file); });
+  EXPECT_NE(e.find("rover.urdf:" + std::to_string(kUnexpandedXacroLine) + ": joint 'imu_joint'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("${imu_offset}"), std::string::npos) << e;  // the first leftover attribute
+  EXPECT_NE(e.find("expand the xacro"), std::string::npos) << e;
+}
+
+TEST(UrdfLoader, AMissingVisualMeshIsAWarningNamingTheLinkAndTheFile) {
+  // The robot still loads (visuals are for drawing only): masses and joints as written.
+  test::ScratchDir dir;
+  dir.Write("meshes/body.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string file = dir.Write("rover.urdf", R"(<robot name="rover">
+  <link name="base_link">
+    <visual><geometry><mesh filename="meshes/body.obj"/></geometry></visual>
+    <collision><geometry><box size="0.8 0.5 0.2"/></geometry></collision>
+    <inertial><mass value="30"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+  </link>
+  <link name="front_bumper_link">
+    <visual><geometry><mesh filename="meshes/bumper.stl"/></geometry></visual>
+    <inertial><mass value="1.5"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+  </link>
+  <joint name="bumper_joint" type="fixed">
+    <parent link="base_link"/><child link="front_bumper_link"/><origin xyz="0.5 0 0.1"/>
+  </joint>
+</robot>
+)");
+  const RobotModel m = LoadUrdf(file);
+  EXPECT_NEAR(m.TotalMass(), 31.5, kMassTol);  // 30 + 1.5 as written
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("link 'front_bumper_link'"), std::string::npos) << m.warnings[0];
+  EXPECT_NE(m.warnings[0].find("meshes/bumper.stl"), std::string::npos) << m.warnings[0];
+}
+
 TEST(ReferenceHusky, AsPublishedFailsOnTheUnexpandedXacro) {
+  AUTOSCAN_SKIP_WITHOUT_REFERENCE_FILES();
   const std::string e =
       ErrorOf<InputError>([] { LoadUrdf(test::ReferencePath("husky/husky.urdf")); });
   EXPECT_NE(e.find("husky.urdf:97: joint 'imu_joint'"), std::string::npos) << e;
@@ -62,6 +118,7 @@ TEST(ReferenceHusky, AsPublishedFailsOnTheUnexpandedXacro) {
 }
 
 TEST(ReferenceHusky, PatchedCopyLoadsWithABumperWarning) {
+  AUTOSCAN_SKIP_WITHOUT_REFERENCE_FILES();
   std::string xml = ReadFile(test::ReferencePath("husky/husky.urdf"));
   // Patch the imu origin with the default values the xacro text carries.
   for (const auto& [from, to] :

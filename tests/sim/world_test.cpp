@@ -6,6 +6,7 @@
 #include "autoscan/sim/ground_truth.h"
 #include "autoscan/sim/simulation.h"
 #include "test_support.h"
+#include "third_party_files.h"
 
 namespace autoscan::sim {
 namespace {
@@ -59,7 +60,33 @@ TEST(World, ObjectOffTheTerrainIsAnError) {
   EXPECT_NE(e.find("object 'lost' at (500, 0) is off the terrain"), std::string::npos) << e;
 }
 
-TEST(World, ThirdPartyColladaTerrainLoadsInMetresTheRightWayUp) {
+TEST(World, ColladaTerrainInCentimetresLoadsInMetresTheRightWayUp) {
+  // A 40 x 40 m irregular terrain written as a Z-up Collada document in centimetres, its node
+  // shifted 3 m up: in metres, the right way up and where the node puts it, the robot settles
+  // upright on it.
+  test::ScratchDir dir;
+  sim::TriangleMesh terrain = test::IrregularTerrain(40.0, 40, 1.0, 7);
+  for (Eigen::Vector3d& v : terrain.vertices) v *= 100.0;  // in centimetres
+  dir.Write("terrain.dae", test::ColladaDocument(terrain, 0.01, "<translate>0 0 300</translate>"));
+  const std::string path =
+      dir.Write("terrain.yaml", "terrain:\n  mesh: {file: terrain.dae}\nrobot:\n  urdf: " +
+                                    test::SourcePath("robots/husky/husky.urdf") + "\n");
+  Simulation sim(LoadWorldSpec(path));
+  const Bounds3 own = ComputeBounds(terrain);
+  const Bounds3 loaded = sim.world().TerrainBounds();
+  EXPECT_NEAR(loaded.Size().x(), 0.01 * own.Size().x(), kRayTol);
+  EXPECT_NEAR(loaded.Size().y(), 0.01 * own.Size().y(), kRayTol);
+  EXPECT_NEAR(loaded.Size().z(), 0.01 * own.Size().z(), kRayTol);
+  EXPECT_NEAR(loaded.min.z(), 0.01 * own.min.z() + 3.0, kRayTol);
+  sim.Settle(1.0);
+  const VehicleState& s = sim.vehicle().state();
+  EXPECT_GT(s.X_WR.linear()(2, 2), 0.95);  // upright: the mesh is Z up
+  const double clearance = s.X_WR.translation().z() - *sim.world().TerrainHeight(0, 0);
+  EXPECT_NEAR(clearance, 0.132, 0.05);  // on its wheels (0.132 m on flat ground), on a slope
+}
+
+TEST(World, ReferenceColladaTerrainLoadsInMetresTheRightWayUp) {
+  AUTOSCAN_SKIP_WITHOUT_REFERENCE_FILES();
   // Clearpath's agriculture world, placed as its launch files do (rotated by pi about z).
   test::ScratchDir dir;
   const std::string path = dir.Write(
