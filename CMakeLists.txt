@@ -32,6 +32,7 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 # Where the shipped data (worlds, robots) lives; the CLI resolves default paths against it.
 set(AUTOSCAN_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}")
 
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(planner)

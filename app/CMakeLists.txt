@@ -11,7 +11,6 @@ add_library(autoscan_app STATIC
   src/drive_command.cpp
   src/husky_meshes.cpp
   src/mesh_command.cpp
-  src/output_dir.cpp
   src/plan_files.cpp
   src/render_command.cpp
   src/scene_builder.cpp

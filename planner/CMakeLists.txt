@@ -18,4 +18,4 @@ autoscan_add_module(planner
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 target_include_directories(autoscan_planner PRIVATE ${NANOFLANN_INCLUDE_DIR})
 find_package(Qhull REQUIRED)
-target_link_libraries(autoscan_planner PUBLIC Eigen3::Eigen PRIVATE Qhull::qhull_r)
+target_link_libraries(autoscan_planner PUBLIC autoscan::core Eigen3::Eigen PRIVATE Qhull::qhull_r)

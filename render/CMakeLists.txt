@@ -13,5 +13,5 @@ autoscan_add_module(render
   src/video_writer.cpp
 )
 target_link_libraries(autoscan_render
-  PUBLIC Eigen3::Eigen
+  PUBLIC autoscan::core Eigen3::Eigen
   PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG PkgConfig::LIBAV)

@@ -1,5 +1,4 @@
 autoscan_add_module(sim
-  src/atomic_file.cpp
   src/heightfield.cpp
   src/lidar.cpp
   src/lidar_spec.cpp
@@ -8,14 +7,12 @@ autoscan_add_module(sim
   src/surface_distance.cpp
   src/pcd_reader.cpp
   src/point_cloud_io.cpp
-  src/pose.cpp
   src/ray_caster.cpp
   src/ray_convex.cpp
   src/ray_grid.cpp
   src/ray_tiles.cpp
   src/robot_model.cpp
   src/simulation.cpp
-  src/thread_pool.cpp
   src/vehicle.cpp
   src/vehicle_build.cpp
   src/world.cpp
@@ -23,7 +20,7 @@ autoscan_add_module(sim
   src/yaml_fields.cpp
 )
 target_link_libraries(autoscan_sim
-  PUBLIC Eigen3::Eigen
+  PUBLIC autoscan::core Eigen3::Eigen
   PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp Threads::Threads)
 target_compile_definitions(autoscan_sim PRIVATE
   AUTOSCAN_SOURCE_DATA_DIR="${AUTOSCAN_SOURCE_DATA_DIR}"

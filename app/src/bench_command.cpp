@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "autoscan/sim/atomic_file.h"
+#include "autoscan/core/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/simulation.h"
 #include "commands.h"
@@ -16,8 +16,8 @@ int RunBenchPhysics(const BenchPhysicsOptions& o) {
   const std::string world =
       o.world.empty() ? (std::filesystem::path(sim::DataDir()) / "worlds/hills.yaml").string()
                       : o.world;
-  if (o.runs < 1) throw sim::InputError("--runs " + std::to_string(o.runs) + ": must be >= 1");
-  if (!(o.seconds > 0)) throw sim::InputError("--seconds must be > 0");
+  if (o.runs < 1) throw core::InputError("--runs " + std::to_string(o.runs) + ": must be >= 1");
+  if (!(o.seconds > 0)) throw core::InputError("--seconds must be > 0");
   const sim::WorldSpec spec = sim::LoadWorldSpec(world);
   std::vector<double> factors;
   std::printf("bench physics: %s, %.0f Hz, %.0f s simulated per run, %d runs, one thread\n",
@@ -51,14 +51,14 @@ int RunBenchPhysics(const BenchPhysicsOptions& o) {
                                    {"seconds_per_run", o.seconds},
                                    {"real_time_factors", factors},
                                    {"median_real_time_factor", median}};
-    sim::WriteFileAtomically(o.json, report.dump(2) + "\n");
+    core::WriteFileAtomically(o.json, report.dump(2) + "\n");
   }
   return 0;
 }
 
 int RunCalibrate(const CalibrateOptions& o) {
   if (!(o.wheel_speed > 0) || !(o.seconds > 0))
-    throw sim::InputError("--wheel-speed and --seconds must be > 0");
+    throw core::InputError("--wheel-speed and --seconds must be > 0");
   const sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
   const double track = sim::MeasureEffectiveTrack(spec, o.wheel_speed, o.seconds);
   std::printf(

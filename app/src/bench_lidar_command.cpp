@@ -10,7 +10,7 @@
 #include <optional>
 #include <random>
 
-#include "autoscan/sim/atomic_file.h"
+#include "autoscan/core/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/world.h"
@@ -75,7 +75,7 @@ sim::WorldSpec BenchWorld(const std::string& tree_file) {
 }  // namespace
 
 int RunBenchLidar(const BenchLidarOptions& o) {
-  if (o.revolutions < 1) throw sim::InputError("--revolutions must be >= 1");
+  if (o.revolutions < 1) throw core::InputError("--revolutions must be >= 1");
   const sim::LidarSpec spec = sim::LoadLidarSpec(
       (std::filesystem::path(sim::DataDir()) / "robots/sensors/pandar40p.yaml").string());
   const int rays_per_revolution =
@@ -107,7 +107,8 @@ int RunBenchLidar(const BenchLidarOptions& o) {
   const sim::World& world = *loaded;
   const std::optional<double> ground = world.TerrainHeight(at.x(), at.y());
   if (!ground) {
-    throw sim::InputError(o.world + ": robot.spawn lies off the terrain; move it onto the terrain");
+    throw core::InputError(o.world +
+                           ": robot.spawn lies off the terrain; move it onto the terrain");
   }
 
   // The rays of one revolution from 1 m above the terrain at the centre (or the spawn point).
@@ -166,7 +167,7 @@ int RunBenchLidar(const BenchLidarOptions& o) {
                                    {"rays_per_s_1_thread", rate1},
                                    {"rays_per_s_2_threads", rate2},
                                    {"speedup_2_threads", rate2 / baseline}};
-    sim::WriteFileAtomically(o.json, report.dump(2) + "\n");
+    core::WriteFileAtomically(o.json, report.dump(2) + "\n");
   }
   return 0;
 }

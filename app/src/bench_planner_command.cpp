@@ -7,16 +7,16 @@
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
+#include "autoscan/core/atomic_file.h"
+#include "autoscan/core/statistics.h"
 #include "autoscan/planner/scan_planner.h"
 #include "autoscan/planner/tracker.h"
-#include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/ray_caster.h"
 #include "autoscan/sim/simulation.h"
 #include "command_script.h"
 #include "commands.h"
-#include "spread.h"
 
 namespace autoscan::app {
 namespace {
@@ -68,11 +68,11 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
       o.world.empty() ? (std::filesystem::path(sim::DataDir()) / "worlds/valley.yaml").string()
                       : o.world;
 
-  if (!(o.plan_every > 0)) throw sim::InputError("--plan-every must be > 0 seconds");
+  if (!(o.plan_every > 0)) throw core::InputError("--plan-every must be > 0 seconds");
   const sim::WorldSpec spec = sim::LoadWorldSpec(world);
   const std::vector<CourseSegment> course = ParseCourse(o.course, spec.robot.drive);
   const double seconds = o.closed_loop ? o.seconds : CourseDuration(course);
-  if (!(seconds > 0)) throw sim::InputError("--seconds must be > 0");
+  if (!(seconds > 0)) throw core::InputError("--seconds must be > 0");
   const sim::LidarSpec lidar_spec = SensorFor(spec, "");
   sim::Simulation simulation(spec);
   simulation.Settle();
@@ -183,11 +183,12 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   std::printf("  %-14s %9s %9s %9s   (ms over %zu planning cycles)\n", "stage", "median", "p95",
               "max", ms[9].size());
   for (int k = 0; k < 10; ++k) {
-    const Spread m = SpreadOf(ms[k]);
+    const core::Spread m = core::SpreadOf(ms[k]);
     std::printf("  %-14s %9.1f %9.1f %9.1f\n", names[k], m.median, m.p95, m.max);
     report["ms"][names[k]] = {{"median", m.median}, {"p95", m.p95}, {"max", m.max}};
   }
-  const Spread g = SpreadOf(area_ground), ob = SpreadOf(area_obstacles), mp = SpreadOf(map_points);
+  const core::Spread g = core::SpreadOf(area_ground), ob = core::SpreadOf(area_obstacles),
+                     mp = core::SpreadOf(map_points);
   std::printf(
       "  planning area: median %.0f ground and %.0f obstacle points; map %.0f-%.0f voxels\n",
       g.median, ob.median, map_points.empty() ? 0.0 : map_points.front(), mp.max);
@@ -213,7 +214,7 @@ int RunBenchPlanner(const BenchPlannerOptions& o) {
   report["area_obstacles_median"] = ob.median;
   report["map_voxels_max"] = mp.max;
   report["statuses"] = statuses;
-  if (!o.json.empty()) sim::WriteFileAtomically(o.json, report.dump(2) + "\n");
+  if (!o.json.empty()) core::WriteFileAtomically(o.json, report.dump(2) + "\n");
   return 0;
 }
 

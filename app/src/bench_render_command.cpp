@@ -24,8 +24,8 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }  // namespace
 
 int RunBenchRender(const BenchRenderOptions& o) {
-  if (o.frames < 1) throw sim::InputError("--frames must be >= 1");
-  if (o.display_points < 1) throw sim::InputError("--display-points must be >= 1");
+  if (o.frames < 1) throw core::InputError("--frames must be >= 1");
+  if (o.display_points < 1) throw core::InputError("--display-points must be >= 1");
   render::Renderer renderer(1280, 720);  // EGL first
   const sim::WorldSpec spec =
       sim::LoadWorldSpec((std::filesystem::path(sim::DataDir()) / "worlds/valley.yaml").string());

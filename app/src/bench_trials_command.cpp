@@ -12,11 +12,11 @@
 #include <map>
 #include <thread>
 
-#include "autoscan/sim/atomic_file.h"
+#include "autoscan/core/atomic_file.h"
+#include "autoscan/core/statistics.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world_spec.h"
 #include "bench_trials.h"
-#include "spread.h"
 #include "trial_setup.h"
 
 namespace autoscan::app {
@@ -32,7 +32,7 @@ std::vector<std::string> SuiteWorlds() {
     if (e.path().extension() == ".yaml") worlds.push_back(e.path().string());
   }
   std::sort(worlds.begin(), worlds.end());
-  if (worlds.empty()) throw sim::InputError(dir.string() + ": no benchmark worlds (*.yaml) found");
+  if (worlds.empty()) throw core::InputError(dir.string() + ": no benchmark worlds (*.yaml) found");
   return worlds;
 }
 
@@ -57,12 +57,12 @@ struct Job {
 pid_t StartJob(const Job& job) {
   std::fflush(nullptr);
   const pid_t pid = fork();
-  if (pid < 0) throw sim::InputError("bench trials: cannot start a worker process (fork failed)");
+  if (pid < 0) throw core::InputError("bench trials: cannot start a worker process (fork failed)");
   if (pid > 0) return pid;
   int code = 0;
   try {
     RunTrial(job.trial);
-  } catch (const sim::InputError& e) {
+  } catch (const core::InputError& e) {
     std::fprintf(stderr, "autoscan: %s\n", e.what());
     code = 2;
   } catch (const std::exception& e) {
@@ -109,11 +109,11 @@ void RunJobs(const std::vector<Job>& all, int jobs, bool quiet) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (next < all.size()) {
-    throw sim::InputError("bench trials: interrupted; " + std::to_string(all.size() - next) +
-                          " trials not started");
+    throw core::InputError("bench trials: interrupted; " + std::to_string(all.size() - next) +
+                           " trials not started");
   }
   if (!failed.empty()) {
-    throw sim::InputError("bench trials: these trials did not finish (see above): " + failed);
+    throw core::InputError("bench trials: these trials did not finish (see above): " + failed);
   }
 }
 
@@ -140,8 +140,8 @@ struct Table {
     md += "\n";
   }
   void Write(const fs::path& dir, const std::string& name) const {
-    sim::WriteFileAtomically((dir / (name + ".csv")).string(), csv);
-    sim::WriteFileAtomically((dir / (name + ".md")).string(), md);
+    core::WriteFileAtomically((dir / (name + ".csv")).string(), csv);
+    core::WriteFileAtomically((dir / (name + ".md")).string(), md);
   }
   std::string csv, md;
 };
@@ -156,7 +156,7 @@ struct SceneTally {
 };
 
 std::vector<std::string> SummaryCells(const std::string& scene, const SceneTally& t) {
-  const double median = MedianOf(t.real_time);
+  const double median = core::MedianOf(t.real_time);
   const double slowest = *std::min_element(t.real_time.begin(), t.real_time.end());
   std::string missed;
   const auto miss = [&](const std::string& what) { missed += (missed.empty() ? "" : "; ") + what; };
@@ -190,7 +190,7 @@ nlohmann::json ReadMetrics(const std::string& folder) {
   std::ifstream in(file);
   nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
   if (m.is_discarded() || !m.is_object()) {
-    throw sim::InputError(file + ": missing or not JSON after the trial ran");
+    throw core::InputError(file + ": missing or not JSON after the trial ran");
   }
   return m;
 }
@@ -198,8 +198,8 @@ nlohmann::json ReadMetrics(const std::string& folder) {
 }  // namespace
 
 int RunBenchTrials(const BenchTrialsOptions& o) {
-  if (o.seeds < 1) throw sim::InputError("--seeds must be >= 1");
-  if (o.jobs < 1) throw sim::InputError("--jobs must be >= 1");
+  if (o.seeds < 1) throw core::InputError("--seeds must be >= 1");
+  if (o.jobs < 1) throw core::InputError("--jobs must be >= 1");
   const std::vector<std::string> worlds = o.worlds.empty() ? SuiteWorlds() : o.worlds;
   // Refuse bad --out folders before any trial starts.
   for (const std::string& world : worlds) {

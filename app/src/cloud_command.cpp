@@ -5,12 +5,13 @@
 #include <limits>
 #include <sstream>
 
+#include "autoscan/core/atomic_file.h"
+#include "autoscan/core/params.h"
 #include "autoscan/planner/fractal.h"
 #include "autoscan/planner/ground.h"
 #include "autoscan/planner/guidance.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/visibility.h"
-#include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world_spec.h"
 #include "cloud_files.h"
@@ -28,10 +29,10 @@ Eigen::Vector3f ParseVector3(const std::string& text, const std::string& flag) {
   Eigen::Vector3f v;
   int k = 0;
   while (std::getline(in, token, ',')) {
-    if (k == 3) throw sim::InputError(flag + " '" + text + "': give x,y,z (three numbers)");
-    v[k++] = static_cast<float>(ParseFiniteNumber(token, flag));
+    if (k == 3) throw core::InputError(flag + " '" + text + "': give x,y,z (three numbers)");
+    v[k++] = static_cast<float>(core::ParseFiniteNumber(token, flag));
   }
-  if (k != 3) throw sim::InputError(flag + " '" + text + "': give x,y,z (three numbers)");
+  if (k != 3) throw core::InputError(flag + " '" + text + "': give x,y,z (three numbers)");
   return v;
 }
 
@@ -70,7 +71,7 @@ void ReportGroundAgainstLabels(const FieldCloud& cloud, const std::vector<bool>&
 }
 
 void Guidance(const CloudOptions& o, FieldCloud& cloud) {
-  if (o.robot.empty()) throw sim::InputError("cloud guidance needs --robot x,y,z");
+  if (o.robot.empty()) throw core::InputError("cloud guidance needs --robot x,y,z");
   const Eigen::Vector3f robot = ParseVector3(o.robot, "--robot");
   const Eigen::Vector3f viewpoint =
       o.viewpoint.empty() ? robot : ParseVector3(o.viewpoint, "--viewpoint");
@@ -117,7 +118,7 @@ void Guidance(const CloudOptions& o, FieldCloud& cloud) {
                     site.phi_m, site.rho_smooth, area[site.point]);
       csv += row;
     }
-    sim::WriteFileAtomically(o.sites, csv);
+    core::WriteFileAtomically(o.sites, csv);
   }
 }
 
@@ -125,12 +126,12 @@ void Guidance(const CloudOptions& o, FieldCloud& cloud) {
 
 int RunCloud(const CloudOptions& o) {
   if (std::filesystem::path(o.out).extension() != ".pcd")
-    throw sim::InputError("-o " + o.out + ": the output is a PCD file; name it *.pcd");
+    throw core::InputError("-o " + o.out + ": the output is a PCD file; name it *.pcd");
   FieldCloud cloud = ReadCloudFile(o.in);
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     if (!cloud.points[i].allFinite()) {
-      throw sim::InputError(o.in + ": point " + std::to_string(i) +
-                            " is not finite; remove NaN points before planning on the cloud");
+      throw core::InputError(o.in + ": point " + std::to_string(i) +
+                             " is not finite; remove NaN points before planning on the cloud");
     }
   }
   const auto start = std::chrono::steady_clock::now();
@@ -140,7 +141,7 @@ int RunCloud(const CloudOptions& o) {
       ReportGroundAgainstLabels(cloud, ground);
       cloud.Set("ground", AsFloats(ground));
     } else if (o.action == "visibility") {
-      if (o.viewpoint.empty()) throw sim::InputError("cloud visibility needs --viewpoint x,y,z");
+      if (o.viewpoint.empty()) throw core::InputError("cloud visibility needs --viewpoint x,y,z");
       const planner::Visibility v = planner::VisibleFrom(
           cloud.points, ParseVector3(o.viewpoint, "--viewpoint"), o.visibility);
       if (v.degenerate) std::printf("visibility: degenerate hull; every point marked visible\n");
@@ -150,10 +151,10 @@ int RunCloud(const CloudOptions& o) {
     } else if (o.action == "guidance") {
       Guidance(o, cloud);
     } else {
-      throw sim::InputError("cloud " + o.action + ": use ground, visibility, fractal or guidance");
+      throw core::InputError("cloud " + o.action + ": use ground, visibility, fractal or guidance");
     }
   } catch (const planner::PlannerInputError& e) {
-    throw sim::InputError(std::string("cloud ") + o.action + ": " + e.what());
+    throw core::InputError(std::string("cloud ") + o.action + ": " + e.what());
   }
   const double ms =
       1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "autoscan/sim/atomic_file.h"
+#include "autoscan/core/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/point_cloud_io.h"
 
@@ -14,7 +14,7 @@ namespace {
 
 std::string Slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw sim::InputError(path + ": point cloud file not found");
+  if (!in) throw core::InputError(path + ": point cloud file not found");
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
@@ -23,8 +23,8 @@ std::string Slurp(const std::string& path) {
 FieldCloud ReadKitti(const std::string& path) {
   const std::string data = Slurp(path);
   if (data.size() % 16 != 0) {
-    throw sim::InputError(path + ": KITTI .bin size " + std::to_string(data.size()) +
-                          " is not a multiple of 16 bytes (float32 x y z intensity)");
+    throw core::InputError(path + ": KITTI .bin size " + std::to_string(data.size()) +
+                           " is not a multiple of 16 bytes (float32 x y z intensity)");
   }
   FieldCloud c;
   c.fields = {"intensity"};
@@ -40,7 +40,7 @@ FieldCloud ReadKitti(const std::string& path) {
 
 FieldCloud ReadXyz(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw sim::InputError(path + ": point cloud file not found");
+  if (!in) throw core::InputError(path + ": point cloud file not found");
   FieldCloud c;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -48,7 +48,7 @@ FieldCloud ReadXyz(const std::string& path) {
     std::istringstream words(line);
     float x, y, z;
     if (!(words >> x >> y >> z)) {
-      throw sim::InputError(path + ":" + std::to_string(number) + ": expected x y z numbers");
+      throw core::InputError(path + ":" + std::to_string(number) + ": expected x y z numbers");
     }
     c.points.emplace_back(x, y, z);
   }
@@ -84,7 +84,7 @@ FieldCloud ReadPly(const std::string& path) {
   const std::string data = Slurp(path);
   const std::size_t end = data.find("end_header\n");
   if (data.rfind("ply", 0) != 0 || end == std::string::npos)
-    throw sim::InputError(path + ": not a PLY file (no 'ply' ... 'end_header')");
+    throw core::InputError(path + ": not a PLY file (no 'ply' ... 'end_header')");
   std::istringstream header(data.substr(0, end));
   std::string line, format;
   std::size_t count = 0;
@@ -105,16 +105,16 @@ FieldCloud ReadPly(const std::string& path) {
       std::string type, name;
       w >> type >> name;
       if (type == "list" || PlySize(type) == 0)
-        throw sim::InputError(path + ": vertex property '" + line + "' is not a scalar type");
+        throw core::InputError(path + ": vertex property '" + line + "' is not a scalar type");
       properties.emplace_back(type, name);
     }
   }
   if (properties.size() < 3 || properties[0].second != "x" || properties[1].second != "y" ||
       properties[2].second != "z")
-    throw sim::InputError(path + ": PLY vertices need x y z as their first properties");
+    throw core::InputError(path + ": PLY vertices need x y z as their first properties");
   if (format != "binary_little_endian" && format != "ascii")
-    throw sim::InputError(path + ": PLY format " + format +
-                          " is not supported; use binary_little_endian or ascii");
+    throw core::InputError(path + ": PLY format " + format +
+                           " is not supported; use binary_little_endian or ascii");
   FieldCloud c;
   for (std::size_t k = 3; k < properties.size(); ++k) c.fields.push_back(properties[k].second);
   c.values.resize(c.fields.size());
@@ -125,13 +125,13 @@ FieldCloud ReadPly(const std::string& path) {
     for (std::size_t k = 0; k < properties.size(); ++k) {
       if (format == "ascii") {
         if (!(text >> v[k]))
-          throw sim::InputError(path + ": PLY vertex " + std::to_string(i) + " is short");
+          throw core::InputError(path + ": PLY vertex " + std::to_string(i) + " is short");
         continue;
       }
       const int size = PlySize(properties[k].first);
       if (offset + static_cast<std::size_t>(size) > data.size())
-        throw sim::InputError(path + ": PLY data ends before its " + std::to_string(count) +
-                              " vertices");
+        throw core::InputError(path + ": PLY data ends before its " + std::to_string(count) +
+                               " vertices");
       v[k] = PlyValue(data.data() + offset, properties[k].first);
       offset += static_cast<std::size_t>(size);
     }
@@ -176,8 +176,8 @@ FieldCloud ReadCloudFile(const std::string& path) {
   if (ext == ".ply") return ReadPly(path);
   if (ext == ".bin") return ReadKitti(path);
   if (ext == ".xyz" || ext == ".txt") return ReadXyz(path);
-  throw sim::InputError(path + ": unknown point cloud type '" + ext +
-                        "'; use .pcd, .ply, .bin (KITTI) or .xyz");
+  throw core::InputError(path + ": unknown point cloud type '" + ext +
+                         "'; use .pcd, .ply, .bin (KITTI) or .xyz");
 }
 
 void WriteFieldPcd(const FieldCloud& c, const std::string& path) {
@@ -198,7 +198,7 @@ void WriteFieldPcd(const FieldCloud& c, const std::string& path) {
     out.append(reinterpret_cast<const char*>(c.points[i].data()), 12);
     for (const auto& v : c.values) out.append(reinterpret_cast<const char*>(&v[i]), 4);
   }
-  sim::WriteFileAtomically(path, out);
+  core::WriteFileAtomically(path, out);
 }
 
 }  // namespace autoscan::app

@@ -20,7 +20,7 @@ struct FieldCloud {
 
 /// By extension: .pcd (binary or ascii), .ply (binary little-endian or ascii, vertex x y z first
 /// then any scalar properties), .bin (KITTI float32 x y z intensity), .xyz or .txt (x y z per
-/// line, further columns ignored). Throws sim::InputError naming the file and the problem.
+/// line, further columns ignored). Throws core::InputError naming the file and the problem.
 FieldCloud ReadCloudFile(const std::string& path);
 
 /// Binary PCD, every field as F4, written atomically.

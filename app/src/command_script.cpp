@@ -4,6 +4,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "autoscan/core/params.h"
 #include "autoscan/sim/errors.h"
 
 namespace autoscan::app {
@@ -17,20 +18,6 @@ std::string Trim(const std::string& s) {
 }
 
 }  // namespace
-
-double ParseFiniteNumber(const std::string& token, const std::string& where) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(token, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != token.size() || token.empty() || !std::isfinite(v)) {
-    throw sim::InputError(where + ": '" + token + "' is not a finite number");
-  }
-  return v;
-}
 
 std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::VehicleParams& limits) {
   std::vector<CourseSegment> course;
@@ -47,40 +34,40 @@ std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::Vehic
     std::string field;
     while (std::getline(parts, field, ',')) fields.push_back(Trim(field));
     if (fields.size() != 3) {
-      throw sim::InputError(where + ": expected v,w,seconds (e.g. 0.5,0,10)");
+      throw core::InputError(where + ": expected v,w,seconds (e.g. 0.5,0,10)");
     }
     CourseSegment s;
-    s.twist.v = ParseFiniteNumber(fields[0], where);
-    s.twist.w = ParseFiniteNumber(fields[1], where);
-    s.duration = ParseFiniteNumber(fields[2], where);
-    if (!(s.duration > 0)) throw sim::InputError(where + ": seconds must be > 0");
+    s.twist.v = core::ParseFiniteNumber(fields[0], where);
+    s.twist.w = core::ParseFiniteNumber(fields[1], where);
+    s.duration = core::ParseFiniteNumber(fields[2], where);
+    if (!(s.duration > 0)) throw core::InputError(where + ": seconds must be > 0");
     if (std::abs(s.twist.v) > limits.max_speed + 1e-12) {
       std::ostringstream msg;
       msg << where << ": |v| = " << std::abs(s.twist.v) << " m/s exceeds robot.drive.max_speed "
           << limits.max_speed << " m/s";
-      throw sim::InputError(msg.str());
+      throw core::InputError(msg.str());
     }
     if (std::abs(s.twist.w) > limits.max_yaw_rate + 1e-12) {
       std::ostringstream msg;
       msg << where << ": |w| = " << std::abs(s.twist.w)
           << " rad/s exceeds robot.drive.max_yaw_rate " << limits.max_yaw_rate << " rad/s";
-      throw sim::InputError(msg.str());
+      throw core::InputError(msg.str());
     }
     course.push_back(s);
   }
   if (course.empty())
-    throw sim::InputError("--cmd: no segments; give v,w,seconds;... e.g. \"0.5,0,10;0,0.5,6\"");
+    throw core::InputError("--cmd: no segments; give v,w,seconds;... e.g. \"0.5,0,10;0,0.5,6\"");
   return course;
 }
 
-sim::Pose2 ParsePose(const std::string& text) {
+core::Pose2 ParsePose(const std::string& text) {
   std::stringstream in(text);
   std::string field;
   std::vector<double> v;
   while (std::getline(in, field, ','))
-    v.push_back(ParseFiniteNumber(field, "--pose '" + text + "'"));
+    v.push_back(core::ParseFiniteNumber(field, "--pose '" + text + "'"));
   if (v.size() != 3)
-    throw sim::InputError("--pose '" + text + "': give x,y,yaw_deg (metres, degrees)");
+    throw core::InputError("--pose '" + text + "': give x,y,yaw_deg (metres, degrees)");
   return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
 }
 

@@ -15,15 +15,12 @@ struct CourseSegment {
 };
 
 /// Parses "v,w,seconds;..." (spaces allowed, an empty segment after the last ';' ignored).
-/// Throws sim::InputError naming the segment and the fix, also when a speed exceeds the
+/// Throws core::InputError naming the segment and the fix, also when a speed exceeds the
 /// drive's limits.
 std::vector<CourseSegment> ParseCourse(const std::string& text, const sim::VehicleParams& limits);
 
-/// `token` as a finite number; throws sim::InputError "where: 'token' is not a finite number".
-double ParseFiniteNumber(const std::string& token, const std::string& where);
-
-/// "x,y,yaw_deg" (metres, degrees) as a planar pose; throws sim::InputError naming --pose.
-sim::Pose2 ParsePose(const std::string& text);
+/// "x,y,yaw_deg" (metres, degrees) as a planar pose; throws core::InputError naming --pose.
+core::Pose2 ParsePose(const std::string& text);
 
 /// Total duration of a course [s].
 double CourseDuration(const std::vector<CourseSegment>& course);

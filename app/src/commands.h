@@ -1,5 +1,5 @@
 #pragma once
-// The autoscan subcommands. Each returns the process exit code and throws sim::InputError for
+// The autoscan subcommands. Each returns the process exit code and throws core::InputError for
 // bad input (the caller prints it and exits with 2).
 
 #include <string>
@@ -16,9 +16,9 @@ namespace autoscan::app {
 
 struct TrackOptions {
   std::string world;
-  std::string path;        // CSV with x,y[,z] columns; the robot starts on its first point
-  std::string out;         // output folder
-  bool overwrite = false;  // replace a non-empty output folder
+  std::string path;    // CSV with x,y[,z] columns; the robot starts on its first point
+  std::string out;     // output folder
+  bool force = false;  // replace a non-empty output folder
   bool quiet = false;
   double timeout = 300.0;  // simulated seconds before giving up
   double rate = 50.0;      // tracker rate [Hz]
@@ -46,7 +46,7 @@ struct DriveOptions {
   std::string course;              // "v,w,seconds;..."
   std::string out;                 // output folder
   double log_hz = 50.0;            // timeline rows per simulated second, (0, physics rate]
-  bool overwrite = false;          // replace a non-empty output folder
+  bool force = false;              // replace a non-empty output folder
   bool quiet = false;              // no progress on stderr
   std::string scans;               // folder for one PCD per LiDAR revolution; empty: no LiDAR
   std::string sensor;              // sensor spec override for --scans

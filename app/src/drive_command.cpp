@@ -8,14 +8,13 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "autoscan/sim/atomic_file.h"
+#include "autoscan/core/atomic_file.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/point_cloud_io.h"
 #include "autoscan/sim/simulation.h"
 #include "command_script.h"
 #include "commands.h"
-#include "output_dir.h"
 #include "trial_log.h"
 #include "trial_recorder.h"
 
@@ -28,7 +27,7 @@ extern "C" void OnInterrupt(int) { g_interrupted = true; }
 
 nlohmann::json PoseJson(const sim::VehicleState& s) {
   const Eigen::Vector3d p = s.X_WR.translation();
-  const Eigen::Vector3d rpy = sim::RpyFromRotation(s.X_WR.linear());
+  const Eigen::Vector3d rpy = core::RpyFromRotation(s.X_WR.linear());
   return {{"x", p.x()},
           {"y", p.y()},
           {"z", p.z()},
@@ -50,7 +49,7 @@ class RevolutionWriter {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);
     if (!std::filesystem::is_directory(dir_))
-      throw sim::InputError("--scans " + dir_ + ": cannot create the folder");
+      throw core::InputError("--scans " + dir_ + ": cannot create the folder");
     index_ = "index,file,start_time,end_time,points,x,y,z,qx,qy,qz,qw\n";
   }
   /// True when a revolution finished (and was written).
@@ -78,7 +77,7 @@ class RevolutionWriter {
   /// World points of the last finished revolution.
   const std::vector<Eigen::Vector3f>& LatestCloud() const { return latest_; }
   void Finish() {
-    sim::WriteFileAtomically((std::filesystem::path(dir_) / "scans.csv").string(), index_);
+    core::WriteFileAtomically((std::filesystem::path(dir_) / "scans.csv").string(), index_);
   }
   std::size_t count() const { return count_; }
 
@@ -101,7 +100,7 @@ int RunDrive(const DriveOptions& o) {
   // Rendering first: without an EGL display (or with a bad size) nothing else is worth doing.
   std::unique_ptr<TrialRecorder> recorder;
   if (!o.video.empty() || o.snapshot_every > 0) {
-    if (!(o.snapshot_every >= 0)) throw sim::InputError("--snapshot-every must be >= 0 seconds");
+    if (!(o.snapshot_every >= 0)) throw core::InputError("--snapshot-every must be >= 0 seconds");
     RecorderOptions r;
     r.video = o.video;
     r.fps = o.fps;
@@ -116,10 +115,10 @@ int RunDrive(const DriveOptions& o) {
   const sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
   const std::vector<CourseSegment> course = ParseCourse(o.course, spec.robot.drive);
   if (!(o.log_hz > 0) || o.log_hz > spec.physics.step_hz) {
-    throw sim::InputError("--log-hz " + std::to_string(o.log_hz) + ": must be in (0, " +
-                          std::to_string(spec.physics.step_hz) + "] (the physics rate)");
+    throw core::InputError("--log-hz " + std::to_string(o.log_hz) + ": must be in (0, " +
+                           std::to_string(spec.physics.step_hz) + "] (the physics rate)");
   }
-  StagedOutputDir out(o.out, o.overwrite);
+  core::StagedDir out(o.out, o.force);
   if (recorder && o.snapshot_every > 0) {
     std::filesystem::create_directories(out.File("snapshots"));
     recorder->SetSnapshotDir(out.File("snapshots"));
@@ -228,8 +227,8 @@ int RunDrive(const DriveOptions& o) {
       {"wall_time_s", wall},
       {"real_time_factor", wall > 0 ? sim_time / wall : 0.0},
   };
-  sim::WriteFileAtomically(out.File("timeline.csv"), TimelineCsv(rows, vehicle.wheels()));
-  sim::WriteFileAtomically(out.File("trajectory.tum"), TrajectoryTum(rows));
+  core::WriteFileAtomically(out.File("timeline.csv"), TimelineCsv(rows, vehicle.wheels()));
+  core::WriteFileAtomically(out.File("trajectory.tum"), TrajectoryTum(rows));
   if (recorder) {
     recorder->Close();
     metrics["video"] = {{"file", o.video},
@@ -246,7 +245,7 @@ int RunDrive(const DriveOptions& o) {
         {"sensor", lidar_spec->name}, {"revolutions", scans->count()}, {"folder", o.scans}};
     scans->Finish();
   }
-  sim::WriteFileAtomically(out.File("metrics.json"), metrics.dump(2) + "\n");
+  core::WriteFileAtomically(out.File("metrics.json"), metrics.dump(2) + "\n");
   out.Commit();
   if (!o.quiet) {
     std::fprintf(

@@ -8,8 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "autoscan/render/render_errors.h"
-#include "autoscan/sim/errors.h"
+#include "autoscan/core/errors.h"
 #include "commands.h"
 #include "run_cli.h"
 
@@ -38,11 +37,12 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--cmd", drive.course, "Course as \"v,w,seconds;...\" in m/s, rad/s, s")
       ->required();
   drive_cmd
-      ->add_option("--out", drive.out, "Output folder (created; must not exist unless --overwrite)")
+      ->add_option("--out", drive.out, "Output folder (created; must not exist unless --force)")
       ->required();
   drive_cmd->add_option("--log-hz", drive.log_hz, "Timeline rows per simulated second")
       ->capture_default_str();
-  drive_cmd->add_flag("--overwrite", drive.overwrite, "Replace a non-empty output folder");
+  drive_cmd->add_flag("--force,--overwrite", drive.force,
+                      "Replace a non-empty output folder (--overwrite: the old name)");
   drive_cmd->add_flag("--quiet", drive.quiet, "No progress lines on stderr");
   drive_cmd->add_option("--scans", drive.scans,
                         "Also save each LiDAR revolution as a PCD in this folder");
@@ -179,7 +179,8 @@ int main(int argc, char** argv) {
   track_cmd
       ->add_option("--out", track.out, "Output folder: tracking.csv, trajectory.tum, summary.json")
       ->required();
-  track_cmd->add_flag("--overwrite", track.overwrite, "Replace a non-empty output folder");
+  track_cmd->add_flag("--force,--overwrite", track.force,
+                      "Replace a non-empty output folder (--overwrite: the old name)");
   track_cmd->add_flag("--quiet", track.quiet, "No summary line on stderr");
   track_cmd->add_option("--timeout", track.timeout, "Simulated seconds before giving up")
       ->capture_default_str();
@@ -356,11 +357,7 @@ int main(int argc, char** argv) {
     if (*calibrate_cmd) return RunCalibrate(calibrate);
     if (*terrain_cmd) return RunMeshTerrain(terrain_world, terrain_out);
     if (*husky_cmd) return RunMeshHusky(husky_out);
-  } catch (const autoscan::sim::InputError& e) {
-    std::fflush(stdout);
-    std::fprintf(stderr, "autoscan: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const autoscan::render::RenderInputError& e) {
+  } catch (const autoscan::core::InputError& e) {
     std::fflush(stdout);
     std::fprintf(stderr, "autoscan: error: %s\n", e.what());
     return kExitBadInput;

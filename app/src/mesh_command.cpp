@@ -24,7 +24,7 @@ int RunMeshHusky(const std::string& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (!std::filesystem::is_directory(out_dir))
-    throw sim::InputError(out_dir + ": cannot create the folder");
+    throw core::InputError(out_dir + ": cannot create the folder");
   for (const auto& [name, mesh] : HuskyVisualMeshes()) {
     const std::string path = (std::filesystem::path(out_dir) / (name + ".obj")).string();
     sim::WriteObj(mesh, path, "autoscan Husky visual mesh '" + name + "' (autoscan mesh husky)");

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "autoscan/core/params.h"
 #include "autoscan/sim/errors.h"
 #include "command_script.h"
 
@@ -39,9 +40,9 @@ std::vector<std::size_t> LatestRows(const CsvTable& table) {
 
 void RequirePositions(const CsvTable& table) {
   if (table.Column("x") < 0 || table.Column("y") < 0) {
-    throw sim::InputError(table.file +
-                          ": needs x and y columns (header: t,x,y,z,... with t and z "
-                          "optional)");
+    throw core::InputError(table.file +
+                           ": needs x and y columns (header: t,x,y,z,... with t and z "
+                           "optional)");
   }
 }
 
@@ -61,14 +62,14 @@ int CsvTable::Column(const std::string& name) const {
 }
 
 double CsvTable::Number(std::size_t row, int column) const {
-  return ParseFiniteNumber(rows[row][static_cast<std::size_t>(column)],
-                           file + ":" + std::to_string(lines[row]) + ": column " +
-                               header[static_cast<std::size_t>(column)]);
+  return core::ParseFiniteNumber(rows[row][static_cast<std::size_t>(column)],
+                                 file + ":" + std::to_string(lines[row]) + ": column " +
+                                     header[static_cast<std::size_t>(column)]);
 }
 
 CsvTable ReadCsv(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw sim::InputError(path + ": file not found");
+  if (!in) throw core::InputError(path + ": file not found");
   CsvTable table;
   table.file = path;
   std::string line;
@@ -82,14 +83,14 @@ CsvTable ReadCsv(const std::string& path) {
       continue;
     }
     if (cells.size() != table.header.size()) {
-      throw sim::InputError(path + ":" + std::to_string(number) + ": " +
-                            std::to_string(cells.size()) + " cells but the header has " +
-                            std::to_string(table.header.size()));
+      throw core::InputError(path + ":" + std::to_string(number) + ": " +
+                             std::to_string(cells.size()) + " cells but the header has " +
+                             std::to_string(table.header.size()));
     }
     table.rows.push_back(std::move(cells));
     table.lines.push_back(number);
   }
-  if (table.header.empty()) throw sim::InputError(path + ": empty file; expected a header row");
+  if (table.header.empty()) throw core::InputError(path + ": empty file; expected a header row");
   return table;
 }
 

@@ -14,7 +14,7 @@ struct SiteRecord {
   std::string kind;                             // "OA", "BE", "FR", "visited" or empty
 };
 
-/// A comma-separated file with a header row. Throws sim::InputError for a missing file, an empty
+/// A comma-separated file with a header row. Throws core::InputError for a missing file, an empty
 /// one, or a row with a different number of columns (naming file:line).
 struct CsvTable {
   std::string file;
@@ -23,14 +23,14 @@ struct CsvTable {
   std::vector<int> lines;  // file line of each row
   /// Column index of `name`, or -1.
   int Column(const std::string& name) const;
-  /// Cell as a finite number; throws sim::InputError naming file:line and the column.
+  /// Cell as a finite number; throws core::InputError naming file:line and the column.
   double Number(std::size_t row, int column) const;
 };
 CsvTable ReadCsv(const std::string& path);
 
 /// Reads a path: columns x, y and optionally z [m] in path order. When there is a t column only
 /// the rows with the largest t are kept: the latest of the plans a trial's plan.csv holds.
-/// Throws sim::InputError naming the file when x or y is missing.
+/// Throws core::InputError naming the file when x or y is missing.
 std::vector<Eigen::Vector3d> ReadPathCsv(const std::string& path);
 
 /// Reads sites: columns x, y, optional z, tau and kind; with a t column, the latest set only.

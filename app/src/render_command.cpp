@@ -42,7 +42,7 @@ CloudToDraw FromPcd(const std::string& file, const std::string& color) {
 CloudToDraw FromSweep(const sim::Simulation& simulation, const sim::WorldSpec& spec,
                       const std::string& color) {
   if (color != "height" && color != "label" && color != "intensity") {
-    throw sim::InputError("--color " + color + " with --scan: use height, label or intensity");
+    throw core::InputError("--color " + color + " with --scan: use height, label or intensity");
   }
   const sim::LidarSpec lidar_spec = SensorFor(spec, "");
   sim::Lidar lidar(simulation.world(), lidar_spec);
@@ -89,12 +89,12 @@ Eigen::Vector3f OnTerrain(const Eigen::Vector3d& p, const sim::World& world) {
 
 int RunRender(const RenderOptions& o) {
   if (std::filesystem::path(o.out).extension() != ".png") {
-    throw sim::InputError("--out " + o.out + ": snapshots are PNG files; name it *.png");
+    throw core::InputError("--out " + o.out + ": snapshots are PNG files; name it *.png");
   }
   CheckCameraName(o.camera);
-  if (o.color.empty()) throw sim::InputError("--color: give height, label or a PCD field name");
+  if (o.color.empty()) throw core::InputError("--color: give height, label or a PCD field name");
   if (o.scan && !o.cloud.empty()) {
-    throw sim::InputError("--scan and --cloud: draw one of them (the sweep or the file)");
+    throw core::InputError("--scan and --cloud: draw one of them (the sweep or the file)");
   }
   // Input files before EGL and physics, so a typo fails fast.
   CloudToDraw cloud;

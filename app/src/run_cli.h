@@ -15,7 +15,7 @@ namespace autoscan::app {
 struct TrialFlags {
   std::vector<std::string> params;
   std::optional<double> budget_m, budget_s, budget_wh;
-  /// Applies the flags (throws sim::InputError for a bad --param or budget).
+  /// Applies the flags (throws core::InputError for a bad --param or budget).
   void ApplyTo(TrialBudget& budget, TrialParams& trial_params) const;
 };
 

@@ -18,7 +18,7 @@ namespace {
 sim::ScanFrame ParseFrame(const std::string& frame) {
   if (frame == "sensor") return sim::ScanFrame::kSensor;
   if (frame == "world") return sim::ScanFrame::kWorld;
-  throw sim::InputError("--frame '" + frame + "': must be sensor or world");
+  throw core::InputError("--frame '" + frame + "': must be sensor or world");
 }
 
 }  // namespace
@@ -40,13 +40,13 @@ int RunScan(const ScanOptions& o) {
   spec.robot.spawn = ParsePose(o.pose);
   const std::string ext = std::filesystem::path(o.out).extension().string();
   if (ext != ".pcd" && ext != ".ply" && ext != ".bin") {
-    throw sim::InputError("--out " + o.out + ": use a .pcd, .ply or .bin (KITTI) file name");
+    throw core::InputError("--out " + o.out + ": use a .pcd, .ply or .bin (KITTI) file name");
   }
   const std::filesystem::path parent = std::filesystem::absolute(o.out).parent_path();
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
   if (!std::filesystem::is_directory(parent)) {
-    throw sim::InputError("--out " + o.out + ": cannot create the folder " + parent.string());
+    throw core::InputError("--out " + o.out + ": cannot create the folder " + parent.string());
   }
   sim::Simulation simulation(spec);
   simulation.Settle();

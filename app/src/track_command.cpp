@@ -6,14 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "autoscan/core/atomic_file.h"
+#include "autoscan/core/pose.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/tracker.h"
-#include "autoscan/sim/atomic_file.h"
 #include "autoscan/sim/errors.h"
-#include "autoscan/sim/pose.h"
 #include "autoscan/sim/simulation.h"
 #include "commands.h"
-#include "output_dir.h"
 #include "plan_files.h"
 #include "trial_log.h"
 
@@ -23,7 +22,7 @@ namespace {
 std::atomic<bool> g_track_interrupted{false};
 extern "C" void OnTrackInterrupt(int) { g_track_interrupted = true; }
 
-double Yaw(const Eigen::Isometry3d& X) { return sim::RpyFromRotation(X.linear()).z(); }
+double Yaw(const Eigen::Isometry3d& X) { return core::RpyFromRotation(X.linear()).z(); }
 
 double Wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
@@ -40,22 +39,22 @@ int RunTrack(const TrackOptions& o) {
   g_track_interrupted = false;
   std::signal(SIGINT, OnTrackInterrupt);
   std::signal(SIGTERM, OnTrackInterrupt);
-  if (!(o.rate > 0)) throw sim::InputError("--tracker.rate must be > 0 Hz");
-  if (!(o.timeout > 0)) throw sim::InputError("--timeout must be > 0 seconds");
+  if (!(o.rate > 0)) throw core::InputError("--tracker.rate must be > 0 Hz");
+  if (!(o.timeout > 0)) throw core::InputError("--timeout must be > 0 seconds");
   sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
   std::vector<Eigen::Vector2d> path;
   for (const Eigen::Vector3d& p : ReadPathCsv(o.path)) path.push_back(p.head<2>());
-  if (path.size() < 2) throw sim::InputError(o.path + ": a path needs at least 2 points");
+  if (path.size() < 2) throw core::InputError(o.path + ": a path needs at least 2 points");
   std::unique_ptr<planner::PurePursuit> tracker;
   try {
     tracker = std::make_unique<planner::PurePursuit>(path, o.tracker);
   } catch (const planner::PlannerInputError& e) {
-    throw sim::InputError(std::string("--tracker.*: ") + e.what());
+    throw core::InputError(std::string("--tracker.*: ") + e.what());
   }
   // The robot starts on the path's first point, facing its second.
   spec.robot.spawn = {path[0].x(), path[0].y(),
                       std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x())};
-  StagedOutputDir out(o.out, o.overwrite);
+  core::StagedDir out(o.out, o.force);
   sim::Simulation simulation(spec);
   simulation.Settle();
   const sim::Vehicle& vehicle = simulation.vehicle();
@@ -148,9 +147,9 @@ int RunTrack(const TrackOptions& o) {
         {"max_yaw_rate", o.tracker.max_yaw_rate}}},
       {"wall_time_s", wall},
   };
-  sim::WriteFileAtomically(out.File("tracking.csv"), csv);
-  sim::WriteFileAtomically(out.File("trajectory.tum"), TrajectoryTum(rows));
-  sim::WriteFileAtomically(out.File("summary.json"), summary.dump(2) + "\n");
+  core::WriteFileAtomically(out.File("tracking.csv"), csv);
+  core::WriteFileAtomically(out.File("trajectory.tum"), TrajectoryTum(rows));
+  core::WriteFileAtomically(out.File("summary.json"), summary.dump(2) + "\n");
   out.Commit();
   if (!o.quiet) {
     std::fprintf(

@@ -11,17 +11,16 @@
 #include <map>
 #include <memory>
 
+#include "autoscan/core/atomic_file.h"
+#include "autoscan/core/did_you_mean.h"
+#include "autoscan/core/pose.h"
+#include "autoscan/core/statistics.h"
 #include "autoscan/planner/planner_error.h"
-#include "autoscan/sim/atomic_file.h"
-#include "autoscan/sim/did_you_mean.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar.h"
-#include "autoscan/sim/pose.h"
 #include "autoscan/sim/simulation.h"
 #include "commands.h"
 #include "map_worker.h"
-#include "output_dir.h"
-#include "spread.h"
 #include "stage_clock.h"
 #include "trial_budget.h"
 #include "trial_log.h"
@@ -39,7 +38,7 @@ constexpr double kBackoffHalfWidth = 0.55;
 std::atomic<bool> g_run_interrupted{false};
 extern "C" void OnRunInterrupt(int) { g_run_interrupted = true; }
 
-double Yaw(const Eigen::Isometry3d& X) { return sim::RpyFromRotation(X.linear()).z(); }
+double Yaw(const Eigen::Isometry3d& X) { return core::RpyFromRotation(X.linear()).z(); }
 
 double Horizontal(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return static_cast<double>((a - b).head<2>().norm());
@@ -110,7 +109,7 @@ class Trial {
   BudgetMeter budget_;
   sim::WorldSpec spec_;
   std::unique_ptr<TrialRecorder> recorder_;
-  std::unique_ptr<StagedOutputDir> out_;
+  std::unique_ptr<core::StagedDir> out_;
   std::unique_ptr<sim::Simulation> simulation_;
   std::unique_ptr<sim::Lidar> lidar_;
   Eigen::Isometry3d X_RL_ = Eigen::Isometry3d::Identity();
@@ -150,14 +149,14 @@ class Trial {
 
 void Trial::Setup() {
   if (o_.planner != "paper") {
-    const std::string guess = sim::DidYouMean(o_.planner, {"paper"});
-    throw sim::InputError("--planner " + o_.planner + ": unknown planner" +
-                          (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                          "; the planners are: paper");
+    const std::string guess = core::DidYouMean(o_.planner, {"paper"});
+    throw core::InputError("--planner " + o_.planner + ": unknown planner" +
+                           (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                           "; the planners are: paper");
   }
   ValidateParams(p_);
   if (!(o_.recorder.snapshot_every >= 0)) {
-    throw sim::InputError("--snapshot-every must be >= 0 seconds");
+    throw core::InputError("--snapshot-every must be >= 0 seconds");
   }
   spec_ = sim::LoadWorldSpec(o_.world);
   CheckSpawnInRegion(spec_);
@@ -169,7 +168,7 @@ void Trial::Setup() {
     lidar_spec.seed += o_.seed;
   }
   CheckTrialFolder(o_.out, o_.force);
-  out_ = std::make_unique<StagedOutputDir>(o_.out, true);
+  out_ = std::make_unique<core::StagedDir>(o_.out, true);
   // The recorder before the physics: without an EGL display nothing else is worth doing. A video
   // inside the trial folder is written into the staged folder and moves with it.
   if (!o_.recorder.video.empty() || o_.recorder.snapshot_every > 0) {
@@ -480,13 +479,14 @@ void Trial::Progress() {
   if (o_.quiet) return;
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
-  std::fprintf(
-      stderr,
-      "autoscan run: t %5.0f s  coverage %5.1f %%  distance %6.1f m  budget %.1f/%.0f %s  "
-      "planner %.0f ms  %.1fx real time\n",
-      Now(), 100 * coverage_->Fraction(), simulation_->vehicle().state().distance - start_distance_,
-      budget_.used(), budget_.limit(), budget_.unit(),
-      stage_ms_[9].empty() ? 0.0 : SpreadOf(stage_ms_[9]).median, wall > 0 ? Now() / wall : 0.0);
+  std::fprintf(stderr,
+               "autoscan run: t %5.0f s  coverage %5.1f %%  distance %6.1f m  budget %.1f/%.0f %s  "
+               "planner %.0f ms  %.1fx real time\n",
+               Now(), 100 * coverage_->Fraction(),
+               simulation_->vehicle().state().distance - start_distance_, budget_.used(),
+               budget_.limit(), budget_.unit(),
+               stage_ms_[9].empty() ? 0.0 : core::SpreadOf(stage_ms_[9]).median,
+               wall > 0 ? Now() / wall : 0.0);
 }
 
 nlohmann::json Trial::Run() {
@@ -542,7 +542,7 @@ nlohmann::json Trial::Finish() {
   }
   nlohmann::json planner_ms;
   for (std::size_t k = 0; k < stage_ms_.size(); ++k) {
-    const Spread m = SpreadOf(stage_ms_[k]);
+    const core::Spread m = core::SpreadOf(stage_ms_[k]);
     planner_ms[planner::StageTimes::kNames[k]] = {
         {"median", m.median}, {"p95", m.p95}, {"max", m.max}};
   }
@@ -609,11 +609,11 @@ nlohmann::json Trial::Finish() {
         {"stage_wall_s", clock_.Json()}}},
   };
   TrialOutputs::WriteMap(out_->File("map.pcd"), planner_->map(), confidence, labels);
-  sim::WriteFileAtomically(out_->File("timeline.csv"),
-                           TimelineCsv(rows_, simulation_->vehicle().wheels(),
-                                       {"energy_total_j", "budget_used", "coverage", "iou",
-                                        "collisions", "target_x", "target_y", "mode"}));
-  sim::WriteFileAtomically(out_->File("trajectory.tum"), TrajectoryTum(rows_));
+  core::WriteFileAtomically(out_->File("timeline.csv"),
+                            TimelineCsv(rows_, simulation_->vehicle().wheels(),
+                                        {"energy_total_j", "budget_used", "coverage", "iou",
+                                         "collisions", "target_x", "target_y", "mode"}));
+  core::WriteFileAtomically(out_->File("trajectory.tum"), TrajectoryTum(rows_));
   outputs_.WritePlans(out_->File("plan.csv"), out_->File("sites.csv"));
   if (recorder_) {
     recorder_->Close();
@@ -622,7 +622,7 @@ nlohmann::json Trial::Finish() {
                         {"snapshots", recorder_->snapshots()},
                         {"points_drawn", recorder_->display_cloud().size()}};
   }
-  sim::WriteFileAtomically(out_->File("metrics.json"), metrics.dump(2) + "\n");
+  core::WriteFileAtomically(out_->File("metrics.json"), metrics.dump(2) + "\n");
   out_->Commit();
   return metrics;
 }

@@ -32,7 +32,7 @@ struct TrialOptions {
   RecorderOptions recorder;  // video and snapshots (recorder.video empty and no snapshots: none)
 };
 
-/// Runs one trial into `options.out` and returns its metrics.json. Throws sim::InputError for
+/// Runs one trial into `options.out` and returns its metrics.json. Throws core::InputError for
 /// bad input before anything is written.
 nlohmann::json RunTrial(const TrialOptions& options);
 

@@ -10,11 +10,11 @@ namespace autoscan::app {
 BudgetMeter::BudgetMeter(const TrialBudget& budget, double idle_power_w)
     : budget_(budget), idle_w_(idle_power_w) {
   if (!(budget.value > 0) || !std::isfinite(budget.value)) {
-    throw sim::InputError(std::string("--budget-") +
-                          (budget.kind == BudgetKind::kDistance ? "m"
-                           : budget.kind == BudgetKind::kTime   ? "s"
-                                                                : "wh") +
-                          ": must be a positive number");
+    throw core::InputError(std::string("--budget-") +
+                           (budget.kind == BudgetKind::kDistance ? "m"
+                            : budget.kind == BudgetKind::kTime   ? "s"
+                                                                 : "wh") +
+                           ": must be a positive number");
   }
 }
 

@@ -11,7 +11,7 @@ namespace autoscan::app {
 
 class BudgetMeter {
  public:
-  /// Throws sim::InputError for a budget that is not a positive finite number.
+  /// Throws core::InputError for a budget that is not a positive finite number.
   BudgetMeter(const TrialBudget& budget, double idle_power_w);
   /// Totals since the trial started: time [s], distance [m], wheel-motor energy [J].
   void Update(double time, double distance, double motor_energy);

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "autoscan/sim/pose.h"
+#include "autoscan/core/pose.h"
 
 namespace autoscan::app {
 namespace {
@@ -27,7 +27,7 @@ std::string TimelineCsv(const std::vector<TimelineRow>& rows,
   for (const TimelineRow& r : rows) {
     const sim::VehicleState& s = r.state;
     const Eigen::Vector3d p = s.X_WR.translation();
-    const Eigen::Vector3d rpy = sim::RpyFromRotation(s.X_WR.linear());
+    const Eigen::Vector3d rpy = core::RpyFromRotation(s.X_WR.linear());
     Append(out, "%.6f", r.t);
     for (double v : {p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z(), s.forward_speed, s.yaw_rate,
                      s.command.v, s.command.w}) {

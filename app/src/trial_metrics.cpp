@@ -5,6 +5,8 @@
 #include <numbers>
 #include <thread>
 
+#include "autoscan/core/thread_pool.h"
+
 namespace autoscan::app {
 
 Coverage::Coverage(const sim::World& world, double cell, double range)
@@ -79,14 +81,8 @@ Accuracy ScanAccuracy(const std::vector<Eigen::Vector3f>& points, const sim::Sur
       d[i] = truth(points[i].cast<double>(), max, bodies ? &(*bodies)[i] : nullptr);
     }
   };
-  {
-    const auto n = static_cast<std::size_t>(std::max(1, threads));
-    std::vector<std::jthread> helpers;
-    for (std::size_t t = 1; t < n; ++t) {
-      helpers.emplace_back(measure, t * points.size() / n, (t + 1) * points.size() / n);
-    }
-    measure(0, points.size() / n);
-  }
+  core::ThreadPool pool(std::max(1, threads));
+  core::ParallelForBlocks(&pool, points.size(), 1024, measure);
   double sum = 0, sum2 = 0;
   for (const double x : d) {
     sum += x;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "autoscan/sim/atomic_file.h"
+#include "autoscan/core/atomic_file.h"
 #include "cloud_files.h"
 
 namespace autoscan::app {
@@ -34,8 +34,8 @@ void TrialOutputs::AddPlan(double t, const std::vector<Eigen::Vector3f>& path) {
 }
 
 void TrialOutputs::WritePlans(const std::string& plan_file, const std::string& sites_file) const {
-  sim::WriteFileAtomically(plan_file, plan_csv_);
-  sim::WriteFileAtomically(sites_file, sites_csv_);
+  core::WriteFileAtomically(plan_file, plan_csv_);
+  core::WriteFileAtomically(sites_file, sites_csv_);
 }
 
 void TrialOutputs::WriteMap(const std::string& file, const planner::ScanMap& map,

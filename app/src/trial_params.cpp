@@ -6,8 +6,9 @@
 #include <variant>
 #include <vector>
 
+#include "autoscan/core/did_you_mean.h"
+#include "autoscan/core/params.h"
 #include "autoscan/planner/planner_error.h"
-#include "autoscan/sim/did_you_mean.h"
 #include "autoscan/sim/errors.h"
 #include "command_script.h"
 
@@ -122,8 +123,8 @@ std::string Format(double v) {
 void SetParam(TrialParams& params, const std::string& assignment) {
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos) {
-    throw sim::InputError("--param '" + assignment +
-                          "': expected key=value, e.g. tracker.speed=0.8");
+    throw core::InputError("--param '" + assignment +
+                           "': expected key=value, e.g. tracker.speed=0.8");
   }
   const std::string key = assignment.substr(0, eq);
   const std::vector<Param> table = Table(params);
@@ -131,19 +132,19 @@ void SetParam(TrialParams& params, const std::string& assignment) {
   for (const Param& p : table) {
     keys.emplace_back(p.key);
     if (key != p.key) continue;
-    const double v = ParseFiniteNumber(assignment.substr(eq + 1), "--param " + key);
+    const double v = core::ParseFiniteNumber(assignment.substr(eq + 1), "--param " + key);
     const bool above = p.min_inclusive ? v >= p.min : v > p.min;
     if (!above || v > kInf) {
-      throw sim::InputError("--param " + key + "=" + Format(v) + ": must be " +
-                            (p.min_inclusive ? ">= " : "> ") + Format(p.min));
+      throw core::InputError("--param " + key + "=" + Format(v) + ": must be " +
+                             (p.min_inclusive ? ">= " : "> ") + Format(p.min));
     }
     std::visit(
         [&](auto* target) {
           using T = std::remove_pointer_t<decltype(target)>;
           if constexpr (std::is_same_v<T, int> || std::is_same_v<T, bool>) {
             if (v != std::floor(v) || (std::is_same_v<T, bool> && v > 1)) {
-              throw sim::InputError("--param " + key + "=" + Format(v) + ": must be " +
-                                    (std::is_same_v<T, bool> ? "0 or 1" : "a whole number"));
+              throw core::InputError("--param " + key + "=" + Format(v) + ": must be " +
+                                     (std::is_same_v<T, bool> ? "0 or 1" : "a whole number"));
             }
           }
           *target = static_cast<T>(v);
@@ -151,10 +152,10 @@ void SetParam(TrialParams& params, const std::string& assignment) {
         p.value);
     return;
   }
-  const std::string guess = sim::DidYouMean(key, keys);
-  throw sim::InputError("--param: unknown key '" + key + "'" +
-                        (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
-                        "; `autoscan run --help` lists the keys");
+  const std::string guess = core::DidYouMean(key, keys);
+  throw core::InputError("--param: unknown key '" + key + "'" +
+                         (guess.empty() ? "" : " (did you mean '" + guess + "'?)") +
+                         "; `autoscan run --help` lists the keys");
 }
 
 void ValidateParams(const TrialParams& params) {
@@ -162,17 +163,17 @@ void ValidateParams(const TrialParams& params) {
     planner::ScanPlanner check(params.planner);
     planner::PurePursuit tracker({{0, 0}, {1, 0}}, params.tracker);
   } catch (const planner::PlannerInputError& e) {
-    throw sim::InputError(std::string("--param: ") + e.what());
+    throw core::InputError(std::string("--param: ") + e.what());
   }
   const auto at_most_one = [](double v, const char* key) {
-    if (v > 1.0) throw sim::InputError(std::string("--param ") + key + ": must be <= 1");
+    if (v > 1.0) throw core::InputError(std::string("--param ") + key + ": must be <= 1");
   };
   at_most_one(params.planner.guidance.omega, "planner.omega");
   at_most_one(params.planner.guidance.lambda, "planner.lambda");
   at_most_one(params.planner.sites.min_tau, "planner.min-tau");
   at_most_one(params.better_plan, "trial.better-plan");
   if (params.tracker.min_lookahead > params.tracker.max_lookahead) {
-    throw sim::InputError("--param tracker.min-lookahead must not exceed tracker.max-lookahead");
+    throw core::InputError("--param tracker.min-lookahead must not exceed tracker.max-lookahead");
   }
 }
 

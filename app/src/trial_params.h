@@ -33,11 +33,11 @@ struct TrialParams {
   double log_hz = 10.0;           // timeline rows per simulated second
 };
 
-/// Applies one "key=value". Throws sim::InputError for an unknown key (with the closest key),
+/// Applies one "key=value". Throws core::InputError for an unknown key (with the closest key),
 /// a value that is not a finite number, or one outside the key's range.
 void SetParam(TrialParams& params, const std::string& assignment);
 
-/// Checks the combination (throws sim::InputError): the planner's and tracker's own checks.
+/// Checks the combination (throws core::InputError): the planner's and tracker's own checks.
 void ValidateParams(const TrialParams& params);
 
 /// Every key with its value, for metrics.json.

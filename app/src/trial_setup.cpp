@@ -27,16 +27,16 @@ void CheckTrialFolder(const std::string& dir, bool force) {
     trial = j.is_object() && j.value("kind", "") == "autoscan trial";
   }
   if (!trial) {
-    throw sim::InputError("--out " + dir +
-                          ": exists and is not a trial folder (no metrics.json from autoscan "
-                          "run); choose a new folder");
+    throw core::InputError("--out " + dir +
+                           ": exists and is not a trial folder (no metrics.json from autoscan "
+                           "run); choose a new folder");
   }
   if (!force) {
-    throw sim::InputError("--out " + dir + ": holds a trial already; pass --force to replace it");
+    throw core::InputError("--out " + dir + ": holds a trial already; pass --force to replace it");
   }
 }
 
-sim::Pose2 DrawSpawn(const sim::World& world, std::uint64_t seed, double margin) {
+core::Pose2 DrawSpawn(const sim::World& world, std::uint64_t seed, double margin) {
   constexpr double kCell = 0.5;
   const std::vector<Eigen::Vector2d> cells = sim::DrivableCells(world, kCell);
   std::set<std::pair<long, long>> drivable;
@@ -59,10 +59,10 @@ sim::Pose2 DrawSpawn(const sim::World& world, std::uint64_t seed, double margin)
     if (free) candidates.push_back(c);
   }
   if (candidates.empty()) {
-    throw sim::InputError(world.spec().file + ": region: no drivable cell with " +
-                          std::to_string(margin) +
-                          " m free around it to draw a spawn from; use --seed 0 (the world's "
-                          "robot.spawn)");
+    throw core::InputError(world.spec().file + ": region: no drivable cell with " +
+                           std::to_string(margin) +
+                           " m free around it to draw a spawn from; use --seed 0 (the world's "
+                           "robot.spawn)");
   }
   std::mt19937_64 rng(seed);
   const Eigen::Vector2d p = candidates[rng() % candidates.size()];
@@ -73,9 +73,9 @@ sim::Pose2 DrawSpawn(const sim::World& world, std::uint64_t seed, double margin)
 void CheckSpawnInRegion(const sim::WorldSpec& spec) {
   const Eigen::Vector2d p(spec.robot.spawn.x, spec.robot.spawn.y);
   if (!spec.region.Contains(p)) {
-    throw sim::InputError(spec.file + ": robot.spawn (" + std::to_string(p.x()) + ", " +
-                          std::to_string(p.y()) +
-                          ") is outside the region; move the spawn into the region or widen it");
+    throw core::InputError(spec.file + ": robot.spawn (" + std::to_string(p.x()) + ", " +
+                           std::to_string(p.y()) +
+                           ") is outside the region; move the spawn into the region or widen it");
   }
 }
 

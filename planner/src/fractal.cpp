@@ -7,9 +7,9 @@
 #include <numeric>
 #include <string>
 
+#include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
 #include "buckets.h"
-#include "parallel.h"
 
 namespace autoscan::planner {
 namespace {
@@ -120,7 +120,7 @@ std::vector<float> BoxCountingDimension(const std::vector<Eigen::Vector3f>& poin
 
 std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& points,
                                           const std::vector<Eigen::Vector3f>& centres,
-                                          const FractalParams& params, int threads) {
+                                          const FractalParams& params, core::ThreadPool* pool) {
   const int levels = FractalLevels(params);
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) {
@@ -150,7 +150,7 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
   const std::uint32_t side = 1u << (levels + 1);
   const int bits = levels + 1;  // per axis: a level's box index is at most 2^(levels-k) + 1
   // Contiguous blocks of centres, one scratch grid per block.
-  detail::ParallelForBlocks(threads, centres.size(), 64, [&](std::size_t begin, std::size_t end) {
+  core::ParallelForBlocks(pool, centres.size(), 64, [&](std::size_t begin, std::size_t end) {
     std::vector<bool> occupied(std::size_t{1} << (3 * bits), false);
     std::vector<std::uint32_t> set_keys;
     std::vector<std::array<std::uint32_t, 3>> cells;

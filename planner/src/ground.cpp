@@ -7,9 +7,9 @@
 #include <numbers>
 #include <string>
 
+#include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
 #include "buckets.h"
-#include "parallel.h"
 
 namespace autoscan::planner {
 
@@ -44,7 +44,7 @@ float EnvelopeAt(const std::vector<Eigen::Vector3f>& lowest, int nx, int ny, int
 // nor are its points. Per fine cell (its lowest return stands for it), a bound that can only keep
 // more points as ground than a per-point test would.
 void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundParams& p, float slope,
-                     const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, int threads,
+                     const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, core::ThreadPool* pool,
                      Flags& ground) {
   const float inf = std::numeric_limits<float>::infinity();
   const auto grid = [&](float size, int& nx, int& ny) {
@@ -73,7 +73,7 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
   }
   const int reach = static_cast<int>(std::ceil(p.wide_window / p.window));
   std::vector<float> allowed(fine.size(), inf);  // highest ground at each fine cell's lowest
-  detail::ParallelForBlocks(threads, fine.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+  core::ParallelForBlocks(pool, fine.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     int bx = 0, by = 0;
     for (std::size_t k = begin; k < end; ++k) {
       const Eigen::Vector3f& f = fine[k];
@@ -82,17 +82,16 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
       allowed[k] = EnvelopeAt(coarse, mx, my, bx, by, reach, p.wide_window, slope, f);
     }
   });
-  detail::ParallelForBlocks(
-      threads, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
-        int px = 0, py = 0;
-        for (std::size_t i = begin; i < end; ++i) {
-          if (!ground[i]) continue;
-          const Eigen::Vector3f& q = points[i];
-          const std::size_t k = index(q, p.cell, nx, ny, px, py);
-          const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
-          if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = 0;
-        }
-      });
+  core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    int px = 0, py = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!ground[i]) continue;
+      const Eigen::Vector3f& q = points[i];
+      const std::size_t k = index(q, p.cell, nx, ny, px, py);
+      const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
+      if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = 0;
+    }
+  });
 }
 
 // Each point's column (square cells of `cell` metres) and, per column c, the heights of its
@@ -104,7 +103,8 @@ struct Columns {
 };
 
 Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
-                        const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, int threads) {
+                        const Eigen::Vector2f& lo, const Eigen::Vector2f& hi,
+                        core::ThreadPool* pool) {
   Columns out;
   out.zs.resize(points.size());
   const auto column_x = [&](const Eigen::Vector3f& q) {
@@ -132,8 +132,8 @@ Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
   out.of = std::move(columns.of);
   out.start = std::move(columns.start);
   // Each column's heights sorted on their own (the columns' ranges do not overlap).
-  detail::ParallelForBlocks(
-      threads, out.start.size() - 1, kBlock, [&](std::size_t begin, std::size_t end) {
+  core::ParallelForBlocks(
+      pool, out.start.size() - 1, kBlock, [&](std::size_t begin, std::size_t end) {
         for (std::size_t c = begin; c < end; ++c) {
           std::sort(out.zs.begin() + out.start[c], out.zs.begin() + out.start[c + 1]);
         }
@@ -144,7 +144,7 @@ Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
 }  // namespace
 
 std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, const GroundParams& p,
-                                int threads) {
+                                core::ThreadPool* pool) {
   const auto positive = [](float v) { return v > 0.0f && std::isfinite(v); };
   if (!positive(p.cell) || !positive(p.window) || !(p.tolerance >= 0.0f) ||
       !std::isfinite(p.tolerance) || !(p.max_slope_deg > 0.0f && p.max_slope_deg <= 89.0f) ||
@@ -188,7 +188,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   const float slope = std::tan(p.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   const int reach = static_cast<int>(std::ceil(p.window / p.cell));
   std::vector<float> envelope(lowest.size(), inf);
-  detail::ParallelFor(threads, ny, [&](int cy) {
+  core::ParallelFor(pool, ny, [&](int cy) {
     for (int cx = 0; cx < nx; ++cx) {
       const Eigen::Vector3f& here = lowest[static_cast<std::size_t>(cy) * nx + cx];
       if (here.z() == inf) continue;
@@ -215,7 +215,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
     Eigen::Vector2f origin = Eigen::Vector2f::Zero();
   };
   std::vector<Plane> planes(lowest.size());
-  detail::ParallelFor(threads, ny, [&](int cy) {
+  core::ParallelFor(pool, ny, [&](int cy) {
     for (int cx = 0; cx < nx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
       if (lowest[c].z() == inf) continue;
@@ -265,29 +265,27 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
     }
     ground[i] = q.z() <= e + p.tolerance;
   };
-  detail::ParallelForBlocks(threads, points.size(), kBlock,
-                            [&](std::size_t begin, std::size_t end) {
-                              for (std::size_t i = begin; i < end; ++i) split(i);
-                            });
-  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, lo, hi, threads, ground);
+  core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) split(i);
+  });
+  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, lo, hi, pool, ground);
   // The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
   // structure standing on it. A ground point with returns in its fine column (column_cell wide)
   // between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
   if (p.column_cell > 0.0f) {
-    const Columns columns = SortIntoColumns(points, p.column_cell, lo, hi, threads);
+    const Columns columns = SortIntoColumns(points, p.column_cell, lo, hi, pool);
     const std::vector<std::uint32_t>& column = columns.of;
     const std::vector<std::uint32_t>& start = columns.start;
     const std::vector<float>& zs = columns.zs;
-    detail::ParallelForBlocks(
-        threads, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
-          for (std::size_t i = begin; i < end; ++i) {
-            if (!ground[i]) continue;
-            const auto last = zs.begin() + start[column[i] + 1];
-            const auto above = std::upper_bound(zs.begin() + start[column[i]], last,
-                                                points[i].z() + p.column_height);
-            if (above != last && *above <= points[i].z() + 1.0f) ground[i] = 0;
-          }
-        });
+    core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        if (!ground[i]) continue;
+        const auto last = zs.begin() + start[column[i] + 1];
+        const auto above =
+            std::upper_bound(zs.begin() + start[column[i]], last, points[i].z() + p.column_height);
+        if (above != last && *above <= points[i].z() + 1.0f) ground[i] = 0;
+      }
+    });
   }
   return std::vector<bool>(ground.begin(), ground.end());
 }

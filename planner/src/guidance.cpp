@@ -5,9 +5,9 @@
 #include <numeric>
 #include <string>
 
+#include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/point_index.h"
-#include "parallel.h"
 
 namespace autoscan::planner {
 namespace {
@@ -72,7 +72,8 @@ void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
                           const std::vector<Eigen::Vector3f>& obstacles,
                           const Eigen::Vector3f& viewpoint,
                           const std::vector<Eigen::Vector3f>& past_viewpoints,
-                          const GuidanceParams& params, GuidanceField& field, int threads) {
+                          const GuidanceParams& params, GuidanceField& field,
+                          core::ThreadPool* pool) {
   CheckParams(params);
   CheckFinite(viewpoint, "the viewpoint");
   for (const Eigen::Vector3f& past : past_viewpoints) CheckFinite(past, "a past viewpoint");
@@ -80,7 +81,7 @@ void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
   all.insert(all.end(), obstacles.begin(), obstacles.end());
   // Hull 0 from the current viewpoint, then one per past viewpoint: independent of each other.
   std::vector<Visibility> seen(past_viewpoints.size() + 1);
-  detail::ParallelFor(threads, static_cast<int>(seen.size()), [&](int k) {
+  core::ParallelFor(pool, static_cast<int>(seen.size()), [&](int k) {
     seen[static_cast<std::size_t>(k)] =
         VisibleFrom(all, k == 0 ? viewpoint : past_viewpoints[static_cast<std::size_t>(k - 1)],
                     params.visibility);

@@ -4,10 +4,9 @@
 #include <string>
 
 #include "autoscan/planner/planner_error.h"
-#include "voxel_key.h"
 
 namespace autoscan::planner {
-using detail::VoxelKey;
+using core::VoxelKey;
 
 ScanMap::ScanMap(const MapParams& params) : params_(params) {
   if (!(params_.voxel > 0.0f) || !std::isfinite(params_.voxel)) {

@@ -6,15 +6,14 @@
 #include <future>
 #include <limits>
 
+#include "autoscan/core/thread_pool.h"
+#include "autoscan/core/voxel_key.h"
 #include "autoscan/planner/planner_error.h"
-#include "autoscan/planner/voxel_index.h"
-#include "parallel.h"
-#include "voxel_key.h"
 
 namespace autoscan::planner {
 namespace {
 
-using detail::VoxelKey;
+using core::VoxelKey;
 
 using Clock = std::chrono::steady_clock;
 
@@ -25,7 +24,7 @@ double Ms(Clock::time_point since) {
 // One point per voxel (the first in order): indices into `points`.
 std::vector<std::size_t> Thin(const std::vector<Eigen::Vector3f>& points,
                               const std::vector<std::size_t>& candidates, float voxel) {
-  detail::VoxelIndex seen;  // open addressing: no allocation per voxel
+  core::VoxelIndex seen;  // open addressing: no allocation per voxel
   std::vector<std::size_t> kept;
   for (const std::size_t i : candidates) {
     bool added = false;
@@ -95,7 +94,10 @@ const char* PlanStatusName(PlanStatus status) {
 }
 
 ScanPlanner::ScanPlanner(const PlannerParams& params)
-    : params_(params), map_(params.map), frontier_(params.frontier.cell) {
+    : params_(params),
+      map_(params.map),
+      frontier_(params.frontier.cell),
+      pool_(std::make_unique<core::ThreadPool>(std::max(1, params.threads))) {
   if (!(params_.planning_voxel > 0.0f) || !(params_.obstacle_voxel > 0.0f) ||
       !(params_.graph_voxel > 0.0f) || !(params_.quality_voxel > 0.0f) ||
       !(params_.blind_radius >= 0.0f) || params_.history_k < 0 ||
@@ -145,7 +147,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   constexpr std::size_t kQueryBlock = 4096;  // points per block of nearest-point queries
   std::vector<Eigen::Vector3f> positions(mp.size());
   const std::vector<std::size_t> near =
-      detail::ParallelFilter(params_.threads, mp.size(), kBlock, [&](std::size_t i) {
+      core::ParallelFilter(pool_.get(), mp.size(), kBlock, [&](std::size_t i) {
         positions[i] = mp[i].p;
         return Horizontal(positions[i], robot) <= 1.5f * sigma;
       });
@@ -154,7 +156,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     std::vector<Eigen::Vector3f> pts;
     pts.reserve(near.size());
     for (const std::size_t i : near) pts.push_back(positions[i]);
-    const std::vector<bool> ground = SegmentGround(pts, params_.ground, params_.threads);
+    const std::vector<bool> ground = SegmentGround(pts, params_.ground, pool_.get());
     for (std::size_t k = 0; k < near.size(); ++k) {
       mp[near[k]].ground = ground[k];
       mp[near[k]].labelled = true;
@@ -218,7 +220,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     if (Horizontal(o, robot) <= sigma + 1.0f) occluders.push_back(o);
   }
   ComputeObservability(ground_pts, occluders, viewpoint, past, params_.guidance, field,
-                       params_.threads);
+                       pool_.get());
   ComputeTau(ground_pts, params_.guidance, field);
   for (std::size_t k = 0; k < area.size(); ++k) {
     MapPoint& m = mp[area[k]];
@@ -312,7 +314,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
                                reachable_be[j - 1]);
     }
     // One Dijkstra per site, each filling its own row.
-    detail::ParallelFor(params_.threads, n - 1, [&](int row) {
+    core::ParallelFor(pool_.get(), n - 1, [&](int row) {
       const int i = row + 1;
       const std::vector<float> from = graph.DistancesFrom(site_node[reachable_be[i - 1]]);
       for (int j = 1; j < n; ++j) {
@@ -375,8 +377,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     const PointIndex path_index(shortest.points);
     std::vector<std::size_t> area_and_obstacles = area;
     area_and_obstacles.insert(area_and_obstacles.end(), obstacle_ids.begin(), obstacle_ids.end());
-    std::vector<std::size_t> near_path_ids = detail::ParallelFilter(
-        params_.threads, area_and_obstacles.size(), kQueryBlock, [&](std::size_t k) {
+    std::vector<std::size_t> near_path_ids = core::ParallelFilter(
+        pool_.get(), area_and_obstacles.size(), kQueryBlock, [&](std::size_t k) {
           float d = 0.0f;
           path_index.Nearest(positions[area_and_obstacles[k]], &d);
           return d <= band;
@@ -398,14 +400,14 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     hi.array() += reach;
     std::vector<Eigen::Vector3f> local;  // map voxels that shape the dimensions
     for (const std::size_t i :
-         detail::ParallelFilter(params_.threads, positions.size(), kBlock, [&](std::size_t i) {
+         core::ParallelFilter(pool_.get(), positions.size(), kBlock, [&](std::size_t i) {
            const Eigen::Vector3f& q = positions[i];
            return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
          })) {
       local.push_back(positions[i]);
     }
     const std::vector<float> dimension =
-        BoxCountingDimensionAt(local, candidates, params_.fractal, params_.threads);
+        BoxCountingDimensionAt(local, candidates, params_.fractal, pool_.get());
     for (std::size_t q = 0; q < query_ids.size(); ++q) mp[query_ids[q]].dimension = dimension[q];
     result.ms.fractal = Ms(stage);
     stage = Clock::now();

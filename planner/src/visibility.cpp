@@ -8,14 +8,13 @@ extern "C" {
 #include <cstdio>
 #include <string>
 
+#include "autoscan/core/voxel_key.h"
 #include "autoscan/planner/planner_error.h"
-#include "autoscan/planner/voxel_index.h"
-#include "voxel_key.h"
 
 namespace autoscan::planner {
 namespace {
 
-using detail::VoxelKey;
+using core::VoxelKey;
 
 // Indices (into coords / 3) of the hull's vertices; false when qhull fails. 'Q5' skips the check
 // of the outer planes once the hull is built (a search for each point's best facet, a seventh of
@@ -65,7 +64,7 @@ Visibility VisibleFrom(const std::vector<Eigen::Vector3f>& points, const Eigen::
   // One representative per voxel (the first point in it), or every finite point.
   std::vector<std::size_t> representative(points.size(), SIZE_MAX);
   std::vector<std::size_t> hull_points;
-  detail::VoxelIndex voxels;  // open addressing: no allocation per voxel
+  core::VoxelIndex voxels;  // open addressing: no allocation per voxel
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) continue;
     if (params.voxel > 0.0f) {

@@ -5,8 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "autoscan/core/pose.h"
 #include "autoscan/sim/errors.h"
-#include "autoscan/sim/pose.h"
 #include "autoscan/sim/world_spec.h"
 #include "yaml_fields.h"
 
@@ -15,7 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using detail::Fields;
-using detail::NumberRule;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
@@ -94,8 +93,8 @@ LidarSpec LoadLidarSpec(const std::string& path) {
   s.range_noise = f.Number("range_noise", s.range_noise);
   if (f.Has("dropout")) {
     const Fields d(f.Child("dropout"), path, "dropout", {"probability", "at_max_range"});
-    s.dropout = d.Number("probability", 0.0, NumberRule::Closed(0, 1));
-    s.dropout_at_max_range = d.Number("at_max_range", s.dropout, NumberRule::Closed(0, 1));
+    s.dropout = d.Number("probability", 0.0, core::Range::Closed(0, 1));
+    s.dropout_at_max_range = d.Number("at_max_range", s.dropout, core::Range::Closed(0, 1));
   }
   if (f.Has("mount")) {
     const Fields m(f.Child("mount"), path, "mount", {"link", "position", "rpy_deg"});
@@ -106,11 +105,12 @@ LidarSpec LoadLidarSpec(const std::string& path) {
     if (m.Has("position") || m.Has("rpy_deg")) {
       const std::vector<double> p = m.Numbers("position", 3, {0, 0, 0});
       const std::vector<double> r = m.Numbers("rpy_deg", 3, {0, 0, 0});
-      s.mount_pose = MakePose({p[0], p[1], p[2]}, Eigen::Vector3d(r[0], r[1], r[2]) * kDegToRad);
+      s.mount_pose =
+          core::MakePose({p[0], p[1], p[2]}, Eigen::Vector3d(r[0], r[1], r[2]) * kDegToRad);
       s.mount_link.clear();
     }
   }
-  s.seed = static_cast<std::uint64_t>(f.Integer("seed", 1, NumberRule::NonNegative()));
+  s.seed = static_cast<std::uint64_t>(f.Integer("seed", 1, core::Range::NonNegative()));
   s.Validate();
   return s;
 }

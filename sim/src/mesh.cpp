@@ -11,7 +11,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "autoscan/sim/atomic_file.h"
+#include "autoscan/core/atomic_file.h"
 #include "autoscan/sim/errors.h"
 
 namespace autoscan::sim {
@@ -220,7 +220,7 @@ void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::stri
     out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
   for (const auto& t : mesh.triangles)
     out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
-  WriteFileAtomically(path, out.str());
+  core::WriteFileAtomically(path, out.str());
 }
 
 SlopeStats ComputeSlopeStats(const TriangleMesh& mesh) {

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "autoscan/sim/atomic_file.h"
+#include "autoscan/core/atomic_file.h"
 #include "autoscan/sim/errors.h"
 
 namespace autoscan::sim {
@@ -84,11 +84,11 @@ void WriteScan(const LidarScan& scan, const std::string& path, ScanFrame frame,
                const Eigen::Isometry3d& X_WL) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".pcd") {
-    WriteFileAtomically(path, Pcd(scan, frame, X_WL));
+    core::WriteFileAtomically(path, Pcd(scan, frame, X_WL));
   } else if (ext == ".ply") {
-    WriteFileAtomically(path, Ply(scan, frame));
+    core::WriteFileAtomically(path, Ply(scan, frame));
   } else if (ext == ".bin") {
-    WriteFileAtomically(path, KittiBin(scan, frame));
+    core::WriteFileAtomically(path, KittiBin(scan, frame));
   } else {
     throw InputError(path + ": unknown point cloud extension '" + ext +
                      "'; use .pcd, .ply or .bin (KITTI)");

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <thread>
 
+#include "autoscan/core/thread_pool.h"
 #include "autoscan/sim/world.h"
 #include "bullet_world.h"
 #include "ray_tiles.h"
-#include "thread_pool.h"
 
 namespace autoscan::sim {
 namespace {
@@ -172,15 +172,13 @@ struct RayCaster::Impl {
   std::vector<Box> boxes;                     // the objects' world boxes
   std::unique_ptr<detail::RayTiles> terrain;  // the terrain, tiled for rays
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
-  detail::ThreadPool pool;
+  core::ThreadPool pool;
   std::vector<btAlignedObjectArray<const btDbvtNode*>> stacks;  // one traversal stack per thread
   std::vector<detail::RayTiles::Asked> asked_per_thread;        // which objects each ray asked
 };
 
 RayCaster::RayCaster(const World& world, int threads) {
-  const int n =
-      threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  impl_ = std::make_unique<Impl>(world, n);
+  impl_ = std::make_unique<Impl>(world, core::ResolveThreads(threads));
 }
 
 RayCaster::~RayCaster() = default;

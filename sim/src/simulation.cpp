@@ -64,11 +64,11 @@ double MeasureEffectiveTrack(const WorldSpec& spec, double wheel_speed, double s
   while (sim.time() < spin_up) sim.Step();
   double yaw = 0.0;
   const double start = sim.time();
-  double last = RpyFromRotation(sim.vehicle().state().X_WR.linear()).z();
+  double last = core::RpyFromRotation(sim.vehicle().state().X_WR.linear()).z();
   while (sim.time() - start < seconds) {
     sim.Step();
-    const double now = RpyFromRotation(sim.vehicle().state().X_WR.linear()).z();
-    yaw += WrapAngle(now - last);
+    const double now = core::RpyFromRotation(sim.vehicle().state().X_WR.linear()).z();
+    yaw += core::WrapAngle(now - last);
     last = now;
   }
   const double rate = yaw / (sim.time() - start);

@@ -80,7 +80,7 @@ std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, const std::string
 // test (odd hits straight up) for a body wholly inside a closed object.
 void CheckSpawnClear(const World& world, btDiscreteDynamicsWorld& dynamics,
                      const std::vector<std::pair<btRigidBody*, Eigen::Vector3d>>& probes,
-                     const Pose2& pose) {
+                     const core::Pose2& pose) {
   const World::Impl& wi = world.impl();
   struct Overlap : btCollisionWorld::ContactResultCallback {
     btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
@@ -196,7 +196,7 @@ double Vehicle::mass() const {
 }
 
 std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
-                                        const VehicleParams& params, const Pose2& pose) {
+                                        const VehicleParams& params, const core::Pose2& pose) {
   params.Validate();
   const std::string& src = model.source_file;
   const std::vector<const Joint*> wheel_joints = model.WheelJoints();
@@ -358,11 +358,11 @@ void Vehicle::Measure(double dt) {
 
   const WheelSpeeds mean = {left_n ? left_sum / left_n : 0.0, right_n ? right_sum / right_n : 0.0};
   const Twist odom = TwistFromWheelSpeeds(mean, params_.effective_track, wheel_radius_);
-  Pose2& o = state_.odometry;
+  core::Pose2& o = state_.odometry;
   const double mid_yaw = o.yaw + 0.5 * odom.w * dt;
   o.x += odom.v * std::cos(mid_yaw) * dt;
   o.y += odom.v * std::sin(mid_yaw) * dt;
-  o.yaw = WrapAngle(o.yaw + odom.w * dt);
+  o.yaw = core::WrapAngle(o.yaw + odom.w * dt);
 
   double depth = 0.0;
   state_.touching.clear();

@@ -121,8 +121,8 @@ WheelInfo DescribeWheel(const RobotModel& model, const Joint& joint, Eigen::Isom
 }
 
 Eigen::Isometry3d PlaceOnTerrain(const World& world, const std::vector<WheelInfo>& wheels,
-                                 const Pose2& pose, double clearance) {
-  const Eigen::Matrix3d R_yaw = RotationFromRpy(0, 0, pose.yaw);
+                                 const core::Pose2& pose, double clearance) {
+  const Eigen::Matrix3d R_yaw = core::RotationFromRpy(0, 0, pose.yaw);
   const auto n = static_cast<Eigen::Index>(wheels.size());
   Eigen::MatrixXd A(n, 3);
   Eigen::VectorXd h(n);
@@ -146,7 +146,7 @@ Eigen::Isometry3d PlaceOnTerrain(const World& world, const std::vector<WheelInfo
   const double pitch = n >= 3 ? -std::atan(plane(1)) : 0.0;
   const double roll = n >= 3 ? std::atan(plane(2)) : 0.0;
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
-  X_WR.linear() = RotationFromRpy(roll, pitch, pose.yaw);
+  X_WR.linear() = core::RotationFromRpy(roll, pitch, pose.yaw);
   double z = -1e300;
   for (Eigen::Index i = 0; i < n; ++i) {
     const WheelInfo& w = wheels[static_cast<std::size_t>(i)];

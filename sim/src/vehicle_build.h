@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "autoscan/sim/pose.h"
+#include "autoscan/core/pose.h"
 #include "autoscan/sim/robot_model.h"
 #include "autoscan/sim/vehicle.h"
 
@@ -41,6 +41,6 @@ WheelInfo DescribeWheel(const RobotModel& model, const Joint& joint, Eigen::Isom
 /// under the wheels, height so that every wheel is `clearance` [m] above it. Throws SpawnError
 /// when a wheel is off the terrain.
 Eigen::Isometry3d PlaceOnTerrain(const World& world, const std::vector<WheelInfo>& wheels,
-                                 const Pose2& pose, double clearance);
+                                 const core::Pose2& pose, double clearance);
 
 }  // namespace autoscan::sim::detail

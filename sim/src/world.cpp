@@ -4,8 +4,8 @@
 
 #include <sstream>
 
+#include "autoscan/core/pose.h"
 #include "autoscan/sim/errors.h"
-#include "autoscan/sim/pose.h"
 #include "bullet_world.h"
 
 namespace autoscan::sim {
@@ -48,7 +48,7 @@ TriangleMesh TerrainMesh(const TerrainSpec& t) {
       return Heightfield(t.heightfield).ToMesh();
     case TerrainSpec::Kind::kMesh: {
       TriangleMesh mesh = LoadMesh(t.mesh_path, t.mesh_import);
-      TransformMesh(mesh, MakePose(t.position, t.rpy));
+      TransformMesh(mesh, core::MakePose(t.position, t.rpy));
       return mesh;
     }
   }
@@ -199,7 +199,7 @@ World::World(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
     body.semantic = o.semantic;
     body.friction = o.friction;
     body.mesh_W = ObjectMesh(o);
-    TransformMesh(body.mesh_W, MakePose(p, o.rpy));
+    TransformMesh(body.mesh_W, core::MakePose(p, o.rpy));
     w.bodies.push_back(std::move(body));
   }
   w.statics.resize(w.bodies.size());

@@ -21,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using detail::Fields;
-using detail::NumberRule;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
@@ -48,7 +47,7 @@ Eigen::Vector3d ReadRpy(const Fields& f) {
 
 MeshImportOptions ReadImport(const Fields& f) {
   MeshImportOptions o;
-  o.scale = f.Number("scale", 1.0, NumberRule::Positive());
+  o.scale = f.Number("scale", 1.0, core::Range::Positive());
   const std::string up = f.String("up", "z");
   if (up == "z") {
     o.up = UpAxis::kZ;
@@ -63,7 +62,7 @@ MeshImportOptions ReadImport(const Fields& f) {
 TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const std::string& base) {
   const Fields f(node, file, "terrain", {"plane", "heightfield", "mesh", "friction"});
   TerrainSpec t;
-  t.friction = f.Number("friction", 1.0, NumberRule::NonNegative());
+  t.friction = f.Number("friction", 1.0, core::Range::NonNegative());
   const int kinds = f.Has("plane") + f.Has("heightfield") + f.Has("mesh");
   if (kinds != 1) {
     f.Fail("", ": give exactly one of plane, heightfield or mesh (found " + std::to_string(kinds) +
@@ -84,11 +83,11 @@ TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const s
     if (size[0] <= 0 || size[1] <= 0) h.Fail("size", ": both sizes must be > 0");
     hp.size_x = size[0];
     hp.size_y = size[1];
-    hp.resolution = h.Number("resolution", hp.resolution, NumberRule::Positive());
-    hp.relief = h.Number("relief", hp.relief, NumberRule::NonNegative());
-    hp.feature_size = h.Number("feature_size", hp.feature_size, NumberRule::Positive());
+    hp.resolution = h.Number("resolution", hp.resolution, core::Range::Positive());
+    hp.relief = h.Number("relief", hp.relief, core::Range::NonNegative());
+    hp.feature_size = h.Number("feature_size", hp.feature_size, core::Range::Positive());
     hp.slope_deg = h.Number("slope_deg", hp.slope_deg, {-60.0, 60.0, false, false});
-    hp.seed = static_cast<std::uint64_t>(h.Integer("seed", 1, NumberRule::NonNegative()));
+    hp.seed = static_cast<std::uint64_t>(h.Integer("seed", 1, core::Range::NonNegative()));
     try {
       hp.Validate();
     } catch (const InputError& e) {
@@ -115,7 +114,7 @@ SemanticClass ParseClass(const Fields& f, SemanticClass fallback) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return static_cast<SemanticClass>(i);
   }
-  const std::string guess = detail::DidYouMean(name, names);
+  const std::string guess = core::DidYouMean(name, names);
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
   f.Fail("class", " = '" + name + "': unknown class" +
@@ -160,7 +159,7 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const std
     allowed.insert(allowed.end(), {"file", "scale", "up"});
   } else {
     const std::string guess =
-        detail::DidYouMean(type, {"box", "cylinder", "tree", "wall", "ramp", "mesh"});
+        core::DidYouMean(type, {"box", "cylinder", "tree", "wall", "ramp", "mesh"});
     throw InputError(detail::LocateNode(node["type"], file) + ": " + where + ".type = '" + type +
                      "': unknown object type" +
                      (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
@@ -173,7 +172,7 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const std
   o.position = {pos[0], pos[1], pos[2]};
   o.rpy = ReadRpy(f);
   o.absolute_z = f.Bool("absolute", false);
-  o.friction = f.Number("friction", 1.0, NumberRule::NonNegative());
+  o.friction = f.Number("friction", 1.0, core::Range::NonNegative());
   switch (o.type) {
     case ObjectSpec::Type::kBox: {
       const std::vector<double> size = f.Numbers("size", 3, {1.0, 1.0, 1.0});
@@ -182,25 +181,25 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const std
       break;
     }
     case ObjectSpec::Type::kCylinder:
-      o.radius = f.Number("radius", 0.5, NumberRule::Positive());
-      o.height = f.Number("height", 2.0, NumberRule::Positive());
+      o.radius = f.Number("radius", 0.5, core::Range::Positive());
+      o.height = f.Number("height", 2.0, core::Range::Positive());
       break;
     case ObjectSpec::Type::kTree:
-      o.height = f.Number("height", 6.0, NumberRule::Positive());
-      o.radius = f.Number("crown_radius", 2.0, NumberRule::Positive());
-      o.trunk_radius = f.Number("trunk_radius", 0.15, NumberRule::Positive());
+      o.height = f.Number("height", 6.0, core::Range::Positive());
+      o.radius = f.Number("crown_radius", 2.0, core::Range::Positive());
+      o.trunk_radius = f.Number("trunk_radius", 0.15, core::Range::Positive());
       if (o.trunk_radius >= o.radius) f.Fail("trunk_radius", ": must be smaller than crown_radius");
       break;
     case ObjectSpec::Type::kWall:
-      o.length = f.Number("length", 5.0, NumberRule::Positive());
-      o.height = f.Number("height", 2.0, NumberRule::Positive());
-      o.thickness = f.Number("thickness", 0.3, NumberRule::Positive());
+      o.length = f.Number("length", 5.0, core::Range::Positive());
+      o.height = f.Number("height", 2.0, core::Range::Positive());
+      o.thickness = f.Number("thickness", 0.3, core::Range::Positive());
       break;
     case ObjectSpec::Type::kRamp:
-      o.length = f.Number("length", 5.0, NumberRule::Positive());
-      o.width = f.Number("width", 3.0, NumberRule::Positive());
-      o.slope = f.Number("slope_deg", 10.0, NumberRule::OpenClosed(0.0, 80.0)) * kDegToRad;
-      o.top_length = f.Number("top_length", 2.0, NumberRule::NonNegative());
+      o.length = f.Number("length", 5.0, core::Range::Positive());
+      o.width = f.Number("width", 3.0, core::Range::Positive());
+      o.slope = f.Number("slope_deg", 10.0, core::Range::OpenClosed(0.0, 80.0)) * kDegToRad;
+      o.top_length = f.Number("top_length", 2.0, core::Range::NonNegative());
       break;
     case ObjectSpec::Type::kMesh:
       o.mesh_path = ResolvePath(f, "file", base);
@@ -216,13 +215,13 @@ VehicleParams ReadDrive(const YAML::Node& node, const std::string& file) {
   const Fields f(node, file, "robot.drive",
                  {"effective_track", "max_wheel_torque", "max_speed", "max_yaw_rate",
                   "max_linear_accel", "max_angular_accel", "wheel_friction"});
-  p.effective_track = f.Number("effective_track", p.effective_track, NumberRule::Positive());
-  p.max_wheel_torque = f.Number("max_wheel_torque", p.max_wheel_torque, NumberRule::Positive());
-  p.max_speed = f.Number("max_speed", p.max_speed, NumberRule::Positive());
-  p.max_yaw_rate = f.Number("max_yaw_rate", p.max_yaw_rate, NumberRule::Positive());
-  p.max_linear_accel = f.Number("max_linear_accel", p.max_linear_accel, NumberRule::Positive());
-  p.max_angular_accel = f.Number("max_angular_accel", p.max_angular_accel, NumberRule::Positive());
-  p.wheel_friction = f.Number("wheel_friction", p.wheel_friction, NumberRule::NonNegative());
+  p.effective_track = f.Number("effective_track", p.effective_track, core::Range::Positive());
+  p.max_wheel_torque = f.Number("max_wheel_torque", p.max_wheel_torque, core::Range::Positive());
+  p.max_speed = f.Number("max_speed", p.max_speed, core::Range::Positive());
+  p.max_yaw_rate = f.Number("max_yaw_rate", p.max_yaw_rate, core::Range::Positive());
+  p.max_linear_accel = f.Number("max_linear_accel", p.max_linear_accel, core::Range::Positive());
+  p.max_angular_accel = f.Number("max_angular_accel", p.max_angular_accel, core::Range::Positive());
+  p.wheel_friction = f.Number("wheel_friction", p.wheel_friction, core::Range::NonNegative());
   return p;
 }
 
@@ -250,7 +249,7 @@ RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::
     const Fields s(f.Child("spawn"), file, "robot.spawn", {"x", "y", "yaw_deg"});
     r.spawn.x = s.Number("x", 0.0);
     r.spawn.y = s.Number("y", 0.0);
-    r.spawn.yaw = s.Number("yaw_deg", 0.0, NumberRule::Closed(-360.0, 360.0)) * kDegToRad;
+    r.spawn.yaw = s.Number("yaw_deg", 0.0, core::Range::Closed(-360.0, 360.0)) * kDegToRad;
   }
   r.drive = ReadDrive(f.Child("drive"), file);
   return r;
@@ -266,7 +265,7 @@ RegionSpec ReadRegion(const YAML::Node& node, const std::string& file) {
     const std::vector<double> c = d.Numbers("center", 2, {0.0, 0.0});
     r.kind = RegionSpec::Kind::kDisc;
     r.center = {c[0], c[1]};
-    r.radius = d.RequiredNumber("radius", NumberRule::Positive());
+    r.radius = d.RequiredNumber("radius", core::Range::Positive());
     return r;
   }
   const YAML::Node list = f.Child("polygon");
@@ -376,8 +375,8 @@ WorldSpec LoadWorldSpec(const std::string& path) {
   }
   if (f.Has("physics")) {
     const Fields p(f.Child("physics"), path, "physics", {"step_hz", "gravity"});
-    w.physics.step_hz = p.Number("step_hz", w.physics.step_hz, NumberRule::Closed(30.0, 10000.0));
-    w.physics.gravity = p.Number("gravity", w.physics.gravity, NumberRule::Closed(0.0, 100.0));
+    w.physics.step_hz = p.Number("step_hz", w.physics.step_hz, core::Range::Closed(30.0, 10000.0));
+    w.physics.gravity = p.Number("gravity", w.physics.gravity, core::Range::Closed(0.0, 100.0));
   }
   return w;
 }

@@ -8,50 +8,6 @@
 #include "autoscan/sim/errors.h"
 
 namespace autoscan::sim::detail {
-namespace {
-
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string FormatNumber(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
-}  // namespace
-}  // namespace autoscan::sim::detail
-
-namespace autoscan::sim {
-
-std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (const std::string& c : candidates) {
-    const std::size_t d = detail::EditDistance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best;
-}
-
-}  // namespace autoscan::sim
-
-namespace autoscan::sim::detail {
 
 YAML::Node LoadYamlFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
@@ -74,25 +30,6 @@ std::string LocateNode(const YAML::Node& node, const std::string& file) {
   return file + ":" + std::to_string(mark.line + 1);
 }
 
-std::string NumberRule::Describe() const {
-  const bool has_min = min > -1e299;
-  const bool has_max = max < 1e299;
-  if (has_min && has_max) {
-    return std::string("in ") + (min_inclusive ? "[" : "(") + FormatNumber(min) + ", " +
-           FormatNumber(max) + (max_inclusive ? "]" : ")");
-  }
-  if (has_min) return (min_inclusive ? ">= " : "> ") + FormatNumber(min);
-  if (has_max) return (max_inclusive ? "<= " : "< ") + FormatNumber(max);
-  return "a finite number";
-}
-
-bool NumberRule::Accepts(double v) const {
-  if (!std::isfinite(v)) return false;
-  if (min_inclusive ? v < min : v <= min) return false;
-  if (max_inclusive ? v > max : v >= max) return false;
-  return true;
-}
-
 Fields::Fields(const YAML::Node& node, std::string file, std::string where,
                const std::vector<std::string>& allowed)
     : node_(node), file_(std::move(file)), where_(std::move(where)) {
@@ -105,7 +42,7 @@ Fields::Fields(const YAML::Node& node, std::string file, std::string where,
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     std::string message =
         LocateNode(entry.first, file_) + ": unknown key '" + key + "' in " + where_;
-    const std::string guess = DidYouMean(key, allowed);
+    const std::string guess = core::DidYouMean(key, allowed);
     if (!guess.empty()) {
       message += "; did you mean '" + guess + "'?";
     } else {
@@ -129,7 +66,7 @@ void Fields::Fail(const std::string& key, const std::string& message) const {
   throw InputError(Locate(key) + message);
 }
 
-double Fields::RequiredNumber(const std::string& key, NumberRule rule) const {
+double Fields::RequiredNumber(const std::string& key, core::Range rule) const {
   if (!Has(key)) Fail(key, " is missing: add it (a number " + rule.Describe() + ")");
   double v = 0.0;
   try {
@@ -138,20 +75,20 @@ double Fields::RequiredNumber(const std::string& key, NumberRule rule) const {
     Fail(key, " = '" + node_[key].as<std::string>("?") + "': must be a number");
   }
   if (!rule.Accepts(v)) {
-    Fail(key, " = " + FormatNumber(v) + ": must be " + rule.Describe());
+    Fail(key, " = " + core::FormatNumber(v) + ": must be " + rule.Describe());
   }
   return v;
 }
 
-double Fields::Number(const std::string& key, double fallback, NumberRule rule) const {
+double Fields::Number(const std::string& key, double fallback, core::Range rule) const {
   return Has(key) ? RequiredNumber(key, rule) : fallback;
 }
 
-int Fields::Integer(const std::string& key, int fallback, NumberRule rule) const {
+int Fields::Integer(const std::string& key, int fallback, core::Range rule) const {
   if (!Has(key)) return fallback;
   const double v = RequiredNumber(key, rule);
   if (v != std::floor(v) || std::abs(v) > 2e9) {
-    Fail(key, " = " + FormatNumber(v) + ": must be a whole number");
+    Fail(key, " = " + core::FormatNumber(v) + ": must be a whole number");
   }
   return static_cast<int>(v);
 }

@@ -8,28 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "autoscan/sim/did_you_mean.h"
+#include "autoscan/core/did_you_mean.h"
+#include "autoscan/core/params.h"
 
 namespace autoscan::sim::detail {
 
 /// Parses a YAML file; throws InputError "file:line:col: malformed YAML: ..." on syntax errors
 /// and "file: not found" when it is missing.
 YAML::Node LoadYamlFile(const std::string& path);
-
-/// Rule a number must satisfy; `what` reads after "must be", e.g. "> 0".
-struct NumberRule {
-  double min = -1e300;
-  double max = 1e300;
-  bool min_inclusive = true;
-  bool max_inclusive = true;
-  static NumberRule Any() { return {}; }
-  static NumberRule Positive() { return {0.0, 1e300, false, true}; }
-  static NumberRule NonNegative() { return {0.0, 1e300, true, true}; }
-  static NumberRule Closed(double lo, double hi) { return {lo, hi, true, true}; }
-  static NumberRule OpenClosed(double lo, double hi) { return {lo, hi, false, true}; }
-  std::string Describe() const;
-  bool Accepts(double v) const;
-};
 
 /// A YAML mapping with its place in a file. Construction checks that it is a mapping and that
 /// every key is one of `allowed` (an unknown key is an error with a did-you-mean).
@@ -39,9 +25,10 @@ class Fields {
          const std::vector<std::string>& allowed);
 
   bool Has(const std::string& key) const;
-  double Number(const std::string& key, double fallback, NumberRule rule = NumberRule::Any()) const;
-  double RequiredNumber(const std::string& key, NumberRule rule = NumberRule::Any()) const;
-  int Integer(const std::string& key, int fallback, NumberRule rule = NumberRule::Any()) const;
+  double Number(const std::string& key, double fallback,
+                core::Range rule = core::Range::Any()) const;
+  double RequiredNumber(const std::string& key, core::Range rule = core::Range::Any()) const;
+  int Integer(const std::string& key, int fallback, core::Range rule = core::Range::Any()) const;
   std::string String(const std::string& key, const std::string& fallback) const;
   std::string RequiredString(const std::string& key) const;
   bool Bool(const std::string& key, bool fallback) const;
@@ -64,8 +51,6 @@ class Fields {
   std::string file_;
   std::string where_;
 };
-
-using sim::DidYouMean;
 
 /// "file:line" of a node (1-based line), or just the file when the node has no mark.
 std::string LocateNode(const YAML::Node& node, const std::string& file);

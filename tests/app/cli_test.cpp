@@ -482,19 +482,24 @@ TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
   }
 }
 
-TEST(Cli, RefusesToOverwriteUnlessAsked) {
+TEST(Cli, RefusesToReplaceUnlessForcedOrToldToOverwrite) {
   test::ScratchDir dir;
   dir.Write("run/keep.txt", "precious");
   const std::string args =
       "drive " + World("flat") + " --cmd 0.2,0,0.5 --quiet --out " + dir.Path("run");
   const Result refused = RunAutoscan(args);
   EXPECT_EQ(refused.code, 2);
-  EXPECT_NE(refused.output.find("pass --overwrite"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("pass --force"), std::string::npos) << refused.output;
   EXPECT_TRUE(fs::exists(dir.Path("run/keep.txt")));
-  const Result replaced = RunAutoscan(args + " --overwrite");
+  const Result replaced = RunAutoscan(args + " --force");
   EXPECT_EQ(replaced.code, 0) << replaced.output;
   EXPECT_FALSE(fs::exists(dir.Path("run/keep.txt")));
   EXPECT_TRUE(fs::exists(dir.Path("run/metrics.json")));
+  // The old name still works.
+  dir.Write("run/keep.txt", "precious");
+  const Result overwritten = RunAutoscan(args + " --overwrite");
+  EXPECT_EQ(overwritten.code, 0) << overwritten.output;
+  EXPECT_FALSE(fs::exists(dir.Path("run/keep.txt")));
 }
 
 TEST(Cli, WorldCheckSummarisesEveryShippedWorld) {

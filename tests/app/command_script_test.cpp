@@ -21,25 +21,27 @@ TEST(CourseScript, ParsesSegmentsWithSpaces) {
 
 TEST(CourseScript, RejectsMalformedSegments) {
   const sim::VehicleParams limits;
-  EXPECT_NE(ErrorOf<sim::InputError>([&] {
+  EXPECT_NE(ErrorOf<core::InputError>([&] {
               ParseCourse("1,0", limits);
             }).find("segment 1 '1,0': expected v,w,seconds"),
             std::string::npos);
-  EXPECT_NE(ErrorOf<sim::InputError>([&] { ParseCourse("1,0,5;x,0,1", limits); }).find("segment 2"),
+  EXPECT_NE(
+      ErrorOf<core::InputError>([&] { ParseCourse("1,0,5;x,0,1", limits); }).find("segment 2"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf<core::InputError>([&] {
+              ParseCourse("0,0,nan", limits);
+            }).find("not a finite number"),
             std::string::npos);
   EXPECT_NE(
-      ErrorOf<sim::InputError>([&] { ParseCourse("0,0,nan", limits); }).find("not a finite number"),
+      ErrorOf<core::InputError>([&] { ParseCourse("0,0,-1", limits); }).find("seconds must be > 0"),
       std::string::npos);
-  EXPECT_NE(
-      ErrorOf<sim::InputError>([&] { ParseCourse("0,0,-1", limits); }).find("seconds must be > 0"),
-      std::string::npos);
-  EXPECT_NE(ErrorOf<sim::InputError>([&] { ParseCourse("", limits); }).find("no segments"),
+  EXPECT_NE(ErrorOf<core::InputError>([&] { ParseCourse("", limits); }).find("no segments"),
             std::string::npos);
 }
 
 TEST(CourseScript, RejectsSpeedsBeyondTheDriveLimits) {
   const std::string e =
-      ErrorOf<sim::InputError>([] { ParseCourse("1.5,0,3", sim::VehicleParams{}); });
+      ErrorOf<core::InputError>([] { ParseCourse("1.5,0,3", sim::VehicleParams{}); });
   EXPECT_NE(e.find("exceeds robot.drive.max_speed 1 m/s"), std::string::npos) << e;
 }
 

@@ -110,9 +110,9 @@ TEST(BudgetMeter, MeasuresEachKindAndConvertsToMetres) {
   EXPECT_DOUBLE_EQ(energy.energy_j(), 5400.0);
   EXPECT_DOUBLE_EQ(energy.used(), 1.5);
   EXPECT_NEAR(energy.RemainingMetres(), 0.5 / (1.5 / 30.0), 1e-9);
-  EXPECT_THROW(BudgetMeter({BudgetKind::kTime, 0.0}, 60.0), sim::InputError);
-  EXPECT_THROW(BudgetMeter({BudgetKind::kEnergy, -1.0}, 60.0), sim::InputError);
-  EXPECT_THROW(BudgetMeter({BudgetKind::kDistance, NAN}, 60.0), sim::InputError);
+  EXPECT_THROW(BudgetMeter({BudgetKind::kTime, 0.0}, 60.0), core::InputError);
+  EXPECT_THROW(BudgetMeter({BudgetKind::kEnergy, -1.0}, 60.0), core::InputError);
+  EXPECT_THROW(BudgetMeter({BudgetKind::kDistance, NAN}, 60.0), core::InputError);
 }
 
 TEST(TrialParams, SetsKnownKeysAndRefusesOthersWithASuggestion) {
@@ -129,17 +129,17 @@ TEST(TrialParams, SetsKnownKeysAndRefusesOthersWithASuggestion) {
   try {
     SetParam(p, "tracker.sped=1");
     FAIL() << "unknown key accepted";
-  } catch (const sim::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'tracker.speed'"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(SetParam(p, "tracker.speed=-1"), sim::InputError);
-  EXPECT_THROW(SetParam(p, "tracker.speed=nan"), sim::InputError);
-  EXPECT_THROW(SetParam(p, "planner.history-k=2.5"), sim::InputError);
-  EXPECT_THROW(SetParam(p, "planner.refine=2"), sim::InputError);
-  EXPECT_THROW(SetParam(p, "tracker.speed"), sim::InputError);
+  EXPECT_THROW(SetParam(p, "tracker.speed=-1"), core::InputError);
+  EXPECT_THROW(SetParam(p, "tracker.speed=nan"), core::InputError);
+  EXPECT_THROW(SetParam(p, "planner.history-k=2.5"), core::InputError);
+  EXPECT_THROW(SetParam(p, "planner.refine=2"), core::InputError);
+  EXPECT_THROW(SetParam(p, "tracker.speed"), core::InputError);
   SetParam(p, "planner.lambda=1.5");
-  EXPECT_THROW(ValidateParams(p), sim::InputError);
+  EXPECT_THROW(ValidateParams(p), core::InputError);
   EXPECT_NE(ParamHelp().find("planner.sigma"), std::string::npos);
 }
 

@@ -8,6 +8,7 @@
 #include <random>
 #include <tuple>
 
+#include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/point_index.h"
 
@@ -68,11 +69,12 @@ TEST(Fractal, ThreadsDoNotChangeTheDimensions) {
   std::vector<Eigen::Vector3f> centres;
   for (int i = 0; i < 300; ++i) centres.emplace_back(-1.5f + 0.01f * i, 0.3f, 0.0f);
   centres.emplace_back(40.0f, 40.0f, 0.0f);  // far from every point: 0
-  const std::vector<float> one = BoxCountingDimensionAt(plane, centres, {}, 1);
-  for (const int threads : {2, 3, 5}) {
-    EXPECT_EQ(BoxCountingDimensionAt(plane, centres, {}, threads), one) << threads;
+  const std::vector<float> one = BoxCountingDimensionAt(plane, centres, {});
+  for (const int threads : {1, 2, 3, 5}) {
+    core::ThreadPool pool(threads);
+    EXPECT_EQ(BoxCountingDimensionAt(plane, centres, {}, &pool), one) << threads;
   }
-  const std::vector<float> single = BoxCountingDimensionAt(plane, {centres[130]}, {}, 1);
+  const std::vector<float> single = BoxCountingDimensionAt(plane, {centres[130]}, {});
   EXPECT_EQ(one[130], single[0]);
   EXPECT_NEAR(one[130], 2.0f, 0.1f);
   EXPECT_EQ(one.back(), 0.0f);

@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 
+#include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/scan_map.h"
 
@@ -103,9 +104,10 @@ TEST(Ground, WideFlatRoofsAreNotGround) {
 // (with the wide-roof pass and the column test, each of which splits its own loop).
 TEST(Ground, ThreadsDoNotChangeTheSplit) {
   const Labelled s = Scene();
-  const std::vector<bool> one = SegmentGround(s.points, {}, 1);
-  for (const int threads : {2, 3, 4}) {
-    EXPECT_EQ(SegmentGround(s.points, {}, threads), one) << threads;
+  const std::vector<bool> one = SegmentGround(s.points, {});
+  for (const int threads : {1, 2, 3, 4}) {
+    core::ThreadPool pool(threads);
+    EXPECT_EQ(SegmentGround(s.points, {}, &pool), one) << threads;
   }
   int ground = 0, obstacle = 0;
   for (std::size_t i = 0; i < one.size(); ++i) (one[i] ? ground : obstacle) += 1;

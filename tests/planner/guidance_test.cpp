@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
 #include "synthetic_scenes.h"
 
@@ -52,9 +53,9 @@ TEST(Guidance, ObservabilityMarksWhatIsNewlySeen) {
   // The hulls on several threads, and a second past viewpoint: rho the same, bit for bit.
   for (const int threads : {1, 2, 3}) {
     GuidanceField a, b;
-    ComputeObservability(ground, wall, {8, 6, 1.8f}, {{0, 0, 1.8f}, {-4, 2, 1.8f}}, {}, a, 1);
-    ComputeObservability(ground, wall, {8, 6, 1.8f}, {{0, 0, 1.8f}, {-4, 2, 1.8f}}, {}, b,
-                         threads);
+    core::ThreadPool pool(threads);
+    ComputeObservability(ground, wall, {8, 6, 1.8f}, {{0, 0, 1.8f}, {-4, 2, 1.8f}}, {}, a);
+    ComputeObservability(ground, wall, {8, 6, 1.8f}, {{0, 0, 1.8f}, {-4, 2, 1.8f}}, {}, b, &pool);
     EXPECT_EQ(a.rho, b.rho) << threads;
     double fewer = 0;
     for (std::size_t i = 0; i < ground.size(); ++i) fewer += f.rho[i] - a.rho[i];

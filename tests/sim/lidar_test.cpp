@@ -45,7 +45,7 @@ WorldSpec FlatWorld(double size = 100.0) {
 }
 
 Eigen::Isometry3d At(double x, double y, double z, double yaw = 0.0) {
-  return MakePose({x, y, z}, {0.0, 0.0, yaw});
+  return core::MakePose({x, y, z}, {0.0, 0.0, yaw});
 }
 
 // Exit distance from a point inside a convex polyhedron along a unit direction, the polyhedron

@@ -19,7 +19,9 @@ WorldSpec World(const std::string& name) {
   return LoadWorldSpec(test::SourcePath("worlds/" + name + ".yaml"));
 }
 
-double Yaw(const Simulation& s) { return RpyFromRotation(s.vehicle().state().X_WR.linear()).z(); }
+double Yaw(const Simulation& s) {
+  return core::RpyFromRotation(s.vehicle().state().X_WR.linear()).z();
+}
 Eigen::Vector3d Position(const Simulation& s) { return s.vehicle().state().X_WR.translation(); }
 
 void RunFor(Simulation& sim, double seconds) {
@@ -50,7 +52,7 @@ TEST(VehicleBehaviour, DrivesStraightOnFlatGround) {
   RunFor(sim, 10.0);
   const Eigen::Vector3d d = Position(sim) - start;
   const double mean_speed = d.x() / 10.0;
-  const double heading = WrapAngle(Yaw(sim) - yaw0);
+  const double heading = core::WrapAngle(Yaw(sim) - yaw0);
   std::printf(
       "straight 1.0 m/s x 10 s: mean speed %.4f m/s, lateral drift %.4f m, heading drift %.3f "
       "deg\n",
@@ -73,7 +75,7 @@ TEST(VehicleBehaviour, TurnsInPlaceAtTheCommandedRate) {
   while (yaw < turns * 2 * std::numbers::pi) {
     sim.Step();
     const double now = Yaw(sim);
-    yaw += WrapAngle(now - last);
+    yaw += core::WrapAngle(now - last);
     last = now;
     drift = std::max(drift, (Position(sim) - centre).head<2>().norm());
     ASSERT_LT(sim.time() - t0, 60.0) << "not turning";
@@ -189,7 +191,7 @@ TEST(VehicleBehaviour, TenMinutesOfRandomCommandsOnHills) {
     Twist applied = command;
     if (p.head<2>().norm() > 25.0) {
       const double home = std::atan2(-p.y(), -p.x());
-      applied = {0.6, std::clamp(2.0 * WrapAngle(home - Yaw(sim)), -1.0, 1.0)};
+      applied = {0.6, std::clamp(2.0 * core::WrapAngle(home - Yaw(sim)), -1.0, 1.0)};
     }
     sim.vehicle().SetCommand(applied);
     sim.Step();

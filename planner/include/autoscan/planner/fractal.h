@@ -6,6 +6,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+namespace autoscan::core {
+class ThreadPool;
+}  // namespace autoscan::core
+
 namespace autoscan::planner {
 
 struct FractalParams {
@@ -31,10 +35,11 @@ std::vector<float> BoxCountingDimension(const std::vector<Eigen::Vector3f>& poin
                                         const FractalParams& params = {});
 
 /// The same at arbitrary centres (which need not be among the points), the centres shared among
-/// `threads` threads (the result does not depend on their number).
+/// the pool's threads (the result does not depend on their number).
 std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& points,
                                           const std::vector<Eigen::Vector3f>& centres,
-                                          const FractalParams& params = {}, int threads = 1);
+                                          const FractalParams& params = {},
+                                          core::ThreadPool* pool = nullptr);
 
 /// The same for every point.
 std::vector<float> BoxCountingDimension(const std::vector<Eigen::Vector3f>& points,

@@ -13,6 +13,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+namespace autoscan::core {
+class ThreadPool;
+}  // namespace autoscan::core
+
 namespace autoscan::planner {
 
 struct GroundParams {
@@ -27,10 +31,10 @@ struct GroundParams {
   float column_height = 0.3f;  // ... between this and 1 m above it is obstacle [m] (0 cell: off)
 };
 
-/// One flag per point, true for ground, the cells and points shared among `threads` threads (the
+/// One flag per point, true for ground, the cells and points shared among the pool's threads (the
 /// result does not depend on their number). Throws PlannerInputError for non-positive sizes, a
 /// slope outside (0, 89] degrees or a non-finite point.
 std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points_W,
-                                const GroundParams& params = {}, int threads = 1);
+                                const GroundParams& params = {}, core::ThreadPool* pool = nullptr);
 
 }  // namespace autoscan::planner

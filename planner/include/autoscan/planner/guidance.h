@@ -8,6 +8,10 @@
 
 #include "autoscan/planner/visibility.h"
 
+namespace autoscan::core {
+class ThreadPool;
+}  // namespace autoscan::core
+
 namespace autoscan::planner {
 
 struct GuidanceParams {
@@ -48,12 +52,13 @@ void ComputeExplorability(const std::vector<Eigen::Vector3f>& ground,
 /// points likely to reveal unknown space. This implements the text: rho = theta(p, now) x
 /// prod(1 - theta(p, past)). Visibility is decided on ground and obstacles together (obstacles
 /// occlude); with no past viewpoint every visible point is new. The viewpoints' hulls are built
-/// on up to `threads` threads (the result does not depend on their number).
+/// on the pool's threads (the result does not depend on their number).
 void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
                           const std::vector<Eigen::Vector3f>& obstacles,
                           const Eigen::Vector3f& viewpoint,
                           const std::vector<Eigen::Vector3f>& past_viewpoints,
-                          const GuidanceParams& params, GuidanceField& field, int threads = 1);
+                          const GuidanceParams& params, GuidanceField& field,
+                          core::ThreadPool* pool = nullptr);
 
 /// rho~ (Gaussian smoothing of rho over the ground points) and tau, Eq. (6), from field.phi
 /// (which the caller may have replaced by its minimum over time).

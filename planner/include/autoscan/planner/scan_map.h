@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "autoscan/planner/voxel_index.h"
+#include "autoscan/core/voxel_key.h"
 
 namespace autoscan::planner {
 
@@ -50,7 +50,7 @@ class ScanMap {
   MapParams params_;
   std::vector<MapPoint> points_;
   std::vector<std::uint32_t> last_scan_;  // per voxel: the scan that last counted it
-  detail::VoxelIndex index_;
+  core::VoxelIndex index_;
   static constexpr std::uint64_t kNoKey = ~std::uint64_t{0};  // a point that is not finite
   std::vector<std::uint64_t> keys_;                           // reused: one batch's voxel keys
   std::size_t scans_ = 0;

@@ -4,9 +4,11 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/fractal.h"
 #include "autoscan/planner/frontier.h"
 #include "autoscan/planner/geodesic.h"
@@ -124,6 +126,7 @@ class ScanPlanner {
   std::vector<bool> field_set_;  // per map point: tau was computed at least once
   FrontierGrid frontier_;
   std::size_t frontier_cells_ = 0;
+  std::unique_ptr<core::ThreadPool> pool_;  // params_.threads in all
 };
 
 }  // namespace autoscan::planner

@@ -1,21 +1,21 @@
 #pragma once
 /// Exceptions thrown by autoscan::render.
 
-#include <stdexcept>
+#include "autoscan/core/errors.h"
 
 namespace autoscan::render {
 
-/// Base of every error autoscan::render throws (EGL or GL failures).
-class RenderError : public std::runtime_error {
+/// Base of the failures autoscan::render throws (EGL or GL failures).
+class RenderError : public core::Error {
  public:
-  using std::runtime_error::runtime_error;
+  using core::Error::Error;
 };
 
 /// A user-supplied value or file is invalid (size, path, camera name); the message says how to fix
 /// it.
-class RenderInputError : public RenderError {
+class RenderInputError : public core::InputError {
  public:
-  using RenderError::RenderError;
+  using core::InputError::InputError;
 };
 
 }  // namespace autoscan::render

@@ -1,28 +1,26 @@
 #pragma once
 /// Exceptions thrown by autoscan::sim at its boundaries (files, URDF, meshes, YAML).
 
-#include <stdexcept>
 #include <string>
+
+#include "autoscan/core/errors.h"
 
 namespace autoscan::sim {
 
-/// Base of every error autoscan::sim throws.
-class SimError : public std::runtime_error {
+/// A failure of the simulator that is not the user's input (a write that fails, Bullet state).
+class SimError : public core::Error {
  public:
-  using std::runtime_error::runtime_error;
+  using core::Error::Error;
 };
 
-/// A user-supplied input (world file, URDF, mesh, parameter) is missing or invalid.
-/// The message names the file, the element and how to fix it.
-class InputError : public SimError {
- public:
-  using SimError::SimError;
-};
+/// A user-supplied input (world file, URDF, mesh, parameter) is missing or invalid: the shared
+/// core::InputError, named here so the simulator's code reads as before.
+using core::InputError;
 
 /// The robot cannot be placed in the world (off the terrain, inside an object).
-class SpawnError : public InputError {
+class SpawnError : public core::InputError {
  public:
-  using InputError::InputError;
+  using core::InputError::InputError;
 };
 
 }  // namespace autoscan::sim

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "autoscan/sim/pose.h"
+#include "autoscan/core/pose.h"
 #include "autoscan/sim/robot_model.h"
 #include "autoscan/sim/vehicle_params.h"
 
@@ -57,7 +57,7 @@ struct VehicleState {
   double slip = 0.0;                 // mean |r w - v_contact| over the wheels [m/s]
   double energy = 0.0;               // sum of |torque x wheel speed| dt since spawn [J]
   double distance = 0.0;             // path length of the root link since spawn [m]
-  Pose2 odometry;                    // wheel odometry since spawn, starting at the spawn pose
+  core::Pose2 odometry;              // wheel odometry since spawn, starting at the spawn pose
   double max_penetration = 0.0;      // deepest robot-world contact in the last step [m], >= 0
   bool upright = true;               // chassis z axis points up
   /// World bodies (indices into World::bodies()) of a class other than ground that the robot
@@ -73,7 +73,7 @@ class Vehicle {
   /// wheel clear of it. Throws InputError for a URDF without wheels or a chassis without
   /// collision geometry, SpawnError when the pose is off the terrain or inside an object.
   static std::unique_ptr<Vehicle> Spawn(World& world, const RobotModel& model,
-                                        const VehicleParams& params, const Pose2& pose);
+                                        const VehicleParams& params, const core::Pose2& pose);
   ~Vehicle();
   Vehicle(const Vehicle&) = delete;
   Vehicle& operator=(const Vehicle&) = delete;

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "autoscan/core/pose.h"
 #include "autoscan/sim/heightfield.h"
 #include "autoscan/sim/mesh.h"
-#include "autoscan/sim/pose.h"
 #include "autoscan/sim/vehicle_params.h"
 
 namespace autoscan::sim {
@@ -58,7 +58,7 @@ struct ObjectSpec {
 struct RobotSpec {
   std::string urdf;                       // resolved URDF file
   std::vector<std::string> package_path;  // where package:// URIs resolve
-  Pose2 spawn;                            // x, y [m], yaw [rad]
+  core::Pose2 spawn;                      // x, y [m], yaw [rad]
   VehicleParams drive;
 };
 

@@ -1,9 +1,10 @@
-#include "autoscan/sim/pose.h"
+#include "autoscan/core/pose.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace autoscan::sim {
+namespace autoscan::core {
 
 Eigen::Matrix3d RotationFromRpy(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
@@ -26,11 +27,8 @@ Eigen::Isometry3d MakePose(const Eigen::Vector3d& p, const Eigen::Vector3d& rpy)
   return X;
 }
 
-double WrapAngle(double angle) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double a = std::fmod(angle + std::numbers::pi, kTwoPi);
-  if (a <= 0.0) a += kTwoPi;
-  return a - std::numbers::pi;
-}
+double YawOf(const Eigen::Isometry3d& X) { return RpyFromRotation(X.linear()).z(); }
 
-}  // namespace autoscan::sim
+double WrapAngle(double angle) { return std::remainder(angle, 2.0 * std::numbers::pi); }
+
+}  // namespace autoscan::core

@@ -1,17 +1,18 @@
 #pragma once
-// Median, p95 and maximum of a series (timings of benchmarks and trials).
+/// Median, p95 and maximum of a series (timings of benchmarks and trials).
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace autoscan::app {
+namespace autoscan::core {
 
 struct Spread {
   double median = 0, p95 = 0, max = 0;
 };
 
-/// All zero for an empty series; p95 is the ceil(0.95 n)-th smallest value.
+/// All zero for an empty series; the median is the upper middle value, p95 the
+/// ceil(0.95 n)-th smallest.
 inline Spread SpreadOf(std::vector<double> v) {
   if (v.empty()) return {};
   std::sort(v.begin(), v.end());
@@ -28,4 +29,4 @@ inline double MedianOf(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-}  // namespace autoscan::app
+}  // namespace autoscan::core

@@ -1,9 +1,9 @@
 #pragma once
-/// Small pose helpers shared by the simulator and its users (REP-103: x forward, y left, z up).
+/// Poses and angles shared by every module (REP-103: x forward, y left, z up; radians).
 
 #include <Eigen/Geometry>
 
-namespace autoscan::sim {
+namespace autoscan::core {
 
 /// Planar pose of a robot: position [m] and heading [rad] in the world frame.
 struct Pose2 {
@@ -21,7 +21,10 @@ Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R);
 /// Pose from a translation [m] and roll, pitch, yaw [rad].
 Eigen::Isometry3d MakePose(const Eigen::Vector3d& p, const Eigen::Vector3d& rpy);
 
-/// Wraps an angle to (-pi, pi].
+/// Heading [rad] of a pose: the yaw of its rotation.
+double YawOf(const Eigen::Isometry3d& X);
+
+/// An angle wrapped to [-pi, pi] [rad], exactly: the IEEE remainder after division by 2 pi.
 double WrapAngle(double angle);
 
-}  // namespace autoscan::sim
+}  // namespace autoscan::core

@@ -1,13 +1,27 @@
 #pragma once
-// An open-addressing hash from voxel keys to point indices for the scan map: every revolution
-// looks up tens of thousands of voxels, and std::unordered_map's node per entry costs a cache
-// miss on each.
+/// Voxel keys and an open-addressing index from them, shared by the planner's scan map, its
+/// thinning passes and GHPR's voxel thinning: every revolution looks up tens of thousands of
+/// voxels, and std::unordered_map's node per entry costs a cache miss on each.
 
+#include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
-namespace autoscan::planner::detail {
+namespace autoscan::core {
 
+/// The hash key of a point's voxel of edge `voxel` [m]: 21 bits per axis around the origin,
+/// unique within +-2^20 voxels (+-104 km at 0.1 m).
+inline std::uint64_t VoxelKey(const Eigen::Vector3f& p, float voxel) {
+  std::uint64_t key = 0;
+  for (int k = 0; k < 3; ++k) {
+    const auto cell = static_cast<std::int64_t>(std::floor(p[k] / voxel));
+    key = (key << 21) | (static_cast<std::uint64_t>(cell + (1 << 20)) & 0x1FFFFFu);
+  }
+  return key;
+}
+
+/// A map from voxel keys to 32-bit values (point indices) by open addressing with linear probing.
 class VoxelIndex {
  public:
   /// The value stored for `key`, or `value` after storing it there when the key is new
@@ -69,4 +83,4 @@ class VoxelIndex {
   int shift_ = 64;
 };
 
-}  // namespace autoscan::planner::detail
+}  // namespace autoscan::core

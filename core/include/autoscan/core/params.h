@@ -1,0 +1,195 @@
+#pragma once
+/// Parameters declared once. Each params struct keeps its fields with their defaults and one
+/// table lists every field once: its key, unit, valid range, meaning and source (the paper's
+/// equation or section, a datasheet, or "ours: measured, see ..."). Validation, the `--param`
+/// keys, the `--help` text, metrics.json's "params" block and the parameter tables in docs/ are
+/// all made from that table, so the descriptions cannot drift apart.
+
+#include <functional>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "autoscan/core/errors.h"
+
+namespace autoscan::core {
+
+/// The values a parameter may take: an interval, each end open or closed.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+
+  static Range Any() { return {}; }
+  static Range Positive() { return {0.0, Range{}.max, false, true}; }
+  static Range NonNegative() { return {0.0, Range{}.max, true, true}; }
+  static Range AtLeast(double lo) { return {lo, Range{}.max, true, true}; }
+  static Range Above(double lo) { return {lo, Range{}.max, false, true}; }
+  static Range Closed(double lo, double hi) { return {lo, hi, true, true}; }
+  static Range OpenClosed(double lo, double hi) { return {lo, hi, false, true}; }
+  static Range Open(double lo, double hi) { return {lo, hi, false, false}; }
+
+  /// Finite and inside the interval.
+  bool Accepts(double v) const;
+  /// What "must be" reads: "> 0", ">= 0", "in [0, 1]", "in (0, 1]", "a finite number".
+  std::string Describe() const;
+};
+
+/// The kind of number a field holds.
+enum class ParamType { kReal, kInteger, kSwitch };
+
+/// What a table says of one parameter, with the struct's default.
+struct ParamDoc {
+  std::string key;   // "sigma", or with its table's prefix "planner.sigma"
+  std::string unit;  // "m", "s", "rad/s", "" for a pure number
+  Range range;       // valid values
+  ParamType type = ParamType::kReal;
+  std::string meaning;  // one line
+  std::string source;   // where the default comes from
+  double default_value = 0.0;
+};
+
+/// "key=value" with a finite number; throws InputError naming `where` otherwise.
+std::pair<std::string, double> ParseAssignment(const std::string& text, const std::string& where);
+
+/// `token` as a finite number; throws InputError "where: 'token' is not a finite number".
+double ParseFiniteNumber(const std::string& token, const std::string& where);
+
+/// A number as the docs and --help print it (the shortest form that reads back the same float).
+std::string FormatNumber(double v);
+
+/// The table of one params struct P. Fields are numbers (double, float, int, bool, unsigned);
+/// a nested struct's table is added under a key prefix.
+template <class P>
+class ParamTable {
+ public:
+  /// Adds one field.
+  template <class T>
+  ParamTable& Add(std::string key, T P::*member, std::string unit, Range range, std::string meaning,
+                  std::string source) {
+    Entry e;
+    e.doc = {std::move(key),     std::move(unit),   range, TypeOf<T>(),
+             std::move(meaning), std::move(source), 0.0};
+    e.get = [member](const P& p) { return static_cast<double>(p.*member); };
+    e.set = [member](P& p, double v) { p.*member = static_cast<T>(v); };
+    e.doc.default_value = e.get(P{});
+    entries_.push_back(std::move(e));
+    return *this;
+  }
+
+  /// Adds every field of a nested struct (and its rules) with `prefix` before its keys.
+  template <class Q>
+  ParamTable& Nest(Q P::*member, const ParamTable<Q>& table, const std::string& prefix) {
+    for (const auto& sub : table.entries()) {
+      Entry e;
+      e.doc = sub.doc;
+      e.doc.key = prefix + sub.doc.key;
+      e.get = [member, get = sub.get](const P& p) { return get(p.*member); };
+      e.set = [member, set = sub.set](P& p, double v) { set(p.*member, v); };
+      entries_.push_back(std::move(e));
+    }
+    for (const auto& rule : table.rules()) {
+      RuleEntry r = rule;
+      r.holds = [member, holds = rule.holds](const P& p) { return holds(p.*member); };
+      r.lhs = prefix + rule.lhs;
+      r.rhs = prefix + rule.rhs;
+      rules_.push_back(std::move(r));
+    }
+    return *this;
+  }
+
+  /// A rule between two fields, e.g. Rule(holds, "min-lookahead", "<=", "max-lookahead").
+  ParamTable& Rule(std::function<bool(const P&)> holds, std::string lhs, std::string relation,
+                   std::string rhs) {
+    rules_.push_back({std::move(holds), std::move(lhs), std::move(relation), std::move(rhs)});
+    return *this;
+  }
+
+  /// Every field's doc, in table order, keys with `prefix` before them.
+  std::vector<ParamDoc> Docs(const std::string& prefix = "") const {
+    std::vector<ParamDoc> docs;
+    for (const Entry& e : entries_) {
+      docs.push_back(e.doc);
+      docs.back().key = prefix + e.doc.key;
+    }
+    return docs;
+  }
+  std::vector<std::string> Keys(const std::string& prefix = "") const {
+    std::vector<std::string> keys;
+    for (const Entry& e : entries_) keys.push_back(prefix + e.doc.key);
+    return keys;
+  }
+  /// (key with prefix, value) of every field of `p`, in table order.
+  std::vector<std::pair<std::string, double>> Values(const P& p,
+                                                     const std::string& prefix = "") const {
+    std::vector<std::pair<std::string, double>> out;
+    for (const Entry& e : entries_) out.emplace_back(prefix + e.doc.key, e.get(p));
+    return out;
+  }
+  bool Has(const std::string& key) const { return Find(key) != nullptr; }
+
+  /// Sets the field `key` (without prefix). Throws InputError, naming `prefix + key`, for a
+  /// value outside its range or of the wrong kind; false when the table has no such key.
+  bool Set(P& p, const std::string& key, double value, const std::string& prefix = "") const {
+    const Entry* e = Find(key);
+    if (e == nullptr) return false;
+    CheckValue(e->doc, prefix + key, value);
+    e->set(p, value);
+    return true;
+  }
+
+  /// Every field in range and every rule holding; throws InputError naming the key (with
+  /// `prefix`), the value and the rule.
+  void Validate(const P& p, const std::string& prefix = "") const {
+    for (const Entry& e : entries_) CheckValue(e.doc, prefix + e.doc.key, e.get(p));
+    for (const RuleEntry& r : rules_) {
+      if (r.holds(p)) continue;
+      throw InputError(prefix + r.lhs + " = " + FormatNumber(Find(r.lhs)->get(p)) + ": must be " +
+                       r.relation + " " + prefix + r.rhs + " (" +
+                       FormatNumber(Find(r.rhs)->get(p)) + ")");
+    }
+  }
+
+  struct Entry {
+    ParamDoc doc;
+    std::function<double(const P&)> get;
+    std::function<void(P&, double)> set;
+  };
+  struct RuleEntry {
+    std::function<bool(const P&)> holds;
+    std::string lhs, relation, rhs;  // keys of this table
+  };
+  const std::vector<Entry>& entries() const { return entries_; }
+  const std::vector<RuleEntry>& rules() const { return rules_; }
+
+ private:
+  template <class T>
+  static constexpr ParamType TypeOf() {
+    if constexpr (std::is_same_v<T, bool>) return ParamType::kSwitch;
+    if constexpr (std::is_integral_v<T>) return ParamType::kInteger;
+    return ParamType::kReal;
+  }
+  const Entry* Find(const std::string& key) const {
+    for (const Entry& e : entries_) {
+      if (e.doc.key == key) return &e;
+    }
+    return nullptr;
+  }
+
+  std::vector<Entry> entries_;
+  std::vector<RuleEntry> rules_;
+};
+
+/// Throws InputError "key = value: must be RULE" unless `value` suits `doc`.
+void CheckValue(const ParamDoc& doc, const std::string& key, double value);
+
+/// One --help line per parameter: key, default with unit, range and meaning.
+std::string HelpLines(const std::vector<ParamDoc>& docs);
+
+/// A Markdown table of the parameters: key, default, unit, range, meaning, source.
+std::string MarkdownTable(const std::vector<ParamDoc>& docs);
+
+}  // namespace autoscan::core
