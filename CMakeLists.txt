@@ -36,6 +36,7 @@ add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(planner)
+add_subdirectory(trial)
 add_subdirectory(app)
 
 if(AUTOSCAN_BUILD_TESTS)

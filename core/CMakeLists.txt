@@ -6,5 +6,7 @@ autoscan_add_module(core
   src/params.cpp
   src/pose.cpp
   src/thread_pool.cpp
+  src/version.cpp
 )
 target_link_libraries(autoscan_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
+target_compile_definitions(autoscan_core PRIVATE AUTOSCAN_VERSION="${PROJECT_VERSION}")

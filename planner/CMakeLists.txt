@@ -13,6 +13,7 @@ autoscan_add_module(planner
   src/tour.cpp
   src/tracker.cpp
   src/visibility.cpp
+  src/param_tables.cpp
 )
 # nanoflann (header-only kd-tree) stays private: it does not appear in the public headers.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)

@@ -1,5 +1,7 @@
 autoscan_add_module(sim
+  src/field_cloud.cpp
   src/heightfield.cpp
+  src/husky_meshes.cpp
   src/lidar.cpp
   src/lidar_spec.cpp
   src/mesh.cpp

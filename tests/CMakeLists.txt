@@ -2,62 +2,62 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(AUTOSCAN_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
-    "Third-party reference inputs (Husky URDF, meshes, worlds) used by the loader tests")
+    "Third-party reference inputs (Husky URDF, meshes, worlds); their tests skip without them")
 
-# One GoogleTest executable per test file, discovered into ctest:
-# autoscan_add_test(NAME SOURCE [LIBRARY ...]), linked with GoogleTest, autoscan::sim and the
-# libraries given.
-function(autoscan_add_test name source)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main autoscan::sim ${ARGN})
+# One GoogleTest executable per module, linked with that module alone (and GoogleTest), so that a
+# test cannot lean on a dependency its module does not have:
+# autoscan_add_test_suite(NAME SOURCES file... LIBRARIES lib...), discovered into ctest.
+function(autoscan_add_test_suite name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBRARIES")
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${arg_LIBRARIES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     AUTOSCAN_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    AUTOSCAN_TEST_REFERENCE_DIR="${AUTOSCAN_REFERENCE_DIR}"
-    AUTOSCAN_TEST_BINARY="$<TARGET_FILE:autoscan>")
+    AUTOSCAN_TEST_REFERENCE_DIR="${AUTOSCAN_REFERENCE_DIR}")
   autoscan_set_compile_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-autoscan_add_test(sim_mesh_test sim/mesh_test.cpp)
-autoscan_add_test(sim_heightfield_test sim/heightfield_test.cpp)
-autoscan_add_test(sim_world_spec_test sim/world_spec_test.cpp)
-autoscan_add_test(sim_world_test sim/world_test.cpp)
-autoscan_add_test(sim_robot_model_test sim/robot_model_test.cpp)
-autoscan_add_test(sim_skid_steer_test sim/skid_steer_test.cpp)
-autoscan_add_test(sim_vehicle_behaviour_test sim/vehicle_behaviour_test.cpp)
-autoscan_add_test(sim_lidar_test sim/lidar_test.cpp)
-# The ray caster's internals, against Bullet's own BVH walk.
-autoscan_add_test(sim_ray_grid_test sim/ray_grid_test.cpp PkgConfig::BULLET)
-target_include_directories(sim_ray_grid_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
-autoscan_add_test(sim_ray_convex_test sim/ray_convex_test.cpp PkgConfig::BULLET)
-target_include_directories(sim_ray_convex_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
-autoscan_add_test(sim_point_cloud_io_test sim/point_cloud_io_test.cpp)
-autoscan_add_test(sim_ground_truth_test sim/ground_truth_test.cpp)
-autoscan_add_test(render_renderer_test render/renderer_test.cpp autoscan::render)
-autoscan_add_test(render_overlay_test render/overlay_test.cpp autoscan::render)
-autoscan_add_test(render_display_cloud_test render/display_cloud_test.cpp autoscan::render)
-autoscan_add_test(render_video_writer_test render/video_writer_test.cpp autoscan::render PkgConfig::LIBAV)
-autoscan_add_test(planner_tour_test planner/tour_test.cpp autoscan::planner)
-autoscan_add_test(planner_fractal_test planner/fractal_test.cpp autoscan::planner)
-autoscan_add_test(planner_ground_test planner/ground_test.cpp autoscan::planner)
-autoscan_add_test(planner_visibility_test planner/visibility_test.cpp autoscan::planner)
-autoscan_add_test(planner_guidance_test planner/guidance_test.cpp autoscan::planner)
-autoscan_add_test(planner_frontier_test planner/frontier_test.cpp autoscan::planner)
-autoscan_add_test(planner_point_index_test planner/point_index_test.cpp autoscan::planner)
-autoscan_add_test(planner_geodesic_test planner/geodesic_test.cpp autoscan::planner)
-autoscan_add_test(planner_refine_test planner/refine_test.cpp autoscan::planner)
-autoscan_add_test(planner_scan_planner_test planner/scan_planner_test.cpp autoscan::planner)
-autoscan_add_test(planner_tracker_test planner/tracker_test.cpp autoscan::planner)
-autoscan_add_test(core_thread_pool_test core/thread_pool_test.cpp)
-autoscan_add_test(app_command_script_test app/command_script_test.cpp autoscan_app)
-autoscan_add_test(app_scene_test app/scene_test.cpp autoscan_app)
-autoscan_add_test(app_trial_metrics_test app/trial_metrics_test.cpp autoscan_app)
-autoscan_add_test(app_trial_test app/trial_test.cpp autoscan_app)
-autoscan_add_test(app_map_worker_test app/map_worker_test.cpp autoscan_app)
-autoscan_add_test(app_tracking_test app/tracking_test.cpp autoscan::planner)
-autoscan_add_test(app_cli_test app/cli_test.cpp nlohmann_json::nlohmann_json autoscan::render)
-add_dependencies(app_cli_test autoscan)
+autoscan_add_test_suite(core_tests
+  SOURCES core/params_test.cpp core/thread_pool_test.cpp
+  LIBRARIES autoscan::core)
+
+# The ray caster's internals are tested against Bullet's own BVH walk: sim/src and Bullet too.
+autoscan_add_test_suite(sim_tests
+  SOURCES sim/ground_truth_test.cpp sim/heightfield_test.cpp sim/lidar_test.cpp sim/mesh_test.cpp
+          sim/point_cloud_io_test.cpp sim/ray_convex_test.cpp sim/ray_grid_test.cpp
+          sim/robot_model_test.cpp sim/skid_steer_test.cpp sim/vehicle_behaviour_test.cpp
+          sim/world_spec_test.cpp sim/world_test.cpp
+  LIBRARIES autoscan::sim PkgConfig::BULLET)
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+
+autoscan_add_test_suite(planner_tests
+  SOURCES planner/fractal_test.cpp planner/frontier_test.cpp planner/geodesic_test.cpp
+          planner/ground_test.cpp planner/guidance_test.cpp planner/point_index_test.cpp
+          planner/refine_test.cpp planner/scan_planner_test.cpp planner/tour_test.cpp
+          planner/tracker_test.cpp planner/visibility_test.cpp
+  LIBRARIES autoscan::planner)
+
+autoscan_add_test_suite(render_tests
+  SOURCES render/display_cloud_test.cpp render/overlay_test.cpp render/renderer_test.cpp
+          render/video_writer_test.cpp
+  LIBRARIES autoscan::render PkgConfig::LIBAV)
+
+# The map worker is private to trial/: trial/src too.
+autoscan_add_test_suite(trial_tests
+  SOURCES trial/course_test.cpp trial/map_worker_test.cpp trial/metrics_test.cpp
+          trial/registry_test.cpp trial/scene_test.cpp trial/supervisor_test.cpp
+          trial/tracking_test.cpp trial/trial_test.cpp
+  LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
+target_include_directories(trial_tests PRIVATE ${PROJECT_SOURCE_DIR}/trial/src)
+
+# The command line, through the program itself.
+autoscan_add_test_suite(cli_tests
+  SOURCES app/cli_test.cpp
+  LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE AUTOSCAN_TEST_BINARY="$<TARGET_FILE:autoscan>")
+add_dependencies(cli_tests autoscan)
 
 # Installs into a scratch prefix and builds a tiny find_package(autoscan) consumer against it.
 add_test(NAME install_consumer

@@ -1,13 +1,17 @@
+// `autoscan bench planner`: the paper's planner's stage times on scans from the simulator.
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
 #include "autoscan/core/atomic_file.h"
+#include "autoscan/core/errors.h"
 #include "autoscan/core/statistics.h"
 #include "autoscan/planner/scan_planner.h"
 #include "autoscan/planner/tracker.h"
@@ -15,11 +19,23 @@
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/ray_caster.h"
 #include "autoscan/sim/simulation.h"
-#include "command_script.h"
-#include "commands.h"
+#include "autoscan/trial/course.h"
+#include "command.h"
 
 namespace autoscan::app {
 namespace {
+
+struct BenchPlannerOptions {
+  std::string world;  // default: worlds/valley.yaml in the data folder
+  // The scripted drive whose scans are replayed: the demo's loop on the default world.
+  std::string course = "0.8,0,5;0.8,-0.2,15.7;0.8,0,10;0.8,-0.2,15.7;0.8,0,5;0,0.8,4;0,0,1";
+  double plan_every = 2.0;   // simulated seconds between planning cycles
+  bool closed_loop = false;  // drive along the plans with the tracker instead of the script
+  double seconds = 90.0;     // simulated seconds of a closed-loop drive
+  int threads = 1;           // the planner's threads (PlannerParams::threads)
+  std::string json;          // optional JSON report file
+  bool quiet = false;        // no per-cycle lines on stderr
+};
 
 // True-positive, false-positive and false-negative counts of a binary estimate.
 struct Confusion {
@@ -61,161 +77,244 @@ void ScoreVisibility(const planner::ScanMap& map, const Eigen::Vector3f& robot,
   }
 }
 
-}  // namespace
+// Replays a drive's scans into the paper's planner and times its stages; scores the ground split
+// and GHPR against the simulator's truth on the side.
+class PlannerBench {
+ public:
+  explicit PlannerBench(const BenchPlannerOptions& o);
+  void Run();
+  int Report() const;
 
-int RunBenchPlanner(const BenchPlannerOptions& o) {
-  const std::string world =
-      o.world.empty() ? (std::filesystem::path(sim::DataDir()) / "worlds/valley.yaml").string()
-                      : o.world;
+ private:
+  void Command();
+  void OnRevolution(const Eigen::Isometry3d& X_WL);
+  void Plan();
+  void ScoreQuality(const Eigen::Vector3f& robot);
 
+  const BenchPlannerOptions& o_;
+  std::string world_;
+  sim::WorldSpec spec_;
+  std::vector<trial::CourseSegment> course_;
+  double seconds_ = 0;
+  sim::LidarSpec lidar_spec_;
+  std::unique_ptr<sim::Simulation> simulation_;
+  std::unique_ptr<sim::Lidar> lidar_;
+  Eigen::Isometry3d X_RL_ = Eigen::Isometry3d::Identity();
+  std::unique_ptr<planner::ScanPlanner> planner_;
+  std::unique_ptr<sim::RayCaster> caster_;
+  std::vector<std::vector<double>> ms_ = std::vector<std::vector<double>>(10);
+  std::vector<double> area_ground_, area_obstacles_, map_points_;
+  std::vector<std::string> statuses_;
+  double start_ = 0, next_plan_ = 0;
+  Confusion ground_score_, visibility_score_;
+  std::map<std::string, long> false_ground_;  // obstacle points taken for ground, by class
+  std::vector<std::pair<double, Eigen::Vector3f>> sensor_history_;
+  std::vector<Eigen::Vector3f> last_points_;
+  std::vector<sim::SemanticClass> last_labels_;
+  std::size_t segment_ = 0;
+  double segment_end_ = 0;
+  // --closed-loop: the tracker drives each new plan at 50 Hz instead of the script.
+  std::unique_ptr<planner::PurePursuit> tracker_;
+  double next_track_ = 0;
+};
+
+PlannerBench::PlannerBench(const BenchPlannerOptions& o)
+    : o_(o),
+      world_(o.world.empty()
+                 ? (std::filesystem::path(sim::DataDir()) / "worlds/valley.yaml").string()
+                 : o.world) {
   if (!(o.plan_every > 0)) throw core::InputError("--plan-every must be > 0 seconds");
-  const sim::WorldSpec spec = sim::LoadWorldSpec(world);
-  const std::vector<CourseSegment> course = ParseCourse(o.course, spec.robot.drive);
-  const double seconds = o.closed_loop ? o.seconds : CourseDuration(course);
-  if (!(seconds > 0)) throw core::InputError("--seconds must be > 0");
-  const sim::LidarSpec lidar_spec = SensorFor(spec, "");
-  sim::Simulation simulation(spec);
-  simulation.Settle();
-  sim::Lidar lidar(simulation.world(), lidar_spec);
-  const Eigen::Isometry3d X_RL = sim::LidarMount(lidar_spec, simulation.vehicle().model());
+  spec_ = sim::LoadWorldSpec(world_);
+  course_ = trial::ParseCourse(o.course, spec_.robot.drive);
+  seconds_ = o.closed_loop ? o.seconds : trial::CourseDuration(course_);
+  if (!(seconds_ > 0)) throw core::InputError("--seconds must be > 0");
+  lidar_spec_ = sim::SensorFor(spec_);
+  simulation_ = std::make_unique<sim::Simulation>(spec_);
+  simulation_->Settle();
+  lidar_ = std::make_unique<sim::Lidar>(simulation_->world(), lidar_spec_);
+  X_RL_ = sim::LidarMount(lidar_spec_, simulation_->vehicle().model());
   planner::PlannerParams planner_params;
   planner_params.threads = o.threads;
-  planner::ScanPlanner scan_planner(planner_params);
+  planner_ = std::make_unique<planner::ScanPlanner>(planner_params);
+  caster_ = std::make_unique<sim::RayCaster>(simulation_->world(), 0);
+  start_ = simulation_->time();
+  next_plan_ = start_ + o.plan_every;
+  segment_end_ = start_ + course_.front().duration;
+  next_track_ = start_;
   std::printf(
       "bench planner: %s, %s, scans of a %.0f s %s in the simulator, a plan every %.1f s, %d "
       "planner thread%s\n",
-      world.c_str(), lidar_spec.name.c_str(), seconds,
+      world_.c_str(), lidar_spec_.name.c_str(), seconds_,
       o.closed_loop ? "drive along the plans (pure pursuit, 0.8 m/s)" : "scripted drive (--cmd)",
       o.plan_every, o.threads, o.threads == 1 ? "" : "s");
-  const auto& names = planner::StageTimes::kNames;
-  std::vector<std::vector<double>> ms(10);
-  std::vector<double> area_ground, area_obstacles, map_points;
-  std::vector<std::string> statuses;
-  const double start = simulation.time();
-  double next_plan = start + o.plan_every;
-  sim::RayCaster caster(simulation.world(), 0);
-  Confusion ground_score, visibility_score;
-  std::map<std::string, long> false_ground;  // obstacle points taken for ground, by class
-  std::vector<std::pair<double, Eigen::Vector3f>> sensor_history;
-  std::vector<Eigen::Vector3f> last_points;
-  std::vector<sim::SemanticClass> last_labels;
-  std::size_t segment = 0;
-  double segment_end = start + course.front().duration;
-  // --closed-loop: the tracker drives each new plan at 50 Hz instead of the script.
-  std::unique_ptr<planner::PurePursuit> tracker;
-  double next_track = start;
-  while (simulation.time() - start < seconds - 0.5 * simulation.world().step()) {
-    if (!o.closed_loop) {
-      while (simulation.time() >= segment_end && segment + 1 < course.size()) {
-        segment_end += course[++segment].duration;
-      }
-      simulation.vehicle().SetCommand(course[segment].twist);
-    } else if (simulation.time() >= next_track - 1e-9) {
-      next_track += 1.0 / 50.0;
-      sim::Twist command;
-      if (tracker) {
-        const Eigen::Isometry3d& X = simulation.vehicle().state().X_WR;
-        const planner::TrackerCommand c = tracker->Compute(
-            {X.translation().head<2>(), std::atan2(X.linear()(1, 0), X.linear()(0, 0))});
-        if (c.arrived) tracker.reset();
-        command = {c.v, c.w};
-      }
-      simulation.vehicle().SetCommand(command);
-    }
+}
+
+void PlannerBench::Run() {
+  sim::Simulation& simulation = *simulation_;
+  while (simulation.time() - start_ < seconds_ - 0.5 * simulation.world().step()) {
+    Command();
     simulation.Step();
-    const Eigen::Isometry3d X_WL = simulation.vehicle().state().X_WR * X_RL;
-    if (lidar.Update(X_WL, simulation.time())) {
-      std::vector<Eigen::Vector3f> points;
-      points.reserve(lidar.revolution().points.size());
-      last_labels.clear();
-      for (const sim::LidarPoint& p : lidar.revolution().points) {
-        points.push_back(p.p_W);
-        last_labels.push_back(p.label);
-      }
-      scan_planner.Integrate(points, X_WL.translation().cast<float>(), simulation.time());
-      sensor_history.emplace_back(simulation.time(), X_WL.translation().cast<float>());
-      last_points = std::move(points);
+    const Eigen::Isometry3d X_WL = simulation.vehicle().state().X_WR * X_RL_;
+    if (lidar_->Update(X_WL, simulation.time())) OnRevolution(X_WL);
+    if (simulation.time() >= next_plan_) Plan();
+  }
+}
+
+// The script's twist, or the tracker's along the latest plan.
+void PlannerBench::Command() {
+  sim::Simulation& simulation = *simulation_;
+  if (!o_.closed_loop) {
+    while (simulation.time() >= segment_end_ && segment_ + 1 < course_.size()) {
+      segment_end_ += course_[++segment_].duration;
     }
-    if (simulation.time() >= next_plan) {
-      next_plan += o.plan_every;
-      const Eigen::Vector3f robot = simulation.vehicle().state().X_WR.translation().cast<float>();
-      const planner::PlanResult r = scan_planner.Plan(robot, simulation.time(), 1e9);
-      const planner::StageTimes& s = r.ms;
-      const std::array<double, 10> values = s.Values();
-      for (std::size_t k = 0; k < values.size(); ++k) ms[k].push_back(values[k]);
-      area_ground.push_back(static_cast<double>(r.area_ground));
-      area_obstacles.push_back(static_cast<double>(r.area_obstacles));
-      map_points.push_back(static_cast<double>(scan_planner.map().size()));
-      statuses.push_back(planner::PlanStatusName(r.status));
-      if (o.closed_loop) {
-        std::vector<Eigen::Vector2d> path;
-        for (const Eigen::Vector3f& q : r.path) path.push_back(q.head<2>().cast<double>());
-        if (r.status == planner::PlanStatus::kPath && path.size() >= 2) {
-          tracker =
-              std::make_unique<planner::PurePursuit>(path, planner::TrackerParams{.speed = 0.8});
-        } else {
-          tracker.reset();
-        }
-      }
-      // Quality, outside the timed stages: the ground split on the last revolution against its
-      // labels, and GHPR from the viewpoint 8 s back against ray casts.
-      const std::vector<bool> ground = planner::SegmentGround(last_points);
-      for (std::size_t i = 0; i < ground.size(); ++i) {
-        const bool truth = last_labels[i] == sim::SemanticClass::kGround;
-        ground_score.Add(ground[i], truth);
-        if (ground[i] && !truth) ++false_ground[sim::SemanticClassName(last_labels[i])];
-      }
-      for (auto it = sensor_history.rbegin(); it != sensor_history.rend(); ++it) {
-        if (it->first <= simulation.time() - 8.0) {
-          ScoreVisibility(scan_planner.map(), robot, it->second, 12.0f, caster, visibility_score);
-          break;
-        }
-      }
-      if (!o.quiet) {
-        std::fprintf(
-            stderr, "  t %5.1f s at (%6.1f, %6.1f): %-20s %3zu sites, %6.1f m, %7.1f ms, map %zu\n",
-            simulation.time() - start, robot.x(), robot.y(), statuses.back().c_str(),
-            r.sites.size(), r.length, s.total, scan_planner.map().size());
-      }
+    simulation.vehicle().SetCommand(course_[segment_].twist);
+    return;
+  }
+  if (simulation.time() < next_track_ - 1e-9) return;
+  next_track_ += 1.0 / 50.0;
+  sim::Twist command;
+  if (tracker_) {
+    const Eigen::Isometry3d& X = simulation.vehicle().state().X_WR;
+    const planner::TrackerCommand c =
+        tracker_->Compute({X.translation().head<2>(), core::YawOf(X)});
+    if (c.arrived) tracker_.reset();
+    command = {c.v, c.w};
+  }
+  simulation.vehicle().SetCommand(command);
+}
+
+void PlannerBench::OnRevolution(const Eigen::Isometry3d& X_WL) {
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(lidar_->revolution().points.size());
+  last_labels_.clear();
+  for (const sim::LidarPoint& p : lidar_->revolution().points) {
+    points.push_back(p.p_W);
+    last_labels_.push_back(p.label);
+  }
+  planner_->Integrate(points, X_WL.translation().cast<float>(), simulation_->time());
+  sensor_history_.emplace_back(simulation_->time(), X_WL.translation().cast<float>());
+  last_points_ = std::move(points);
+}
+
+void PlannerBench::Plan() {
+  next_plan_ += o_.plan_every;
+  const double t = simulation_->time();
+  const Eigen::Vector3f robot = simulation_->vehicle().state().X_WR.translation().cast<float>();
+  const planner::PlanResult r = planner_->Plan(robot, t, 1e9);
+  const std::array<double, 10> values = r.ms.Values();
+  for (std::size_t k = 0; k < values.size(); ++k) ms_[k].push_back(values[k]);
+  area_ground_.push_back(static_cast<double>(r.area_ground));
+  area_obstacles_.push_back(static_cast<double>(r.area_obstacles));
+  map_points_.push_back(static_cast<double>(planner_->map().size()));
+  statuses_.push_back(planner::PlanStatusName(r.status));
+  if (o_.closed_loop) {
+    std::vector<Eigen::Vector2d> path;
+    for (const Eigen::Vector3f& q : r.path) path.push_back(q.head<2>().cast<double>());
+    if (r.status == planner::PlanStatus::kPath && path.size() >= 2) {
+      tracker_ = std::make_unique<planner::PurePursuit>(path, planner::TrackerParams{.speed = 0.8});
+    } else {
+      tracker_.reset();
     }
   }
-  nlohmann::json report = {{"world", world}, {"cycles", ms[9].size()}, {"sensor", lidar_spec.name}};
+  ScoreQuality(robot);
+  if (!o_.quiet) {
+    std::fprintf(stderr,
+                 "  t %5.1f s at (%6.1f, %6.1f): %-20s %3zu sites, %6.1f m, %7.1f ms, map %zu\n",
+                 t - start_, robot.x(), robot.y(), statuses_.back().c_str(), r.sites.size(),
+                 r.length, r.ms.total, planner_->map().size());
+  }
+}
+
+// Outside the timed stages: the ground split on the last revolution against its labels, and
+// GHPR from the viewpoint 8 s back against ray casts.
+void PlannerBench::ScoreQuality(const Eigen::Vector3f& robot) {
+  const std::vector<bool> ground = planner::SegmentGround(last_points_);
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    const bool truth = last_labels_[i] == sim::SemanticClass::kGround;
+    ground_score_.Add(ground[i], truth);
+    if (ground[i] && !truth) ++false_ground_[sim::SemanticClassName(last_labels_[i])];
+  }
+  for (auto it = sensor_history_.rbegin(); it != sensor_history_.rend(); ++it) {
+    if (it->first <= simulation_->time() - 8.0) {
+      ScoreVisibility(planner_->map(), robot, it->second, 12.0f, *caster_, visibility_score_);
+      break;
+    }
+  }
+}
+
+int PlannerBench::Report() const {
+  const auto& names = planner::StageTimes::kNames;
+  nlohmann::json report = {
+      {"world", world_}, {"cycles", ms_[9].size()}, {"sensor", lidar_spec_.name}};
   std::printf("  %-14s %9s %9s %9s   (ms over %zu planning cycles)\n", "stage", "median", "p95",
-              "max", ms[9].size());
-  for (int k = 0; k < 10; ++k) {
-    const core::Spread m = core::SpreadOf(ms[k]);
+              "max", ms_[9].size());
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const core::Spread m = core::SpreadOf(ms_[k]);
     std::printf("  %-14s %9.1f %9.1f %9.1f\n", names[k], m.median, m.p95, m.max);
     report["ms"][names[k]] = {{"median", m.median}, {"p95", m.p95}, {"max", m.max}};
   }
-  const core::Spread g = core::SpreadOf(area_ground), ob = core::SpreadOf(area_obstacles),
-                     mp = core::SpreadOf(map_points);
+  const core::Spread g = core::SpreadOf(area_ground_), ob = core::SpreadOf(area_obstacles_),
+                     mp = core::SpreadOf(map_points_);
   std::printf(
       "  planning area: median %.0f ground and %.0f obstacle points; map %.0f-%.0f voxels\n",
-      g.median, ob.median, map_points.empty() ? 0.0 : map_points.front(), mp.max);
+      g.median, ob.median, map_points_.empty() ? 0.0 : map_points_.front(), mp.max);
   std::printf("  ground split vs labels (last revolution per cycle): precision %.4f, recall %.4f\n",
-              ground_score.Precision(), ground_score.Recall());
+              ground_score_.Precision(), ground_score_.Recall());
   std::printf(
       "  GHPR from the viewpoint 8 s back vs ray casts: precision %.4f, recall %.4f (%ld "
       "visible of %ld)\n",
-      visibility_score.Precision(), visibility_score.Recall(),
-      visibility_score.tp + visibility_score.fn,
-      visibility_score.tp + visibility_score.fp + visibility_score.fn);
+      visibility_score_.Precision(), visibility_score_.Recall(),
+      visibility_score_.tp + visibility_score_.fn,
+      visibility_score_.tp + visibility_score_.fp + visibility_score_.fn);
   std::string by_class;
-  for (const auto& [name, count] : false_ground)
+  for (const auto& [name, count] : false_ground_) {
     by_class += " " + name + " " + std::to_string(count);
-  if (!by_class.empty())
+  }
+  if (!by_class.empty()) {
     std::printf("  obstacle points taken for ground, by class:%s\n", by_class.c_str());
-  report["threads"] = o.threads;
-  report["ground_precision"] = ground_score.Precision();
-  report["ground_recall"] = ground_score.Recall();
-  report["visibility_precision"] = visibility_score.Precision();
-  report["visibility_recall"] = visibility_score.Recall();
+  }
+  report["threads"] = o_.threads;
+  report["ground_precision"] = ground_score_.Precision();
+  report["ground_recall"] = ground_score_.Recall();
+  report["visibility_precision"] = visibility_score_.Precision();
+  report["visibility_recall"] = visibility_score_.Recall();
   report["area_ground_median"] = g.median;
   report["area_obstacles_median"] = ob.median;
   report["map_voxels_max"] = mp.max;
-  report["statuses"] = statuses;
-  if (!o.json.empty()) core::WriteFileAtomically(o.json, report.dump(2) + "\n");
-  return 0;
+  report["statuses"] = statuses_;
+  if (!o_.json.empty()) core::WriteFileAtomically(o_.json, report.dump(2) + "\n");
+  return kExitDone;
+}
+
+}  // namespace
+
+void AddBenchPlannerCommand(CLI::App& bench, Commands& commands) {
+  auto o = std::make_shared<BenchPlannerOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "planner", "Per-stage planner time per cycle on scans recorded in the simulator");
+  cmd->add_option("--world", o->world, "World YAML file (default: worlds/valley.yaml)");
+  cmd->add_option("--cmd", o->course,
+                  "Scripted drive \"v,w,seconds;...\" whose scans are replayed (default: the "
+                  "demo's loop)")
+      ->capture_default_str();
+  cmd->add_option("--plan-every", o->plan_every, "Simulated seconds between planning cycles")
+      ->capture_default_str();
+  cmd->add_option("--json", o->json, "Also write the figures to this JSON file");
+  cmd->add_flag("--quiet", o->quiet, "No per-cycle lines on stderr");
+  cmd->add_flag("--closed-loop", o->closed_loop,
+                "Drive along the plans with the pure-pursuit tracker instead of --cmd");
+  cmd->add_option("--seconds", o->seconds, "Simulated seconds of a closed-loop drive")
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads,
+                  "The planner's threads (GHPR, box counting, ground split, path graph); the "
+                  "plans are the same whatever their number")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  commands.push_back({cmd, [o](Interrupts&) {
+                        PlannerBench run(*o);
+                        run.Run();
+                        return run.Report();
+                      }});
 }
 
 }  // namespace autoscan::app

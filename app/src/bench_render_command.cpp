@@ -1,18 +1,22 @@
+// `autoscan bench render`: frame times of the off-screen renderer and the encoder's rate.
+
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <random>
 
+#include "autoscan/core/errors.h"
 #include "autoscan/render/display_cloud.h"
 #include "autoscan/render/renderer.h"
 #include "autoscan/render/video_writer.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/simulation.h"
-#include "commands.h"
-#include "scene_builder.h"
+#include "autoscan/trial/scene.h"
+#include "command.h"
 
 namespace autoscan::app {
 namespace {
@@ -21,9 +25,12 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-}  // namespace
+struct BenchRenderOptions {
+  int frames = 9;  // timed frames per case; the median is reported
+  std::size_t display_points = render::DisplayCloudParams{}.budget;  // display cloud budget
+};
 
-int RunBenchRender(const BenchRenderOptions& o) {
+int Run(const BenchRenderOptions& o) {
   if (o.frames < 1) throw core::InputError("--frames must be >= 1");
   if (o.display_points < 1) throw core::InputError("--display-points must be >= 1");
   render::Renderer renderer(1280, 720);  // EGL first
@@ -32,7 +39,7 @@ int RunBenchRender(const BenchRenderOptions& o) {
   sim::Simulation simulation(spec);
   simulation.Settle();
   const render::Camera camera =
-      MakeCamera("chase", spec, simulation.vehicle().state().X_WR, 1280, 720);
+      trial::MakeCamera("chase", spec, simulation.vehicle().state().X_WR, 1280, 720);
   std::printf("bench render: 1280 x 720, %s, default world, %d frames per case\n",
               renderer.Description().c_str(), o.frames);
   std::mt19937_64 rng(5);
@@ -65,8 +72,8 @@ int RunBenchRender(const BenchRenderOptions& o) {
   std::vector<Eigen::Vector3f> million;
   for (const int n : {0, 100000, 300000, 1000000}) {
     const std::vector<Eigen::Vector3f> cloud = terrain_points(n);
-    render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
-    if (n > 0) scene.points.push_back(HeightColoredCloud(cloud));
+    render::Scene scene = trial::BuildScene(simulation.world(), simulation.vehicle());
+    if (n > 0) scene.points.push_back(trial::HeightColoredCloud(cloud));
     const double ms = median_ms(scene);
     std::printf("  %7d points drawn raw: median %.1f ms per frame (%.1f frames/s)\n", n, ms,
                 1e3 / ms);
@@ -78,7 +85,7 @@ int RunBenchRender(const BenchRenderOptions& o) {
   const auto add_start = std::chrono::steady_clock::now();
   for (const Eigen::Vector3f& p : million) display.Add(p, {0.8f, 0.8f, 0.8f});
   const double add_s = Seconds(add_start);
-  render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
+  render::Scene scene = trial::BuildScene(simulation.world(), simulation.vehicle());
   scene.points.push_back(display.item());
   scene.lines.push_back({{{-10, 0, 1}, {0, 5, 1}, {10, 0, 1}}, {1.0f, 0.35f, 0.1f}, 3.0f});
   scene.overlay = {"T 1234.5 S   DIST 512.3 M   V 0.98 M/S", "POINTS 1000000   DRAWN 250000"};
@@ -100,7 +107,22 @@ int RunBenchRender(const BenchRenderOptions& o) {
                 o.frames / Seconds(start));
   }
   std::filesystem::remove(video);
-  return 0;
+  return kExitDone;
+}
+
+}  // namespace
+
+void AddBenchRenderCommand(CLI::App& bench, Commands& commands) {
+  auto o = std::make_shared<BenchRenderOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "render",
+      "ms per 1280x720 frame of the default world with 0, 100k, 300k and 1M points, and encode "
+      "fps");
+  cmd->add_option("--display-points", o->display_points,
+                  "Display cloud budget for the trial-like case")
+      ->capture_default_str();
+  cmd->add_option("--frames", o->frames, "Timed frames per case")->capture_default_str();
+  commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }
 
 }  // namespace autoscan::app

@@ -1,3 +1,5 @@
+// `autoscan bench trials`: the benchmark suite over seeds, as one table and a summary per scene.
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,19 +12,42 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "autoscan/core/atomic_file.h"
+#include "autoscan/core/errors.h"
 #include "autoscan/core/statistics.h"
-#include "autoscan/sim/errors.h"
 #include "autoscan/sim/world_spec.h"
-#include "bench_trials.h"
-#include "trial_setup.h"
+#include "autoscan/trial/trial_folder.h"
+#include "cli_args.h"
+#include "command.h"
 
 namespace autoscan::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// The suite's targets, as the summary checks them per scene: every seed's trial at least this
+/// coverage [%] of the ground truth's drivable cells with no collision, and the seeds' median
+/// real-time factor (wall time without video) at least this.
+constexpr double kSuiteCoverageTarget = 90.0;
+constexpr double kSuiteRealTimeTarget = 5.0;
+
+struct BenchTrialsOptions {
+  std::vector<std::string> worlds;        // default: every worlds/bench/*.yaml, sorted
+  int seeds = 3;                          // seeds 1..N (drawn spawns)
+  std::string out = "runs/bench-trials";  // trial folders, table.csv and table.md
+  bool force = false;                     // replace earlier trial folders
+  std::string planner = "paper";
+  std::string tracker = "pure-pursuit";
+  BudgetFlags budget;
+  std::vector<std::string> params;
+  int threads = 0;  // ray-casting threads per trial (0: the cores shared out among the jobs)
+  int jobs = 1;     // trials at once, each in a process of its own
+  bool quiet = false;
+};
 
 std::vector<std::string> SuiteWorlds() {
   std::vector<std::string> worlds;
@@ -43,25 +68,26 @@ std::string Number(const nlohmann::json& v, const char* format) {
   return text;
 }
 
-std::atomic<bool> g_bench_interrupted{false};
-extern "C" void OnBenchInterrupt(int) { g_bench_interrupted = true; }
-
 struct Job {
   std::string scene;
   int seed = 1;
-  TrialOptions trial;
+  trial::TrialSpec spec;
+  std::string out;  // its trial folder
 };
 
 // Runs one trial in a child process: exit 0 once its folder is written, 2 on an input error
 // (printed), 1 on anything else.
-pid_t StartJob(const Job& job) {
+pid_t StartJob(const Job& job, bool force, Interrupts& interrupts) {
   std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw core::InputError("bench trials: cannot start a worker process (fork failed)");
   if (pid > 0) return pid;
+  interrupts.RestartAfterFork();
   int code = 0;
   try {
-    RunTrial(job.trial);
+    trial::TrialHooks hooks;
+    hooks.stop = interrupts.Token();
+    trial::RunTrialToFolder(job.spec, job.out, force, hooks);
   } catch (const core::InputError& e) {
     std::fprintf(stderr, "autoscan: %s\n", e.what());
     code = 2;
@@ -74,22 +100,22 @@ pid_t StartJob(const Job& job) {
 }
 
 // Every job, at most `jobs` at once; throws when one failed (after the others have ended).
-void RunJobs(const std::vector<Job>& all, int jobs, bool quiet) {
+void RunJobs(const std::vector<Job>& all, const BenchTrialsOptions& o, Interrupts& interrupts) {
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   std::string failed;
   // A Ctrl-C reaches the workers too (they end their trials "interrupted" and write them); no
   // new trial starts after it.
-  g_bench_interrupted = false;
-  std::signal(SIGINT, OnBenchInterrupt);
-  std::signal(SIGTERM, OnBenchInterrupt);
-  while ((next < all.size() && !g_bench_interrupted) || !running.empty()) {
-    while (next < all.size() && !g_bench_interrupted && static_cast<int>(running.size()) < jobs) {
+  const std::stop_token stop = interrupts.Token();
+  const bool quiet = o.quiet;
+  while ((next < all.size() && !stop.stop_requested()) || !running.empty()) {
+    while (next < all.size() && !stop.stop_requested() &&
+           static_cast<int>(running.size()) < o.jobs) {
       if (!quiet) {
         std::fprintf(stderr, "bench trials: %s seed %d ...\n", all[next].scene.c_str(),
                      all[next].seed);
       }
-      running[StartJob(all[next])] = next;
+      running[StartJob(all[next], o.force, interrupts)] = next;
       ++next;
     }
     int status = 0;
@@ -106,8 +132,6 @@ void RunJobs(const std::vector<Job>& all, int jobs, bool quiet) {
     }
     running.erase(it);
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   if (next < all.size()) {
     throw core::InputError("bench trials: interrupted; " + std::to_string(all.size() - next) +
                            " trials not started");
@@ -195,16 +219,22 @@ nlohmann::json ReadMetrics(const std::string& folder) {
   return m;
 }
 
-}  // namespace
-
-int RunBenchTrials(const BenchTrialsOptions& o) {
+int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
   if (o.seeds < 1) throw core::InputError("--seeds must be >= 1");
   if (o.jobs < 1) throw core::InputError("--jobs must be >= 1");
   const std::vector<std::string> worlds = o.worlds.empty() ? SuiteWorlds() : o.worlds;
+  const trial::Budget budget = o.budget.Resolve();
+  const trial::ParamOverrides params = ParseParams(o.params);
+  trial::TrialSpec check;
+  check.planner = o.planner;
+  check.tracker = o.tracker;
+  check.params = params;
+  check.budget = budget;
+  trial::ValidateSpec(check);  // a bad --param fails here, not in every worker
   // Refuse bad --out folders before any trial starts.
   for (const std::string& world : worlds) {
     for (int seed = 1; seed <= o.seeds; ++seed) {
-      CheckTrialFolder(
+      trial::CheckTrialFolder(
           (fs::path(o.out) / (fs::path(world).stem().string() + "-seed" + std::to_string(seed)))
               .string(),
           o.force);
@@ -217,16 +247,16 @@ int RunBenchTrials(const BenchTrialsOptions& o) {
   for (const std::string& world : worlds) {
     const std::string scene = fs::path(world).stem().string();
     for (int seed = 1; seed <= o.seeds; ++seed) {
-      Job job{scene, seed, {}};
-      TrialOptions& t = job.trial;
+      Job job{
+          scene, seed, {}, (fs::path(o.out) / (scene + "-seed" + std::to_string(seed))).string()};
+      trial::TrialSpec& t = job.spec;
       t.world = world;
+      t.planner = o.planner;
+      t.tracker = o.tracker;
       t.seed = static_cast<std::uint64_t>(seed);
-      t.budget = o.budget;
-      t.params = o.params;
+      t.budget = budget;
+      t.params = params;
       t.threads = threads;
-      t.quiet = true;
-      t.force = o.force;
-      t.out = (fs::path(o.out) / (scene + "-seed" + std::to_string(seed))).string();
       jobs.push_back(std::move(job));
     }
   }
@@ -234,12 +264,14 @@ int RunBenchTrials(const BenchTrialsOptions& o) {
                "distance_m", "curvature_rad", "collisions", "planner_median_ms", "planner_p95_ms",
                "wall_s", "real_time_x"});
   fs::create_directories(o.out);
-  RunJobs(jobs, o.jobs, o.quiet);
+  RunJobs(jobs, o, interrupts);
   bool all_normal = true;
   std::vector<std::pair<std::string, SceneTally>> scenes;  // in the table's order
   for (const Job& job : jobs) {
-    const nlohmann::json m = ReadMetrics(job.trial.out);
-    const bool normal = TrialEndedNormally(m["status"].get<std::string>());
+    const nlohmann::json m = ReadMetrics(job.out);
+    const std::string status = m["status"].get<std::string>();
+    const bool normal = status == trial::TrialStatusName(trial::TrialStatus::kCompleted) ||
+                        status == trial::TrialStatusName(trial::TrialStatus::kBudget);
     all_normal = all_normal && normal;
     const nlohmann::json& c = m["compute"];
     const double coverage = 100.0 * m["coverage"]["fraction"].get<double>();
@@ -267,7 +299,44 @@ int RunBenchTrials(const BenchTrialsOptions& o) {
   table.Write(o.out, "table");
   summary.Write(o.out, "summary");
   std::printf("%s\n%s", table.md.c_str(), summary.md.c_str());
-  return all_normal ? 0 : 3;
+  return all_normal ? kExitDone : kExitEndedEarly;
+}
+
+}  // namespace
+
+void AddBenchTrialsCommand(CLI::App& bench, Commands& commands) {
+  auto o = std::make_shared<BenchTrialsOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "trials",
+      "The benchmark suite (worlds/bench) over seeds: one table of coverage, IoU, distance, "
+      "curvature, collisions, planner ms and wall time, then a summary per scene against the "
+      "suite's targets (90 % coverage and 0 collisions on every seed, a median of 5x real "
+      "time), as CSV and Markdown");
+  cmd->add_option("--seeds", o->seeds, "Seeds 1..N per scene (drawn spawns)")
+      ->capture_default_str();
+  cmd->add_option("--world", o->worlds, "Scenes to run instead of worlds/bench/*.yaml (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--out", o->out,
+                  "Folder for the trial folders, table.csv/.md and summary.csv/.md")
+      ->capture_default_str();
+  cmd->add_flag("--force,--overwrite", o->force,
+                "Replace earlier trial folders (--overwrite: the old name)");
+  cmd->add_option("--planner", o->planner, "Scanning planner (autoscan run --help lists them)")
+      ->capture_default_str();
+  cmd->add_option("--tracker", o->tracker, "Path tracker")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Trials at once, each in a process of its own")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads,
+                  "Ray-casting threads per trial (0: the cores shared out among the jobs)")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", o->quiet, "No per-trial lines on stderr");
+  o->budget.Add(*cmd);
+  AddParamOption(*cmd, o->params);
+  cmd->footer(TrialHelpFooter(o->planner, o->tracker));
+  commands.push_back({cmd, [o](Interrupts& i) { return Run(*o, i); }});
 }
 
 }  // namespace autoscan::app

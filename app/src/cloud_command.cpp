@@ -1,8 +1,11 @@
+// `autoscan cloud`: the planner's stages on any point cloud file, the results as PCD fields.
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "autoscan/core/atomic_file.h"
@@ -13,10 +16,10 @@
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/visibility.h"
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/field_cloud.h"
 #include "autoscan/sim/world_spec.h"
-#include "cloud_files.h"
-#include "command_script.h"
-#include "commands.h"
+#include "cli_args.h"
+#include "command.h"
 
 namespace autoscan::app {
 namespace {
@@ -46,6 +49,21 @@ std::vector<Eigen::Vector3f> ParseHistory(const std::string& text) {
   return out;
 }
 
+// Every action's options; the parameter flags come from the planner's tables.
+struct CloudOptions {
+  std::string action;     // ground, visibility, fractal or guidance
+  std::string in, out;    // input cloud (.pcd, .ply, .bin, .xyz), output PCD
+  std::string viewpoint;  // x,y,z: visibility (required), guidance (default: the robot)
+  std::string robot;      // x,y,z: guidance
+  std::string history;    // past viewpoints "x,y,z;x,y,z": guidance
+  std::string sites;      // guidance: sites CSV to write
+  TableFlags<planner::GroundParams> ground{planner::GroundParamTable(), "ground-"};
+  TableFlags<planner::VisibilityParams> visibility{planner::VisibilityParamTable(), "ghpr-"};
+  TableFlags<planner::FractalParams> fractal{planner::FractalParamTable(), "fractal-"};
+  TableFlags<planner::GuidanceParams> guidance{planner::GuidanceParamTable(), ""};
+  TableFlags<planner::SiteParams> site{planner::SiteParamTable(), ""};
+};
+
 std::vector<float> AsFloats(const std::vector<bool>& flags) {
   std::vector<float> v(flags.size());
   for (std::size_t i = 0; i < flags.size(); ++i) v[i] = flags[i] ? 1.0f : 0.0f;
@@ -54,7 +72,7 @@ std::vector<float> AsFloats(const std::vector<bool>& flags) {
 
 // With simulator labels in the input, how the split compares with them (the planner never sees
 // the labels).
-void ReportGroundAgainstLabels(const FieldCloud& cloud, const std::vector<bool>& ground) {
+void ReportGroundAgainstLabels(const sim::FieldCloud& cloud, const std::vector<bool>& ground) {
   const std::vector<float>* labels = cloud.Find("label");
   if (labels == nullptr) return;
   const float ground_label = static_cast<float>(sim::SemanticClass::kGround);
@@ -70,28 +88,29 @@ void ReportGroundAgainstLabels(const FieldCloud& cloud, const std::vector<bool>&
               tp + fn > 0 ? double(tp) / double(tp + fn) : 0.0, static_cast<long>(ground.size()));
 }
 
-void Guidance(const CloudOptions& o, FieldCloud& cloud) {
+void Guidance(const CloudOptions& o, sim::FieldCloud& cloud) {
   if (o.robot.empty()) throw core::InputError("cloud guidance needs --robot x,y,z");
   const Eigen::Vector3f robot = ParseVector3(o.robot, "--robot");
   const Eigen::Vector3f viewpoint =
       o.viewpoint.empty() ? robot : ParseVector3(o.viewpoint, "--viewpoint");
   const std::vector<Eigen::Vector3f> history = ParseHistory(o.history);
-  const std::vector<bool> ground = planner::SegmentGround(cloud.points, o.ground);
+  const planner::GuidanceParams params = o.guidance.Apply();
+  const std::vector<bool> ground = planner::SegmentGround(cloud.points, o.ground.Apply());
   // The planning area: ground within sigma of the robot; obstacles within 2 sigma occlude and
   // shape phi_m.
   std::vector<std::size_t> area;
   std::vector<Eigen::Vector3f> area_ground, obstacles;
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const float d = (cloud.points[i] - robot).head<2>().norm();
-    if (ground[i] && d <= o.guidance.sigma) {
+    if (ground[i] && d <= params.sigma) {
       area.push_back(i);
       area_ground.push_back(cloud.points[i]);
-    } else if (!ground[i] && d <= 2.0f * o.guidance.sigma) {
+    } else if (!ground[i] && d <= 2.0f * params.sigma) {
       obstacles.push_back(cloud.points[i]);
     }
   }
   const planner::GuidanceField f =
-      planner::ComputeGuidance(area_ground, obstacles, robot, viewpoint, history, o.guidance);
+      planner::ComputeGuidance(area_ground, obstacles, robot, viewpoint, history, params);
   const auto spread = [&](const std::vector<float>& values) {
     std::vector<float> all(cloud.points.size(), kNaN);
     for (std::size_t k = 0; k < area.size(); ++k) all[area[k]] = values[k];
@@ -104,10 +123,10 @@ void Guidance(const CloudOptions& o, FieldCloud& cloud) {
   cloud.Set("rho", spread(f.rho));
   cloud.Set("rho_smooth", spread(f.rho_smooth));
   cloud.Set("tau", spread(f.tau));
-  const std::vector<planner::Site> sites = planner::ExtractSites(area_ground, f, o.site);
+  const std::vector<planner::Site> sites = planner::ExtractSites(area_ground, f, o.site.Apply());
   std::printf(
       "guidance: %zu ground points in the %.0f m planning area, %zu obstacle points, %zu sites\n",
-      area.size(), o.guidance.sigma, obstacles.size(), sites.size());
+      area.size(), params.sigma, obstacles.size(), sites.size());
   if (!o.sites.empty()) {
     std::string csv = "site,x,y,z,tau,kind,phi_m,rho_smooth,point\n";
     char row[256];
@@ -122,12 +141,11 @@ void Guidance(const CloudOptions& o, FieldCloud& cloud) {
   }
 }
 
-}  // namespace
-
-int RunCloud(const CloudOptions& o) {
-  if (std::filesystem::path(o.out).extension() != ".pcd")
+int Run(const CloudOptions& o) {
+  if (std::filesystem::path(o.out).extension() != ".pcd") {
     throw core::InputError("-o " + o.out + ": the output is a PCD file; name it *.pcd");
-  FieldCloud cloud = ReadCloudFile(o.in);
+  }
+  sim::FieldCloud cloud = sim::ReadCloudFile(o.in);
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     if (!cloud.points[i].allFinite()) {
       throw core::InputError(o.in + ": point " + std::to_string(i) +
@@ -135,33 +153,73 @@ int RunCloud(const CloudOptions& o) {
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  try {
-    if (o.action == "ground") {
-      const std::vector<bool> ground = planner::SegmentGround(cloud.points, o.ground);
-      ReportGroundAgainstLabels(cloud, ground);
-      cloud.Set("ground", AsFloats(ground));
-    } else if (o.action == "visibility") {
-      if (o.viewpoint.empty()) throw core::InputError("cloud visibility needs --viewpoint x,y,z");
-      const planner::Visibility v = planner::VisibleFrom(
-          cloud.points, ParseVector3(o.viewpoint, "--viewpoint"), o.visibility);
-      if (v.degenerate) std::printf("visibility: degenerate hull; every point marked visible\n");
-      cloud.Set("visible", AsFloats(v.visible));
-    } else if (o.action == "fractal") {
-      cloud.Set("dimension", planner::BoxCountingDimension(cloud.points, o.fractal));
-    } else if (o.action == "guidance") {
-      Guidance(o, cloud);
-    } else {
-      throw core::InputError("cloud " + o.action + ": use ground, visibility, fractal or guidance");
-    }
-  } catch (const planner::PlannerInputError& e) {
-    throw core::InputError(std::string("cloud ") + o.action + ": " + e.what());
+  if (o.action == "ground") {
+    const std::vector<bool> ground = planner::SegmentGround(cloud.points, o.ground.Apply());
+    ReportGroundAgainstLabels(cloud, ground);
+    cloud.Set("ground", AsFloats(ground));
+  } else if (o.action == "visibility") {
+    if (o.viewpoint.empty()) throw core::InputError("cloud visibility needs --viewpoint x,y,z");
+    const planner::Visibility v = planner::VisibleFrom(
+        cloud.points, ParseVector3(o.viewpoint, "--viewpoint"), o.visibility.Apply());
+    if (v.degenerate) std::printf("visibility: degenerate hull; every point marked visible\n");
+    cloud.Set("visible", AsFloats(v.visible));
+  } else if (o.action == "fractal") {
+    cloud.Set("dimension", planner::BoxCountingDimension(cloud.points, o.fractal.Apply()));
+  } else {
+    Guidance(o, cloud);
   }
   const double ms =
       1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  WriteFieldPcd(cloud, o.out);
+  sim::WriteFieldPcd(cloud, o.out);
   std::printf("%s: %zu points, %s in %.0f ms -> %s\n", o.in.c_str(), cloud.points.size(),
               o.action.c_str(), ms, o.out.c_str());
-  return 0;
+  return kExitDone;
+}
+
+struct Action {
+  const char* name;
+  const char* help;
+};
+
+}  // namespace
+
+void AddCloudCommand(CLI::App& app, Commands& commands) {
+  CLI::App* cloud = app.add_subcommand(
+      "cloud", "Run planner stages on any point cloud (a real robot's scans too): PCD out");
+  cloud->require_subcommand(1);
+  for (const Action& action : std::vector<Action>{
+           {"ground",
+            "Ground/obstacle split: adds 'ground' (1/0); reports precision and recall when the "
+            "input has simulator labels"},
+           {"visibility", "GHPR visibility from --viewpoint: adds 'visible' (1/0)"},
+           {"fractal", "Box-counting dimension per point: adds 'dimension'"},
+           {"guidance",
+            "Guidance field around --robot: adds ground, phi_d, phi_m, phi, rho, rho_smooth, tau "
+            "(NaN outside the planning area); --sites writes sites"}}) {
+    auto o = std::make_shared<CloudOptions>();
+    o->action = action.name;
+    CLI::App* a = cloud->add_subcommand(action.name, action.help);
+    a->add_option("in", o->in, "Input cloud: .pcd, .ply, .bin (KITTI) or .xyz")->required();
+    a->add_option("-o,--out", o->out, "Output PCD: every input point and field, plus the new ones")
+        ->required();
+    const std::string name = action.name;
+    if (name == "visibility" || name == "guidance") {
+      a->add_option("--viewpoint", o->viewpoint, "Sensor position x,y,z [m]");
+    }
+    if (name == "guidance") {
+      a->add_option("--robot", o->robot, "Robot position x,y,z [m]")->required();
+      a->add_option("--history", o->history, "Past viewpoints \"x,y,z;x,y,z\" (k = 2)");
+      a->add_option("--sites", o->sites, "Write the visit sites to this CSV");
+    }
+    if (name == "ground" || name == "guidance") o->ground.Add(*a);
+    if (name == "visibility") o->visibility.Add(*a);
+    if (name == "fractal") o->fractal.Add(*a);
+    if (name == "guidance") {
+      o->guidance.Add(*a);
+      o->site.Add(*a);
+    }
+    commands.push_back({a, [o](Interrupts&) { return Run(*o); }});
+  }
 }
 
 }  // namespace autoscan::app

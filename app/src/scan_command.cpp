@@ -1,7 +1,10 @@
+// `autoscan scan`: one LiDAR sweep from a robot pose into a point cloud file.
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -9,8 +12,8 @@
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/point_cloud_io.h"
 #include "autoscan/sim/simulation.h"
-#include "command_script.h"
-#include "commands.h"
+#include "cli_args.h"
+#include "command.h"
 
 namespace autoscan::app {
 namespace {
@@ -21,21 +24,18 @@ sim::ScanFrame ParseFrame(const std::string& frame) {
   throw core::InputError("--frame '" + frame + "': must be sensor or world");
 }
 
-}  // namespace
+struct ScanOptions {
+  std::string world;
+  std::string pose;              // "x,y,yaw_deg"
+  std::string sensor;            // spec name or file; default: the world's
+  std::string out;               // .pcd, .ply or .bin
+  std::string frame = "sensor";  // coordinates written: sensor or world
+  int threads = 0;               // ray-casting threads, 0 = every core
+};
 
-sim::LidarSpec SensorFor(const sim::WorldSpec& spec, const std::string& override_name) {
-  if (override_name.empty()) {
-    // LoadWorldSpec resolved it to a file; a spec built in code may still hold a preset name.
-    if (std::filesystem::is_regular_file(spec.sensor)) return sim::LoadLidarSpec(spec.sensor);
-    return sim::LoadLidarSpec(sim::ResolveLidarSpec(
-        spec.sensor, std::filesystem::path(spec.file).parent_path().string()));
-  }
-  return sim::LoadLidarSpec(sim::ResolveLidarSpec(override_name, "."));
-}
-
-int RunScan(const ScanOptions& o) {
+int Run(const ScanOptions& o) {
   sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
-  const sim::LidarSpec lidar_spec = SensorFor(spec, o.sensor);
+  const sim::LidarSpec lidar_spec = sim::SensorFor(spec, o.sensor);
   const sim::ScanFrame frame = ParseFrame(o.frame);
   spec.robot.spawn = ParsePose(o.pose);
   const std::string ext = std::filesystem::path(o.out).extension().string();
@@ -64,7 +64,25 @@ int RunScan(const ScanOptions& o) {
       "%s: %zu returns of %zu rays (%s, %d threads, %.1f ms), sensor at (%.2f, %.2f, %.2f) m\n",
       o.out.c_str(), scan.points.size(), scan.rays, lidar_spec.name.c_str(), lidar.threads(),
       wall * 1e3, p.x(), p.y(), p.z());
-  return 0;
+  return kExitDone;
+}
+
+}  // namespace
+
+void AddScanCommand(CLI::App& app, Commands& commands) {
+  auto o = std::make_shared<ScanOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "scan", "One LiDAR sweep from a robot pose; writes .pcd, .ply or KITTI .bin");
+  cmd->add_option("world", o->world, "World YAML file")->required();
+  cmd->add_option("--pose", o->pose, "Robot pose x,y,yaw_deg (placed on the terrain)")->required();
+  cmd->add_option("--sensor", o->sensor,
+                  "Sensor preset (pandar40p, vlp16, paper) or spec file; default: the world's");
+  cmd->add_option("--out", o->out, "Point cloud file: .pcd, .ply or .bin")->required();
+  cmd->add_option("--frame", o->frame, "Coordinates to write: sensor or world")
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Ray-casting threads (0: every core)")
+      ->capture_default_str();
+  commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }
 
 }  // namespace autoscan::app

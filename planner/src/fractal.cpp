@@ -87,12 +87,7 @@ class CubeBuckets {
 }  // namespace
 
 int FractalLevels(const FractalParams& p) {
-  if (!(p.finest_box > 0.0f) || !std::isfinite(p.finest_box) || !(p.radius > 0.0f) ||
-      !std::isfinite(p.radius) || p.radius < p.finest_box) {
-    throw PlannerInputError("fractal radius " + std::to_string(p.radius) + " m, finest box " +
-                            std::to_string(p.finest_box) +
-                            " m: both must be positive and the radius at least the finest box");
-  }
+  p.Validate();
   int levels = 0;
   while (p.finest_box * std::ldexp(1.0f, levels + 1) <= 2.0f * p.radius * (1.0f + 1e-6f)) ++levels;
   if (levels > 6) {

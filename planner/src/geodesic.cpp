@@ -32,11 +32,7 @@ GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground,
 GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& obstacle_index,
                          const GeodesicParams& params)
     : params_(params), ground_(std::move(ground)) {
-  if (params_.k < 1 || !(params_.max_edge > 0.0f) || !(params_.clearance >= 0.0f) ||
-      !(params_.max_step > 0.0f)) {
-    throw PlannerInputError(
-        "geodesic params: k >= 1, max_edge and max_step > 0, clearance >= 0 are needed");
-  }
+  params_.Validate();
   const std::vector<Eigen::Vector3f>& nodes = ground_.points();
   clearance_.assign(nodes.size(), std::numeric_limits<float>::infinity());
   for (std::size_t i = 0; i < nodes.size(); ++i) {

@@ -145,14 +145,7 @@ Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
 
 std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, const GroundParams& p,
                                 core::ThreadPool* pool) {
-  const auto positive = [](float v) { return v > 0.0f && std::isfinite(v); };
-  if (!positive(p.cell) || !positive(p.window) || !(p.tolerance >= 0.0f) ||
-      !std::isfinite(p.tolerance) || !(p.max_slope_deg > 0.0f && p.max_slope_deg <= 89.0f) ||
-      !(p.wide_window >= 0.0f) || !std::isfinite(p.wide_window)) {
-    throw PlannerInputError(
-        "ground params: cell, window and tolerance must be positive and finite, max_slope_deg in "
-        "(0, 89], wide_window 0 or more");
-  }
+  p.Validate();
   if (points.empty()) return {};
   Flags ground(points.size(), 0);
   Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());

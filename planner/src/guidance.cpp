@@ -12,15 +12,6 @@
 namespace autoscan::planner {
 namespace {
 
-void CheckParams(const GuidanceParams& p) {
-  const auto unit = [](float v) { return v >= 0.0f && v <= 1.0f; };
-  const auto positive = [](float v) { return v > 0.0f && std::isfinite(v); };
-  if (!unit(p.omega) || !unit(p.lambda) || !positive(p.sigma) || !positive(p.smoothing_sigma)) {
-    throw PlannerInputError(
-        "guidance params: omega and lambda must be in [0, 1], sigma and smoothing_sigma positive");
-  }
-}
-
 void CheckFinite(const Eigen::Vector3f& p, const char* what) {
   if (!p.allFinite()) throw PlannerInputError(std::string("guidance: ") + what + " is not finite");
 }
@@ -59,7 +50,7 @@ void ComputeExplorability(const std::vector<Eigen::Vector3f>& ground,
                           const std::vector<Eigen::Vector3f>& obstacles,
                           const Eigen::Vector3f& robot, const GuidanceParams& params,
                           GuidanceField& field) {
-  CheckParams(params);
+  params.Validate();
   field.phi_d = DistanceTerm(ground, robot, params.sigma);
   field.phi_m = MedialTerm(ground, obstacles, params.sigma);
   field.phi.resize(ground.size());
@@ -74,7 +65,7 @@ void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
                           const std::vector<Eigen::Vector3f>& past_viewpoints,
                           const GuidanceParams& params, GuidanceField& field,
                           core::ThreadPool* pool) {
-  CheckParams(params);
+  params.Validate();
   CheckFinite(viewpoint, "the viewpoint");
   for (const Eigen::Vector3f& past : past_viewpoints) CheckFinite(past, "a past viewpoint");
   std::vector<Eigen::Vector3f> all = ground;
@@ -97,7 +88,7 @@ void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
 
 void ComputeTau(const std::vector<Eigen::Vector3f>& ground, const GuidanceParams& params,
                 GuidanceField& field) {
-  CheckParams(params);
+  params.Validate();
   const std::size_t n = ground.size();
   if (field.rho.size() != n || field.phi.size() != n) {
     throw PlannerInputError("guidance: rho and phi must have one value per ground point");
@@ -196,13 +187,7 @@ std::vector<Site> ExtractSites(const std::vector<Eigen::Vector3f>& ground,
       field.rho_smooth.size() != ground.size()) {
     throw PlannerInputError("sites: the field must have tau, phi_m and rho~ per ground point");
   }
-  if (!(params.nms_radius > 0.0f) || params.graph_k < 1 || !(params.min_tau >= 0.0f) ||
-      !(params.min_tau <= 1.0f) || !(params.open_area_phi_m >= 0.0f) ||
-      !(params.open_area_phi_m <= 1.0f)) {
-    throw PlannerInputError(
-        "sites: nms_radius must be positive, graph_k at least 1, min_tau and open_area_phi_m in "
-        "[0, 1]");
-  }
+  params.Validate();
   std::vector<std::size_t> order(ground.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),

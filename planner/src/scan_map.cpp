@@ -8,12 +8,7 @@
 namespace autoscan::planner {
 using core::VoxelKey;
 
-ScanMap::ScanMap(const MapParams& params) : params_(params) {
-  if (!(params_.voxel > 0.0f) || !std::isfinite(params_.voxel)) {
-    throw PlannerInputError("map voxel " + std::to_string(params_.voxel) +
-                            " m: give a positive edge, e.g. 0.1");
-  }
-}
+ScanMap::ScanMap(const MapParams& params) : params_(params) { params_.Validate(); }
 
 std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, double t) {
   const auto scan = static_cast<std::uint32_t>(++scans_);

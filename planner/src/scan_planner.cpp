@@ -94,22 +94,10 @@ const char* PlanStatusName(PlanStatus status) {
 }
 
 ScanPlanner::ScanPlanner(const PlannerParams& params)
-    : params_(params),
+    : params_((params.Validate(), params)),
       map_(params.map),
       frontier_(params.frontier.cell),
-      pool_(std::make_unique<core::ThreadPool>(std::max(1, params.threads))) {
-  if (!(params_.planning_voxel > 0.0f) || !(params_.obstacle_voxel > 0.0f) ||
-      !(params_.graph_voxel > 0.0f) || !(params_.quality_voxel > 0.0f) ||
-      !(params_.blind_radius >= 0.0f) || params_.history_k < 0 ||
-      !(params_.history_spacing > 0.0) || !(params_.reach_radius > 0.0f) ||
-      !(params_.tau_floor > 0.0f) || !(params_.frontier.reward_radius > 0.0f) ||
-      params_.frontier.min_cells < 0) {
-    throw PlannerInputError(
-        "planner params: planning_voxel, obstacle_voxel, history_spacing, reach_radius, "
-        "tau_floor and the frontier reward radius must be positive, history_k and the frontier "
-        "min_cells >= 0");
-  }
-}
+      pool_(std::make_unique<core::ThreadPool>(std::max(1, params.threads))) {}
 
 void ScanPlanner::Integrate(const std::vector<Eigen::Vector3f>& points_W,
                             const Eigen::Vector3f& sensor, double t) {

@@ -223,6 +223,7 @@ double TourCost(const Eigen::MatrixXd& cost, const std::vector<int>& order, bool
 
 Tour SolveTour(const TourProblem& problem, const TourParams& params) {
   Validate(problem);
+  params.Validate();
   if (problem.cost.rows() <= std::min(params.exact_max_nodes, 20)) return HeldKarp(problem);
   return Heuristic(problem, params);
 }

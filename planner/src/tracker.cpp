@@ -112,16 +112,7 @@ PurePursuit::PurePursuit(std::vector<Eigen::Vector2d> path, const TrackerParams&
   for (const Eigen::Vector2d& q : path_) {
     if (!q.allFinite()) throw PlannerInputError("tracker: the path has a non-finite point");
   }
-  const TrackerParams& p = params_;
-  if (!(p.speed > 0) || !(p.lookahead_time > 0) || !(p.min_lookahead > 0) ||
-      !(p.max_lookahead >= p.min_lookahead) || !(p.slow_radius > 0) || !(p.min_speed >= 0) ||
-      !(p.approach_distance > 0) || !(p.goal_tolerance > 0) || !(p.rotate_angle > 0) ||
-      !(p.rotate_speed > 0) || !(p.max_yaw_rate > 0) || !(p.collision_time >= 0) ||
-      !(p.rotate_clearance >= 0) || !(p.escape_speed >= 0) || !(p.collision_radius >= 0)) {
-    throw PlannerInputError(
-        "tracker params: speeds, times and distances must be positive (max_lookahead >= "
-        "min_lookahead)");
-  }
+  params_.Validate();
 }
 
 TrackerCommand PurePursuit::Compute(const TrackerPose& pose, const PointIndex* obstacles) {

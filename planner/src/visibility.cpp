@@ -56,9 +56,7 @@ bool HullVertices(std::vector<double>& coords, std::vector<bool>& on_hull) {
 Visibility VisibleFrom(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& viewpoint,
                        const VisibilityParams& params) {
   if (!viewpoint.allFinite()) throw PlannerInputError("visibility: the viewpoint is not finite");
-  if (!(params.alpha > 1.0) || !std::isfinite(params.alpha) || !(params.voxel >= 0.0f)) {
-    throw PlannerInputError("visibility: alpha must be > 1 and finite, voxel >= 0");
-  }
+  params.Validate();
   Visibility out;
   out.visible.assign(points.size(), false);
   // One representative per voxel (the first point in it), or every finite point.

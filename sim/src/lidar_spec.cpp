@@ -130,4 +130,14 @@ std::string ResolveLidarSpec(const std::string& name, const std::string& base_di
                    "': no such preset (pandar40p, vlp16, paper) and not a .yaml file");
 }
 
+LidarSpec SensorFor(const WorldSpec& world, const std::string& override_name) {
+  if (override_name.empty()) {
+    // LoadWorldSpec resolved it to a file; a spec built in code may still hold a preset name.
+    if (fs::is_regular_file(world.sensor)) return LoadLidarSpec(world.sensor);
+    return LoadLidarSpec(
+        ResolveLidarSpec(world.sensor, fs::path(world.file).parent_path().string()));
+  }
+  return LoadLidarSpec(ResolveLidarSpec(override_name, "."));
+}
+
 }  // namespace autoscan::sim

@@ -345,10 +345,10 @@ TEST(Cli, CloudCommandsKeepEveryPointAndAddTheirFields) {
   std::getline(sites, header);
   EXPECT_EQ(header, "site,x,y,z,tau,kind,phi_m,rho_smooth,point");
   EXPECT_TRUE(static_cast<bool>(std::getline(sites, first))) << "at least one site";
-  ASSERT_EQ(
-      RunAutoscan("cloud fractal " + dir.Path("s.pcd") + " --radius 0.5 -o " + dir.Path("f.pcd"))
-          .code,
-      0);
+  ASSERT_EQ(RunAutoscan("cloud fractal " + dir.Path("s.pcd") + " --fractal-radius 0.5 -o " +
+                        dir.Path("f.pcd"))
+                .code,
+            0);
   ASSERT_EQ(RunAutoscan("cloud visibility " + dir.Path("s.pcd") + " -o " + dir.Path("v.pcd") +
                         " --viewpoint 0,0,1.2")
                 .code,
@@ -368,12 +368,12 @@ TEST(Cli, CloudCommandsKeepEveryPointAndAddTheirFields) {
       {"cloud ground " + dir.Path("s.las") + " -o " + dir.Path("x.pcd"),
        "unknown point cloud type"},
       {"cloud ground " + dir.Path("p.xyz") + " -o " + dir.Path("x.ply"), "name it *.pcd"},
-      {"cloud ground " + dir.Path("p.xyz") + " --max-slope 95 -o " + dir.Path("x.pcd"),
-       "max_slope_deg"},
+      {"cloud ground " + dir.Path("p.xyz") + " --ground-max-slope 95 -o " + dir.Path("x.pcd"),
+       "ground: --ground-max-slope = 95: must be in (0, 89]"},
       {"cloud guidance " + dir.Path("p.xyz") + " --robot 0,0 -o " + dir.Path("x.pcd"),
        "give x,y,z"},
       {"cloud guidance " + dir.Path("p.xyz") + " --robot 0,0,0 --min-tau 2 -o " + dir.Path("x.pcd"),
-       "min_tau and open_area_phi_m in [0, 1]"},
+       "guidance: --min-tau = 2: must be in [0, 1]"},
   };
   for (const auto& [args, expected] : bad) {
     const Result r = RunAutoscan(args);
@@ -407,7 +407,7 @@ TEST(Cli, TrackDrivesAPathAndWritesItsErrors) {
   EXPECT_TRUE(fs::exists(dir.Path("t/trajectory.tum")));
   std::ofstream(dir.Path("one.csv")) << "x,y\n0,0\n";
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"--path " + dir.Path("l.csv") + " --tracker.speed -1", "tracker params"},
+      {"--path " + dir.Path("l.csv") + " --tracker.speed -1", "speed = -1: must be > 0"},
       {"--path " + dir.Path("one.csv"), "at least 2 points"},
       {"--path " + dir.Path("none.csv"), "file not found"},
       {"--path " + dir.Path("l.csv") + " --tracker.rate 0", "--tracker.rate must be > 0"},

@@ -92,11 +92,8 @@ class ParamTable {
       entries_.push_back(std::move(e));
     }
     for (const auto& rule : table.rules()) {
-      RuleEntry r = rule;
-      r.holds = [member, holds = rule.holds](const P& p) { return holds(p.*member); };
-      r.lhs = prefix + rule.lhs;
-      r.rhs = prefix + rule.rhs;
-      rules_.push_back(std::move(r));
+      rules_.push_back({[member, holds = rule.holds](const P& p) { return holds(p.*member); },
+                        prefix + rule.lhs, rule.relation, prefix + rule.rhs});
     }
     return *this;
   }

@@ -6,16 +6,24 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "autoscan/core/params.h"
+
 namespace autoscan::core {
 class ThreadPool;
 }  // namespace autoscan::core
 
 namespace autoscan::planner {
 
+/// Box counting's params. Key, unit, range, meaning and source of each: FractalParamTable().
 struct FractalParams {
-  float radius = 1.0f;      // neighbourhood half-width [m]
-  float finest_box = 0.1f;  // smallest box edge eps_0 [m]; levels eps_0 * 2^k
+  float radius = 1.0f;
+  float finest_box = 0.1f;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of FractalParams.
+const core::ParamTable<FractalParams>& FractalParamTable();
 
 /// The box ladder: eps_k = finest_box * 2^k for k = 0 .. K-1, with K the most levels whose
 /// largest box (the neighbourhood cube, side finest_box * 2^K) fits in 2 * radius; at least 2.

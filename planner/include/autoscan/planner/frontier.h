@@ -13,15 +13,24 @@
 #include <unordered_map>
 #include <vector>
 
+#include "autoscan/core/params.h"
+
 namespace autoscan::planner {
 
+/// The frontier reward's params. Key, unit, range, meaning and source of each:
+/// FrontierParamTable().
 struct FrontierParams {
-  float cell = 0.5f;            // grid cell [m]
-  float reward_radius = 6.0f;   // frontier cells this close to a site are its reward [m]
-  int min_cells = 4;            // a site with fewer frontier cells near it is retired
-  float dismiss_radius = 3.0f;  // frontier this close to a reached site no longer counts [m]
-  float min_clearance = 0.5f;   // nor frontier whose ground cell is closer to an obstacle [m]
+  float cell = 0.5f;
+  float reward_radius = 6.0f;
+  int min_cells = 4;
+  float dismiss_radius = 3.0f;
+  float min_clearance = 0.5f;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of FrontierParams.
+const core::ParamTable<FrontierParams>& FrontierParamTable();
 
 /// An unknown cell beside scanned ground, and the ground cell it borders (its centre, at the
 /// lowest ground height seen in it).

@@ -6,16 +6,23 @@
 #include <memory>
 #include <vector>
 
+#include "autoscan/core/params.h"
 #include "autoscan/planner/point_index.h"
 
 namespace autoscan::planner {
 
+/// The path graph's params. Key, unit, range, meaning and source of each: GeodesicParamTable().
 struct GeodesicParams {
-  int k = 8;               // neighbours per ground point
-  float max_edge = 1.5f;   // longest edge [m]: no jumps over unscanned gaps
-  float clearance = 1.0f;  // least distance from obstacle points along an edge [m]
-  float max_step = 0.4f;   // largest height change along an edge [m]
+  int k = 8;
+  float max_edge = 1.5f;
+  float clearance = 1.0f;
+  float max_step = 0.4f;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of GeodesicParams.
+const core::ParamTable<GeodesicParams>& GeodesicParamTable();
 
 enum class PathStatus { kFound, kStartBlocked, kGoalBlocked, kUnreachable };
 const char* PathStatusName(PathStatus status);

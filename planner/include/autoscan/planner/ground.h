@@ -13,23 +13,31 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "autoscan/core/params.h"
+
 namespace autoscan::core {
 class ThreadPool;
 }  // namespace autoscan::core
 
 namespace autoscan::planner {
 
+/// The ground split's params. Key, unit, range, meaning and source of each: GroundParamTable().
 struct GroundParams {
-  float cell = 0.5f;            // grid cell [m]
-  float max_slope_deg = 30.0f;  // steepest ground slope the envelope follows [deg]
-  float window = 3.0f;          // envelope radius [m]
+  float cell = 0.5f;
+  float max_slope_deg = 30.0f;
+  float window = 3.0f;
   /// A flat roof wider than 2 x window is its own envelope; the envelope also reaches this far
-  /// on a coarse grid (cells of `window`) so that such roofs are not ground [m] (0: off).
+  /// on a coarse grid (cells of `window`) so that such roofs are not ground.
   float wide_window = 10.0f;
-  float tolerance = 0.15f;     // height above the envelope still ground [m]
-  float column_cell = 0.2f;    // a ground point with returns in its column of this width ...
-  float column_height = 0.3f;  // ... between this and 1 m above it is obstacle [m] (0 cell: off)
+  float tolerance = 0.15f;
+  float column_cell = 0.2f;
+  float column_height = 0.3f;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of GroundParams.
+const core::ParamTable<GroundParams>& GroundParamTable();
 
 /// One flag per point, true for ground, the cells and points shared among the pool's threads (the
 /// result does not depend on their number). Throws PlannerInputError for non-positive sizes, a

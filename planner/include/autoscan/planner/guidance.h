@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "autoscan/core/params.h"
 #include "autoscan/planner/visibility.h"
 
 namespace autoscan::core {
@@ -14,13 +15,20 @@ class ThreadPool;
 
 namespace autoscan::planner {
 
+/// The guidance field's params. Key, unit, range, meaning and source of each:
+/// GuidanceParamTable().
 struct GuidanceParams {
-  float sigma = 12.0f;           // Eq. (2) scale and the planning radius [m] (LiDAR range)
-  float omega = 0.5f;            // Eq. (4) weight of phi_d against phi_m
-  float lambda = 0.7f;           // Eq. (6) weight of phi against rho~
-  float smoothing_sigma = 1.0f;  // Gaussian kernel g of rho~ [m]
+  float sigma = 12.0f;
+  float omega = 0.5f;
+  float lambda = 0.7f;
+  float smoothing_sigma = 1.0f;
   VisibilityParams visibility;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of GuidanceParams.
+const core::ParamTable<GuidanceParams>& GuidanceParamTable();
 
 /// The field at each ground point.
 struct GuidanceField {
@@ -87,12 +95,18 @@ struct Site {
   std::vector<std::size_t> neighbours;  // kNN site graph
 };
 
+/// The visit sites' params. Key, unit, range, meaning and source of each: SiteParamTable().
 struct SiteParams {
-  float nms_radius = 6.0f;       // r_n of Eq. (7) [m]: the paper's Sec. VI finding (5 in Sec. IV)
-  int graph_k = 8;               // kNN site graph
-  float min_tau = 0.3f;          // sites below are dropped
-  float open_area_phi_m = 0.8f;  // OA when phi_m is above this, or rho~ is 1
+  float nms_radius = 6.0f;
+  int graph_k = 8;
+  float min_tau = 0.3f;
+  float open_area_phi_m = 0.8f;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of SiteParams.
+const core::ParamTable<SiteParams>& SiteParamTable();
 
 /// Eq. (7) by greedy non-maximum suppression: ground points by descending tau (ties by index),
 /// each kept when no kept site lies within nms_radius; then tau < min_tau dropped, OA/BE

@@ -5,20 +5,27 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "autoscan/core/params.h"
 #include "autoscan/planner/point_index.h"
 
 namespace autoscan::planner {
 
+/// The path refinement's params. Key, unit, range, meaning and source of each:
+/// RefineParamTable().
 struct RefineParams {
-  float pull = 1.5f;  // d_c: how far a path sample moves toward an under-scanned point [m]
-  float removal_radius = 2.0f;  // r_c: path samples this close to a used one are removed [m]
-                                // (the paper leaves r_c open; 2 m keeps control points apart)
-  float sample_step = 0.25f;    // spacing of the path samples and of the output curve [m]
-  float max_dimension = 2.0f;   // points below this box-counting dimension are under-scanned
-  float search_radius = 3.0f;   // under-scanned points farther than this from the path are ignored
-  float clearance = 1.0f;       // the curve must keep this far from obstacle points [m]
-  float ground_reach = 0.6f;    // ... and stay this close to some ground point [m]
+  float pull = 1.5f;
+  float removal_radius = 2.0f;
+  float sample_step = 0.25f;
+  float max_dimension = 2.0f;
+  float search_radius = 3.0f;
+  float clearance = 1.0f;
+  float ground_reach = 0.6f;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of RefineParams.
+const core::ParamTable<RefineParams>& RefineParamTable();
 
 /// Points of a polyline every `step` metres along it, both ends included.
 std::vector<Eigen::Vector3f> Resample(const std::vector<Eigen::Vector3f>& polyline, float step);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "autoscan/core/params.h"
 #include "autoscan/core/voxel_key.h"
 
 namespace autoscan::planner {
@@ -27,9 +28,15 @@ struct MapPoint {
   float dimension = std::numeric_limits<float>::quiet_NaN();  // box-counting; NaN: not computed
 };
 
+/// The scan map's params. Key, unit, range, meaning and source of each: MapParamTable().
 struct MapParams {
-  float voxel = 0.1f;  // voxel edge [m]
+  float voxel = 0.1f;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of MapParams.
+const core::ParamTable<MapParams>& MapParamTable();
 
 class ScanMap {
  public:

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "autoscan/core/params.h"
 #include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/fractal.h"
 #include "autoscan/planner/frontier.h"
@@ -21,13 +22,15 @@
 
 namespace autoscan::planner {
 
+/// The paper's planner's params: its components' and its own. Key, unit, range, meaning and
+/// source of each: PlannerParamTable(); `threads` and `region` come from the trial.
 struct PlannerParams {
   MapParams map;
-  float planning_voxel = 0.25f;  // ground points of the field and the path graph [m]
-  float obstacle_voxel = 0.2f;   // obstacle points for phi_m, occlusion and clearance [m]
-  float graph_voxel = 0.7f;      // ground points of the path graph over the whole map [m]
-  float quality_voxel = 0.75f;   // one box-counting query per voxel along the path [m]
-  float blind_radius = 3.0f;  // ground around the robot the LiDAR cannot see, taken as drivable [m]
+  float planning_voxel = 0.25f;
+  float obstacle_voxel = 0.2f;
+  float graph_voxel = 0.7f;
+  float quality_voxel = 0.75f;
+  float blind_radius = 3.0f;
   GroundParams ground;
   GuidanceParams guidance;
   SiteParams sites;
@@ -35,12 +38,12 @@ struct PlannerParams {
   TourParams tour;
   FractalParams fractal;
   RefineParams refine;
-  FrontierParams frontier;  // sites with no unscanned ground near them retire (min_cells 0: off)
+  FrontierParams frontier;
   bool refine_path = true;
-  int history_k = 2;             // past viewpoints for rho (the paper's k)
-  double history_spacing = 8.0;  // [s] between them
-  float reach_radius = 1.5f;     // a site this close to the robot is visited [m]
-  float tau_floor = 0.5f;        // TSP leg cost d / max(tau_floor, tau) (see the note in plan)
+  int history_k = 2;
+  double history_spacing = 8.0;
+  float reach_radius = 1.5f;
+  float tau_floor = 0.5f;
   /// Threads for the stages that split (GHPR per viewpoint, box counting) and for the path graph,
   /// built beside the guidance field from 2 threads on: the plan is the same whatever their
   /// number.
@@ -48,7 +51,12 @@ struct PlannerParams {
   /// The prescribed scan region (the paper's "prescribed region"), corners in order: sites are
   /// only proposed inside it. Empty: anywhere.
   std::vector<Eigen::Vector2f> region;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of PlannerParams.
+const core::ParamTable<PlannerParams>& PlannerParamTable();
 
 enum class PlanStatus { kPath, kDoneNoSites, kDoneBudget, kNoReachableSite };
 const char* PlanStatusName(PlanStatus status);

@@ -5,6 +5,8 @@
 #include <optional>
 #include <vector>
 
+#include "autoscan/core/params.h"
+
 namespace autoscan::planner {
 
 /// cost(i, j) is the cost of the leg from node i to node j: finite and >= 0, not necessarily
@@ -15,11 +17,17 @@ struct TourProblem {
   std::optional<int> end;  // none: the path may end anywhere; == start: a closed tour
 };
 
+/// The tour solver's params. Key, unit, range, meaning and source of each: TourParamTable().
 struct TourParams {
-  int exact_max_nodes = 14;   // Held-Karp (exact) up to this many nodes (at most 20): O(2^n n^2)
-  int max_passes = 50;        // improvement passes of the heuristic beyond that (deterministic)
-  double time_limit_s = 1.0;  // safety cap on the heuristic; hitting it is reported
+  int exact_max_nodes = 14;
+  int max_passes = 50;
+  double time_limit_s = 1.0;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of TourParams.
+const core::ParamTable<TourParams>& TourParamTable();
 
 struct Tour {
   std::vector<int> order;    // every node once, order[0] == start; ends with end when given

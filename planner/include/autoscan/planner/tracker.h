@@ -6,31 +6,38 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "autoscan/core/params.h"
 #include "autoscan/planner/point_index.h"
 
 namespace autoscan::planner {
 
+/// The regulated pure pursuit's params. Key, unit, range, meaning and source of each:
+/// TrackerParamTable().
 struct TrackerParams {
-  double speed = 1.0;           // desired forward speed [m/s]
-  double lookahead_time = 1.2;  // lookahead = speed x this [s] ...
-  double min_lookahead = 0.6;   // ... clamped to [min, max] [m]
+  double speed = 1.0;
+  double lookahead_time = 1.2;
+  double min_lookahead = 0.6;
   double max_lookahead = 2.5;
-  double slow_radius =
-      1.5;                 // curves tighter than this radius scale the speed by r / slow_radius [m]
-  double min_speed = 0.2;  // the regulations never go below this (until the goal) [m/s]
-  double approach_distance = 1.5;  // within this of the goal the speed falls in proportion [m]
-  double goal_tolerance = 0.25;    // arrived within this of the path's end [m]
-  double rotate_angle = 0.8;       // rotate in place when the path heads more than this away [rad]
-  double rotate_speed = 0.8;       // yaw rate of that rotation [rad/s]
-  // Turning in place with an obstacle point closer than this ahead of or behind the robot's
-  // centre (within this of its centre line), it also drives away from it, as long as the other
-  // side is clearer: skid steer slides while it turns, downhill on a slope [m] ...
+  double slow_radius = 1.5;
+  double min_speed = 0.2;
+  double approach_distance = 1.5;
+  double goal_tolerance = 0.25;
+  double rotate_angle = 0.8;
+  double rotate_speed = 0.8;
+  /// Turning in place with an obstacle point closer than this ahead of or behind the robot's
+  /// centre (within this of its centre line), it also drives away from it, as long as the other
+  /// side is clearer: skid steer slides while it turns, downhill on a slope.
   double rotate_clearance = 0.9;
-  double escape_speed = 0.3;       // ... at this speed [m/s]
-  double max_yaw_rate = 1.5;       // [rad/s]
-  double collision_time = 1.0;     // forward check: the arc driven in this time [s] ...
-  double collision_radius = 0.45;  // ... must keep this far from obstacle points [m]
+  double escape_speed = 0.3;
+  double max_yaw_rate = 1.5;
+  double collision_time = 1.0;
+  double collision_radius = 0.45;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of TrackerParams.
+const core::ParamTable<TrackerParams>& TrackerParamTable();
 
 /// A planar robot pose: position [m] and heading [rad].
 struct TrackerPose {

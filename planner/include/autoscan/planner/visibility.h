@@ -5,20 +5,25 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "autoscan/core/params.h"
+
 namespace autoscan::planner {
 
+/// GHPR's params. Key, unit, range, meaning and source of each: VisibilityParamTable().
 struct VisibilityParams {
   /// Kernel scale of Eq. (5): h(d) = gamma - d with gamma = alpha x the largest distance from the
-  /// viewpoint. The paper uses 1e4; against exact visibility on a wall-and-ground scene (see
-  /// tests/planner/visibility_test.cpp, 0.3 m voxel) alpha 1e4 gives precision 0.565 and recall
-  /// 0.999, 1e3 0.722 / 0.987, 300 0.911 / 0.953, 100 0.974 / 0.893 and 10 1.000 / 0.602; against
-  /// ray casts in the simulator (`autoscan bench planner`) 300 keeps both above 0.85 on valley,
-  /// hills and ramps where 100 and 200 miss recall on ramps: the default is 300.
+  /// viewpoint. The paper's 1e4 marks much of what is hidden as visible; docs/planner.md gives
+  /// the measurements behind 300.
   double alpha = 300.0;
-  /// The hull is taken over one point per voxel of this edge [m] (0: every point); each point
-  /// gets its voxel's answer. Keeps the hull small on dense maps.
+  /// The hull is taken over one point per voxel (0: every point); each point gets its voxel's
+  /// answer. Keeps the hull small on dense maps.
   float voxel = 0.3f;
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+/// Key, unit, valid range, meaning and source of every field of VisibilityParams.
+const core::ParamTable<VisibilityParams>& VisibilityParamTable();
 
 struct Visibility {
   std::vector<bool> visible;   // one per input point

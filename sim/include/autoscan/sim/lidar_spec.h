@@ -49,4 +49,9 @@ LidarSpec LoadLidarSpec(const std::string& path);
 /// data folder. Throws InputError listing the presets when nothing matches.
 std::string ResolveLidarSpec(const std::string& name, const std::string& base_dir);
 
+struct WorldSpec;
+/// The world's sensor spec, or `override_name` (a preset or a .yaml file, relative to the
+/// current folder) when not empty.
+LidarSpec SensorFor(const WorldSpec& world, const std::string& override_name = "");
+
 }  // namespace autoscan::sim

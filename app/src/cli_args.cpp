@@ -1,0 +1,88 @@
+#include "cli_args.h"
+
+#include <numbers>
+#include <sstream>
+
+#include "autoscan/core/errors.h"
+#include "autoscan/core/params.h"
+#include "autoscan/trial/path_tracker.h"
+
+namespace autoscan::app {
+
+core::Pose2 ParsePose(const std::string& text) {
+  std::stringstream in(text);
+  std::string field;
+  std::vector<double> v;
+  while (std::getline(in, field, ',')) {
+    v.push_back(core::ParseFiniteNumber(field, "--pose '" + text + "'"));
+  }
+  if (v.size() != 3) {
+    throw core::InputError("--pose '" + text + "': give x,y,yaw_deg (metres, degrees)");
+  }
+  return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
+}
+
+trial::ParamOverrides ParseParams(const std::vector<std::string>& assignments) {
+  trial::ParamOverrides overrides;
+  for (const std::string& a : assignments) overrides.push_back(core::ParseAssignment(a, "--param"));
+  return overrides;
+}
+
+void AddParamOption(CLI::App& cmd, std::vector<std::string>& assignments) {
+  cmd.add_option("--param", assignments,
+                 "key=value, repeatable (the keys: below, or `autoscan params`)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+void BudgetFlags::Add(CLI::App& cmd) {
+  CLI::Option* m = cmd.add_option("--budget-m", metres, "Distance budget [m]");
+  CLI::Option* s = cmd.add_option("--budget-s", seconds, "Time budget [s] (the default: 600 s)");
+  CLI::Option* wh =
+      cmd.add_option("--budget-wh", watt_hours,
+                     "Energy budget [Wh]: wheel motors' mechanical energy plus energy.idle-power");
+  m->excludes(s)->excludes(wh);
+  s->excludes(wh);
+}
+
+trial::Budget BudgetFlags::Resolve(const trial::Budget& fallback) const {
+  if (metres) return {trial::BudgetKind::kDistance, *metres};
+  if (seconds) return {trial::BudgetKind::kTime, *seconds};
+  if (watt_hours) return {trial::BudgetKind::kEnergy, *watt_hours};
+  return fallback;
+}
+
+void AddRecorderFlags(CLI::App& cmd, trial::RecorderOptions& r, bool& no_overlay) {
+  cmd.add_option("--video", r.video, "Also record an H.264 MP4 (EGL, off-screen)");
+  cmd.add_option("--camera", r.camera, "Video camera: chase, top, orbit or fixed")
+      ->capture_default_str();
+  cmd.add_option("--fps", r.fps, "Video frames per simulated second")->capture_default_str();
+  cmd.add_option("--width", r.width, "Video and snapshot width [px]")->capture_default_str();
+  cmd.add_option("--height", r.height, "Video and snapshot height [px]")->capture_default_str();
+  cmd.add_option("--snapshot-every", r.snapshot_every,
+                 "A PNG into snapshots/ every so many simulated seconds (0: none)")
+      ->capture_default_str();
+  cmd.add_option("--display-points", r.display_points,
+                 "Most scanned points drawn per frame (a voxel-thinned display cloud)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
+      ->capture_default_str();
+  cmd.add_flag("--no-overlay", no_overlay, "Leave the text panel out of frames");
+}
+
+std::string TrialHelpFooter(const std::string& planner, const std::string& tracker) {
+  std::string out = "Planners (--planner):\n";
+  for (const trial::PlannerEntry* p : trial::Planners()) {
+    out += "  " + p->name + ": " + p->description + " (keys " + p->prefix + "*)\n";
+  }
+  out += "Trackers (--tracker):\n";
+  for (const trial::TrackerEntry* t : trial::Trackers()) {
+    out += "  " + t->name + ": " + t->description + " (keys " + t->prefix + "*)\n";
+  }
+  out += "Params of --planner " + planner + " --tracker " + tracker +
+         " (--param key=value; key, default, meaning, valid values; docs/parameters.md):\n";
+  out += core::HelpLines(trial::ParamDocsFor(planner, tracker));
+  return out;
+}
+
+}  // namespace autoscan::app

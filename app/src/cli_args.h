@@ -1,0 +1,85 @@
+#pragma once
+// Flags and values several subcommands share: poses, --param, the budget and the recording.
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "autoscan/core/errors.h"
+#include "autoscan/core/params.h"
+#include "autoscan/core/pose.h"
+#include "autoscan/trial/recording.h"
+#include "autoscan/trial/trial.h"
+
+namespace autoscan::app {
+
+/// "x,y,yaw_deg" (metres, degrees) as a planar pose; throws core::InputError naming --pose.
+core::Pose2 ParsePose(const std::string& text);
+
+/// "key=value" assignments as overrides, in order; throws core::InputError naming the bad one.
+trial::ParamOverrides ParseParams(const std::vector<std::string>& assignments);
+
+/// Adds the repeatable `--param key=value` option.
+void AddParamOption(CLI::App& cmd, std::vector<std::string>& assignments);
+
+/// The budget flags (--budget-m, --budget-s, --budget-wh; at most one).
+struct BudgetFlags {
+  std::optional<double> metres, seconds, watt_hours;
+  void Add(CLI::App& cmd);
+  /// The budget they give, `fallback` when none is given.
+  trial::Budget Resolve(const trial::Budget& fallback = {}) const;
+  bool Given() const { return metres || seconds || watt_hours; }
+};
+
+/// The recording flags of `run` and `drive`: --video, --camera, --fps, --width, --height,
+/// --snapshot-every, --display-points and --no-overlay (stored as its negation in `overlay`).
+void AddRecorderFlags(CLI::App& cmd, trial::RecorderOptions& recorder, bool& no_overlay);
+
+/// One flag per field of a params table, named by its key with `prefix` ("--ground-cell"), with
+/// its meaning, unit and default in --help; Apply() sets the ones given and validates.
+template <class P>
+class TableFlags {
+ public:
+  TableFlags(const core::ParamTable<P>& table, std::string prefix)
+      : table_(table), prefix_(std::move(prefix)) {}
+  TableFlags(const TableFlags&) = delete;
+  TableFlags& operator=(const TableFlags&) = delete;
+
+  void Add(CLI::App& cmd) {
+    const std::vector<core::ParamDoc> docs = table_.Docs();
+    values_.reserve(docs.size());  // the options hold pointers into it
+    for (const core::ParamDoc& d : docs) {
+      values_.emplace_back(d.key, d.default_value);
+      cmd.add_option("--" + prefix_ + d.key, values_.back().second,
+                     d.meaning + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" +
+                         d.range.Describe() + ")")
+          ->capture_default_str();
+    }
+    cmd_ = &cmd;
+  }
+  /// `params` with the given flags set. Throws core::InputError naming the flag.
+  P Apply(P params = {}) const {
+    try {
+      for (const auto& [key, value] : values_) {
+        if (cmd_->count("--" + prefix_ + key) > 0) table_.Set(params, key, value, "--" + prefix_);
+      }
+      table_.Validate(params, "--" + prefix_);
+    } catch (const core::InputError& e) {
+      throw core::InputError(cmd_->get_name() + ": " + e.what());
+    }
+    return params;
+  }
+
+ private:
+  const core::ParamTable<P>& table_;
+  std::string prefix_;
+  std::vector<std::pair<std::string, double>> values_;
+  const CLI::App* cmd_ = nullptr;
+};
+
+/// The footer of --help listing the planners, the trackers and the parameter keys of the given
+/// planner and tracker with their defaults.
+std::string TrialHelpFooter(const std::string& planner, const std::string& tracker);
+
+}  // namespace autoscan::app

@@ -1,0 +1,296 @@
+// The planner's and the tracker's parameters, each declared once: key, unit, valid range,
+// meaning and the source of its default. Validate(), the trial's `--param planner.*` and
+// `--param tracker.*` keys, the flags of `autoscan cloud`, --help and docs/parameters.md are
+// made from these tables. "Paper" is Huang et al., "Autonomous Outdoor Scanning via Online
+// Topological and Geometric Path Optimization" (T-ITS 2020); docs/planner.md explains every
+// departure from it.
+
+#include "autoscan/core/params.h"
+#include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/scan_planner.h"
+#include "autoscan/planner/tracker.h"
+
+namespace autoscan::planner {
+namespace {
+
+using core::Range;
+
+// A params struct's Validate(): the table's checks, thrown as the planner's own input error.
+template <class P>
+void ValidateAsPlannerInput(const core::ParamTable<P>& table, const P& params) {
+  try {
+    table.Validate(params);
+  } catch (const core::InputError& e) {
+    throw PlannerInputError(e.what());
+  }
+}
+
+}  // namespace
+
+const core::ParamTable<MapParams>& MapParamTable() {
+  static const auto table =
+      core::ParamTable<MapParams>().Add("voxel", &MapParams::voxel, "m", Range::Positive(),
+                                        "scan map voxel: one point kept per voxel",
+                                        "paper Sec. IV (points, not a grid); DESIGN: 0.05-0.1 m");
+  return table;
+}
+
+const core::ParamTable<GroundParams>& GroundParamTable() {
+  static const auto table =
+      core::ParamTable<GroundParams>()
+          .Add("cell", &GroundParams::cell, "m", Range::Positive(), "ground split grid cell",
+               "ours: replaces the paper's GP-INSAC (Sec. V), docs/planner.md#ground-split")
+          .Add("max-slope", &GroundParams::max_slope_deg, "deg", Range::OpenClosed(0, 89),
+               "steepest ground slope the envelope follows", "ours: docs/planner.md#ground-split")
+          .Add("window", &GroundParams::window, "m", Range::Positive(), "envelope radius",
+               "ours: docs/planner.md#ground-split")
+          .Add("wide-window", &GroundParams::wide_window, "m", Range::NonNegative(),
+               "coarse envelope reach against roofs wider than 2 x window (0: off)",
+               "ours: docs/planner.md#ground-split")
+          .Add("tolerance", &GroundParams::tolerance, "m", Range::Positive(),
+               "height above the envelope still ground", "ours: docs/planner.md#ground-split")
+          .Add("column-cell", &GroundParams::column_cell, "m", Range::NonNegative(),
+               "a ground point with returns in its column of this width is obstacle (0: off)",
+               "ours: docs/planner.md#ground-split")
+          .Add("column-height", &GroundParams::column_height, "m", Range::Positive(),
+               "... returns between this and 1 m above it", "ours: docs/planner.md#ground-split");
+  return table;
+}
+
+const core::ParamTable<VisibilityParams>& VisibilityParamTable() {
+  static const auto table =
+      core::ParamTable<VisibilityParams>()
+          .Add("alpha", &VisibilityParams::alpha, "", Range::Above(1),
+               "GHPR kernel scale: gamma = alpha x the farthest point's distance",
+               "paper Eq. (5) uses 1e4; ours 300: measured, docs/planner.md#observability")
+          .Add("voxel", &VisibilityParams::voxel, "m", Range::NonNegative(),
+               "GHPR hull over one point per voxel (0: every point)",
+               "ours: docs/planner.md#observability");
+  return table;
+}
+
+const core::ParamTable<GuidanceParams>& GuidanceParamTable() {
+  static const auto table =
+      core::ParamTable<GuidanceParams>()
+          .Add("sigma", &GuidanceParams::sigma, "m", Range::Positive(),
+               "Eq. (2) scale and the planning radius", "paper Sec. VI: 12 m")
+          .Add("omega", &GuidanceParams::omega, "", Range::Closed(0, 1),
+               "Eq. (4) weight of phi_d against phi_m", "paper Sec. IV-A: 0.5")
+          .Add("lambda", &GuidanceParams::lambda, "", Range::Closed(0, 1),
+               "Eq. (6) weight of phi against rho~", "paper Sec. IV-A: 0.7")
+          .Add("smoothing-sigma", &GuidanceParams::smoothing_sigma, "m", Range::Positive(),
+               "Gaussian kernel g of the smoothed observability rho~",
+               "ours: the paper gives none, docs/planner.md#observability")
+          .Nest(&GuidanceParams::visibility, VisibilityParamTable(), "ghpr-");
+  return table;
+}
+
+const core::ParamTable<SiteParams>& SiteParamTable() {
+  static const auto table =
+      core::ParamTable<SiteParams>()
+          .Add("nms-radius", &SiteParams::nms_radius, "m", Range::Positive(),
+               "r_n: non-maximum suppression radius of the visit sites (Eq. 7)",
+               "paper Sec. VI: 6 m (5 m in Sec. IV)")
+          .Add("site-graph-k", &SiteParams::graph_k, "", Range::AtLeast(1),
+               "neighbours in the kNN site graph", "paper Sec. IV-A: k = 8")
+          .Add("min-tau", &SiteParams::min_tau, "", Range::Closed(0, 1),
+               "sites whose tau falls below are dropped", "paper Sec. IV-B: 0.3")
+          .Add("open-area-phi-m", &SiteParams::open_area_phi_m, "", Range::Closed(0, 1),
+               "a site is open-area (OA) when phi_m is above (or rho~ = 1)",
+               "paper Sec. IV-B: 0.8");
+  return table;
+}
+
+const core::ParamTable<GeodesicParams>& GeodesicParamTable() {
+  static const auto table =
+      core::ParamTable<GeodesicParams>()
+          .Add("path-graph-k", &GeodesicParams::k, "", Range::AtLeast(1),
+               "neighbours per ground point in the path graph",
+               "paper Sec. V: a kNN graph of ground points; ours k = 8")
+          .Add("max-edge", &GeodesicParams::max_edge, "m", Range::Positive(),
+               "longest path graph edge: no jumps over unscanned gaps",
+               "ours: docs/planner.md#geodesic-path")
+          .Add("clearance", &GeodesicParams::clearance, "m", Range::Positive(),
+               "least distance of a path from obstacle points", "paper Sec. V: 1 m")
+          .Add("max-step", &GeodesicParams::max_step, "m", Range::Positive(),
+               "largest height change along a path graph edge",
+               "ours: docs/planner.md#geodesic-path");
+  return table;
+}
+
+const core::ParamTable<TourParams>& TourParamTable() {
+  static const auto table =
+      core::ParamTable<TourParams>()
+          .Add("exact-max-nodes", &TourParams::exact_max_nodes, "", Range::Closed(0, 20),
+               "Held-Karp (exact) up to this many TSP nodes, O(2^n n^2) (0: the heuristic always)",
+               "ours: the paper's sites are usually < 10 (Sec. V)")
+          .Add("max-passes", &TourParams::max_passes, "", Range::AtLeast(1),
+               "improvement passes of the heuristic beyond that", "ours: docs/planner.md#tour")
+          .Add("time-limit", &TourParams::time_limit_s, "s", Range::Positive(),
+               "safety cap on the heuristic (hitting it is reported)",
+               "ours: the paper's TSP takes about 0.1 s (Sec. V)");
+  return table;
+}
+
+const core::ParamTable<FractalParams>& FractalParamTable() {
+  static const auto table =
+      core::ParamTable<FractalParams>()
+          .Add("radius", &FractalParams::radius, "m", Range::Positive(),
+               "half-width of the neighbourhood whose box-counting dimension is taken",
+               "ours: docs/planner.md#scan-quality")
+          .Add("finest-box", &FractalParams::finest_box, "m", Range::Positive(),
+               "smallest box edge eps_0 (levels eps_0 x 2^k)", "paper Sec. V-A: 0.1 m")
+          .Rule([](const FractalParams& p) { return p.radius >= p.finest_box; }, "radius",
+                ">=", "finest-box");
+  return table;
+}
+
+const core::ParamTable<RefineParams>& RefineParamTable() {
+  static const auto table =
+      core::ParamTable<RefineParams>()
+          .Add("pull", &RefineParams::pull, "m", Range::NonNegative(),
+               "d_c: how far a path sample moves toward an under-scanned point",
+               "paper Sec. V-B: 1.5 m")
+          .Add("removal-radius", &RefineParams::removal_radius, "m", Range::NonNegative(),
+               "r_c: path samples this close to a used one are removed",
+               "ours: the paper leaves r_c open; 2 m keeps control points apart")
+          .Add("sample-step", &RefineParams::sample_step, "m", Range::Positive(),
+               "spacing of the path samples and of the output curve",
+               "ours: docs/planner.md#refinement")
+          .Add("max-dimension", &RefineParams::max_dimension, "", Range::Positive(),
+               "points below this box-counting dimension are under-scanned",
+               "paper Sec. V-A: a well-scanned surface has dimension 2")
+          .Add("search-radius", &RefineParams::search_radius, "m", Range::Positive(),
+               "under-scanned points farther than this from the path are ignored",
+               "ours: docs/planner.md#refinement")
+          .Add("clearance", &RefineParams::clearance, "m", Range::NonNegative(),
+               "the refined curve keeps this far from obstacle points",
+               "paper Sec. V: 1 m, as the path")
+          .Add("ground-reach", &RefineParams::ground_reach, "m", Range::Positive(),
+               "... and this close to some ground point", "ours: docs/planner.md#refinement");
+  return table;
+}
+
+const core::ParamTable<FrontierParams>& FrontierParamTable() {
+  static const auto table =
+      core::ParamTable<FrontierParams>()
+          .Add("frontier-cell", &FrontierParams::cell, "m", Range::Positive(),
+               "cell of the scanned-ground grid", "ours: docs/planner.md#frontier-reward")
+          .Add("reward-radius", &FrontierParams::reward_radius, "m", Range::Positive(),
+               "frontier cells this close to a site are its reward",
+               "ours: r_n, docs/planner.md#frontier-reward")
+          .Add("min-frontier", &FrontierParams::min_cells, "", Range::NonNegative(),
+               "sites with fewer frontier cells retire (0: off, the paper's rule alone)",
+               "ours: docs/planner.md#frontier-reward")
+          .Add("dismiss-radius", &FrontierParams::dismiss_radius, "m", Range::NonNegative(),
+               "frontier this close to a reached site no longer counts",
+               "ours: docs/planner.md#frontier-reward")
+          .Add("frontier-clearance", &FrontierParams::min_clearance, "m", Range::NonNegative(),
+               "nor frontier whose ground cell is closer than this to an obstacle",
+               "ours: docs/planner.md#frontier-reward");
+  return table;
+}
+
+const core::ParamTable<PlannerParams>& PlannerParamTable() {
+  static const auto table =
+      core::ParamTable<PlannerParams>()
+          .Nest(&PlannerParams::map, MapParamTable(), "map-")
+          .Add("planning-voxel", &PlannerParams::planning_voxel, "m", Range::Positive(),
+               "ground points of the field and the path graph, one per voxel",
+               "ours: docs/planner.md#planning-area")
+          .Add("obstacle-voxel", &PlannerParams::obstacle_voxel, "m", Range::Positive(),
+               "obstacle points for phi_m, occlusion and clearance, one per voxel",
+               "ours: docs/planner.md#planning-area")
+          .Add("graph-voxel", &PlannerParams::graph_voxel, "m", Range::Positive(),
+               "ground points of the path graph over the whole map, one per voxel",
+               "ours: docs/planner.md#geodesic-path")
+          .Add("quality-voxel", &PlannerParams::quality_voxel, "m", Range::Positive(),
+               "one box-counting query per voxel along the path",
+               "ours: docs/planner.md#scan-quality")
+          .Add("blind-radius", &PlannerParams::blind_radius, "m", Range::NonNegative(),
+               "ground around the robot the LiDAR cannot see, taken as drivable",
+               "ours: the Pandar40P's lowest beam (-25 deg) meets the ground about 2.5 m out")
+          .Nest(&PlannerParams::ground, GroundParamTable(), "ground-")
+          .Nest(&PlannerParams::guidance, GuidanceParamTable(), "")
+          .Nest(&PlannerParams::sites, SiteParamTable(), "")
+          .Nest(&PlannerParams::geodesic, GeodesicParamTable(), "")
+          .Nest(&PlannerParams::tour, TourParamTable(), "tour-")
+          .Nest(&PlannerParams::fractal, FractalParamTable(), "fractal-")
+          .Nest(&PlannerParams::refine, RefineParamTable(), "refine-")
+          .Nest(&PlannerParams::frontier, FrontierParamTable(), "")
+          .Add("refine", &PlannerParams::refine_path, "", Range::Closed(0, 1),
+               "B-spline refinement of the path on (1) or off (0, the paper's w/o refinement)",
+               "paper Sec. V-B")
+          .Add("history-k", &PlannerParams::history_k, "", Range::NonNegative(),
+               "past viewpoints of the observability rho (k)", "paper Sec. IV-A: k = 2")
+          .Add("history-spacing", &PlannerParams::history_spacing, "s", Range::Positive(),
+               "time between those viewpoints", "paper Sec. V: 8 s")
+          .Add("reach-radius", &PlannerParams::reach_radius, "m", Range::Positive(),
+               "a site this close to the robot is visited", "ours: docs/planner.md#sites")
+          .Add("tau-floor", &PlannerParams::tau_floor, "", Range::OpenClosed(0, 1),
+               "TSP leg cost d / max(tau-floor, tau)",
+               "ours: the paper's Eq. (8) reads d / (1 - tau), docs/planner.md#tour");
+  return table;
+}
+
+const core::ParamTable<TrackerParams>& TrackerParamTable() {
+  static const auto table =
+      core::ParamTable<TrackerParams>()
+          .Add("speed", &TrackerParams::speed, "m/s", Range::Positive(), "desired forward speed",
+               "Clearpath Husky datasheet: top speed 1.0 m/s")
+          .Add("lookahead-time", &TrackerParams::lookahead_time, "s", Range::Positive(),
+               "lookahead = speed x this",
+               "nav2 Regulated Pure Pursuit (lookahead_time 1.5 s); "
+               "ours 1.2 s, docs/tracker.md")
+          .Add("min-lookahead", &TrackerParams::min_lookahead, "m", Range::Positive(),
+               "shortest lookahead", "nav2 RPP (min_lookahead_dist 0.3 m); ours, docs/tracker.md")
+          .Add("max-lookahead", &TrackerParams::max_lookahead, "m", Range::Positive(),
+               "longest lookahead", "nav2 RPP (max_lookahead_dist 0.9 m); ours, docs/tracker.md")
+          .Add("slow-radius", &TrackerParams::slow_radius, "m", Range::Positive(),
+               "curves tighter than this radius scale the speed by r / slow-radius",
+               "nav2 RPP (regulated_linear_scaling_min_radius 0.9 m); ours, docs/tracker.md")
+          .Add("min-speed", &TrackerParams::min_speed, "m/s", Range::Positive(),
+               "floor of the regulated speed (until the goal)",
+               "nav2 RPP (regulated_linear_scaling_min_speed 0.25 m/s); ours")
+          .Add("approach", &TrackerParams::approach_distance, "m", Range::Positive(),
+               "within this of the goal the speed falls in proportion",
+               "nav2 RPP (approach_velocity_scaling_dist); ours")
+          .Add("goal-tolerance", &TrackerParams::goal_tolerance, "m", Range::Positive(),
+               "arrived within this of the path's end", "ours: docs/tracker.md")
+          .Add("rotate-angle", &TrackerParams::rotate_angle, "rad", Range::Positive(),
+               "turn in place when the path heads more than this away",
+               "nav2 RPP (rotate_to_heading_min_angle 0.785 rad)")
+          .Add("rotate-speed", &TrackerParams::rotate_speed, "rad/s", Range::Positive(),
+               "yaw rate of that rotation", "nav2 RPP (rotate_to_heading_angular_vel 1.8); ours")
+          .Add("rotate-clearance", &TrackerParams::rotate_clearance, "m", Range::NonNegative(),
+               "turning in place this near an obstacle ahead or behind, also move away from it",
+               "ours: skid steer slides while it turns, docs/tracker.md")
+          .Add("escape-speed", &TrackerParams::escape_speed, "m/s", Range::NonNegative(),
+               "speed of that move", "ours: docs/tracker.md")
+          .Add("max-yaw-rate", &TrackerParams::max_yaw_rate, "rad/s", Range::Positive(),
+               "largest commanded yaw rate", "ours, below husky_control's 2.0 rad/s")
+          .Add("collision-time", &TrackerParams::collision_time, "s", Range::NonNegative(),
+               "forward check: the arc driven in this time ...",
+               "nav2 RPP (max_allowed_time_to_collision 1.0 s)")
+          .Add("collision-radius", &TrackerParams::collision_radius, "m", Range::NonNegative(),
+               "... must keep this far from obstacle points",
+               "ours: half the Husky's width (0.67 m over the wheels) less a margin")
+          .Rule([](const TrackerParams& p) { return p.min_lookahead <= p.max_lookahead; },
+                "min-lookahead", "<=", "max-lookahead");
+  return table;
+}
+
+void MapParams::Validate() const { ValidateAsPlannerInput(MapParamTable(), *this); }
+void GroundParams::Validate() const { ValidateAsPlannerInput(GroundParamTable(), *this); }
+void VisibilityParams::Validate() const { ValidateAsPlannerInput(VisibilityParamTable(), *this); }
+void GuidanceParams::Validate() const { ValidateAsPlannerInput(GuidanceParamTable(), *this); }
+void SiteParams::Validate() const { ValidateAsPlannerInput(SiteParamTable(), *this); }
+void GeodesicParams::Validate() const { ValidateAsPlannerInput(GeodesicParamTable(), *this); }
+void TourParams::Validate() const { ValidateAsPlannerInput(TourParamTable(), *this); }
+void FractalParams::Validate() const { ValidateAsPlannerInput(FractalParamTable(), *this); }
+void RefineParams::Validate() const { ValidateAsPlannerInput(RefineParamTable(), *this); }
+void FrontierParams::Validate() const { ValidateAsPlannerInput(FrontierParamTable(), *this); }
+void PlannerParams::Validate() const { ValidateAsPlannerInput(PlannerParamTable(), *this); }
+void TrackerParams::Validate() const { ValidateAsPlannerInput(TrackerParamTable(), *this); }
+
+}  // namespace autoscan::planner

@@ -1,0 +1,237 @@
+// A whole closed-loop trial on a small world: the trial folder, one seed giving the same
+// results bit for bit whatever the thread count, and a replay from the folder's spec.json.
+
+#include "autoscan/trial/trial.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stop_token>
+#include <string>
+
+#include "autoscan/sim/point_cloud_io.h"
+#include "autoscan/trial/plan_files.h"
+#include "autoscan/trial/trial_folder.h"
+#include "test_support.h"
+
+namespace autoscan::trial {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::vector<double>> Columns(const fs::path& csv,
+                                         const std::vector<std::string>& names) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream h(line);
+  for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+  std::vector<std::size_t> index;
+  for (const std::string& n : names) {
+    index.push_back(
+        static_cast<std::size_t>(std::find(header.begin(), header.end(), n) - header.begin()));
+    EXPECT_LT(index.back(), header.size()) << n;
+  }
+  std::vector<std::vector<double>> out(names.size());
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream r(line);
+    for (std::string c; std::getline(r, c, ',');) cells.push_back(c);
+    for (std::size_t k = 0; k < names.size(); ++k) out[k].push_back(std::stod(cells.at(index[k])));
+  }
+  return out;
+}
+
+TrialSpec ShortTrial(int threads) {
+  TrialSpec spec;
+  spec.world = test::SourcePath("tests/data/trial_yard.yaml");
+  spec.seed = 2;
+  spec.budget = {BudgetKind::kTime, 60.0};
+  spec.threads = threads;
+  return spec;
+}
+
+nlohmann::json MetricsOf(const fs::path& dir) {
+  return nlohmann::json::parse(Read(dir / "metrics.json"));
+}
+
+// The files that must be the same, bit for bit, when a trial is run again.
+constexpr const char* kDataFiles[] = {"timeline.csv", "trajectory.tum", "map.pcd", "plan.csv",
+                                      "sites.csv"};
+
+TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
+  test::ScratchDir dir;
+  const fs::path a = dir.path() / "a", b = dir.path() / "b";
+  const TrialResult result = RunTrialToFolder(ShortTrial(2), a.string(), false);
+
+  // Every file is there and parses.
+  for (const char* f : {"metrics.json", "timeline.csv", "trajectory.tum", "map.pcd", "plan.csv",
+                        "sites.csv", "spec.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(a / f)) << f;
+  }
+  const nlohmann::json m = MetricsOf(a);
+  EXPECT_EQ(m["kind"], "autoscan trial");
+  EXPECT_EQ(m["schema_version"], kTrialSchemaVersion);
+  EXPECT_EQ(m["planner"], "paper");
+  EXPECT_EQ(m["tracker"], "pure-pursuit");
+  EXPECT_EQ(m["status"], TrialStatusName(result.status));
+  EXPECT_FALSE(m["reason"].get<std::string>().empty());
+  EXPECT_TRUE(EndedNormally(result.status)) << m["status"] << ": " << m["reason"];
+  // The typed result and the file agree.
+  EXPECT_EQ(m["coverage"]["fraction"].get<double>(), result.coverage);
+  EXPECT_EQ(m["collisions"]["count"].get<long>(), result.collisions);
+  // Every parameter is recorded, the loop's, the planner's and the tracker's.
+  for (const char* key : {"trial.plan-period", "planner.sigma", "tracker.speed"}) {
+    EXPECT_TRUE(m["params"].contains(key)) << key;
+  }
+  EXPECT_EQ(m["collisions"]["count"], 0);
+  EXPECT_GT(m["plans"]["adopted"].get<int>(), 0);
+  EXPECT_GT(m["distance_m"].get<double>(), 2.0);  // the robot moved
+  EXPECT_GT(m["coverage"]["fraction"].get<double>(), 0.3);
+  EXPECT_LE(m["coverage"]["iou"].get<double>(), m["coverage"]["fraction"].get<double>() + 1e-12);
+  EXPECT_LT(m["accuracy"]["rmse_m"].get<double>(), 0.05);  // 2 cm range noise, 0.1 m voxels
+  // Idle power alone gives 60 W x the trial's time; the motors add to it.
+  EXPECT_GT(m["energy"]["total_wh"].get<double>(), 60.0 * m["sim_time_s"].get<double>() / 3600.0);
+
+  // Where the wall time went: every stage, none negative. The main loop's stages together lie
+  // within the whole run; the map's, on a thread of its own alongside the ray casting, too.
+  const nlohmann::json& stages = m["compute"]["stage_wall_s"];
+  const double wall = m["compute"]["wall_time_s"].get<double>();
+  double staged = 0;
+  for (const char* stage : {"physics", "lidar", "map", "coverage", "planner", "video"}) {
+    ASSERT_TRUE(stages.contains(stage)) << stage;
+    EXPECT_GE(stages[stage].get<double>(), 0.0) << stage;
+    if (std::string(stage) != "map") staged += stages[stage].get<double>();
+  }
+  EXPECT_GT(stages["lidar"].get<double>(), 0.0);
+  EXPECT_GT(stages["planner"].get<double>(), 0.0);
+  EXPECT_GT(stages["map"].get<double>(), 0.0);
+  EXPECT_LE(staged, wall);
+  EXPECT_LE(stages["map"].get<double>(), wall);
+
+  // Coverage never falls and rises from its first value; the robot's odometer grows.
+  const auto series = Columns(a / "timeline.csv", {"t", "coverage", "distance", "mode"});
+  ASSERT_GT(series[0].size(), 30u);
+  for (std::size_t i = 1; i < series[0].size(); ++i) {
+    EXPECT_GE(series[1][i], series[1][i - 1]);
+    EXPECT_GE(series[2][i], series[2][i - 1]);
+  }
+  EXPECT_GT(series[1].back(), series[1][5]);
+  EXPECT_NEAR(series[1].back(), m["coverage"]["fraction"].get<double>(), 1e-6);
+
+  // The plans and sites read back with the project's own readers; the map has its fields.
+  EXPECT_GE(ReadPathCsv((a / "plan.csv").string()).size(), 2u);
+  EXPECT_FALSE(ReadSitesCsv((a / "sites.csv").string()).empty());
+  const sim::PcdCloud map = sim::ReadPcd((a / "map.pcd").string());
+  EXPECT_EQ(map.points_W.size(), m["map_points"].get<std::size_t>());
+  for (const char* field : {"label", "confidence", "ground", "hits", "scans"}) {
+    EXPECT_EQ(map.Field(field).size(), map.points_W.size()) << field;
+  }
+  for (const float c : map.Field("confidence")) {
+    EXPECT_GE(c, 0.0f);
+    EXPECT_LE(c, 1.0f);
+  }
+  // The trajectory has a row per timeline row, and its times strictly grow (evo refuses repeats).
+  std::ifstream tum(a / "trajectory.tum");
+  std::vector<double> times;
+  for (std::string line; std::getline(tum, line);) {
+    if (line[0] != '#') times.push_back(std::stod(line));
+  }
+  EXPECT_EQ(times.size(), series[0].size());
+  for (std::size_t i = 1; i < times.size(); ++i) ASSERT_LT(times[i - 1], times[i]) << i;
+
+  // One seed, one thread instead of two: the same trial.
+  RunTrialToFolder(ShortTrial(1), b.string(), false);
+  nlohmann::json first = m, again = MetricsOf(b);
+  first.erase("compute");
+  again.erase("compute");
+  EXPECT_EQ(first, again);
+  for (const char* f : kDataFiles) EXPECT_TRUE(Read(a / f) == Read(b / f)) << f;
+}
+
+TEST(Trial, ReplaysFromItsFolderBitForBit) {
+  test::ScratchDir dir;
+  const fs::path a = dir.path() / "a", replay = dir.path() / "replay";
+  TrialSpec spec = ShortTrial(2);
+  spec.params = {{"planner.nms-radius", 5.0}, {"tracker.speed", 0.9}};
+  spec.budget = {BudgetKind::kDistance, 25.0};
+  RunTrialToFolder(spec, a.string(), false);
+  const TrialSpec stored = ReadTrialSpec(a.string());
+  EXPECT_EQ(stored.world, fs::absolute(spec.world).lexically_normal().string());
+  EXPECT_EQ(stored.seed, spec.seed);
+  EXPECT_EQ(stored.budget.kind, BudgetKind::kDistance);
+  EXPECT_EQ(stored.budget.value, 25.0);
+  RunTrialToFolder(stored, replay.string(), false);
+  nlohmann::json first = MetricsOf(a), again = MetricsOf(replay);
+  EXPECT_EQ(first["params"]["planner.nms-radius"], 5.0);
+  EXPECT_EQ(first["params"]["tracker.speed"], 0.9);
+  first.erase("compute");
+  again.erase("compute");
+  EXPECT_EQ(first, again);
+  for (const char* f : kDataFiles) EXPECT_TRUE(Read(a / f) == Read(replay / f)) << f;
+}
+
+TEST(Trial, ReplayRefusesAChangedOrMissingInput) {
+  test::ScratchDir dir;
+  fs::copy_file(test::SourcePath("tests/data/trial_yard.yaml"), dir.Path("yard.yaml"));
+  TrialSpec spec = ShortTrial(1);
+  spec.world = dir.Path("yard.yaml");
+  spec.budget = {BudgetKind::kTime, 2.0};
+  RunTrialToFolder(spec, dir.Path("t"), false);
+  EXPECT_NO_THROW(ReadTrialSpec(dir.Path("t")));
+  std::ofstream(dir.Path("yard.yaml"), std::ios::app) << "# edited\n";
+  const std::string changed =
+      test::ErrorOf<core::InputError>([&] { ReadTrialSpec(dir.Path("t")); });
+  EXPECT_NE(changed.find("yard.yaml has changed since it ran"), std::string::npos) << changed;
+  fs::remove(dir.Path("yard.yaml"));
+  const std::string gone = test::ErrorOf<core::InputError>([&] { ReadTrialSpec(dir.Path("t")); });
+  EXPECT_NE(gone.find("yard.yaml is gone"), std::string::npos) << gone;
+  const std::string none = test::ErrorOf<core::InputError>([&] { ReadTrialSpec(dir.Path("x")); });
+  EXPECT_NE(none.find("spec.json: not found"), std::string::npos) << none;
+}
+
+TEST(Trial, StopTokenEndsItInterruptedWithAWholeResult) {
+  std::stop_source stop;
+  stop.request_stop();
+  TrialHooks hooks;
+  hooks.stop = stop.get_token();
+  const TrialResult r = RunTrial(ShortTrial(1), hooks);
+  EXPECT_EQ(r.status, TrialStatus::kInterrupted);
+  EXPECT_FALSE(EndedNormally(r.status));
+  EXPECT_GE(r.timeline.size(), 2u);  // the start and the end
+  EXPECT_LT(r.sim_time_s, 0.1);      // the first step
+}
+
+TEST(Trial, ReportsProgressThroughTheCallback) {
+  TrialSpec spec = ShortTrial(1);
+  spec.budget = {BudgetKind::kTime, 60.0};  // it ends at about 49 s, the next path too long
+  std::vector<TrialProgress> reports;
+  TrialHooks hooks;
+  hooks.every = 4.0;
+  hooks.progress = [&](const TrialProgress& p) { reports.push_back(p); };
+  const TrialResult r = RunTrial(spec, hooks);
+  ASSERT_GE(reports.size(), 2u) << r.reason;  // every 4 s until it ends
+  EXPECT_NEAR(reports[0].t, 4.0, 0.01);
+  EXPECT_NEAR(reports[1].t, 8.0, 0.01);
+  EXPECT_STREQ(reports[0].budget_unit, "s");
+  EXPECT_EQ(reports[0].budget_limit, 60.0);
+  EXPECT_LE(reports.size(), static_cast<std::size_t>(r.sim_time_s / 4.0));
+  for (std::size_t i = 1; i < reports.size(); ++i) {
+    EXPECT_GE(reports[i].coverage, reports[i - 1].coverage);
+  }
+  EXPECT_LE(reports.back().coverage, r.coverage);
+}
+
+}  // namespace
+}  // namespace autoscan::trial

@@ -1,0 +1,28 @@
+# The closed loop: a trial spec in, a typed result out; the supervisor's rules; the planner and
+# tracker interfaces with their registries; the trial folder; scripted drives and path tracking;
+# the drawing of simulator state. The one place that wires sim, planner and render together.
+autoscan_add_module(trial
+  src/budget.cpp
+  src/course.cpp
+  src/drive.cpp
+  src/file_hash.cpp
+  src/map_worker.cpp
+  src/metrics.cpp
+  src/paper_planner.cpp
+  src/plan_files.cpp
+  src/pure_pursuit_tracker.cpp
+  src/recorder.cpp
+  src/registry.cpp
+  src/resolved_params.cpp
+  src/scene.cpp
+  src/snapshot.cpp
+  src/spawn.cpp
+  src/supervisor.cpp
+  src/timeline.cpp
+  src/tracking.cpp
+  src/trial.cpp
+  src/trial_folder.cpp
+)
+target_link_libraries(autoscan_trial
+  PUBLIC autoscan::core autoscan::sim autoscan::planner autoscan::render
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIBAV Threads::Threads)

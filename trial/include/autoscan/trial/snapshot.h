@@ -1,0 +1,36 @@
+#pragma once
+/// One off-screen picture of a world with the robot at a pose, and optionally a cloud (a PCD
+/// file or a LiDAR sweep from the pose), a path and sites from CSV files: `autoscan render`.
+
+#include <optional>
+#include <string>
+
+#include "autoscan/core/pose.h"
+
+namespace autoscan::trial {
+
+struct SnapshotSpec {
+  std::string world;                // world file
+  std::optional<core::Pose2> pose;  // the robot's pose; default: the world's spawn
+  std::string camera = "chase";     // chase, top, orbit or fixed
+  std::string cloud;                // optional PCD file to draw
+  bool scan = false;                // take one LiDAR sweep from the pose and draw it
+  std::string color = "height";     // height, label or a scalar field (a PCD field, intensity)
+  std::string path;                 // optional path CSV (x,y[,z]; the latest t) drawn as a line
+  std::string sites;                // optional sites CSV (x,y[,z,tau,kind]) drawn as markers
+  bool overlay = false;             // text panel with the world, sim time and counts
+  std::string out;                  // PNG file
+  int width = 1280, height = 720;   // [px]
+};
+
+struct SnapshotSummary {
+  std::size_t points = 0;  // cloud points drawn
+  double render_ms = 0.0;  // the frame's render time
+  std::string renderer;    // the GL renderer that drew it
+};
+
+/// Draws and writes the PNG. Throws core::InputError for bad input (checked before EGL and the
+/// physics start), render errors when no EGL display opens.
+SnapshotSummary RenderSnapshot(const SnapshotSpec& spec);
+
+}  // namespace autoscan::trial

@@ -1,0 +1,38 @@
+#pragma once
+/// A tracker driving a given path on the physics clock, for controller tuning: the robot starts
+/// on the path's first point facing its second, and the tracker drives until it arrives, times
+/// out, flips or is stopped. Writes tracking.csv (errors per tick), trajectory.tum and
+/// summary.json (docs/cli.md#track).
+
+#include <Eigen/Core>
+#include <functional>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+#include "autoscan/trial/scanning_planner.h"
+
+namespace autoscan::trial {
+
+struct TrackingSpec {
+  std::string world;                     // world file
+  std::string path_file;                 // the path's CSV (for the summary)
+  std::vector<Eigen::Vector2d> path;     // at least two points [m]
+  std::string tracker = "pure-pursuit";  // a registered tracker (path_tracker.h)
+  ParamOverrides params;                 // its params, by full key
+  double rate = 50.0;                    // tracker ticks per simulated second
+  double timeout = 300.0;                // simulated seconds before giving up
+};
+
+struct TrackingSummary {
+  std::string status;  // "arrived", "timeout", "flipped" or "interrupted"
+  std::string reason;
+  double time_s = 0.0, cross_track_rms_m = 0.0, cross_track_max_m = 0.0;
+};
+
+/// Runs the tracker into folder `out` (staged: a failed run leaves none). Refuses a non-empty
+/// `out` unless `force`. Throws core::InputError for bad input before the physics starts.
+TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string& out, bool force,
+                                    std::stop_token stop = {});
+
+}  // namespace autoscan::trial

@@ -1,0 +1,12 @@
+#pragma once
+// The planners and trackers that ship with autoscan, registered before any other.
+
+#include "autoscan/trial/path_tracker.h"
+#include "autoscan/trial/scanning_planner.h"
+
+namespace autoscan::trial {
+
+PlannerEntry PaperPlannerEntry();
+TrackerEntry PurePursuitTrackerEntry();
+
+}  // namespace autoscan::trial

@@ -1,0 +1,138 @@
+// The paper's planner (planner::ScanPlanner, Algorithm 1) behind the planner interface: keys
+// "planner.*", registered as "paper".
+
+#include <algorithm>
+#include <array>
+
+#include "autoscan/planner/scan_planner.h"
+#include "autoscan/trial/supervisor.h"
+#include "builtins.h"
+#include "param_overrides.h"
+
+namespace autoscan::trial {
+namespace {
+
+constexpr char kPrefix[] = "planner.";
+
+planner::PlannerParams ParamsFrom(const ParamOverrides& overrides) {
+  return ApplyOverrides(planner::PlannerParamTable(), kPrefix, overrides);
+}
+
+class PaperPlanner final : public ScanningPlanner {
+ public:
+  PaperPlanner(const PlannerSetup& setup, const ParamOverrides& overrides)
+      : params_(WithSetup(ParamsFrom(overrides), setup)), planner_(params_) {}
+
+  void Integrate(const Revolution& r) override {
+    planner_.Integrate(r.points_W, r.X_WL.translation().cast<float>(), r.t);
+  }
+
+  PlanOutcome Plan(const PlanRequest& request) override {
+    const planner::PlanResult r =
+        planner_.Plan(request.X_WR.translation().cast<float>(), request.t, request.budget_left_m);
+    PlanOutcome out;
+    out.status = StatusOf(r.status);
+    out.status_name = planner::PlanStatusName(r.status);
+    out.reason = r.reason;
+    out.path = r.path;
+    out.length = r.length;
+    out.target = r.target;
+    out.sites.reserve(r.sites.size());
+    for (const planner::Site& s : r.sites) {
+      // The supervisor weighs plans as the tour does: length / max(tau floor, tau).
+      out.sites.push_back(
+          {s.p, s.tau, std::max<double>(params_.tau_floor, s.tau), planner::SiteKindName(s.kind)});
+    }
+    const std::array<double, 10> ms = r.ms.Values();
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      out.stage_ms.push_back({planner::StageTimes::kNames[k], ms[k]});
+    }
+    return out;
+  }
+
+  void TargetReached(const Eigen::Vector3f& target) override { planner_.MarkVisited(target); }
+  void TargetAbandoned(const Eigen::Vector3f& target) override { planner_.Blacklist(target); }
+  double reach_radius() const override { return params_.reach_radius; }
+  // Sites move a little between cycles as the field changes: within half the NMS radius of
+  // each other they are the same site.
+  double same_target_radius() const override { return 0.5 * params_.sites.nms_radius; }
+  std::vector<Eigen::Vector3f> Visited() const override { return planner_.visited(); }
+
+  std::vector<Eigen::Vector3f> ObstaclesNear(const Eigen::Vector3f& robot, double radius,
+                                             float below, double above) const override {
+    std::vector<Eigen::Vector3f> obstacles;
+    for (const planner::MapPoint& m : planner_.map().points()) {
+      if (m.ground || Horizontal(m.p, robot) > radius) continue;
+      const float dz = m.p.z() - robot.z();
+      if (dz < -below || dz > static_cast<float>(above)) continue;
+      obstacles.emplace_back(m.p.x(), m.p.y(), 0.0f);
+    }
+    return obstacles;
+  }
+
+  sim::FieldCloud Map() const override {
+    sim::FieldCloud cloud;
+    const planner::ScanMap& map = planner_.map();
+    std::vector<float> ground, hits, scans;
+    for (const planner::MapPoint& m : map.points()) {
+      cloud.points.push_back(m.p);
+      ground.push_back(m.ground ? 1.0f : 0.0f);
+      hits.push_back(static_cast<float>(m.hits));
+      scans.push_back(static_cast<float>(m.scans));
+    }
+    cloud.Set("confidence", planner_.Confidence());
+    cloud.Set("ground", std::move(ground));
+    cloud.Set("hits", std::move(hits));
+    cloud.Set("scans", std::move(scans));
+    return cloud;
+  }
+
+  std::map<std::string, long> Counters() const override {
+    return {{"visited", static_cast<long>(planner_.visited().size())},
+            {"blacklisted", static_cast<long>(planner_.blacklisted().size())}};
+  }
+
+ private:
+  static planner::PlannerParams WithSetup(planner::PlannerParams p, const PlannerSetup& setup) {
+    p.region = setup.region;
+    p.threads = setup.threads;
+    return p;
+  }
+  static PlanOutcome::Status StatusOf(planner::PlanStatus s) {
+    switch (s) {
+      case planner::PlanStatus::kPath:
+        return PlanOutcome::Status::kPath;
+      case planner::PlanStatus::kDoneNoSites:
+        return PlanOutcome::Status::kDone;
+      case planner::PlanStatus::kDoneBudget:
+        return PlanOutcome::Status::kOverBudget;
+      case planner::PlanStatus::kNoReachableSite:
+        return PlanOutcome::Status::kNoReachable;
+    }
+    return PlanOutcome::Status::kDone;
+  }
+
+  planner::PlannerParams params_;
+  planner::ScanPlanner planner_;
+};
+
+}  // namespace
+
+PlannerEntry PaperPlannerEntry() {
+  PlannerEntry e;
+  e.name = "paper";
+  e.description =
+      "the paper's Algorithm 1: guidance field, visit sites, online TSP, geodesic path, "
+      "B-spline refinement";
+  e.prefix = kPrefix;
+  e.docs = [] { return planner::PlannerParamTable().Docs(kPrefix); };
+  e.resolve = [](const ParamOverrides& o) {
+    return planner::PlannerParamTable().Values(ParamsFrom(o), kPrefix);
+  };
+  e.make = [](const PlannerSetup& setup, const ParamOverrides& o) {
+    return std::make_unique<PaperPlanner>(setup, o);
+  };
+  return e;
+}
+
+}  // namespace autoscan::trial

@@ -1,0 +1,150 @@
+#include "autoscan/trial/snapshot.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "autoscan/core/version.h"
+#include "autoscan/render/colormap.h"
+#include "autoscan/render/render_errors.h"
+#include "autoscan/render/renderer.h"
+#include "autoscan/sim/errors.h"
+#include "autoscan/sim/lidar.h"
+#include "autoscan/sim/point_cloud_io.h"
+#include "autoscan/sim/simulation.h"
+#include "autoscan/trial/plan_files.h"
+#include "autoscan/trial/scene.h"
+
+namespace autoscan::trial {
+namespace {
+
+// The points to draw with what colouring needs: labels or one scalar per point.
+struct CloudToDraw {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<sim::SemanticClass> labels;
+  std::vector<float> values;
+};
+
+CloudToDraw FromPcd(const std::string& file, const std::string& color) {
+  sim::PcdCloud pcd = sim::ReadPcd(file);
+  CloudToDraw c;
+  c.points = std::move(pcd.points_W);
+  if (color == "label") {
+    for (const float v : pcd.Field("label")) c.labels.push_back(static_cast<sim::SemanticClass>(v));
+  } else if (color != "height") {
+    c.values = pcd.Field(color);
+  }
+  return c;
+}
+
+CloudToDraw FromSweep(const sim::Simulation& simulation, const sim::WorldSpec& spec,
+                      const std::string& color) {
+  if (color != "height" && color != "label" && color != "intensity") {
+    throw core::InputError("--color " + color + " with --scan: use height, label or intensity");
+  }
+  const sim::LidarSpec lidar_spec = sim::SensorFor(spec);
+  sim::Lidar lidar(simulation.world(), lidar_spec);
+  sim::LidarScan scan;
+  lidar.Sweep(
+      simulation.vehicle().state().X_WR * sim::LidarMount(lidar_spec, simulation.vehicle().model()),
+      simulation.time(), scan);
+  CloudToDraw c;
+  for (const sim::LidarPoint& p : scan.points) {
+    c.points.push_back(p.p_W);
+    c.labels.push_back(p.label);
+    c.values.push_back(p.intensity);
+  }
+  return c;
+}
+
+render::PointItem Colored(const CloudToDraw& c, const std::string& color) {
+  if (color == "height") return HeightColoredCloud(c.points);
+  if (color == "label") return LabelColoredCloud(c.points, c.labels);
+  // Confidence (1 - tau) has a fixed meaning in [0, 1]; other fields span their own range.
+  // Non-finite values (NaN where a field was not computed) draw grey and stay out of the range.
+  float lo = 0.0f, hi = 1.0f;
+  if (color != "confidence") {
+    lo = std::numeric_limits<float>::max();
+    hi = -lo;
+    for (const float v : c.values) {
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    if (lo > hi) lo = hi = 0.0f;
+  }
+  return render::ColorByValue(c.points, c.values, lo, hi);
+}
+
+// Points without a z (NaN) are put 0.1 m above the terrain.
+Eigen::Vector3f OnTerrain(const Eigen::Vector3d& p, const sim::World& world) {
+  double z = p.z();
+  if (!std::isfinite(z)) z = world.TerrainHeight(p.x(), p.y()).value_or(0.0) + 0.1;
+  return Eigen::Vector3d(p.x(), p.y(), z).cast<float>();
+}
+
+}  // namespace
+
+SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
+  if (std::filesystem::path(o.out).extension() != ".png") {
+    throw core::InputError("--out " + o.out + ": snapshots are PNG files; name it *.png");
+  }
+  CheckCameraName(o.camera);
+  if (o.color.empty()) throw core::InputError("--color: give height, label or a PCD field name");
+  if (o.scan && !o.cloud.empty()) {
+    throw core::InputError("--scan and --cloud: draw one of them (the sweep or the file)");
+  }
+  // Input files before EGL and physics, so a typo fails fast.
+  CloudToDraw cloud;
+  if (!o.cloud.empty()) cloud = FromPcd(o.cloud, o.color);
+  std::vector<Eigen::Vector3d> path;
+  if (!o.path.empty()) path = ReadPathCsv(o.path);
+  std::vector<SiteRecord> sites;
+  if (!o.sites.empty()) sites = ReadSitesCsv(o.sites);
+  sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
+  if (o.pose) spec.robot.spawn = *o.pose;
+  // EGL next: without a display nothing else is worth doing.
+  render::Renderer renderer(o.width, o.height);
+  sim::Simulation simulation(spec);
+  simulation.Settle();
+  if (o.scan) cloud = FromSweep(simulation, spec, o.color);
+
+  render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
+  if (!cloud.points.empty()) scene.points.push_back(Colored(cloud, o.color));
+  std::vector<Eigen::Vector3f> path_W;
+  for (const Eigen::Vector3d& p : path) path_W.push_back(OnTerrain(p, simulation.world()));
+  std::vector<std::pair<Eigen::Vector3f, std::string>> sites_W;
+  for (const SiteRecord& s : sites)
+    sites_W.emplace_back(OnTerrain(s.p, simulation.world()), s.kind);
+  AppendPlan(path_W, sites_W, scene);
+  if (o.overlay) {
+    char line[128];
+    std::snprintf(line, sizeof line, "T %.1f S   %zu POINTS", simulation.time(),
+                  cloud.points.size());
+    scene.overlay = {std::filesystem::path(spec.file).filename().string(), line};
+    if (!sites.empty() || !path.empty()) {
+      std::snprintf(line, sizeof line, "%zu SITES   PATH %zu POINTS", sites.size(), path.size());
+      scene.overlay.emplace_back(line);
+    }
+  }
+  const render::Camera camera =
+      MakeCamera(o.camera, spec, simulation.vehicle().state().X_WR, o.width, o.height);
+  const auto start = std::chrono::steady_clock::now();
+  const render::Image image = renderer.Render(scene, camera);
+  const double ms =
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::filesystem::path parent = std::filesystem::absolute(o.out).parent_path();
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  render::WritePng(image, o.out,
+                   {{"sim_time", std::to_string(simulation.time())},
+                    {"world", spec.file},
+                    {"camera", o.camera},
+                    {"software", core::VersionString()}});
+  return {cloud.points.size(), ms, renderer.Description()};
+}
+
+}  // namespace autoscan::trial

@@ -1,0 +1,159 @@
+#include "autoscan/trial/tracking.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "autoscan/core/atomic_file.h"
+#include "autoscan/core/errors.h"
+#include "autoscan/core/pose.h"
+#include "autoscan/core/version.h"
+#include "autoscan/sim/simulation.h"
+#include "autoscan/trial/path_tracker.h"
+#include "autoscan/trial/timeline.h"
+
+namespace autoscan::trial {
+namespace {
+
+// Direction of the path at its segment `i`.
+double PathHeading(const std::vector<Eigen::Vector2d>& path, std::size_t i) {
+  const Eigen::Vector2d d =
+      path[std::min(i + 1, path.size() - 1)] - path[std::min(i, path.size() - 2)];
+  return std::atan2(d.y(), d.x());
+}
+
+double PathLength(const std::vector<Eigen::Vector2d>& path) {
+  double length = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+// The error series and their sums.
+struct Errors {
+  std::string csv =
+      "t,x,y,yaw,v_cmd,w_cmd,v,w,cross_track,heading_error,speed_error,progress,rotating,blocked\n";
+  double sum_ct2 = 0, sum_he2 = 0, sum_se2 = 0, max_ct = 0;
+  long samples = 0;
+
+  void Add(double t, const sim::VehicleState& s, const planner::TrackerCommand& c,
+           const std::vector<Eigen::Vector2d>& path) {
+    const Eigen::Isometry3d& X = s.X_WR;
+    const double yaw = core::YawOf(X);
+    const double ct = planner::CrossTrackError(path, X.translation().head<2>());
+    const double he = c.rotating ? 0.0 : core::WrapAngle(yaw - PathHeading(path, c.progress));
+    const double se = c.v - s.forward_speed;
+    char row[320];
+    std::snprintf(row, sizeof row,
+                  "%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%zu,%d,%d\n", t,
+                  X.translation().x(), X.translation().y(), yaw, c.v, c.w, s.forward_speed,
+                  s.yaw_rate, ct, he, se, c.progress, c.rotating ? 1 : 0, c.blocked ? 1 : 0);
+    csv += row;
+    sum_ct2 += ct * ct;
+    sum_he2 += he * he;
+    sum_se2 += se * se;
+    max_ct = std::max(max_ct, ct);
+    ++samples;
+  }
+  double Rms(double sum) const { return std::sqrt(sum / (samples > 0 ? samples : 1)); }
+};
+
+}  // namespace
+
+TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string& out, bool force,
+                                    std::stop_token stop) {
+  if (!(spec.rate > 0)) throw core::InputError("--tracker.rate must be > 0 Hz");
+  if (!(spec.timeout > 0)) throw core::InputError("--timeout must be > 0 seconds");
+  const TrackerEntry& entry = FindTracker(spec.tracker);
+  const ParamValues values = entry.resolve(spec.params);
+  for (const auto& [key, value] : spec.params) {
+    if (key.rfind(entry.prefix, 0) != 0) {
+      throw core::InputError("--param " + key + ": not a parameter of tracker '" + entry.name +
+                             "' (its keys start with " + entry.prefix + ")");
+    }
+  }
+  if (spec.path.size() < 2) {
+    throw core::InputError(spec.path_file + ": a path needs at least 2 points");
+  }
+  sim::WorldSpec world = sim::LoadWorldSpec(spec.world);
+  std::unique_ptr<PathTracker> tracker = entry.make(spec.params)(spec.path);
+  const std::vector<Eigen::Vector2d>& path = spec.path;
+  world.robot.spawn = {path[0].x(), path[0].y(),
+                       std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x())};
+  core::StagedDir dir(out, force);
+  sim::Simulation simulation(world);
+  simulation.Settle();
+  const sim::Vehicle& vehicle = simulation.vehicle();
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::vector<TimelineRow> rows;
+  Errors errors;
+  const double start = simulation.time();
+  double next = start, slip_sum = 0;
+  long steps = 0;
+  TrackingSummary summary{"timeout", "did not reach the end within --timeout"};
+  while (simulation.time() - start < spec.timeout) {
+    if (simulation.time() >= next - 1e-9) {
+      next += 1.0 / spec.rate;
+      const Eigen::Isometry3d& X = vehicle.state().X_WR;
+      const planner::TrackerCommand c =
+          tracker->Compute({X.translation().head<2>(), core::YawOf(X)}, nullptr);
+      if (c.arrived) {
+        summary = {"arrived", "the tracker arrived at the path's end"};
+        break;
+      }
+      simulation.vehicle().SetCommand({c.v, c.w});
+      errors.Add(simulation.time() - start, vehicle.state(), c, path);
+      rows.push_back({simulation.time(), vehicle.state(), {}});
+    }
+    simulation.Step();
+    slip_sum += vehicle.state().slip;
+    ++steps;
+    if (!vehicle.state().upright) {
+      summary = {"flipped", "chassis turned over"};
+      break;
+    }
+    if (stop.stop_requested()) {
+      summary = {"interrupted", "stopped by a signal"};
+      break;
+    }
+  }
+  if (rows.empty() || rows.back().t != simulation.time()) {
+    rows.push_back({simulation.time(), vehicle.state(), {}});
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.time_s = simulation.time() - start;
+  summary.cross_track_rms_m = errors.Rms(errors.sum_ct2);
+  summary.cross_track_max_m = errors.max_ct;
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [key, value] : values) params[key] = value;
+  const nlohmann::json json = {
+      {"kind", "autoscan tracking"},
+      {"autoscan_version", core::VersionString()},
+      {"world", world.file},
+      {"path", spec.path_file},
+      {"path_length_m", PathLength(path)},
+      {"status", summary.status},
+      {"reason", summary.reason},
+      {"time_to_finish_s", summary.time_s},
+      {"distance_m", vehicle.state().distance},
+      {"cross_track_rms_m", summary.cross_track_rms_m},
+      {"cross_track_max_m", summary.cross_track_max_m},
+      {"heading_error_rms_rad", errors.Rms(errors.sum_he2)},
+      {"speed_error_rms_m_s", errors.Rms(errors.sum_se2)},
+      {"mean_slip_m_s", steps > 0 ? slip_sum / static_cast<double>(steps) : 0.0},
+      {"energy_j", vehicle.state().energy},
+      {"tracker_hz", spec.rate},
+      {"tracker", spec.tracker},
+      {"params", params},
+      // Wall-clock figures: everything outside "compute" is a function of the inputs.
+      {"compute", {{"wall_time_s", wall}}},
+  };
+  core::WriteFileAtomically(dir.File("tracking.csv"), errors.csv);
+  core::WriteFileAtomically(dir.File("trajectory.tum"), TrajectoryTum(rows));
+  core::WriteFileAtomically(dir.File("summary.json"), json.dump(2) + "\n");
+  dir.Commit();
+  return summary;
+}
+
+}  // namespace autoscan::trial
