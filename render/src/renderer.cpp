@@ -97,7 +97,7 @@ bool HasExtension(const char* list, const char* name) {
 
 }  // namespace
 
-struct Renderer::Impl {
+struct Renderer::Gl {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
   GLuint fbo = 0, color = 0, depth = 0, program = 0, vao = 0, vbo = 0;
@@ -202,7 +202,7 @@ struct Renderer::Impl {
     glDrawArrays(mode, 0, static_cast<GLsizei>(vertices.size()));
   }
 
-  ~Impl() {
+  ~Gl() {
     if (display == EGL_NO_DISPLAY) return;
     if (program != 0) {
       glDeleteProgram(program);
@@ -221,21 +221,21 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
+Renderer::Renderer(int width, int height) : gl_(std::make_unique<Gl>()) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192) {
     throw RenderInputError("image size " + std::to_string(width) + " x " + std::to_string(height) +
                            ": width and height must be in [16, 8192]");
   }
-  impl_->width = width;
-  impl_->height = height;
-  impl_->OpenDisplay();
-  impl_->CreateTargets();
+  gl_->width = width;
+  gl_->height = height;
+  gl_->OpenDisplay();
+  gl_->CreateTargets();
 }
 
 Renderer::~Renderer() = default;
 
-int Renderer::width() const { return impl_->width; }
-int Renderer::height() const { return impl_->height; }
+int Renderer::width() const { return gl_->width; }
+int Renderer::height() const { return gl_->height; }
 
 std::string Renderer::Description() const {
   const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
@@ -244,7 +244,7 @@ std::string Renderer::Description() const {
 }
 
 Image Renderer::Render(const Scene& scene, const Camera& camera) {
-  Impl& im = *impl_;
+  Gl& im = *gl_;
   if (camera.width != im.width || camera.height != im.height) {
     throw RenderInputError("camera is " + std::to_string(camera.width) + " x " +
                            std::to_string(camera.height) + " but the renderer " +

@@ -24,7 +24,7 @@ std::string AvError(int code) {
 
 }  // namespace
 
-struct VideoWriter::Impl {
+struct VideoWriter::Encoder {
   std::string path, temp;
   int width = 0, height = 0, frames = 0;
   AVFormatContext* format = nullptr;
@@ -61,11 +61,11 @@ struct VideoWriter::Impl {
       format = nullptr;
     }
   }
-  ~Impl() { Free(); }
+  ~Encoder() { Free(); }
 };
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
-    : impl_(std::make_unique<Impl>()) {
+    : encoder_(std::make_unique<Encoder>()) {
   if (std::filesystem::path(path).extension() != ".mp4") {
     throw RenderInputError(path + ": videos are MP4 files; name it *.mp4");
   }
@@ -77,7 +77,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   }
   if (fps < 1 || fps > 240)
     throw RenderInputError(path + ": --fps " + std::to_string(fps) + ": must be in [1, 240]");
-  Impl& v = *impl_;
+  Encoder& v = *encoder_;
   v.path = path;
   v.width = width;
   v.height = height;
@@ -141,16 +141,16 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
 
 VideoWriter::~VideoWriter() {
   // Never closed: the run failed, so its video is discarded rather than left half-made.
-  if (impl_->open) {
-    impl_->Free();
-    std::remove(impl_->temp.c_str());
+  if (encoder_->open) {
+    encoder_->Free();
+    std::remove(encoder_->temp.c_str());
   }
 }
 
-int VideoWriter::frames() const { return impl_->frames; }
+int VideoWriter::frames() const { return encoder_->frames; }
 
 void VideoWriter::Write(const Image& image) {
-  Impl& v = *impl_;
+  Encoder& v = *encoder_;
   if (!v.open) throw RenderError(v.path + ": the video is already closed");
   if (image.width != v.width || image.height != v.height) {
     throw RenderError(v.path + ": frame of " + std::to_string(image.width) + " x " +
@@ -166,7 +166,7 @@ void VideoWriter::Write(const Image& image) {
 }
 
 void VideoWriter::Close() {
-  Impl& v = *impl_;
+  Encoder& v = *encoder_;
   if (!v.open) return;
   v.open = false;
   v.Encode(nullptr);

@@ -20,7 +20,7 @@ struct StaticBullet {
   std::unique_ptr<btCollisionObject> object;
 };
 
-struct World::Impl {
+struct World::BulletState {
   WorldSpec spec;
   std::vector<WorldBody> bodies;
   std::vector<StaticBullet> statics;  // parallel to bodies
@@ -39,6 +39,14 @@ struct World::Impl {
   /// Index of the static body an object belongs to, or -1 for robot bodies.
   int StaticIndex(const btCollisionObject* object) const;
 };
+
+/// The simulator's own code reaches a World's Bullet state through this friend of World.
+struct WorldAccess {
+  using State = World::BulletState;
+  static State& Of(World& world) { return *world.bullet_; }
+  static const State& Of(const World& world) { return *world.bullet_; }
+};
+using BulletWorld = WorldAccess::State;
 
 inline btVector3 ToBt(const Eigen::Vector3d& v) {
   return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};

@@ -35,7 +35,7 @@ struct ClosestStatic : btCollisionWorld::ClosestRayResultCallback {
   }
 };
 
-RayHit ToHit(const ClosestStatic& c, const World::Impl& w) {
+RayHit ToHit(const ClosestStatic& c, const BulletWorld& w) {
   RayHit hit;
   if (!c.hasHit()) return hit;
   hit.fraction = c.m_closestHitFraction;
@@ -71,9 +71,9 @@ struct LeafCaster : btDbvt::ICollide {
 
 }  // namespace
 
-struct RayCaster::Impl {
-  Impl(const World& w, int threads)
-      : world(w.impl()),
+struct RayCaster::Traversal {
+  Traversal(const World& w, int threads)
+      : world(WorldAccess::Of(w)),
         pool(threads),
         stacks(static_cast<std::size_t>(threads)),
         asked_per_thread(static_cast<std::size_t>(threads)) {
@@ -164,7 +164,7 @@ struct RayCaster::Impl {
     out = ToHit(result, world);
   }
 
-  const World::Impl& world;
+  const BulletWorld& world;
   struct Box {
     Eigen::Vector3f lo, hi;
     const btCollisionObject* object;
@@ -178,12 +178,12 @@ struct RayCaster::Impl {
 };
 
 RayCaster::RayCaster(const World& world, int threads) {
-  impl_ = std::make_unique<Impl>(world, core::ResolveThreads(threads));
+  traversal_ = std::make_unique<Traversal>(world, core::ResolveThreads(threads));
 }
 
 RayCaster::~RayCaster() = default;
 
-int RayCaster::threads() const { return impl_->pool.size(); }
+int RayCaster::threads() const { return traversal_->pool.size(); }
 
 void RayCaster::Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode) {
   hits.resize(rays.size());
@@ -200,8 +200,8 @@ void RayCaster::Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mo
 
 void RayCaster::Cast(int n, const MakeRays& make, const TakeHits& take, Mode mode) {
   const int tasks = (n + kRaysPerTask - 1) / kRaysPerTask;
-  impl_->pool.Run(tasks, [&](int task, int thread) {
-    auto& stack = impl_->stacks[static_cast<std::size_t>(thread)];
+  traversal_->pool.Run(tasks, [&](int task, int thread) {
+    auto& stack = traversal_->stacks[static_cast<std::size_t>(thread)];
     const int begin = task * kRaysPerTask, end = std::min(n, begin + kRaysPerTask);
     std::array<Ray, kRaysPerTask> rays;
     std::array<RayHit, kRaysPerTask> hits;
@@ -209,10 +209,10 @@ void RayCaster::Cast(int n, const MakeRays& make, const TakeHits& take, Mode mod
     for (int i = 0; i < end - begin; ++i) {
       const auto k = static_cast<std::size_t>(i);
       if (mode == Mode::kExact) {
-        impl_->CastOne(rays[k], stack, hits[k]);
+        traversal_->CastOne(rays[k], stack, hits[k]);
       } else {
-        impl_->CastTiled(rays[k], impl_->asked_per_thread[static_cast<std::size_t>(thread)],
-                         hits[k]);
+        traversal_->CastTiled(
+            rays[k], traversal_->asked_per_thread[static_cast<std::size_t>(thread)], hits[k]);
       }
     }
     take(begin, end, hits.data());
@@ -225,8 +225,8 @@ void RayCaster::CastWithCollisionWorld(const std::vector<Ray>& rays,
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const btVector3 from = Bt(rays[i].from), to = Bt(rays[i].to);
     ClosestStatic result(from, to);
-    impl_->world.dynamics->rayTest(from, to, result);
-    hits[i] = ToHit(result, impl_->world);
+    traversal_->world.dynamics->rayTest(from, to, result);
+    hits[i] = ToHit(result, traversal_->world);
   }
 }
 

@@ -81,7 +81,7 @@ std::unique_ptr<btCollisionShape> MakeShape(const Geometry& g, const std::string
 void CheckSpawnClear(const World& world, btDiscreteDynamicsWorld& dynamics,
                      const std::vector<std::pair<btRigidBody*, Eigen::Vector3d>>& probes,
                      const core::Pose2& pose) {
-  const World::Impl& wi = world.impl();
+  const BulletWorld& wi = WorldAccess::Of(world);
   struct Overlap : btCollisionWorld::ContactResultCallback {
     btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                              const btCollisionObjectWrapper* b, int, int) override {
@@ -150,7 +150,7 @@ Twist TwistFromWheelSpeeds(const WheelSpeeds& wheels, double effective_track, do
           wheel_radius * (wheels.right - wheels.left) / effective_track};
 }
 
-struct Vehicle::Impl {
+struct Vehicle::Bodies {
   struct Wheel {
     std::unique_ptr<btSphereShape> shape;
     std::unique_ptr<btRigidBody> body;
@@ -160,8 +160,8 @@ struct Vehicle::Impl {
     Eigen::Isometry3d X_RW = Eigen::Isometry3d::Identity();  // wheel body frame in root frame
     double sign = 1.0;  // +1 when positive spin about the body z axis drives forward
   };
-  explicit Impl(World& w) : world(w), dynamics(*w.impl().dynamics) {}
-  ~Impl() {
+  explicit Bodies(World& w) : world(w), dynamics(*WorldAccess::Of(w).dynamics) {}
+  ~Bodies() {
     for (Wheel& wheel : wheels) {
       if (wheel.hinge) dynamics.removeConstraint(wheel.hinge.get());
       if (wheel.body) dynamics.removeRigidBody(wheel.body.get());
@@ -185,12 +185,12 @@ struct Vehicle::Impl {
 };
 
 Vehicle::Vehicle(World& world, const RobotModel& model, const VehicleParams& params)
-    : impl_(std::make_unique<Impl>(world)), model_(model), params_(params) {}
+    : bodies_(std::make_unique<Bodies>(world)), model_(model), params_(params) {}
 
 Vehicle::~Vehicle() = default;
 
 double Vehicle::mass() const {
-  double m = impl_->chassis_mass;
+  double m = bodies_->chassis_mass;
   for (const WheelInfo& w : wheels_) m += w.mass;
   return m;
 }
@@ -206,7 +206,7 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
                      "wheels; declare each wheel joint with type=\"continuous\"");
   }
   std::unique_ptr<Vehicle> vehicle(new Vehicle(world, model, params));
-  Impl& im = *vehicle->impl_;
+  Bodies& im = *vehicle->bodies_;
 
   const std::set<std::string> wheel_links = detail::WheelSubtreeLinks(model, wheel_joints);
   const detail::ChassisMass chassis = detail::ComputeChassisMass(model, wheel_links);
@@ -232,7 +232,7 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
   }
 
   for (const Joint* j : wheel_joints) {
-    Impl::Wheel wheel;
+    Bodies::Wheel wheel;
     vehicle->wheels_.push_back(detail::DescribeWheel(model, *j, wheel.X_RW, wheel.sign));
     im.wheels.push_back(std::move(wheel));
   }
@@ -253,7 +253,7 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
   im.chassis->setActivationState(DISABLE_DEACTIVATION);
   im.dynamics.addRigidBody(im.chassis.get());
   for (std::size_t i = 0; i < im.wheels.size(); ++i) {
-    Impl::Wheel& wheel = im.wheels[i];
+    Bodies::Wheel& wheel = im.wheels[i];
     const WheelInfo& info = vehicle->wheels_[i];
     // The tyre collides as a sphere of its radius: Bullet's sphere-triangle contact is exact and
     // smooth, about twice as fast as a cylinder's GJK contacts and steadier when turning in
@@ -311,8 +311,8 @@ void Vehicle::Apply(double dt) {
   cmd.w += std::clamp(target_.w - cmd.w, -dw, dw);
   const WheelSpeeds ws = WheelSpeedsFromTwist(cmd, params_.effective_track, wheel_radius_);
   const auto max_impulse = static_cast<btScalar>(params_.max_wheel_torque * dt);
-  for (std::size_t i = 0; i < impl_->wheels.size(); ++i) {
-    Impl::Wheel& wheel = impl_->wheels[i];
+  for (std::size_t i = 0; i < bodies_->wheels.size(); ++i) {
+    Bodies::Wheel& wheel = bodies_->wheels[i];
     const double forward = wheels_[i].left ? ws.left : ws.right;
     // Bullet's hinge motor sets the speed of the chassis relative to the wheel: negate.
     wheel.hinge->enableAngularMotor(true, static_cast<btScalar>(-wheel.sign * forward),
@@ -321,7 +321,7 @@ void Vehicle::Apply(double dt) {
 }
 
 void Vehicle::Measure(double dt) {
-  Impl& im = *impl_;
+  Bodies& im = *bodies_;
   const Eigen::Isometry3d X_WP = ToEigen(im.chassis->getWorldTransform());
   const Eigen::Isometry3d X_WR = X_WP * im.X_PR;
   const Eigen::Vector3d w_W = ToEigen(im.chassis->getAngularVelocity());
@@ -340,7 +340,7 @@ void Vehicle::Measure(double dt) {
   double left_sum = 0.0, right_sum = 0.0;
   int left_n = 0, right_n = 0;
   for (std::size_t i = 0; i < im.wheels.size(); ++i) {
-    const Impl::Wheel& wheel = im.wheels[i];
+    const Bodies::Wheel& wheel = im.wheels[i];
     const Eigen::Vector3d axis_W = X_WR.linear() * wheel.X_RW.linear().col(2);
     const double spin = (ToEigen(wheel.body->getAngularVelocity()) - w_W).dot(axis_W) * wheel.sign;
     const double torque = ToEigen(wheel.feedback->m_appliedTorqueBodyB).dot(axis_W) * wheel.sign;
@@ -379,7 +379,7 @@ void Vehicle::Measure(double dt) {
       touches = touches || distance <= 0.0;
     }
     const int body =
-        im.world.impl().StaticIndex(robot0 ? manifold->getBody1() : manifold->getBody0());
+        WorldAccess::Of(im.world).StaticIndex(robot0 ? manifold->getBody1() : manifold->getBody0());
     if (touches && body >= 0 &&
         im.world.bodies()[static_cast<std::size_t>(body)].semantic != SemanticClass::kGround &&
         std::find(state_.touching.begin(), state_.touching.end(), body) == state_.touching.end()) {

@@ -134,7 +134,7 @@ Eigen::Isometry3d ToEigen(const btTransform& X) {
   return out;
 }
 
-std::optional<btVector3> World::Impl::CastStatic(const btVector3& from, const btVector3& to,
+std::optional<btVector3> BulletWorld::CastStatic(const btVector3& from, const btVector3& to,
                                                  const btCollisionObject* only) const {
   struct Callback : btCollisionWorld::ClosestRayResultCallback {
     Callback(const btVector3& a, const btVector3& b, const btCollisionObject* o)
@@ -151,13 +151,13 @@ std::optional<btVector3> World::Impl::CastStatic(const btVector3& from, const bt
   return callback.m_hitPointWorld;
 }
 
-int World::Impl::StaticIndex(const btCollisionObject* object) const {
+int BulletWorld::StaticIndex(const btCollisionObject* object) const {
   // Static bodies carry their index (BuildStatic); robot bodies keep Bullet's default of -1.
   return object->isStaticObject() ? object->getUserIndex() : -1;
 }
 
-World::World(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
-  Impl& w = *impl_;
+World::World(const WorldSpec& spec) : bullet_(std::make_unique<BulletState>()) {
+  BulletState& w = *bullet_;
   w.spec = spec;
   w.step = 1.0 / spec.physics.step_hz;
   w.configuration = std::make_unique<btDefaultCollisionConfiguration>();
@@ -210,17 +210,17 @@ World::World(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
 }
 
 World::~World() {
-  if (impl_ && impl_->dynamics) {
-    for (StaticBullet& s : impl_->statics) {
-      if (s.object) impl_->dynamics->removeCollisionObject(s.object.get());
+  if (bullet_ && bullet_->dynamics) {
+    for (StaticBullet& s : bullet_->statics) {
+      if (s.object) bullet_->dynamics->removeCollisionObject(s.object.get());
     }
   }
 }
 
-const WorldSpec& World::spec() const { return impl_->spec; }
-const std::vector<WorldBody>& World::bodies() const { return impl_->bodies; }
-double World::step() const { return impl_->step; }
-double World::time() const { return impl_->time; }
+const WorldSpec& World::spec() const { return bullet_->spec; }
+const std::vector<WorldBody>& World::bodies() const { return bullet_->bodies; }
+double World::step() const { return bullet_->step; }
+double World::time() const { return bullet_->time; }
 
 std::optional<double> World::TerrainHeight(double x, double y) const {
   const Bounds3 b = TerrainBounds();
@@ -228,23 +228,23 @@ std::optional<double> World::TerrainHeight(double x, double y) const {
                        static_cast<btScalar>(b.max.z() + 10.0));
   const btVector3 to(static_cast<btScalar>(x), static_cast<btScalar>(y),
                      static_cast<btScalar>(b.min.z() - 10.0));
-  const auto hit = impl_->CastStatic(from, to, impl_->statics[0].object.get());
+  const auto hit = bullet_->CastStatic(from, to, bullet_->statics[0].object.get());
   if (!hit) return std::nullopt;
   return hit->z();
 }
 
-Bounds3 World::TerrainBounds() const { return impl_->terrain_bounds; }
+Bounds3 World::TerrainBounds() const { return bullet_->terrain_bounds; }
 
 std::size_t World::TriangleCount() const {
   std::size_t n = 0;
-  for (const WorldBody& b : impl_->bodies) n += b.mesh_W.triangles.size();
+  for (const WorldBody& b : bullet_->bodies) n += b.mesh_W.triangles.size();
   return n;
 }
 
 void World::Step() {
-  impl_->dynamics->stepSimulation(static_cast<btScalar>(impl_->step), 1,
-                                  static_cast<btScalar>(impl_->step));
-  impl_->time += impl_->step;
+  bullet_->dynamics->stepSimulation(static_cast<btScalar>(bullet_->step), 1,
+                                    static_cast<btScalar>(bullet_->step));
+  bullet_->time += bullet_->step;
 }
 
 }  // namespace autoscan::sim

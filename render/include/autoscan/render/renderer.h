@@ -28,10 +28,9 @@ class Renderer {
   /// Draws the scene from the camera (whose size must match) and reads the image back.
   Image Render(const Scene& scene, const Camera& camera);
 
-  struct Impl;
-
  private:
-  std::unique_ptr<Impl> impl_;
+  struct Gl;  // the EGL display and context, the framebuffer and the shaders
+  std::unique_ptr<Gl> gl_;
 };
 
 }  // namespace autoscan::render

@@ -27,10 +27,9 @@ class VideoWriter {
   void Close();
   int frames() const;
 
-  struct Impl;
-
  private:
-  std::unique_ptr<Impl> impl_;
+  struct Encoder;  // the libav muxer, encoder and scaler
+  std::unique_ptr<Encoder> encoder_;
 };
 
 }  // namespace autoscan::render

@@ -68,10 +68,9 @@ class RayCaster {
   /// The same through btCollisionWorld::rayTest on one thread: the reference and the baseline.
   void CastWithCollisionWorld(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const;
 
-  struct Impl;
-
  private:
-  std::unique_ptr<Impl> impl_;
+  struct Traversal;  // the trees, tiles and per-thread stacks
+  std::unique_ptr<Traversal> traversal_;
 };
 
 }  // namespace autoscan::sim

@@ -94,11 +94,10 @@ class Vehicle {
   /// Total mass of the simulated bodies [kg].
   double mass() const;
 
-  struct Impl;
-
  private:
+  struct Bodies;  // the Bullet bodies, motors and contact state
   Vehicle(World& world, const RobotModel& model, const VehicleParams& params);
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Bodies> bodies_;
   RobotModel model_;
   VehicleParams params_;
   std::vector<WheelInfo> wheels_;

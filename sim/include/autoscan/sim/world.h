@@ -47,12 +47,10 @@ class World {
   /// Advances the physics by one fixed step.
   void Step();
 
-  struct Impl;
-  Impl& impl() { return *impl_; }
-  const Impl& impl() const { return *impl_; }
-
  private:
-  std::unique_ptr<Impl> impl_;
+  struct BulletState;         // the Bullet world and the static bodies' shapes
+  friend struct WorldAccess;  // the simulator's own code reaches it (sim/src/bullet_world.h)
+  std::unique_ptr<BulletState> bullet_;
 };
 
 }  // namespace autoscan::sim
