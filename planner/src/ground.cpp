@@ -141,85 +141,111 @@ Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
   return out;
 }
 
-}  // namespace
+// The grid of the split: cells of `cell` over the points' horizontal bounds.
+struct Grid {
+  Eigen::Vector2f lo, hi;
+  int nx = 0, ny = 0;
+  float cell = 0.0f;
+  std::size_t size() const { return static_cast<std::size_t>(nx) * ny; }
+  std::size_t CellOf(const Eigen::Vector3f& q) const {
+    const int cx = std::min(nx - 1, static_cast<int>((q.x() - lo.x()) / cell));
+    const int cy = std::min(ny - 1, static_cast<int>((q.y() - lo.y()) / cell));
+    return static_cast<std::size_t>(cy) * nx + cx;
+  }
+};
 
-std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, const GroundParams& p,
-                                core::ThreadPool* pool) {
-  p.Validate();
-  if (points.empty()) return {};
-  Flags ground(points.size(), 0);
-  Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
-  Eigen::Vector2f hi = -lo;
+Grid GridOver(const std::vector<Eigen::Vector3f>& points, float cell) {
+  Grid g;
+  g.cell = cell;
+  g.lo = Eigen::Vector2f(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+  g.hi = -g.lo;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) {
       throw PlannerInputError("ground split: point " + std::to_string(i) +
                               " is not finite; drop NaN points first");
     }
-    lo = lo.cwiseMin(points[i].head<2>());
-    hi = hi.cwiseMax(points[i].head<2>());
+    g.lo = g.lo.cwiseMin(points[i].head<2>());
+    g.hi = g.hi.cwiseMax(points[i].head<2>());
   }
-  const int nx = static_cast<int>((hi.x() - lo.x()) / p.cell) + 1;
-  const int ny = static_cast<int>((hi.y() - lo.y()) / p.cell) + 1;
-  const float inf = std::numeric_limits<float>::infinity();
-  auto cell_of = [&](const Eigen::Vector3f& q) {
-    const int cx = std::min(nx - 1, static_cast<int>((q.x() - lo.x()) / p.cell));
-    const int cy = std::min(ny - 1, static_cast<int>((q.y() - lo.y()) / p.cell));
-    return static_cast<std::size_t>(cy) * nx + cx;
-  };
-  // Each cell's lowest return, with where it is.
-  std::vector<Eigen::Vector3f> lowest(static_cast<std::size_t>(nx) * ny,
-                                      Eigen::Vector3f(0.0f, 0.0f, inf));
-  std::vector<float> highest(lowest.size(), -inf);
+  g.nx = static_cast<int>((g.hi.x() - g.lo.x()) / cell) + 1;
+  g.ny = static_cast<int>((g.hi.y() - g.lo.y()) / cell) + 1;
+  return g;
+}
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// Each cell's lowest return (with where it is) and its highest return's height.
+struct CellExtremes {
+  std::vector<Eigen::Vector3f> lowest;  // z = inf for an empty cell
+  std::vector<float> highest;
+};
+
+CellExtremes ExtremesPerCell(const std::vector<Eigen::Vector3f>& points, const Grid& g) {
+  CellExtremes e;
+  e.lowest.assign(g.size(), Eigen::Vector3f(0.0f, 0.0f, kInf));
+  e.highest.assign(g.size(), -kInf);
   for (const Eigen::Vector3f& q : points) {
-    const std::size_t c = cell_of(q);
-    Eigen::Vector3f& l = lowest[c];
+    const std::size_t c = g.CellOf(q);
+    Eigen::Vector3f& l = e.lowest[c];
     if (q.z() < l.z()) l = q;
-    highest[c] = std::max(highest[c], q.z());
+    e.highest[c] = std::max(e.highest[c], q.z());
   }
-  // The envelope at each cell's lowest return: the least (lowest return + slope x distance) over
-  // the cells within the window.
-  const float slope = std::tan(p.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
+  return e;
+}
+
+// The envelope at each cell's lowest return: the least (lowest return + slope x distance) over
+// the cells within the window. The cell itself is among them (at distance 0): e <= its lowest.
+std::vector<float> Envelopes(const std::vector<Eigen::Vector3f>& lowest, const Grid& g,
+                             const GroundParams& p, float slope, core::ThreadPool* pool) {
   const int reach = static_cast<int>(std::ceil(p.window / p.cell));
-  std::vector<float> envelope(lowest.size(), inf);
-  core::ParallelFor(pool, ny, [&](int cy) {
-    for (int cx = 0; cx < nx; ++cx) {
-      const Eigen::Vector3f& here = lowest[static_cast<std::size_t>(cy) * nx + cx];
-      if (here.z() == inf) continue;
-      // The cell itself is among those within the window (at distance 0): e <= its lowest.
-      envelope[static_cast<std::size_t>(cy) * nx + cx] =
-          EnvelopeAt(lowest, nx, ny, cx, cy, reach, p.window, slope, here);
+  std::vector<float> envelope(lowest.size(), kInf);
+  core::ParallelFor(pool, g.ny, [&](int cy) {
+    for (int cx = 0; cx < g.nx; ++cx) {
+      const Eigen::Vector3f& here = lowest[static_cast<std::size_t>(cy) * g.nx + cx];
+      if (here.z() == kInf) continue;
+      envelope[static_cast<std::size_t>(cy) * g.nx + cx] =
+          EnvelopeAt(lowest, g.nx, g.ny, cx, cy, reach, p.window, slope, here);
     }
   });
-  // Cells whose lowest return lies on the envelope are ground cells. Around each cell, a plane
-  // through the lowest returns of the ground cells among it and its 8 neighbours gives the local
-  // ground height, so that the lower part of a wall is not ground merely because the slope
-  // allowance reaches it; with fewer than 3 ground cells around, the envelope alone decides.
-  // A ground cell also has to be flat inside: all its returns within 2 x tolerance (plus what
-  // the steepest ground rises across a cell) of its lowest, so that cells holding a wall or a
-  // trunk do not shape the plane.
+  return envelope;
+}
+
+// A local ground plane z = a + b (x - x0) + c (y - y0) around a cell.
+struct Plane {
+  bool valid = false;
+  Eigen::Vector3f coeff = Eigen::Vector3f::Zero();
+  Eigen::Vector2f origin = Eigen::Vector2f::Zero();
+};
+
+// Cells whose lowest return lies on the envelope are ground cells. Around each cell, a plane
+// through the lowest returns of the ground cells among it and its 8 neighbours gives the local
+// ground height, so that the lower part of a wall is not ground merely because the slope
+// allowance reaches it; with fewer than 3 ground cells around, the envelope alone decides. A
+// ground cell also has to be flat inside: all its returns within 2 x tolerance (plus what the
+// steepest ground rises across a cell) of its lowest, so that cells holding a wall or a trunk do
+// not shape the plane.
+std::vector<Plane> LocalPlanes(const CellExtremes& cells, const std::vector<float>& envelope,
+                               const Grid& g, const GroundParams& p, float slope,
+                               core::ThreadPool* pool) {
+  const std::vector<Eigen::Vector3f>& lowest = cells.lowest;
   const float flat = 2.0f * p.tolerance + slope * p.cell * std::numbers::sqrt2_v<float>;
   auto on_envelope = [&](std::size_t k) {
-    return lowest[k].z() != inf && lowest[k].z() <= envelope[k] + p.tolerance &&
-           highest[k] - lowest[k].z() <= flat;
-  };
-  struct Plane {
-    bool valid = false;
-    Eigen::Vector3f coeff = Eigen::Vector3f::Zero();  // z = a + b (x - x0) + c (y - y0)
-    Eigen::Vector2f origin = Eigen::Vector2f::Zero();
+    return lowest[k].z() != kInf && lowest[k].z() <= envelope[k] + p.tolerance &&
+           cells.highest[k] - lowest[k].z() <= flat;
   };
   std::vector<Plane> planes(lowest.size());
-  core::ParallelFor(pool, ny, [&](int cy) {
-    for (int cx = 0; cx < nx; ++cx) {
-      const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
-      if (lowest[c].z() == inf) continue;
+  core::ParallelFor(pool, g.ny, [&](int cy) {
+    for (int cx = 0; cx < g.nx; ++cx) {
+      const std::size_t c = static_cast<std::size_t>(cy) * g.nx + cx;
+      if (lowest[c].z() == kInf) continue;
       Plane& plane = planes[c];
       plane.origin = lowest[c].head<2>();
       Eigen::Matrix3f A = Eigen::Matrix3f::Zero();
       Eigen::Vector3f b = Eigen::Vector3f::Zero();
       int n = 0;
-      for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
-        for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x) {
-          const std::size_t k = static_cast<std::size_t>(y) * nx + x;
+      for (int y = std::max(0, cy - 1); y <= std::min(g.ny - 1, cy + 1); ++y) {
+        for (int x = std::max(0, cx - 1); x <= std::min(g.nx - 1, cx + 1); ++x) {
+          const std::size_t k = static_cast<std::size_t>(y) * g.nx + x;
           if (!on_envelope(k)) continue;
           const Eigen::Vector3f row(1.0f, lowest[k].x() - plane.origin.x(),
                                     lowest[k].y() - plane.origin.y());
@@ -238,16 +264,24 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
       }
     }
   });
+  return planes;
+}
+
+// A point is ground when it lies within tolerance above the envelope at it (over its own and the
+// 8 neighbouring cells' lowest returns) and above its cell's plane.
+void SplitPoints(const std::vector<Eigen::Vector3f>& points, const Grid& g,
+                 const std::vector<Eigen::Vector3f>& lowest, const std::vector<float>& envelope,
+                 const std::vector<Plane>& planes, const GroundParams& p, float slope,
+                 core::ThreadPool* pool, Flags& ground) {
   const auto split = [&](std::size_t i) {
     const Eigen::Vector3f& q = points[i];
-    const std::size_t c = cell_of(q);
-    const int cx = static_cast<int>(c % nx), cy = static_cast<int>(c / nx);
-    // The envelope at the point: over its own and the 8 neighbouring cells' lowest returns.
-    float e = inf;
-    for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
-      for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x) {
-        const std::size_t k = static_cast<std::size_t>(y) * nx + x;
-        if (envelope[k] == inf) continue;
+    const std::size_t c = g.CellOf(q);
+    const int cx = static_cast<int>(c % g.nx), cy = static_cast<int>(c / g.nx);
+    float e = kInf;
+    for (int y = std::max(0, cy - 1); y <= std::min(g.ny - 1, cy + 1); ++y) {
+      for (int x = std::max(0, cx - 1); x <= std::min(g.nx - 1, cx + 1); ++x) {
+        const std::size_t k = static_cast<std::size_t>(y) * g.nx + x;
+        if (envelope[k] == kInf) continue;
         e = std::min(e, envelope[k] + slope * (lowest[k].head<2>() - q.head<2>()).norm());
       }
     }
@@ -261,25 +295,43 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) split(i);
   });
-  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, lo, hi, pool, ground);
-  // The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
-  // structure standing on it. A ground point with returns in its fine column (column_cell wide)
-  // between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
-  if (p.column_cell > 0.0f) {
-    const Columns columns = SortIntoColumns(points, p.column_cell, lo, hi, pool);
-    const std::vector<std::uint32_t>& column = columns.of;
-    const std::vector<std::uint32_t>& start = columns.start;
-    const std::vector<float>& zs = columns.zs;
-    core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        if (!ground[i]) continue;
-        const auto last = zs.begin() + start[column[i] + 1];
-        const auto above =
-            std::upper_bound(zs.begin() + start[column[i]], last, points[i].z() + p.column_height);
-        if (above != last && *above <= points[i].z() + 1.0f) ground[i] = 0;
-      }
-    });
-  }
+}
+
+// The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
+// structure standing on it. A ground point with returns in its fine column (column_cell wide)
+// between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
+void RejectColumnFeet(const std::vector<Eigen::Vector3f>& points, const GroundParams& p,
+                      const Grid& g, core::ThreadPool* pool, Flags& ground) {
+  const Columns columns = SortIntoColumns(points, p.column_cell, g.lo, g.hi, pool);
+  const std::vector<std::uint32_t>& column = columns.of;
+  const std::vector<std::uint32_t>& start = columns.start;
+  const std::vector<float>& zs = columns.zs;
+  core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!ground[i]) continue;
+      const auto last = zs.begin() + start[column[i] + 1];
+      const auto above =
+          std::upper_bound(zs.begin() + start[column[i]], last, points[i].z() + p.column_height);
+      if (above != last && *above <= points[i].z() + 1.0f) ground[i] = 0;
+    }
+  });
+}
+
+}  // namespace
+
+std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, const GroundParams& p,
+                                core::ThreadPool* pool) {
+  p.Validate();
+  if (points.empty()) return {};
+  Flags ground(points.size(), 0);
+  const Grid grid = GridOver(points, p.cell);
+  const CellExtremes cells = ExtremesPerCell(points, grid);
+  const float slope = std::tan(p.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
+  const std::vector<float> envelope = Envelopes(cells.lowest, grid, p, slope, pool);
+  const std::vector<Plane> planes = LocalPlanes(cells, envelope, grid, p, slope, pool);
+  SplitPoints(points, grid, cells.lowest, envelope, planes, p, slope, pool, ground);
+  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, grid.lo, grid.hi, pool, ground);
+  if (p.column_cell > 0.0f) RejectColumnFeet(points, p, grid, pool, ground);
   return std::vector<bool>(ground.begin(), ground.end());
 }
 

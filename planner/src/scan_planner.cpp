@@ -38,18 +38,35 @@ float Horizontal(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   return (a - b).head<2>().norm();
 }
 
+}  // namespace
+
+const char* PlanStatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kPath:
+      return "path";
+    case PlanStatus::kDoneNoSites:
+      return "done: no sites left";
+    case PlanStatus::kDoneBudget:
+      return "done: budget";
+    case PlanStatus::kNoReachableSite:
+      return "no reachable site";
+  }
+  return "?";
+}
+
 // The cycle's obstacle index (frontier clearance, the path graph, the refinement) and the path
 // graph over the whole scanned ground. Both depend only on the ground split, so they are built
 // beside the guidance field.
-struct CycleGraph {
+struct ScanPlanner::CycleGraph {
   PointIndex obstacles;
   GroundGraph graph;
   double ms = 0.0;  // the build's own time
 };
 
-CycleGraph BuildCycleGraph(const std::vector<MapPoint>& mp,
-                           const std::vector<Eigen::Vector3f>& positions,
-                           const Eigen::Vector3f& robot, const PlannerParams& params) {
+ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<MapPoint>& mp,
+                                                     const std::vector<Eigen::Vector3f>& positions,
+                                                     const Eigen::Vector3f& robot,
+                                                     const PlannerParams& params) {
   const auto start = Clock::now();
   // Points the ground split has not seen yet (never within 1.5 sigma of the robot at a plan) are
   // neither: counted as obstacles they would fence the scanned ground's rim off.
@@ -77,22 +94,6 @@ CycleGraph BuildCycleGraph(const std::vector<MapPoint>& mp,
   return {std::move(obstacles), std::move(graph), Ms(start)};
 }
 
-}  // namespace
-
-const char* PlanStatusName(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kPath:
-      return "path";
-    case PlanStatus::kDoneNoSites:
-      return "done: no sites left";
-    case PlanStatus::kDoneBudget:
-      return "done: budget";
-    case PlanStatus::kNoReachableSite:
-      return "no reachable site";
-  }
-  return "?";
-}
-
 ScanPlanner::ScanPlanner(const PlannerParams& params)
     : params_((params.Validate(), params)),
       map_(params.map),
@@ -117,83 +118,142 @@ std::vector<float> ScanPlanner::Confidence() const {
   return c;
 }
 
+// What one planning cycle works on, passed from stage to stage.
+struct ScanPlanner::Cycle {
+  Eigen::Vector3f robot = Eigen::Vector3f::Zero();
+  double t = 0.0;
+  double budget = 0.0;                     // remaining, as metres of path
+  std::vector<Eigen::Vector3f> positions;  // every map voxel's position, in map order
+  std::vector<std::size_t> area;           // the planning area's thinned ground (map indices)
+  std::vector<std::size_t> obstacle_ids;   // thinned obstacles near it (map indices)
+  std::vector<Eigen::Vector3f> ground_pts, obstacle_pts;  // their positions
+  std::future<CycleGraph> graph_build;                    // the path graph, built beside the field
+  GuidanceField field;
+  // The path graph's view of the active sites.
+  std::vector<float> from_robot;  // geodesic distance from the robot per graph node
+  std::vector<long> site_node;    // per active site, its graph node (-1: none)
+  std::vector<int> reachable_oa, reachable_be;
+};
+
+namespace {
+
+constexpr std::size_t kBlock = 1 << 16;    // map voxels per block of a pass over the map
+constexpr std::size_t kQueryBlock = 4096;  // points per block of nearest-point queries
+
+// Runs a stage and adds its wall time to `ms`.
+template <class Stage>
+void Timed(double& ms, const Stage& stage) {
+  const auto start = Clock::now();
+  stage();
+  ms += Ms(start);
+}
+
+}  // namespace
+
 PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double remaining_budget) {
   if (!robot.allFinite() || !std::isfinite(t) || std::isnan(remaining_budget)) {
     throw PlannerInputError("planner: robot position, time and budget must be numbers");
   }
   const auto start = Clock::now();
   PlanResult result;
+  Cycle cycle;
+  cycle.robot = robot;
+  cycle.t = t;
+  cycle.budget = remaining_budget;
+  Timed(result.ms.ground, [&] { SplitGround(cycle, result); });
+  Timed(result.ms.distance, [&] { DistanceField(cycle); });
+  Timed(result.ms.medial, [&] { MedialField(cycle); });
+  Timed(result.ms.observability, [&] { ObservabilityField(cycle); });
+  Timed(result.ms.sites, [&] { UpdateSites(cycle); });
+  const CycleGraph built = cycle.graph_build.get();
+  Timed(result.ms.sites, [&] {
+    active_ = KeepRewarding(active_, built.obstacles);
+    result.sites = active_;
+    result.frontier_cells = frontier_cells_;
+  });
+  if (active_.empty()) {
+    result.status = PlanStatus::kDoneNoSites;
+    result.reason = "no visit sites left in the active set";
+  } else {
+    result.ms.geodesic = built.ms;
+    Timed(result.ms.geodesic, [&] { Reachability(cycle, built.graph); });
+    Timed(result.ms.tour, [&] { ChooseTarget(cycle, built.graph, result); });
+    if (result.target >= 0) PlanPath(cycle, built, result);
+  }
+  result.ms.total = Ms(start);
+  return result;
+}
+
+// Ground split around the robot: the planning area and a margin of sigma / 2 whose obstacles
+// shape phi_m at the area's rim (an obstacle farther out could only lower phi_m of rim points
+// whose nearest obstacle is more than sigma / 2 away). Every voxel's position and those near, in
+// map order, from blocks of the map on the planner's threads. The path graph is built from the
+// split on a thread of its own meanwhile (inline for one thread).
+void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   const float sigma = params_.guidance.sigma;
   std::vector<MapPoint>& mp = map_.points();
-
-  // Ground split around the robot: the planning area and a margin of sigma / 2 whose obstacles
-  // shape phi_m at the area's rim (an obstacle farther out could only lower phi_m of rim points
-  // whose nearest obstacle is more than sigma / 2 away). Every voxel's position and those near,
-  // in map order, from blocks of the map on the planner's threads.
-  auto stage = Clock::now();
-  constexpr std::size_t kBlock = 1 << 16;    // map voxels per block of a pass over the map
-  constexpr std::size_t kQueryBlock = 4096;  // points per block of nearest-point queries
-  std::vector<Eigen::Vector3f> positions(mp.size());
+  c.positions.resize(mp.size());
   const std::vector<std::size_t> near =
       core::ParallelFilter(pool_.get(), mp.size(), kBlock, [&](std::size_t i) {
-        positions[i] = mp[i].p;
-        return Horizontal(positions[i], robot) <= 1.5f * sigma;
+        c.positions[i] = mp[i].p;
+        return Horizontal(c.positions[i], c.robot) <= 1.5f * sigma;
       });
-  std::future<CycleGraph> graph_build;
   {
     std::vector<Eigen::Vector3f> pts;
     pts.reserve(near.size());
-    for (const std::size_t i : near) pts.push_back(positions[i]);
+    for (const std::size_t i : near) pts.push_back(c.positions[i]);
     const std::vector<bool> ground = SegmentGround(pts, params_.ground, pool_.get());
     for (std::size_t k = 0; k < near.size(); ++k) {
       mp[near[k]].ground = ground[k];
       mp[near[k]].labelled = true;
     }
-    // The graph on a thread of its own from here on, while the planning area is gathered and the
-    // field computed (inline for one thread). It reads the labels and positions, which nothing
-    // after this changes.
-    graph_build = std::async(params_.threads > 1 ? std::launch::async : std::launch::deferred,
-                             [&] { return BuildCycleGraph(mp, positions, robot, params_); });
+    // It reads the labels and positions, which nothing after this changes.
+    c.graph_build = std::async(
+        params_.threads > 1 ? std::launch::async : std::launch::deferred,
+        [this, &c] { return BuildCycleGraph(map_.points(), c.positions, c.robot, params_); });
     frontier_.Mark(pts, ground);
   }
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
   for (const std::size_t i : near) {
-    if (mp[i].ground && Horizontal(positions[i], robot) <= sigma) area_ground_all.push_back(i);
+    if (mp[i].ground && Horizontal(c.positions[i], c.robot) <= sigma) area_ground_all.push_back(i);
     if (!mp[i].ground) near_obstacle_all.push_back(i);
   }
-  const std::vector<std::size_t> area = Thin(positions, area_ground_all, params_.planning_voxel);
-  const std::vector<std::size_t> obstacle_ids =
-      Thin(positions, near_obstacle_all, params_.obstacle_voxel);
-  std::vector<Eigen::Vector3f> ground_pts, obstacle_pts;
-  for (const std::size_t i : area) ground_pts.push_back(positions[i]);
-  for (const std::size_t i : obstacle_ids) obstacle_pts.push_back(positions[i]);
-  result.area_ground = ground_pts.size();
-  result.area_obstacles = obstacle_pts.size();
-  result.ms.ground = Ms(stage);
+  c.area = Thin(c.positions, area_ground_all, params_.planning_voxel);
+  c.obstacle_ids = Thin(c.positions, near_obstacle_all, params_.obstacle_voxel);
+  for (const std::size_t i : c.area) c.ground_pts.push_back(c.positions[i]);
+  for (const std::size_t i : c.obstacle_ids) c.obstacle_pts.push_back(c.positions[i]);
+  result.area_ground = c.ground_pts.size();
+  result.area_obstacles = c.obstacle_pts.size();
+}
 
-  // Guidance field: Eq. (2), (3), (4) with phi kept at its minimum over time.
-  GuidanceField field;
-  stage = Clock::now();
-  field.phi_d = DistanceTerm(ground_pts, robot, sigma);
-  result.ms.distance = Ms(stage);
-  stage = Clock::now();
-  field.phi_m = MedialTerm(ground_pts, obstacle_pts, sigma);
-  field.phi.resize(ground_pts.size());
-  for (std::size_t k = 0; k < area.size(); ++k) {
+// Eq. (2): distance-based explorability.
+void ScanPlanner::DistanceField(Cycle& c) const {
+  c.field.phi_d = DistanceTerm(c.ground_pts, c.robot, params_.guidance.sigma);
+}
+
+// Eq. (3) and (4): medial-based explorability and phi, kept at its minimum over time.
+void ScanPlanner::MedialField(Cycle& c) {
+  GuidanceField& field = c.field;
+  field.phi_m = MedialTerm(c.ground_pts, c.obstacle_pts, params_.guidance.sigma);
+  field.phi.resize(c.ground_pts.size());
+  std::vector<MapPoint>& mp = map_.points();
+  for (std::size_t k = 0; k < c.area.size(); ++k) {
     const float now =
         params_.guidance.omega * field.phi_d[k] + (1.0f - params_.guidance.omega) * field.phi_m[k];
-    MapPoint& m = mp[area[k]];
+    MapPoint& m = mp[c.area[k]];
     m.phi = std::min(m.phi, now);
     field.phi[k] = m.phi;
   }
-  result.ms.medial = Ms(stage);
+}
 
-  // Observability from the latest viewpoint against k past ones spaced history_spacing apart.
-  stage = Clock::now();
-  const Eigen::Vector3f viewpoint = viewpoints_.empty() ? robot : viewpoints_.back().second;
+// Observability from the latest viewpoint against k past ones spaced history_spacing apart, then
+// Eq. (6)'s tau.
+void ScanPlanner::ObservabilityField(Cycle& c) {
+  const float sigma = params_.guidance.sigma;
+  const Eigen::Vector3f viewpoint = viewpoints_.empty() ? c.robot : viewpoints_.back().second;
   std::vector<Eigen::Vector3f> past;
   for (int k = 1; k <= params_.history_k && !viewpoints_.empty(); ++k) {
-    const double when = t - k * params_.history_spacing;
+    const double when = c.t - k * params_.history_spacing;
     for (auto it = viewpoints_.rbegin(); it != viewpoints_.rend(); ++it) {
       if (it->first <= when) {
         past.push_back(it->second);
@@ -204,222 +264,224 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   // Occluders: obstacle points within 1 m of the planning area (those farther out cannot stand
   // between a viewpoint in the area and a ground point in it, and only make the hull bigger).
   std::vector<Eigen::Vector3f> occluders;
-  for (const Eigen::Vector3f& o : obstacle_pts) {
-    if (Horizontal(o, robot) <= sigma + 1.0f) occluders.push_back(o);
+  for (const Eigen::Vector3f& o : c.obstacle_pts) {
+    if (Horizontal(o, c.robot) <= sigma + 1.0f) occluders.push_back(o);
   }
-  ComputeObservability(ground_pts, occluders, viewpoint, past, params_.guidance, field,
+  ComputeObservability(c.ground_pts, occluders, viewpoint, past, params_.guidance, c.field,
                        pool_.get());
-  ComputeTau(ground_pts, params_.guidance, field);
-  for (std::size_t k = 0; k < area.size(); ++k) {
-    MapPoint& m = mp[area[k]];
-    m.rho = field.rho[k];
-    m.rho_smooth = field.rho_smooth[k];
-    m.tau = field.tau[k];
-    field_set_[area[k]] = true;
+  ComputeTau(c.ground_pts, params_.guidance, c.field);
+  std::vector<MapPoint>& mp = map_.points();
+  for (std::size_t k = 0; k < c.area.size(); ++k) {
+    MapPoint& m = mp[c.area[k]];
+    m.rho = c.field.rho[k];
+    m.rho_smooth = c.field.rho_smooth[k];
+    m.tau = c.field.tau[k];
+    field_set_[c.area[k]] = true;
   }
-  result.ms.observability = Ms(stage);
+}
 
-  // Sites: re-evaluated inside the planning area, kept outside it, retired once reached.
-  stage = Clock::now();
-  // With the frontier reward on, a site lives while it has unscanned ground near it, whatever its
-  // tau: in passages narrower than about 2 sigma phi_m stays low, and once rho~ fades (the ground
-  // was seen from the past viewpoints) tau drops below min_tau before the robot gets there, so
-  // the passage beyond is never entered (courtyard: the 5 m band behind the north wing).
+// Sites: re-evaluated inside the planning area, kept outside it, retired once reached. With the
+// frontier reward on, a site lives while it has unscanned ground near it, whatever its tau: in
+// passages narrower than about 2 sigma phi_m stays low, and once rho~ fades (the ground was seen
+// from the past viewpoints) tau drops below min_tau before the robot gets there, so the passage
+// beyond is never entered (courtyard: the 5 m band behind the north wing).
+void ScanPlanner::UpdateSites(Cycle& c) {
   SiteParams extract = params_.sites;
   if (params_.frontier.min_cells > 0) extract.min_tau = 0.0f;
-  std::vector<Site> fresh = ExtractSites(ground_pts, field, extract);
+  std::vector<Site> fresh = ExtractSites(c.ground_pts, c.field, extract);
   std::vector<Site> active;
   for (const Site& s : active_) {
-    if (Horizontal(s.p, robot) > sigma) active.push_back(s);
+    if (Horizontal(s.p, c.robot) > params_.guidance.sigma) active.push_back(s);
   }
   for (Site& s : fresh) {
-    if (Horizontal(s.p, robot) < params_.reach_radius || NearVisited(s.p, params_.reach_radius) ||
+    if (Horizontal(s.p, c.robot) < params_.reach_radius || NearVisited(s.p, params_.reach_radius) ||
         Blacklisted(s.p) || !InRegion(s.p)) {
       continue;
     }
-    s.point = area[s.point];  // from planning-area index to map index
+    s.point = c.area[s.point];  // from planning-area index to map index
     active.push_back(s);
   }
   for (auto it = active.begin(); it != active.end();) {
-    if (Horizontal(it->p, robot) < params_.reach_radius) {
+    if (Horizontal(it->p, c.robot) < params_.reach_radius) {
       visited_.push_back(it->p);
       it = active.erase(it);
     } else {
       ++it;
     }
   }
-  result.ms.sites = Ms(stage);
-  const CycleGraph built = graph_build.get();
-  const PointIndex& obstacle_index = built.obstacles;
-  const GroundGraph& graph = built.graph;
-  stage = Clock::now();
-  active_ = KeepRewarding(active, obstacle_index);
-  result.sites = active_;
-  result.frontier_cells = frontier_cells_;
-  result.ms.sites += Ms(stage);
-  if (active_.empty()) {
-    result.status = PlanStatus::kDoneNoSites;
-    result.reason = "no visit sites left in the active set";
-    result.ms.total = Ms(start);
-    return result;
-  }
+  active_ = std::move(active);
+}
 
-  // Geodesic distances from the robot over the graph built beside the field.
-  stage = Clock::now();
-  const long robot_node = graph.Attach(robot);
-  const std::vector<float> from_robot = graph.DistancesFrom(robot_node);
-  std::vector<long> site_node(active_.size());
-  std::vector<int> reachable_oa, reachable_be;
+// Geodesic distances from the robot over the graph built beside the field; which sites it
+// reaches.
+void ScanPlanner::Reachability(Cycle& c, const GroundGraph& graph) const {
+  const long robot_node = graph.Attach(c.robot);
+  c.from_robot = graph.DistancesFrom(robot_node);
+  c.site_node.resize(active_.size());
   for (std::size_t s = 0; s < active_.size(); ++s) {
-    site_node[s] = graph.Attach(active_[s].p);
-    if (site_node[s] < 0 || !std::isfinite(from_robot[static_cast<std::size_t>(site_node[s])]))
+    c.site_node[s] = graph.Attach(active_[s].p);
+    if (c.site_node[s] < 0 ||
+        !std::isfinite(c.from_robot[static_cast<std::size_t>(c.site_node[s])])) {
       continue;
-    (active_[s].kind == SiteKind::kOpenArea ? reachable_oa : reachable_be)
+    }
+    (active_[s].kind == SiteKind::kOpenArea ? c.reachable_oa : c.reachable_be)
         .push_back(static_cast<int>(s));
   }
-  result.ms.geodesic = built.ms + Ms(stage);
+}
 
-  // OA sites greedily (nearest by geodesic), else the online TSP over BE sites. The paper writes
-  // the leg cost as d / (1 - tau) (Eq. 8) while its code uses the confidence 1 - tau as the
-  // "value", so the effective cost is d / tau: legs to high-tau sites are cheap. We use
-  // d / max(tau_floor, tau) with tau_floor = 0.5.
-  stage = Clock::now();
-  auto leg = [&](float d, int to) {
-    return static_cast<double>(d) /
-           std::max(params_.tau_floor, active_[static_cast<std::size_t>(to)].tau);
+// OA sites greedily (nearest by geodesic), else the online TSP over BE sites. The paper writes
+// the leg cost as d / (1 - tau) (Eq. 8) while its code uses the confidence 1 - tau as the
+// "value", so the effective cost is d / tau: legs to high-tau sites are cheap. We use
+// d / max(tau_floor, tau) with tau_floor = 0.5. A target the remaining budget cannot reach
+// gives way to the nearest site: the run ends only when no site is within the budget (the
+// tour's first leg may be long while a site is close).
+void ScanPlanner::ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanResult& result) const {
+  const auto geodesic_to = [&](int s) {
+    return static_cast<double>(c.from_robot[static_cast<std::size_t>(c.site_node[s])]);
   };
-  if (!reachable_oa.empty()) {
-    result.target = *std::min_element(reachable_oa.begin(), reachable_oa.end(), [&](int a, int b) {
-      return from_robot[static_cast<std::size_t>(site_node[a])] <
-             from_robot[static_cast<std::size_t>(site_node[b])];
-    });
-  } else if (!reachable_be.empty()) {
-    const int n = static_cast<int>(reachable_be.size()) + 1;
-    TourProblem problem;
-    problem.cost = Eigen::MatrixXd::Zero(n, n);
-    for (int j = 1; j < n; ++j) {
-      problem.cost(0, j) = leg(from_robot[static_cast<std::size_t>(site_node[reachable_be[j - 1]])],
-                               reachable_be[j - 1]);
-    }
-    // One Dijkstra per site, each filling its own row.
-    core::ParallelFor(pool_.get(), n - 1, [&](int row) {
-      const int i = row + 1;
-      const std::vector<float> from = graph.DistancesFrom(site_node[reachable_be[i - 1]]);
-      for (int j = 1; j < n; ++j) {
-        if (i == j) continue;
-        problem.cost(i, j) = leg(from[static_cast<std::size_t>(site_node[reachable_be[j - 1]])],
-                                 reachable_be[j - 1]);
-      }
-    });
-    const Tour tour = SolveTour(problem, params_.tour);
-    for (std::size_t k = 1; k < tour.order.size(); ++k)
-      result.tour.push_back(reachable_be[tour.order[k] - 1]);
+  if (!c.reachable_oa.empty()) {
+    result.target =
+        *std::min_element(c.reachable_oa.begin(), c.reachable_oa.end(),
+                          [&](int a, int b) { return geodesic_to(a) < geodesic_to(b); });
+  } else if (!c.reachable_be.empty()) {
+    result.tour = OnlineTour(c, graph);
     result.target = result.tour.front();
   }
-  result.ms.tour = Ms(stage);
   if (result.target < 0) {
     result.status = PlanStatus::kNoReachableSite;
     result.reason =
         std::to_string(active_.size()) + " sites, none reachable over the scanned ground";
-    result.ms.total = Ms(start);
-    return result;
+    return;
   }
-  // A target the remaining budget cannot reach gives way to the nearest site: the run ends only
-  // when no site is within the budget (the tour's first leg may be long while a site is close).
-  const auto geodesic_to = [&](int s) {
-    return static_cast<double>(from_robot[static_cast<std::size_t>(site_node[s])]);
-  };
-  if (geodesic_to(result.target) > remaining_budget) {
+  if (geodesic_to(result.target) > c.budget) {
     int nearest = result.target;
-    for (const std::vector<int>* ids : {&reachable_oa, &reachable_be}) {
+    for (const std::vector<int>* ids : {&c.reachable_oa, &c.reachable_be}) {
       for (const int s : *ids) {
         if (geodesic_to(s) < geodesic_to(nearest)) nearest = s;
       }
     }
-    if (nearest != result.target && geodesic_to(nearest) <= remaining_budget) {
+    if (nearest != result.target && geodesic_to(nearest) <= c.budget) {
       result.target = nearest;
       result.tour.clear();
     }
   }
+}
 
-  stage = Clock::now();
-  const GeodesicPath shortest =
-      graph.Find(robot, active_[static_cast<std::size_t>(result.target)].p);
-  result.ms.geodesic += Ms(stage);
+// The online TSP over the reachable BE sites from the robot (node 0), legs of Eq. (8)'s cost;
+// the visiting order as indices into the active sites.
+std::vector<int> ScanPlanner::OnlineTour(const Cycle& c, const GroundGraph& graph) const {
+  const auto leg = [&](float d, int to) {
+    return static_cast<double>(d) /
+           std::max(params_.tau_floor, active_[static_cast<std::size_t>(to)].tau);
+  };
+  const std::vector<int>& be = c.reachable_be;
+  const int n = static_cast<int>(be.size()) + 1;
+  TourProblem problem;
+  problem.cost = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 1; j < n; ++j) {
+    problem.cost(0, j) =
+        leg(c.from_robot[static_cast<std::size_t>(c.site_node[be[j - 1]])], be[j - 1]);
+  }
+  // One Dijkstra per site, each filling its own row.
+  core::ParallelFor(pool_.get(), n - 1, [&](int row) {
+    const int i = row + 1;
+    const std::vector<float> from = graph.DistancesFrom(c.site_node[be[i - 1]]);
+    for (int j = 1; j < n; ++j) {
+      if (i == j) continue;
+      problem.cost(i, j) = leg(from[static_cast<std::size_t>(c.site_node[be[j - 1]])], be[j - 1]);
+    }
+  });
+  const Tour tour = SolveTour(problem, params_.tour);
+  std::vector<int> order;
+  for (std::size_t k = 1; k < tour.order.size(); ++k) order.push_back(be[tour.order[k] - 1]);
+  return order;
+}
+
+// The geodesic to the target, refined (Sec. V), and whether the budget pays for it.
+void ScanPlanner::PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result) {
+  GeodesicPath shortest;
+  Timed(result.ms.geodesic, [&] {
+    shortest = built.graph.Find(c.robot, active_[static_cast<std::size_t>(result.target)].p);
+  });
   if (shortest.status != PathStatus::kFound) {
     result.status = PlanStatus::kNoReachableSite;
     result.reason = std::string("path to the target: ") + PathStatusName(shortest.status);
-    result.ms.total = Ms(start);
-    return result;
+    return;
   }
   result.shortest = shortest.points;
   result.path = shortest.points;
   result.length = shortest.length;
-
-  if (params_.refine_path && shortest.points.size() >= 2) {
-    // Scan quality near the path (Sec. V-A): candidates are the planning area's thinned ground
-    // and obstacle points within the band around the path, one per quality voxel; their
-    // neighbourhoods are counted on the map's own voxels.
-    stage = Clock::now();
-    const float band = params_.refine.search_radius;
-    const PointIndex path_index(shortest.points);
-    std::vector<std::size_t> area_and_obstacles = area;
-    area_and_obstacles.insert(area_and_obstacles.end(), obstacle_ids.begin(), obstacle_ids.end());
-    std::vector<std::size_t> near_path_ids = core::ParallelFilter(
-        pool_.get(), area_and_obstacles.size(), kQueryBlock, [&](std::size_t k) {
-          float d = 0.0f;
-          path_index.Nearest(positions[area_and_obstacles[k]], &d);
-          return d <= band;
-        });
-    for (std::size_t& k : near_path_ids) k = area_and_obstacles[k];
-    std::vector<std::size_t> query_ids = Thin(positions, near_path_ids, params_.quality_voxel);
-    std::vector<Eigen::Vector3f> candidates;
-    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
-    Eigen::Vector3f hi = -lo;
-    for (const std::size_t i : query_ids) {
-      candidates.push_back(positions[i]);
-      lo = lo.cwiseMin(positions[i]);
-      hi = hi.cwiseMax(positions[i]);
-    }
-    // A query's cube reaches finest_box 2^(K-1) sqrt(3) from its centre.
-    const float reach = params_.fractal.finest_box *
-                        std::ldexp(1.0f, FractalLevels(params_.fractal) - 1) * std::sqrt(3.0f);
-    lo.array() -= reach;
-    hi.array() += reach;
-    std::vector<Eigen::Vector3f> local;  // map voxels that shape the dimensions
-    for (const std::size_t i :
-         core::ParallelFilter(pool_.get(), positions.size(), kBlock, [&](std::size_t i) {
-           const Eigen::Vector3f& q = positions[i];
-           return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
-         })) {
-      local.push_back(positions[i]);
-    }
-    const std::vector<float> dimension =
-        BoxCountingDimensionAt(local, candidates, params_.fractal, pool_.get());
-    for (std::size_t q = 0; q < query_ids.size(); ++q) mp[query_ids[q]].dimension = dimension[q];
-    result.ms.fractal = Ms(stage);
-    stage = Clock::now();
-    const RefinedPath refined = RefinePath(shortest.points, candidates, dimension, obstacle_index,
-                                           graph.ground(), params_.refine);
-    result.path = refined.points;
-    result.length = refined.length;
-    result.refined = refined.refined;
-    result.ms.refinement = Ms(stage);
-  }
-
-  if (result.length > remaining_budget) {
+  if (params_.refine_path && shortest.points.size() >= 2) Refine(c, built, result);
+  if (result.length > c.budget) {
     result.status = PlanStatus::kDoneBudget;
     result.reason = "the next path (" + std::to_string(result.length) +
-                    " m) is longer than the remaining budget (" + std::to_string(remaining_budget) +
-                    " m)";
+                    " m) is longer than the remaining budget (" + std::to_string(c.budget) + " m)";
   } else {
     result.status = PlanStatus::kPath;
     result.reason = std::string("to ") +
                     SiteKindName(active_[static_cast<std::size_t>(result.target)].kind) + " site " +
                     std::to_string(result.target);
   }
-  result.ms.total = Ms(start);
-  return result;
+}
+
+// Scan quality near the path (Sec. V-A), then the quality-driven refinement (Sec. V-B).
+void ScanPlanner::Refine(const Cycle& c, const CycleGraph& built, PlanResult& result) {
+  std::vector<Eigen::Vector3f> candidates;
+  std::vector<float> dimension;
+  Timed(result.ms.fractal, [&] { dimension = QualityNearPath(c, result.shortest, candidates); });
+  Timed(result.ms.refinement, [&] {
+    const RefinedPath refined = RefinePath(result.shortest, candidates, dimension, built.obstacles,
+                                           built.graph.ground(), params_.refine);
+    result.path = refined.points;
+    result.length = refined.length;
+    result.refined = refined.refined;
+  });
+}
+
+// The box-counting dimension at the candidates near the path: the planning area's thinned ground
+// and obstacle points within the band around it, one per quality voxel, their neighbourhoods
+// counted on the map's own voxels. Sets each candidate's map point's dimension.
+std::vector<float> ScanPlanner::QualityNearPath(const Cycle& c,
+                                                const std::vector<Eigen::Vector3f>& path,
+                                                std::vector<Eigen::Vector3f>& candidates) {
+  const std::vector<Eigen::Vector3f>& positions = c.positions;
+  const float band = params_.refine.search_radius;
+  const PointIndex path_index(path);
+  std::vector<std::size_t> area_and_obstacles = c.area;
+  area_and_obstacles.insert(area_and_obstacles.end(), c.obstacle_ids.begin(), c.obstacle_ids.end());
+  std::vector<std::size_t> near_path_ids =
+      core::ParallelFilter(pool_.get(), area_and_obstacles.size(), kQueryBlock, [&](std::size_t k) {
+        float d = 0.0f;
+        path_index.Nearest(positions[area_and_obstacles[k]], &d);
+        return d <= band;
+      });
+  for (std::size_t& k : near_path_ids) k = area_and_obstacles[k];
+  const std::vector<std::size_t> query_ids = Thin(positions, near_path_ids, params_.quality_voxel);
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  Eigen::Vector3f hi = -lo;
+  for (const std::size_t i : query_ids) {
+    candidates.push_back(positions[i]);
+    lo = lo.cwiseMin(positions[i]);
+    hi = hi.cwiseMax(positions[i]);
+  }
+  // A query's cube reaches finest_box 2^(K-1) sqrt(3) from its centre.
+  const float reach = params_.fractal.finest_box *
+                      std::ldexp(1.0f, FractalLevels(params_.fractal) - 1) * std::sqrt(3.0f);
+  lo.array() -= reach;
+  hi.array() += reach;
+  std::vector<Eigen::Vector3f> local;  // map voxels that shape the dimensions
+  for (const std::size_t i :
+       core::ParallelFilter(pool_.get(), positions.size(), kBlock, [&](std::size_t i) {
+         const Eigen::Vector3f& q = positions[i];
+         return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
+       })) {
+    local.push_back(positions[i]);
+  }
+  const std::vector<float> dimension =
+      BoxCountingDimensionAt(local, candidates, params_.fractal, pool_.get());
+  std::vector<MapPoint>& mp = map_.points();
+  for (std::size_t q = 0; q < query_ids.size(); ++q) mp[query_ids[q]].dimension = dimension[q];
+  return dimension;
 }
 
 std::vector<Site> ScanPlanner::KeepRewarding(std::vector<Site> sites, const PointIndex& obstacles) {

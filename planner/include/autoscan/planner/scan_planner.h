@@ -118,6 +118,25 @@ class ScanPlanner {
   const std::vector<Eigen::Vector3f>& blacklisted() const { return blacklist_; }
 
  private:
+  struct Cycle;       // one planning cycle's working data, passed from stage to stage
+  struct CycleGraph;  // the cycle's obstacle index and path graph
+  static CycleGraph BuildCycleGraph(const std::vector<MapPoint>& mp,
+                                    const std::vector<Eigen::Vector3f>& positions,
+                                    const Eigen::Vector3f& robot, const PlannerParams& params);
+  // The stages of Plan(), in order.
+  void SplitGround(Cycle& c, PlanResult& result);
+  void DistanceField(Cycle& c) const;
+  void MedialField(Cycle& c);
+  void ObservabilityField(Cycle& c);
+  void UpdateSites(Cycle& c);
+  void Reachability(Cycle& c, const GroundGraph& graph) const;
+  void ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanResult& result) const;
+  std::vector<int> OnlineTour(const Cycle& c, const GroundGraph& graph) const;
+  void PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result);
+  void Refine(const Cycle& c, const CycleGraph& built, PlanResult& result);
+  std::vector<float> QualityNearPath(const Cycle& c, const std::vector<Eigen::Vector3f>& path,
+                                     std::vector<Eigen::Vector3f>& candidates);
+
   PlannerParams params_;
   ScanMap map_;
   std::vector<std::pair<double, Eigen::Vector3f>> viewpoints_;  // (t, sensor position)
