@@ -7,12 +7,31 @@
 
 namespace autoscan::render {
 
-DisplayCloud::DisplayCloud(const DisplayCloudParams& params) : params_(params) {
-  if (params_.budget == 0) throw RenderInputError("display cloud budget must be at least 1 point");
-  if (!(params_.voxel > 0.0f) || !std::isfinite(params_.voxel)) {
-    throw RenderInputError("display cloud voxel " + std::to_string(params_.voxel) +
-                           " m: give a positive edge length");
+const core::ParamTable<DisplayCloudParams>& DisplayCloudParamTable() {
+  using P = DisplayCloudParams;
+  using core::Range;
+  static const auto table =
+      core::ParamTable<P>()
+          .Add("budget", &P::budget, "points", Range::AtLeast(1),
+               "most points kept and drawn per frame",
+               "ours: llvmpipe draws about 4 M points/s; 250k keep a frame near 60 ms")
+          .Add("voxel", &P::voxel, "m", Range::Positive(),
+               "starting voxel edge; grows by sqrt(2) whenever the budget is reached",
+               "ours: the scan map's finest useful detail")
+          .Add("size-px", &P::size_px, "px", Range::Positive(), "drawn point diameter", "ours");
+  return table;
+}
+
+void DisplayCloudParams::Validate() const {
+  try {
+    DisplayCloudParamTable().Validate(*this, "display cloud ");
+  } catch (const core::InputError& e) {
+    throw RenderInputError(e.what());
   }
+}
+
+DisplayCloud::DisplayCloud(const DisplayCloudParams& params) : params_(params) {
+  params_.Validate();
   voxel_ = params_.voxel;
   item_.size_px = params_.size_px;
 }

@@ -60,16 +60,32 @@ class ValueNoise {
 
 }  // namespace
 
+const core::ParamTable<HeightfieldParams>& HeightfieldParamTable() {
+  using P = HeightfieldParams;
+  using core::Range;
+  static const auto table =
+      core::ParamTable<P>()
+          .Add("size_x", &P::size_x, "m", Range::Positive(), "extent along x, centred (size[0])",
+               "ours: the bench scenes")
+          .Add("size_y", &P::size_y, "m", Range::Positive(), "extent along y, centred (size[1])",
+               "ours: the bench scenes")
+          .Add("resolution", &P::resolution, "m", Range::Positive(),
+               "grid spacing, at most half the smaller size",
+               "ours: 0.5 m resolves the Husky's 0.33 m wheelbase gaps")
+          .Add("relief", &P::relief, "m", Range::NonNegative(), "peak-to-peak height of the hills",
+               "ours: the bench scenes")
+          .Add("feature_size", &P::feature_size, "m", Range::Positive(), "typical hill wavelength",
+               "ours: the bench scenes")
+          .Add("slope_deg", &P::slope_deg, "deg", Range::Open(-60, 60),
+               "overall tilt rising along +x", "ours: steeper than the Husky climbs")
+          .Add("seed", &P::seed, "", Range::NonNegative(), "random seed of the hills", "ours");
+  return table;
+}
+
 void HeightfieldParams::Validate() const {
-  Require(std::isfinite(size_x) && size_x > 0, "size_x", size_x, "> 0");
-  Require(std::isfinite(size_y) && size_y > 0, "size_y", size_y, "> 0");
-  Require(
-      std::isfinite(resolution) && resolution > 0 && resolution <= 0.5 * std::min(size_x, size_y),
-      "resolution", resolution, "> 0 and at most half the smaller size");
-  Require(std::isfinite(relief) && relief >= 0, "relief", relief, ">= 0");
-  Require(std::isfinite(feature_size) && feature_size > 0, "feature_size", feature_size, "> 0");
-  Require(std::isfinite(slope_deg) && std::abs(slope_deg) < 60, "slope_deg", slope_deg,
-          "in (-60, 60)");
+  HeightfieldParamTable().Validate(*this, "heightfield.");
+  Require(resolution <= 0.5 * std::min(size_x, size_y), "resolution", resolution,
+          "at most half the smaller size");
   Require(size_x / resolution * size_y / resolution <= 2.5e7, "resolution", resolution,
           "coarse enough for at most 25 million cells");
 }

@@ -22,13 +22,6 @@ constexpr double kSpawnClearance = 0.02;
 /// A contact deeper than this at spawn counts as overlapping [m].
 constexpr double kSpawnOverlap = 0.002;
 
-void RequireParam(bool ok, const char* field, double value, const char* rule) {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << "robot.drive." << field << " = " << value << ": must be " << rule;
-  throw InputError(msg.str());
-}
-
 /// Gain on a wheel's inertia about its non-spin axes. The hinge holds those axes; a light wheel
 /// under a heavy chassis makes the iterative solver let the wheel roll sideways, which shows as
 /// a robot creeping down a side slope at rest (1 cm/s on `hills` at gain 1, 0.2 mm/s at 10).
@@ -124,21 +117,35 @@ void CheckSpawnClear(const World& world, btDiscreteDynamicsWorld& dynamics,
 
 }  // namespace
 
-void VehicleParams::Validate() const {
-  RequireParam(std::isfinite(effective_track) && effective_track > 0, "effective_track",
-               effective_track, "> 0");
-  RequireParam(std::isfinite(max_wheel_torque) && max_wheel_torque > 0, "max_wheel_torque",
-               max_wheel_torque, "> 0");
-  RequireParam(std::isfinite(max_speed) && max_speed > 0, "max_speed", max_speed, "> 0");
-  RequireParam(std::isfinite(max_yaw_rate) && max_yaw_rate > 0, "max_yaw_rate", max_yaw_rate,
-               "> 0");
-  RequireParam(std::isfinite(max_linear_accel) && max_linear_accel > 0, "max_linear_accel",
-               max_linear_accel, "> 0");
-  RequireParam(std::isfinite(max_angular_accel) && max_angular_accel > 0, "max_angular_accel",
-               max_angular_accel, "> 0");
-  RequireParam(std::isfinite(wheel_friction) && wheel_friction >= 0, "wheel_friction",
-               wheel_friction, ">= 0");
+const core::ParamTable<VehicleParams>& VehicleParamTable() {
+  using P = VehicleParams;
+  using core::Range;
+  static const auto table =
+      core::ParamTable<P>()
+          .Add("effective_track", &P::effective_track, "m", Range::Positive(),
+               "track width B_eff mapping yaw rate to wheel speeds (skid steer slips: wider "
+               "than the wheels' 0.5708 m)",
+               "ours: measured by `autoscan calibrate worlds/flat.yaml` (turn in place, "
+               "B_eff = 2 v_wheel / yaw rate)")
+          .Add("max_wheel_torque", &P::max_wheel_torque, "N m", Range::Positive(),
+               "largest torque a wheel motor applies",
+               "ours: 46 kg on a 30 deg slope needs 46 x 9.81 x sin 30 x 0.1651 / 4 = 9.3 N m "
+               "per wheel; 20 leaves margin")
+          .Add("max_speed", &P::max_speed, "m/s", Range::Positive(), "top forward speed",
+               "Clearpath Husky datasheet: 1.0 m/s")
+          .Add("max_yaw_rate", &P::max_yaw_rate, "rad/s", Range::Positive(), "largest yaw rate",
+               "husky_control: 2.0 rad/s")
+          .Add("max_linear_accel", &P::max_linear_accel, "m/s^2", Range::Positive(),
+               "linear acceleration limit", "husky_control: 3.0 m/s^2")
+          .Add("max_angular_accel", &P::max_angular_accel, "rad/s^2", Range::Positive(),
+               "angular acceleration limit", "husky_control: 6.0 rad/s^2")
+          .Add("wheel_friction", &P::wheel_friction, "", Range::NonNegative(),
+               "wheel-ground friction coefficient (Bullet multiplies it with the ground's)",
+               "ours: rubber on soil, 1.0");
+  return table;
 }
+
+void VehicleParams::Validate() const { VehicleParamTable().Validate(*this, "robot.drive."); }
 
 WheelSpeeds WheelSpeedsFromTwist(const Twist& twist, double effective_track, double wheel_radius) {
   return {(twist.v - 0.5 * twist.w * effective_track) / wheel_radius,

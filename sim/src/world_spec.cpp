@@ -75,19 +75,19 @@ TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const s
     t.kind = TerrainSpec::Kind::kPlane;
     t.plane_size = {size[0], size[1]};
   } else if (f.Has("heightfield")) {
-    const Fields h(f.Child("heightfield"), file, "terrain.heightfield",
-                   {"size", "resolution", "relief", "feature_size", "slope_deg", "seed"});
+    // The table's fields by their keys, but for the size, given as one pair [x, y].
+    std::vector<std::string> keys = {"size"};
+    for (const std::string& k : HeightfieldParamTable().Keys()) {
+      if (k != "size_x" && k != "size_y") keys.push_back(k);
+    }
+    const Fields h(f.Child("heightfield"), file, "terrain.heightfield", keys);
     t.kind = TerrainSpec::Kind::kHeightfield;
     HeightfieldParams& hp = t.heightfield;
     const std::vector<double> size = h.Numbers("size", 2, {hp.size_x, hp.size_y});
     if (size[0] <= 0 || size[1] <= 0) h.Fail("size", ": both sizes must be > 0");
     hp.size_x = size[0];
     hp.size_y = size[1];
-    hp.resolution = h.Number("resolution", hp.resolution, core::Range::Positive());
-    hp.relief = h.Number("relief", hp.relief, core::Range::NonNegative());
-    hp.feature_size = h.Number("feature_size", hp.feature_size, core::Range::Positive());
-    hp.slope_deg = h.Number("slope_deg", hp.slope_deg, {-60.0, 60.0, false, false});
-    hp.seed = static_cast<std::uint64_t>(h.Integer("seed", 1, core::Range::NonNegative()));
+    ReadTableFields(h, HeightfieldParamTable(), hp);
     try {
       hp.Validate();
     } catch (const InputError& e) {
@@ -212,16 +212,8 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const std
 VehicleParams ReadDrive(const YAML::Node& node, const std::string& file) {
   VehicleParams p;
   if (!node) return p;
-  const Fields f(node, file, "robot.drive",
-                 {"effective_track", "max_wheel_torque", "max_speed", "max_yaw_rate",
-                  "max_linear_accel", "max_angular_accel", "wheel_friction"});
-  p.effective_track = f.Number("effective_track", p.effective_track, core::Range::Positive());
-  p.max_wheel_torque = f.Number("max_wheel_torque", p.max_wheel_torque, core::Range::Positive());
-  p.max_speed = f.Number("max_speed", p.max_speed, core::Range::Positive());
-  p.max_yaw_rate = f.Number("max_yaw_rate", p.max_yaw_rate, core::Range::Positive());
-  p.max_linear_accel = f.Number("max_linear_accel", p.max_linear_accel, core::Range::Positive());
-  p.max_angular_accel = f.Number("max_angular_accel", p.max_angular_accel, core::Range::Positive());
-  p.wheel_friction = f.Number("wheel_friction", p.wheel_friction, core::Range::NonNegative());
+  const Fields f(node, file, "robot.drive", VehicleParamTable().Keys());
+  ReadTableFields(f, VehicleParamTable(), p);
   return p;
 }
 

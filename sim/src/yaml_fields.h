@@ -52,6 +52,27 @@ class Fields {
   std::string where_;
 };
 
+/// Reads every field of a params table the mapping gives (its keys are the table's), each checked
+/// against the table's range and kind with the file and line in the message; the table's rules
+/// are checked afterwards.
+template <class P>
+void ReadTableFields(const Fields& f, const core::ParamTable<P>& table, P& params) {
+  for (const core::ParamDoc& d : table.Docs()) {
+    if (!f.Has(d.key)) continue;
+    const double v = f.RequiredNumber(d.key, d.range);
+    try {
+      table.Set(params, d.key, v);
+    } catch (const core::InputError& e) {
+      f.Fail(d.key, std::string(": ") + e.what());
+    }
+  }
+  try {
+    table.Validate(params, f.where() + ".");
+  } catch (const core::InputError& e) {
+    f.Fail("", std::string(": ") + e.what());
+  }
+}
+
 /// "file:line" of a node (1-based line), or just the file when the node has no mark.
 std::string LocateNode(const YAML::Node& node, const std::string& file);
 

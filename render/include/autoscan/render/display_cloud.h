@@ -6,15 +6,22 @@
 #include <cstdint>
 #include <unordered_set>
 
+#include "autoscan/core/params.h"
 #include "autoscan/render/scene.h"
 
 namespace autoscan::render {
 
+/// The display cloud's params. Key, unit, range, meaning and source of each:
+/// DisplayCloudParamTable().
 struct DisplayCloudParams {
-  std::size_t budget = 250000;  // most points kept (and drawn per frame)
-  float voxel = 0.05f;   // starting voxel edge [m]; grows by sqrt(2) whenever the budget is reached
-  float size_px = 2.0f;  // drawn point diameter [px]
+  std::size_t budget = 250000;
+  float voxel = 0.05f;
+  float size_px = 2.0f;
+
+  /// Throws RenderInputError naming the key, the value and the rule.
+  void Validate() const;
 };
+const core::ParamTable<DisplayCloudParams>& DisplayCloudParamTable();
 
 /// Keeps the first point of every voxel. When a new voxel would exceed the budget the voxel
 /// edge grows by sqrt(2) and the kept points are thinned again to one per coarser voxel (in the

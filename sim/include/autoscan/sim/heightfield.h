@@ -3,23 +3,26 @@
 
 #include <cstdint>
 
+#include "autoscan/core/params.h"
 #include "autoscan/sim/mesh.h"
 
 namespace autoscan::sim {
 
-/// Parameters of a procedural heightfield terrain.
+/// Parameters of a procedural heightfield terrain: a world file's `terrain.heightfield`. Key,
+/// unit, range, meaning and source of each: HeightfieldParamTable().
 struct HeightfieldParams {
-  double size_x = 60.0;        // extent along x [m], > 0, centred on the origin
-  double size_y = 60.0;        // extent along y [m], > 0, centred on the origin
-  double resolution = 0.5;     // grid spacing [m], > 0 and <= size / 2
-  double relief = 4.0;         // peak-to-peak height of the hills [m], >= 0
-  double feature_size = 20.0;  // typical hill wavelength [m], > 0
-  double slope_deg = 0.0;      // overall tilt rising along +x [deg], in (-60, 60)
-  std::uint64_t seed = 1;      // random seed of the hills
+  double size_x = 60.0;
+  double size_y = 60.0;
+  double resolution = 0.5;
+  double relief = 4.0;
+  double feature_size = 20.0;
+  double slope_deg = 0.0;
+  std::uint64_t seed = 1;
 
   /// Throws InputError naming the field, its value and the rule.
   void Validate() const;
 };
+const core::ParamTable<HeightfieldParams>& HeightfieldParamTable();
 
 /// Height [m] of the heightfield at (x, y), bilinear between grid nodes; the same values the
 /// mesh is built from.
