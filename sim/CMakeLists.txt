@@ -1,4 +1,5 @@
 autoscan_add_module(sim
+  src/data_dir.cpp
   src/field_cloud.cpp
   src/heightfield.cpp
   src/husky_meshes.cpp
@@ -24,6 +25,12 @@ autoscan_add_module(sim
 target_link_libraries(autoscan_sim
   PUBLIC autoscan::core Eigen3::Eigen
   PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp Threads::Threads)
+# The data folder is found from the library's own place (sim/src/data_dir.cpp): the installed
+# share folder beside its lib folder, or the source tree for a library still in the build tree.
+file(RELATIVE_PATH AUTOSCAN_LIB_TO_DATA_DIR "${CMAKE_INSTALL_FULL_LIBDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/autoscan")
 target_compile_definitions(autoscan_sim PRIVATE
   AUTOSCAN_SOURCE_DATA_DIR="${AUTOSCAN_SOURCE_DATA_DIR}"
-  AUTOSCAN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/autoscan")
+  AUTOSCAN_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  AUTOSCAN_LIB_TO_DATA_DIR="${AUTOSCAN_LIB_TO_DATA_DIR}")
+target_link_libraries(autoscan_sim PRIVATE ${CMAKE_DL_LIBS})

@@ -9,12 +9,6 @@
 #include "autoscan/sim/lidar_spec.h"
 #include "yaml_fields.h"
 
-#ifndef AUTOSCAN_INSTALL_DATA_DIR
-#define AUTOSCAN_INSTALL_DATA_DIR ""
-#endif
-#ifndef AUTOSCAN_SOURCE_DATA_DIR
-#define AUTOSCAN_SOURCE_DATA_DIR ""
-#endif
 
 namespace autoscan::sim {
 namespace {
@@ -319,14 +313,6 @@ bool RegionSpec::Contains(const Eigen::Vector2d& p) const {
   return inside;
 }
 
-std::string DataDir() {
-  if (const char* env = std::getenv("AUTOSCAN_DATA_DIR"); env != nullptr && *env != '\0')
-    return env;
-  for (const char* dir : {AUTOSCAN_INSTALL_DATA_DIR, AUTOSCAN_SOURCE_DATA_DIR}) {
-    if (*dir != '\0' && fs::is_directory(fs::path(dir) / "robots")) return dir;
-  }
-  return ".";
-}
 
 WorldSpec LoadWorldSpec(const std::string& path) {
   const YAML::Node root = detail::LoadYamlFile(path);

@@ -1,5 +1,10 @@
-// Loads a world and its robot through an installed autoscan and prints what it found.
+// Another program using an installed autoscan: loads a world and its robot, runs a short
+// closed-loop trial on it, and touches each library once.
+#include <autoscan/core/version.h>
+#include <autoscan/planner/tracker.h>
+#include <autoscan/render/colormap.h>
 #include <autoscan/sim/simulation.h>
+#include <autoscan/trial/trial.h>
 
 #include <cstdio>
 
@@ -10,5 +15,16 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 24; ++i) simulation.Step();
   std::printf("wheels: %zu, mass %.3f kg\n", simulation.vehicle().wheels().size(),
               simulation.vehicle().mass());
-  return 0;
+  autoscan::trial::TrialSpec trial;
+  trial.world = argv[1];
+  trial.budget = {autoscan::trial::BudgetKind::kDistance, 12.0};
+  trial.threads = 1;
+  const autoscan::trial::TrialResult r = autoscan::trial::RunTrial(trial);
+  std::printf("trial: %s after %.1f s, %.1f m, %zu map points, %ld revolutions (%s)\n",
+              autoscan::trial::TrialStatusName(r.status), r.sim_time_s, r.distance_m,
+              r.map.points.size(), r.revolutions, autoscan::core::VersionString().c_str());
+  const Eigen::Vector3f blue = autoscan::render::Colormap(0.0f);
+  std::printf("lookahead at 1 m/s: %.2f m; colormap(0) blue %.2f\n",
+              autoscan::planner::LookaheadDistance(1.0, {}), blue.z());
+  return autoscan::trial::EndedNormally(r.status) && r.distance_m > 1.0 ? 0 : 1;
 }

@@ -102,8 +102,9 @@ struct WorldSpec {
 /// did-you-mean), missing files, NaN or out-of-range values.
 WorldSpec LoadWorldSpec(const std::string& path);
 
-/// Folder holding autoscan's shipped data (worlds/, robots/): $AUTOSCAN_DATA_DIR when set,
-/// else the installed share folder, else the source tree the program was built from.
+/// Folder holding autoscan's shipped data (worlds/, robots/): $AUTOSCAN_DATA_DIR when set, else
+/// the share folder beside the installed library (found from the library's own place, so an
+/// installed tree may be moved), else, for a library still in its build tree, the source tree.
 std::string DataDir();
 
 }  // namespace autoscan::sim
