@@ -4,6 +4,7 @@ add_executable(autoscan
   src/main.cpp
   src/interrupts.cpp
   src/cli_args.cpp
+  src/flags.cpp
   src/run_command.cpp
   src/drive_command.cpp
   src/track_command.cpp
@@ -24,4 +25,7 @@ add_executable(autoscan
 target_link_libraries(autoscan PRIVATE autoscan::trial CLI11::CLI11 nlohmann_json::nlohmann_json
                                        Threads::Threads)
 autoscan_set_compile_options(autoscan)
+# The command line's own code parses flags and calls the libraries, which keep the preset's
+# optimisation; at -O1 its CLI11 code compiles in a fraction of the time.
+target_compile_options(autoscan PRIVATE -O1)
 install(TARGETS autoscan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,3 +9,10 @@ function(autoscan_set_compile_options target)
                                            $<$<BOOL:${AUTOSCAN_WERROR}>:-Werror>
                                            -fno-trapping-math -fno-math-errno)
 endfunction()
+
+# The headers every file of a target parses, compiled once for it. The command line's files
+# each include CLI11 (about 15 s of parsing per file on one core); the libraries' and tests'
+# files Eigen, nlohmann::json and GoogleTest.
+function(autoscan_precompile target)
+  target_precompile_headers(${target} PRIVATE ${ARGN})
+endfunction()

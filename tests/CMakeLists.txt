@@ -16,6 +16,10 @@ function(autoscan_add_test_suite name)
     AUTOSCAN_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AUTOSCAN_TEST_REFERENCE_DIR="${AUTOSCAN_REFERENCE_DIR}")
   autoscan_set_compile_options(${name})
+  # The tests' own code only drives the libraries, which keep the preset's optimisation: at -O1
+  # it compiles in two thirds of the time. GoogleTest and Eigen are parsed once per executable.
+  target_compile_options(${name} PRIVATE -O1)
+  autoscan_precompile(${name} <gtest/gtest.h> <Eigen/Geometry> <string> <vector> <filesystem>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -5,8 +5,8 @@
 namespace autoscan::app {
 
 void AddBenchCommand(CLI::App& app, Commands& commands) {
-  CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
-  bench->require_subcommand(1);
+  CLI::App* bench = Subcommand(app, "bench", "Benchmarks");
+  NeedsSubcommand(*bench);
   AddBenchPhysicsCommand(*bench, commands);
   AddBenchPlannerCommand(*bench, commands);
   AddBenchTrialsCommand(*bench, commands);

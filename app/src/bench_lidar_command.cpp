@@ -210,16 +210,15 @@ int Run(const BenchLidarOptions& o) {
 
 void AddBenchLidarCommand(CLI::App& bench, Commands& commands) {
   auto o = std::make_shared<BenchLidarOptions>();
-  CLI::App* cmd = bench.add_subcommand(
-      "lidar",
+  CLI::App* cmd = Subcommand(
+      bench, "lidar",
       "Ray-casting rate of full Pandar40P revolutions on a 200 x 200 m scene, 1 and 2 threads, "
       "vs rayTest");
-  cmd->add_option("--revolutions", o->revolutions, "Timed revolutions per configuration")
-      ->capture_default_str();
-  cmd->add_option("--world", o->world,
-                  "Cast in this world, from 1 m above its spawn point, instead of the built-in "
-                  "scene");
-  cmd->add_option("--json", o->json, "Also write the figures to this JSON file");
+  WithDefault(*cmd, "--revolutions", o->revolutions, "Timed revolutions per configuration");
+  Optional(*cmd, "--world", o->world,
+           "Cast in this world, from 1 m above its spawn point, instead of the built-in "
+           "scene");
+  Optional(*cmd, "--json", o->json, "Also write the figures to this JSON file");
   commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }
 

@@ -70,12 +70,12 @@ int Run(const BenchPhysicsOptions& o) {
 
 void AddBenchPhysicsCommand(CLI::App& bench, Commands& commands) {
   auto o = std::make_shared<BenchPhysicsOptions>();
-  CLI::App* cmd = bench.add_subcommand(
-      "physics", "Real-time factor of the Husky driving at the physics rate, one thread");
-  cmd->add_option("--world", o->world, "World YAML file (default: worlds/hills.yaml)");
-  cmd->add_option("--runs", o->runs, "Repetitions; the median is reported")->capture_default_str();
-  cmd->add_option("--seconds", o->seconds, "Simulated seconds per run")->capture_default_str();
-  cmd->add_option("--json", o->json, "Also write the figures to this JSON file");
+  CLI::App* cmd = Subcommand(
+      bench, "physics", "Real-time factor of the Husky driving at the physics rate, one thread");
+  Optional(*cmd, "--world", o->world, "World YAML file (default: worlds/hills.yaml)");
+  WithDefault(*cmd, "--runs", o->runs, "Repetitions; the median is reported");
+  WithDefault(*cmd, "--seconds", o->seconds, "Simulated seconds per run");
+  Optional(*cmd, "--json", o->json, "Also write the figures to this JSON file");
   commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }
 

@@ -290,26 +290,22 @@ int PlannerBench::Report() const {
 
 void AddBenchPlannerCommand(CLI::App& bench, Commands& commands) {
   auto o = std::make_shared<BenchPlannerOptions>();
-  CLI::App* cmd = bench.add_subcommand(
-      "planner", "Per-stage planner time per cycle on scans recorded in the simulator");
-  cmd->add_option("--world", o->world, "World YAML file (default: worlds/valley.yaml)");
-  cmd->add_option("--cmd", o->course,
-                  "Scripted drive \"v,w,seconds;...\" whose scans are replayed (default: the "
-                  "demo's loop)")
-      ->capture_default_str();
-  cmd->add_option("--plan-every", o->plan_every, "Simulated seconds between planning cycles")
-      ->capture_default_str();
-  cmd->add_option("--json", o->json, "Also write the figures to this JSON file");
-  cmd->add_flag("--quiet", o->quiet, "No per-cycle lines on stderr");
-  cmd->add_flag("--closed-loop", o->closed_loop,
-                "Drive along the plans with the pure-pursuit tracker instead of --cmd");
-  cmd->add_option("--seconds", o->seconds, "Simulated seconds of a closed-loop drive")
-      ->capture_default_str();
-  cmd->add_option("--threads", o->threads,
-                  "The planner's threads (GHPR, box counting, ground split, path graph); the "
-                  "plans are the same whatever their number")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 256));
+  CLI::App* cmd = Subcommand(bench, "planner",
+                             "Per-stage planner time per cycle on scans recorded in the simulator");
+  Optional(*cmd, "--world", o->world, "World YAML file (default: worlds/valley.yaml)");
+  WithDefault(*cmd, "--cmd", o->course,
+              "Scripted drive \"v,w,seconds;...\" whose scans are replayed (default: the "
+              "demo's loop)");
+  WithDefault(*cmd, "--plan-every", o->plan_every, "Simulated seconds between planning cycles");
+  Optional(*cmd, "--json", o->json, "Also write the figures to this JSON file");
+  Flag(*cmd, "--quiet", o->quiet, "No per-cycle lines on stderr");
+  Flag(*cmd, "--closed-loop", o->closed_loop,
+       "Drive along the plans with the pure-pursuit tracker instead of --cmd");
+  WithDefault(*cmd, "--seconds", o->seconds, "Simulated seconds of a closed-loop drive");
+  Bounded(*cmd, "--threads", o->threads,
+          "The planner's threads (GHPR, box counting, ground split, path graph); the "
+          "plans are the same whatever their number",
+          1, 256);
   commands.push_back({cmd, [o](Interrupts&) {
                         PlannerBench run(*o);
                         run.Run();

@@ -114,14 +114,13 @@ int Run(const BenchRenderOptions& o) {
 
 void AddBenchRenderCommand(CLI::App& bench, Commands& commands) {
   auto o = std::make_shared<BenchRenderOptions>();
-  CLI::App* cmd = bench.add_subcommand(
-      "render",
+  CLI::App* cmd = Subcommand(
+      bench, "render",
       "ms per 1280x720 frame of the default world with 0, 100k, 300k and 1M points, and encode "
       "fps");
-  cmd->add_option("--display-points", o->display_points,
-                  "Display cloud budget for the trial-like case")
-      ->capture_default_str();
-  cmd->add_option("--frames", o->frames, "Timed frames per case")->capture_default_str();
+  WithDefault(*cmd, "--display-points", o->display_points,
+              "Display cloud budget for the trial-like case");
+  WithDefault(*cmd, "--frames", o->frames, "Timed frames per case");
   commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }
 

@@ -306,36 +306,27 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
 
 void AddBenchTrialsCommand(CLI::App& bench, Commands& commands) {
   auto o = std::make_shared<BenchTrialsOptions>();
-  CLI::App* cmd = bench.add_subcommand(
-      "trials",
+  CLI::App* cmd = Subcommand(
+      bench, "trials",
       "The benchmark suite (worlds/bench) over seeds: one table of coverage, IoU, distance, "
       "curvature, collisions, planner ms and wall time, then a summary per scene against the "
       "suite's targets (90 % coverage and 0 collisions on every seed, a median of 5x real "
       "time), as CSV and Markdown");
-  cmd->add_option("--seeds", o->seeds, "Seeds 1..N per scene (drawn spawns)")
-      ->capture_default_str();
-  cmd->add_option("--world", o->worlds, "Scenes to run instead of worlds/bench/*.yaml (repeatable)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("--out", o->out,
-                  "Folder for the trial folders, table.csv/.md and summary.csv/.md")
-      ->capture_default_str();
-  cmd->add_flag("--force,--overwrite", o->force,
-                "Replace earlier trial folders (--overwrite: the old name)");
-  cmd->add_option("--planner", o->planner, "Scanning planner (autoscan run --help lists them)")
-      ->capture_default_str();
-  cmd->add_option("--tracker", o->tracker, "Path tracker")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "Trials at once, each in a process of its own")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
-  cmd->add_option("--threads", o->threads,
-                  "Ray-casting threads per trial (0: the cores shared out among the jobs)")
-      ->capture_default_str();
-  cmd->add_flag("--quiet", o->quiet, "No per-trial lines on stderr");
+  WithDefault(*cmd, "--seeds", o->seeds, "Seeds 1..N per scene (drawn spawns)");
+  Repeated(*cmd, "--world", o->worlds, "Scenes to run instead of worlds/bench/*.yaml (repeatable)");
+  WithDefault(*cmd, "--out", o->out,
+              "Folder for the trial folders, table.csv/.md and summary.csv/.md");
+  Flag(*cmd, "--force,--overwrite", o->force,
+       "Replace earlier trial folders (--overwrite: the old name)");
+  WithDefault(*cmd, "--planner", o->planner, "Scanning planner (autoscan run --help lists them)");
+  WithDefault(*cmd, "--tracker", o->tracker, "Path tracker");
+  Bounded(*cmd, "--jobs", o->jobs, "Trials at once, each in a process of its own", 1, 256);
+  WithDefault(*cmd, "--threads", o->threads,
+              "Ray-casting threads per trial (0: the cores shared out among the jobs)");
+  Flag(*cmd, "--quiet", o->quiet, "No per-trial lines on stderr");
   o->budget.Add(*cmd);
   AddParamOption(*cmd, o->params);
-  cmd->footer(TrialHelpFooter(o->planner, o->tracker));
+  Footer(*cmd, TrialHelpFooter(o->planner, o->tracker));
   commands.push_back({cmd, [o](Interrupts& i) { return Run(*o, i); }});
 }
 

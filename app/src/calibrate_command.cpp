@@ -32,12 +32,12 @@ int Run(const CalibrateOptions& o) {
 
 void AddCalibrateCommand(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<CalibrateOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Measure the effective track width of the skid-steer drive (turn in place)");
-  cmd->add_option("world", o->world, "World YAML file (flat ground: worlds/flat.yaml)")->required();
-  cmd->add_option("--wheel-speed", o->wheel_speed, "Wheel surface speed [m/s]")
-      ->capture_default_str();
-  cmd->add_option("--seconds", o->seconds, "Measured turning time [s]")->capture_default_str();
+  CLI::App* cmd =
+      Subcommand(app, "calibrate",
+                 "Measure the effective track width of the skid-steer drive (turn in place)");
+  Required(*cmd, "world", o->world, "World YAML file (flat ground: worlds/flat.yaml)");
+  WithDefault(*cmd, "--wheel-speed", o->wheel_speed, "Wheel surface speed [m/s]");
+  WithDefault(*cmd, "--seconds", o->seconds, "Measured turning time [s]");
   commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }
 

@@ -29,21 +29,16 @@ trial::ParamOverrides ParseParams(const std::vector<std::string>& assignments) {
 }
 
 void AddParamOption(CLI::App& cmd, std::vector<std::string>& assignments) {
-  cmd.add_option("--param", assignments,
-                 "key=value, repeatable (the keys: below, or `autoscan params`)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  Repeated(cmd, "--param", assignments,
+           "key=value, repeatable (the keys: below, or `autoscan params`)");
 }
 
 void BudgetFlags::Add(CLI::App& cmd) {
-  CLI::Option* m = cmd.add_option("--budget-m", metres, "Distance budget [m]");
-  CLI::Option* s = cmd.add_option("--budget-s", seconds, "Time budget [s] (the default: 600 s)");
-  CLI::Option* wh =
-      cmd.add_option("--budget-wh", watt_hours,
-                     "Energy budget [Wh]: wheel motors' mechanical energy plus energy.idle-power");
-  m->excludes(s)->excludes(wh);
-  s->excludes(wh);
+  Optional(cmd, "--budget-m", metres, "Distance budget [m]");
+  Optional(cmd, "--budget-s", seconds, "Time budget [s] (the default: 600 s)");
+  Optional(cmd, "--budget-wh", watt_hours,
+           "Energy budget [Wh]: wheel motors' mechanical energy plus energy.idle-power");
+  Exclusive(cmd, {"--budget-m", "--budget-s", "--budget-wh"});
 }
 
 trial::Budget BudgetFlags::Resolve(const trial::Budget& fallback) const {
@@ -54,20 +49,17 @@ trial::Budget BudgetFlags::Resolve(const trial::Budget& fallback) const {
 }
 
 void AddRecorderFlags(CLI::App& cmd, trial::RecorderOptions& r, bool& no_overlay) {
-  cmd.add_option("--video", r.video, "Also record an H.264 MP4 (EGL, off-screen)");
-  cmd.add_option("--camera", r.camera, "Video camera: chase, top, orbit or fixed")
-      ->capture_default_str();
-  cmd.add_option("--fps", r.fps, "Video frames per simulated second")->capture_default_str();
-  cmd.add_option("--width", r.width, "Video and snapshot width [px]")->capture_default_str();
-  cmd.add_option("--height", r.height, "Video and snapshot height [px]")->capture_default_str();
-  cmd.add_option("--snapshot-every", r.snapshot_every,
-                 "A PNG into snapshots/ every so many simulated seconds (0: none)")
-      ->capture_default_str();
-  cmd.add_option("--display-points", r.display_points,
-                 "Most scanned points drawn per frame (a voxel-thinned display cloud)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}))
-      ->capture_default_str();
-  cmd.add_flag("--no-overlay", no_overlay, "Leave the text panel out of frames");
+  Optional(cmd, "--video", r.video, "Also record an H.264 MP4 (EGL, off-screen)");
+  WithDefault(cmd, "--camera", r.camera, "Video camera: chase, top, orbit or fixed");
+  WithDefault(cmd, "--fps", r.fps, "Video frames per simulated second");
+  WithDefault(cmd, "--width", r.width, "Video and snapshot width [px]");
+  WithDefault(cmd, "--height", r.height, "Video and snapshot height [px]");
+  WithDefault(cmd, "--snapshot-every", r.snapshot_every,
+              "A PNG into snapshots/ every so many simulated seconds (0: none)");
+  Bounded(cmd, "--display-points", r.display_points,
+          "Most scanned points drawn per frame (a voxel-thinned display cloud)", std::size_t{1},
+          std::size_t{100000000});
+  Flag(cmd, "--no-overlay", no_overlay, "Leave the text panel out of frames");
 }
 
 std::string TrialHelpFooter(const std::string& planner, const std::string& tracker) {

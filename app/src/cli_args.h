@@ -1,7 +1,6 @@
 #pragma once
 // Flags and values several subcommands share: poses, --param, the budget and the recording.
 
-#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +10,7 @@
 #include "autoscan/core/pose.h"
 #include "autoscan/trial/recording.h"
 #include "autoscan/trial/trial.h"
+#include "flags.h"
 
 namespace autoscan::app {
 
@@ -51,10 +51,9 @@ class TableFlags {
     values_.reserve(docs.size());  // the options hold pointers into it
     for (const core::ParamDoc& d : docs) {
       values_.emplace_back(d.key, d.default_value);
-      cmd.add_option("--" + prefix_ + d.key, values_.back().second,
-                     d.meaning + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" +
-                         d.range.Describe() + ")")
-          ->capture_default_str();
+      WithDefault(cmd, "--" + prefix_ + d.key, values_.back().second,
+                  d.meaning + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" +
+                      d.range.Describe() + ")");
     }
     cmd_ = &cmd;
   }
@@ -62,11 +61,11 @@ class TableFlags {
   P Apply(P params = {}) const {
     try {
       for (const auto& [key, value] : values_) {
-        if (cmd_->count("--" + prefix_ + key) > 0) table_.Set(params, key, value, "--" + prefix_);
+        if (Given(*cmd_, "--" + prefix_ + key)) table_.Set(params, key, value, "--" + prefix_);
       }
       table_.Validate(params, "--" + prefix_);
     } catch (const core::InputError& e) {
-      throw core::InputError(cmd_->get_name() + ": " + e.what());
+      throw core::InputError(NameOf(*cmd_) + ": " + e.what());
     }
     return params;
   }

@@ -184,9 +184,9 @@ struct Action {
 }  // namespace
 
 void AddCloudCommand(CLI::App& app, Commands& commands) {
-  CLI::App* cloud = app.add_subcommand(
-      "cloud", "Run planner stages on any point cloud (a real robot's scans too): PCD out");
-  cloud->require_subcommand(1);
+  CLI::App* cloud = Subcommand(
+      app, "cloud", "Run planner stages on any point cloud (a real robot's scans too): PCD out");
+  NeedsSubcommand(*cloud);
   for (const Action& action : std::vector<Action>{
            {"ground",
             "Ground/obstacle split: adds 'ground' (1/0); reports precision and recall when the "
@@ -198,18 +198,17 @@ void AddCloudCommand(CLI::App& app, Commands& commands) {
             "(NaN outside the planning area); --sites writes sites"}}) {
     auto o = std::make_shared<CloudOptions>();
     o->action = action.name;
-    CLI::App* a = cloud->add_subcommand(action.name, action.help);
-    a->add_option("in", o->in, "Input cloud: .pcd, .ply, .bin (KITTI) or .xyz")->required();
-    a->add_option("-o,--out", o->out, "Output PCD: every input point and field, plus the new ones")
-        ->required();
+    CLI::App* a = Subcommand(*cloud, action.name, action.help);
+    Required(*a, "in", o->in, "Input cloud: .pcd, .ply, .bin (KITTI) or .xyz");
+    Required(*a, "-o,--out", o->out, "Output PCD: every input point and field, plus the new ones");
     const std::string name = action.name;
     if (name == "visibility" || name == "guidance") {
-      a->add_option("--viewpoint", o->viewpoint, "Sensor position x,y,z [m]");
+      Optional(*a, "--viewpoint", o->viewpoint, "Sensor position x,y,z [m]");
     }
     if (name == "guidance") {
-      a->add_option("--robot", o->robot, "Robot position x,y,z [m]")->required();
-      a->add_option("--history", o->history, "Past viewpoints \"x,y,z;x,y,z\" (k = 2)");
-      a->add_option("--sites", o->sites, "Write the visit sites to this CSV");
+      Required(*a, "--robot", o->robot, "Robot position x,y,z [m]");
+      Optional(*a, "--history", o->history, "Past viewpoints \"x,y,z;x,y,z\" (k = 2)");
+      Optional(*a, "--sites", o->sites, "Write the visit sites to this CSV");
     }
     if (name == "ground" || name == "guidance") o->ground.Add(*a);
     if (name == "visibility") o->visibility.Add(*a);

@@ -3,10 +3,10 @@
 // subcommand's run function returns the exit code; it throws core::InputError for bad input,
 // which main() turns into one line on stderr and exit code 2 (every other error: exit code 1).
 
-#include <CLI/CLI.hpp>
 #include <functional>
 #include <vector>
 
+#include "flags.h"
 #include "interrupts.h"
 
 namespace autoscan::app {

@@ -46,22 +46,19 @@ int Run(DriveOptions& o, Interrupts& interrupts) {
 void AddDriveCommand(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<DriveOptions>();
   trial::DriveSpec& s = o->spec;
-  CLI::App* cmd = app.add_subcommand(
-      "drive", "Drive a scripted course and write trajectory.tum, timeline.csv, metrics.json");
-  cmd->add_option("world", s.world, "World YAML file (worlds/README.md)")->required();
-  cmd->add_option("--cmd", s.course, "Course as \"v,w,seconds;...\" in m/s, rad/s, s")->required();
-  cmd->add_option("--out", o->out, "Output folder (created; must not exist unless --force)")
-      ->required();
-  cmd->add_option("--log-hz", s.log_hz, "Timeline rows per simulated second")
-      ->capture_default_str();
-  cmd->add_flag("--force,--overwrite", o->force,
-                "Replace a non-empty output folder (--overwrite: the old name)");
-  cmd->add_flag("--quiet", o->quiet, "No progress lines on stderr");
-  cmd->add_option("--scans", s.scans, "Also save each LiDAR revolution as a PCD in this folder");
-  cmd->add_option("--sensor", s.sensor,
-                  "Sensor preset or spec file for --scans; default: the world's");
-  cmd->add_option("--threads", s.threads, "Ray-casting threads for --scans (0: every core)")
-      ->capture_default_str();
+  CLI::App* cmd = Subcommand(
+      app, "drive", "Drive a scripted course and write trajectory.tum, timeline.csv, metrics.json");
+  Required(*cmd, "world", s.world, "World YAML file (worlds/README.md)");
+  Required(*cmd, "--cmd", s.course, "Course as \"v,w,seconds;...\" in m/s, rad/s, s");
+  Required(*cmd, "--out", o->out, "Output folder (created; must not exist unless --force)");
+  WithDefault(*cmd, "--log-hz", s.log_hz, "Timeline rows per simulated second");
+  Flag(*cmd, "--force,--overwrite", o->force,
+       "Replace a non-empty output folder (--overwrite: the old name)");
+  Flag(*cmd, "--quiet", o->quiet, "No progress lines on stderr");
+  Optional(*cmd, "--scans", s.scans, "Also save each LiDAR revolution as a PCD in this folder");
+  Optional(*cmd, "--sensor", s.sensor,
+           "Sensor preset or spec file for --scans; default: the world's");
+  WithDefault(*cmd, "--threads", s.threads, "Ray-casting threads for --scans (0: every core)");
   AddRecorderFlags(*cmd, s.recorder, o->no_overlay);
   commands.push_back({cmd, [o](Interrupts& i) { return Run(*o, i); }});
 }

@@ -45,18 +45,16 @@ struct MeshOptions {
 
 void AddMeshCommand(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<MeshOptions>();
-  CLI::App* mesh =
-      app.add_subcommand("mesh", "Mesh tools that make the project's generated meshes");
-  mesh->require_subcommand(1);
+  CLI::App* mesh = Subcommand(app, "mesh", "Mesh tools that make the project's generated meshes");
+  NeedsSubcommand(*mesh);
   CLI::App* terrain =
-      mesh->add_subcommand("terrain", "Write a world's terrain as a Wavefront OBJ file");
-  terrain->add_option("world", o->terrain_world, "World YAML file")->required();
-  terrain->add_option("--out", o->terrain_out, "OBJ file to write")->required();
+      Subcommand(*mesh, "terrain", "Write a world's terrain as a Wavefront OBJ file");
+  Required(*terrain, "world", o->terrain_world, "World YAML file");
+  Required(*terrain, "--out", o->terrain_out, "OBJ file to write");
   commands.push_back(
       {terrain, [o](Interrupts&) { return Terrain(o->terrain_world, o->terrain_out); }});
-  CLI::App* husky = mesh->add_subcommand("husky", "Write the project's Husky visual meshes (OBJ)");
-  husky->add_option("--out", o->husky_out, "Folder for chassis.obj, wheel.obj, mast.obj, lidar.obj")
-      ->required();
+  CLI::App* husky = Subcommand(*mesh, "husky", "Write the project's Husky visual meshes (OBJ)");
+  Required(*husky, "--out", o->husky_out, "Folder for chassis.obj, wheel.obj, mast.obj, lidar.obj");
   commands.push_back({husky, [o](Interrupts&) { return Husky(o->husky_out); }});
 }
 

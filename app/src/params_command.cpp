@@ -27,13 +27,13 @@ int Run(const ParamsOptions& o) {
 
 void AddParamsCommand(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<ParamsOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "params",
+  CLI::App* cmd = Subcommand(
+      app, "params",
       "List the --param keys of a trial: the loop's, the planner's and the tracker's, with "
       "default, unit, valid values, meaning and source");
-  cmd->add_option("--planner", o->planner, "Whose keys to list")->capture_default_str();
-  cmd->add_option("--tracker", o->tracker, "Whose keys to list")->capture_default_str();
-  cmd->add_flag("--markdown", o->markdown, "A Markdown table (what docs/parameters.md holds)");
+  WithDefault(*cmd, "--planner", o->planner, "Whose keys to list");
+  WithDefault(*cmd, "--tracker", o->tracker, "Whose keys to list");
+  Flag(*cmd, "--markdown", o->markdown, "A Markdown table (what docs/parameters.md holds)");
   commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }
 

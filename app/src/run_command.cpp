@@ -58,7 +58,7 @@ trial::TrialSpec SpecOf(const RunOptions& o, const CLI::App& cmd) {
     return spec;
   }
   for (const std::string& flag : kSpecFlags) {
-    if (cmd.count(flag) > 0) {
+    if (Given(cmd, flag)) {
       throw core::InputError("--from " + o.from + " replays the stored spec: " + flag +
                              " cannot change it (run the trial anew instead)");
     }
@@ -99,36 +99,34 @@ int Run(const RunOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
 
 void AddRunCommand(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "run",
+  CLI::App* cmd = Subcommand(
+      app, "run",
       "A closed-loop scanning trial: a planner and a tracker drive the Husky under a budget; "
       "writes a trial folder (docs/trial.md)");
   trial::TrialSpec& s = o->spec;
-  cmd->add_option("world", s.world, "World YAML file (worlds/README.md)");
-  cmd->add_option("--from", o->from,
-                  "Replay the trial folder's spec.json, bit for bit (only --out, --force, the "
-                  "recording flags, --threads and --quiet may be given with it)");
-  cmd->add_option("--planner", s.planner, "Scanning planner (listed below)")->capture_default_str();
-  cmd->add_option("--tracker", s.tracker, "Path tracker (listed below)")->capture_default_str();
-  cmd->add_option("--robot", s.robot, "URDF file instead of the world's robot");
-  cmd->add_option("--sensor", s.sensor,
-                  "Sensor preset (pandar40p, vlp16, paper) or spec file instead of the world's");
-  cmd->add_option("--seed", s.seed,
-                  "0: the world's spawn; N > 0: a spawn drawn from the drivable ground, and the "
-                  "sensor's noise seed + N")
-      ->capture_default_str();
-  cmd->add_option("--out", o->out,
-                  "Trial folder (default: runs/WORLD-seedN; with --from: TRIALDIR-replay)");
-  cmd->add_flag("--force,--overwrite", o->force,
-                "Replace an existing trial folder (--overwrite: the old name)");
-  cmd->add_option("--threads", s.threads,
-                  "Ray-casting and planner threads (0: every core); results do not depend on it")
-      ->capture_default_str();
-  cmd->add_flag("--quiet", o->quiet, "No progress lines on stderr");
+  Optional(*cmd, "world", s.world, "World YAML file (worlds/README.md)");
+  Optional(*cmd, "--from", o->from,
+           "Replay the trial folder's spec.json, bit for bit (only --out, --force, the "
+           "recording flags, --threads and --quiet may be given with it)");
+  WithDefault(*cmd, "--planner", s.planner, "Scanning planner (listed below)");
+  WithDefault(*cmd, "--tracker", s.tracker, "Path tracker (listed below)");
+  Optional(*cmd, "--robot", s.robot, "URDF file instead of the world's robot");
+  Optional(*cmd, "--sensor", s.sensor,
+           "Sensor preset (pandar40p, vlp16, paper) or spec file instead of the world's");
+  WithDefault(*cmd, "--seed", s.seed,
+              "0: the world's spawn; N > 0: a spawn drawn from the drivable ground, and the "
+              "sensor's noise seed + N");
+  Optional(*cmd, "--out", o->out,
+           "Trial folder (default: runs/WORLD-seedN; with --from: TRIALDIR-replay)");
+  Flag(*cmd, "--force,--overwrite", o->force,
+       "Replace an existing trial folder (--overwrite: the old name)");
+  WithDefault(*cmd, "--threads", s.threads,
+              "Ray-casting and planner threads (0: every core); results do not depend on it");
+  Flag(*cmd, "--quiet", o->quiet, "No progress lines on stderr");
   AddRecorderFlags(*cmd, s.recorder, o->no_overlay);
   o->budget.Add(*cmd);
   AddParamOption(*cmd, o->params);
-  cmd->footer(TrialHelpFooter(s.planner, s.tracker));
+  Footer(*cmd, TrialHelpFooter(s.planner, s.tracker));
   commands.push_back({cmd, [o, cmd](Interrupts& i) { return Run(*o, *cmd, i); }});
 }
 

@@ -71,17 +71,15 @@ int Run(const ScanOptions& o) {
 
 void AddScanCommand(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<ScanOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "scan", "One LiDAR sweep from a robot pose; writes .pcd, .ply or KITTI .bin");
-  cmd->add_option("world", o->world, "World YAML file")->required();
-  cmd->add_option("--pose", o->pose, "Robot pose x,y,yaw_deg (placed on the terrain)")->required();
-  cmd->add_option("--sensor", o->sensor,
-                  "Sensor preset (pandar40p, vlp16, paper) or spec file; default: the world's");
-  cmd->add_option("--out", o->out, "Point cloud file: .pcd, .ply or .bin")->required();
-  cmd->add_option("--frame", o->frame, "Coordinates to write: sensor or world")
-      ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Ray-casting threads (0: every core)")
-      ->capture_default_str();
+  CLI::App* cmd =
+      Subcommand(app, "scan", "One LiDAR sweep from a robot pose; writes .pcd, .ply or KITTI .bin");
+  Required(*cmd, "world", o->world, "World YAML file");
+  Required(*cmd, "--pose", o->pose, "Robot pose x,y,yaw_deg (placed on the terrain)");
+  Optional(*cmd, "--sensor", o->sensor,
+           "Sensor preset (pandar40p, vlp16, paper) or spec file; default: the world's");
+  Required(*cmd, "--out", o->out, "Point cloud file: .pcd, .ply or .bin");
+  WithDefault(*cmd, "--frame", o->frame, "Coordinates to write: sensor or world");
+  WithDefault(*cmd, "--threads", o->threads, "Ray-casting threads (0: every core)");
   commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }
 

@@ -24,7 +24,7 @@ struct TrackOptions {
 
 int Run(TrackOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
   for (const auto& [key, value] : o.flag_values) {
-    if (cmd.count("--" + key) > 0) o.spec.params.emplace_back(key, value);
+    if (Given(cmd, "--" + key)) o.spec.params.emplace_back(key, value);
   }
   for (const auto& p : ParseParams(o.params)) o.spec.params.push_back(p);
   for (const Eigen::Vector3d& p : trial::ReadPathCsv(o.spec.path_file)) {
@@ -45,29 +45,24 @@ int Run(TrackOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
 void AddTrackCommand(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<TrackOptions>();
   trial::TrackingSpec& s = o->spec;
-  CLI::App* cmd = app.add_subcommand(
-      "track", "Drive a given path with a path tracker and write its error series");
-  cmd->add_option("world", s.world, "World YAML file")->required();
-  cmd->add_option("--path", s.path_file, "Path CSV (x,y[,z]); the robot starts on its first point")
-      ->required();
-  cmd->add_option("--out", o->out, "Output folder: tracking.csv, trajectory.tum, summary.json")
-      ->required();
-  cmd->add_flag("--force,--overwrite", o->force,
-                "Replace a non-empty output folder (--overwrite: the old name)");
-  cmd->add_flag("--quiet", o->quiet, "No summary line on stderr");
-  cmd->add_option("--timeout", s.timeout, "Simulated seconds before giving up")
-      ->capture_default_str();
-  cmd->add_option("--tracker", s.tracker, "Path tracker (autoscan run --help lists them)")
-      ->capture_default_str();
-  cmd->add_option("--tracker.rate", s.rate, "Tracker rate [Hz]")->capture_default_str();
+  CLI::App* cmd =
+      Subcommand(app, "track", "Drive a given path with a path tracker and write its error series");
+  Required(*cmd, "world", s.world, "World YAML file");
+  Required(*cmd, "--path", s.path_file, "Path CSV (x,y[,z]); the robot starts on its first point");
+  Required(*cmd, "--out", o->out, "Output folder: tracking.csv, trajectory.tum, summary.json");
+  Flag(*cmd, "--force,--overwrite", o->force,
+       "Replace a non-empty output folder (--overwrite: the old name)");
+  Flag(*cmd, "--quiet", o->quiet, "No summary line on stderr");
+  WithDefault(*cmd, "--timeout", s.timeout, "Simulated seconds before giving up");
+  WithDefault(*cmd, "--tracker", s.tracker, "Path tracker (autoscan run --help lists them)");
+  WithDefault(*cmd, "--tracker.rate", s.rate, "Tracker rate [Hz]");
   // One flag per parameter of the default tracker, named by its key; --param takes any key.
   const std::vector<core::ParamDoc> docs = trial::FindTracker(s.tracker).docs();
   o->flag_values.reserve(docs.size());
   for (const core::ParamDoc& d : docs) {
     o->flag_values.emplace_back(d.key, d.default_value);
-    cmd->add_option("--" + d.key, o->flag_values.back().second,
-                    d.meaning + (d.unit.empty() ? "" : " [" + d.unit + "]"))
-        ->capture_default_str();
+    WithDefault(*cmd, "--" + d.key, o->flag_values.back().second,
+                d.meaning + (d.unit.empty() ? "" : " [" + d.unit + "]"));
   }
   AddParamOption(*cmd, o->params);
   commands.push_back({cmd, [o, cmd](Interrupts& i) { return Run(*o, *cmd, i); }});

@@ -1,8 +1,8 @@
 // `autoscan world check`: a world's summary, so that a wrong unit or a floating object shows.
 
 #include <cstdio>
-#include <memory>
 #include <map>
+#include <memory>
 #include <numbers>
 
 #include "autoscan/sim/ground_truth.h"
@@ -118,8 +118,8 @@ void PrintSpawn(const sim::WorldSpec& spec, const sim::World& world, const sim::
   sim::Simulation simulation(spec, robot);
   const double seconds = simulation.Settle();
   const Eigen::Vector3d p = simulation.vehicle().state().X_WR.translation();
-  std::printf("  settled in %.2f s at z = %.3f m (base %.3f m above the terrain)\n", seconds,
-              p.z(), ground ? p.z() - *ground : 0.0);
+  std::printf("  settled in %.2f s at z = %.3f m (base %.3f m above the terrain)\n", seconds, p.z(),
+              ground ? p.z() - *ground : 0.0);
 }
 
 struct CheckOptions {
@@ -145,14 +145,14 @@ int Check(const CheckOptions& o) {
 }  // namespace
 
 void AddWorldCommand(CLI::App& app, Commands& commands) {
-  CLI::App* world = app.add_subcommand("world", "Inspect world files");
-  world->require_subcommand(1);
+  CLI::App* world = Subcommand(app, "world", "Inspect world files");
+  NeedsSubcommand(*world);
   auto o = std::make_shared<CheckOptions>();
-  CLI::App* check = world->add_subcommand(
-      "check",
+  CLI::App* check = Subcommand(
+      *world, "check",
       "Validate a world and print its summary (extent, triangles, objects, region, spawn)");
-  check->add_option("world", o->world, "World YAML file")->required();
-  check->add_flag("--no-spawn", o->no_spawn, "Skip spawning and settling the robot");
+  Required(*check, "world", o->world, "World YAML file");
+  Flag(*check, "--no-spawn", o->no_spawn, "Skip spawning and settling the robot");
   commands.push_back({check, [o](Interrupts&) { return Check(*o); }});
 }
 

@@ -165,13 +165,13 @@ TEST(Trial, ReplaysFromItsFolderBitForBit) {
   const fs::path a = dir.path() / "a", replay = dir.path() / "replay";
   TrialSpec spec = ShortTrial(2);
   spec.params = {{"planner.nms-radius", 5.0}, {"tracker.speed", 0.9}};
-  spec.budget = {BudgetKind::kDistance, 25.0};
+  spec.budget = {BudgetKind::kDistance, 10.0};
   RunTrialToFolder(spec, a.string(), false);
   const TrialSpec stored = ReadTrialSpec(a.string());
   EXPECT_EQ(stored.world, fs::absolute(spec.world).lexically_normal().string());
   EXPECT_EQ(stored.seed, spec.seed);
   EXPECT_EQ(stored.budget.kind, BudgetKind::kDistance);
-  EXPECT_EQ(stored.budget.value, 25.0);
+  EXPECT_EQ(stored.budget.value, 10.0);
   RunTrialToFolder(stored, replay.string(), false);
   nlohmann::json first = MetricsOf(a), again = MetricsOf(replay);
   EXPECT_EQ(first["params"]["planner.nms-radius"], 5.0);
@@ -215,18 +215,18 @@ TEST(Trial, StopTokenEndsItInterruptedWithAWholeResult) {
 
 TEST(Trial, ReportsProgressThroughTheCallback) {
   TrialSpec spec = ShortTrial(1);
-  spec.budget = {BudgetKind::kTime, 60.0};  // it ends at about 49 s, the next path too long
+  spec.budget = {BudgetKind::kDistance, 8.0};
   std::vector<TrialProgress> reports;
   TrialHooks hooks;
-  hooks.every = 4.0;
+  hooks.every = 1.0;
   hooks.progress = [&](const TrialProgress& p) { reports.push_back(p); };
   const TrialResult r = RunTrial(spec, hooks);
-  ASSERT_GE(reports.size(), 2u) << r.reason;  // every 4 s until it ends
-  EXPECT_NEAR(reports[0].t, 4.0, 0.01);
-  EXPECT_NEAR(reports[1].t, 8.0, 0.01);
-  EXPECT_STREQ(reports[0].budget_unit, "s");
-  EXPECT_EQ(reports[0].budget_limit, 60.0);
-  EXPECT_LE(reports.size(), static_cast<std::size_t>(r.sim_time_s / 4.0));
+  ASSERT_GE(reports.size(), 2u) << r.reason;  // every simulated second until it ends
+  EXPECT_NEAR(reports[0].t, 1.0, 0.01);
+  EXPECT_NEAR(reports[1].t, 2.0, 0.01);
+  EXPECT_STREQ(reports[0].budget_unit, "m");
+  EXPECT_EQ(reports[0].budget_limit, 8.0);
+  EXPECT_LE(reports.size(), static_cast<std::size_t>(r.sim_time_s / 1.0));
   for (std::size_t i = 1; i < reports.size(); ++i) {
     EXPECT_GE(reports[i].coverage, reports[i - 1].coverage);
   }
