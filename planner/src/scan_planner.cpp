@@ -170,6 +170,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     active_ = KeepRewarding(active_, built.obstacles);
     result.sites = active_;
     result.frontier_cells = frontier_cells_;
+    result.frontier = frontier_ground_;
   });
   if (active_.empty()) {
     result.status = PlanStatus::kDoneNoSites;
@@ -508,6 +509,8 @@ std::vector<Site> ScanPlanner::KeepRewarding(std::vector<Site> sites, const Poin
     clearance.resize(kept);
   }
   frontier_cells_ = frontier.size();
+  frontier_ground_.clear();
+  for (const FrontierCell& c : frontier) frontier_ground_.push_back(c.ground);
   const float radius = params_.frontier.reward_radius;
   for (Site& s : sites) s.frontier = CountWithin(frontier, s.p.head<2>(), radius);
   if (params_.frontier.min_cells == 0) return sites;

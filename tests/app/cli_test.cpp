@@ -50,6 +50,13 @@ std::size_t CountLines(const std::string& path) {
 
 // Each (arguments, expected message) case exits 2 with one line holding the message, and leaves
 // no `out` behind.
+std::string ReadFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 void ExpectRefused(const std::vector<std::pair<std::string, std::string>>& cases,
                    const std::string& out) {
   for (const auto& [args, expected] : cases) {
@@ -65,8 +72,10 @@ TEST(Cli, VersionAndHelp) {
   const Result v = RunAutoscan("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_NE(v.output.find("autoscan 0."), std::string::npos) << v.output;
-  for (const char* sub : {"drive", "world check", "bench physics", "bench lidar", "bench render",
-                          "scan", "render", "calibrate", "mesh terrain", "mesh husky"}) {
+  for (const char* sub :
+       {"run", "drive", "track", "world check", "bench physics", "bench lidar", "bench render",
+        "bench planner", "bench trials", "scan", "render", "cloud ground", "cloud visibility",
+        "cloud fractal", "cloud guidance", "params", "calibrate", "mesh terrain", "mesh husky"}) {
     const Result h = RunAutoscan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.output.find("Usage"), std::string::npos) << sub << ": " << h.output;
@@ -74,6 +83,34 @@ TEST(Cli, VersionAndHelp) {
   const Result drive = RunAutoscan("drive --help");
   EXPECT_NE(drive.output.find("--log-hz FLOAT=50"), std::string::npos)
       << "defaults are shown: " << drive.output;
+  // run --help lists the registered planners and trackers, and every key with its default.
+  const Result run = RunAutoscan("run --help");
+  for (const char* text : {"Planners (--planner):", "  paper: ", "Trackers (--tracker):",
+                           "  pure-pursuit: ", "planner.nms-radius", "6 m", "tracker.speed",
+                           "trial.commit-seconds", "metrics.coverage-cell"}) {
+    EXPECT_NE(run.output.find(text), std::string::npos) << text << ": " << run.output;
+  }
+  // The flags of `cloud` are the planner's keys, from the same tables.
+  const Result cloud = RunAutoscan("cloud guidance --help");
+  for (const char* flag : {"--ground-max-slope", "--sigma", "--ghpr-alpha", "--site-graph-k"}) {
+    EXPECT_NE(cloud.output.find(flag), std::string::npos) << flag << ": " << cloud.output;
+  }
+}
+
+TEST(Cli, TheParametersPageIsMadeFromTheTables) {
+  // docs/parameters.md is `autoscan params --doc`: a parameter added, changed or documented in
+  // its table must be regenerated there (build/ci/app/autoscan params --doc > docs/parameters.md).
+  const Result doc = RunAutoscan("params --doc");
+  ASSERT_EQ(doc.code, 0) << doc.output;
+  std::ifstream in(test::SourcePath("docs/parameters.md"));
+  std::stringstream page;
+  page << in.rdbuf();
+  EXPECT_TRUE(doc.output == page.str())
+      << "docs/parameters.md is stale: regenerate it with `autoscan params --doc`";
+  for (const char* text : {"## Planner `paper` (`planner.*`)", "| `planner.sigma` | 12 | m |",
+                           "## World files: `robot.drive`", "| `effective_track` | 0.98 | m |"}) {
+    EXPECT_NE(doc.output.find(text), std::string::npos) << text;
+  }
 }
 
 TEST(Cli, DriveWritesItsOutputs) {
@@ -574,6 +611,18 @@ TEST(Cli, RunRefusesBadInputWithOneLineAndExitTwo) {
       {"run " + dir.Path("missing.yaml"), "missing.yaml: file not found"},
   };
   ExpectRefused(cases, dir.Path("out"));
+  const std::vector<std::pair<std::string, std::string>> more = {
+      {"run " + yard + " --tracker pure-persuit", "unknown tracker (did you mean 'pure-pursuit'?)"},
+      {"run " + yard + " --param planner.lambda=1.5", "planner.lambda = 1.5: must be in [0, 1]"},
+      {"run " + yard + " --param octo.resolution=0.1", "--param octo.resolution: unknown key"},
+      {"run " + yard + " --param tracker.min-lookahead=3",
+       "tracker.min-lookahead = 3: must be <= tracker.max-lookahead (2.5)"},
+      {"run " + yard + " --robot " + dir.Path("none.urdf"), "none.urdf"},
+      {"run " + yard + " --sensor nosuch", "nosuch"},
+      {"run --from " + dir.Path("notes"), "spec.json: not found"},
+      {"run", "give a WORLD file (or --from TRIALDIR)"},
+  };
+  ExpectRefused(more, dir.Path("out"));
   // A folder that is not a trial folder is never written into, --force or not.
   for (const char* force : {"", " --force"}) {
     const Result r = RunAutoscan("run " + yard + " --out " + not_trial + force);
@@ -611,6 +660,37 @@ TEST(Cli, RunWritesATrialFolderAndReplacesItOnlyWithForce) {
 
 // Two seeds of a short trial as two worker processes: one row each, in seed order, and the same
 // trial folders as `autoscan run` writes.
+TEST(Cli, RunFromATrialFolderReplaysItAndRefusesToChangeIt) {
+  test::ScratchDir dir;
+  const std::string yard = test::SourcePath("tests/data/trial_yard.yaml");
+  const Result first = RunAutoscan("run " + yard +
+                                   " --seed 3 --budget-m 8 --param tracker.speed=0.9 "
+                                   "--quiet --out " +
+                                   dir.Path("t"));
+  ASSERT_EQ(first.code, 0) << first.output;
+  const Result replay = RunAutoscan("run --from " + dir.Path("t") + " --quiet --threads 1");
+  ASSERT_EQ(replay.code, 0) << replay.output;
+  for (const char* f : {"timeline.csv", "trajectory.tum", "map.pcd", "plan.csv", "sites.csv"}) {
+    EXPECT_TRUE(ReadFile(fs::path(dir.Path("t")) / f) ==
+                ReadFile(fs::path(dir.Path("t-replay")) / f))
+        << f;
+  }
+  std::ifstream a(dir.Path("t/metrics.json")), b(dir.Path("t-replay/metrics.json"));
+  nlohmann::json ma = nlohmann::json::parse(a), mb = nlohmann::json::parse(b);
+  EXPECT_EQ(ma["params"]["tracker.speed"], 0.9);
+  ma.erase("compute");
+  mb.erase("compute");
+  EXPECT_EQ(ma, mb);
+  for (const std::string& flag :
+       std::vector<std::string>{" --seed 4", " --param tracker.speed=1", " --budget-s 9",
+                                " --planner paper", " " + yard}) {
+    const Result r = RunAutoscan("run --from " + dir.Path("t") + flag + " --out " + dir.Path("x"));
+    EXPECT_EQ(r.code, 2) << flag << ": " << r.output;
+    EXPECT_NE(r.output.find("replays the stored spec"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir.Path("x")));
+  }
+}
+
 TEST(Cli, BenchTrialsRunsJobsInParallelAndTabulatesInOrder) {
   test::ScratchDir dir;
   const std::string yard = test::SourcePath("tests/data/trial_yard.yaml");

@@ -5,6 +5,7 @@
 #include <array>
 
 #include "autoscan/planner/scan_planner.h"
+#include "autoscan/trial/scene.h"
 #include "autoscan/trial/supervisor.h"
 #include "builtins.h"
 #include "param_overrides.h"
@@ -43,6 +44,8 @@ class PaperPlanner final : public ScanningPlanner {
       out.sites.push_back(
           {s.p, s.tau, std::max<double>(params_.tau_floor, s.tau), planner::SiteKindName(s.kind)});
     }
+    // The frontier the sites are rewarded by, magenta as FR sites are drawn.
+    out.layers.push_back({"frontier", r.frontier, SiteColor("FR")});
     const std::array<double, 10> ms = r.ms.Values();
     for (std::size_t k = 0; k < ms.size(); ++k) {
       out.stage_ms.push_back({planner::StageTimes::kNames[k], ms[k]});

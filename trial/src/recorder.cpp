@@ -52,6 +52,10 @@ render::Image TrialRecorder::Draw(const sim::Simulation& simulation,
   if (cloud_.size() > 0) scene.points.push_back(cloud_.item());
   if (path_W_.size() >= 2) scene.lines.push_back({path_W_, {1.0f, 0.35f, 0.1f}, 3.0f});
   AppendPlan(plan_W_, sites_W_, scene);
+  for (const DisplayLayer& layer : layers_) {
+    scene.points.push_back(
+        {layer.points_W, std::vector<Eigen::Vector3f>(layer.points_W.size(), layer.rgb), 5.0f});
+  }
   if (options_.overlay) {
     const sim::VehicleState& s = simulation.vehicle().state();
     char line[160];

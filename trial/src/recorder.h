@@ -11,9 +11,9 @@
 #include "autoscan/render/video_writer.h"
 #include "autoscan/sim/simulation.h"
 #include "autoscan/trial/recording.h"
+#include "autoscan/trial/scanning_planner.h"
 
 namespace autoscan::trial {
-
 
 /// Opens EGL (and the video file) at construction, so that a missing display or a bad size
 /// stops a run before it starts; then Update() after each physics step renders what falls due.
@@ -31,6 +31,8 @@ class TrialRecorder {
   /// The planned path and the visit sites (kind "BE", "OA", "visited") drawn from now on.
   void SetPlan(std::vector<Eigen::Vector3f> path_W,
                std::vector<std::pair<Eigen::Vector3f, std::string>> sites_W);
+  /// The planner's extra layers (its frontier, say), drawn as larger points in their colours.
+  void SetLayers(std::vector<DisplayLayer> layers) { layers_ = std::move(layers); }
   /// Records the robot path; renders a video frame and/or a snapshot when one falls due.
   /// `overlay` lines (coverage, say) are added under the recorder's own.
   void Update(const sim::Simulation& simulation, const std::vector<std::string>& overlay = {});
@@ -55,6 +57,7 @@ class TrialRecorder {
   std::vector<Eigen::Vector3f> path_W_;       // driven so far
   std::vector<Eigen::Vector3f> plan_W_;
   std::vector<std::pair<Eigen::Vector3f, std::string>> sites_W_;
+  std::vector<DisplayLayer> layers_;
   std::vector<render::MeshItem> world_items_;  // the static world, converted on the first frame
   double start_ = -1.0;
   long next_frame_ = 0;

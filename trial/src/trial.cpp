@@ -344,6 +344,7 @@ void Trial::Adopt(const PlanOutcome& r) {
     for (const PlannerSite& x : r.sites) sites.emplace_back(x.p, x.kind);
     for (const Eigen::Vector3f& v : planner_->Visited()) sites.emplace_back(v, "visited");
     recorder_->SetPlan(r.path, std::move(sites));
+    recorder_->SetLayers(r.layers);
   }
 }
 

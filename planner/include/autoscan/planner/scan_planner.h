@@ -84,10 +84,11 @@ struct PlanResult {
   std::vector<Eigen::Vector3f> shortest;  // the geodesic before refinement
   double length = 0.0;                    // of `path` [m]
   bool refined = false;
-  std::vector<Site> sites;         // the active set after this cycle
-  int target = -1;                 // index into sites
-  std::vector<int> tour;           // BE visiting order (indices into sites) when the TSP ran
-  std::size_t frontier_cells = 0;  // unknown cells beside scanned ground, inside the region
+  std::vector<Site> sites;                // the active set after this cycle
+  int target = -1;                        // index into sites
+  std::vector<int> tour;                  // BE visiting order (indices into sites) when the TSP ran
+  std::size_t frontier_cells = 0;         // unknown cells beside scanned ground, inside the region
+  std::vector<Eigen::Vector3f> frontier;  // the ground cells they border (those that count)
   StageTimes ms;
   std::size_t area_ground = 0, area_obstacles = 0;  // points in the planning area
 };
@@ -153,7 +154,8 @@ class ScanPlanner {
   std::vector<bool> field_set_;  // per map point: tau was computed at least once
   FrontierGrid frontier_;
   std::size_t frontier_cells_ = 0;
-  std::unique_ptr<core::ThreadPool> pool_;  // params_.threads in all
+  std::vector<Eigen::Vector3f> frontier_ground_;  // the last cycle's frontier, as PlanResult's
+  std::unique_ptr<core::ThreadPool> pool_;        // params_.threads in all
 };
 
 }  // namespace autoscan::planner
