@@ -4,6 +4,7 @@ autoscan_add_module(core
   src/atomic_file.cpp
   src/did_you_mean.cpp
   src/params.cpp
+  src/paths.cpp
   src/pose.cpp
   src/thread_pool.cpp
   src/version.cpp

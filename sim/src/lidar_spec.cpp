@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "autoscan/core/paths.h"
 #include "autoscan/core/pose.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world_spec.h"
@@ -119,12 +120,12 @@ std::string ResolveLidarSpec(const std::string& name, const std::string& base_di
   const fs::path as_path(name);
   if (as_path.extension() == ".yaml" || as_path.extension() == ".yml") {
     const fs::path full = as_path.is_absolute() ? as_path : fs::path(base_dir) / as_path;
-    return full.lexically_normal().string();
+    return core::TidyPath(full);
   }
   for (const fs::path& dir :
        {fs::path(base_dir) / "../robots/sensors", fs::path(DataDir()) / "robots/sensors"}) {
     const fs::path candidate = dir / (name + ".yaml");
-    if (fs::is_regular_file(candidate)) return candidate.lexically_normal().string();
+    if (fs::is_regular_file(candidate)) return core::TidyPath(candidate);
   }
   throw InputError("sensor '" + name +
                    "': no such preset (pandar40p, vlp16, paper) and not a .yaml file");

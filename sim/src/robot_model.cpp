@@ -9,6 +9,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "autoscan/core/paths.h"
 #include "autoscan/sim/errors.h"
 
 namespace autoscan::sim {
@@ -182,7 +183,7 @@ void ResolveMesh(Geometry& geometry, const std::string& link, bool is_visual,
   const std::vector<fs::path> candidates = MeshCandidates(geometry.mesh_uri, base_dir, options);
   for (const fs::path& c : candidates) {
     if (fs::is_regular_file(c)) {
-      geometry.mesh_path = c.lexically_normal().string();
+      geometry.mesh_path = core::TidyPath(c);
       break;
     }
   }

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <numbers>
 
+#include "autoscan/core/paths.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar_spec.h"
 #include "yaml_fields.h"
-
 
 namespace autoscan::sim {
 namespace {
@@ -26,7 +26,7 @@ std::string ResolvePath(const Fields& f, const std::string& key, const std::stri
     f.Fail(key, " = '" + raw + "': file not found at " + full.lexically_normal().string() +
                     " (paths are relative to the world file's folder)");
   }
-  return full.lexically_normal().string();
+  return core::TidyPath(full);
 }
 
 Eigen::Vector3d ReadRpy(const Fields& f) {
@@ -217,7 +217,7 @@ RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::
   // source tree and in an installed share folder), else in the data folder.
   const fs::path sibling = fs::path(base) / "../robots/husky/husky.urdf";
   r.urdf = fs::is_regular_file(sibling)
-               ? sibling.lexically_normal().string()
+               ? core::TidyPath(sibling)
                : (fs::path(DataDir()) / "robots/husky/husky.urdf").string();
   if (!node) return r;
   const Fields f(node, file, "robot", {"urdf", "package_path", "spawn", "drive"});
@@ -227,8 +227,7 @@ RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::
     if (!list.IsSequence()) f.Fail("package_path", ": must be a list of folders");
     for (const auto& item : list) {
       const fs::path p(item.as<std::string>());
-      r.package_path.push_back(
-          (p.is_absolute() ? p : fs::path(base) / p).lexically_normal().string());
+      r.package_path.push_back(core::TidyPath(p.is_absolute() ? p : fs::path(base) / p));
     }
   }
   if (f.Has("spawn")) {
@@ -312,7 +311,6 @@ bool RegionSpec::Contains(const Eigen::Vector2d& p) const {
   }
   return inside;
 }
-
 
 WorldSpec LoadWorldSpec(const std::string& path) {
   const YAML::Node root = detail::LoadYamlFile(path);

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <numbers>
 
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/lidar_spec.h"
 #include "test_support.h"
 
 namespace autoscan::sim {
@@ -122,6 +124,18 @@ TEST_F(WorldSpecTest, DegenerateRegionIsRejected) {
   const std::string e =
       Load("terrain:\n  plane: {}\nregion:\n  polygon: [[0, 0], [1, 1], [2, 2]]\n");
   EXPECT_NE(e.find("encloses no area"), std::string::npos) << e;
+}
+
+TEST(WorldSpec, PathsThroughASymlinkedFolderStillNameTheirFiles) {
+  // A worlds folder reached through a symbolic link: "LINK/../robots" is the link target's
+  // sibling, not the link's; the sensor preset and the robot beside the worlds folder are found.
+  test::ScratchDir dir;
+  std::filesystem::create_directory_symlink(test::SourcePath("worlds"), dir.Path("link"));
+  const WorldSpec spec = LoadWorldSpec(dir.Path("link/valley.yaml"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(spec.sensor)) << spec.sensor;
+  EXPECT_TRUE(std::filesystem::is_regular_file(spec.robot.urdf)) << spec.robot.urdf;
+  EXPECT_TRUE(std::filesystem::is_regular_file(spec.terrain.mesh_path)) << spec.terrain.mesh_path;
+  EXPECT_EQ(LoadLidarSpec(spec.sensor).channels.size(), 40u);  // the Pandar40P
 }
 
 }  // namespace
