@@ -164,11 +164,13 @@ TEST(Trial, ReplaysFromItsFolderBitForBit) {
   test::ScratchDir dir;
   const fs::path a = dir.path() / "a", replay = dir.path() / "replay";
   TrialSpec spec = ShortTrial(2);
+  // Named relative to the working folder, as a user types it: the replay records the same name.
+  spec.world = fs::relative(spec.world).string();
   spec.params = {{"planner.nms-radius", 5.0}, {"tracker.speed", 0.9}};
   spec.budget = {BudgetKind::kDistance, 10.0};
   RunTrialToFolder(spec, a.string(), false);
   const TrialSpec stored = ReadTrialSpec(a.string());
-  EXPECT_EQ(stored.world, fs::absolute(spec.world).lexically_normal().string());
+  EXPECT_EQ(stored.world, spec.world);
   EXPECT_EQ(stored.seed, spec.seed);
   EXPECT_EQ(stored.budget.kind, BudgetKind::kDistance);
   EXPECT_EQ(stored.budget.value, 10.0);

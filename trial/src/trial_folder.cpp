@@ -106,6 +106,7 @@ std::string SpecJson(const TrialSpec& spec, const TrialResult& r) {
       {"schema_version", kTrialSchemaVersion},
       {"autoscan_version", core::VersionString()},
       {"world", fs::absolute(spec.world).lexically_normal().string()},
+      {"world_as_named", spec.world},
       {"robot", spec.robot.empty() ? "" : fs::absolute(spec.robot).lexically_normal().string()},
       {"sensor", spec.sensor},
       {"planner", spec.planner},
@@ -255,6 +256,18 @@ TrialResult RunTrialToFolder(const TrialSpec& spec, const std::string& dir, bool
   return result;
 }
 
+namespace {
+
+// The world as the trial named it (what metrics.json records), where that still names the same
+// file from here; else its absolute path.
+std::string WorldForReplay(const std::string& absolute, const std::string& as_named) {
+  std::error_code ec;
+  if (!as_named.empty() && fs::equivalent(as_named, absolute, ec)) return as_named;
+  return absolute;
+}
+
+}  // namespace
+
 TrialSpec ReadTrialSpec(const std::string& dir) {
   const fs::path file = fs::path(dir) / "spec.json";
   const nlohmann::json j = ReadJson(file);
@@ -265,7 +278,7 @@ TrialSpec ReadTrialSpec(const std::string& dir) {
   }
   TrialSpec spec;
   try {
-    spec.world = j.at("world").get<std::string>();
+    spec.world = WorldForReplay(j.at("world").get<std::string>(), j.value("world_as_named", ""));
     spec.robot = j.at("robot").get<std::string>();
     spec.sensor = j.at("sensor").get<std::string>();
     spec.planner = j.at("planner").get<std::string>();
