@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds the release preset, and runs one closed-loop
+# The main job: installs what is missing, builds the program, and runs one closed-loop
 # scanning trial on the default world (worlds/valley.yaml): the paper's planner and the
 # pure-pursuit tracker drive the Husky under the default budget (600 simulated seconds) until no
 # visit site is left or the budget cannot pay for the next path. The trial folder
