@@ -9,8 +9,8 @@
 
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world_spec.h"
-#include "test_support.h"
 #include "autoscan/trial/budget.h"
+#include "test_support.h"
 
 namespace autoscan::trial {
 namespace {

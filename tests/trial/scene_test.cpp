@@ -1,4 +1,6 @@
-// The app's bridge from simulator state to rendered pixels.
+// The trial library's bridge from simulator state to rendered pixels.
+
+#include "autoscan/trial/scene.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +9,6 @@
 
 #include "autoscan/render/render_errors.h"
 #include "autoscan/render/renderer.h"
-#include "autoscan/trial/scene.h"
 #include "test_support.h"
 
 namespace autoscan::trial {
