@@ -12,12 +12,13 @@ namespace {
 
 struct RenderOptions {
   trial::SnapshotSpec spec;
-  std::string pose;  // "x,y,yaw_deg"; default: the world's spawn
+  std::string pose;  // "x,y,yaw_deg"; default: the trajectory's end, else the world's spawn
 };
 
 int Run(RenderOptions& o) {
   if (!o.pose.empty()) o.spec.pose = ParsePose(o.pose);
   const trial::SnapshotSummary s = trial::RenderSnapshot(o.spec);
+  if (!s.note.empty()) std::fprintf(stderr, "autoscan render: %s\n", s.note.c_str());
   std::printf("%s: %d x %d, %s camera, %zu points, %.0f ms (%s)\n", o.spec.out.c_str(),
               o.spec.width, o.spec.height, o.spec.camera.c_str(), s.points, s.render_ms,
               s.renderer.c_str());
@@ -32,7 +33,9 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
   CLI::App* cmd = Subcommand(
       app, "render", "Draw a snapshot of a world with the robot (and a cloud) off-screen: PNG");
   Required(*cmd, "world", s.world, "World YAML file");
-  Optional(*cmd, "--pose", o->pose, "Robot pose x,y,yaw_deg (default: the world's spawn)");
+  Optional(*cmd, "--pose", o->pose,
+           "Robot pose x,y,yaw_deg, drawn there even where the robot overlaps an object "
+           "(default: the end of --trajectory, else the world's spawn)");
   WithDefault(*cmd, "--color", s.color,
               "Cloud colouring: height, label, or a scalar field: a PCD field of --cloud "
               "(confidence maps [0, 1], others their range) or intensity with --scan");
@@ -44,6 +47,8 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
            "Path CSV to draw as a line: x,y[,z] columns; with t, the latest plan");
   Optional(*cmd, "--sites", s.sites,
            "Sites CSV to draw as markers: x,y[,z,tau,kind]; with t, the latest set");
+  Optional(*cmd, "--trajectory", s.trajectory,
+           "TUM file to draw as the driven trail (a trial's trajectory.tum: t x y z qx qy qz qw)");
   Flag(*cmd, "--overlay", s.overlay, "Add a text panel: world, sim time, point and site counts");
   Required(*cmd, "--out", s.out, "PNG file to write");
   WithDefault(*cmd, "--width", s.width, "Image width [px]");

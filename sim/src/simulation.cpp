@@ -20,11 +20,12 @@ RobotModel LoadRobotFor(const WorldSpec& spec) {
   return LoadUrdf(spec.robot.urdf, options);
 }
 
-Simulation::Simulation(const WorldSpec& spec) : Simulation(spec, LoadRobotFor(spec)) {}
+Simulation::Simulation(const WorldSpec& spec, SpawnCheck check)
+    : Simulation(spec, LoadRobotFor(spec), check) {}
 
-Simulation::Simulation(const WorldSpec& spec, const RobotModel& robot)
+Simulation::Simulation(const WorldSpec& spec, const RobotModel& robot, SpawnCheck check)
     : world_(std::make_unique<World>(spec)),
-      vehicle_(Vehicle::Spawn(*world_, robot, spec.robot.drive, spec.robot.spawn)) {}
+      vehicle_(Vehicle::Spawn(*world_, robot, spec.robot.drive, spec.robot.spawn, check)) {}
 
 void Simulation::Step() {
   const double dt = world_->step();

@@ -104,13 +104,14 @@ void CheckSpawnClear(const World& world, btDiscreteDynamicsWorld& dynamics,
       if (up.m_hitFractions.size() % 2 == 1) index = static_cast<int>(s);
     }
     if (index >= 0) {
+      const std::string in_the_way =
+          index == 0 ? "the terrain"
+                     : "object '" + wi.bodies[static_cast<std::size_t>(index)].name + "'";
       std::ostringstream msg;
       msg << world.spec().file << ": robot.spawn (" << pose.x << ", " << pose.y << "): the robot "
-          << (index == 0
-                  ? "cuts into the terrain (too rough here)"
-                  : "overlaps object '" + wi.bodies[static_cast<std::size_t>(index)].name + "'")
+          << (index == 0 ? "cuts into the terrain (too rough here)" : "overlaps " + in_the_way)
           << "; choose a spawn in the open";
-      throw SpawnError(msg.str());
+      throw SpawnError(msg.str(), in_the_way);
     }
   }
 }
@@ -203,7 +204,8 @@ double Vehicle::mass() const {
 }
 
 std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
-                                        const VehicleParams& params, const core::Pose2& pose) {
+                                        const VehicleParams& params, const core::Pose2& pose,
+                                        SpawnCheck check) {
   params.Validate();
   const std::string& src = model.source_file;
   const std::vector<const Joint*> wheel_joints = model.WheelJoints();
@@ -292,7 +294,7 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
   for (std::size_t i = 0; i < im.wheels.size(); ++i) {
     probes.emplace_back(im.wheels[i].body.get(), X_WR * vehicle->wheels_[i].p_RC);
   }
-  CheckSpawnClear(world, im.dynamics, probes, pose);
+  if (check == SpawnCheck::kClearOfTheWorld) CheckSpawnClear(world, im.dynamics, probes, pose);
 
   vehicle->state_.wheel_speed.assign(im.wheels.size(), 0.0);
   vehicle->state_.wheel_torque.assign(im.wheels.size(), 0.0);

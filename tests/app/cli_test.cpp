@@ -286,11 +286,21 @@ TEST(Cli, RenderWritesAPngOrRefusesBadInput) {
   if (ok.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << ok.output;
   ASSERT_EQ(ok.code, 0) << ok.output;
   EXPECT_TRUE(fs::exists(dir.Path("shot.png")));
+  // A pose inside a tree (a trial's last pose may touch one) is drawn, with a note.
+  const Result tree =
+      RunAutoscan("render " + World("valley") + " --pose 5,-6,0 --width 64 --height 48 --out " +
+                  dir.Path("tree.png"));
+  EXPECT_EQ(tree.code, 0) << tree.output;
+  EXPECT_NE(tree.output.find("overlaps object 'oak_1': drawn there as asked"), std::string::npos)
+      << tree.output;
+  std::ofstream(dir.Path("bad.tum")) << "0 0 0 0 0 0 0 1\n1 1 0 0\n";
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"--camera fisheye --out " + dir.Path("a.png"), "unknown camera"},
       {"--width 0 --out " + dir.Path("a.png"), "must be in [16, 8192]"},
       {"--out " + dir.Path("a.jpg"), "name it *.png"},
       {"--out /proc/a.png", "cannot write"},
+      {"--trajectory " + dir.Path("bad.tum") + " --out " + dir.Path("a.png"),
+       "bad.tum:2: 4 numbers; a TUM line is t x y z qx qy qz qw"},
   };
   for (const auto& [args, expected] : bad) {
     const Result r = RunAutoscan("render " + World("flat") + " " + args);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "autoscan/core/pose.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/ground_truth.h"
 #include "autoscan/sim/simulation.h"
@@ -129,6 +130,35 @@ TEST(Spawn, InsideAnObjectIsASpawnError) {
   spec.objects.back().size = {1, 4, 1};
   e = ErrorOf<SpawnError>([&] { Simulation s(spec); });
   EXPECT_NE(e.find("overlaps object 'house'"), std::string::npos) << e;
+}
+
+TEST(Spawn, UncheckedItStandsWhereAskedAndNamesNothingInTheWay) {
+  WorldSpec spec = LoadWorldSpec(test::SourcePath("worlds/flat.yaml"));
+  ObjectSpec post;
+  post.name = "post";
+  post.position = {3, 2, 0};
+  post.size = {0.3, 0.3, 2};
+  spec.objects.push_back(post);
+  spec.robot.spawn = {3, 2, 0.5};  // the post stands in the robot's middle
+  try {
+    Simulation s(spec);
+    ADD_FAILURE() << "a spawn inside the post was accepted";
+  } catch (const SpawnError& e) {
+    EXPECT_EQ(e.in_the_way(), "object 'post'");
+  }
+  const Simulation unchecked(spec, SpawnCheck::kNone);
+  const Eigen::Isometry3d& X_WR = unchecked.vehicle().state().X_WR;
+  EXPECT_NEAR(X_WR.translation().x(), 3.0, 1e-9);
+  EXPECT_NEAR(X_WR.translation().y(), 2.0, 1e-9);
+  EXPECT_NEAR(core::YawOf(X_WR), 0.5, 1e-9);
+  // Off the terrain there is nowhere to stand, checked or not; nothing is in the way.
+  spec.robot.spawn = {49.9, 0, 0};
+  try {
+    Simulation s(spec, SpawnCheck::kNone);
+    ADD_FAILURE() << "a spawn off the terrain was accepted";
+  } catch (const SpawnError& e) {
+    EXPECT_TRUE(e.in_the_way().empty()) << e.in_the_way();
+  }
 }
 
 TEST(Spawn, NoWheelsIsAClearError) {

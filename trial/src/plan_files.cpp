@@ -116,4 +116,33 @@ std::vector<SiteRecord> ReadSitesCsv(const std::string& path) {
   return sites;
 }
 
+std::vector<TumPose> ReadTumTrajectory(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw core::InputError(path + ": file not found");
+  std::vector<TumPose> poses;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    const std::string where = path + ":" + std::to_string(number);
+    std::stringstream fields(line);
+    std::vector<double> v;
+    for (std::string cell; fields >> cell;) v.push_back(core::ParseFiniteNumber(cell, where));
+    if (v.size() != 8) {
+      throw core::InputError(where + ": " + std::to_string(v.size()) +
+                             " numbers; a TUM line is t x y z qx qy qz qw");
+    }
+    TumPose pose{v[0], {v[1], v[2], v[3]}, Eigen::Quaterniond(v[7], v[4], v[5], v[6])};
+    if (pose.q.norm() < 1e-9) throw core::InputError(where + ": the quaternion is zero");
+    pose.q.normalize();
+    if (!poses.empty() && pose.t <= poses.back().t) {
+      throw core::InputError(where + ": time " + core::FormatNumber(pose.t) +
+                             " does not increase (the line before has " +
+                             core::FormatNumber(poses.back().t) + ")");
+    }
+    poses.push_back(pose);
+  }
+  if (poses.empty()) throw core::InputError(path + ": no pose; a TUM line is t x y z qx qy qz qw");
+  return poses;
+}
+
 }  // namespace autoscan::trial

@@ -50,7 +50,7 @@ render::Image TrialRecorder::Draw(const sim::Simulation& simulation,
   scene.meshes = world_items_;
   AppendRobot(simulation.vehicle(), scene);
   if (cloud_.size() > 0) scene.points.push_back(cloud_.item());
-  if (path_W_.size() >= 2) scene.lines.push_back({path_W_, {1.0f, 0.35f, 0.1f}, 3.0f});
+  AppendTrail(path_W_, scene);
   AppendPlan(plan_W_, sites_W_, scene);
   for (const DisplayLayer& layer : layers_) {
     scene.points.push_back(
@@ -85,8 +85,7 @@ void TrialRecorder::Update(const sim::Simulation& simulation,
                            const std::vector<std::string>& overlay) {
   const double t = simulation.time();
   if (start_ < 0) start_ = t;
-  const Eigen::Vector3f p =
-      simulation.vehicle().state().X_WR.translation().cast<float>() + Eigen::Vector3f(0, 0, 0.05f);
+  const Eigen::Vector3f p = simulation.vehicle().state().X_WR.translation().cast<float>();
   if (path_W_.empty() || (path_W_.back() - p).norm() > 0.1f) path_W_.push_back(p);
   const double elapsed = t - start_;
   // Frames fall due on the simulation clock: frame k at start + k / fps.

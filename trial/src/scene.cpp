@@ -195,6 +195,13 @@ Eigen::Vector3f SiteColor(const std::string& kind) {
   return {1.0f, 1.0f, 1.0f};
 }
 
+void AppendTrail(const std::vector<Eigen::Vector3f>& root_positions_W, render::Scene& scene) {
+  if (root_positions_W.size() < 2) return;
+  std::vector<Eigen::Vector3f> line = root_positions_W;
+  for (Eigen::Vector3f& p : line) p.z() += 0.05f;  // above the ground the robot stood on
+  scene.lines.push_back({std::move(line), {1.0f, 0.35f, 0.1f}, 3.0f});
+}
+
 void AppendPlan(const std::vector<Eigen::Vector3f>& path_W,
                 const std::vector<std::pair<Eigen::Vector3f, std::string>>& sites_W,
                 render::Scene& scene) {

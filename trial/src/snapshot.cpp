@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 
+#include "autoscan/core/params.h"
 #include "autoscan/core/version.h"
 #include "autoscan/render/colormap.h"
 #include "autoscan/render/render_errors.h"
@@ -86,6 +88,28 @@ Eigen::Vector3f OnTerrain(const Eigen::Vector3d& p, const sim::World& world) {
   return Eigen::Vector3d(p.x(), p.y(), z).cast<float>();
 }
 
+// The robot at the spec's spawn, settled; where an asked-for pose overlaps the world (a trial's
+// last pose may touch a tree), placed there unsettled, with a note.
+std::unique_ptr<sim::Simulation> PlacedRobot(const sim::WorldSpec& spec, bool pose_asked,
+                                             std::string& note) {
+  try {
+    auto simulation = std::make_unique<sim::Simulation>(spec);
+    simulation->Settle();
+    return simulation;
+  } catch (const sim::SpawnError& e) {
+    if (!pose_asked || e.in_the_way().empty()) throw;
+    note = "at (" + core::FormatNumber(spec.robot.spawn.x) + ", " +
+           core::FormatNumber(spec.robot.spawn.y) + ") the robot overlaps " + e.in_the_way() +
+           ": drawn there as asked, not settled on the ground";
+    return std::make_unique<sim::Simulation>(spec, sim::SpawnCheck::kNone);
+  }
+}
+
+core::Pose2 PoseOf(const TumPose& pose) {
+  const Eigen::Isometry3d X(Eigen::Translation3d(pose.p) * pose.q);
+  return {pose.p.x(), pose.p.y(), core::YawOf(X)};
+}
+
 }  // namespace
 
 SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
@@ -104,16 +128,27 @@ SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
   if (!o.path.empty()) path = ReadPathCsv(o.path);
   std::vector<SiteRecord> sites;
   if (!o.sites.empty()) sites = ReadSitesCsv(o.sites);
+  std::vector<TumPose> trajectory;
+  if (!o.trajectory.empty()) trajectory = ReadTumTrajectory(o.trajectory);
   sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
-  if (o.pose) spec.robot.spawn = *o.pose;
+  if (o.pose) {
+    spec.robot.spawn = *o.pose;
+  } else if (!trajectory.empty()) {
+    spec.robot.spawn = PoseOf(trajectory.back());
+  }
   // EGL next: without a display nothing else is worth doing.
   render::Renderer renderer(o.width, o.height);
-  sim::Simulation simulation(spec);
-  simulation.Settle();
+  SnapshotSummary summary;
+  const std::unique_ptr<sim::Simulation> placed =
+      PlacedRobot(spec, o.pose || !trajectory.empty(), summary.note);
+  const sim::Simulation& simulation = *placed;
   if (o.scan) cloud = FromSweep(simulation, spec, o.color);
 
   render::Scene scene = BuildScene(simulation.world(), simulation.vehicle());
   if (!cloud.points.empty()) scene.points.push_back(Colored(cloud, o.color));
+  std::vector<Eigen::Vector3f> trail_W;
+  for (const TumPose& pose : trajectory) trail_W.push_back(pose.p.cast<float>());
+  AppendTrail(trail_W, scene);
   std::vector<Eigen::Vector3f> path_W;
   for (const Eigen::Vector3d& p : path) path_W.push_back(OnTerrain(p, simulation.world()));
   std::vector<std::pair<Eigen::Vector3f, std::string>> sites_W;
@@ -127,6 +162,11 @@ SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
     scene.overlay = {std::filesystem::path(spec.file).filename().string(), line};
     if (!sites.empty() || !path.empty()) {
       std::snprintf(line, sizeof line, "%zu SITES   PATH %zu POINTS", sites.size(), path.size());
+      scene.overlay.emplace_back(line);
+    }
+    if (!trajectory.empty()) {
+      std::snprintf(line, sizeof line, "TRAJECTORY %zu POSES TO T %.1f S", trajectory.size(),
+                    trajectory.back().t);
       scene.overlay.emplace_back(line);
     }
   }
@@ -144,7 +184,10 @@ SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
                     {"world", spec.file},
                     {"camera", o.camera},
                     {"software", core::VersionString()}});
-  return {cloud.points.size(), ms, renderer.Description()};
+  summary.points = cloud.points.size();
+  summary.render_ms = ms;
+  summary.renderer = renderer.Description();
+  return summary;
 }
 
 }  // namespace autoscan::trial

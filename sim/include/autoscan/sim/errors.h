@@ -2,6 +2,7 @@
 /// Exceptions thrown by autoscan::sim at its boundaries (files, URDF, meshes, YAML).
 
 #include <string>
+#include <utility>
 
 #include "autoscan/core/errors.h"
 
@@ -20,7 +21,14 @@ using core::InputError;
 /// The robot cannot be placed in the world (off the terrain, inside an object).
 class SpawnError : public core::InputError {
  public:
-  using core::InputError::InputError;
+  /// `in_the_way`: what the robot would overlap ("object 'oak_1'", "the terrain"); empty when
+  /// the pose is off the terrain.
+  explicit SpawnError(const std::string& message, std::string in_the_way = "")
+      : core::InputError(message), in_the_way_(std::move(in_the_way)) {}
+  const std::string& in_the_way() const { return in_the_way_; }
+
+ private:
+  std::string in_the_way_;
 };
 
 }  // namespace autoscan::sim

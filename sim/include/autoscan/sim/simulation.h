@@ -15,9 +15,10 @@ namespace autoscan::sim {
 class Simulation {
  public:
   /// Builds the world and spawns the robot the spec names. Throws InputError / SpawnError.
-  explicit Simulation(const WorldSpec& spec);
+  explicit Simulation(const WorldSpec& spec, SpawnCheck check = SpawnCheck::kClearOfTheWorld);
   /// As above with an already loaded robot model.
-  Simulation(const WorldSpec& spec, const RobotModel& robot);
+  Simulation(const WorldSpec& spec, const RobotModel& robot,
+             SpawnCheck check = SpawnCheck::kClearOfTheWorld);
 
   /// One physics step with the current command.
   void Step();

@@ -65,15 +65,23 @@ struct VehicleState {
   std::vector<int> touching;
 };
 
+/// What Vehicle::Spawn checks of the pose besides its being over the terrain.
+enum class SpawnCheck {
+  kClearOfTheWorld,  // no body of the robot inside the terrain or an object (a SpawnError)
+  kNone,             // placed where asked, overlapping or not: for drawing a pose, not stepping
+};
+
 /// The robot in a World. Create with Spawn; step through Simulation (or Apply + World::Step +
 /// Measure). Not copyable.
 class Vehicle {
  public:
   /// Builds the robot and places it at `pose` (x, y, yaw) settled on the terrain with every
   /// wheel clear of it. Throws InputError for a URDF without wheels or a chassis without
-  /// collision geometry, SpawnError when the pose is off the terrain or inside an object.
+  /// collision geometry, SpawnError when the pose is off the terrain or (with `check`
+  /// kClearOfTheWorld) inside the terrain or an object.
   static std::unique_ptr<Vehicle> Spawn(World& world, const RobotModel& model,
-                                        const VehicleParams& params, const core::Pose2& pose);
+                                        const VehicleParams& params, const core::Pose2& pose,
+                                        SpawnCheck check = SpawnCheck::kClearOfTheWorld);
   ~Vehicle();
   Vehicle(const Vehicle&) = delete;
   Vehicle& operator=(const Vehicle&) = delete;

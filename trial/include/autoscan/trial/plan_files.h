@@ -2,6 +2,7 @@
 // Plans and visit sites as CSV files (a trial's plan.csv and sites.csv, or hand-written ones).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,18 @@ std::vector<Eigen::Vector3d> ReadPathCsv(const std::string& path);
 
 /// Reads sites: columns x, y, optional z, tau and kind; with a t column, the latest set only.
 std::vector<SiteRecord> ReadSitesCsv(const std::string& path);
+
+/// One pose of a TUM trajectory file.
+struct TumPose {
+  double t = 0.0;                                         // [s]
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();            // [m]
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  // normalised
+};
+
+/// Reads a TUM trajectory ("t x y z qx qy qz qw" per line, separated by spaces; lines starting
+/// with # are comments), as trajectory.tum holds and evo and the TUM tools read. Throws
+/// core::InputError naming file:line for a line that is not eight finite numbers, a zero
+/// quaternion, a time that does not increase, or a file without a pose.
+std::vector<TumPose> ReadTumTrajectory(const std::string& path);
 
 }  // namespace autoscan::trial

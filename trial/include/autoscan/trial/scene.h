@@ -48,6 +48,9 @@ render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
 /// Marker colour of a visit site by kind: BE orange, OA blue, visited grey, else white.
 Eigen::Vector3f SiteColor(const std::string& kind);
 
+/// The driven trail: an orange line 5 cm above the robot's root-link positions.
+void AppendTrail(const std::vector<Eigen::Vector3f>& root_positions_W, render::Scene& scene);
+
 /// The planned path (a cyan line) and visit sites (diamonds floating 0.8 m above each site).
 void AppendPlan(const std::vector<Eigen::Vector3f>& path_W,
                 const std::vector<std::pair<Eigen::Vector3f, std::string>>& sites_W,
