@@ -8,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "autoscan/core/params.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/ground_truth.h"
 
@@ -15,7 +16,10 @@ namespace autoscan::trial {
 
 namespace fs = std::filesystem;
 
-core::Pose2 DrawSpawn(const sim::World& world, std::uint64_t seed, double margin) {
+namespace {
+
+// The region's drivable cells with drivable cells at least `margin` all around.
+std::vector<Eigen::Vector2d> SpawnCandidates(const sim::World& world, double margin) {
   constexpr double kCell = 0.5;
   const std::vector<Eigen::Vector2d> cells = sim::DrivableCells(world, kCell);
   std::set<std::pair<long, long>> drivable;
@@ -37,16 +41,38 @@ core::Pose2 DrawSpawn(const sim::World& world, std::uint64_t seed, double margin
     }
     if (free) candidates.push_back(c);
   }
+  return candidates;
+}
+
+}  // namespace
+
+core::Pose2 DrawSpawn(sim::World& world, const sim::RobotModel& robot,
+                      const sim::VehicleParams& drive, std::uint64_t seed, double margin) {
+  const std::vector<Eigen::Vector2d> candidates = SpawnCandidates(world, margin);
+  const std::string seed_flag = "--seed " + std::to_string(seed);
   if (candidates.empty()) {
-    throw core::InputError(world.spec().file + ": region: no drivable cell with " +
-                           std::to_string(margin) +
+    throw core::InputError(world.spec().file + ": " + seed_flag + ": the region has no drivable " +
+                           "cell with " + core::FormatNumber(margin) +
                            " m free around it to draw a spawn from; use --seed 0 (the world's "
                            "robot.spawn)");
   }
   std::mt19937_64 rng(seed);
-  const Eigen::Vector2d p = candidates[rng() % candidates.size()];
-  const double yaw = static_cast<double>(rng() % 3600) / 3600.0 * 2.0 * std::numbers::pi;
-  return {p.x(), p.y(), core::WrapAngle(yaw)};
+  std::string in_the_way;
+  for (int draw = 0; draw < kSpawnDraws; ++draw) {
+    const Eigen::Vector2d p = candidates[rng() % candidates.size()];
+    const double yaw = static_cast<double>(rng() % 3600) / 3600.0 * 2.0 * std::numbers::pi;
+    const core::Pose2 pose{p.x(), p.y(), core::WrapAngle(yaw)};
+    try {
+      sim::Vehicle::Spawn(world, robot, drive, pose);  // removed from the world again at once
+      return pose;
+    } catch (const sim::SpawnError& e) {
+      in_the_way = e.in_the_way().empty() ? "is off the terrain" : "overlaps " + e.in_the_way();
+    }
+  }
+  throw core::InputError(world.spec().file + ": " + seed_flag + ": none of the " +
+                         std::to_string(kSpawnDraws) +
+                         " spawns drawn from the seed is clear (the last one " + in_the_way +
+                         "); try another seed, or --seed 0 (the world's robot.spawn)");
 }
 
 void CheckSpawnInRegion(const sim::WorldSpec& spec) {

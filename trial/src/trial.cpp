@@ -83,8 +83,8 @@ TrialInputs LoadInputs(const TrialSpec& spec) {
   in.sensor = sim::SensorFor(in.world, spec.sensor);
   in.robot = sim::LoadRobotFor(in.world);
   if (spec.seed > 0) {
-    const sim::World probe(in.world);
-    in.world.robot.spawn = DrawSpawn(probe, spec.seed);
+    sim::World probe(in.world);
+    in.world.robot.spawn = DrawSpawn(probe, in.robot, in.world.robot.drive, spec.seed);
     in.sensor.seed += spec.seed;
   }
   return in;
