@@ -53,8 +53,8 @@ TriangleMesh LoadMesh(const std::string& path, const MeshImportOptions& options)
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError(path + ": mesh file not found (check the path and its folder)");
   }
-  if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
-    throw InputError(path + ": mesh scale must be a finite number > 0");
+  if (!(options.scale.minCoeff() > 0.0) || !options.scale.allFinite()) {
+    throw InputError(path + ": mesh scale must be finite and > 0 on every axis");
   }
   Assimp::Importer importer;
   // Keep Collada data in its own axes: the up axis is applied below from the options.
@@ -74,7 +74,7 @@ TriangleMesh LoadMesh(const std::string& path, const MeshImportOptions& options)
     // Y-up to Z-up: +90 degrees about x maps +y to +z.
     R = Eigen::AngleAxisd(std::numbers::pi / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
   }
-  for (Eigen::Vector3d& v : mesh.vertices) v = options.scale * (R * v);
+  for (Eigen::Vector3d& v : mesh.vertices) v = (R * v).cwiseProduct(options.scale);
   return mesh;
 }
 

@@ -1,5 +1,6 @@
 #include "autoscan/sim/world_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -39,9 +40,22 @@ Eigen::Vector3d ReadRpy(const Fields& f) {
   return out * kDegToRad;
 }
 
+// `scale`: one number for every axis, or [x, y, z].
+Eigen::Vector3d ReadScale(const Fields& f) {
+  if (!f.Has("scale")) return Eigen::Vector3d::Ones();
+  if (!f.Child("scale").IsSequence()) {
+    return Eigen::Vector3d::Constant(f.RequiredNumber("scale", core::Range::Positive()));
+  }
+  const std::vector<double> s = f.Numbers("scale", 3, {});
+  if (!(std::min({s[0], s[1], s[2]}) > 0.0)) {
+    f.Fail("scale", ": every axis must be > 0 (one number for all three, or [x, y, z])");
+  }
+  return {s[0], s[1], s[2]};
+}
+
 MeshImportOptions ReadImport(const Fields& f) {
   MeshImportOptions o;
-  o.scale = f.Number("scale", 1.0, core::Range::Positive());
+  o.scale = ReadScale(f);
   const std::string up = f.String("up", "z");
   if (up == "z") {
     o.up = UpAxis::kZ;

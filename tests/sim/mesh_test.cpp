@@ -64,10 +64,20 @@ TEST(MeshIo, ScaleAndUpAxisApply) {
   test::ScratchDir dir;
   // A box 1 x 2 x 3 in "centimetres", Y up: in metres, Z up it is 0.01 x 0.03 x 0.02.
   WriteObj(MakeBox({1.0, 2.0, 3.0}), dir.Path("box.obj"));
-  const Bounds3 b = ComputeBounds(LoadMesh(dir.Path("box.obj"), {0.01, UpAxis::kY}));
+  const Bounds3 b =
+      ComputeBounds(LoadMesh(dir.Path("box.obj"), {Eigen::Vector3d::Constant(0.01), UpAxis::kY}));
   EXPECT_NEAR(b.Size().x(), 0.01, kGeomTol);
   EXPECT_NEAR(b.Size().y(), 0.03, kGeomTol);
   EXPECT_NEAR(b.Size().z(), 0.02, kGeomTol);
+  // Per axis, after the up axis: Gazebo's <scale>2 2 1</scale> on a Z-up box.
+  const Bounds3 s = ComputeBounds(LoadMesh(dir.Path("box.obj"), {{2.0, 2.0, 1.0}, UpAxis::kZ}));
+  EXPECT_NEAR(s.Size().x(), 2.0, kGeomTol);
+  EXPECT_NEAR(s.Size().y(), 4.0, kGeomTol);
+  EXPECT_NEAR(s.Size().z(), 3.0, kGeomTol);
+  const std::string bad = test::ErrorOf<InputError>([&] {
+    LoadMesh(dir.Path("box.obj"), {{1.0, 0.0, 1.0}, UpAxis::kZ});
+  });
+  EXPECT_NE(bad.find("mesh scale must be finite and > 0 on every axis"), std::string::npos) << bad;
 }
 
 TEST(MeshIo, ColladaInCentimetresStaysZUpWithItsNodeTransform) {

@@ -113,6 +113,25 @@ TEST_F(WorldSpecTest, MissingMeshFileIsNamedWithItsResolvedPath) {
       << e;
 }
 
+TEST_F(WorldSpecTest, MeshScaleIsOneNumberOrOnePerAxis) {
+  dir_.Write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const auto spec_of = [&](const std::string& scale) {
+    return LoadWorldSpec(dir_.Write("w.yaml",
+                                    "terrain:\n  plane: {}\nobjects:\n  - {type: mesh, "
+                                    "file: m.obj, scale: " +
+                                        scale + "}\n"));
+  };
+  EXPECT_EQ(spec_of("0.01").objects[0].mesh_import.scale, Eigen::Vector3d::Constant(0.01));
+  EXPECT_EQ(spec_of("[2, 2, 1]").objects[0].mesh_import.scale, Eigen::Vector3d(2, 2, 1));
+  EXPECT_NE(Load("terrain:\n  plane: {}\nobjects:\n  - {type: mesh, file: m.obj, scale: [1, 2]}\n")
+                .find("objects[0].scale: must be a list of 3 numbers"),
+            std::string::npos);
+  const std::string negative =
+      Load("terrain:\n  plane: {}\nobjects:\n  - {type: mesh, file: m.obj, scale: [1, -2, 1]}\n");
+  EXPECT_NE(negative.find("scale: every axis must be > 0"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("world.yaml:4"), std::string::npos) << negative;
+}
+
 TEST_F(WorldSpecTest, TerrainNeedsExactlyOneKind) {
   EXPECT_NE(Load("name: x\n").find("terrain is missing"), std::string::npos);
   EXPECT_NE(Load("terrain:\n  plane: {}\n  heightfield: {}\n")

@@ -42,7 +42,9 @@ enum class UpAxis { kZ, kY };
 
 /// How to turn a mesh file into metres in autoscan's Z-up frame.
 struct MeshImportOptions {
-  double scale = 1.0;      // file units to metres (e.g. 0.0254 for inches), > 0
+  // File units to metres along x, y and z of autoscan's frame, after the up axis is applied
+  // (e.g. 0.0254 on each for inches; Gazebo's <scale>2 2 1</scale> is (2, 2, 1)); each > 0.
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   UpAxis up = UpAxis::kZ;  // the file's up axis
 };
 
