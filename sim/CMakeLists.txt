@@ -14,6 +14,7 @@ autoscan_add_module(sim
   src/ray_convex.cpp
   src/ray_grid.cpp
   src/ray_tiles.cpp
+  src/resource_uri.cpp
   src/robot_model.cpp
   src/simulation.cpp
   src/vehicle.cpp

@@ -11,6 +11,7 @@
 
 #include "autoscan/core/paths.h"
 #include "autoscan/sim/errors.h"
+#include "resource_uri.h"
 
 namespace autoscan::sim {
 namespace {
@@ -108,33 +109,7 @@ DocumentOrder PreScan(const std::string& xml, const std::string& source) {
 
 std::vector<fs::path> MeshCandidates(const std::string& uri, const std::string& base_dir,
                                      const UrdfOptions& options) {
-  std::vector<fs::path> out;
-  const std::string package_prefix = "package://";
-  const std::string file_prefix = "file://";
-  if (uri.rfind(package_prefix, 0) == 0) {
-    const std::string rest = uri.substr(package_prefix.size());
-    const std::size_t slash = rest.find('/');
-    const std::string package = rest.substr(0, slash);
-    const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
-    for (const std::string& dir : options.package_path) {
-      out.push_back(fs::path(dir) / package / inside);
-      if (fs::path(dir).filename() == package) out.push_back(fs::path(dir) / inside);
-    }
-    // The URDF may sit inside the package itself (pkg/urdf/robot.urdf).
-    for (fs::path d = fs::absolute(base_dir); !d.empty() && d != d.root_path();
-         d = d.parent_path()) {
-      if (d.filename() == package) out.push_back(d / inside);
-    }
-    out.push_back(fs::path(base_dir) / inside);
-    return out;
-  }
-  if (uri.rfind(file_prefix, 0) == 0) {
-    out.emplace_back(uri.substr(file_prefix.size()));
-    return out;
-  }
-  const fs::path p(uri);
-  out.push_back(p.is_absolute() ? p : fs::path(base_dir) / p);
-  return out;
+  return detail::ResourceCandidates(uri, base_dir, options.package_path);
 }
 
 std::string Join(const std::vector<fs::path>& paths) {

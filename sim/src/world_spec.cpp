@@ -9,6 +9,7 @@
 #include "autoscan/core/paths.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar_spec.h"
+#include "resource_uri.h"
 #include "yaml_fields.h"
 
 namespace autoscan::sim {
@@ -19,15 +20,51 @@ using detail::Fields;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-std::string ResolvePath(const Fields& f, const std::string& key, const std::string& base_dir) {
+// Where a world file's references resolve: its folder, and for package:// and model:// URIs its
+// model_path folders, then GAZEBO_MODEL_PATH's.
+struct PathBase {
+  std::string dir;
+  std::vector<std::string> model_path;
+};
+
+std::string ResolvePath(const Fields& f, const std::string& key, const PathBase& at) {
   const std::string raw = f.RequiredString(key);
-  const fs::path p(raw);
-  const fs::path full = p.is_absolute() ? p : fs::path(base_dir) / p;
-  if (!fs::is_regular_file(full)) {
-    f.Fail(key, " = '" + raw + "': file not found at " + full.lexically_normal().string() +
-                    " (paths are relative to the world file's folder)");
+  const std::vector<fs::path> candidates = detail::ResourceCandidates(raw, at.dir, at.model_path);
+  for (const fs::path& c : candidates) {
+    if (fs::is_regular_file(c)) return core::TidyPath(c);
   }
-  return core::TidyPath(full);
+  if (detail::IsPackageUri(raw)) {
+    std::string looked;
+    for (const fs::path& c : candidates) looked += (looked.empty() ? "" : ", ") + c.string();
+    f.Fail(key, " = '" + raw + "': file not found (looked for " + looked +
+                    "); add the folder that holds the model or package to the world's "
+                    "model_path: list or to GAZEBO_MODEL_PATH");
+  }
+  f.Fail(key, " = '" + raw + "': file not found at " +
+                  candidates.front().lexically_normal().string() +
+                  " (paths are relative to the world file's folder)");
+}
+
+// A list of folders, each relative to `base` unless absolute.
+std::vector<std::string> ReadFolders(const Fields& f, const std::string& key,
+                                     const std::string& base) {
+  std::vector<std::string> folders;
+  if (!f.Has(key)) return folders;
+  const YAML::Node list = f.Child(key);
+  if (!list.IsSequence()) f.Fail(key, ": must be a list of folders, e.g. [models]");
+  for (const auto& item : list) {
+    const fs::path p(item.as<std::string>());
+    folders.push_back(core::TidyPath(p.is_absolute() ? p : fs::path(base) / p));
+  }
+  return folders;
+}
+
+PathBase ReadModelPath(const Fields& f, const std::string& base) {
+  PathBase at{base, ReadFolders(f, "model_path", base)};
+  for (const std::string& dir : detail::EnvironmentSearchPath("GAZEBO_MODEL_PATH")) {
+    at.model_path.push_back(dir);
+  }
+  return at;
 }
 
 Eigen::Vector3d ReadRpy(const Fields& f) {
@@ -67,7 +104,7 @@ MeshImportOptions ReadImport(const Fields& f) {
   return o;
 }
 
-TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const std::string& base) {
+TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const PathBase& base) {
   const Fields f(node, file, "terrain", {"plane", "heightfield", "mesh", "friction"});
   TerrainSpec t;
   t.friction = f.Number("friction", 1.0, core::Range::NonNegative());
@@ -130,7 +167,7 @@ SemanticClass ParseClass(const Fields& f, SemanticClass fallback) {
                       list + ")");
 }
 
-ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const std::string& base,
+ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const PathBase& base,
                       std::size_t index) {
   const std::string where = "objects[" + std::to_string(index) + "]";
   if (!node.IsMap() || !node["type"]) {
@@ -225,7 +262,8 @@ VehicleParams ReadDrive(const YAML::Node& node, const std::string& file) {
   return p;
 }
 
-RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::string& base) {
+RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const PathBase& at) {
+  const std::string& base = at.dir;
   RobotSpec r;
   // The default robot: beside the world's folder (worlds/ and robots/ are siblings in the
   // source tree and in an installed share folder), else in the data folder.
@@ -235,15 +273,8 @@ RobotSpec ReadRobot(const YAML::Node& node, const std::string& file, const std::
                : (fs::path(DataDir()) / "robots/husky/husky.urdf").string();
   if (!node) return r;
   const Fields f(node, file, "robot", {"urdf", "package_path", "spawn", "drive"});
-  if (f.Has("urdf")) r.urdf = ResolvePath(f, "urdf", base);
-  if (f.Has("package_path")) {
-    const YAML::Node list = f.Child("package_path");
-    if (!list.IsSequence()) f.Fail("package_path", ": must be a list of folders");
-    for (const auto& item : list) {
-      const fs::path p(item.as<std::string>());
-      r.package_path.push_back(core::TidyPath(p.is_absolute() ? p : fs::path(base) / p));
-    }
-  }
+  if (f.Has("urdf")) r.urdf = ResolvePath(f, "urdf", at);
+  r.package_path = ReadFolders(f, "package_path", base);
   if (f.Has("spawn")) {
     const Fields s(f.Child("spawn"), file, "robot.spawn", {"x", "y", "yaw_deg"});
     r.spawn.x = s.Number("x", 0.0);
@@ -330,8 +361,9 @@ WorldSpec LoadWorldSpec(const std::string& path) {
   const YAML::Node root = detail::LoadYamlFile(path);
   const std::string base = fs::path(path).parent_path().string();
   const Fields f(root, path, "world",
-                 {"name", "description", "terrain", "objects", "robot", "sensor", "region",
-                  "physics", "camera"});
+                 {"name", "description", "model_path", "terrain", "objects", "robot", "sensor",
+                  "region", "physics", "camera"});
+  const PathBase files = ReadModelPath(f, base);
   WorldSpec w;
   w.file = path;
   w.name = f.String("name", fs::path(path).stem().string());
@@ -339,14 +371,14 @@ WorldSpec LoadWorldSpec(const std::string& path) {
   if (!f.Has("terrain"))
     f.Fail("terrain",
            " is missing: add terrain: {plane: {size: [100, 100]}} or a heightfield or mesh");
-  w.terrain = ReadTerrain(f.Child("terrain"), path, base);
+  w.terrain = ReadTerrain(f.Child("terrain"), path, files);
   if (f.Has("objects")) {
     const YAML::Node list = f.Child("objects");
     if (!list.IsSequence()) f.Fail("objects", ": must be a list of objects");
     for (std::size_t i = 0; i < list.size(); ++i)
-      w.objects.push_back(ReadObject(list[i], path, base, i));
+      w.objects.push_back(ReadObject(list[i], path, files, i));
   }
-  w.robot = ReadRobot(f.Child("robot"), path, base);
+  w.robot = ReadRobot(f.Child("robot"), path, files);
   // The sensor spec file, resolved now so that a bad name fails here with its line.
   try {
     w.sensor = ResolveLidarSpec(f.String("sensor", w.sensor), base);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 
@@ -130,6 +131,33 @@ TEST_F(WorldSpecTest, MeshScaleIsOneNumberOrOnePerAxis) {
       Load("terrain:\n  plane: {}\nobjects:\n  - {type: mesh, file: m.obj, scale: [1, -2, 1]}\n");
   EXPECT_NE(negative.find("scale: every axis must be > 0"), std::string::npos) << negative;
   EXPECT_NE(negative.find("world.yaml:4"), std::string::npos) << negative;
+}
+
+TEST_F(WorldSpecTest, ModelAndPackageUrisResolveAgainstModelPathThenTheEnvironment) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::string crate = dir_.Write("models/crate/meshes/crate.obj", tri);
+  const std::string ground = dir_.Write("shared_models/field/meshes/field.obj", tri);
+  const std::string world =
+      dir_.Write("worlds/w.yaml",
+                 "model_path: [../models]\n"
+                 "terrain:\n  mesh: {file: 'package://field/meshes/field.obj'}\n"
+                 "objects:\n  - {type: mesh, file: 'model://crate/meshes/crate.obj'}\n");
+  // field is in neither the world's model_path nor the environment yet.
+  ::unsetenv("GAZEBO_MODEL_PATH");
+  const std::string missing = ErrorOf<InputError>([&] { LoadWorldSpec(world); });
+  EXPECT_NE(missing.find("w.yaml:3: terrain.mesh.file = 'package://field/meshes/field.obj': file "
+                         "not found (looked for "),
+            std::string::npos)
+      << missing;
+  EXPECT_NE(missing.find("model_path: list or to GAZEBO_MODEL_PATH"), std::string::npos) << missing;
+  ::setenv("GAZEBO_MODEL_PATH", ("/nonexistent:" + dir_.Path("shared_models")).c_str(), 1);
+  const WorldSpec spec = LoadWorldSpec(world);
+  ::unsetenv("GAZEBO_MODEL_PATH");
+  EXPECT_TRUE(std::filesystem::equivalent(spec.terrain.mesh_path, ground))
+      << spec.terrain.mesh_path;
+  ASSERT_EQ(spec.objects.size(), 1u);
+  EXPECT_TRUE(std::filesystem::equivalent(spec.objects[0].mesh_path, crate))
+      << spec.objects[0].mesh_path;
 }
 
 TEST_F(WorldSpecTest, TerrainNeedsExactlyOneKind) {
