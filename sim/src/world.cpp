@@ -42,7 +42,11 @@ TriangleMesh TerrainMesh(const TerrainSpec& t) {
       flat.resolution =
           std::min({kMaxDriveableEdge / std::sqrt(2.0), 0.5 * flat.size_x, 0.5 * flat.size_y});
       flat.relief = 0.0;
-      return Heightfield(flat).ToMesh();
+      TriangleMesh mesh = Heightfield(flat).ToMesh();
+      if (!t.position.isZero() || !t.rpy.isZero()) {
+        TransformMesh(mesh, core::MakePose(t.position, t.rpy));
+      }
+      return mesh;
     }
     case TerrainSpec::Kind::kHeightfield:
       return Heightfield(t.heightfield).ToMesh();

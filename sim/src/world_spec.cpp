@@ -104,6 +104,14 @@ MeshImportOptions ReadImport(const Fields& f) {
   return o;
 }
 
+// The terrain's `position: [x, y, z]` [m] and `rpy_deg: [roll, pitch, yaw]`.
+void ReadPlacement(const Fields& f, TerrainSpec& t) {
+  const std::vector<double> pos = f.Numbers("position", 3, {0.0, 0.0, 0.0});
+  t.position = {pos[0], pos[1], pos[2]};
+  const std::vector<double> rpy = f.Numbers("rpy_deg", 3, {0.0, 0.0, 0.0});
+  t.rpy = Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) * kDegToRad;
+}
+
 TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const PathBase& base) {
   const Fields f(node, file, "terrain", {"plane", "heightfield", "mesh", "friction"});
   TerrainSpec t;
@@ -114,11 +122,12 @@ TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const P
                    ")");
   }
   if (f.Has("plane")) {
-    const Fields p(f.Child("plane"), file, "terrain.plane", {"size"});
+    const Fields p(f.Child("plane"), file, "terrain.plane", {"size", "position", "rpy_deg"});
     const std::vector<double> size = p.Numbers("size", 2, {100.0, 100.0});
     if (size[0] <= 0 || size[1] <= 0) p.Fail("size", ": both sizes must be > 0");
     t.kind = TerrainSpec::Kind::kPlane;
     t.plane_size = {size[0], size[1]};
+    ReadPlacement(p, t);
   } else if (f.Has("heightfield")) {
     // The table's fields by their keys, but for the size, given as one pair [x, y].
     std::vector<std::string> keys = {"size"};
@@ -144,10 +153,7 @@ TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const P
     t.kind = TerrainSpec::Kind::kMesh;
     t.mesh_path = ResolvePath(m, "file", base);
     t.mesh_import = ReadImport(m);
-    const std::vector<double> pos = m.Numbers("position", 3, {0.0, 0.0, 0.0});
-    t.position = {pos[0], pos[1], pos[2]};
-    const std::vector<double> rpy = m.Numbers("rpy_deg", 3, {0.0, 0.0, 0.0});
-    t.rpy = Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) * kDegToRad;
+    ReadPlacement(m, t);
   }
   return t;
 }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "autoscan/core/pose.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/ground_truth.h"
@@ -107,6 +110,27 @@ TEST(World, ReferenceColladaTerrainLoadsInMetresTheRightWayUp) {
   EXPECT_LT(settle, 1.0);
   EXPECT_GT(s.X_WR.linear()(2, 2), 0.95);  // upright on the field: the mesh is Z up
   EXPECT_NEAR(clearance, 0.132, 0.03);     // resting on its wheels (0.132 m on flat ground)
+}
+
+TEST(World, APlaneCanBeRaisedAndTilted) {
+  test::ScratchDir dir;
+  const std::string file =
+      dir.Write("tilted.yaml",
+                "terrain:\n  plane: {size: [40, 40], position: [3, 0, 2], rpy_deg: [0, 10, 0]}\n"
+                "region:\n  disc: {center: [3, 0], radius: 10}\n");
+  const World world(LoadWorldSpec(file));
+  const double slope = std::tan(10.0 * std::numbers::pi / 180.0);
+  // Pitch +10 degrees turns the plane's +x downwards: z = 2 - (x - 3) tan 10 deg.
+  ASSERT_TRUE(world.TerrainHeight(3.0, 0.0).has_value());
+  EXPECT_NEAR(*world.TerrainHeight(3.0, 0.0), 2.0, 1e-6);
+  EXPECT_NEAR(*world.TerrainHeight(8.0, 4.0), 2.0 - 5.0 * slope, 1e-6);
+  EXPECT_NEAR(*world.TerrainHeight(-7.0, -3.0), 2.0 + 10.0 * slope, 1e-6);
+  EXPECT_FALSE(world.TerrainHeight(30.0, 0.0).has_value());  // past its 20 m half size
+  const std::string bad = test::ErrorOf<InputError>([&] {
+    LoadWorldSpec(dir.Write("bad.yaml", "terrain:\n  plane: {size: [4, 4], rpy_deg: [0, 10]}\n"));
+  });
+  EXPECT_NE(bad.find("terrain.plane.rpy_deg: must be a list of 3 numbers"), std::string::npos)
+      << bad;
 }
 
 TEST(Spawn, OffTheTerrainIsASpawnError) {

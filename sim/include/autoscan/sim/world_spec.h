@@ -27,8 +27,8 @@ struct TerrainSpec {
   HeightfieldParams heightfield;                       // when kind == kHeightfield
   std::string mesh_path;                               // resolved mesh file, when kind == kMesh
   MeshImportOptions mesh_import;                       // scale and up axis of the mesh
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mesh offset [m]
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // mesh rotation [rad]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // plane or mesh offset [m]
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // plane or mesh rotation [rad]
   double friction = 1.0;                               // >= 0
 };
 
