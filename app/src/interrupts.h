@@ -27,7 +27,6 @@ class Interrupts {
 
  private:
   void Start();
-  void Wait();
 
   std::stop_source source_;
   std::atomic<bool> listened_{false};

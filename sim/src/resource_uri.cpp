@@ -11,7 +11,7 @@ namespace {
 
 constexpr const char* kPackagePrefixes[] = {"package://", "model://"};
 
-// The part after "package://" or "model://", or nullopt-like empty for other references.
+// The part after "package://" or "model://"; empty for any other reference.
 std::string PackageReference(const std::string& uri) {
   for (const char* prefix : kPackagePrefixes) {
     const std::string p(prefix);
