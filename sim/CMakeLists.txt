@@ -2,6 +2,7 @@ autoscan_add_module(sim
   src/data_dir.cpp
   src/field_cloud.cpp
   src/heightfield.cpp
+  src/heightmap.cpp
   src/husky_meshes.cpp
   src/lidar.cpp
   src/lidar_spec.cpp
@@ -25,7 +26,7 @@ autoscan_add_module(sim
 )
 target_link_libraries(autoscan_sim
   PUBLIC autoscan::core Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp Threads::Threads)
+  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp GDAL::GDAL Threads::Threads)
 # The data folder is found from the library's own place (sim/src/data_dir.cpp): the installed
 # share folder beside its lib folder, or the source tree for a library still in the build tree.
 file(RELATIVE_PATH AUTOSCAN_LIB_TO_DATA_DIR "${CMAKE_INSTALL_FULL_LIBDIR}"

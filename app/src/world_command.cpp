@@ -22,6 +22,8 @@ const char* TerrainKind(sim::TerrainSpec::Kind k) {
       return "plane";
     case sim::TerrainSpec::Kind::kHeightfield:
       return "heightfield";
+    case sim::TerrainSpec::Kind::kHeightmap:
+      return "heightmap";
     case sim::TerrainSpec::Kind::kMesh:
       return "mesh";
   }
@@ -40,6 +42,9 @@ void PrintTerrain(const sim::WorldSpec& spec, const sim::World& world) {
   std::printf("terrain: %s", TerrainKind(spec.terrain.kind));
   if (spec.terrain.kind == sim::TerrainSpec::Kind::kMesh) {
     std::printf(" %s", spec.terrain.mesh_path.c_str());
+  }
+  if (spec.terrain.kind == sim::TerrainSpec::Kind::kHeightmap) {
+    std::printf(" %s", spec.terrain.heightmap.file.c_str());
   }
   std::printf(", %zu triangles, friction %.2f\n", terrain.triangles.size(), spec.terrain.friction);
   PrintBounds("  extent", world.TerrainBounds());

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/heightmap.h"
 
 namespace autoscan::sim {
 namespace {
@@ -140,28 +141,15 @@ double Heightfield::HeightAt(double x, double y) const {
 }
 
 TriangleMesh Heightfield::ToMesh() const {
-  TriangleMesh mesh;
-  mesh.vertices.reserve(heights_.size());
-  const double dx = params_.size_x / (nx_ - 1);
-  const double dy = params_.size_y / (ny_ - 1);
-  for (int j = 0; j < ny_; ++j) {
-    for (int i = 0; i < nx_; ++i) {
-      mesh.vertices.emplace_back(i * dx - 0.5 * params_.size_x, j * dy - 0.5 * params_.size_y,
-                                 Node(i, j));
-    }
-  }
-  mesh.triangles.reserve(static_cast<std::size_t>(nx_ - 1) * (ny_ - 1) * 2);
-  for (int j = 0; j + 1 < ny_; ++j) {
-    for (int i = 0; i + 1 < nx_; ++i) {
-      const auto a = static_cast<std::uint32_t>(j * nx_ + i);
-      const auto b = a + 1;
-      const auto c = a + static_cast<std::uint32_t>(nx_);
-      const auto d = c + 1;
-      mesh.triangles.push_back({a, b, d});
-      mesh.triangles.push_back({a, d, c});
-    }
-  }
-  return mesh;
+  HeightGrid grid;
+  grid.nx = nx_;
+  grid.ny = ny_;
+  grid.dx = params_.size_x / (nx_ - 1);
+  grid.dy = params_.size_y / (ny_ - 1);
+  grid.x0 = -0.5 * params_.size_x;
+  grid.y0 = -0.5 * params_.size_y;
+  grid.heights = heights_;
+  return GridMesh(grid);
 }
 
 }  // namespace autoscan::sim

@@ -50,6 +50,9 @@ TriangleMesh TerrainMesh(const TerrainSpec& t) {
     }
     case TerrainSpec::Kind::kHeightfield:
       return Heightfield(t.heightfield).ToMesh();
+    case TerrainSpec::Kind::kHeightmap:
+      // Cells wider than the drivable edge are split bilinearly (the same surface, finer).
+      return GridMesh(RefineGrid(LoadHeightmap(t.heightmap), kMaxDriveableEdge / std::sqrt(2.0)));
     case TerrainSpec::Kind::kMesh: {
       TriangleMesh mesh = LoadMesh(t.mesh_path, t.mesh_import);
       TransformMesh(mesh, core::MakePose(t.position, t.rpy));

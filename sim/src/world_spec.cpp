@@ -90,9 +90,28 @@ Eigen::Vector3d ReadScale(const Fields& f) {
   return {s[0], s[1], s[2]};
 }
 
+// `node`: one node name of the mesh file, or a list of them.
+std::vector<std::string> ReadNodes(const Fields& f) {
+  if (!f.Has("node")) return {};
+  const YAML::Node n = f.Child("node");
+  std::vector<std::string> names;
+  if (n.IsScalar()) {
+    names.push_back(n.as<std::string>());
+  } else if (n.IsSequence() && n.size() > 0) {
+    for (const auto& item : n) {
+      if (!item.IsScalar()) f.Fail("node", ": must be a node name or a list of node names");
+      names.push_back(item.as<std::string>());
+    }
+  } else {
+    f.Fail("node", ": must be a node name or a list of node names of the mesh file");
+  }
+  return names;
+}
+
 MeshImportOptions ReadImport(const Fields& f) {
   MeshImportOptions o;
   o.scale = ReadScale(f);
+  o.nodes = ReadNodes(f);
   const std::string up = f.String("up", "z");
   if (up == "z") {
     o.up = UpAxis::kZ;
@@ -112,14 +131,36 @@ void ReadPlacement(const Fields& f, TerrainSpec& t) {
   t.rpy = Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) * kDegToRad;
 }
 
+HeightmapSpec ReadHeightmap(const Fields& f, const PathBase& base) {
+  HeightmapSpec h;
+  h.file = ResolvePath(f, "file", base);
+  if (f.Has("size")) {
+    const std::vector<double> size = f.Numbers("size", 2, {});
+    if (size[0] <= 0 || size[1] <= 0) f.Fail("size", ": both sizes must be > 0");
+    h.size = Eigen::Vector2d(size[0], size[1]);
+  }
+  if (f.Has("height_range")) {
+    const std::vector<double> range = f.Numbers("height_range", 2, {});
+    if (!(range[1] > range[0])) {
+      f.Fail("height_range",
+             ": must be [low, high] with high > low (the heights of black and "
+             "white) [m]");
+    }
+    h.height_range = Eigen::Vector2d(range[0], range[1]);
+  }
+  const std::vector<double> pos = f.Numbers("position", 3, {0.0, 0.0, 0.0});
+  h.position = {pos[0], pos[1], pos[2]};
+  return h;
+}
+
 TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const PathBase& base) {
-  const Fields f(node, file, "terrain", {"plane", "heightfield", "mesh", "friction"});
+  const Fields f(node, file, "terrain", {"plane", "heightfield", "heightmap", "mesh", "friction"});
   TerrainSpec t;
   t.friction = f.Number("friction", 1.0, core::Range::NonNegative());
-  const int kinds = f.Has("plane") + f.Has("heightfield") + f.Has("mesh");
+  const int kinds = f.Has("plane") + f.Has("heightfield") + f.Has("heightmap") + f.Has("mesh");
   if (kinds != 1) {
-    f.Fail("", ": give exactly one of plane, heightfield or mesh (found " + std::to_string(kinds) +
-                   ")");
+    f.Fail("", ": give exactly one of plane, heightfield, heightmap or mesh (found " +
+                   std::to_string(kinds) + ")");
   }
   if (f.Has("plane")) {
     const Fields p(f.Child("plane"), file, "terrain.plane", {"size", "position", "rpy_deg"});
@@ -147,9 +188,14 @@ TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const P
     } catch (const InputError& e) {
       h.Fail("", std::string(": ") + e.what());
     }
+  } else if (f.Has("heightmap")) {
+    t.kind = TerrainSpec::Kind::kHeightmap;
+    t.heightmap = ReadHeightmap(Fields(f.Child("heightmap"), file, "terrain.heightmap",
+                                       {"file", "size", "height_range", "position"}),
+                                base);
   } else {
     const Fields m(f.Child("mesh"), file, "terrain.mesh",
-                   {"file", "scale", "up", "position", "rpy_deg"});
+                   {"file", "node", "scale", "up", "position", "rpy_deg"});
     t.kind = TerrainSpec::Kind::kMesh;
     t.mesh_path = ResolvePath(m, "file", base);
     t.mesh_import = ReadImport(m);
@@ -207,7 +253,7 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const Pat
     default_class = SemanticClass::kGround;
   } else if (type == "mesh") {
     o.type = ObjectSpec::Type::kMesh;
-    allowed.insert(allowed.end(), {"file", "scale", "up"});
+    allowed.insert(allowed.end(), {"file", "node", "scale", "up"});
   } else {
     const std::string guess =
         core::DidYouMean(type, {"box", "cylinder", "tree", "wall", "ramp", "mesh"});

@@ -163,7 +163,7 @@ TEST_F(WorldSpecTest, ModelAndPackageUrisResolveAgainstModelPathThenTheEnvironme
 TEST_F(WorldSpecTest, TerrainNeedsExactlyOneKind) {
   EXPECT_NE(Load("name: x\n").find("terrain is missing"), std::string::npos);
   EXPECT_NE(Load("terrain:\n  plane: {}\n  heightfield: {}\n")
-                .find("exactly one of plane, heightfield or mesh"),
+                .find("exactly one of plane, heightfield, heightmap or mesh"),
             std::string::npos);
 }
 

@@ -97,6 +97,9 @@ std::vector<std::pair<std::string, std::string>> InputFiles(const TrialInputs& i
   if (in.world.terrain.kind == sim::TerrainSpec::Kind::kMesh) {
     files.emplace_back("terrain mesh", in.world.terrain.mesh_path);
   }
+  if (in.world.terrain.kind == sim::TerrainSpec::Kind::kHeightmap) {
+    files.emplace_back("terrain heightmap", in.world.terrain.heightmap.file);
+  }
   for (const sim::ObjectSpec& o : in.world.objects) {
     if (o.type != sim::ObjectSpec::Type::kMesh) continue;
     const bool listed = std::any_of(files.begin(), files.end(),

@@ -7,6 +7,7 @@
 
 #include "autoscan/core/pose.h"
 #include "autoscan/sim/heightfield.h"
+#include "autoscan/sim/heightmap.h"
 #include "autoscan/sim/mesh.h"
 #include "autoscan/sim/vehicle_params.h"
 
@@ -21,10 +22,11 @@ const char* SemanticClassName(SemanticClass c);
 const std::vector<std::string>& SemanticClassNames();
 
 struct TerrainSpec {
-  enum class Kind { kPlane, kHeightfield, kMesh };
+  enum class Kind { kPlane, kHeightfield, kHeightmap, kMesh };
   Kind kind = Kind::kPlane;
   Eigen::Vector2d plane_size = {100.0, 100.0};         // plane extent along x, y [m]
   HeightfieldParams heightfield;                       // when kind == kHeightfield
+  HeightmapSpec heightmap;                             // when kind == kHeightmap
   std::string mesh_path;                               // resolved mesh file, when kind == kMesh
   MeshImportOptions mesh_import;                       // scale and up axis of the mesh
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // plane or mesh offset [m]
