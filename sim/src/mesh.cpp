@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "autoscan/core/atomic_file.h"
+#include "autoscan/core/did_you_mean.h"
 #include "autoscan/sim/errors.h"
 
 namespace autoscan::sim {
@@ -25,13 +26,29 @@ Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
   return out;
 }
 
-// Walks the node tree so that every node's offset and scale reach its meshes.
-void CollectNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& parent,
-                 TriangleMesh& out) {
-  const Eigen::Matrix4d X = parent * ToEigen(node.mTransformation);
-  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
-    if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+// Walks the node tree so that every node's offset and scale reach its meshes; takes the meshes
+// of the chosen nodes' subtrees (of every node when none is chosen) and notes which it found.
+struct NodeWalk {
+  const aiScene& scene;
+  const std::vector<std::string>& chosen;
+  std::vector<bool> found;
+  TriangleMesh out;
+
+  void Visit(const aiNode& node, const Eigen::Matrix4d& parent, bool take) {
+    const Eigen::Matrix4d X = parent * ToEigen(node.mTransformation);
+    const auto it = std::find(chosen.begin(), chosen.end(), node.mName.C_Str());
+    if (it != chosen.end()) {
+      found[static_cast<std::size_t>(it - chosen.begin())] = true;
+      take = true;
+    }
+    if (take) {
+      for (unsigned i = 0; i < node.mNumMeshes; ++i) Append(*scene.mMeshes[node.mMeshes[i]], X);
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c) Visit(*node.mChildren[c], X, take);
+  }
+
+  void Append(const aiMesh& mesh, const Eigen::Matrix4d& X) {
+    if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) return;
     const auto base = static_cast<std::uint32_t>(out.vertices.size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D& p = mesh.mVertices[v];
@@ -44,7 +61,26 @@ void CollectNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d
           {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) CollectNode(scene, *node.mChildren[c], X, out);
+};
+
+void ListNodes(const aiNode& node, std::vector<std::string>& names) {
+  if (node.mNumMeshes > 0 || node.mNumChildren > 0) names.emplace_back(node.mName.C_Str());
+  for (unsigned c = 0; c < node.mNumChildren; ++c) ListNodes(*node.mChildren[c], names);
+}
+
+[[noreturn]] void FailMissingNode(const std::string& path, const aiScene& scene,
+                                  const std::string& missing) {
+  std::vector<std::string> names;
+  ListNodes(*scene.mRootNode, names);
+  const std::string guess = core::DidYouMean(missing, names);
+  std::string list;
+  for (std::size_t i = 0; i < names.size() && i < 12; ++i) {
+    list += (i ? ", " : "") + names[i];
+  }
+  if (names.size() > 12) list += ", ... (" + std::to_string(names.size()) + " in all)";
+  throw InputError(path + ": node '" + missing + "' is not in the file" +
+                   (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                   " (its nodes: " + list + "); fix the world file's node:");
 }
 
 }  // namespace
@@ -64,10 +100,16 @@ TriangleMesh LoadMesh(const std::string& path, const MeshImportOptions& options)
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path + ": cannot read mesh: " + importer.GetErrorString());
   }
-  TriangleMesh mesh;
-  CollectNode(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  NodeWalk walk{*scene, options.nodes, std::vector<bool>(options.nodes.size(), false), {}};
+  walk.Visit(*scene->mRootNode, Eigen::Matrix4d::Identity(), options.nodes.empty());
+  for (std::size_t i = 0; i < options.nodes.size(); ++i) {
+    if (!walk.found[i]) FailMissingNode(path, *scene, options.nodes[i]);
+  }
+  TriangleMesh mesh = std::move(walk.out);
   if (mesh.triangles.empty()) {
-    throw InputError(path + ": mesh has no triangles (is it a point cloud or empty?)");
+    throw InputError(
+        path + ": mesh has no triangles" +
+        (options.nodes.empty() ? " (is it a point cloud or empty?)" : " under the chosen nodes"));
   }
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   if (options.up == UpAxis::kY) {

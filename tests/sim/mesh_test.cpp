@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/world.h"
+#include "autoscan/sim/world_spec.h"
 #include "test_support.h"
 #include "third_party_files.h"
 
@@ -64,18 +66,18 @@ TEST(MeshIo, ScaleAndUpAxisApply) {
   test::ScratchDir dir;
   // A box 1 x 2 x 3 in "centimetres", Y up: in metres, Z up it is 0.01 x 0.03 x 0.02.
   WriteObj(MakeBox({1.0, 2.0, 3.0}), dir.Path("box.obj"));
-  const Bounds3 b =
-      ComputeBounds(LoadMesh(dir.Path("box.obj"), {Eigen::Vector3d::Constant(0.01), UpAxis::kY}));
+  const Bounds3 b = ComputeBounds(
+      LoadMesh(dir.Path("box.obj"), {Eigen::Vector3d::Constant(0.01), UpAxis::kY, {}}));
   EXPECT_NEAR(b.Size().x(), 0.01, kGeomTol);
   EXPECT_NEAR(b.Size().y(), 0.03, kGeomTol);
   EXPECT_NEAR(b.Size().z(), 0.02, kGeomTol);
   // Per axis, after the up axis: Gazebo's <scale>2 2 1</scale> on a Z-up box.
-  const Bounds3 s = ComputeBounds(LoadMesh(dir.Path("box.obj"), {{2.0, 2.0, 1.0}, UpAxis::kZ}));
+  const Bounds3 s = ComputeBounds(LoadMesh(dir.Path("box.obj"), {{2.0, 2.0, 1.0}, UpAxis::kZ, {}}));
   EXPECT_NEAR(s.Size().x(), 2.0, kGeomTol);
   EXPECT_NEAR(s.Size().y(), 4.0, kGeomTol);
   EXPECT_NEAR(s.Size().z(), 3.0, kGeomTol);
   const std::string bad = test::ErrorOf<InputError>([&] {
-    LoadMesh(dir.Path("box.obj"), {{1.0, 0.0, 1.0}, UpAxis::kZ});
+    LoadMesh(dir.Path("box.obj"), {{1.0, 0.0, 1.0}, UpAxis::kZ, {}});
   });
   EXPECT_NE(bad.find("mesh scale must be finite and > 0 on every axis"), std::string::npos) << bad;
 }
@@ -138,6 +140,73 @@ TEST(MeshStats, SlopeOfATiltedPlane) {
   const SlopeStats s = ComputeSlopeStats(m);
   EXPECT_NEAR(s.mean, slope, kGeomTol);
   EXPECT_NEAR(s.max, slope, kGeomTol);
+}
+
+}  // namespace
+}  // namespace autoscan::sim
+
+namespace autoscan::sim {
+namespace {
+
+// One OBJ file of two objects: a 4 x 4 m ground square at z = 0 and a 1 m tetrahedron above it.
+constexpr const char* kTwoObjects = R"(o ground
+v -2 -2 0
+v 2 -2 0
+v 2 2 0
+v -2 2 0
+f 1 2 3
+f 1 3 4
+o rock
+v 0 0 1
+v 1 0 1
+v 0 1 1
+v 0 0 2
+f 5 6 7
+f 5 6 8
+f 6 7 8
+f 7 5 8
+)";
+
+TEST(MeshNodes, ChosenNodesAloneAreTaken) {
+  test::ScratchDir dir;
+  const std::string path = dir.Write("site.obj", kTwoObjects);
+  EXPECT_EQ(LoadMesh(path).triangles.size(), 6u);
+  MeshImportOptions rock;
+  rock.nodes = {"rock"};
+  const TriangleMesh r = LoadMesh(path, rock);
+  EXPECT_EQ(r.triangles.size(), 4u);
+  EXPECT_DOUBLE_EQ(ComputeBounds(r).min.z(), 1.0);
+  MeshImportOptions both;
+  both.nodes = {"ground", "rock"};
+  EXPECT_EQ(LoadMesh(path, both).triangles.size(), 6u);
+}
+
+TEST(MeshNodes, AMissingNodeIsNamedWithTheFileAndItsNodes) {
+  test::ScratchDir dir;
+  const std::string path = dir.Write("site.obj", kTwoObjects);
+  MeshImportOptions typo;
+  typo.nodes = {"rok"};
+  const std::string e = test::ErrorOf<InputError>([&] { LoadMesh(path, typo); });
+  EXPECT_NE(e.find("site.obj: node 'rok' is not in the file; did you mean 'rock'?"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("ground"), std::string::npos) << e;
+}
+
+TEST(MeshNodes, AWorldTakesOneNodeAsTerrainAndAnotherAsAnObject) {
+  test::ScratchDir dir;
+  dir.Write("site.obj", kTwoObjects);
+  const std::string world = dir.Write("w.yaml", R"(terrain:
+  mesh: {file: site.obj, node: ground}
+objects:
+  - {type: mesh, name: rock, class: rock, file: site.obj, node: [rock], absolute: true}
+region: {disc: {center: [0, 0], radius: 1}}
+)");
+  const World w(LoadWorldSpec(world));
+  ASSERT_EQ(w.bodies().size(), 2u);
+  EXPECT_EQ(w.bodies()[0].mesh_W.triangles.size(), 2u);
+  EXPECT_EQ(w.bodies()[1].mesh_W.triangles.size(), 4u);
+  EXPECT_NEAR(*w.TerrainHeight(0.5, 0.5), 0.0, 1e-6);  // the rock is not terrain
 }
 
 }  // namespace

@@ -46,11 +46,15 @@ struct MeshImportOptions {
   // (e.g. 0.0254 on each for inches; Gazebo's <scale>2 2 1</scale> is (2, 2, 1)); each > 0.
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   UpAxis up = UpAxis::kZ;  // the file's up axis
+  // Names of the file's nodes to take, each with its subtree and in its place in the file's
+  // scene (its parents' transforms applied); empty: the whole file.
+  std::vector<std::string> nodes;
 };
 
-/// Loads every mesh of a file (any format assimp reads), applying node transforms, the up
-/// axis and the scale. Throws InputError when the file is missing, unreadable or has no
-/// triangles.
+/// Loads every mesh of a file (any format assimp reads), or those under the chosen nodes,
+/// applying node transforms, the up axis and the scale. Throws InputError when the file is
+/// missing, unreadable or has no triangles, or a chosen node is not in it (naming the nodes that
+/// are).
 TriangleMesh LoadMesh(const std::string& path, const MeshImportOptions& options = {});
 
 /// Bounds of the mesh's vertices.
