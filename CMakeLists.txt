@@ -27,6 +27,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # Elevation models and height images for heightmap terrains (sim/src/heightmap.cpp).
 find_package(GDAL 3 REQUIRED)
+# Gazebo worlds for `autoscan world import` (sim/src/sdf_import.cpp).
+find_package(sdformat12 REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)

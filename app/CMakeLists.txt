@@ -9,6 +9,7 @@ add_executable(autoscan
   src/drive_command.cpp
   src/track_command.cpp
   src/world_command.cpp
+  src/world_import_command.cpp
   src/scan_command.cpp
   src/cloud_command.cpp
   src/render_command.cpp

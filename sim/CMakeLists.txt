@@ -3,6 +3,7 @@ autoscan_add_module(sim
   src/field_cloud.cpp
   src/heightfield.cpp
   src/heightmap.cpp
+  src/import_classes.cpp
   src/husky_meshes.cpp
   src/lidar.cpp
   src/lidar_spec.cpp
@@ -17,16 +18,18 @@ autoscan_add_module(sim
   src/ray_tiles.cpp
   src/resource_uri.cpp
   src/robot_model.cpp
+  src/sdf_import.cpp
   src/simulation.cpp
   src/vehicle.cpp
   src/vehicle_build.cpp
   src/world.cpp
   src/world_spec.cpp
+  src/world_writer.cpp
   src/yaml_fields.cpp
 )
 target_link_libraries(autoscan_sim
   PUBLIC autoscan::core Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp GDAL::GDAL Threads::Threads)
+  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp GDAL::GDAL sdformat12::sdformat12 Threads::Threads)
 # The data folder is found from the library's own place (sim/src/data_dir.cpp): the installed
 # share folder beside its lib folder, or the source tree for a library still in the build tree.
 file(RELATIVE_PATH AUTOSCAN_LIB_TO_DATA_DIR "${CMAKE_INSTALL_FULL_LIBDIR}"

@@ -31,6 +31,7 @@ void AddScanCommand(CLI::App& app, Commands& commands);
 void AddCloudCommand(CLI::App& app, Commands& commands);
 void AddRenderCommand(CLI::App& app, Commands& commands);
 void AddWorldCommand(CLI::App& app, Commands& commands);
+void AddWorldImportCommand(CLI::App& world, Commands& commands);
 void AddParamsCommand(CLI::App& app, Commands& commands);
 void AddCalibrateCommand(CLI::App& app, Commands& commands);
 void AddMeshCommand(CLI::App& app, Commands& commands);

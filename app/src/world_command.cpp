@@ -159,6 +159,7 @@ void AddWorldCommand(CLI::App& app, Commands& commands) {
   Required(*check, "world", o->world, "World YAML file");
   Flag(*check, "--no-spawn", o->no_spawn, "Skip spawning and settling the robot");
   commands.push_back({check, [o](Interrupts&) { return Check(*o); }});
+  AddWorldImportCommand(*world, commands);
 }
 
 }  // namespace autoscan::app

@@ -174,6 +174,35 @@ TriangleMesh MakeCylinder(double radius, double height, int segments) {
   return m;
 }
 
+TriangleMesh MakeSphere(double radius, int segments) {
+  TriangleMesh m;
+  const int around = std::max(3, segments);
+  const int rings = std::max(2, around / 2);
+  m.vertices.emplace_back(0.0, 0.0, -radius);  // south pole: 0
+  for (int r = 1; r < rings; ++r) {
+    const double polar = std::numbers::pi * (1.0 - static_cast<double>(r) / rings);
+    for (int i = 0; i < around; ++i) {
+      const double a = 2.0 * std::numbers::pi * i / around;
+      m.vertices.emplace_back(radius * std::sin(polar) * std::cos(a),
+                              radius * std::sin(polar) * std::sin(a), radius * std::cos(polar));
+    }
+  }
+  const auto north = static_cast<std::uint32_t>(m.vertices.size());
+  m.vertices.emplace_back(0.0, 0.0, radius);
+  const auto at = [&](int ring, int i) {  // ring 1 .. rings - 1
+    return static_cast<std::uint32_t>(1 + (ring - 1) * around + (i % around));
+  };
+  for (int i = 0; i < around; ++i) {
+    m.triangles.push_back({0, at(1, i + 1), at(1, i)});
+    m.triangles.push_back({north, at(rings - 1, i), at(rings - 1, i + 1)});
+    for (int r = 1; r + 1 < rings; ++r) {
+      m.triangles.push_back({at(r, i), at(r, i + 1), at(r + 1, i + 1)});
+      m.triangles.push_back({at(r, i), at(r + 1, i + 1), at(r + 1, i)});
+    }
+  }
+  return m;
+}
+
 TriangleMesh MakeCone(double radius, double height, int segments) {
   TriangleMesh m;
   const int n = std::max(3, segments);

@@ -1,16 +1,15 @@
 #include "autoscan/sim/robot_model.h"
 
-#include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <sstream>
 
 #include "autoscan/core/paths.h"
 #include "autoscan/sim/errors.h"
+#include "console_capture.h"
 #include "resource_uri.h"
 
 namespace autoscan::sim {
@@ -26,21 +25,6 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
           .toRotationMatrix();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return X;
-}
-
-// urdfdom reports through console_bridge; collect its errors for our own message instead of
-// letting it print to the terminal.
-class CapturingHandler : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
-  }
-  std::vector<std::string> messages;
-};
-
-std::mutex& ConsoleBridgeMutex() {
-  static std::mutex m;
-  return m;
 }
 
 // Name of the nearest enclosing <link> or <joint>, e.g. "joint 'imu_joint'".
@@ -255,12 +239,9 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source_name,
   urdf::ModelInterfaceSharedPtr parsed;
   std::vector<std::string> parser_messages;
   {
-    std::lock_guard lock(ConsoleBridgeMutex());
-    CapturingHandler handler;
-    console_bridge::useOutputHandler(&handler);
+    const detail::ConsoleCapture capture;
     parsed = urdf::parseURDF(xml);
-    console_bridge::restorePreviousOutputHandler();
-    parser_messages = handler.messages;
+    parser_messages = capture.messages();
   }
   if (!parsed) {
     std::string detail = parser_messages.empty() ? "no reason given" : parser_messages.back();

@@ -75,6 +75,11 @@ TriangleMesh ObjectMesh(const ObjectSpec& o) {
       TransformMesh(m, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.5 * o.height)));
       return m;
     }
+    case ObjectSpec::Type::kSphere: {
+      TriangleMesh m = MakeSphere(o.radius);
+      TransformMesh(m, Eigen::Isometry3d(Eigen::Translation3d(0, 0, o.radius)));
+      return m;
+    }
     case ObjectSpec::Type::kTree: {
       // Trunk to 40 % of the height, conical crown from 30 % to the top.
       const double trunk_height = 0.4 * o.height;

@@ -224,7 +224,7 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const Pat
   const std::string where = "objects[" + std::to_string(index) + "]";
   if (!node.IsMap() || !node["type"]) {
     throw InputError(detail::LocateNode(node, file) + ": " + where +
-                     " needs a type: box, cylinder, tree, wall, ramp or mesh");
+                     " needs a type: box, cylinder, sphere, tree, wall, ramp or mesh");
   }
   const std::string type = node["type"].as<std::string>("");
   std::vector<std::string> allowed = {"name",    "type",    "class",    "position",
@@ -239,6 +239,10 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const Pat
     o.type = ObjectSpec::Type::kCylinder;
     allowed.insert(allowed.end(), {"radius", "height"});
     default_class = SemanticClass::kPole;
+  } else if (type == "sphere") {
+    o.type = ObjectSpec::Type::kSphere;
+    allowed.push_back("radius");
+    default_class = SemanticClass::kRock;
   } else if (type == "tree") {
     o.type = ObjectSpec::Type::kTree;
     allowed.insert(allowed.end(), {"height", "crown_radius", "trunk_radius"});
@@ -256,11 +260,11 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const Pat
     allowed.insert(allowed.end(), {"file", "node", "scale", "up"});
   } else {
     const std::string guess =
-        core::DidYouMean(type, {"box", "cylinder", "tree", "wall", "ramp", "mesh"});
+        core::DidYouMean(type, {"box", "cylinder", "sphere", "tree", "wall", "ramp", "mesh"});
     throw InputError(detail::LocateNode(node["type"], file) + ": " + where + ".type = '" + type +
                      "': unknown object type" +
                      (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
-                     " (box, cylinder, tree, wall, ramp or mesh)");
+                     " (box, cylinder, sphere, tree, wall, ramp or mesh)");
   }
   const Fields f(node, file, where, allowed);
   o.name = f.String("name", type + "_" + std::to_string(index));
@@ -280,6 +284,9 @@ ObjectSpec ReadObject(const YAML::Node& node, const std::string& file, const Pat
     case ObjectSpec::Type::kCylinder:
       o.radius = f.Number("radius", 0.5, core::Range::Positive());
       o.height = f.Number("height", 2.0, core::Range::Positive());
+      break;
+    case ObjectSpec::Type::kSphere:
+      o.radius = f.Number("radius", 0.5, core::Range::Positive());
       break;
     case ObjectSpec::Type::kTree:
       o.height = f.Number("height", 6.0, core::Range::Positive());
@@ -410,6 +417,13 @@ bool RegionSpec::Contains(const Eigen::Vector2d& p) const {
 }
 
 WorldSpec LoadWorldSpec(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  if (ext == ".world" || ext == ".sdf") {
+    throw InputError(path +
+                     ": a Gazebo world (SDF), not an autoscan world file; convert it with "
+                     "autoscan world import " +
+                     path + " --out " + fs::path(path).stem().string() + ".yaml");
+  }
   const YAML::Node root = detail::LoadYamlFile(path);
   const std::string base = fs::path(path).parent_path().string();
   const Fields f(root, path, "world",

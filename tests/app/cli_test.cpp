@@ -565,6 +565,57 @@ TEST(Cli, WorldCheckSummarisesEveryShippedWorld) {
       << valley.output;
 }
 
+TEST(Cli, WorldImportWritesAWorldThatChecksAndRefusesBadInput) {
+  test::ScratchDir dir;
+  const std::string sdf = dir.Write("yard.sdf", R"(<?xml version="1.0"?>
+<sdf version="1.7"><world name="yard">
+  <model name="ground_plane"><static>true</static><link name="link"><collision name="c">
+    <geometry><plane><normal>0 0 1</normal><size>60 40</size></plane></geometry></collision></link>
+  </model>
+  <model name="shed"><static>true</static><pose>8 6 1 0 0 0</pose><link name="link">
+    <collision name="c"><geometry><box><size>3 2 2</size></box></geometry></collision></link>
+  </model>
+</world></sdf>
+)");
+  const std::string out = dir.Path("worlds/yard.yaml");
+  const Result r = RunAutoscan("world import " + sdf + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("terrain: plane 60 x 40 m from 'ground_plane'"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("classes: 1 building"), std::string::npos) << r.output;
+  const Result check = RunAutoscan("world check --no-spawn " + out);
+  EXPECT_EQ(check.code, 0) << check.output;
+  EXPECT_NE(check.output.find("objects: 1 (building 1)"), std::string::npos) << check.output;
+
+  const Result sdf_as_world = RunAutoscan("world check " + sdf);
+  EXPECT_EQ(sdf_as_world.code, 2);
+  EXPECT_NE(sdf_as_world.output.find("convert it with autoscan world import"), std::string::npos)
+      << sdf_as_world.output;
+  ExpectRefused({{"world import " + dir.Path("none.world"), "none.world: SDF file not found"},
+                 {"world import " + dir.Write("w.sdf",
+                                              "<sdf version=\"1.7\"><world name=\"w\">"
+                                              "<model name=\"m\"><pose>1</pose></model>"
+                                              "</world></sdf>"),
+                  "(libsdformat)"}},
+                dir.Path("refused.yaml"));
+}
+
+TEST(Cli, TheShippedGazeboExampleImportsAsTheReadmeShows) {
+  test::ScratchDir dir;
+  const std::string out = dir.Path("yard.yaml");
+  const Result r =
+      RunAutoscan("world import " + test::SourcePath("worlds/gazebo/yard.world") +
+                  " --model-path " + test::SourcePath("worlds/gazebo/models") + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("objects: 2 box, 1 cylinder, 4 mesh, 1 sphere"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("classes: 2 building, 1 other, 1 rock, 4 vegetation"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("left out: 1 lights, 1 non-static models"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(RunAutoscan("world check --no-spawn " + out).code, 0);
+}
+
 TEST(Cli, MeshTerrainRegeneratesTheShippedValleyMesh) {
   test::ScratchDir dir;
   const Result r =

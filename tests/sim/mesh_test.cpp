@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <numbers>
 
 #include "autoscan/sim/errors.h"
@@ -40,6 +41,22 @@ TEST(MeshPrimitives, CylinderVolumeApproachesPiR2H) {
   // An inscribed n-gon prism: (n/2) r^2 sin(2 pi / n) h.
   const double expected = 0.5 * n * r * r * std::sin(2 * std::numbers::pi / n) * h;
   EXPECT_NEAR(SignedVolume(MakeCylinder(r, h, n)), expected, kGeomTol);
+}
+
+TEST(MeshPrimitives, SphereIsClosedOutwardAndApproachesItsVolume) {
+  const TriangleMesh s = MakeSphere(2.0, 96);
+  const double v = SignedVolume(s);
+  EXPECT_GT(v, 0.0);  // outward faces
+  EXPECT_NEAR(v, 4.0 / 3.0 * std::numbers::pi * 8.0, 0.01 * v);
+  const Bounds3 b = ComputeBounds(s);
+  EXPECT_NEAR(b.min.z(), -2.0, kGeomTol);
+  EXPECT_NEAR(b.max.z(), 2.0, kGeomTol);
+  // Every edge is shared by exactly two triangles: closed.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (const auto& t : s.triangles) {
+    for (int k = 0; k < 3; ++k) edges[std::minmax(t[k], t[(k + 1) % 3])]++;
+  }
+  for (const auto& [edge, n] : edges) EXPECT_EQ(n, 2);
 }
 
 TEST(MeshPrimitives, ConeAndRampAreClosedAndOutward) {

@@ -72,6 +72,9 @@ TriangleMesh MakeBox(const Eigen::Vector3d& size);
 /// Cylinder along z centred at the origin: radius [m], height [m], `segments` >= 3 around.
 TriangleMesh MakeCylinder(double radius, double height, int segments = 24);
 
+/// Sphere centred at the origin: `segments` >= 3 around z, half as many rings from pole to pole.
+TriangleMesh MakeSphere(double radius, int segments = 24);
+
 /// Cone along z with its base at z = 0 and apex at z = height.
 TriangleMesh MakeCone(double radius, double height, int segments = 24);
 

@@ -35,7 +35,7 @@ struct TerrainSpec {
 };
 
 struct ObjectSpec {
-  enum class Type { kBox, kCylinder, kTree, kWall, kRamp, kMesh };
+  enum class Type { kBox, kCylinder, kSphere, kTree, kWall, kRamp, kMesh };
   std::string name;
   Type type = Type::kBox;
   SemanticClass semantic = SemanticClass::kOther;
@@ -44,15 +44,15 @@ struct ObjectSpec {
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // [rad]
   bool absolute_z = false;                        // z is a world height, not above terrain
   Eigen::Vector3d size = Eigen::Vector3d::Ones();  // box: full sizes [m]
-  double radius = 0.5;                             // cylinder radius; tree crown radius [m]
-  double height = 1.0;                             // cylinder, tree, wall height [m]
-  double trunk_radius = 0.15;                      // tree trunk radius [m]
-  double length = 5.0;                             // wall, ramp length [m]
-  double thickness = 0.3;                          // wall thickness [m]
-  double width = 3.0;                              // ramp width [m]
-  double slope = 0.0;                              // ramp slope [rad]
-  double top_length = 2.0;                         // ramp flat top length [m]
-  std::string mesh_path;                           // resolved mesh file
+  double radius = 0.5;         // cylinder and sphere radius; tree crown radius [m]
+  double height = 1.0;         // cylinder, tree, wall height [m]
+  double trunk_radius = 0.15;  // tree trunk radius [m]
+  double length = 5.0;         // wall, ramp length [m]
+  double thickness = 0.3;      // wall thickness [m]
+  double width = 3.0;          // ramp width [m]
+  double slope = 0.0;          // ramp slope [rad]
+  double top_length = 2.0;     // ramp flat top length [m]
+  std::string mesh_path;       // resolved mesh file
   MeshImportOptions mesh_import;
   double friction = 1.0;  // >= 0
 };
