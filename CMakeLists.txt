@@ -29,6 +29,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GDAL 3 REQUIRED)
 # Gazebo worlds for `autoscan world import` (sim/src/sdf_import.cpp).
 find_package(sdformat12 REQUIRED)
+# The yardstick column of `autoscan bench lidar` (app/src/embree_reference.cpp).
+find_package(embree 3 REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)

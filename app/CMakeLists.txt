@@ -21,10 +21,13 @@ add_executable(autoscan
   src/bench_planner_command.cpp
   src/bench_trials_command.cpp
   src/bench_lidar_command.cpp
+  src/bench_lidar_scenes.cpp
+  src/embree_reference.cpp
   src/bench_render_command.cpp
 )
-target_link_libraries(autoscan PRIVATE autoscan::trial CLI11::CLI11 nlohmann_json::nlohmann_json
-                                       Threads::Threads)
+# Embree is bench lidar's yardstick only (embree_reference.h); the simulator casts through Bullet.
+target_link_libraries(autoscan PRIVATE autoscan::trial autoscan::sim CLI11::CLI11
+                                       nlohmann_json::nlohmann_json Threads::Threads embree)
 autoscan_set_compile_options(autoscan)
 # The command line's own code parses flags and calls the libraries, which keep the preset's
 # optimisation; at -O1 its CLI11 code compiles in a fraction of the time.

@@ -16,8 +16,10 @@ autoscan_add_module(sim
   src/ray_convex.cpp
   src/ray_grid.cpp
   src/ray_tiles.cpp
+  src/triangle_bvh.cpp
   src/resource_uri.cpp
   src/robot_model.cpp
+  src/sample_meshes.cpp
   src/sdf_import.cpp
   src/simulation.cpp
   src/vehicle.cpp

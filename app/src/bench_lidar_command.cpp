@@ -20,7 +20,9 @@
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/world.h"
 #include "autoscan/sim/world_spec.h"
+#include "bench_lidar_scenes.h"
 #include "command.h"
+#include "embree_reference.h"
 
 namespace autoscan::app {
 namespace {
@@ -28,54 +30,9 @@ namespace {
 struct BenchLidarOptions {
   int revolutions = 5;  // timed revolutions per configuration; the median is reported
   std::string json;     // optional JSON report file
-  std::string world;    // a world file to cast in, from its spawn point; empty: the built-in scene
+  std::string world;    // a world file to cast in, from its spawn point; empty: a built-in scene
+  std::string scene = "mixed";  // the built-in scene
 };
-
-// A detailed tree (about 1,300 triangles): trunk and crown, subdivided.
-sim::TriangleMesh DetailedTree() {
-  sim::TriangleMesh tree = sim::MakeCylinder(0.2, 2.4, 24);
-  sim::TransformMesh(tree, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1.2)));
-  sim::TriangleMesh crown = sim::MakeCone(2.0, 4.5, 40);
-  sim::TransformMesh(crown, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1.8)));
-  sim::AppendMesh(tree, sim::Subdivide(crown, 2.0));
-  return tree;
-}
-
-// The benchmark scene measured in DESIGN.md: 200 x 200 m heightfield (80k triangles), 60 box
-// buildings and 40 detailed trees, placed from a fixed seed.
-sim::WorldSpec BenchWorld(const std::string& tree_file) {
-  sim::WorldSpec w;
-  w.file = "bench lidar world";
-  w.terrain.kind = sim::TerrainSpec::Kind::kHeightfield;
-  w.terrain.heightfield = {200.0, 200.0, 1.0, 6.0, 40.0, 0.0, 3};
-  std::mt19937_64 rng(11);
-  auto u = [&rng](double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  };
-  for (int i = 0; i < 100; ++i) {
-    sim::ObjectSpec o;
-    o.name = (i < 60 ? "building_" : "tree_") + std::to_string(i);
-    // Keep the middle 10 m clear for the sensor.
-    double x = 0, y = 0;
-    while (std::hypot(x, y) < 10.0) {
-      x = u(-90, 90);
-      y = u(-90, 90);
-    }
-    o.position = {x, y, i < 60 ? -0.5 : 0.0};
-    o.rpy = {0, 0, u(0, std::numbers::pi)};
-    if (i < 60) {
-      o.type = sim::ObjectSpec::Type::kBox;
-      o.semantic = sim::SemanticClass::kBuilding;
-      o.size = {u(6, 20), u(6, 20), u(4, 15)};
-    } else {
-      o.type = sim::ObjectSpec::Type::kMesh;
-      o.semantic = sim::SemanticClass::kVegetation;
-      o.mesh_path = tree_file;
-    }
-    w.objects.push_back(o);
-  }
-  return w;
-}
 
 // The world to cast in, and where from: the built-in scene (a terrain with detailed trees) at
 // its centre, or a world file at its spawn.
@@ -87,18 +44,9 @@ struct Scene {
 Scene LoadScene(const BenchLidarOptions& o, int rays_per_revolution) {
   Scene scene;
   if (o.world.empty()) {
-    const std::string tree_file = (std::filesystem::temp_directory_path() /
-                                   ("autoscan_bench_tree_" + std::to_string(::getpid()) + ".obj"))
-                                      .string();
-    const sim::TriangleMesh tree = DetailedTree();
-    sim::WriteObj(tree, tree_file);
-    scene.world = std::make_unique<sim::World>(BenchWorld(tree_file));
-    std::filesystem::remove(tree_file);
-    std::printf(
-        "bench lidar: %zu triangles (terrain %zu, trees %zu each), Pandar40P full revolutions of "
-        "%d rays\n",
-        scene.world->TriangleCount(), scene.world->bodies()[0].mesh_W.triangles.size(),
-        tree.triangles.size(), rays_per_revolution);
+    scene.world = MakeBenchLidarScene(o.scene);
+    std::printf("  Pandar40P full revolutions of %d rays from 1 m above the centre\n",
+                rays_per_revolution);
     return scene;
   }
   const sim::WorldSpec world_spec = sim::LoadWorldSpec(o.world);
@@ -130,7 +78,9 @@ std::vector<sim::Ray> RevolutionRays(const sim::LidarSpec& spec, const Eigen::Ve
 // Rays per second of each configuration: medians over the revolutions, after a warm-up.
 struct Rates {
   double baseline = 0, exact2 = 0, rate1 = 0, rate2 = 0;
+  double embree = 0;  // Embree 3, rtcIntersect1, 1 thread: the yardstick
   std::size_t returns = 0;
+  std::size_t embree_disagree = 0;  // rays whose body differs from the caster's
 };
 
 Rates Measure(const sim::World& world, const std::vector<sim::Ray>& rays, int revolutions) {
@@ -154,6 +104,11 @@ Rates Measure(const sim::World& world, const std::vector<sim::Ray>& rays, int re
   r.rate1 = time_it([&] { one.Cast(rays, hits); });
   r.rate2 = time_it([&] { two.Cast(rays, hits); });
   for (const sim::RayHit& h : hits) r.returns += h.body >= 0;
+  const EmbreeReference embree(world);
+  std::vector<sim::RayHit> reference;
+  r.embree = time_it([&] { embree.Cast(rays, reference); });
+  for (std::size_t i = 0; i < rays.size(); ++i)
+    r.embree_disagree += reference[i].body != hits[i].body;
   return r;
 }
 
@@ -168,6 +123,10 @@ void Print(const Rates& r, std::size_t rays, int revolutions) {
               r.rate1 / 1e6, r.rate1 / per_rev, r.rate1 / r.baseline);
   std::printf("  autoscan caster, 2 threads:          %.3f M rays/s (%.1f rev/s, %.2fx baseline)\n",
               r.rate2 / 1e6, r.rate2 / per_rev, r.rate2 / r.baseline);
+  std::printf(
+      "  Embree 3 rtcIntersect1, 1 thread:    %.3f M rays/s (reference; caster at %.2fx of it, "
+      "%zu rays hit another body)\n",
+      r.embree / 1e6, r.rate1 / r.embree, r.embree_disagree);
   std::printf("  %zu of %zu rays return; medians of %d revolutions\n", r.returns, rays,
               revolutions);
 }
@@ -193,14 +152,17 @@ int Run(const BenchLidarOptions& o) {
   Print(r, rays.size(), o.revolutions);
   if (!o.json.empty()) {
     const nlohmann::json report = {{"benchmark", "lidar"},
-                                   {"world", o.world.empty() ? "built-in" : o.world},
+                                   {"world", o.world.empty() ? "scene " + o.scene : o.world},
                                    {"triangles", world.TriangleCount()},
                                    {"rays_per_revolution", rays.size()},
                                    {"baseline_rays_per_s", r.baseline},
                                    {"rays_per_s_whole_2_threads", r.exact2},
                                    {"rays_per_s_1_thread", r.rate1},
                                    {"rays_per_s_2_threads", r.rate2},
-                                   {"speedup_2_threads", r.rate2 / r.baseline}};
+                                   {"speedup_2_threads", r.rate2 / r.baseline},
+                                   {"embree_rays_per_s_1_thread", r.embree},
+                                   {"caster_to_embree_1_thread", r.rate1 / r.embree},
+                                   {"embree_body_disagreements", r.embree_disagree}};
     core::WriteFileAtomically(o.json, report.dump(2) + "\n");
   }
   return kExitDone;
@@ -216,8 +178,11 @@ void AddBenchLidarCommand(CLI::App& bench, Commands& commands) {
       "vs rayTest");
   WithDefault(*cmd, "--revolutions", o->revolutions, "Timed revolutions per configuration");
   Optional(*cmd, "--world", o->world,
-           "Cast in this world, from 1 m above its spawn point, instead of the built-in "
-           "scene");
+           "Cast in this world, from 1 m above its spawn point, instead of a built-in scene");
+  std::string names;
+  for (const std::string& n : BenchLidarSceneNames()) names += (names.empty() ? "" : ", ") + n;
+  WithDefault(*cmd, "--scene", o->scene, "Built-in scene: " + names);
+  Exclusive(*cmd, {"--world", "--scene"});
   Optional(*cmd, "--json", o->json, "Also write the figures to this JSON file");
   commands.push_back({cmd, [o](Interrupts&) { return Run(*o); }});
 }

@@ -7,6 +7,7 @@
 
 #include "autoscan/sim/ground_truth.h"
 #include "autoscan/sim/lidar.h"
+#include "autoscan/sim/ray_caster.h"
 #include "autoscan/sim/simulation.h"
 #include "command.h"
 
@@ -30,14 +31,28 @@ const char* TerrainKind(sim::TerrainSpec::Kind k) {
   return "?";
 }
 
-void PrintBounds(const char* label, const sim::Bounds3& b) {
+void PrintBounds(const char* label, const sim::Bounds3& b, const std::string& note = "") {
   const Eigen::Vector3d s = b.Size();
-  std::printf("%s x [%.2f, %.2f]  y [%.2f, %.2f]  z [%.2f, %.2f] m  (%.2f x %.2f x %.2f m)\n",
+  std::printf("%s x [%.2f, %.2f]  y [%.2f, %.2f]  z [%.2f, %.2f] m  (%.2f x %.2f x %.2f m)%s\n",
               label, b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), s.x(), s.y(),
-              s.z());
+              s.z(), note.c_str());
 }
 
-void PrintTerrain(const sim::WorldSpec& spec, const sim::World& world) {
+// How the LiDAR's rays meet each body (sim::RayCaster::BodyPaths), and a warning for the slow one.
+std::string CastNote(const std::vector<std::string>& paths, std::size_t body) {
+  return ", cast: " + paths[body];
+}
+
+void WarnIfSlow(const std::vector<std::string>& paths, std::size_t body, const std::string& name) {
+  if (paths[body].find("bullet") == std::string::npos) return;
+  std::printf(
+      "  warning: %s is cast by Bullet's own ray test, several times slower than the caster's "
+      "own paths; a static triangle mesh in the world frame avoids it\n",
+      name.c_str());
+}
+
+void PrintTerrain(const sim::WorldSpec& spec, const sim::World& world,
+                  const std::vector<std::string>& paths) {
   const sim::TriangleMesh& terrain = world.bodies().front().mesh_W;
   std::printf("terrain: %s", TerrainKind(spec.terrain.kind));
   if (spec.terrain.kind == sim::TerrainSpec::Kind::kMesh) {
@@ -46,14 +61,16 @@ void PrintTerrain(const sim::WorldSpec& spec, const sim::World& world) {
   if (spec.terrain.kind == sim::TerrainSpec::Kind::kHeightmap) {
     std::printf(" %s", spec.terrain.heightmap.file.c_str());
   }
-  std::printf(", %zu triangles, friction %.2f\n", terrain.triangles.size(), spec.terrain.friction);
+  std::printf(", %zu triangles, friction %.2f%s\n", terrain.triangles.size(), spec.terrain.friction,
+              CastNote(paths, 0).c_str());
+  WarnIfSlow(paths, 0, "the terrain");
   PrintBounds("  extent", world.TerrainBounds());
   const sim::SlopeStats slope = sim::ComputeSlopeStats(terrain);
   std::printf("  slope: mean %.1f, p90 %.1f, max %.1f deg\n", slope.mean * kRadToDeg,
               slope.p90 * kRadToDeg, slope.max * kRadToDeg);
 }
 
-void PrintObjects(const sim::World& world) {
+void PrintObjects(const sim::World& world, const std::vector<std::string>& paths) {
   const auto& bodies = world.bodies();
   std::map<std::string, int> by_class;
   for (std::size_t i = 1; i < bodies.size(); ++i) {
@@ -69,7 +86,8 @@ void PrintObjects(const sim::World& world) {
   for (std::size_t i = 1; i < bodies.size(); ++i) {
     const std::string label =
         "  " + bodies[i].name + " [" + sim::SemanticClassName(bodies[i].semantic) + "]";
-    PrintBounds(label.c_str(), sim::ComputeBounds(bodies[i].mesh_W));
+    PrintBounds(label.c_str(), sim::ComputeBounds(bodies[i].mesh_W), CastNote(paths, i));
+    WarnIfSlow(paths, i, bodies[i].name);
     const double gap = sim::FloatingGap(world, bodies[i].mesh_W);
     if (gap > kFloatingWarning) {
       std::printf(
@@ -137,8 +155,9 @@ int Check(const CheckOptions& o) {
   const sim::World world(spec);
   std::printf("world: %s (%s)\n", spec.name.c_str(), spec.file.c_str());
   if (!spec.description.empty()) std::printf("  %s\n", spec.description.c_str());
-  PrintTerrain(spec, world);
-  PrintObjects(world);
+  const std::vector<std::string> paths = sim::RayCaster(world, 1).BodyPaths();
+  PrintTerrain(spec, world, paths);
+  PrintObjects(world, paths);
   PrintRegion(spec, world);
   const sim::RobotModel robot = sim::LoadRobotFor(spec);
   PrintSensorAndRobot(spec, robot);

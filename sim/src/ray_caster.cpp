@@ -185,6 +185,12 @@ RayCaster::~RayCaster() = default;
 
 int RayCaster::threads() const { return traversal_->pool.size(); }
 
+std::vector<std::string> RayCaster::BodyPaths() const {
+  const std::size_t n = traversal_->world.bodies.size();
+  if (traversal_->terrain) return traversal_->terrain->BodyPaths(n);
+  return std::vector<std::string>(n, "bullet");  // no terrain: each body by its box, then Bullet
+}
+
 void RayCaster::Cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits, Mode mode) {
   hits.resize(rays.size());
   Cast(

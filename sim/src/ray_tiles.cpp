@@ -69,12 +69,10 @@ std::optional<PieceCallback> PieceCallback::Of(const btVector3& from, const btVe
 }
 
 void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
-               const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
+               const btCollisionObject& object, const TriangleBvh& bvh,
                btCollisionWorld::RayResultCallback& result) {
   std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
-  if (!piece) return;
-  // performRaycast only reads the tree; Bullet declares it non-const.
-  const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&*piece, piece->m_from, piece->m_to);
+  if (piece) bvh.Cast(*piece);
 }
 
 SmallMesh::SmallMesh(std::vector<btVector3> triangle_corners)
@@ -111,22 +109,15 @@ void CastTriangles(const btVector3& from, const btVector3& to, double s0, double
   }
 }
 
-RayMesh::RayMesh(std::vector<btScalar> corners, int user_index) : positions(std::move(corners)) {
-  indices.resize(positions.size() / 3);
-  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<int>(i);
-  arrays = std::make_unique<btTriangleIndexVertexArray>(
-      static_cast<int>(indices.size() / 3), indices.data(), 3 * sizeof(int),
-      static_cast<int>(indices.size()), positions.data(), 3 * sizeof(btScalar));
-  shape = std::make_unique<btBvhTriangleMeshShape>(arrays.get(), false, true);
-  object.setCollisionShape(shape.get());
+RayMesh::RayMesh(const std::vector<btVector3>& corners, int user_index) : bvh(corners) {
   object.setUserIndex(user_index);
   object.setCollisionFlags(object.getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
 }
 
 struct RayTiles::Tile {
   std::vector<Listed> objects;
-  std::vector<btScalar> corners;  // 3 per triangle corner, world frame (none on a grid)
-  std::unique_ptr<RayMesh> mesh;
+  std::vector<btVector3> corners;  // 3 per triangle, world frame, while building (none on a grid)
+  std::unique_ptr<RayMesh> mesh;   // the tile's triangles (none on a grid)
   float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
 };
 
@@ -167,7 +158,8 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile)
         Tile& p = Make(ix, iy);
         for (const Eigen::Vector3d* v : {&a, &b, &c}) {
           if (!grid_) {
-            for (int k = 0; k < 3; ++k) p.corners.push_back(static_cast<btScalar>((*v)[k]));
+            p.corners.emplace_back(static_cast<btScalar>(v->x()), static_cast<btScalar>(v->y()),
+                                   static_cast<btScalar>(v->z()));
           }
           p.z_lo = std::min(p.z_lo, static_cast<float>(v->z()));
           p.z_hi = std::max(p.z_hi, static_cast<float>(v->z()));
@@ -176,24 +168,22 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile)
     }
   }
   cells_.resize(tiles_.size());
-  if (grid_) {
-    grid_object_ = std::make_unique<btCollisionObject>();
-    grid_object_->setUserIndex(user_index);
-    grid_object_->setCollisionFlags(grid_object_->getCollisionFlags() |
-                                    btCollisionObject::CF_STATIC_OBJECT);
-  }
+  grid_object_.setUserIndex(user_index);
+  grid_object_.setCollisionFlags(grid_object_.getCollisionFlags() |
+                                 btCollisionObject::CF_STATIC_OBJECT);
   for (std::size_t k = 0; k < tiles_.size(); ++k) {
     const std::unique_ptr<Tile>& p = tiles_[k];
     if (!p || p->z_lo > p->z_hi) continue;  // no triangle reaches into it
     cells_[k].z_lo = p->z_lo;
     cells_[k].z_hi = p->z_hi;
     if (grid_) {  // the tile is only a height range and a list of objects
-      cells_[k].object = grid_object_.get();
+      cells_[k].object = &grid_object_;
       continue;
     }
-    p->mesh = std::make_unique<RayMesh>(std::move(p->corners), user_index);
+    p->mesh = std::make_unique<RayMesh>(p->corners, user_index);
+    p->corners = {};
     cells_[k].object = &p->mesh->object;
-    cells_[k].shape = p->mesh->shape.get();
+    cells_[k].bvh = &p->mesh->bvh;
   }
 }
 
@@ -205,25 +195,56 @@ RayTiles::Tile& RayTiles::Make(long ix, long iy) {
 
 void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
                          const btVector3& hi) {
-  const int index = static_cast<int>(objects_.size());
   const btCollisionShape* shape = object->getCollisionShape();
   const btTransform& X = object->getWorldTransform();
   const bool identity = X.getOrigin().isZero() && X.getBasis() == btMatrix3x3::getIdentity();
   const auto* mesh = identity && shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE
                          ? static_cast<const btBvhTriangleMeshShape*>(shape)
                          : nullptr;
-  objects_.push_back({object, mesh, lo, hi, nullptr, nullptr});
-  if (mesh != nullptr && mesh->getMeshInterface()->getNumSubParts() == 1) {
-    CornerCollector collector;
-    const btVector3 big(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
-    mesh->processAllTriangles(&collector, -big, big);
-    // Triangle t of the collected list must be triangle t of the mesh, as the BVH reports it.
-    const int triangles = static_cast<int>(collector.corners.size() / 3);
-    objects_.back().convex = ConvexSolid::Of(collector.corners);
-    if (!objects_.back().convex && triangles <= kSmallMesh) {
-      objects_.back().small = std::make_unique<SmallMesh>(std::move(collector.corners));
+  if (mesh == nullptr || mesh->getMeshInterface()->getNumSubParts() != 1) {
+    objects_.push_back({object, lo, hi, nullptr, nullptr, nullptr});
+    return List(static_cast<int>(objects_.size()) - 1, lo, hi);
+  }
+  CornerCollector collector;
+  const btVector3 big(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+  mesh->processAllTriangles(&collector, -big, big);
+  // Triangle t of the collected list is triangle t of the mesh, as Bullet reports it.
+  AddTriangles(object, std::move(collector.corners), lo, hi);
+}
+
+void RayTiles::AddTriangles(const btCollisionObject* object, std::vector<btVector3> corners,
+                            const btVector3& lo, const btVector3& hi) {
+  Object o{object, lo, hi, ConvexSolid::Of(corners), nullptr, nullptr};
+  if (!o.convex) {
+    if (static_cast<int>(corners.size() / 3) <= kSmallMesh) {
+      o.small = std::make_unique<SmallMesh>(std::move(corners));
+    } else {
+      o.bvh = std::make_unique<TriangleBvh>(corners);
     }
   }
+  objects_.push_back(std::move(o));
+  List(static_cast<int>(objects_.size()) - 1, lo, hi);
+}
+
+std::vector<std::string> RayTiles::BodyPaths(std::size_t bodies) const {
+  std::vector<std::string> paths(bodies);
+  const auto note = [&](int body, const std::string& way) {
+    if (body < 0 || static_cast<std::size_t>(body) >= bodies) return;
+    std::string& p = paths[static_cast<std::size_t>(body)];
+    if (("+" + p + "+").find("+" + way + "+") != std::string::npos) return;
+    p += (p.empty() ? "" : "+") + way;
+  };
+  note(grid_object_.getUserIndex(), grid_ ? "grid" : "bvh");
+  for (const Object& o : objects_) {
+    note(o.object->getUserIndex(), o.convex  ? "faces"
+                                   : o.small ? "triangles"
+                                   : o.bvh   ? "bvh"
+                                             : "bullet");
+  }
+  return paths;
+}
+
+void RayTiles::List(int index, const btVector3& lo, const btVector3& hi) {
   const auto cell = [&](double v, double origin, long n) {
     return std::clamp(static_cast<long>(std::floor((v - origin) / size_)), 0L, n - 1);
   };
@@ -267,7 +288,7 @@ void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* obje
   }
   if (pieces.size() < 2) return AddObject(object, lo, hi);
   for (const std::uint32_t piece : pieces) {
-    std::vector<btScalar> corners;
+    std::vector<btVector3> corners;
     btVector3 piece_lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), piece_hi = -piece_lo;
     for (const auto& t : mesh_W.triangles) {
       if (find(t[0]) != piece) continue;
@@ -275,15 +296,18 @@ void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* obje
         const btVector3 p(static_cast<btScalar>(mesh_W.vertices[v].x()),
                           static_cast<btScalar>(mesh_W.vertices[v].y()),
                           static_cast<btScalar>(mesh_W.vertices[v].z()));
-        corners.insert(corners.end(), {p.x(), p.y(), p.z()});
+        corners.push_back(p);
         piece_lo.setMin(p);
         piece_hi.setMax(p);
       }
     }
     const btVector3 grow(static_cast<btScalar>(margin), static_cast<btScalar>(margin),
                          static_cast<btScalar>(margin));
-    pieces_.push_back(std::make_unique<RayMesh>(std::move(corners), user_index));
-    AddObject(&pieces_.back()->object, piece_lo - grow, piece_hi + grow);
+    pieces_.push_back(std::make_unique<btCollisionObject>());
+    pieces_.back()->setUserIndex(user_index);
+    pieces_.back()->setCollisionFlags(pieces_.back()->getCollisionFlags() |
+                                      btCollisionObject::CF_STATIC_OBJECT);
+    AddTriangles(pieces_.back().get(), std::move(corners), piece_lo - grow, piece_hi + grow);
   }
 }
 
@@ -324,8 +348,8 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
       CastTriangles(from, to, enter - slack, exit + slack, *object.object, *object.small, result);
       return;
     }
-    if (object.mesh != nullptr) {
-      CastPiece(from, to, enter - slack, exit + slack, *object.object, *object.mesh, result);
+    if (object.bvh) {
+      CastPiece(from, to, enter - slack, exit + slack, *object.object, *object.bvh, result);
       return;
     }
     btCollisionWorld::rayTestSingle(
@@ -345,8 +369,8 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
       const Cell& cell = cells_[static_cast<std::size_t>(walk.j * nx_ + walk.i)];
       const double za = segment.p[2] + dz * s_in, zb = segment.p[2] + dz * s_out;
       if (std::max(za, zb) >= cell.z_lo - kSlack && std::min(za, zb) <= cell.z_hi + kSlack) {
-        if (cell.shape != nullptr) {
-          CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, *cell.shape, result);
+        if (cell.bvh != nullptr) {
+          CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, *cell.bvh, result);
         } else if (grid_) {
           grid_->CastPiece(segment, s_in - slack, s_out + slack, *cell.object, result, cell.z_lo,
                            cell.z_hi);

@@ -1,12 +1,13 @@
 #pragma once
-// A large static mesh (the terrain) cut into square tiles for ray casting: each tile is its own
-// Bullet BVH triangle mesh, and lists the objects whose boxes stand on it. A ray visits the tiles
-// under it front to back (a 2D grid walk), skipping tiles whose height range it passes above or
-// below, asking the objects listed there whose boxes it crosses (a closed convex one as the
-// planes of its faces, ray_convex.h), and stopping after the first tile in which it hits before
-// leaving it. Bullet's single BVH over the whole terrain has no such early exit: a long grazing
-// ray walks every node its box overlaps. A terrain laid out on a regular height grid has no BVH
-// per tile: a RayGrid casts it cell by cell.
+// The static world for ray casting: the terrain cut into square tiles that list the objects whose
+// boxes stand on them. A ray visits the tiles under it front to back (a 2D grid walk), asking
+// the objects listed there whose boxes it crosses (a closed convex one as the planes of its
+// faces, ray_convex.h; a few triangles one by one; else a TriangleBvh), and stopping after the
+// first tile in which it hits before leaving it. The terrain is cast in the same walk where the
+// ray is within a tile's height range: cell by cell on a regular height grid (RayGrid), else
+// through the tile's own TriangleBvh (measured: one BVH over a whole terrain cast before the
+// walk was 0.74x as fast on a float-rounded grid). Bullet's own BVH walk has no such early exit:
+// a long grazing ray walks every node its box overlaps.
 
 #include <btBulletCollisionCommon.h>
 
@@ -15,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "autoscan/sim/mesh.h"
 #include "ray_convex.h"
 #include "ray_grid.h"
+#include "triangle_bvh.h"
 
 namespace autoscan::sim::detail {
 
@@ -82,13 +85,12 @@ struct PieceCallback : btTriangleRaycastCallback {
   btCollisionWorld::RayResultCallback& result;
 };
 
-/// Casts the piece [s0, s1] of the segment from -> to against a static triangle mesh whose world
-/// transform is the identity, through Bullet's BVH walk and triangle test, and reports a hit
-/// closer than result.m_closestHitFraction at its fraction along the whole segment. A short
-/// piece lets the BVH walk reject nodes by its box, and skipping btCollisionWorld::rayTestSingle
-/// skips its per-call setup (a sphere shape, a transform inverse, a bridge callback).
+/// Casts the piece [s0, s1] of the segment from -> to against a static triangle mesh in the
+/// world frame, through its BVH (front to back, cut short by the closest hit) and Bullet's
+/// triangle test, and reports a hit closer than result.m_closestHitFraction at its fraction
+/// along the whole segment, as `object`.
 void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
-               const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
+               const btCollisionObject& object, const TriangleBvh& bvh,
                btCollisionWorld::RayResultCallback& result);
 
 /// A small mesh's triangles, tested one by one without a BVH walk: their corners and planes.
@@ -108,16 +110,12 @@ void CastTriangles(const btVector3& from, const btVector3& to, double s0, double
                    const btCollisionObject& object, const SmallMesh& mesh,
                    btCollisionWorld::RayResultCallback& result);
 
-/// Triangles as a static Bullet BVH mesh of their own at the identity, hits reporting
-/// `user_index` as their body.
+/// Triangles in a BVH of their own, world frame, hits reporting `user_index` as their body.
 struct RayMesh {
-  /// `corners`: 3 per triangle, 3 coordinates each, world frame.
-  RayMesh(std::vector<btScalar> corners, int user_index);
-  std::vector<btScalar> positions;  // 3 per vertex, world frame
-  std::vector<int> indices;         // 3 per triangle, into positions
-  std::unique_ptr<btTriangleIndexVertexArray> arrays;
-  std::unique_ptr<btBvhTriangleMeshShape> shape;
-  btCollisionObject object;
+  /// `corners`: 3 per triangle, world frame.
+  RayMesh(const std::vector<btVector3>& corners, int user_index);
+  TriangleBvh bvh;
+  btCollisionObject object;  // what a hit reports: static, with the body's index
 };
 
 class RayTiles {
@@ -129,8 +127,19 @@ class RayTiles {
   RayTiles& operator=(const RayTiles&) = delete;
 
   /// Lists a static object in the tiles its box covers, so that Cast asks it in turn, once per
-  /// ray, when the ray also crosses its box.
+  /// ray, when the ray also crosses its box. A triangle mesh at the identity is cast by its own
+  /// structures (ray_convex.h, its triangles or a TriangleBvh), any other shape by Bullet.
   void AddObject(const btCollisionObject* object, const btVector3& lo, const btVector3& hi);
+  /// As AddObject for a body whose triangles (`corners`, 3 per triangle, world frame) are given.
+  void AddTriangles(const btCollisionObject* object, std::vector<btVector3> corners,
+                    const btVector3& lo, const btVector3& hi);
+
+  /// How each body is cast, by its index (`bodies` of them): the terrain "grid" (cell by cell on
+  /// its height grid) or "bvh" (a TriangleBvh per tile); an object "faces" (a convex solid's
+  /// planes), "triangles" (a few, one by one), "bvh" or "bullet" (btCollisionWorld's
+  /// rayTestSingle on its shape, the slow path); a body cast in pieces lists each piece's way
+  /// once, joined by "+".
+  std::vector<std::string> BodyPaths(std::size_t bodies) const;
   /// Lists a static body whose mesh (world frame) is `object`'s: one made of a few separate
   /// pieces (a tree's trunk and crown) is listed piece by piece, each with its own box grown by
   /// `margin`, so that a ray crossing the body's box but not a piece's skips that piece.
@@ -161,35 +170,38 @@ class RayTiles {
     float z_lo, z_hi;  // its box's height range [m]
   };
   // What the grid walk reads of a tile, packed so that a ray's walk reads one small slot per
-  // tile: its height range (empty: lo > hi), its mesh (null where no triangle lies), the objects
+  // tile: its terrain's height range (empty: lo > hi) and triangles (none on a grid), the objects
   // listed on it and the height range of all their boxes: a ray passing above or below that
   // skips the list at once (most tiles a ray crosses hold none of their objects at its height).
   struct Cell {
     float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
-    const btCollisionObject* object = nullptr;
-    const btBvhTriangleMeshShape* shape = nullptr;  // null on a grid terrain
     const Listed* objects = nullptr;
+    const btCollisionObject* object = nullptr;  // what a terrain hit in the tile reports
+    const TriangleBvh* bvh = nullptr;           // the tile's triangles; null on a grid terrain
     int n_objects = 0;
     float objects_z_lo = std::numeric_limits<float>::max();
     float objects_z_hi = -std::numeric_limits<float>::max();
   };
   struct Object {
     const btCollisionObject* object;
-    const btBvhTriangleMeshShape* mesh;  // its shape when a mesh at the identity, else null
     btVector3 lo, hi;
-    std::unique_ptr<SmallMesh> small;     // its triangles when a small mesh at the identity
-    std::unique_ptr<ConvexSolid> convex;  // its faces' planes when a closed convex mesh there
+    // How it is cast, the first that is set; none: btCollisionWorld::rayTestSingle on its shape.
+    std::unique_ptr<ConvexSolid> convex;  // its faces' planes when a closed convex mesh
+    std::unique_ptr<SmallMesh> small;     // its triangles one by one when a few
+    std::unique_ptr<TriangleBvh> bvh;     // else its triangles' BVH
   };
+  // Lists object `index` (its box lo, hi) in the tiles the box covers.
+  void List(int index, const btVector3& lo, const btVector3& hi);
   Tile& Make(long ix, long iy);
   std::vector<Object> objects_;
-  std::vector<std::unique_ptr<RayMesh>> pieces_;  // the separate pieces of bodies
+  std::vector<std::unique_ptr<btCollisionObject>> pieces_;  // what the pieces of bodies report
   std::vector<int> overhanging_;  // objects whose boxes reach past the grid: asked on leaving it
   double x0_ = 0, y0_ = 0, size_ = 5.0, inv_size_ = 0.2;  // inv_size_ = 1 / size_
   long nx_ = 0, ny_ = 0;
-  std::vector<std::unique_ptr<Tile>> tiles_;        // nx * ny, null where nothing lies
-  std::vector<Cell> cells_;                         // nx * ny
-  std::unique_ptr<RayGrid> grid_;                   // the terrain's height grid, if it is one
-  std::unique_ptr<btCollisionObject> grid_object_;  // what a hit on the grid reports
+  std::vector<std::unique_ptr<Tile>> tiles_;  // nx * ny, null where nothing lies
+  std::vector<Cell> cells_;                   // nx * ny
+  std::unique_ptr<RayGrid> grid_;             // the terrain's height grid, if it is one
+  btCollisionObject grid_object_;             // what a hit on the grid reports
 };
 
 }  // namespace autoscan::sim::detail

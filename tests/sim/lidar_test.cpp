@@ -11,6 +11,7 @@
 #include <random>
 
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/sample_meshes.h"
 #include "autoscan/sim/simulation.h"
 #include "test_support.h"
 #include "third_party_files.h"
@@ -114,7 +115,7 @@ WorldSpec WorldFor(const std::string& name, const test::ScratchDir& dir) {
   if (name == "irregular") {
     // A terrain mesh that is no grid (jittered vertices, random diagonals), as surveyed or
     // hand-modelled terrain comes, with a few boxes on it.
-    WriteObj(test::IrregularTerrain(60.0, 48, 6.0, 11), dir.Path("irregular.obj"), "test");
+    WriteObj(JitteredTerrain(60.0, 48, 6.0, 11), dir.Path("irregular.obj"), "test");
     return LoadWorldSpec(
         dir.Write("irregular.yaml",
                   "terrain:\n  mesh: {file: irregular.obj}\nobjects:\n"

@@ -116,7 +116,7 @@ TEST_P(RayGridOf, FindsTheHitsOfBulletsTriangleTest) {
     const btVector3 to = i % 100 == 0 ? from - btVector3(0, 0, 20)
                                       : from + btVector3(u(-40, 40), u(-40, 40), u(-12, 1));
     Closest reference(from, to), whole(from, to), pieces(from, to);
-    CastPiece(from, to, 0.0, 1.0, bvh.object, *bvh.shape, reference);
+    BulletPiece(from, to, 0.0, 1.0, bvh.object, *bvh.shape, reference);
     grid->CastPiece(from, to, 0.0, 1.0, bvh.object, whole);
     // In two pieces that overlap, as the tile walk casts them: the same hit.
     grid->CastPiece(from, to, 0.0, 0.41, bvh.object, pieces);
@@ -212,7 +212,7 @@ TEST(RayTiles, SmallMeshTrianglesOneByOneFindTheBvhHits) {
     const btVector3 inside(u(-1.9, 1.9), u(-1.4, 1.4), u(-0.9, 0.9));
     const btVector3 end = from + 3.0 * (inside - from);
     Closest reference(from, end), one_by_one(from, end);
-    CastPiece(from, end, 0.0, 1.0, bvh.object, *bvh.shape, reference);
+    BulletPiece(from, end, 0.0, 1.0, bvh.object, *bvh.shape, reference);
     CastTriangles(from, end, 0.0, 1.0, bvh.object, small, one_by_one);
     // Every triangle the BVH walk tests is tested one by one too.
     if (reference.hasHit()) {

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "autoscan/sim/mesh.h"
+#include "ray_tiles.h"
 
 namespace autoscan::sim::detail {
 
@@ -44,6 +46,16 @@ struct Closest : btCollisionWorld::ClosestRayResultCallback {
   }
   int triangle = -1;
 };
+
+/// The piece [s0, s1] of from -> to through Bullet's own BVH walk (performRaycast) and triangle
+/// test, reported as CastPiece reports it: the reference of the caster's own walks.
+inline void BulletPiece(const btVector3& from, const btVector3& to, double s0, double s1,
+                        const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
+                        btCollisionWorld::RayResultCallback& result) {
+  std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
+  if (!piece) return;
+  const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&*piece, piece->m_from, piece->m_to);
+}
 
 /// The mesh's triangles, 3 corners each, as the caster keeps them.
 inline std::vector<btVector3> Corners(const TriangleMesh& mesh) {

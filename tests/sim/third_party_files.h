@@ -1,11 +1,10 @@
 #pragma once
 // Files written the way third-party model libraries write them, made by the tests themselves:
 // Collada documents that are Z-up, in another unit and with node transforms (as Gazebo-style
-// model libraries ship them), and irregular terrain meshes that are no regular grid.
+// model libraries ship them).
 
 #include <Eigen/Core>
 #include <cstdio>
-#include <random>
 #include <sstream>
 #include <string>
 
@@ -53,41 +52,6 @@ inline std::string ColladaDocument(const sim::TriangleMesh& mesh, double unit_me
 </COLLADA>
 )";
   return doc.str();
-}
-
-/// A terrain mesh that is not a grid: `cells` x `cells` quads over a square of `size` metres
-/// centred on the origin, every inner vertex moved by up to 0.4 of a cell in x and y, heights
-/// from a few sines (`relief` metres peak to peak), and each quad split along a random diagonal.
-inline sim::TriangleMesh IrregularTerrain(double size, int cells, double relief,
-                                          std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.4, 0.4);
-  const double cell = size / cells;
-  sim::TriangleMesh mesh;
-  for (int j = 0; j <= cells; ++j) {
-    for (int i = 0; i <= cells; ++i) {
-      const bool inner = i > 0 && j > 0 && i < cells && j < cells;
-      const double x = -0.5 * size + cell * (i + (inner ? jitter(rng) : 0.0));
-      const double y = -0.5 * size + cell * (j + (inner ? jitter(rng) : 0.0));
-      const double z = 0.25 * relief * (std::sin(0.21 * x) + std::cos(0.17 * y)) +
-                       0.05 * relief * std::sin(0.9 * x + 0.7 * y);
-      mesh.vertices.emplace_back(x, y, z);
-    }
-  }
-  const auto at = [cells](int i, int j) { return static_cast<std::uint32_t>(j * (cells + 1) + i); };
-  for (int j = 0; j < cells; ++j) {
-    for (int i = 0; i < cells; ++i) {
-      const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-      if (rng() & 1) {
-        mesh.triangles.push_back({a, b, c});
-        mesh.triangles.push_back({a, c, d});
-      } else {
-        mesh.triangles.push_back({a, b, d});
-        mesh.triangles.push_back({b, c, d});
-      }
-    }
-  }
-  return mesh;
 }
 
 }  // namespace autoscan::test

@@ -8,6 +8,7 @@
 #include "autoscan/core/pose.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/ground_truth.h"
+#include "autoscan/sim/sample_meshes.h"
 #include "autoscan/sim/simulation.h"
 #include "test_support.h"
 #include "third_party_files.h"
@@ -69,7 +70,7 @@ TEST(World, ColladaTerrainInCentimetresLoadsInMetresTheRightWayUp) {
   // shifted 3 m up: in metres, the right way up and where the node puts it, the robot settles
   // upright on it.
   test::ScratchDir dir;
-  sim::TriangleMesh terrain = test::IrregularTerrain(40.0, 40, 1.0, 7);
+  sim::TriangleMesh terrain = JitteredTerrain(40.0, 40, 1.0, 7);
   for (Eigen::Vector3d& v : terrain.vertices) v *= 100.0;  // in centimetres
   dir.Write("terrain.dae", test::ColladaDocument(terrain, 0.01, "<translate>0 0 300</translate>"));
   const std::string path =

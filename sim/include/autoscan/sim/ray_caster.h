@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace autoscan::sim {
@@ -38,6 +39,10 @@ class RayCaster {
   RayCaster& operator=(const RayCaster&) = delete;
 
   int threads() const;
+  /// How the tiled mode casts each body, by index into World::bodies(): "grid", "faces",
+  /// "triangles" or "bvh" (the fast paths; docs/worlds.md), "bullet" (Bullet's own ray test on
+  /// the body, the slow path), pieces joined by "+".
+  std::vector<std::string> BodyPaths() const;
   /// How rays are walked.
   enum class Mode {
     /// Each ray whole: bit-identical to btCollisionWorld::rayTest.
