@@ -1,6 +1,6 @@
 #include "triangle_bvh.h"
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,6 +17,10 @@ constexpr float kTriangleCost = 1.5f;
 // little beyond the triangle's box. Boxes grow by this share of the triangle's longest edge.
 constexpr float kEdgeReach = 2e-4f;
 constexpr float kAbsoluteReach = 1e-6f;  // [m]
+// How far [m] from a triangle's plane both ends of the piece in a leaf's box must lie, on one
+// side, for the triangle to be skipped: far beyond the float rounding of the box's fractions
+// (1e-7 of a ray of at most 200 m) and of Bullet's own plane test.
+constexpr double kPlaneSlack = 1e-4;
 
 struct Box {
   Eigen::Array3f lo = Eigen::Array3f::Constant(std::numeric_limits<float>::max());
@@ -176,9 +180,17 @@ TriangleBvh::TriangleBvh(const std::vector<btVector3>& corners) {
   }
   corners_.reserve(3 * n);
   index_.reserve(n);
+  planes_.reserve(n);
   for (const int t : b.order) {
-    for (int k = 0; k < 3; ++k) corners_.push_back(corners[3 * static_cast<std::size_t>(t) + k]);
+    const btVector3* c = &corners[3 * static_cast<std::size_t>(t)];
+    corners_.insert(corners_.end(), c, c + 3);
     index_.push_back(t);
+    const Eigen::Vector3d p0(c[0].x(), c[0].y(), c[0].z()), p1(c[1].x(), c[1].y(), c[1].z()),
+        p2(c[2].x(), c[2].y(), c[2].z());
+    Eigen::Vector3d normal = (p1 - p0).cross(p2 - p0);
+    // A degenerate triangle has no plane to reject by: every piece goes to Bullet's test.
+    normal = normal.norm() > 0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d::Zero();
+    planes_.push_back({normal.x(), normal.y(), normal.z(), normal.dot(p0)});
   }
 }
 
@@ -196,17 +208,24 @@ void TriangleBvh::Cast(btTriangleRaycastCallback& callback) const {
     offset[k] = a[k] * inverse[k];
     near_side[k] = inverse[k] < 0.0f;
   }
-  // Entry fraction of the segment into a node's box, or +inf when it misses it before `limit`.
+  // The fractions [t0, t1] of the segment inside a node's box up to `limit`; t0 > t1 when none.
   // The near and far faces per axis are known from the direction's signs.
-  const auto enter = [&](const Node& node, float limit) {
+  const auto clip = [&](const Node& node, float limit, float& t0, float& t1) {
     const float* faces[2] = {node.lo, node.hi};
-    float t0 = 0.0f, t1 = limit;
+    t0 = 0.0f;
+    t1 = limit;
     for (int k = 0; k < 3; ++k) {
       t0 = std::max(t0, faces[near_side[k]][k] * inverse[k] - offset[k]);
       t1 = std::min(t1, faces[1 - near_side[k]][k] * inverse[k] - offset[k]);
     }
+  };
+  // Entry fraction of the segment into a node's box, or +inf when it misses it before `limit`.
+  const auto enter = [&](const Node& node, float limit) {
+    float t0, t1;
+    clip(node, limit, t0, t1);
     return t0 <= t1 ? t0 : std::numeric_limits<float>::infinity();
   };
+  const double ax = a.x(), ay = a.y(), az = a.z(), dx = d.x(), dy = d.y(), dz = d.z();
   std::array<std::uint32_t, kMaxDepth> stack;
   std::array<float, kMaxDepth> stack_t;
   int top = 0;
@@ -216,7 +235,18 @@ void TriangleBvh::Cast(btTriangleRaycastCallback& callback) const {
   while (true) {
     const Node& n = nodes_[node];
     if (n.count > 0) {
+      // Where the segment is inside the leaf's box: a triangle whose plane that piece does not
+      // cross (by more than kPlaneSlack) cannot be hit, and Bullet's test would reject it.
+      float t0, t1;
+      clip(n, callback.m_hitFraction, t0, t1);
       for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
+        const Plane& q = planes_[t];
+        const double e = q.nx * ax + q.ny * ay + q.nz * az - q.d;
+        const double slope = q.nx * dx + q.ny * dy + q.nz * dz;
+        const double e0 = e + slope * t0, e1 = e + slope * t1;
+        if ((e0 > kPlaneSlack && e1 > kPlaneSlack) || (e0 < -kPlaneSlack && e1 < -kPlaneSlack)) {
+          continue;
+        }
         triangle[0] = corners_[3 * t];
         triangle[1] = corners_[3 * t + 1];
         triangle[2] = corners_[3 * t + 2];

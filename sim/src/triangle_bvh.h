@@ -45,6 +45,10 @@ class TriangleBvh {
   std::vector<Node> nodes_;
   std::vector<btVector3> corners_;  // 3 per triangle, in leaf order
   std::vector<int> index_;          // each triangle's index in the input
+  struct Plane {
+    double nx, ny, nz, d;  // unit normal n and offset, n . x = d on it (zero when degenerate)
+  };
+  std::vector<Plane> planes_;  // per triangle, in leaf order
 };
 
 }  // namespace autoscan::sim::detail
