@@ -10,6 +10,7 @@ autoscan_add_module(planner
   src/refine.cpp
   src/scan_planner.cpp
   src/scan_map.cpp
+  src/steps.cpp
   src/tour.cpp
   src/tracker.cpp
   src/visibility.cpp

@@ -42,13 +42,16 @@ GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& 
     clearance_[i] = d;
   }
   adjacency_.resize(nodes.size());
+  const float climb = std::tan(params_.max_slope_deg * 3.14159265f / 180.0f);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (!Clear(i)) continue;
     for (const std::size_t j : ground_.Knn(nodes[i], static_cast<std::size_t>(params_.k) + 1)) {
       if (j == i || !Clear(j)) continue;
       const float length = (nodes[j] - nodes[i]).norm();
-      if (length > params_.max_edge || std::abs(nodes[j].z() - nodes[i].z()) > params_.max_step)
-        continue;
+      const float rise = std::abs(nodes[j].z() - nodes[i].z());
+      const float run = (nodes[j] - nodes[i]).head<2>().norm();
+      // A slope the robot climbs, plus a step it climbs: no edge up a cliff or down a drop.
+      if (length > params_.max_edge || rise > params_.max_step + climb * run) continue;
       // Both ends clear and the edge short: its midpoint stays within half an edge of them.
       adjacency_[i].push_back({static_cast<std::uint32_t>(j), length});
       adjacency_[j].push_back({static_cast<std::uint32_t>(i), length});

@@ -53,7 +53,16 @@ const core::ParamTable<GroundParams>& GroundParamTable() {
                "a ground point with returns in its column of this width is obstacle (0: off)",
                "ours: docs/planner.md#ground-split")
           .Add("column-height", &GroundParams::column_height, "m", Range::Positive(),
-               "... returns between this and 1 m above it", "ours: docs/planner.md#ground-split");
+               "... returns between this and 1 m above it", "ours: docs/planner.md#ground-split")
+          .Add("step-radius", &GroundParams::step_radius, "m", Range::Positive(),
+               "ground within this of a point is fitted with a plane; a spread of residuals over "
+               "the robot's max_step there is a step (an obstacle)",
+               "ours: docs/planner.md#steps-and-drop-offs")
+          .Add("drop-reach", &GroundParams::drop_reach, "m", Range::Positive(),
+               "ground lower than the robot could drive to within this of a point puts the point "
+               "on a drop's rim (an obstacle)",
+               "ours: a 2 m drop's lower ground is seen within 6 m of its rim from 2 m back "
+               "(docs/planner.md#steps-and-drop-offs)");
   return table;
 }
 
@@ -111,10 +120,7 @@ const core::ParamTable<GeodesicParams>& GeodesicParamTable() {
                "longest path graph edge: no jumps over unscanned gaps",
                "ours: docs/planner.md#geodesic-path")
           .Add("clearance", &GeodesicParams::clearance, "m", Range::Positive(),
-               "least distance of a path from obstacle points", "paper Sec. V: 1 m")
-          .Add("max-step", &GeodesicParams::max_step, "m", Range::Positive(),
-               "largest height change along a path graph edge",
-               "ours: docs/planner.md#geodesic-path");
+               "least distance of a path from obstacle points", "paper Sec. V: 1 m");
   return table;
 }
 
@@ -210,6 +216,16 @@ const core::ParamTable<PlannerParams>& PlannerParamTable() {
           .Add("blind-radius", &PlannerParams::blind_radius, "m", Range::NonNegative(),
                "ground around the robot the LiDAR cannot see, taken as drivable",
                "ours: the Pandar40P's lowest beam (-25 deg) meets the ground about 2.5 m out")
+          .Add("give-up-after", &PlannerParams::give_up_after, "", Range::AtLeast(1),
+               "plans in a row with no site reachable, after which those sites are given up "
+               "(blacklisted) and the run can end",
+               "ours: a site beyond a drop's rim or a step stays unreachable; 5 plans leave the "
+               "supervisor's back-offs time to find a way")
+          .Add("support-radius", &PlannerParams::support_radius, "m", Range::NonNegative(),
+               "a path graph node needs scanned ground all around it out to this, on cells of half "
+               "of it (no wheel over ground never seen: a drop's rim whose foot is hidden)",
+               "ours: keeps a node at least half of it, the Husky's half length of 0.49 m, from "
+               "unseen ground (docs/planner.md#steps-and-drop-offs)")
           .Nest(&PlannerParams::ground, GroundParamTable(), "ground-")
           .Nest(&PlannerParams::guidance, GuidanceParamTable(), "")
           .Nest(&PlannerParams::sites, SiteParamTable(), "")
@@ -285,7 +301,15 @@ void GroundParams::Validate() const { ValidateAsPlannerInput(GroundParamTable(),
 void VisibilityParams::Validate() const { ValidateAsPlannerInput(VisibilityParamTable(), *this); }
 void GuidanceParams::Validate() const { ValidateAsPlannerInput(GuidanceParamTable(), *this); }
 void SiteParams::Validate() const { ValidateAsPlannerInput(SiteParamTable(), *this); }
-void GeodesicParams::Validate() const { ValidateAsPlannerInput(GeodesicParamTable(), *this); }
+void GeodesicParams::Validate() const {
+  ValidateAsPlannerInput(GeodesicParamTable(), *this);
+  if (!(max_step > 0.0f) || !(max_slope_deg > 0.0f && max_slope_deg < 89.0f)) {
+    throw PlannerInputError(
+        "geodesic: the robot's max_step must be > 0 and max_slope_deg in (0, "
+        "89), not " +
+        std::to_string(max_step) + " and " + std::to_string(max_slope_deg));
+  }
+}
 void TourParams::Validate() const { ValidateAsPlannerInput(TourParamTable(), *this); }
 void FractalParams::Validate() const { ValidateAsPlannerInput(FractalParamTable(), *this); }
 void RefineParams::Validate() const { ValidateAsPlannerInput(RefineParamTable(), *this); }

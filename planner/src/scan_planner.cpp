@@ -5,10 +5,12 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <unordered_set>
 
 #include "autoscan/core/thread_pool.h"
 #include "autoscan/core/voxel_key.h"
 #include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/steps.h"
 
 namespace autoscan::planner {
 namespace {
@@ -54,12 +56,48 @@ const char* PlanStatusName(PlanStatus status) {
   return "?";
 }
 
+// Which cells of the ground the LiDAR has seen (labelled ground, obstacles' feet aside), and the
+// the blind-disc nodes taken as ground: a path graph node needs them all within support_radius.
+// The Husky's half length [m]: the blind disc is always ground this close to the robot.
+constexpr float kHalfLength = 0.7f;
+
+class SupportGrid {
+ public:
+  SupportGrid(const std::vector<Eigen::Vector3f>& positions, const std::vector<std::size_t>& ground,
+              const PlannerParams& params)
+      : cell_(0.5f * std::max(params.support_radius, 0.1f)), radius_(params.support_radius) {
+    for (const std::size_t i : ground) seen_.insert(Key(positions[i]));
+  }
+  bool Seen(const Eigen::Vector3f& p) const { return seen_.count(Key(p)) > 0; }
+  void Mark(const Eigen::Vector3f& p) { seen_.insert(Key(p)); }
+  bool Around(const Eigen::Vector3f& p) const {
+    if (radius_ <= 0.0f) return true;
+    for (float dx = -radius_; dx <= radius_ + 1e-4f; dx += cell_) {
+      for (float dy = -radius_; dy <= radius_ + 1e-4f; dy += cell_) {
+        if (std::hypot(dx, dy) > radius_ + 1e-4f) continue;
+        if (!seen_.count(Key(p + Eigen::Vector3f(dx, dy, 0.0f)))) return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::int64_t Key(const Eigen::Vector3f& p) const {
+    const auto x = static_cast<std::int64_t>(std::floor(p.x() / cell_));
+    const auto y = static_cast<std::int64_t>(std::floor(p.y() / cell_));
+    return (x << 32) ^ (y & 0xffffffff);
+  }
+  float cell_, radius_;
+  std::unordered_set<std::int64_t> seen_;
+};
+
 // The cycle's obstacle index (frontier clearance, the path graph, the refinement) and the path
 // graph over the whole scanned ground. Both depend only on the ground split, so they are built
 // beside the guidance field.
 struct ScanPlanner::CycleGraph {
   PointIndex obstacles;
   GroundGraph graph;
+  SupportGrid support;
   double ms = 0.0;  // the build's own time
 };
 
@@ -78,20 +116,40 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<MapPoint>
   for (const std::size_t i : Thin(positions, all_obstacles, params.obstacle_voxel))
     graph_obstacles.push_back(positions[i]);
   PointIndex obstacles(std::move(graph_obstacles));
-  std::vector<Eigen::Vector3f> graph_nodes;
-  for (const std::size_t i : Thin(positions, all_ground, params.graph_voxel))
-    graph_nodes.push_back(positions[i]);
+  SupportGrid support(positions, all_ground, params);
   // The ground under and around the robot is out of the LiDAR's view (closer than the lowest
-  // beam reaches) but the robot stands on it: fill that disc with nodes at the robot's height.
-  // They still have to keep the clearance from obstacle points.
-  for (float dx = -params.blind_radius; dx <= params.blind_radius; dx += params.graph_voxel) {
-    for (float dy = -params.blind_radius; dy <= params.blind_radius; dy += params.graph_voxel) {
-      if (std::hypot(dx, dy) <= params.blind_radius)
-        graph_nodes.push_back(robot + Eigen::Vector3f(dx, dy, 0.0f));
+  // beam reaches) but the robot stands on it: fill that disc with nodes at the robot's height,
+  // where seen ground 1 m farther out in the same direction vouches for it (no ground past a
+  // drop's rim is assumed), or within the robot's own half length. They still have to keep the
+  // clearance from obstacle points.
+  std::vector<Eigen::Vector3f> blind;
+  const float step = 0.5f * std::max(params.support_radius, 0.1f);
+  for (float dx = -params.blind_radius; dx <= params.blind_radius; dx += step) {
+    for (float dy = -params.blind_radius; dy <= params.blind_radius; dy += step) {
+      const float d = std::hypot(dx, dy);
+      if (d > params.blind_radius) continue;
+      const Eigen::Vector3f b = robot + Eigen::Vector3f(dx, dy, 0.0f);
+      const Eigen::Vector3f out =
+          d > 0 ? Eigen::Vector3f(dx / d, dy / d, 0.0f) : Eigen::Vector3f::Zero();
+      if (d <= kHalfLength || support.Seen(b + out) || support.Seen(b + 1.5f * out)) {
+        blind.push_back(b);
+      }
     }
   }
+  for (const Eigen::Vector3f& b : blind) support.Mark(b);
+  std::vector<Eigen::Vector3f> graph_nodes;
+  // Paths stay inside the region (the robot's centre never leaves it) and on ground scanned all
+  // around (the blind disc's nodes where the robot stands, inside or not).
+  for (const std::size_t i : Thin(positions, all_ground, params.graph_voxel)) {
+    if (RegionContains(params.region, positions[i]) && support.Around(positions[i])) {
+      graph_nodes.push_back(positions[i]);
+    }
+  }
+  for (const Eigen::Vector3f& b : blind) {
+    if (Horizontal(b, robot) <= kHalfLength || support.Around(b)) graph_nodes.push_back(b);
+  }
   GroundGraph graph(std::move(graph_nodes), obstacles, params.geodesic);
-  return {std::move(obstacles), std::move(graph), Ms(start)};
+  return {std::move(obstacles), std::move(graph), std::move(support), Ms(start)};
 }
 
 ScanPlanner::ScanPlanner(const PlannerParams& params)
@@ -180,6 +238,14 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     Timed(result.ms.geodesic, [&] { Reachability(cycle, built.graph); });
     Timed(result.ms.tour, [&] { ChooseTarget(cycle, built.graph, result); });
     if (result.target >= 0) PlanPath(cycle, built, result);
+    // Sites that stay out of reach plan after plan (beyond ground the robot cannot drive, a
+    // drop's rim) are given up, so that the run ends instead of backing off for ever.
+    unreachable_plans_ = result.status == PlanStatus::kNoReachableSite ? unreachable_plans_ + 1 : 0;
+    if (unreachable_plans_ >= params_.give_up_after) {
+      for (const Site& s : std::vector<Site>(active_)) Blacklist(s.p);
+      unreachable_plans_ = 0;
+      result.reason += "; given up after " + std::to_string(params_.give_up_after) + " plans";
+    }
   }
   result.ms.total = Ms(start);
   return result;
@@ -203,7 +269,16 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
     std::vector<Eigen::Vector3f> pts;
     pts.reserve(near.size());
     for (const std::size_t i : near) pts.push_back(c.positions[i]);
-    const std::vector<bool> ground = SegmentGround(pts, params_.ground, pool_.get());
+    std::vector<bool> ground = SegmentGround(pts, params_.ground, pool_.get());
+    // Ground on a step higher than the robot climbs, or on a drop's rim, is an obstacle.
+    const std::vector<bool> steps =
+        FindSteps(pts, ground, params_.ground.step_radius, params_.geodesic.max_step, pool_.get());
+    const std::vector<bool> drops =
+        FindDrops(pts, ground, params_.ground.cell, params_.ground.drop_reach,
+                  params_.geodesic.max_step, params_.geodesic.max_slope_deg);
+    for (std::size_t k = 0; k < ground.size(); ++k) {
+      ground[k] = ground[k] && !steps[k] && !drops[k];
+    }
     for (std::size_t k = 0; k < near.size(); ++k) {
       mp[near[k]].ground = ground[k];
       mp[near[k]].labelled = true;
@@ -433,6 +508,11 @@ void ScanPlanner::Refine(const Cycle& c, const CycleGraph& built, PlanResult& re
   Timed(result.ms.refinement, [&] {
     const RefinedPath refined = RefinePath(result.shortest, candidates, dimension, built.obstacles,
                                            built.graph.ground(), params_.refine);
+    // The curve must stand on ground scanned all around as the graph's nodes do.
+    const bool supported =
+        std::all_of(refined.points.begin(), refined.points.end(),
+                    [&](const Eigen::Vector3f& q) { return built.support.Around(q); });
+    if (!supported) return;
     result.path = refined.points;
     result.length = refined.length;
     result.refined = refined.refined;
@@ -545,7 +625,10 @@ void ScanPlanner::Blacklist(const Eigen::Vector3f& p) {
 }
 
 bool ScanPlanner::InRegion(const Eigen::Vector3f& p) const {
-  const std::vector<Eigen::Vector2f>& r = params_.region;
+  return RegionContains(params_.region, p);
+}
+
+bool RegionContains(const std::vector<Eigen::Vector2f>& r, const Eigen::Vector3f& p) {
   if (r.size() < 3) return true;
   bool inside = false;  // even-odd rule
   for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {

@@ -142,7 +142,17 @@ const core::ParamTable<VehicleParams>& VehicleParamTable() {
                "angular acceleration limit", "husky_control: 6.0 rad/s^2")
           .Add("wheel_friction", &P::wheel_friction, "", Range::NonNegative(),
                "wheel-ground friction coefficient (Bullet multiplies it with the ground's)",
-               "ours: rubber on soil, 1.0");
+               "ours: rubber on soil, 1.0")
+          .Add("max_step", &P::max_step, "m", Range::Positive(),
+               "highest step (kerb, root, rock edge) a planner may drive over; anything higher "
+               "than this above the ground around it is an obstacle",
+               "ours: measured driving straight at a box step: the simulated Husky climbs 0.08 m "
+               "from 0.3 m/s, 0.10 m from 0.5 m/s, 0.12 m at 1 m/s, and stalls at 0.08 m at 0.2 "
+               "m/s (its base is 0.132 m up: Clearpath's 130 mm ground clearance)")
+          .Add("max_slope_deg", &P::max_slope_deg, "deg", Range::OpenClosed(0.0, 60.0),
+               "steepest slope a planner may drive up or down",
+               "ours: tests/sim/vehicle_behaviour_test.cpp: climbs 10, 20 and 30 deg ramps, "
+               "fails 50 deg");
   return table;
 }
 

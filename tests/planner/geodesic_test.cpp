@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "autoscan/planner/planner_error.h"
@@ -77,6 +78,28 @@ TEST(Geodesic, StepsTooHighAreNotEdges) {
   }
   const GroundGraph graph(ground, {});
   EXPECT_EQ(graph.Find({-3, 0, 0}, {3, 0, 1}).status, PathStatus::kUnreachable);
+}
+
+// The robot's limits decide, on nodes 0.7 m apart as the planner thins them: a 20 degree slope
+// is driven, a 50 degree one is not (every edge up it rises more than max_step, 0.08 m, plus
+// tan(max_slope = 30 degrees) times its run); a 5 cm step is, a 1 m one is not. Steps between
+// are the ground split's to find (steps.h): an edge's slope allowance would let them pass.
+TEST(Geodesic, EdgesFollowTheRobotsSlopeAndStep) {
+  const auto ground = [](float slope_deg, float step) {
+    std::vector<Eigen::Vector3f> g = test::FlatGrid(7, 0.7f);
+    const float t = std::tan(slope_deg * 3.14159265f / 180.0f);
+    for (auto& p : g) p.z() = t * std::max(0.0f, p.x()) + (p.x() > 0.1f ? step : 0.0f);
+    return g;
+  };
+  const GeodesicParams husky;
+  const auto status = [&](float slope_deg, float step) {
+    const std::vector<Eigen::Vector3f> g = ground(slope_deg, step);
+    return GroundGraph(g, {}, husky).Find({-4.9f, 0, 0}, g[g.size() / 2 + 7 * 10]).status;
+  };
+  EXPECT_EQ(status(20, 0), PathStatus::kFound);
+  EXPECT_EQ(status(50, 0), PathStatus::kUnreachable);
+  EXPECT_EQ(status(0, 0.05f), PathStatus::kFound);
+  EXPECT_EQ(status(0, 1.0f), PathStatus::kUnreachable);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "autoscan/planner/planner_error.h"
 
@@ -85,6 +86,105 @@ TEST(ScanPlanner, PlansAClearPathToASite) {
 
 // The same scans give the same plan, bit for bit, on one thread (every stage in turn) or
 // several (the hulls, the box counting and the path graph beside the field).
+// Ground the robot cannot drive: the planner labels it an obstacle and its path keeps off it
+// (docs/planner.md#steps-and-drop-offs). Ground every 0.1 m over x in [-2, 15], y in [-6, 6],
+// the robot at the near end, a change at x = 4.
+struct DriveScene {
+  std::vector<Eigen::Vector3f> points;
+  template <class Height>
+  explicit DriveScene(Height height) {
+    for (float x = -2; x <= 15; x += 0.1f) {
+      for (float y = -6; y <= 6; y += 0.1f) {
+        const float z = height(x, y);
+        if (std::isfinite(z)) points.emplace_back(x, y, z);
+      }
+    }
+  }
+  // One scan from 0.77 m above `robot` (15 m range), then a plan.
+  PlanResult PlanFrom(ScanPlanner& planner, const Eigen::Vector3f& robot) const {
+    const Eigen::Vector3f sensor = robot + Eigen::Vector3f(0, 0, 0.77f);
+    std::vector<Eigen::Vector3f> seen;
+    for (const auto& p : points) {
+      if ((p - sensor).norm() <= 15.0f) seen.push_back(p);
+    }
+    planner.Integrate(seen, sensor, 0.0);
+    return planner.Plan(robot, 0.0, 1000.0);
+  }
+};
+
+// Map points inside the box [lo, hi] the ground split labelled, and of those how many ground.
+std::pair<int, int> Labels(const ScanPlanner& planner, const Eigen::Vector3f& lo,
+                           const Eigen::Vector3f& hi) {
+  int labelled = 0, ground = 0;
+  for (const MapPoint& m : planner.map().points()) {
+    if (!m.labelled || (m.p.array() < lo.array()).any() || (m.p.array() > hi.array()).any()) {
+      continue;
+    }
+    ++labelled;
+    ground += m.ground;
+  }
+  return {labelled, ground};
+}
+
+TEST(ScanPlanner, DoesNotTryToClimbAKerb) {
+  // A 15 cm kerb at x = 4 (the Husky climbs 8 cm): its edge is an obstacle, the path stays 1 m
+  // off it; a 5 cm one is ground, driven over.
+  const DriveScene kerb([](float x, float) { return x > 4.0f ? 0.15f : 0.0f; });
+  ScanPlanner high;
+  for (const Eigen::Vector3f& q : kerb.PlanFrom(high, {0, 0, 0}).path) {
+    EXPECT_LT(q.x(), 3.4f) << q.transpose();
+  }
+  const auto [edge, edge_ground] = Labels(high, {3.85f, -4, -1}, {4.15f, 4, 1});
+  EXPECT_GT(edge, 100);
+  EXPECT_LT(edge_ground, edge / 4);
+  const DriveScene low([](float x, float) { return x > 4.0f ? 0.05f : 0.0f; });
+  ScanPlanner over;
+  EXPECT_EQ(low.PlanFrom(over, {0, 0, 0}).status, PlanStatus::kPath);
+  const auto [low_edge, low_ground] = Labels(over, {3.85f, -4, -1}, {4.15f, 4, 1});
+  EXPECT_EQ(low_ground, low_edge);
+}
+
+TEST(ScanPlanner, KeepsOffARootRingAroundATrunk) {
+  // A ring of roots 13 cm high, 20 cm wide, 1.5 m from a trunk at (5, 0), points on the trunk.
+  DriveScene roots([](float x, float y) {
+    const float r = std::hypot(x - 5.0f, y);
+    return std::abs(r - 1.5f) < 0.1f ? 0.13f : 0.0f;
+  });
+  for (float a = 0; a < 6.3f; a += 0.1f) {
+    for (float z = 0.1f; z < 3.0f; z += 0.1f) {
+      roots.points.emplace_back(5.0f + 0.3f * std::cos(a), 0.3f * std::sin(a), z);
+    }
+  }
+  ScanPlanner planner;
+  const PlanResult r = roots.PlanFrom(planner, {0, 0, 0});
+  ASSERT_EQ(r.status, PlanStatus::kPath) << r.reason;
+  for (const Eigen::Vector3f& q : r.path) {
+    EXPECT_GT(std::abs(std::hypot(q.x() - 5.0f, q.y()) - 1.5f), 0.9f) << q.transpose();
+  }
+  // The ring's near side, in front of the robot: root tops are obstacles.
+  const auto [top, top_ground] = Labels(planner, {3.4f, -0.5f, 0.1f}, {3.6f, 0.5f, 0.2f});
+  EXPECT_GT(top, 5);
+  EXPECT_EQ(top_ground, 0);
+}
+
+TEST(ScanPlanner, PlansAlongACliffEdgeButNeverOverIt) {
+  // A 2.5 m drop at x = 4 whose face and foot are hidden from above: the lower ground, at
+  // z = -2.5, is seen from 6 m out. The path stays half a Husky length back from the rim.
+  const DriveScene cliff([](float x, float) {
+    if (x <= 4.0f) return 0.0f;
+    return x < 10.0f ? std::numeric_limits<float>::quiet_NaN() : -2.5f;
+  });
+  for (const Eigen::Vector3f& robot : {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(2.5f, -5, 0)}) {
+    ScanPlanner planner;
+    const PlanResult r = cliff.PlanFrom(planner, robot);
+    ASSERT_FALSE(r.path.empty()) << r.reason;
+    for (const Eigen::Vector3f& q : r.path) {
+      EXPECT_LT(q.x(), 4.0f - 0.49f) << q.transpose();
+      EXPECT_GT(q.z(), -0.5f) << q.transpose();
+    }
+  }
+}
+
 TEST(ScanPlanner, SameInputsGiveTheSamePlanWhateverTheThreads) {
   auto run = [](int threads) {
     PlannerParams params;

@@ -99,6 +99,8 @@ class PaperPlanner final : public ScanningPlanner {
   static planner::PlannerParams WithSetup(planner::PlannerParams p, const PlannerSetup& setup) {
     p.region = setup.region;
     p.threads = setup.threads;
+    p.geodesic.max_step = static_cast<float>(setup.drive.max_step);
+    p.geodesic.max_slope_deg = static_cast<float>(setup.drive.max_slope_deg);
     return p;
   }
   static PlanOutcome::Status StatusOf(planner::PlanStatus s) {

@@ -216,6 +216,7 @@ void Trial::Setup() {
   PlannerSetup setup;
   setup.region = RegionPolygon(inputs_.world.region);
   setup.threads = lidar_->threads();
+  setup.drive = inputs_.world.robot.drive;
   setup.seed = spec_.seed;
   if (params_.planner->needs_known_scene) setup.known_scene = &simulation_->world();
   planner_ = params_.planner->make(setup, spec_.params);

@@ -16,7 +16,10 @@ struct GeodesicParams {
   int k = 8;
   float max_edge = 1.5f;
   float clearance = 1.0f;
-  float max_step = 0.4f;
+  // What the robot drives over, set from the robot (trial::PlannerSetup::drive), not keys of the
+  // table: an edge may rise or fall by max_step plus tan(max_slope) times its horizontal length.
+  float max_step = 0.08f;
+  float max_slope_deg = 30.0f;
 
   /// Throws PlannerInputError naming the key, the value and the rule.
   void Validate() const;

@@ -32,6 +32,8 @@ struct GroundParams {
   float tolerance = 0.15f;
   float column_cell = 0.2f;
   float column_height = 0.3f;
+  float step_radius = 0.4f;  // steps.h: the neighbourhood of the step test
+  float drop_reach = 6.0f;   // steps.h: how far lower ground makes a drop's rim
 
   /// Throws PlannerInputError naming the key, the value and the rule.
   void Validate() const;

@@ -31,6 +31,8 @@ struct PlannerParams {
   float graph_voxel = 0.7f;
   float quality_voxel = 0.75f;
   float blind_radius = 3.0f;
+  float support_radius = 1.0f;
+  int give_up_after = 5;
   GroundParams ground;
   GuidanceParams guidance;
   SiteParams sites;
@@ -93,6 +95,10 @@ struct PlanResult {
   std::size_t area_ground = 0, area_obstacles = 0;  // points in the planning area
 };
 
+/// Whether p (x, y) lies inside the region's corners by the even-odd rule; everywhere when they
+/// are fewer than 3.
+bool RegionContains(const std::vector<Eigen::Vector2f>& region, const Eigen::Vector3f& p);
+
 class ScanPlanner {
  public:
   /// Throws PlannerInputError for bad params.
@@ -151,6 +157,7 @@ class ScanPlanner {
 
   std::vector<Eigen::Vector3f> visited_;
   std::vector<Eigen::Vector3f> blacklist_;
+  int unreachable_plans_ = 0;    // plans in a row that reached no site
   std::vector<bool> field_set_;  // per map point: tau was computed at least once
   FrontierGrid frontier_;
   std::size_t frontier_cells_ = 0;

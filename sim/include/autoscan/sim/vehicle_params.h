@@ -16,6 +16,9 @@ struct VehicleParams {
   double max_linear_accel = 3.0;
   double max_angular_accel = 6.0;
   double wheel_friction = 1.0;
+  // What the robot can drive over, for planners (trial::PlannerSetup::limits).
+  double max_step = 0.08;
+  double max_slope_deg = 30.0;
 
   /// Throws InputError naming the field ("robot.drive.KEY"), its value and the rule.
   void Validate() const;

@@ -16,6 +16,7 @@
 
 #include "autoscan/core/params.h"
 #include "autoscan/sim/field_cloud.h"
+#include "autoscan/sim/vehicle_params.h"
 
 namespace autoscan::sim {
 class World;
@@ -116,6 +117,7 @@ struct PlannerSetup {
   std::vector<Eigen::Vector2f> region;  // the scan region's corners, world frame [m]
   int threads = 1;                      // threads it may use (its results must not depend on it)
   std::uint64_t seed = 0;               // the trial's seed, for planners that draw
+  sim::VehicleParams drive;             // the robot's drive: its speeds and what it can drive over
   /// The world itself, only for planners registered with needs_known_scene (coverage planners
   /// that by design need the scene known); null for every other.
   const sim::World* known_scene = nullptr;
