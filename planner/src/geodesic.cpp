@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <queue>
 #include <string>
 
@@ -42,7 +43,7 @@ GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& 
     clearance_[i] = d;
   }
   adjacency_.resize(nodes.size());
-  const float climb = std::tan(params_.max_slope_deg * 3.14159265f / 180.0f);
+  const float climb = std::tan(params_.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (!Clear(i)) continue;
     for (const std::size_t j : ground_.Knn(nodes[i], static_cast<std::size_t>(params_.k) + 1)) {

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <future>
 #include <limits>
-#include <unordered_set>
 
 #include "autoscan/core/thread_pool.h"
 #include "autoscan/core/voxel_key.h"
@@ -66,29 +65,32 @@ class SupportGrid {
   SupportGrid(const std::vector<Eigen::Vector3f>& positions, const std::vector<std::size_t>& ground,
               const PlannerParams& params)
       : cell_(0.5f * std::max(params.support_radius, 0.1f)), radius_(params.support_radius) {
-    for (const std::size_t i : ground) seen_.insert(Key(positions[i]));
+    for (const std::size_t i : ground) Mark(positions[i]);
   }
-  bool Seen(const Eigen::Vector3f& p) const { return seen_.count(Key(p)) > 0; }
-  void Mark(const Eigen::Vector3f& p) { seen_.insert(Key(p)); }
+  float cell() const { return cell_; }
+  bool Seen(const Eigen::Vector3f& p) const { return seen_.Find(Key(p)) != nullptr; }
+  void Mark(const Eigen::Vector3f& p) {
+    bool added = false;
+    seen_.FindOrAdd(Key(p), 0, added);
+  }
   bool Around(const Eigen::Vector3f& p) const {
     if (radius_ <= 0.0f) return true;
     for (float dx = -radius_; dx <= radius_ + 1e-4f; dx += cell_) {
       for (float dy = -radius_; dy <= radius_ + 1e-4f; dy += cell_) {
         if (std::hypot(dx, dy) > radius_ + 1e-4f) continue;
-        if (!seen_.count(Key(p + Eigen::Vector3f(dx, dy, 0.0f)))) return false;
+        if (!Seen(p + Eigen::Vector3f(dx, dy, 0.0f))) return false;
       }
     }
     return true;
   }
 
  private:
-  std::int64_t Key(const Eigen::Vector3f& p) const {
-    const auto x = static_cast<std::int64_t>(std::floor(p.x() / cell_));
-    const auto y = static_cast<std::int64_t>(std::floor(p.y() / cell_));
-    return (x << 32) ^ (y & 0xffffffff);
+  // Cells in x and y only: the key of the point's voxel at height 0.
+  std::uint64_t Key(const Eigen::Vector3f& p) const {
+    return core::VoxelKey(Eigen::Vector3f(p.x(), p.y(), 0.0f), cell_);
   }
   float cell_, radius_;
-  std::unordered_set<std::int64_t> seen_;
+  core::VoxelIndex seen_;
 };
 
 // The cycle's obstacle index (frontier clearance, the path graph, the refinement) and the path
@@ -123,7 +125,7 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<MapPoint>
   // drop's rim is assumed), or within the robot's own half length. They still have to keep the
   // clearance from obstacle points.
   std::vector<Eigen::Vector3f> blind;
-  const float step = 0.5f * std::max(params.support_radius, 0.1f);
+  const float step = support.cell();
   for (float dx = -params.blind_radius; dx <= params.blind_radius; dx += step) {
     for (float dy = -params.blind_radius; dy <= params.blind_radius; dy += step) {
       const float d = std::hypot(dx, dy);

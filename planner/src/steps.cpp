@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <unordered_map>
 
 #include "autoscan/core/thread_pool.h"
@@ -131,7 +132,7 @@ std::vector<bool> FindDrops(const std::vector<Eigen::Vector3f>& points,
   }
   // Per cell, the height above which its ground is on a rim: the least over the cells within
   // reach of (their lowest ground + what the robot could climb from there).
-  const float climb = std::tan(max_slope_deg * 3.14159265f / 180.0f);
+  const float climb = std::tan(max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   const int span = static_cast<int>(std::ceil(reach / cell));
   const float diagonal = cell * 1.41421356f;
   std::vector<float> rim(lowest.size(), inf);

@@ -47,6 +47,14 @@ class VoxelIndex {
     const Entry& e = slots_[Slot(key)];
     return e.key == key ? &e.value : nullptr;
   }
+  /// The value stored for `key`, or nullptr when it has none.
+  const std::uint32_t* Find(std::uint64_t key) const {
+    if (slots_.empty()) return nullptr;
+    for (std::size_t slot = Slot(key); slots_[slot].key != kEmpty; slot = (slot + 1) & mask_) {
+      if (slots_[slot].key == key) return &slots_[slot].value;
+    }
+    return nullptr;
+  }
   /// Asks the CPU to fetch the slot where `key` would be, for a FindOrAdd or Peek soon after.
   void Prefetch(std::uint64_t key) const {
     if (!slots_.empty()) __builtin_prefetch(&slots_[Slot(key)]);
