@@ -14,8 +14,10 @@ autoscan_add_module(sim
   src/point_cloud_io.cpp
   src/ray_caster.cpp
   src/ray_convex.cpp
+  src/ray_cells.cpp
   src/ray_grid.cpp
   src/ray_tiles.cpp
+  src/ray_triangles.cpp
   src/triangle_bvh.cpp
   src/resource_uri.cpp
   src/robot_model.cpp

@@ -64,4 +64,45 @@ struct GridWalk {
   double delta_i = 0, delta_j = 0, next_i = 0, next_j = 0;
 };
 
+/// A grid of cells_x by cells_y cells of size_x by size_y [m] with its corner at (x0, y0), and
+/// the reciprocals of the sizes.
+struct CellGrid {
+  double x0 = 0, y0 = 0, size_x = 1, size_y = 1, inv_x = 1, inv_y = 1;
+  long cells_x = 0, cells_y = 0;
+};
+
+/// Narrows the piece [s0, s1] of g to where it is within [band_lo - slack, band_hi + slack] in
+/// height; false when it is nowhere there.
+inline bool NarrowToBand(const RaySegment& g, double band_lo, double band_hi, double slack,
+                         double& s0, double& s1) {
+  if (g.d[2] == 0.0) return true;
+  const double sa = (band_lo - slack - g.p[2]) * g.inv[2];
+  const double sb = (band_hi + slack - g.p[2]) * g.inv[2];
+  s0 = std::max(s0, std::min(sa, sb));
+  s1 = std::min(s1, std::max(sa, sb));
+  return s0 <= s1;
+}
+
+/// Walks the cells of `grid` under the piece [s0, s1] of g, front to back: visit(i, j, s_in,
+/// s_out) for each cell inside the grid, with the fractions at which the piece enters and leaves
+/// it; the walk ends where the piece does, where it leaves the grid for good, or after a cell
+/// whose exit s_out makes done(s_out) true.
+template <class Visit, class Done>
+void WalkCells(const RaySegment& g, double s0, double s1, const CellGrid& grid, Visit&& visit,
+               Done&& done) {
+  GridWalk walk(g, s0, grid.x0, grid.y0, grid.size_x, grid.size_y, grid.inv_x, grid.inv_y);
+  double s_in = s0;
+  while (true) {
+    const double s_out = std::min(walk.Exit(), s1);
+    if (walk.Inside(grid.cells_x, grid.cells_y)) {
+      visit(walk.i, walk.j, s_in, s_out);
+    } else if (walk.Gone(grid.cells_x, grid.cells_y)) {
+      return;
+    }
+    if (s_out >= s1 || done(s_out)) return;
+    walk.Step();
+    s_in = s_out;
+  }
+}
+
 }  // namespace autoscan::sim::detail

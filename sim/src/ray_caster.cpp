@@ -40,9 +40,9 @@ RayHit ToHit(const ClosestStatic& c, const BulletWorld& w) {
   if (!c.hasHit()) return hit;
   hit.fraction = c.m_closestHitFraction;
   hit.body = w.StaticIndex(c.m_collisionObject);
-  // The height grid's and the convex solids' planes report unit normals (to float rounding), and
-  // most hits are on them; Bullet's triangle test reports its edges' cross product. Only a normal
-  // that is not unit yet pays for a square root and a division.
+  // The caster's own tests report unit normals (to float rounding); Bullet's triangle test, on
+  // the exact path and the slow fallback, its edges' cross product. Only a normal that is not
+  // unit yet pays for a square root and a division.
   const btVector3& n = c.m_hitNormalWorld;
   const btScalar length2 = n.length2();
   const btVector3 unit = std::abs(length2 - btScalar(1)) <= kUnitSlack ? n : n / std::sqrt(length2);

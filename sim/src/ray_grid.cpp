@@ -131,34 +131,27 @@ void RayGrid::CastPiece(const RaySegment& g, double s0, double s1, const btColli
   constexpr double kSlack = 0.01;
   // Slack on the half-cell test, in cells: rounding where two triangles meet.
   constexpr double kEdge = 1e-9;
-  const long cells_x = nx_ - 1, cells_y = ny_ - 1;
-  // Only where the piece is within the band of heights, with the height test's slack, can a
-  // cell's heights meet it: the walk starts where it enters the band and stops where it leaves.
-  double s_first = s0, s_last = s1;
-  if (g.d[2] != 0.0) {
-    const double sa = (band_lo - kSlack - g.p[2]) * g.inv[2];
-    const double sb = (band_hi + kSlack - g.p[2]) * g.inv[2];
-    s_first = std::max(s0, std::min(sa, sb));
-    s_last = std::min(s1, std::max(sa, sb));
-    if (s_first > s_last) return;
-  }
-  GridWalk walk(g, s_first, x0_, y0_, dx_, dy_, to_u_, to_v_);
+  const long cells_x = nx_ - 1;
+  const CellGrid cells{x0_, y0_, dx_, dy_, to_u_, to_v_, cells_x, ny_ - 1};
   // The nearest crossing so far: a hit must come before the closest one of the whole ray.
   double best = result.m_closestHitFraction;
   double best_approach = 0.0;
   constexpr std::size_t kNoHit = ~std::size_t{0};
   std::size_t hit = kNoHit;  // the half hit, 2 per cell: into triangles_
-  double s_in = s_first;
-  while (true) {
-    const double s_out = std::min(walk.Exit(), s_last);
-    if (walk.Inside(cells_x, cells_y)) {
-      const auto k = static_cast<std::size_t>(walk.j * cells_x + walk.i);
-      const double za = g.p[2] + g.d[2] * s_in, zb = g.p[2] + g.d[2] * s_out;
-      const Heights& z = z_[k];
-      if (std::max(za, zb) >= z.lo - kSlack && std::min(za, zb) <= z.hi + kSlack) {
+  // Only where the piece is within the band of heights, with the height test's slack, can a
+  // cell's heights meet it: the walk starts where it enters the band and stops where it leaves.
+  double s_first = s0, s_last = s1;
+  if (!NarrowToBand(g, band_lo, band_hi, kSlack, s_first, s_last)) return;
+  WalkCells(
+      g, s_first, s_last, cells,
+      [&](long i, long j, double s_in, double s_out) {
+        const auto k = static_cast<std::size_t>(j * cells_x + i);
+        const double za = g.p[2] + g.d[2] * s_in, zb = g.p[2] + g.d[2] * s_out;
+        const Heights& z = z_[k];
+        if (std::max(za, zb) < z.lo - kSlack || std::min(za, zb) > z.hi + kSlack) return;
         // Each half's plane, where the piece crosses it, and whether that is over the half.
-        const double cx = x0_ + static_cast<double>(walk.i) * dx_;
-        const double cy = y0_ + static_cast<double>(walk.j) * dy_;
+        const double cx = x0_ + static_cast<double>(i) * dx_;
+        const double cy = y0_ + static_cast<double>(j) * dy_;
         for (std::size_t half = 0; half < 2; ++half) {
           const Face& f = faces_[k].half[half];
           const double approach = f.nx * g.d[0] + f.ny * g.d[1] + f.nz * g.d[2];
@@ -174,15 +167,9 @@ void RayGrid::CastPiece(const RaySegment& g, double s0, double s1, const btColli
           best_approach = approach;
           hit = 2 * k + half;
         }
-      }
-    } else if (walk.Gone(cells_x, cells_y)) {
-      break;
-    }
-    // Everything in later cells lies beyond this one's exit.
-    if (s_out >= s_last || best <= s_out) break;
-    walk.Step();
-    s_in = s_out;
-  }
+      },
+      // Everything in later cells lies beyond this one's exit.
+      [&](double s_out) { return best <= s_out; });
   if (hit == kNoHit) return;
   const auto fraction = static_cast<btScalar>(best);
   if (fraction >= result.m_closestHitFraction) return;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "grid_walk.h"
 
@@ -12,8 +13,12 @@ namespace autoscan::sim::detail {
 /// How far [m] a piece of a ray reaches past the tile or box it is cut for.
 constexpr double kPieceSlack = 0.01;
 
-/// Bodies of more separate pieces than this are listed whole (AddBody).
+/// Bodies of more separate pieces than this are listed as their convex pieces and the rest
+/// (AddBody).
 constexpr std::size_t kMaxPieces = 8;
+
+/// The fewest triangles of a closed convex solid (a tetrahedron).
+constexpr std::size_t kMinSolid = 4;
 
 /// Meshes of at most this many triangles that close no convex solid (those are cast as planes)
 /// are tested triangle by triangle: a BVH walk over so few costs more than the tests it saves
@@ -33,91 +38,42 @@ struct CornerCollector : btTriangleCallback {
 
 }  // namespace
 
-PieceCallback::PieceCallback(const btVector3& a, const btVector3& b, double first, double last,
-                             const btCollisionObject& body,
-                             btCollisionWorld::RayResultCallback& closest)
-    : btTriangleRaycastCallback(a, b, closest.m_flags),
-      s0(first),
-      s1(last),
-      object(body),
-      result(closest) {
-  m_hitFraction =
-      static_cast<btScalar>(std::min(1.0, (result.m_closestHitFraction - s0) / (s1 - s0)));
-}
-
-btScalar PieceCallback::reportHit(const btVector3& normal, btScalar fraction, int part,
-                                  int triangle) {
-  btCollisionWorld::LocalShapeInfo shape_info{part, triangle};
-  const auto s = static_cast<btScalar>(s0 + static_cast<double>(fraction) * (s1 - s0));
-  if (s >= result.m_closestHitFraction) return m_hitFraction;
-  btCollisionWorld::LocalRayResult hit(&object, &shape_info, normal, s);
-  // The identity transform: the mesh's frame is the world frame.
-  result.addSingleResult(hit, true);
-  return fraction;
-}
-
-std::optional<PieceCallback> PieceCallback::Of(const btVector3& from, const btVector3& to,
-                                               double s0, double s1,
-                                               const btCollisionObject& object,
-                                               btCollisionWorld::RayResultCallback& result) {
-  s0 = std::max(0.0, s0);
-  s1 = std::min(1.0, s1);
-  if (s1 <= s0 || s0 >= result.m_closestHitFraction) return std::nullopt;
-  return std::optional<PieceCallback>(std::in_place, from.lerp(to, static_cast<btScalar>(s0)),
-                                      from.lerp(to, static_cast<btScalar>(s1)), s0, s1, object,
-                                      result);
+void CastPiece(const RaySegment& g, const FloatSlabs& slabs, double s0, double s1,
+               const btCollisionObject& object, const TriangleBvh& bvh,
+               btCollisionWorld::RayResultCallback& result) {
+  if (std::min(1.0, s1) <= std::max(0.0, s0)) return;
+  NearestTriangle nearest;
+  nearest.s = result.m_closestHitFraction;
+  if (s0 >= nearest.s) return;
+  bvh.Cast(g, slabs, s0, s1, nearest);
+  bvh.Report(nearest, g, object, result);
 }
 
 void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
                const btCollisionObject& object, const TriangleBvh& bvh,
                btCollisionWorld::RayResultCallback& result) {
-  std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
-  if (piece) bvh.Cast(*piece);
+  const RaySegment g(from.x(), from.y(), from.z(), to.x(), to.y(), to.z());
+  CastPiece(g, FloatSlabs(g), s0, s1, object, bvh, result);
 }
 
-SmallMesh::SmallMesh(std::vector<btVector3> triangle_corners)
-    : corners(std::move(triangle_corners)) {
-  for (std::size_t t = 0; 3 * t + 2 < corners.size(); ++t) {
-    const btVector3* c = &corners[3 * t];
-    const Eigen::Vector3d a(c[0].x(), c[0].y(), c[0].z()), b(c[1].x(), c[1].y(), c[1].z()),
-        e(c[2].x(), c[2].y(), c[2].z());
-    Eigen::Vector3d n = (b - a).cross(e - a);
-    // A degenerate triangle has no plane to reject by: every piece goes to Bullet's test.
-    n = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
-    planes.push_back({n.x(), n.y(), n.z(), n.dot(a)});
-  }
-}
-
-void CastTriangles(const btVector3& from, const btVector3& to, double s0, double s1,
-                   const btCollisionObject& object, const SmallMesh& mesh,
+void CastTriangles(const RaySegment& g, const btCollisionObject& object, const SmallMesh& mesh,
                    btCollisionWorld::RayResultCallback& result) {
-  std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
-  if (!piece) return;
-  // Far beyond the rounding of the piece's ends and of Bullet's own plane test [m].
-  constexpr double kPlaneSlack = 1e-4;
-  const btVector3 &a = piece->m_from, &b = piece->m_to;
-  std::array<btVector3, 3> triangle;
-  for (std::size_t t = 0; t < mesh.planes.size(); ++t) {
-    const SmallMesh::Plane& q = mesh.planes[t];
-    const double da = q.nx * a.x() + q.ny * a.y() + q.nz * a.z() - q.d;
-    const double db = q.nx * b.x() + q.ny * b.y() + q.nz * b.z() - q.d;
-    if ((da > kPlaneSlack && db > kPlaneSlack) || (da < -kPlaneSlack && db < -kPlaneSlack)) {
-      continue;
-    }
-    std::copy_n(mesh.corners.begin() + static_cast<long>(3 * t), 3, triangle.begin());
-    piece->processTriangle(triangle.data(), 0, static_cast<int>(t));
+  NearestTriangle nearest;
+  nearest.s = result.m_closestHitFraction;
+  for (std::size_t t = 0; t < mesh.tests.size(); ++t) mesh.tests.Test(t, g, nearest);
+  if (nearest.found()) {
+    mesh.tests.Report(nearest, g, static_cast<int>(nearest.triangle), object, result);
   }
 }
 
-RayMesh::RayMesh(const std::vector<btVector3>& corners, int user_index) : bvh(corners) {
-  object.setUserIndex(user_index);
-  object.setCollisionFlags(object.getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+void CastTriangles(const btVector3& from, const btVector3& to, const btCollisionObject& object,
+                   const SmallMesh& mesh, btCollisionWorld::RayResultCallback& result) {
+  CastTriangles(RaySegment(from.x(), from.y(), from.z(), to.x(), to.y(), to.z()), object, mesh,
+                result);
 }
 
 struct RayTiles::Tile {
   std::vector<Listed> objects;
-  std::vector<btVector3> corners;  // 3 per triangle, world frame, while building (none on a grid)
-  std::unique_ptr<RayMesh> mesh;   // the tile's triangles (none on a grid)
   float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
 };
 
@@ -144,8 +100,9 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile)
   const auto last = [&](double v, double origin, long n) {
     return std::clamp(static_cast<long>(std::ceil((v - origin) / size_)) - 1, 0L, n - 1);
   };
-  // On a height grid the tiles keep only their height ranges; else each its triangles' corners.
+  // The tiles keep only the terrain's height ranges, for the walk over the grid or the cells.
   grid_ = RayGrid::Of(mesh_W);
+  if (!grid_) terrain_cells_ = std::make_unique<RayCells>(mesh_W);
   for (const auto& t : mesh_W.triangles) {
     const Eigen::Vector3d &a = mesh_W.vertices[t[0]], &b = mesh_W.vertices[t[1]],
                           &c = mesh_W.vertices[t[2]];
@@ -157,10 +114,6 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile)
       for (long iy = iy0; iy <= iy1; ++iy) {
         Tile& p = Make(ix, iy);
         for (const Eigen::Vector3d* v : {&a, &b, &c}) {
-          if (!grid_) {
-            p.corners.emplace_back(static_cast<btScalar>(v->x()), static_cast<btScalar>(v->y()),
-                                   static_cast<btScalar>(v->z()));
-          }
           p.z_lo = std::min(p.z_lo, static_cast<float>(v->z()));
           p.z_hi = std::max(p.z_hi, static_cast<float>(v->z()));
         }
@@ -168,22 +121,14 @@ RayTiles::RayTiles(const TriangleMesh& mesh_W, int user_index, double tile)
     }
   }
   cells_.resize(tiles_.size());
-  grid_object_.setUserIndex(user_index);
-  grid_object_.setCollisionFlags(grid_object_.getCollisionFlags() |
-                                 btCollisionObject::CF_STATIC_OBJECT);
+  terrain_object_.setUserIndex(user_index);
+  terrain_object_.setCollisionFlags(terrain_object_.getCollisionFlags() |
+                                    btCollisionObject::CF_STATIC_OBJECT);
   for (std::size_t k = 0; k < tiles_.size(); ++k) {
     const std::unique_ptr<Tile>& p = tiles_[k];
     if (!p || p->z_lo > p->z_hi) continue;  // no triangle reaches into it
     cells_[k].z_lo = p->z_lo;
     cells_[k].z_hi = p->z_hi;
-    if (grid_) {  // the tile is only a height range and a list of objects
-      cells_[k].object = &grid_object_;
-      continue;
-    }
-    p->mesh = std::make_unique<RayMesh>(p->corners, user_index);
-    p->corners = {};
-    cells_[k].object = &p->mesh->object;
-    cells_[k].bvh = &p->mesh->bvh;
   }
 }
 
@@ -217,7 +162,7 @@ void RayTiles::AddTriangles(const btCollisionObject* object, std::vector<btVecto
   Object o{object, lo, hi, ConvexSolid::Of(corners), nullptr, nullptr};
   if (!o.convex) {
     if (static_cast<int>(corners.size() / 3) <= kSmallMesh) {
-      o.small = std::make_unique<SmallMesh>(std::move(corners));
+      o.small = std::make_unique<SmallMesh>(corners);
     } else {
       o.bvh = std::make_unique<TriangleBvh>(corners);
     }
@@ -234,7 +179,7 @@ std::vector<std::string> RayTiles::BodyPaths(std::size_t bodies) const {
     if (("+" + p + "+").find("+" + way + "+") != std::string::npos) return;
     p += (p.empty() ? "" : "+") + way;
   };
-  note(grid_object_.getUserIndex(), grid_ ? "grid" : "bvh");
+  note(terrain_object_.getUserIndex(), grid_ ? "grid" : "cells");
   for (const Object& o : objects_) {
     note(o.object->getUserIndex(), o.convex  ? "faces"
                                    : o.small ? "triangles"
@@ -265,41 +210,55 @@ void RayTiles::List(int index, const btVector3& lo, const btVector3& hi) {
   }
 }
 
-void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* object, int user_index,
-                       const btVector3& lo, const btVector3& hi, double margin) {
-  // Connected pieces: vertices joined by the triangles' edges (union-find).
-  std::vector<std::uint32_t> root(mesh_W.vertices.size());
+namespace {
+
+// Each triangle's connected piece (vertices joined by the triangles' edges, union-find),
+// numbered in the order of the pieces' first triangles.
+std::vector<std::uint32_t> PieceOfEachTriangle(const TriangleMesh& mesh) {
+  std::vector<std::uint32_t> root(mesh.vertices.size());
   for (std::uint32_t v = 0; v < root.size(); ++v) root[v] = v;
   const auto find = [&](std::uint32_t v) {
     while (root[v] != v) v = root[v] = root[root[v]];
     return v;
   };
-  for (const auto& t : mesh_W.triangles) {
+  for (const auto& t : mesh.triangles) {
     root[find(t[1])] = find(t[0]);
     root[find(t[2])] = find(t[0]);
   }
-  std::vector<std::uint32_t> pieces;  // the pieces' roots, in the order of their first triangle
-  for (const auto& t : mesh_W.triangles) {
-    if (std::find(pieces.begin(), pieces.end(), find(t[0])) == pieces.end()) {
-      pieces.push_back(find(t[0]));
-      // Many pieces (a mesh file whose triangles share no vertices): one box for the body.
-      if (pieces.size() > kMaxPieces) return AddObject(object, lo, hi);
+  constexpr std::uint32_t kUnnumbered = ~std::uint32_t{0};
+  std::vector<std::uint32_t> number(root.size(), kUnnumbered), piece;
+  piece.reserve(mesh.triangles.size());
+  std::uint32_t pieces = 0;
+  for (const auto& t : mesh.triangles) {
+    std::uint32_t& n = number[find(t[0])];
+    if (n == kUnnumbered) n = pieces++;
+    piece.push_back(n);
+  }
+  return piece;
+}
+
+}  // namespace
+
+void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* object, int user_index,
+                       const btVector3& lo, const btVector3& hi, double margin) {
+  const std::vector<std::uint32_t> piece_of = PieceOfEachTriangle(mesh_W);
+  const std::size_t pieces =
+      piece_of.empty() ? 0 : *std::max_element(piece_of.begin(), piece_of.end()) + 1;
+  if (pieces < 2) return AddObject(object, lo, hi);
+  std::vector<std::vector<btVector3>> corners(pieces);
+  for (std::size_t t = 0; t < piece_of.size(); ++t) {
+    for (const std::uint32_t v : mesh_W.triangles[t]) {
+      corners[piece_of[t]].emplace_back(static_cast<btScalar>(mesh_W.vertices[v].x()),
+                                        static_cast<btScalar>(mesh_W.vertices[v].y()),
+                                        static_cast<btScalar>(mesh_W.vertices[v].z()));
     }
   }
-  if (pieces.size() < 2) return AddObject(object, lo, hi);
-  for (const std::uint32_t piece : pieces) {
-    std::vector<btVector3> corners;
+  // Lists triangles as an object of their own, reporting the body, its box grown by `margin`.
+  const auto list = [&](std::vector<btVector3> piece) {
     btVector3 piece_lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), piece_hi = -piece_lo;
-    for (const auto& t : mesh_W.triangles) {
-      if (find(t[0]) != piece) continue;
-      for (const std::uint32_t v : t) {
-        const btVector3 p(static_cast<btScalar>(mesh_W.vertices[v].x()),
-                          static_cast<btScalar>(mesh_W.vertices[v].y()),
-                          static_cast<btScalar>(mesh_W.vertices[v].z()));
-        corners.push_back(p);
-        piece_lo.setMin(p);
-        piece_hi.setMax(p);
-      }
+    for (const btVector3& p : piece) {
+      piece_lo.setMin(p);
+      piece_hi.setMax(p);
     }
     const btVector3 grow(static_cast<btScalar>(margin), static_cast<btScalar>(margin),
                          static_cast<btScalar>(margin));
@@ -307,8 +266,27 @@ void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* obje
     pieces_.back()->setUserIndex(user_index);
     pieces_.back()->setCollisionFlags(pieces_.back()->getCollisionFlags() |
                                       btCollisionObject::CF_STATIC_OBJECT);
-    AddTriangles(pieces_.back().get(), std::move(corners), piece_lo - grow, piece_hi + grow);
+    AddTriangles(pieces_.back().get(), std::move(piece), piece_lo - grow, piece_hi + grow);
+  };
+  if (pieces <= kMaxPieces) {
+    for (std::vector<btVector3>& piece : corners) list(std::move(piece));
+    return;
   }
+  // Many pieces (leaf cards around a trunk, a mesh file whose triangles share no vertices): the
+  // pieces that close convex solids (the trunk, rocks), up to kMaxPieces, on their own, as planes
+  // in boxes of their own; all the others together. A ray passing under a crown of cards then
+  // skips the cards' box, and one hitting the trunk meets its faces.
+  std::vector<btVector3> rest;
+  std::size_t solids = 0;
+  for (std::vector<btVector3>& piece : corners) {
+    if (solids < kMaxPieces && piece.size() >= 3 * kMinSolid && ConvexSolid::Of(piece)) {
+      list(std::move(piece));
+      ++solids;
+    } else {
+      rest.insert(rest.end(), piece.begin(), piece.end());
+    }
+  }
+  if (!rest.empty()) list(std::move(rest));
 }
 
 void RayTiles::Cast(const btVector3& from, const btVector3& to,
@@ -329,6 +307,7 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
   GridWalk walk(segment, 0.0, x0_, y0_, size_, size_, inv_size_, inv_size_);
   double s_in = 0.0;
   const SegmentSlabs<btVector3, double> slabs(from, segment.inv);
+  std::optional<FloatSlabs> float_slabs;  // for the BVH walks, worked out at the first
   // Each object once per ray: asked again, its box would still be where it was, and the closest
   // hit only nearer.
   const auto ask = [&](int o) {
@@ -345,11 +324,13 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
       return;
     }
     if (object.small) {
-      CastTriangles(from, to, enter - slack, exit + slack, *object.object, *object.small, result);
+      CastTriangles(segment, *object.object, *object.small, result);
       return;
     }
     if (object.bvh) {
-      CastPiece(from, to, enter - slack, exit + slack, *object.object, *object.bvh, result);
+      if (!float_slabs) float_slabs.emplace(segment);
+      CastPiece(segment, *float_slabs, enter - slack, exit + slack, *object.object, *object.bvh,
+                result);
       return;
     }
     btCollisionWorld::rayTestSingle(
@@ -369,11 +350,12 @@ void RayTiles::Cast(const btVector3& from, const btVector3& to,
       const Cell& cell = cells_[static_cast<std::size_t>(walk.j * nx_ + walk.i)];
       const double za = segment.p[2] + dz * s_in, zb = segment.p[2] + dz * s_out;
       if (std::max(za, zb) >= cell.z_lo - kSlack && std::min(za, zb) <= cell.z_hi + kSlack) {
-        if (cell.bvh != nullptr) {
-          CastPiece(from, to, s_in - slack, s_out + slack, *cell.object, *cell.bvh, result);
-        } else if (grid_) {
-          grid_->CastPiece(segment, s_in - slack, s_out + slack, *cell.object, result, cell.z_lo,
+        if (grid_) {
+          grid_->CastPiece(segment, s_in - slack, s_out + slack, terrain_object_, result, cell.z_lo,
                            cell.z_hi);
+        } else {
+          terrain_cells_->CastPiece(segment, s_in - slack, s_out + slack, terrain_object_, result,
+                                    cell.z_lo, cell.z_hi);
         }
       }
       const double ray_lo = std::min(za, zb) - kSlack, ray_hi = std::max(za, zb) + kSlack;

@@ -5,9 +5,9 @@
 // faces, ray_convex.h; a few triangles one by one; else a TriangleBvh), and stopping after the
 // first tile in which it hits before leaving it. The terrain is cast in the same walk where the
 // ray is within a tile's height range: cell by cell on a regular height grid (RayGrid), else
-// through the tile's own TriangleBvh (measured: one BVH over a whole terrain cast before the
-// walk was 0.74x as fast on a float-rounded grid). Bullet's own BVH walk has no such early exit:
-// a long grazing ray walks every node its box overlaps.
+// through the cells of RayCells, each listing its few triangles (measured against a TriangleBvh
+// per tile: docs/results.md). Bullet's own BVH walk has no such early exit: a long grazing ray
+// walks every node its box overlaps.
 
 #include <btBulletCollisionCommon.h>
 
@@ -15,15 +15,15 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "BulletCollision/NarrowPhaseCollision/btRaycastCallback.h"
 #include "autoscan/sim/mesh.h"
+#include "ray_cells.h"
 #include "ray_convex.h"
 #include "ray_grid.h"
+#include "ray_triangles.h"
 #include "triangle_bvh.h"
 
 namespace autoscan::sim::detail {
@@ -69,59 +69,39 @@ struct SegmentSlabs {
   bool parallel[3];
 };
 
-/// Bullet's triangle test on the piece [s0, s1] of a ray (fractions of the whole segment, ends
-/// a and b); hits go to the whole ray's callback at their fraction along it.
-struct PieceCallback : btTriangleRaycastCallback {
-  PieceCallback(const btVector3& a, const btVector3& b, double first, double last,
-                const btCollisionObject& body, btCollisionWorld::RayResultCallback& closest);
-  /// The callback for the piece [s0, s1] clamped to [0, 1]; none when that is empty or starts
-  /// past the closest hit so far.
-  static std::optional<PieceCallback> Of(const btVector3& from, const btVector3& to, double s0,
-                                         double s1, const btCollisionObject& object,
-                                         btCollisionWorld::RayResultCallback& result);
-  btScalar reportHit(const btVector3& normal, btScalar fraction, int part, int triangle) override;
-  double s0, s1;
-  const btCollisionObject& object;
-  btCollisionWorld::RayResultCallback& result;
-};
-
-/// Casts the piece [s0, s1] of the segment from -> to against a static triangle mesh in the
-/// world frame, through its BVH (front to back, cut short by the closest hit) and Bullet's
-/// triangle test, and reports a hit closer than result.m_closestHitFraction at its fraction
-/// along the whole segment, as `object`.
+/// Casts the piece [s0, s1] of the segment g against a static triangle mesh in the world frame,
+/// through its BVH (front to back, cut short by the closest hit), and reports a hit closer than
+/// result.m_closestHitFraction at its fraction along g, as `object`.
+void CastPiece(const RaySegment& g, const FloatSlabs& slabs, double s0, double s1,
+               const btCollisionObject& object, const TriangleBvh& bvh,
+               btCollisionWorld::RayResultCallback& result);
+/// The same on the segment from -> to.
 void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
                const btCollisionObject& object, const TriangleBvh& bvh,
                btCollisionWorld::RayResultCallback& result);
 
-/// A small mesh's triangles, tested one by one without a BVH walk: their corners and planes.
+/// A small mesh's triangles, tested one by one without a BVH walk.
 struct SmallMesh {
   /// `corners`: 3 per triangle, in the frame rays are cast in.
-  explicit SmallMesh(std::vector<btVector3> corners);
-  std::vector<btVector3> corners;
-  struct Plane {
-    double nx, ny, nz, d;  // unit normal n and offset: n . x = d on the plane
-  };
-  std::vector<Plane> planes;  // one per triangle
+  explicit SmallMesh(const std::vector<btVector3>& corners) : tests(corners) {}
+  RayTriangles tests;
 };
 
-/// As CastPiece, testing each triangle of a small mesh in turn, except those whose plane both
-/// ends of the piece lie clearly on one side of: Bullet's triangle test rejects those first.
-void CastTriangles(const btVector3& from, const btVector3& to, double s0, double s1,
-                   const btCollisionObject& object, const SmallMesh& mesh,
+/// As CastPiece, testing each triangle of a small mesh in turn.
+void CastTriangles(const RaySegment& g, const btCollisionObject& object, const SmallMesh& mesh,
                    btCollisionWorld::RayResultCallback& result);
-
-/// Triangles in a BVH of their own, world frame, hits reporting `user_index` as their body.
-struct RayMesh {
-  /// `corners`: 3 per triangle, world frame.
-  RayMesh(const std::vector<btVector3>& corners, int user_index);
-  TriangleBvh bvh;
-  btCollisionObject object;  // what a hit reports: static, with the body's index
-};
+/// The same on the segment from -> to.
+void CastTriangles(const btVector3& from, const btVector3& to, const btCollisionObject& object,
+                   const SmallMesh& mesh, btCollisionWorld::RayResultCallback& result);
 
 class RayTiles {
  public:
+  /// The tiles' size [m]. Measured with `autoscan bench lidar` against 2.5 and 10 m, after the
+  /// terrain's cells (RayCells) took the triangles out of the tiles: 5 m as fast or faster on
+  /// every scene tried (docs/results.md).
+  static constexpr double kTile = 5.0;
   /// Tiles of `tile` metres over the mesh's x-y bounds; hits report `user_index` as their body.
-  RayTiles(const TriangleMesh& mesh_W, int user_index, double tile = 2.5);
+  RayTiles(const TriangleMesh& mesh_W, int user_index, double tile = kTile);
   ~RayTiles();
   RayTiles(const RayTiles&) = delete;
   RayTiles& operator=(const RayTiles&) = delete;
@@ -135,14 +115,15 @@ class RayTiles {
                     const btVector3& lo, const btVector3& hi);
 
   /// How each body is cast, by its index (`bodies` of them): the terrain "grid" (cell by cell on
-  /// its height grid) or "bvh" (a TriangleBvh per tile); an object "faces" (a convex solid's
+  /// its height grid) or "cells" (RayCells); an object "faces" (a convex solid's
   /// planes), "triangles" (a few, one by one), "bvh" or "bullet" (btCollisionWorld's
   /// rayTestSingle on its shape, the slow path); a body cast in pieces lists each piece's way
   /// once, joined by "+".
   std::vector<std::string> BodyPaths(std::size_t bodies) const;
   /// Lists a static body whose mesh (world frame) is `object`'s: one made of a few separate
   /// pieces (a tree's trunk and crown) is listed piece by piece, each with its own box grown by
-  /// `margin`, so that a ray crossing the body's box but not a piece's skips that piece.
+  /// `margin`, so that a ray crossing the body's box but not a piece's skips that piece; one of
+  /// many (leaf cards around a trunk) as its pieces that close convex solids and the rest.
   void AddBody(const TriangleMesh& mesh_W, const btCollisionObject* object, int user_index,
                const btVector3& lo, const btVector3& hi, double margin);
 
@@ -170,14 +151,12 @@ class RayTiles {
     float z_lo, z_hi;  // its box's height range [m]
   };
   // What the grid walk reads of a tile, packed so that a ray's walk reads one small slot per
-  // tile: its terrain's height range (empty: lo > hi) and triangles (none on a grid), the objects
-  // listed on it and the height range of all their boxes: a ray passing above or below that
-  // skips the list at once (most tiles a ray crosses hold none of their objects at its height).
+  // tile: its terrain's height range (empty: lo > hi), the objects listed on it and the height
+  // range of all their boxes: a ray passing above or below that skips the list at once (most tiles
+  // a ray crosses hold none of their objects at its height).
   struct Cell {
     float z_lo = std::numeric_limits<float>::max(), z_hi = -std::numeric_limits<float>::max();
     const Listed* objects = nullptr;
-    const btCollisionObject* object = nullptr;  // what a terrain hit in the tile reports
-    const TriangleBvh* bvh = nullptr;           // the tile's triangles; null on a grid terrain
     int n_objects = 0;
     float objects_z_lo = std::numeric_limits<float>::max();
     float objects_z_hi = -std::numeric_limits<float>::max();
@@ -201,7 +180,8 @@ class RayTiles {
   std::vector<std::unique_ptr<Tile>> tiles_;  // nx * ny, null where nothing lies
   std::vector<Cell> cells_;                   // nx * ny
   std::unique_ptr<RayGrid> grid_;             // the terrain's height grid, if it is one
-  btCollisionObject grid_object_;             // what a hit on the grid reports
+  std::unique_ptr<RayCells> terrain_cells_;   // else its triangles in cells
+  btCollisionObject terrain_object_;          // what a hit on the terrain reports
 };
 
 }  // namespace autoscan::sim::detail

@@ -13,14 +13,10 @@ namespace {
 constexpr int kBins = 16;
 constexpr float kTraversalCost = 1.0f;  // SAH: a node visit against one triangle test
 constexpr float kTriangleCost = 1.5f;
-// Bullet's triangle test takes points up to 1e-4 of |edge cross product|^2 outside an edge: a
-// little beyond the triangle's box. Boxes grow by this share of the triangle's longest edge.
+// The triangle test takes points whose barycentric coordinates are down to -1e-4: a little
+// beyond the triangle's box. Boxes grow by this share of the triangle's longest edge.
 constexpr float kEdgeReach = 2e-4f;
 constexpr float kAbsoluteReach = 1e-6f;  // [m]
-// How far [m] from a triangle's plane both ends of the piece in a leaf's box must lie, on one
-// side, for the triangle to be skipped: far beyond the float rounding of the box's fractions
-// (1e-7 of a ray of at most 200 m) and of Bullet's own plane test.
-constexpr double kPlaneSlack = 1e-4;
 
 struct Box {
   Eigen::Array3f lo = Eigen::Array3f::Constant(std::numeric_limits<float>::max());
@@ -178,45 +174,43 @@ TriangleBvh::TriangleBvh(const std::vector<btVector3>& corners) {
     b.median_only = true;
     b.Split(0, 0, static_cast<int>(n), 0);
   }
-  corners_.reserve(3 * n);
+  std::vector<btVector3> ordered;
+  ordered.reserve(3 * n);
   index_.reserve(n);
-  planes_.reserve(n);
   for (const int t : b.order) {
     const btVector3* c = &corners[3 * static_cast<std::size_t>(t)];
-    corners_.insert(corners_.end(), c, c + 3);
+    ordered.insert(ordered.end(), c, c + 3);
     index_.push_back(t);
-    const Eigen::Vector3d p0(c[0].x(), c[0].y(), c[0].z()), p1(c[1].x(), c[1].y(), c[1].z()),
-        p2(c[2].x(), c[2].y(), c[2].z());
-    Eigen::Vector3d normal = (p1 - p0).cross(p2 - p0);
-    // A degenerate triangle has no plane to reject by: every piece goes to Bullet's test.
-    normal = normal.norm() > 0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d::Zero();
-    planes_.push_back({normal.x(), normal.y(), normal.z(), normal.dot(p0)});
+  }
+  tests_ = RayTriangles(ordered);
+}
+
+FloatSlabs::FloatSlabs(const RaySegment& g) {
+  for (int k = 0; k < 3; ++k) {
+    p[k] = static_cast<float>(g.p[k]);
+    // A direction without a component along an axis: a huge, finite reciprocal of the right
+    // sign, so that the slab products stay numbers.
+    const auto dk = static_cast<float>(g.d[k]);
+    inverse[k] = 1.0f / (dk == 0.0f ? 1e-30f : dk);
+    near_side[k] = inverse[k] < 0.0f;
   }
 }
 
-void TriangleBvh::Cast(btTriangleRaycastCallback& callback) const {
+void TriangleBvh::Cast(const RaySegment& g, const FloatSlabs& slabs, double s0, double s1,
+                       NearestTriangle& nearest) const {
   if (nodes_.empty()) return;
-  const btVector3& a = callback.m_from;
-  const btVector3 d = callback.m_to - a;
-  float inverse[3], offset[3];
-  int near_side[3];  // per axis, whether the near face of a box is its hi (1) or lo (0) face
-  for (int k = 0; k < 3; ++k) {
-    // A direction without a component along an axis: a huge, finite reciprocal of the right
-    // sign, so that the slab products stay numbers.
-    const float dk = d[k] == 0.0f ? 1e-30f : d[k];
-    inverse[k] = 1.0f / dk;
-    offset[k] = a[k] * inverse[k];
-    near_side[k] = inverse[k] < 0.0f;
-  }
-  // The fractions [t0, t1] of the segment inside a node's box up to `limit`; t0 > t1 when none.
-  // The near and far faces per axis are known from the direction's signs.
+  const auto start = static_cast<float>(std::max(0.0, s0));
+  const auto end = static_cast<float>(std::min(1.0, s1));
+  // The fractions [t0, t1] of the segment inside a node's box within [start, limit]; t0 > t1
+  // when none. Without branches or indexed loads: min and max sort each axis's two faces.
   const auto clip = [&](const Node& node, float limit, float& t0, float& t1) {
-    const float* faces[2] = {node.lo, node.hi};
-    t0 = 0.0f;
+    t0 = start;
     t1 = limit;
     for (int k = 0; k < 3; ++k) {
-      t0 = std::max(t0, faces[near_side[k]][k] * inverse[k] - offset[k]);
-      t1 = std::min(t1, faces[1 - near_side[k]][k] * inverse[k] - offset[k]);
+      const float a = (node.lo[k] - slabs.p[k]) * slabs.inverse[k];
+      const float b = (node.hi[k] - slabs.p[k]) * slabs.inverse[k];
+      t0 = std::max(t0, std::min(a, b));
+      t1 = std::min(t1, std::max(a, b));
     }
   };
   // Entry fraction of the segment into a node's box, or +inf when it misses it before `limit`.
@@ -225,37 +219,23 @@ void TriangleBvh::Cast(btTriangleRaycastCallback& callback) const {
     clip(node, limit, t0, t1);
     return t0 <= t1 ? t0 : std::numeric_limits<float>::infinity();
   };
-  const double ax = a.x(), ay = a.y(), az = a.z(), dx = d.x(), dy = d.y(), dz = d.z();
+  // The walk's limit: the piece's end or the nearest hit, whichever comes first; the hit's
+  // fraction rounded to float and then up by a little more than that rounding.
+  const auto limit = [&] { return std::min(end, static_cast<float>(nearest.s) * (1.0f + 1e-6f)); };
+  float reach = limit();
   std::array<std::uint32_t, kMaxDepth> stack;
   std::array<float, kMaxDepth> stack_t;
   int top = 0;
-  if (enter(nodes_[0], callback.m_hitFraction) == std::numeric_limits<float>::infinity()) return;
+  if (enter(nodes_[0], reach) == std::numeric_limits<float>::infinity()) return;
   std::uint32_t node = 0;
-  btVector3 triangle[3];
   while (true) {
     const Node& n = nodes_[node];
     if (n.count > 0) {
-      // Where the segment is inside the leaf's box: a triangle whose plane that piece does not
-      // cross (by more than kPlaneSlack) cannot be hit, and Bullet's test would reject it.
-      float t0, t1;
-      clip(n, callback.m_hitFraction, t0, t1);
-      for (std::uint32_t t = n.first; t < n.first + n.count; ++t) {
-        const Plane& q = planes_[t];
-        const double e = q.nx * ax + q.ny * ay + q.nz * az - q.d;
-        const double slope = q.nx * dx + q.ny * dy + q.nz * dz;
-        const double e0 = e + slope * t0, e1 = e + slope * t1;
-        if ((e0 > kPlaneSlack && e1 > kPlaneSlack) || (e0 < -kPlaneSlack && e1 < -kPlaneSlack)) {
-          continue;
-        }
-        triangle[0] = corners_[3 * t];
-        triangle[1] = corners_[3 * t + 1];
-        triangle[2] = corners_[3 * t + 2];
-        callback.processTriangle(triangle, 0, index_[t]);
-      }
+      for (std::uint32_t t = n.first; t < n.first + n.count; ++t) tests_.Test(t, g, nearest);
+      reach = limit();
     } else {
-      const float limit = callback.m_hitFraction;
-      float t_left = enter(nodes_[n.first], limit);
-      float t_right = enter(nodes_[n.first + 1], limit);
+      float t_left = enter(nodes_[n.first], reach);
+      float t_right = enter(nodes_[n.first + 1], reach);
       std::uint32_t near = n.first, far = n.first + 1;
       if (t_right < t_left) {
         std::swap(near, far);
@@ -271,11 +251,11 @@ void TriangleBvh::Cast(btTriangleRaycastCallback& callback) const {
         continue;
       }
     }
-    // The next node on the stack that still starts before the closest hit.
+    // The next node on the stack that still starts before the nearest hit.
     do {
       if (top == 0) return;
       --top;
-    } while (stack_t[static_cast<std::size_t>(top)] > callback.m_hitFraction);
+    } while (stack_t[static_cast<std::size_t>(top)] > reach);
     node = stack[static_cast<std::size_t>(top)];
   }
 }

@@ -106,9 +106,11 @@ TEST(LidarSpec, BadSpecsAreClearErrors) {
             std::string::npos);
 }
 
-// A third-party mesh terrain (its tiles cast through Bullet BVHs), a mesh-file terrain on a
-// height grid and a heightfield one with buildings (both cast cell by cell on the grid, the
-// buildings as convex solids), and a forest (trunks and crowns cast apart, as convex solids).
+// Mesh terrains on no exact grid (irregular, third-party, rounded to float: cast through the
+// terrain cells), a mesh-file terrain on a height grid and a heightfield one with buildings (both
+// cast cell by cell on the grid, the buildings as convex solids), a forest (trunks and crowns cast
+// apart, as convex solids) and trees of leaf cards (their trunks as convex solids, the cards
+// through a BVH).
 class RayCasterOn : public testing::TestWithParam<std::string> {};
 
 WorldSpec WorldFor(const std::string& name, const test::ScratchDir& dir) {
@@ -124,6 +126,22 @@ WorldSpec WorldFor(const std::string& name, const test::ScratchDir& dir) {
                   "[0, 0, 30]}\n"
                   "robot:\n  urdf: " +
                       test::SourcePath("robots/husky/husky.urdf") + "\n"));
+  }
+  if (name == "leaf-cards") {
+    WriteObj(FloatNoiseGrid(60.0, 80, 4.0), dir.Path("grid.obj"), "test");
+    std::string objects;
+    for (int k = 0; k < 8; ++k) {
+      const std::string file = "tree" + std::to_string(k) + ".obj";
+      WriteObj(LeafCardTree(8.0 + k, 2.5, 0.2, 300, static_cast<std::uint64_t>(k)), dir.Path(file),
+               "test");
+      objects += "  - {name: tree" + std::to_string(k) + ", type: mesh, file: " + file +
+                 ", position: [" + std::to_string(-21 + 6 * k) + ", " +
+                 std::to_string(k % 2 == 0 ? 4 : -5) + ", 0]}\n";
+    }
+    return LoadWorldSpec(dir.Write(
+        "leaf_cards.yaml", "terrain:\n  mesh: {file: grid.obj}\nobjects:\n" + objects +
+                               "robot:\n  urdf: " + test::SourcePath("robots/husky/husky.urdf") +
+                               "\n"));
   }
   if (name != "agriculture") return LoadWorldSpec(test::SourcePath(name));
   // Clearpath's agriculture world, placed as its launch files do.
@@ -219,14 +237,34 @@ std::string WorldName(const testing::TestParamInfo<std::string>& world) {
   if (world.param == "irregular") return "IrregularMeshTerrain";
   if (world.param == "worlds/valley.yaml") return "GridMeshFile";
   if (world.param == "worlds/bench/streets.yaml") return "Heightfield";
+  if (world.param == "leaf-cards") return "LeafCardTreesOnAFloatGrid";
   return "Forest";
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, RayCasterOn,
-                         testing::Values("irregular", "agriculture", "worlds/valley.yaml",
-                                         "worlds/bench/streets.yaml",
+                         testing::Values("irregular", "leaf-cards", "agriculture",
+                                         "worlds/valley.yaml", "worlds/bench/streets.yaml",
                                          "worlds/bench/forest_trail.yaml"),
                          WorldName);
+
+// Which way each body is cast: the float-rounded terrain through its cells, each leaf-card tree
+// as its trunk's faces and a BVH over its cards; the leaf-card trees' rays are really hit.
+TEST(RayCaster, CastsLeafCardTreesAsTrunkFacesAndACardBvh) {
+  test::ScratchDir dir;
+  const World world(WorldFor("leaf-cards", dir));
+  const std::vector<std::string> paths = RayCaster(world, 1).BodyPaths();
+  ASSERT_EQ(paths.size(), world.bodies().size());
+  int trees = 0;
+  for (std::size_t b = 0; b < paths.size(); ++b) {
+    if (world.bodies()[b].is_terrain) {
+      EXPECT_EQ(paths[b], "cells");
+    } else {
+      EXPECT_EQ(paths[b], "faces+bvh") << world.bodies()[b].name;
+      ++trees;
+    }
+  }
+  EXPECT_EQ(trees, 8);
+}
 
 // The block form: each ray is made and taken exactly once, on whichever thread, and its hit is
 // the one the batch form gives.

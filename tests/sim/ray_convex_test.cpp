@@ -68,7 +68,7 @@ TEST_P(ConvexSolidOf, FindsTheTriangleTestsHits) {
   const std::vector<btVector3> corners = Corners(mesh);
   const std::unique_ptr<ConvexSolid> solid = ConvexSolid::Of(corners);
   ASSERT_NE(solid, nullptr);
-  const SmallMesh triangles(corners);
+  const BvhMesh bullet(mesh);
   btCollisionObject object;
   std::mt19937_64 rng(6);
   const auto u = [&rng](double lo, double hi) {
@@ -90,7 +90,7 @@ TEST_P(ConvexSolidOf, FindsTheTriangleTestsHits) {
     const btVector3 through = point_in(0.0);
     const btVector3 to = from + static_cast<btScalar>(u(0.3, 3.0)) * (through - from);
     Closest reference(from, to), planes(from, to);
-    CastTriangles(from, to, 0.0, 1.0, object, triangles, reference);
+    BulletRay(from, to, object, *bullet.shape, reference);
     solid->Cast(from, to, object, planes);
     if (!SameFace(reference, planes)) {
       ++on_an_edge;
@@ -105,8 +105,8 @@ TEST_P(ConvexSolidOf, FindsTheTriangleTestsHits) {
     // Inside a convex solid, rays up and down both reach its surface.
     const btVector3 up(0, 0, 20);
     Closest above(from, from + up), below(from, from - up);
-    CastTriangles(from, from + up, 0.0, 1.0, object, triangles, above);
-    CastTriangles(from, from - up, 0.0, 1.0, object, triangles, below);
+    BulletRay(from, from + up, object, *bullet.shape, above);
+    BulletRay(from, from - up, object, *bullet.shape, below);
     from_inside += above.hasHit() && below.hasHit();
     // The normal faces the ray's start: from inside, that of the face it leaves by, reversed.
     ASSERT_LT(planes.m_hitNormalWorld.dot(to - from), 0) << "ray " << i;

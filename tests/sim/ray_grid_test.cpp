@@ -1,5 +1,5 @@
 // The tiled caster's terrain grid walk and small-mesh path against Bullet's BVH walk of the same
-// triangles: the same triangle test, so the same hits.
+// triangles: the same accepted region of each triangle, so the same hits but at edges.
 
 #include "ray_grid.h"
 
@@ -116,7 +116,7 @@ TEST_P(RayGridOf, FindsTheHitsOfBulletsTriangleTest) {
     const btVector3 to = i % 100 == 0 ? from - btVector3(0, 0, 20)
                                       : from + btVector3(u(-40, 40), u(-40, 40), u(-12, 1));
     Closest reference(from, to), whole(from, to), pieces(from, to);
-    BulletPiece(from, to, 0.0, 1.0, bvh.object, *bvh.shape, reference);
+    BulletRay(from, to, bvh.object, *bvh.shape, reference);
     grid->CastPiece(from, to, 0.0, 1.0, bvh.object, whole);
     // In two pieces that overlap, as the tile walk casts them: the same hit.
     grid->CastPiece(from, to, 0.0, 0.41, bvh.object, pieces);
@@ -194,7 +194,7 @@ TEST(RayTiles, SmallMeshTrianglesOneByOneFindTheBvhHits) {
   TriangleMesh box = MakeBox(size);
   const BvhMesh bvh(box);
   const SmallMesh small(Corners(box));
-  ASSERT_EQ(small.planes.size(), 12u);
+  ASSERT_EQ(small.tests.size(), 12u);
   // Within 1 mm of two of the box's faces: on an edge.
   const auto on_edge = [&](const btVector3& p) {
     int near = 0;
@@ -212,8 +212,8 @@ TEST(RayTiles, SmallMeshTrianglesOneByOneFindTheBvhHits) {
     const btVector3 inside(u(-1.9, 1.9), u(-1.4, 1.4), u(-0.9, 0.9));
     const btVector3 end = from + 3.0 * (inside - from);
     Closest reference(from, end), one_by_one(from, end);
-    BulletPiece(from, end, 0.0, 1.0, bvh.object, *bvh.shape, reference);
-    CastTriangles(from, end, 0.0, 1.0, bvh.object, small, one_by_one);
+    BulletRay(from, end, bvh.object, *bvh.shape, reference);
+    CastTriangles(from, end, bvh.object, small, one_by_one);
     // Every triangle the BVH walk tests is tested one by one too.
     if (reference.hasHit()) {
       ASSERT_TRUE(one_by_one.hasHit()) << "ray " << i;
@@ -221,7 +221,10 @@ TEST(RayTiles, SmallMeshTrianglesOneByOneFindTheBvhHits) {
     if (!one_by_one.hasHit()) continue;
     ++hits;
     if (reference.hasHit() && one_by_one.triangle == reference.triangle) {
-      ASSERT_EQ(one_by_one.m_closestHitFraction, reference.m_closestHitFraction) << "ray " << i;
+      // The same triangle: the same crossing of its plane, to Bullet's float rounding.
+      ASSERT_NEAR(one_by_one.m_closestHitFraction * (end - from).length(),
+                  reference.m_closestHitFraction * (end - from).length(), 1e-5)
+          << "ray " << i;
       continue;
     }
     ++edge_cases;

@@ -2,12 +2,12 @@
 // What the tests of the ray caster's internals share: Bullet's own BVH walk over a mesh, the
 // reference the faster paths must agree with, and a callback that keeps the triangle it hit.
 
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "autoscan/sim/mesh.h"
@@ -47,14 +47,28 @@ struct Closest : btCollisionWorld::ClosestRayResultCallback {
   int triangle = -1;
 };
 
-/// The piece [s0, s1] of from -> to through Bullet's own BVH walk (performRaycast) and triangle
-/// test, reported as CastPiece reports it: the reference of the caster's own walks.
-inline void BulletPiece(const btVector3& from, const btVector3& to, double s0, double s1,
-                        const btCollisionObject& object, const btBvhTriangleMeshShape& shape,
-                        btCollisionWorld::RayResultCallback& result) {
-  std::optional<PieceCallback> piece = PieceCallback::Of(from, to, s0, s1, object, result);
-  if (!piece) return;
-  const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&*piece, piece->m_from, piece->m_to);
+/// The segment from -> to through Bullet's own BVH walk (performRaycast) and triangle test
+/// (btTriangleRaycastCallback), reported as a hit on `object` at identity: the reference of the
+/// caster's own walks and triangle tests.
+inline void BulletRay(const btVector3& from, const btVector3& to, const btCollisionObject& object,
+                      const btBvhTriangleMeshShape& shape,
+                      btCollisionWorld::RayResultCallback& result) {
+  struct Report : btTriangleRaycastCallback {
+    Report(const btVector3& a, const btVector3& b, const btCollisionObject& o,
+           btCollisionWorld::RayResultCallback& r)
+        : btTriangleRaycastCallback(a, b, r.m_flags), object(o), closest(r) {
+      m_hitFraction = closest.m_closestHitFraction;
+    }
+    btScalar reportHit(const btVector3& normal, btScalar fraction, int part,
+                       int triangle) override {
+      btCollisionWorld::LocalShapeInfo info{part, triangle};
+      btCollisionWorld::LocalRayResult hit(&object, &info, normal, fraction);
+      return closest.addSingleResult(hit, true);
+    }
+    const btCollisionObject& object;
+    btCollisionWorld::RayResultCallback& closest;
+  } report(from, to, object, result);
+  const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&report, from, to);
 }
 
 /// The mesh's triangles, 3 corners each, as the caster keeps them.

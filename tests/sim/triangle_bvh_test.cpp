@@ -11,9 +11,11 @@
 namespace autoscan::sim::detail {
 namespace {
 
-// The caster's BVH walk against Bullet's own over the same triangles: the same closest hit
-// (the same fraction, bit for bit, the same triangle but where two share the hit point at an
-// edge) on meshes of every kind it takes: leaf cards, an irregular terrain, a float grid.
+// The caster's BVH walk and triangle test against Bullet's own over the same triangles: the same
+// face, the hit on its plane to Bullet's float rounding, but where a ray passes within Bullet's
+// edge tolerance of an edge (there either may take the neighbouring triangle, or at an outer edge
+// miss); on meshes of every kind it takes: leaf cards, an irregular terrain, a float grid. Cast in
+// two overlapping pieces, as the tile walk casts, a ray finds what it finds whole.
 class TriangleBvhOn : public ::testing::TestWithParam<int> {};
 
 TriangleMesh MeshOf(int kind) {
@@ -38,30 +40,38 @@ TEST_P(TriangleBvhOn, FindsBulletsClosestHit) {
   const auto u = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
   };
-  int hits = 0, other_triangle = 0;
+  int hits = 0, on_an_edge = 0;
   for (int i = 0; i < 20000; ++i) {
-    // From around and inside the mesh's box, through a point in it, some pieces of rays.
+    // From around and inside the mesh's box, through a point in it.
     const btVector3 from(u(box.min.x() - 5, box.max.x() + 5), u(box.min.y() - 5, box.max.y() + 5),
                          u(box.min.z() - 1, box.max.z() + 5));
     const btVector3 via(u(box.min.x(), box.max.x()), u(box.min.y(), box.max.y()),
                         u(box.min.z(), box.max.z()));
     const btVector3 to = from + 2.5 * (via - from);
-    const double s0 = i % 3 == 0 ? 0.2 : 0.0, s1 = i % 5 == 0 ? 0.7 : 1.0;
-    Closest reference(from, to), ours(from, to);
-    BulletPiece(from, to, s0, s1, bullet.object, *bullet.shape, reference);
-    CastPiece(from, to, s0, s1, bullet.object, bvh, ours);
-    ASSERT_EQ(ours.hasHit(), reference.hasHit()) << "ray " << i;
+    Closest reference(from, to), ours(from, to), pieces(from, to);
+    BulletRay(from, to, bullet.object, *bullet.shape, reference);
+    CastPiece(from, to, 0.0, 1.0, bullet.object, bvh, ours);
+    CastPiece(from, to, 0.0, 0.41, bullet.object, bvh, pieces);
+    CastPiece(from, to, 0.39, 1.0, bullet.object, bvh, pieces);
+    ASSERT_EQ(pieces.hasHit(), ours.hasHit()) << "ray " << i;
+    if (ours.hasHit()) {
+      ASSERT_EQ(pieces.triangle, ours.triangle) << "ray " << i;
+      ASSERT_EQ(pieces.m_closestHitFraction, ours.m_closestHitFraction) << "ray " << i;
+    }
+    if (!SameFace(reference, ours)) {
+      ++on_an_edge;
+      ASSERT_TRUE(NearAnEdge(corners, reference, ours)) << "ray " << i;
+      continue;
+    }
     if (!reference.hasHit()) continue;
     ++hits;
-    ASSERT_EQ(ours.m_closestHitFraction, reference.m_closestHitFraction) << "ray " << i;
-    if (ours.triangle != reference.triangle) {
-      // Two triangles met at the same fraction: the hit lies on an edge they share.
-      ++other_triangle;
-      EXPECT_LT(DistanceToAnEdge(corners, reference.m_hitPointWorld), 1e-3) << "ray " << i;
-    }
+    ASSERT_NEAR(ours.m_closestHitFraction * (to - from).length(),
+                reference.m_closestHitFraction * (to - from).length(), 1e-4)
+        << "ray " << i;
   }
+  std::printf("%d hits, %d on an edge\n", hits, on_an_edge);
   EXPECT_GT(hits, 2000);
-  EXPECT_LT(other_triangle, hits / 100);
+  EXPECT_LE(on_an_edge, hits / 1000);
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, TriangleBvhOn, ::testing::Values(0, 1, 2),

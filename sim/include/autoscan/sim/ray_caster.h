@@ -47,12 +47,13 @@ class RayCaster {
   enum class Mode {
     /// Each ray whole: bit-identical to btCollisionWorld::rayTest.
     kExact,
-    /// The terrain cut into 2.5 m tiles, each its own Bullet BVH, visited front to back under the
-    /// ray and skipped when the ray passes above or below it, stopping after the first tile
-    /// that hits; objects by their boxes, skipped when they start beyond the closest hit; all
-    /// clipped to the world's bounds. Bullet's tree walks do not shorten a ray as hits are
-    /// found, so this visits far fewer nodes. The same body is hit; the range differs from
-    /// kExact only by float rounding (below 0.1 mm at 200 m).
+    /// The terrain cut into 5 m tiles visited front to back under the ray and skipped when the
+    /// ray passes above or below them, the terrain walked cell by cell inside them, stopping
+    /// after the first tile that hits; objects by their boxes, skipped when they start beyond
+    /// the closest hit; all clipped to the world's bounds (docs/sensors.md). Bullet's tree walks
+    /// do not shorten a ray as hits are found, so this visits far fewer nodes. The same body is
+    /// hit; the range differs from kExact only by float rounding (below 0.1 mm at 200 m), but
+    /// for rays grazing an edge within Bullet's edge tolerance.
     kTiled,
   };
 
