@@ -1,6 +1,7 @@
 #include "autoscan/planner/steps.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -47,16 +48,27 @@ std::vector<bool> FindSteps(const std::vector<Eigen::Vector3f>& points,
       if (!ground[i]) continue;
       const Eigen::Vector3f& p = points[i];
       const auto [cx, cy] = cell_of(p);
-      near.clear();
+      // The 3 x 3 cells' points within the radius, in cell and index order; kept without a
+      // branch (a point inside or outside the circle is a coin toss the predictor loses).
+      std::array<const std::vector<std::uint32_t>*, 9> around{};
+      std::size_t candidates = 0, listed = 0;
       for (std::int64_t dx = -1; dx <= 1; ++dx) {
         for (std::int64_t dy = -1; dy <= 1; ++dy) {
           const auto it = cells.find(CellKey(cx + dx, cy + dy));
           if (it == cells.end()) continue;
-          for (const std::uint32_t j : it->second) {
-            if ((points[j] - p).head<2>().squaredNorm() <= r2) near.push_back(j);
-          }
+          around[listed++] = &it->second;
+          candidates += it->second.size();
         }
       }
+      near.resize(candidates);
+      std::size_t kept = 0;
+      for (std::size_t c = 0; c < listed; ++c) {
+        for (const std::uint32_t j : *around[c]) {
+          near[kept] = j;
+          kept += (points[j] - p).head<2>().squaredNorm() <= r2 ? 1 : 0;
+        }
+      }
+      near.resize(kept);
       if (near.size() < kMinNeighbours) continue;
       const std::size_t stride = (near.size() + kMaxNeighbours - 1) / kMaxNeighbours;
       sample.clear();
