@@ -1,6 +1,7 @@
 // `autoscan bench planner`: the paper's planner's stage times on scans from the simulator.
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "autoscan/planner/scan_planner.h"
 #include "autoscan/planner/tracker.h"
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/ground_truth.h"
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/ray_caster.h"
 #include "autoscan/sim/simulation.h"
@@ -49,12 +51,35 @@ struct Confusion {
   double Recall() const { return tp + fn > 0 ? double(tp) / double(tp + fn) : 0.0; }
 };
 
+// The visibility estimate's scores: overall, by range from the viewpoint and by the class of the
+// surface a point lies on (its nearest world body's).
+struct VisibilityScore {
+  static constexpr std::array<float, 4> kBands = {0.0f, 6.0f, 12.0f, 24.0f};  // lower edges [m]
+  Confusion all;
+  std::array<Confusion, kBands.size()> by_band;
+  std::map<std::string, Confusion> by_class;
+  void Add(bool estimate, bool truth, float range, const std::string& surface) {
+    all.Add(estimate, truth);
+    std::size_t band = 0;
+    while (band + 1 < kBands.size() && range >= kBands[band + 1]) ++band;
+    by_band[band].Add(estimate, truth);
+    by_class[surface].Add(estimate, truth);
+  }
+  static std::string BandName(std::size_t band) {
+    const auto edge = [](float m) { return std::to_string(static_cast<int>(m)); };
+    return band + 1 < kBands.size() ? edge(kBands[band]) + "-" + edge(kBands[band + 1]) + " m"
+                                    : edge(kBands[band]) + "+ m";
+  }
+};
+
 // GHPR from a past viewpoint against the simulator's truth: a point is visible when the segment
 // from the viewpoint reaches it (a hit within 0.15 m of the point counts: the point's own
-// surface). The points are the map's voxels in the planning area, one per 0.25 m.
+// surface). The points are the map's voxels in the planning area, one per 0.25 m; each is scored
+// in its range band and under the class of its nearest world body.
 void ScoreVisibility(const planner::ScanMap& map, const Eigen::Vector3f& robot,
                      const Eigen::Vector3f& viewpoint, float radius, sim::RayCaster& caster,
-                     Confusion& score) {
+                     const sim::World& world, const sim::SurfaceDistance& surfaces,
+                     VisibilityScore& score) {
   std::vector<Eigen::Vector3f> points;
   std::unordered_set<std::uint64_t> seen;
   for (const planner::MapPoint& m : map.points()) {
@@ -73,7 +98,12 @@ void ScoreVisibility(const planner::ScanMap& map, const Eigen::Vector3f& robot,
   for (std::size_t i = 0; i < points.size(); ++i) {
     const float length = (points[i] - viewpoint).norm();
     const bool reaches = hits[i].body < 0 || hits[i].fraction * length >= length - 0.15f;
-    score.Add(estimate.visible[i], reaches);
+    int body = -1;
+    surfaces(points[i].cast<double>(), 1.0, &body);
+    const std::string surface =
+        body < 0 ? "none within 1 m"
+                 : sim::SemanticClassName(world.bodies()[static_cast<std::size_t>(body)].semantic);
+    score.Add(estimate.visible[i], reaches, length, surface);
   }
 }
 
@@ -106,7 +136,9 @@ class PlannerBench {
   std::vector<double> area_ground_, area_obstacles_, map_points_;
   std::vector<std::string> statuses_;
   double start_ = 0, next_plan_ = 0;
-  Confusion ground_score_, visibility_score_;
+  std::unique_ptr<sim::SurfaceDistance> surfaces_;
+  Confusion ground_score_;
+  VisibilityScore visibility_score_;
   std::map<std::string, long> false_ground_;  // obstacle points taken for ground, by class
   std::vector<std::pair<double, Eigen::Vector3f>> sensor_history_;
   std::vector<Eigen::Vector3f> last_points_;
@@ -137,6 +169,7 @@ PlannerBench::PlannerBench(const BenchPlannerOptions& o)
   planner_params.threads = o.threads;
   planner_ = std::make_unique<planner::ScanPlanner>(planner_params);
   caster_ = std::make_unique<sim::RayCaster>(simulation_->world(), 0);
+  surfaces_ = std::make_unique<sim::SurfaceDistance>(simulation_->world());
   start_ = simulation_->time();
   next_plan_ = start_ + o.plan_every;
   segment_end_ = start_ + course_.front().duration;
@@ -236,7 +269,8 @@ void PlannerBench::ScoreQuality(const Eigen::Vector3f& robot) {
   }
   for (auto it = sensor_history_.rbegin(); it != sensor_history_.rend(); ++it) {
     if (it->first <= simulation_->time() - 8.0) {
-      ScoreVisibility(planner_->map(), robot, it->second, 12.0f, *caster_, visibility_score_);
+      ScoreVisibility(planner_->map(), robot, it->second, 12.0f, *caster_, simulation_->world(),
+                      *surfaces_, visibility_score_);
       break;
     }
   }
@@ -260,12 +294,27 @@ int PlannerBench::Report() const {
       g.median, ob.median, map_points_.empty() ? 0.0 : map_points_.front(), mp.max);
   std::printf("  ground split vs labels (last revolution per cycle): precision %.4f, recall %.4f\n",
               ground_score_.Precision(), ground_score_.Recall());
+  const Confusion& v = visibility_score_.all;
   std::printf(
       "  GHPR from the viewpoint 8 s back vs ray casts: precision %.4f, recall %.4f (%ld "
       "visible of %ld)\n",
-      visibility_score_.Precision(), visibility_score_.Recall(),
-      visibility_score_.tp + visibility_score_.fn,
-      visibility_score_.tp + visibility_score_.fp + visibility_score_.fn);
+      v.Precision(), v.Recall(), v.tp + v.fn, v.tp + v.fp + v.fn);
+  // Points the estimate or the truth calls visible, by range band and by surface class.
+  const auto row = [](const std::string& name, const Confusion& c, nlohmann::json& out) {
+    if (c.tp + c.fp + c.fn == 0) return;  // no point in the band
+    std::printf("    %-18s precision %.4f, recall %.4f (%ld visible, %ld called visible)\n",
+                name.c_str(), c.Precision(), c.Recall(), c.tp + c.fn, c.tp + c.fp);
+    out[name] = {{"precision", c.Precision()},
+                 {"recall", c.Recall()},
+                 {"visible", c.tp + c.fn},
+                 {"called_visible", c.tp + c.fp}};
+  };
+  for (std::size_t b = 0; b < VisibilityScore::kBands.size(); ++b) {
+    row(VisibilityScore::BandName(b), visibility_score_.by_band[b], report["visibility_by_range"]);
+  }
+  for (const auto& [name, c] : visibility_score_.by_class) {
+    row(name, c, report["visibility_by_class"]);
+  }
   std::string by_class;
   for (const auto& [name, count] : false_ground_) {
     by_class += " " + name + " " + std::to_string(count);
@@ -276,8 +325,8 @@ int PlannerBench::Report() const {
   report["threads"] = o_.threads;
   report["ground_precision"] = ground_score_.Precision();
   report["ground_recall"] = ground_score_.Recall();
-  report["visibility_precision"] = visibility_score_.Precision();
-  report["visibility_recall"] = visibility_score_.Recall();
+  report["visibility_precision"] = v.Precision();
+  report["visibility_recall"] = v.Recall();
   report["area_ground_median"] = g.median;
   report["area_obstacles_median"] = ob.median;
   report["map_voxels_max"] = mp.max;

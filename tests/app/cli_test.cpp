@@ -278,6 +278,36 @@ TEST(Cli, BenchLidarCastsInAGivenWorldOrSaysWhyNot) {
   EXPECT_EQ(std::count(missing.output.begin(), missing.output.end(), '\n'), 1) << missing.output;
 }
 
+// The visibility score's breakdowns partition its points: the range bands' and the surface
+// classes' counts each add up to the whole, and the yard's buildings and ground are among them.
+TEST(Cli, BenchPlannerScoresVisibilityByRangeAndSurface) {
+  test::ScratchDir dir;
+  const std::string json = dir.Path("planner.json");
+  const Result r = RunAutoscan("bench planner --quiet --cmd \"0.6,0,6;0.6,0.3,8\" --world " +
+                               test::SourcePath("tests/data/trial_yard.yaml") + " --json " + json);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(json);
+  const nlohmann::json m = nlohmann::json::parse(in);
+  long range_visible = 0, class_visible = 0, range_called = 0, class_called = 0;
+  for (const auto& [band, c] : m["visibility_by_range"].items()) {
+    range_visible += c["visible"].get<long>();
+    range_called += c["called_visible"].get<long>();
+  }
+  for (const auto& [surface, c] : m["visibility_by_class"].items()) {
+    class_visible += c["visible"].get<long>();
+    class_called += c["called_visible"].get<long>();
+  }
+  EXPECT_GT(range_visible, 1000);
+  EXPECT_EQ(range_visible, class_visible);
+  EXPECT_EQ(range_called, class_called);
+  EXPECT_TRUE(m["visibility_by_class"].contains("ground")) << m["visibility_by_class"].dump();
+  EXPECT_TRUE(m["visibility_by_class"].contains("building")) << m["visibility_by_class"].dump();
+  EXPECT_TRUE(m["visibility_by_range"].contains("0-6 m")) << m["visibility_by_range"].dump();
+  const double recall = m["visibility_recall"].get<double>();
+  EXPECT_GT(recall, 0.0);
+  EXPECT_LE(recall, 1.0);
+}
+
 TEST(Cli, RenderWritesAPngOrRefusesBadInput) {
   test::ScratchDir dir;
   const Result ok =
