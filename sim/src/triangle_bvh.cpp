@@ -13,9 +13,9 @@ namespace {
 constexpr int kBins = 16;
 constexpr float kTraversalCost = 1.0f;  // SAH: a node visit against one triangle test
 constexpr float kTriangleCost = 1.5f;
-// The triangle test takes points whose barycentric coordinates are down to -1e-4: a little
-// beyond the triangle's box. Boxes grow by this share of the triangle's longest edge.
-constexpr float kEdgeReach = 2e-4f;
+// The triangle test takes points whose barycentric coordinates are down to -kEdgeTolerance: a
+// little beyond the triangle's box. Boxes grow by twice that share of the longest edge.
+constexpr auto kEdgeReach = static_cast<float>(2.0 * RayTriangles::kEdgeTolerance);
 constexpr float kAbsoluteReach = 1e-6f;  // [m]
 
 struct Box {
