@@ -64,6 +64,10 @@ struct GridWalk {
   double delta_i = 0, delta_j = 0, next_i = 0, next_j = 0;
 };
 
+/// Slack [m] on the height tests of a piece against a cell's heights: the rounding of the
+/// piece's ends.
+constexpr double kHeightSlack = 0.01;
+
 /// A grid of cells_x by cells_y cells of size_x by size_y [m] with its corner at (x0, y0), and
 /// the reciprocals of the sizes.
 struct CellGrid {

@@ -8,8 +8,6 @@
 namespace autoscan::sim::detail {
 namespace {
 
-// Slack on the height tests [m]: rounding of the pieces' ends.
-constexpr double kSlack = 0.01;
 // A triangle is listed in a cell when its outline reaches this share of the cell's size into it:
 // what it leaves out is a sliver far below the triangle test's own edge tolerance, on which a
 // watertight mesh's neighbouring triangle is listed. A regular grid rounded to float then lists
@@ -273,7 +271,7 @@ void RayCells::CastPiece(const RaySegment& g, double s0, double s1, const btColl
   s0 = std::max(0.0, s0);
   s1 = std::min(1.0, s1);
   if (s1 <= s0 || s0 >= result.m_closestHitFraction || cells_.empty()) return;
-  if (!NarrowToBand(g, band_lo, band_hi, kSlack, s0, s1)) return;
+  if (!NarrowToBand(g, band_lo, band_hi, kHeightSlack, s0, s1)) return;
   NearestTriangle nearest;
   nearest.s = result.m_closestHitFraction;
   WalkCells(
@@ -281,7 +279,8 @@ void RayCells::CastPiece(const RaySegment& g, double s0, double s1, const btColl
       [&](long i, long j, double s_in, double s_out) {
         const Cell& cell = cells_[static_cast<std::size_t>(j * grid_.cells_x + i)];
         const double za = g.p[2] + g.d[2] * s_in, zb = g.p[2] + g.d[2] * s_out;
-        const double ray_lo = std::min(za, zb) - kSlack, ray_hi = std::max(za, zb) + kSlack;
+        const double ray_lo = std::min(za, zb) - kHeightSlack,
+                     ray_hi = std::max(za, zb) + kHeightSlack;
         if (ray_hi < cell.z_lo || ray_lo > cell.z_hi) return;
         if (cell.count <= kDense) {
           for (std::uint32_t l = cell.first; l < cell.first + cell.count; ++l) {
@@ -295,8 +294,9 @@ void RayCells::CastPiece(const RaySegment& g, double s0, double s1, const btColl
         const Dense& dense = *dense_[cell.first];
         NearestTriangle local;
         local.s = nearest.s;
+        // The piece over the cell, reaching past its sides by the same slack, as a fraction.
         const double reach =
-            kSlack / std::sqrt(g.d[0] * g.d[0] + g.d[1] * g.d[1] + g.d[2] * g.d[2]);
+            kHeightSlack / std::sqrt(g.d[0] * g.d[0] + g.d[1] * g.d[1] + g.d[2] * g.d[2]);
         dense.bvh.Cast(g, FloatSlabs(g), s_in - reach, s_out + reach, local);
         if (local.found()) {
           nearest.s = local.s;

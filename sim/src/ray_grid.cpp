@@ -127,8 +127,6 @@ void RayGrid::CastPiece(const RaySegment& g, double s0, double s1, const btColli
   s0 = std::max(0.0, s0);
   s1 = std::min(1.0, s1);
   if (s1 <= s0 || s0 >= result.m_closestHitFraction) return;
-  // Slack on the height test [m]: rounding of the piece's ends.
-  constexpr double kSlack = 0.01;
   // Slack on the half-cell test, in cells: rounding where two triangles meet.
   constexpr double kEdge = 1e-9;
   const long cells_x = nx_ - 1;
@@ -141,14 +139,15 @@ void RayGrid::CastPiece(const RaySegment& g, double s0, double s1, const btColli
   // Only where the piece is within the band of heights, with the height test's slack, can a
   // cell's heights meet it: the walk starts where it enters the band and stops where it leaves.
   double s_first = s0, s_last = s1;
-  if (!NarrowToBand(g, band_lo, band_hi, kSlack, s_first, s_last)) return;
+  if (!NarrowToBand(g, band_lo, band_hi, kHeightSlack, s_first, s_last)) return;
   WalkCells(
       g, s_first, s_last, cells,
       [&](long i, long j, double s_in, double s_out) {
         const auto k = static_cast<std::size_t>(j * cells_x + i);
         const double za = g.p[2] + g.d[2] * s_in, zb = g.p[2] + g.d[2] * s_out;
         const Heights& z = z_[k];
-        if (std::max(za, zb) < z.lo - kSlack || std::min(za, zb) > z.hi + kSlack) return;
+        if (std::max(za, zb) < z.lo - kHeightSlack || std::min(za, zb) > z.hi + kHeightSlack)
+          return;
         // Each half's plane, where the piece crosses it, and whether that is over the half.
         const double cx = x0_ + static_cast<double>(i) * dx_;
         const double cy = y0_ + static_cast<double>(j) * dy_;
