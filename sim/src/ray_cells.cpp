@@ -187,16 +187,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> Overlaps(const Footprints& 
 }  // namespace
 
 RayCells::RayCells(const TriangleMesh& mesh_W) {
-  // The triangles as Bullet holds them: corners in float.
-  std::vector<btVector3> corners;
-  corners.reserve(3 * mesh_W.triangles.size());
-  for (const auto& t : mesh_W.triangles) {
-    for (const std::uint32_t v : t) {
-      corners.emplace_back(static_cast<btScalar>(mesh_W.vertices[v].x()),
-                           static_cast<btScalar>(mesh_W.vertices[v].y()),
-                           static_cast<btScalar>(mesh_W.vertices[v].z()));
-    }
-  }
+  const std::vector<btVector3> corners = TriangleCorners(mesh_W);
   tests_ = RayTriangles(corners);
   if (mesh_W.triangles.empty()) return;
   const Footprints f = Measure(corners);
@@ -272,8 +263,7 @@ void RayCells::CastPiece(const RaySegment& g, double s0, double s1, const btColl
   s1 = std::min(1.0, s1);
   if (s1 <= s0 || s0 >= result.m_closestHitFraction || cells_.empty()) return;
   if (!NarrowToBand(g, band_lo, band_hi, kHeightSlack, s0, s1)) return;
-  NearestTriangle nearest;
-  nearest.s = result.m_closestHitFraction;
+  NearestTriangle nearest(result.m_closestHitFraction);
   WalkCells(
       g, s0, s1, grid_,
       [&](long i, long j, double s_in, double s_out) {
@@ -292,8 +282,7 @@ void RayCells::CastPiece(const RaySegment& g, double s0, double s1, const btColl
           return;
         }
         const Dense& dense = *dense_[cell.first];
-        NearestTriangle local;
-        local.s = nearest.s;
+        NearestTriangle local(nearest.s);
         // The piece over the cell, reaching past its sides by the same slack, as a fraction.
         const double reach =
             kHeightSlack / std::sqrt(g.d[0] * g.d[0] + g.d[1] * g.d[1] + g.d[2] * g.d[2]);
@@ -306,9 +295,7 @@ void RayCells::CastPiece(const RaySegment& g, double s0, double s1, const btColl
       },
       // Everything in later cells lies beyond this one's exit.
       [&](double s_out) { return nearest.s <= s_out; });
-  if (nearest.found()) {
-    tests_.Report(nearest, g, static_cast<int>(nearest.triangle), object, result);
-  }
+  tests_.Report(nearest, g, static_cast<int>(nearest.triangle), object, result);
 }
 
 }  // namespace autoscan::sim::detail

@@ -42,8 +42,7 @@ void CastPiece(const RaySegment& g, const FloatSlabs& slabs, double s0, double s
                const btCollisionObject& object, const TriangleBvh& bvh,
                btCollisionWorld::RayResultCallback& result) {
   if (std::min(1.0, s1) <= std::max(0.0, s0)) return;
-  NearestTriangle nearest;
-  nearest.s = result.m_closestHitFraction;
+  NearestTriangle nearest(result.m_closestHitFraction);
   if (s0 >= nearest.s) return;
   bvh.Cast(g, slabs, s0, s1, nearest);
   bvh.Report(nearest, g, object, result);
@@ -56,19 +55,16 @@ void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
   CastPiece(g, FloatSlabs(g), s0, s1, object, bvh, result);
 }
 
-void CastTriangles(const RaySegment& g, const btCollisionObject& object, const SmallMesh& mesh,
-                   btCollisionWorld::RayResultCallback& result) {
-  NearestTriangle nearest;
-  nearest.s = result.m_closestHitFraction;
-  for (std::size_t t = 0; t < mesh.tests.size(); ++t) mesh.tests.Test(t, g, nearest);
-  if (nearest.found()) {
-    mesh.tests.Report(nearest, g, static_cast<int>(nearest.triangle), object, result);
-  }
+void CastTriangles(const RaySegment& g, const btCollisionObject& object,
+                   const RayTriangles& triangles, btCollisionWorld::RayResultCallback& result) {
+  NearestTriangle nearest(result.m_closestHitFraction);
+  for (std::size_t t = 0; t < triangles.size(); ++t) triangles.Test(t, g, nearest);
+  triangles.Report(nearest, g, static_cast<int>(nearest.triangle), object, result);
 }
 
 void CastTriangles(const btVector3& from, const btVector3& to, const btCollisionObject& object,
-                   const SmallMesh& mesh, btCollisionWorld::RayResultCallback& result) {
-  CastTriangles(RaySegment(from.x(), from.y(), from.z(), to.x(), to.y(), to.z()), object, mesh,
+                   const RayTriangles& triangles, btCollisionWorld::RayResultCallback& result) {
+  CastTriangles(RaySegment(from.x(), from.y(), from.z(), to.x(), to.y(), to.z()), object, triangles,
                 result);
 }
 
@@ -154,15 +150,16 @@ void RayTiles::AddObject(const btCollisionObject* object, const btVector3& lo,
   const btVector3 big(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
   mesh->processAllTriangles(&collector, -big, big);
   // Triangle t of the collected list is triangle t of the mesh, as Bullet reports it.
-  AddTriangles(object, std::move(collector.corners), lo, hi);
+  AddTriangles(object, collector.corners, lo, hi);
 }
 
-void RayTiles::AddTriangles(const btCollisionObject* object, std::vector<btVector3> corners,
-                            const btVector3& lo, const btVector3& hi) {
-  Object o{object, lo, hi, ConvexSolid::Of(corners), nullptr, nullptr};
+void RayTiles::AddTriangles(const btCollisionObject* object, const std::vector<btVector3>& corners,
+                            const btVector3& lo, const btVector3& hi,
+                            std::unique_ptr<ConvexSolid> convex) {
+  Object o{object, lo, hi, convex ? std::move(convex) : ConvexSolid::Of(corners), nullptr, nullptr};
   if (!o.convex) {
     if (static_cast<int>(corners.size() / 3) <= kSmallMesh) {
-      o.small = std::make_unique<SmallMesh>(corners);
+      o.small = std::make_unique<RayTriangles>(corners);
     } else {
       o.bvh = std::make_unique<TriangleBvh>(corners);
     }
@@ -245,16 +242,15 @@ void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* obje
   const std::size_t pieces =
       piece_of.empty() ? 0 : *std::max_element(piece_of.begin(), piece_of.end()) + 1;
   if (pieces < 2) return AddObject(object, lo, hi);
+  const std::vector<btVector3> all = TriangleCorners(mesh_W);
   std::vector<std::vector<btVector3>> corners(pieces);
   for (std::size_t t = 0; t < piece_of.size(); ++t) {
-    for (const std::uint32_t v : mesh_W.triangles[t]) {
-      corners[piece_of[t]].emplace_back(static_cast<btScalar>(mesh_W.vertices[v].x()),
-                                        static_cast<btScalar>(mesh_W.vertices[v].y()),
-                                        static_cast<btScalar>(mesh_W.vertices[v].z()));
-    }
+    corners[piece_of[t]].insert(corners[piece_of[t]].end(), all.begin() + 3L * t,
+                                all.begin() + 3L * t + 3);
   }
   // Lists triangles as an object of their own, reporting the body, its box grown by `margin`.
-  const auto list = [&](std::vector<btVector3> piece) {
+  const auto list = [&](const std::vector<btVector3>& piece,
+                        std::unique_ptr<ConvexSolid> convex = nullptr) {
     btVector3 piece_lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), piece_hi = -piece_lo;
     for (const btVector3& p : piece) {
       piece_lo.setMin(p);
@@ -266,10 +262,10 @@ void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* obje
     pieces_.back()->setUserIndex(user_index);
     pieces_.back()->setCollisionFlags(pieces_.back()->getCollisionFlags() |
                                       btCollisionObject::CF_STATIC_OBJECT);
-    AddTriangles(pieces_.back().get(), std::move(piece), piece_lo - grow, piece_hi + grow);
+    AddTriangles(pieces_.back().get(), piece, piece_lo - grow, piece_hi + grow, std::move(convex));
   };
   if (pieces <= kMaxPieces) {
-    for (std::vector<btVector3>& piece : corners) list(std::move(piece));
+    for (const std::vector<btVector3>& piece : corners) list(piece);
     return;
   }
   // Many pieces (leaf cards around a trunk, a mesh file whose triangles share no vertices): the
@@ -278,15 +274,17 @@ void RayTiles::AddBody(const TriangleMesh& mesh_W, const btCollisionObject* obje
   // skips the cards' box, and one hitting the trunk meets its faces.
   std::vector<btVector3> rest;
   std::size_t solids = 0;
-  for (std::vector<btVector3>& piece : corners) {
-    if (solids < kMaxPieces && piece.size() >= 3 * kMinSolid && ConvexSolid::Of(piece)) {
-      list(std::move(piece));
+  for (const std::vector<btVector3>& piece : corners) {
+    std::unique_ptr<ConvexSolid> solid =
+        solids < kMaxPieces && piece.size() >= 3 * kMinSolid ? ConvexSolid::Of(piece) : nullptr;
+    if (solid) {
+      list(piece, std::move(solid));
       ++solids;
     } else {
       rest.insert(rest.end(), piece.begin(), piece.end());
     }
   }
-  if (!rest.empty()) list(std::move(rest));
+  if (!rest.empty()) list(rest);
 }
 
 void RayTiles::Cast(const btVector3& from, const btVector3& to,

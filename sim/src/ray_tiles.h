@@ -80,19 +80,12 @@ void CastPiece(const btVector3& from, const btVector3& to, double s0, double s1,
                const btCollisionObject& object, const TriangleBvh& bvh,
                btCollisionWorld::RayResultCallback& result);
 
-/// A small mesh's triangles, tested one by one without a BVH walk.
-struct SmallMesh {
-  /// `corners`: 3 per triangle, in the frame rays are cast in.
-  explicit SmallMesh(const std::vector<btVector3>& corners) : tests(corners) {}
-  RayTriangles tests;
-};
-
-/// As CastPiece, testing each triangle of a small mesh in turn.
-void CastTriangles(const RaySegment& g, const btCollisionObject& object, const SmallMesh& mesh,
-                   btCollisionWorld::RayResultCallback& result);
+/// As CastPiece, testing each triangle of a small mesh in turn, without a BVH walk.
+void CastTriangles(const RaySegment& g, const btCollisionObject& object,
+                   const RayTriangles& triangles, btCollisionWorld::RayResultCallback& result);
 /// The same on the segment from -> to.
 void CastTriangles(const btVector3& from, const btVector3& to, const btCollisionObject& object,
-                   const SmallMesh& mesh, btCollisionWorld::RayResultCallback& result);
+                   const RayTriangles& triangles, btCollisionWorld::RayResultCallback& result);
 
 class RayTiles {
  public:
@@ -110,9 +103,11 @@ class RayTiles {
   /// ray, when the ray also crosses its box. A triangle mesh at the identity is cast by its own
   /// structures (ray_convex.h, its triangles or a TriangleBvh), any other shape by Bullet.
   void AddObject(const btCollisionObject* object, const btVector3& lo, const btVector3& hi);
-  /// As AddObject for a body whose triangles (`corners`, 3 per triangle, world frame) are given.
-  void AddTriangles(const btCollisionObject* object, std::vector<btVector3> corners,
-                    const btVector3& lo, const btVector3& hi);
+  /// As AddObject for a body whose triangles (`corners`, 3 per triangle, world frame) are given;
+  /// `convex`, the solid they close when the caller has found it, else looked for here.
+  void AddTriangles(const btCollisionObject* object, const std::vector<btVector3>& corners,
+                    const btVector3& lo, const btVector3& hi,
+                    std::unique_ptr<ConvexSolid> convex = nullptr);
 
   /// How each body is cast, by its index (`bodies` of them): the terrain "grid" (cell by cell on
   /// its height grid) or "cells" (RayCells); an object "faces" (a convex solid's
@@ -166,7 +161,7 @@ class RayTiles {
     btVector3 lo, hi;
     // How it is cast, the first that is set; none: btCollisionWorld::rayTestSingle on its shape.
     std::unique_ptr<ConvexSolid> convex;  // its faces' planes when a closed convex mesh
-    std::unique_ptr<SmallMesh> small;     // its triangles one by one when a few
+    std::unique_ptr<RayTriangles> small;  // its triangles one by one when a few
     std::unique_ptr<TriangleBvh> bvh;     // else its triangles' BVH
   };
   // Lists object `index` (its box lo, hi) in the tiles the box covers.

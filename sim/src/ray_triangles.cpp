@@ -5,6 +5,19 @@
 
 namespace autoscan::sim::detail {
 
+std::vector<btVector3> TriangleCorners(const TriangleMesh& mesh) {
+  std::vector<btVector3> corners;
+  corners.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    for (const std::uint32_t v : t) {
+      corners.emplace_back(static_cast<btScalar>(mesh.vertices[v].x()),
+                           static_cast<btScalar>(mesh.vertices[v].y()),
+                           static_cast<btScalar>(mesh.vertices[v].z()));
+    }
+  }
+  return corners;
+}
+
 RayTriangles::RayTriangles(const std::vector<btVector3>& corners) {
   tests_.reserve(corners.size() / 3);
   for (std::size_t t = 0; 3 * t + 2 < corners.size(); ++t) {

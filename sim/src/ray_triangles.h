@@ -14,6 +14,7 @@
 #include <limits>
 #include <vector>
 
+#include "autoscan/sim/mesh.h"
 #include "grid_walk.h"
 
 namespace autoscan::sim::detail {
@@ -22,10 +23,14 @@ namespace autoscan::sim::detail {
 /// the RayTriangles that hold it; `s` starts at the ray's closest hit so far.
 struct NearestTriangle {
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
-  double s = 1.0;
+  explicit NearestTriangle(double closest = 1.0) : s(closest) {}
+  double s;
   std::uint32_t triangle = kNone;
   bool found() const { return triangle != kNone; }
 };
+
+/// A mesh's triangles as Bullet holds them: 3 corners each, in float, in the mesh's order.
+std::vector<btVector3> TriangleCorners(const TriangleMesh& mesh);
 
 class RayTriangles {
  public:
@@ -67,9 +72,9 @@ class RayTriangles {
     nearest.triangle = static_cast<std::uint32_t>(t);
   }
 
-  /// Reports the nearest triangle to `result` as a hit on `object`, triangle `index`, when its
-  /// fraction in float is still below the closest hit of `result`: the normal unit and facing
-  /// the segment's start, as Bullet reports it.
+  /// Reports the nearest triangle, if one was found, to `result` as a hit on `object`, triangle
+  /// `index`, when its fraction in float is still below the closest hit of `result`: the normal
+  /// unit and facing the segment's start, as Bullet reports it.
   void Report(const NearestTriangle& nearest, const RaySegment& g, int index,
               const btCollisionObject& object, btCollisionWorld::RayResultCallback& result) const;
 

@@ -72,7 +72,7 @@ TEST_P(RayCellsOn, FindsTheHitsOfBulletsTriangleTest) {
   const TriangleMesh mesh = TerrainOf(GetParam());
   const RayCells cells(mesh);
   const BvhMesh bullet(mesh);
-  const std::vector<btVector3> corners = Corners(mesh);
+  const std::vector<btVector3> corners = TriangleCorners(mesh);
   const Bounds3 box = ComputeBounds(mesh);
   std::mt19937_64 rng(17);
   const auto u = [&rng](double lo, double hi) {

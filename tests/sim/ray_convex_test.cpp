@@ -19,38 +19,40 @@ TriangleMesh Moved(TriangleMesh mesh, const Eigen::Vector3d& by) {
 }
 
 TEST(ConvexSolid, RecognisesClosedConvexMeshesWithOnePlanePerFace) {
-  const std::unique_ptr<ConvexSolid> box = ConvexSolid::Of(Corners(MakeBox({4, 3, 2})));
+  const std::unique_ptr<ConvexSolid> box = ConvexSolid::Of(TriangleCorners(MakeBox({4, 3, 2})));
   ASSERT_NE(box, nullptr);
   EXPECT_EQ(box->Planes(), 6u);  // 12 triangles, 2 per face
-  const std::unique_ptr<ConvexSolid> trunk = ConvexSolid::Of(Corners(MakeCylinder(0.25, 3, 10)));
+  const std::unique_ptr<ConvexSolid> trunk =
+      ConvexSolid::Of(TriangleCorners(MakeCylinder(0.25, 3, 10)));
   ASSERT_NE(trunk, nullptr);
   EXPECT_EQ(trunk->Planes(), 12u);  // 10 sides and 2 caps
-  const std::unique_ptr<ConvexSolid> crown = ConvexSolid::Of(Corners(MakeCone(2, 6, 16)));
+  const std::unique_ptr<ConvexSolid> crown = ConvexSolid::Of(TriangleCorners(MakeCone(2, 6, 16)));
   ASSERT_NE(crown, nullptr);
   EXPECT_EQ(crown->Planes(), 17u);  // 16 sides and the base
   // Far from the origin, where float coordinates round the corners off their planes.
-  EXPECT_NE(ConvexSolid::Of(Corners(Moved(MakeCylinder(0.3, 4), {310.7, -95.3, 12.1}))), nullptr);
+  EXPECT_NE(ConvexSolid::Of(TriangleCorners(Moved(MakeCylinder(0.3, 4), {310.7, -95.3, 12.1}))),
+            nullptr);
 }
 
 TEST(ConvexSolid, RejectsOpenConcaveAndSeparateMeshes) {
   TriangleMesh open = MakeBox({4, 3, 2});
   open.triangles.pop_back();
-  EXPECT_EQ(ConvexSolid::Of(Corners(open)), nullptr);
+  EXPECT_EQ(ConvexSolid::Of(TriangleCorners(open)), nullptr);
   TriangleMesh dented = MakeBox({2, 2, 2});
   for (Eigen::Vector3d& v : dented.vertices) {
     if (v.x() > 0 && v.y() > 0 && v.z() > 0) v *= 0.2;  // a corner pushed in towards the centre
   }
-  EXPECT_EQ(ConvexSolid::Of(Corners(dented)), nullptr);
+  EXPECT_EQ(ConvexSolid::Of(TriangleCorners(dented)), nullptr);
   TriangleMesh two = MakeBox({1, 1, 1});
   AppendMesh(two, Moved(MakeBox({1, 1, 1}), {3, 0, 0}));
-  EXPECT_EQ(ConvexSolid::Of(Corners(two)), nullptr);
+  EXPECT_EQ(ConvexSolid::Of(TriangleCorners(two)), nullptr);
   TriangleMesh tree = MakeCylinder(0.25, 3, 10);  // a trunk in a crown: two solids
   AppendMesh(tree, Moved(MakeCone(2, 6, 16), {0, 0, 1}));
-  EXPECT_EQ(ConvexSolid::Of(Corners(tree)), nullptr);
+  EXPECT_EQ(ConvexSolid::Of(TriangleCorners(tree)), nullptr);
   TriangleMesh flat;
   flat.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   flat.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 2, 1}, {0, 3, 2}};  // closed, but no volume
-  EXPECT_EQ(ConvexSolid::Of(Corners(flat)), nullptr);
+  EXPECT_EQ(ConvexSolid::Of(TriangleCorners(flat)), nullptr);
 }
 
 class ConvexSolidOf : public testing::TestWithParam<int> {};
@@ -65,7 +67,7 @@ TEST_P(ConvexSolidOf, FindsTheTriangleTestsHits) {
                                   : GetParam() == 1 ? MakeCylinder(0.25, 3, 10)
                                                     : MakeCone(2, 6, 16),
                                   at);
-  const std::vector<btVector3> corners = Corners(mesh);
+  const std::vector<btVector3> corners = TriangleCorners(mesh);
   const std::unique_ptr<ConvexSolid> solid = ConvexSolid::Of(corners);
   ASSERT_NE(solid, nullptr);
   const BvhMesh bullet(mesh);

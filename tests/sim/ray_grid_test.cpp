@@ -104,7 +104,7 @@ TEST_P(RayGridOf, FindsTheHitsOfBulletsTriangleTest) {
   const std::unique_ptr<RayGrid> grid = RayGrid::Of(hills);
   ASSERT_NE(grid, nullptr);
   const BvhMesh bvh(hills);
-  const std::vector<btVector3> corners = Corners(hills);
+  const std::vector<btVector3> corners = TriangleCorners(hills);
   std::mt19937_64 rng(9);
   const auto u = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
@@ -193,8 +193,8 @@ TEST(RayTiles, SmallMeshTrianglesOneByOneFindTheBvhHits) {
   const Eigen::Vector3d size(4, 3, 2);
   TriangleMesh box = MakeBox(size);
   const BvhMesh bvh(box);
-  const SmallMesh small(Corners(box));
-  ASSERT_EQ(small.tests.size(), 12u);
+  const RayTriangles small(TriangleCorners(box));
+  ASSERT_EQ(small.size(), 12u);
   // Within 1 mm of two of the box's faces: on an edge.
   const auto on_edge = [&](const btVector3& p) {
     int near = 0;

@@ -12,6 +12,7 @@
 
 #include "autoscan/sim/mesh.h"
 #include "ray_tiles.h"
+#include "ray_triangles.h"
 
 namespace autoscan::sim::detail {
 
@@ -69,19 +70,6 @@ inline void BulletRay(const btVector3& from, const btVector3& to, const btCollis
     btCollisionWorld::RayResultCallback& closest;
   } report(from, to, object, result);
   const_cast<btBvhTriangleMeshShape&>(shape).performRaycast(&report, from, to);
-}
-
-/// The mesh's triangles, 3 corners each, as the caster keeps them.
-inline std::vector<btVector3> Corners(const TriangleMesh& mesh) {
-  std::vector<btVector3> corners;
-  for (const auto& t : mesh.triangles) {
-    for (const std::uint32_t v : t) {
-      corners.emplace_back(static_cast<btScalar>(mesh.vertices[v].x()),
-                           static_cast<btScalar>(mesh.vertices[v].y()),
-                           static_cast<btScalar>(mesh.vertices[v].z()));
-    }
-  }
-  return corners;
 }
 
 /// The distance from p to the nearest edge of the triangles (3 corners each).

@@ -32,7 +32,7 @@ TriangleMesh MeshOf(int kind) {
 TEST_P(TriangleBvhOn, FindsBulletsClosestHit) {
   const TriangleMesh mesh = MeshOf(GetParam());
   const BvhMesh bullet(mesh);
-  const std::vector<btVector3> corners = Corners(mesh);
+  const std::vector<btVector3> corners = TriangleCorners(mesh);
   const TriangleBvh bvh(corners);
   ASSERT_EQ(bvh.Triangles(), mesh.triangles.size());
   const Bounds3 box = ComputeBounds(mesh);
