@@ -55,17 +55,24 @@ const char* PlanStatusName(PlanStatus status) {
   return "?";
 }
 
-// Which cells of the ground the LiDAR has seen (labelled ground, obstacles' feet aside), and the
-// the blind-disc nodes taken as ground: a path graph node needs them all within support_radius.
 // The Husky's half length [m]: the blind disc is always ground this close to the robot.
 constexpr float kHalfLength = 0.7f;
 
+// Which cells of the ground the LiDAR has seen (labelled ground, obstacles' feet aside), and the
+// blind-disc nodes taken as ground: a path graph node needs them all within support_radius.
 class SupportGrid {
  public:
   SupportGrid(const std::vector<Eigen::Vector3f>& positions, const std::vector<std::size_t>& ground,
               const PlannerParams& params)
       : cell_(0.5f * std::max(params.support_radius, 0.1f)), radius_(params.support_radius) {
     for (const std::size_t i : ground) Mark(positions[i]);
+    // The offsets within the radius, the same for every node asked about.
+    if (radius_ <= 0.0f) return;
+    for (float dx = -radius_; dx <= radius_ + 1e-4f; dx += cell_) {
+      for (float dy = -radius_; dy <= radius_ + 1e-4f; dy += cell_) {
+        if (std::hypot(dx, dy) <= radius_ + 1e-4f) around_.emplace_back(dx, dy, 0.0f);
+      }
+    }
   }
   float cell() const { return cell_; }
   bool Seen(const Eigen::Vector3f& p) const { return seen_.Find(Key(p)) != nullptr; }
@@ -74,14 +81,8 @@ class SupportGrid {
     seen_.FindOrAdd(Key(p), 0, added);
   }
   bool Around(const Eigen::Vector3f& p) const {
-    if (radius_ <= 0.0f) return true;
-    for (float dx = -radius_; dx <= radius_ + 1e-4f; dx += cell_) {
-      for (float dy = -radius_; dy <= radius_ + 1e-4f; dy += cell_) {
-        if (std::hypot(dx, dy) > radius_ + 1e-4f) continue;
-        if (!Seen(p + Eigen::Vector3f(dx, dy, 0.0f))) return false;
-      }
-    }
-    return true;
+    return std::all_of(around_.begin(), around_.end(),
+                       [&](const Eigen::Vector3f& offset) { return Seen(p + offset); });
   }
 
  private:
@@ -90,6 +91,7 @@ class SupportGrid {
     return core::VoxelKey(Eigen::Vector3f(p.x(), p.y(), 0.0f), cell_);
   }
   float cell_, radius_;
+  std::vector<Eigen::Vector3f> around_;  // offsets within radius_, cell_ apart
   core::VoxelIndex seen_;
 };
 

@@ -147,21 +147,30 @@ std::vector<bool> FindDrops(const std::vector<Eigen::Vector3f>& points,
   const float climb = std::tan(max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   const int span = static_cast<int>(std::ceil(reach / cell));
   const float diagonal = cell * 1.41421356f;
+  // The cells within reach, as offsets with what the robot could climb over their distance:
+  // the same for every cell, so worked out once.
+  struct Offset {
+    int dx, dy;
+    float climbable;
+  };
+  std::vector<Offset> within;
+  for (int dy = -span; dy <= span; ++dy) {
+    for (int dx = -span; dx <= span; ++dx) {
+      const float d = cell * std::hypot(static_cast<float>(dx), static_cast<float>(dy));
+      if (d <= reach) within.push_back({dx, dy, climb * (d + diagonal)});
+    }
+  }
   std::vector<float> rim(lowest.size(), inf);
   for (int cy = 0; cy < ny; ++cy) {
     for (int cx = 0; cx < nx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
       if (lowest[c] == inf) continue;
       float least = inf;
-      for (int dy = -span; dy <= span; ++dy) {
-        for (int dx = -span; dx <= span; ++dx) {
-          const int x = cx + dx, y = cy + dy;
-          if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
-          const float d = cell * std::hypot(static_cast<float>(dx), static_cast<float>(dy));
-          if (d > reach) continue;
-          const float other = lowest[static_cast<std::size_t>(y) * nx + x];
-          least = std::min(least, other + max_step + climb * (d + diagonal));
-        }
+      for (const Offset& o : within) {
+        const int x = cx + o.dx, y = cy + o.dy;
+        if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
+        const float other = lowest[static_cast<std::size_t>(y) * nx + x];
+        least = std::min(least, other + max_step + o.climbable);
       }
       rim[c] = least;
     }
