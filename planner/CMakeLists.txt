@@ -14,6 +14,9 @@ autoscan_add_module(planner
   src/tour.cpp
   src/tracker.cpp
   src/visibility.cpp
+  src/visibility_depth.cpp
+  src/visibility_ghpr.cpp
+  src/visibility_rays.cpp
   src/param_tables.cpp
 )
 # nanoflann (header-only kd-tree) stays private: it does not appear in the public headers.

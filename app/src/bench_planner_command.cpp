@@ -9,11 +9,13 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string_view>
 #include <unordered_set>
 
 #include "autoscan/core/atomic_file.h"
 #include "autoscan/core/errors.h"
 #include "autoscan/core/statistics.h"
+#include "autoscan/core/voxel_key.h"
 #include "autoscan/planner/scan_planner.h"
 #include "autoscan/planner/tracker.h"
 #include "autoscan/sim/errors.h"
@@ -22,6 +24,7 @@
 #include "autoscan/sim/ray_caster.h"
 #include "autoscan/sim/simulation.h"
 #include "autoscan/trial/course.h"
+#include "cli_args.h"
 #include "command.h"
 
 namespace autoscan::app {
@@ -31,13 +34,32 @@ struct BenchPlannerOptions {
   std::string world;  // default: worlds/valley.yaml in the data folder
   // The scripted drive whose scans are replayed: the demo's loop on the default world.
   std::string course = "0.8,0,5;0.8,-0.2,15.7;0.8,0,10;0.8,-0.2,15.7;0.8,0,5;0,0.8,4;0,0,1";
-  double plan_every = 2.0;   // simulated seconds between planning cycles
-  bool closed_loop = false;  // drive along the plans with the tracker instead of the script
-  double seconds = 90.0;     // simulated seconds of a closed-loop drive
-  int threads = 1;           // the planner's threads (PlannerParams::threads)
-  std::string json;          // optional JSON report file
-  bool quiet = false;        // no per-cycle lines on stderr
+  double plan_every = 2.0;          // simulated seconds between planning cycles
+  bool closed_loop = false;         // drive along the plans with the tracker instead of the script
+  double seconds = 90.0;            // simulated seconds of a closed-loop drive
+  int threads = 1;                  // the planner's threads (PlannerParams::threads)
+  std::string json;                 // optional JSON report file
+  bool quiet = false;               // no per-cycle lines on stderr
+  std::vector<std::string> params;  // --param planner.KEY=VALUE
 };
+
+// The planner's params with the --param planner.* assignments applied.
+planner::PlannerParams PlannerParamsFrom(const BenchPlannerOptions& o) {
+  planner::PlannerParams params;
+  constexpr std::string_view kPrefix = "planner.";
+  for (const auto& [key, value] : ParseParams(o.params)) {
+    if (key.rfind(kPrefix, 0) != 0 ||
+        !planner::PlannerParamTable().Set(params, key.substr(kPrefix.size()), value,
+                                          std::string(kPrefix))) {
+      throw core::InputError("--param " + key +
+                             ": bench planner takes the paper planner's keys (planner.*; "
+                             "`autoscan params` lists them)");
+    }
+  }
+  params.threads = o.threads;
+  planner::PlannerParamTable().Validate(params, std::string(kPrefix));
+  return params;
+}
 
 // True-positive, false-positive and false-negative counts of a binary estimate.
 struct Confusion {
@@ -72,43 +94,65 @@ struct VisibilityScore {
   }
 };
 
-// GHPR from a past viewpoint against the simulator's truth: a point is visible when the segment
-// from the viewpoint reaches it (a hit within 0.15 m of the point counts: the point's own
-// surface). The points are the map's voxels in the planning area, one per 0.25 m; each is scored
-// in its range band and under the class of its nearest world body.
+// One visibility method's score and its time per call.
+struct MethodScore {
+  planner::VisibilityMethod method;
+  std::string name;
+  VisibilityScore score;
+  std::vector<double> ms;
+};
+
+// Every visibility method from a past viewpoint against the simulator's truth: a point is
+// visible when the segment from the viewpoint reaches it (a hit within 0.15 m of the point
+// counts: the point's own surface). The points are the map's voxels in the planning area, one per
+// 0.25 m, with the planner's ground labels; each is scored in its range band and under
+// the class of its nearest world body. Each method runs with the planner's params but its own
+// `method`, timed per call.
 void ScoreVisibility(const planner::ScanMap& map, const Eigen::Vector3f& robot,
-                     const Eigen::Vector3f& viewpoint, float radius, sim::RayCaster& caster,
+                     const Eigen::Vector3f& viewpoint, float radius,
+                     const planner::VisibilityParams& params, sim::RayCaster& caster,
                      const sim::World& world, const sim::SurfaceDistance& surfaces,
-                     VisibilityScore& score) {
+                     std::vector<MethodScore>& scores) {
   std::vector<Eigen::Vector3f> points;
+  std::vector<bool> ground;
   std::unordered_set<std::uint64_t> seen;
   for (const planner::MapPoint& m : map.points()) {
     if ((m.p - robot).head<2>().norm() > radius) continue;
-    const Eigen::Vector3i c = (m.p / 0.25f).array().floor().cast<int>();
-    const std::uint64_t key = (std::uint64_t(c.x() & 0x1FFFFF) << 42) |
-                              (std::uint64_t(c.y() & 0x1FFFFF) << 21) |
-                              std::uint64_t(c.z() & 0x1FFFFF);
-    if (seen.insert(key).second) points.push_back(m.p);
+    if (seen.insert(core::VoxelKey(m.p, 0.25f)).second) {
+      points.push_back(m.p);
+      ground.push_back(m.ground);
+    }
   }
-  const planner::Visibility estimate = planner::VisibleFrom(points, viewpoint);
   std::vector<sim::Ray> rays;
   for (const Eigen::Vector3f& p : points) rays.push_back({viewpoint, p});
   std::vector<sim::RayHit> hits;
   caster.Cast(rays, hits);
+  std::vector<std::string> surface(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const float length = (points[i] - viewpoint).norm();
-    const bool reaches = hits[i].body < 0 || hits[i].fraction * length >= length - 0.15f;
     int body = -1;
     surfaces(points[i].cast<double>(), 1.0, &body);
-    const std::string surface =
+    surface[i] =
         body < 0 ? "none within 1 m"
                  : sim::SemanticClassName(world.bodies()[static_cast<std::size_t>(body)].semantic);
-    score.Add(estimate.visible[i], reaches, length, surface);
+  }
+  for (MethodScore& score : scores) {
+    planner::VisibilityParams own = params;
+    own.method = score.method;
+    const auto start = std::chrono::steady_clock::now();
+    const planner::Visibility estimate = planner::VisibleFrom(points, viewpoint, own, ground);
+    score.ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const float length = (points[i] - viewpoint).norm();
+      const bool reaches = hits[i].body < 0 || hits[i].fraction * length >= length - 0.15f;
+      score.score.Add(estimate.visible[i], reaches, length, surface[i]);
+    }
   }
 }
 
 // Replays a drive's scans into the paper's planner and times its stages; scores the ground split
-// and GHPR against the simulator's truth on the side.
+// and every visibility method against the simulator's truth on the side.
 class PlannerBench {
  public:
   explicit PlannerBench(const BenchPlannerOptions& o);
@@ -130,6 +174,7 @@ class PlannerBench {
   std::unique_ptr<sim::Simulation> simulation_;
   std::unique_ptr<sim::Lidar> lidar_;
   Eigen::Isometry3d X_RL_ = Eigen::Isometry3d::Identity();
+  planner::PlannerParams planner_params_;
   std::unique_ptr<planner::ScanPlanner> planner_;
   std::unique_ptr<sim::RayCaster> caster_;
   std::vector<std::vector<double>> ms_ = std::vector<std::vector<double>>(10);
@@ -138,7 +183,7 @@ class PlannerBench {
   double start_ = 0, next_plan_ = 0;
   std::unique_ptr<sim::SurfaceDistance> surfaces_;
   Confusion ground_score_;
-  VisibilityScore visibility_score_;
+  std::vector<MethodScore> visibility_;       // the planner's method first, then the others
   std::map<std::string, long> false_ground_;  // obstacle points taken for ground, by class
   std::vector<std::pair<double, Eigen::Vector3f>> sensor_history_;
   std::vector<Eigen::Vector3f> last_points_;
@@ -165,9 +210,16 @@ PlannerBench::PlannerBench(const BenchPlannerOptions& o)
   simulation_->Settle();
   lidar_ = std::make_unique<sim::Lidar>(simulation_->world(), lidar_spec_);
   X_RL_ = sim::LidarMount(lidar_spec_, simulation_->vehicle().model());
-  planner::PlannerParams planner_params;
-  planner_params.threads = o.threads;
-  planner_ = std::make_unique<planner::ScanPlanner>(planner_params);
+  planner_params_ = PlannerParamsFrom(o);
+  planner_ = std::make_unique<planner::ScanPlanner>(planner_params_);
+  const core::ParamDoc method = planner::VisibilityParamTable().Docs().front();
+  const auto own = planner_params_.guidance.visibility.method;
+  visibility_.push_back({own, core::FormatValue(method, static_cast<double>(own)), {}, {}});
+  for (std::size_t k = 0; k < method.choices.size(); ++k) {
+    if (static_cast<std::size_t>(own) != k) {
+      visibility_.push_back({static_cast<planner::VisibilityMethod>(k), method.choices[k], {}, {}});
+    }
+  }
   caster_ = std::make_unique<sim::RayCaster>(simulation_->world(), 0);
   surfaces_ = std::make_unique<sim::SurfaceDistance>(simulation_->world());
   start_ = simulation_->time();
@@ -259,7 +311,7 @@ void PlannerBench::Plan() {
 }
 
 // Outside the timed stages: the ground split on the last revolution against its labels, and
-// GHPR from the viewpoint 8 s back against ray casts.
+// every visibility method from the viewpoint 8 s back against ray casts.
 void PlannerBench::ScoreQuality(const Eigen::Vector3f& robot) {
   const std::vector<bool> ground = planner::SegmentGround(last_points_);
   for (std::size_t i = 0; i < ground.size(); ++i) {
@@ -269,8 +321,9 @@ void PlannerBench::ScoreQuality(const Eigen::Vector3f& robot) {
   }
   for (auto it = sensor_history_.rbegin(); it != sensor_history_.rend(); ++it) {
     if (it->first <= simulation_->time() - 8.0) {
-      ScoreVisibility(planner_->map(), robot, it->second, 12.0f, *caster_, simulation_->world(),
-                      *surfaces_, visibility_score_);
+      ScoreVisibility(planner_->map(), robot, it->second, 12.0f,
+                      planner_params_.guidance.visibility, *caster_, simulation_->world(),
+                      *surfaces_, visibility_);
       break;
     }
   }
@@ -294,11 +347,6 @@ int PlannerBench::Report() const {
       g.median, ob.median, map_points_.empty() ? 0.0 : map_points_.front(), mp.max);
   std::printf("  ground split vs labels (last revolution per cycle): precision %.4f, recall %.4f\n",
               ground_score_.Precision(), ground_score_.Recall());
-  const Confusion& v = visibility_score_.all;
-  std::printf(
-      "  GHPR from the viewpoint 8 s back vs ray casts: precision %.4f, recall %.4f (%ld "
-      "visible of %ld)\n",
-      v.Precision(), v.Recall(), v.tp + v.fn, v.tp + v.fp + v.fn);
   // Points the estimate or the truth calls visible, by range band and by surface class.
   const auto row = [](const std::string& name, const Confusion& c, nlohmann::json& out) {
     if (c.tp + c.fp + c.fn == 0) return;  // no point in the band
@@ -309,11 +357,28 @@ int PlannerBench::Report() const {
                  {"visible", c.tp + c.fn},
                  {"called_visible", c.tp + c.fp}};
   };
-  for (std::size_t b = 0; b < VisibilityScore::kBands.size(); ++b) {
-    row(VisibilityScore::BandName(b), visibility_score_.by_band[b], report["visibility_by_range"]);
-  }
-  for (const auto& [name, c] : visibility_score_.by_class) {
-    row(name, c, report["visibility_by_class"]);
+  for (const MethodScore& m : visibility_) {
+    const Confusion& v = m.score.all;
+    const core::Spread ms = core::SpreadOf(m.ms);
+    std::printf(
+        "  visibility '%s'%s from the viewpoint 8 s back vs ray casts: precision %.4f, recall "
+        "%.4f (%ld visible of %ld), %.1f ms median\n",
+        m.name.c_str(), &m == &visibility_.front() ? " (the planner's)" : "", v.Precision(),
+        v.Recall(), v.tp + v.fn, v.tp + v.fp + v.fn, ms.median);
+    nlohmann::json& out = report["visibility_methods"][m.name];
+    out["precision"] = v.Precision();
+    out["recall"] = v.Recall();
+    out["ms_median"] = ms.median;
+    for (std::size_t b = 0; b < VisibilityScore::kBands.size(); ++b) {
+      row(VisibilityScore::BandName(b), m.score.by_band[b], out["by_range"]);
+    }
+    if (&m != &visibility_.front()) continue;  // the planner's method by class too
+    for (const auto& [name, c] : m.score.by_class) row(name, c, out["by_class"]);
+    report["visibility_method"] = m.name;
+    report["visibility_precision"] = v.Precision();
+    report["visibility_recall"] = v.Recall();
+    report["visibility_by_range"] = out["by_range"];
+    report["visibility_by_class"] = out["by_class"];
   }
   std::string by_class;
   for (const auto& [name, count] : false_ground_) {
@@ -325,8 +390,6 @@ int PlannerBench::Report() const {
   report["threads"] = o_.threads;
   report["ground_precision"] = ground_score_.Precision();
   report["ground_recall"] = ground_score_.Recall();
-  report["visibility_precision"] = v.Precision();
-  report["visibility_recall"] = v.Recall();
   report["area_ground_median"] = g.median;
   report["area_obstacles_median"] = ob.median;
   report["map_voxels_max"] = mp.max;
@@ -347,12 +410,13 @@ void AddBenchPlannerCommand(CLI::App& bench, Commands& commands) {
               "demo's loop)");
   WithDefault(*cmd, "--plan-every", o->plan_every, "Simulated seconds between planning cycles");
   Optional(*cmd, "--json", o->json, "Also write the figures to this JSON file");
+  AddParamOption(*cmd, o->params);
   Flag(*cmd, "--quiet", o->quiet, "No per-cycle lines on stderr");
   Flag(*cmd, "--closed-loop", o->closed_loop,
        "Drive along the plans with the pure-pursuit tracker instead of --cmd");
   WithDefault(*cmd, "--seconds", o->seconds, "Simulated seconds of a closed-loop drive");
   Bounded(*cmd, "--threads", o->threads,
-          "The planner's threads (GHPR, box counting, ground split, path graph); the "
+          "The planner's threads (visibility, box counting, ground split, path graph); the "
           "plans are the same whatever their number",
           1, 256);
   commands.push_back({cmd, [o](Interrupts&) {

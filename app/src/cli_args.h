@@ -49,19 +49,34 @@ class TableFlags {
   void Add(CLI::App& cmd) {
     const std::vector<core::ParamDoc> docs = table_.Docs();
     values_.reserve(docs.size());  // the options hold pointers into it
+    names_.reserve(docs.size());
     for (const core::ParamDoc& d : docs) {
       values_.emplace_back(d.key, d.default_value);
-      WithDefault(cmd, "--" + prefix_ + d.key, values_.back().second,
-                  d.meaning + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" +
-                      d.range.Describe() + ")");
+      names_.push_back(core::FormatValue(d, d.default_value));
+      const std::string flag = "--" + prefix_ + d.key;
+      if (d.type == core::ParamType::kChoice) {  // by name, read in Apply()
+        std::string names;
+        for (const std::string& c : d.choices) names += (names.empty() ? "" : ", ") + c;
+        WithDefault(cmd, flag, names_.back(), d.meaning + " (one of " + names + ")");
+      } else {
+        WithDefault(cmd, flag, values_.back().second,
+                    d.meaning + (d.unit.empty() ? "" : " [" + d.unit + "]") + " (" +
+                        d.range.Describe() + ")");
+      }
     }
+    docs_ = docs;
     cmd_ = &cmd;
   }
   /// `params` with the given flags set. Throws core::InputError naming the flag.
   P Apply(P params = {}) const {
     try {
-      for (const auto& [key, value] : values_) {
-        if (Given(*cmd_, "--" + prefix_ + key)) table_.Set(params, key, value, "--" + prefix_);
+      for (std::size_t k = 0; k < values_.size(); ++k) {
+        const std::string flag = "--" + prefix_ + values_[k].first;
+        if (!Given(*cmd_, flag)) continue;
+        const double value = docs_[k].type == core::ParamType::kChoice
+                                 ? core::ParseValue(docs_[k], names_[k], flag)
+                                 : values_[k].second;
+        table_.Set(params, values_[k].first, value, "--" + prefix_);
       }
       table_.Validate(params, "--" + prefix_);
     } catch (const core::InputError& e) {
@@ -74,6 +89,8 @@ class TableFlags {
   const core::ParamTable<P>& table_;
   std::string prefix_;
   std::vector<std::pair<std::string, double>> values_;
+  std::vector<std::string> names_;  // a choice's value by name
+  std::vector<core::ParamDoc> docs_;
   const CLI::App* cmd_ = nullptr;
 };
 

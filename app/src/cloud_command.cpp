@@ -58,7 +58,7 @@ struct CloudOptions {
   std::string history;    // past viewpoints "x,y,z;x,y,z": guidance
   std::string sites;      // guidance: sites CSV to write
   TableFlags<planner::GroundParams> ground{planner::GroundParamTable(), "ground-"};
-  TableFlags<planner::VisibilityParams> visibility{planner::VisibilityParamTable(), "ghpr-"};
+  TableFlags<planner::VisibilityParams> visibility{planner::VisibilityParamTable(), ""};
   TableFlags<planner::FractalParams> fractal{planner::FractalParamTable(), "fractal-"};
   TableFlags<planner::GuidanceParams> guidance{planner::GuidanceParamTable(), ""};
   TableFlags<planner::SiteParams> site{planner::SiteParamTable(), ""};
@@ -159,8 +159,14 @@ int Run(const CloudOptions& o) {
     cloud.Set("ground", AsFloats(ground));
   } else if (o.action == "visibility") {
     if (o.viewpoint.empty()) throw core::InputError("cloud visibility needs --viewpoint x,y,z");
+    const planner::VisibilityParams params = o.visibility.Apply();
+    const bool ghpr = params.method == planner::VisibilityMethod::kGhpr ||
+                      params.method == planner::VisibilityMethod::kGhprExp;
+    // The depth buffer and the rays lay ground flat: split it first, as the planner does.
+    const std::vector<bool> ground =
+        ghpr ? std::vector<bool>{} : planner::SegmentGround(cloud.points, o.ground.Apply());
     const planner::Visibility v = planner::VisibleFrom(
-        cloud.points, ParseVector3(o.viewpoint, "--viewpoint"), o.visibility.Apply());
+        cloud.points, ParseVector3(o.viewpoint, "--viewpoint"), params, ground);
     if (v.degenerate) std::printf("visibility: degenerate hull; every point marked visible\n");
     cloud.Set("visible", AsFloats(v.visible));
   } else if (o.action == "fractal") {
@@ -191,7 +197,9 @@ void AddCloudCommand(CLI::App& app, Commands& commands) {
            {"ground",
             "Ground/obstacle split: adds 'ground' (1/0); reports precision and recall when the "
             "input has simulator labels"},
-           {"visibility", "GHPR visibility from --viewpoint: adds 'visible' (1/0)"},
+           {"visibility",
+            "Visibility from --viewpoint (--visibility: depth, rays, ghpr, ghpr-exp; ground split "
+            "first for depth and rays): adds 'visible' (1/0)"},
            {"fractal", "Box-counting dimension per point: adds 'dimension'"},
            {"guidance",
             "Guidance field around --robot: adds ground, phi_d, phi_m, phi, rho, rho_smooth, tau "
@@ -210,7 +218,7 @@ void AddCloudCommand(CLI::App& app, Commands& commands) {
       Optional(*a, "--history", o->history, "Past viewpoints \"x,y,z;x,y,z\" (k = 2)");
       Optional(*a, "--sites", o->sites, "Write the visit sites to this CSV");
     }
-    if (name == "ground" || name == "guidance") o->ground.Add(*a);
+    if (name == "ground" || name == "guidance" || name == "visibility") o->ground.Add(*a);
     if (name == "visibility") o->visibility.Add(*a);
     if (name == "fractal") o->fractal.Add(*a);
     if (name == "guidance") {

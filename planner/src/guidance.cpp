@@ -71,11 +71,13 @@ void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
   std::vector<Eigen::Vector3f> all = ground;
   all.insert(all.end(), obstacles.begin(), obstacles.end());
   // Hull 0 from the current viewpoint, then one per past viewpoint: independent of each other.
+  std::vector<bool> on_ground(all.size(), false);
+  std::fill(on_ground.begin(), on_ground.begin() + static_cast<long>(ground.size()), true);
   std::vector<Visibility> seen(past_viewpoints.size() + 1);
   core::ParallelFor(pool, static_cast<int>(seen.size()), [&](int k) {
     seen[static_cast<std::size_t>(k)] =
         VisibleFrom(all, k == 0 ? viewpoint : past_viewpoints[static_cast<std::size_t>(k - 1)],
-                    params.visibility);
+                    params.visibility, on_ground);
   });
   field.rho.assign(ground.size(), 0.0f);
   for (std::size_t i = 0; i < ground.size(); ++i) field.rho[i] = seen[0].visible[i] ? 1.0f : 0.0f;

@@ -69,11 +69,26 @@ const core::ParamTable<GroundParams>& GroundParamTable() {
 const core::ParamTable<VisibilityParams>& VisibilityParamTable() {
   static const auto table =
       core::ParamTable<VisibilityParams>()
-          .Add("alpha", &VisibilityParams::alpha, "", Range::Above(1),
+          .AddChoice("visibility", &VisibilityParams::method, {"ghpr", "ghpr-exp", "depth", "rays"},
+                     "how theta decides what a viewpoint sees: the paper's GHPR, GHPR with the "
+                     "exponential kernel, a spherical depth buffer, rays through voxels",
+                     "paper Sec. IV-A: GHPR; ours: depth, measured, docs/planner.md#observability")
+          .Add("ghpr-alpha", &VisibilityParams::alpha, "", Range::Above(1),
                "GHPR kernel scale: gamma = alpha x the farthest point's distance",
                "paper Eq. (5) uses 1e4; ours 300: measured, docs/planner.md#observability")
-          .Add("voxel", &VisibilityParams::voxel, "m", Range::NonNegative(),
+          .Add("ghpr-exponent", &VisibilityParams::exponent, "", Range::Open(-1, 0),
+               "ghpr-exp's kernel exponent: h(d) = R (d / R)^exponent",
+               "Katz and Tal 2015, Sec. 4; ours: measured, docs/planner.md#observability")
+          .Add("ghpr-voxel", &VisibilityParams::voxel, "m", Range::NonNegative(),
                "GHPR hull over one point per voxel (0: every point)",
+               "ours: docs/planner.md#observability")
+          .Add("visibility-voxel", &VisibilityParams::surface_voxel, "m", Range::NonNegative(),
+               "depth and rays: one point per voxel, splats and occupied voxels of this size",
+               "ours: docs/planner.md#observability")
+          .Add("visibility-pixel", &VisibilityParams::pixel_deg, "deg", Range::Open(0, 10),
+               "depth: the spherical buffer's pixel", "ours: docs/planner.md#observability")
+          .Add("visibility-tolerance", &VisibilityParams::tolerance, "m", Range::Positive(),
+               "depth and rays: hidden only behind something nearer by more than this",
                "ours: docs/planner.md#observability");
   return table;
 }
@@ -90,7 +105,7 @@ const core::ParamTable<GuidanceParams>& GuidanceParamTable() {
           .Add("smoothing-sigma", &GuidanceParams::smoothing_sigma, "m", Range::Positive(),
                "Gaussian kernel g of the smoothed observability rho~",
                "ours: the paper gives none, docs/planner.md#observability")
-          .Nest(&GuidanceParams::visibility, VisibilityParamTable(), "ghpr-");
+          .Nest(&GuidanceParams::visibility, VisibilityParamTable(), "");
   return table;
 }
 

@@ -390,6 +390,45 @@ TEST(Cli, RenderDrawsACloudFieldAPathAndSitesFromFiles) {
   }
 }
 
+// A scan seen from its own origin: every return is visible by definition, so the share marked
+// visible is the recall. The default method keeps it at 0.9 or more in every range band up to
+// 24 m, in a courtyard of walls and among trees.
+TEST(Cli, AScanSeenFromItsOwnOriginIsVisibleInEveryBand) {
+  test::ScratchDir dir;
+  for (const char* world : {"bench/courtyard", "bench/square_trees"}) {
+    ASSERT_EQ(RunAutoscan("scan " + World(world) + " --pose 1,2,30 --frame sensor --out " +
+                          dir.Path("s.pcd"))
+                  .code,
+              0);
+    const Eigen::Vector3d v = sim::ReadPcd(dir.Path("s.pcd")).viewpoint.translation();
+    const std::string viewpoint =
+        std::to_string(v.x()) + "," + std::to_string(v.y()) + "," + std::to_string(v.z());
+    const Result r = RunAutoscan("cloud visibility " + dir.Path("s.pcd") + " -o " +
+                                 dir.Path("v.pcd") + " --viewpoint " + viewpoint);
+    ASSERT_EQ(r.code, 0) << r.output;
+    const sim::PcdCloud seen = sim::ReadPcd(dir.Path("v.pcd"));
+    const std::vector<float>& visible = seen.Field("visible");
+    std::array<int, 3> total{}, marked{};
+    for (std::size_t i = 0; i < visible.size(); ++i) {
+      const double range = (seen.points_W[i].cast<double>() - v).norm();
+      const std::size_t band = range < 6 ? 0 : range < 12 ? 1 : 2;
+      if (range >= 24) continue;
+      ++total[band];
+      marked[band] += visible[i] > 0.5f;
+    }
+    for (std::size_t b = 0; b < total.size(); ++b) {
+      ASSERT_GT(total[b], 1000) << world << " band " << b;
+      EXPECT_GE(marked[b], 0.9 * total[b]) << world << " band " << b;
+    }
+  }
+  const Result bad = RunAutoscan("cloud visibility " + dir.Path("s.pcd") + " -o " +
+                                 dir.Path("x.pcd") + " --viewpoint 0,0,1 --visibility hull");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("'hull' is not one of ghpr, ghpr-exp, depth, rays"), std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(fs::exists(dir.Path("x.pcd")));
+}
+
 TEST(Cli, CloudCommandsKeepEveryPointAndAddTheirFields) {
   test::ScratchDir dir;
   ASSERT_EQ(RunAutoscan("scan " + World("valley") +

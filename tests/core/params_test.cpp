@@ -136,5 +136,43 @@ TEST(WrapAngle, WrapsExactlyIntoMinusPiPi) {
   EXPECT_LE(std::abs(WrapAngle(1e6)), M_PI);
 }
 
+enum class Shape { kRound = 0, kSquare = 1, kStar = 2 };
+struct Choosing {
+  Shape shape = Shape::kSquare;
+};
+
+const ParamTable<Choosing>& ChoiceTable() {
+  static const auto t = ParamTable<Choosing>().AddChoice(
+      "shape", &Choosing::shape, {"round", "square", "star"}, "a shape", "f");
+  return t;
+}
+
+// A choice is its index in the table and its name everywhere a user reads or writes it.
+TEST(ParamTable, AChoiceTakesItsNamesAndStoresItsIndex) {
+  const std::vector<ParamDoc> docs = ChoiceTable().Docs("x.");
+  ASSERT_EQ(docs.size(), 1u);
+  EXPECT_EQ(docs[0].type, ParamType::kChoice);
+  EXPECT_EQ(docs[0].default_value, 1.0);
+  EXPECT_EQ(FormatValue(docs[0], docs[0].default_value), "square");
+  EXPECT_EQ(ParseAssignment("x.shape=star", "--param", docs),
+            (std::pair<std::string, double>{"x.shape", 2.0}));
+  EXPECT_NE(ErrorOf([&] {
+              ParseAssignment("x.shape=hexagon", "--param", docs);
+            }).find("--param x.shape: 'hexagon' is not one of round, square, star"),
+            std::string::npos);
+  Choosing c;
+  ChoiceTable().Set(c, "shape", 0.0);
+  EXPECT_EQ(c.shape, Shape::kRound);
+  EXPECT_NE(ErrorOf([&] {
+              ChoiceTable().Set(c, "shape", 3.0);
+            }).find("must be one of round, square, star"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ChoiceTable().Set(c, "shape", 0.5); }).find("must be one of"),
+            std::string::npos);
+  EXPECT_NE(MarkdownTable(docs).find("| `x.shape` | square |  | one of round, square, star |"),
+            std::string::npos);
+  EXPECT_NE(HelpLines(docs).find("square"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace autoscan::core

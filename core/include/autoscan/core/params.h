@@ -38,8 +38,9 @@ struct Range {
   std::string Describe() const;
 };
 
-/// The kind of number a field holds.
-enum class ParamType { kReal, kInteger, kSwitch };
+/// The kind of number a field holds. A choice is an enum stored as its index; --param and the
+/// flags take its name.
+enum class ParamType { kReal, kInteger, kSwitch, kChoice };
 
 /// What a table says of one parameter, with the struct's default.
 struct ParamDoc {
@@ -50,10 +51,20 @@ struct ParamDoc {
   std::string meaning;  // one line
   std::string source;   // where the default comes from
   double default_value = 0.0;
+  std::vector<std::string> choices;  // a choice's names, by index
 };
 
-/// "key=value" with a finite number; throws InputError naming `where` otherwise.
-std::pair<std::string, double> ParseAssignment(const std::string& text, const std::string& where);
+/// "key=value" with a finite number, or with a choice's name where `docs` has the key as a
+/// choice; throws InputError naming `where` otherwise.
+std::pair<std::string, double> ParseAssignment(const std::string& text, const std::string& where,
+                                               const std::vector<ParamDoc>& docs = {});
+
+/// `text` as a value of `doc`: a choice's name, else a finite number. Throws InputError naming
+/// `where` and, for a choice, the names it takes.
+double ParseValue(const ParamDoc& doc, const std::string& text, const std::string& where);
+
+/// A value as the docs print it: a choice's name, else FormatNumber.
+std::string FormatValue(const ParamDoc& doc, double v);
 
 /// `token` as a finite number; throws InputError "where: 'token' is not a finite number".
 double ParseFiniteNumber(const std::string& token, const std::string& where);
@@ -72,9 +83,29 @@ class ParamTable {
                   std::string source) {
     Entry e;
     e.doc = {std::move(key),     std::move(unit),   range, TypeOf<T>(),
-             std::move(meaning), std::move(source), 0.0};
+             std::move(meaning), std::move(source), 0.0,   {}};
     e.get = [member](const P& p) { return static_cast<double>(p.*member); };
     e.set = [member](P& p, double v) { p.*member = static_cast<T>(v); };
+    e.doc.default_value = e.get(P{});
+    entries_.push_back(std::move(e));
+    return *this;
+  }
+
+  /// Adds one enum field whose values are 0 .. names.size() - 1, named `names` in that order.
+  template <class E>
+  ParamTable& AddChoice(std::string key, E P::*member, std::vector<std::string> names,
+                        std::string meaning, std::string source) {
+    Entry e;
+    e.doc = {std::move(key),
+             "",
+             Range::Closed(0, static_cast<double>(names.size()) - 1),
+             ParamType::kChoice,
+             std::move(meaning),
+             std::move(source),
+             0.0,
+             std::move(names)};
+    e.get = [member](const P& p) { return static_cast<double>(static_cast<int>(p.*member)); };
+    e.set = [member](P& p, double v) { p.*member = static_cast<E>(static_cast<int>(v)); };
     e.doc.default_value = e.get(P{});
     entries_.push_back(std::move(e));
     return *this;
