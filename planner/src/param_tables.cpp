@@ -178,6 +178,9 @@ const core::ParamTable<RefineParams>& RefineParamTable() {
           .Add("sample-step", &RefineParams::sample_step, "m", Range::Positive(),
                "spacing of the path samples and of the output curve",
                "ours: docs/planner.md#refinement")
+          .Add("control-step", &RefineParams::control_step, "m", Range::Positive(),
+               "spacing of the B-spline's control points kept from the path (pulled ones besides)",
+               "ours: measured, docs/planner.md#refinement")
           .Add("max-dimension", &RefineParams::max_dimension, "", Range::Positive(),
                "points below this box-counting dimension are under-scanned",
                "paper Sec. V-A: a well-scanned surface has dimension 2")

@@ -70,10 +70,33 @@ std::vector<Eigen::Vector3f> CubicBSpline(const std::vector<Eigen::Vector3f>& co
   return out;
 }
 
+std::vector<Eigen::Vector3f> Shortcut(const std::vector<Eigen::Vector3f>& path, float step,
+                                      const std::function<bool(const Eigen::Vector3f&)>& drivable) {
+  if (!(step > 0.0f)) throw PlannerInputError("shortcut step must be positive");
+  if (path.size() < 3) return path;
+  const auto segment_drivable = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+    const float length = (b - a).norm();
+    for (float at = step; at < length; at += step) {
+      if (!drivable(a + (b - a) * (at / length))) return false;
+    }
+    return true;
+  };
+  std::vector<Eigen::Vector3f> out = {path.front()};
+  std::size_t from = 0;
+  while (from + 1 < path.size()) {
+    std::size_t to = from + 1;
+    while (to + 1 < path.size() && segment_drivable(path[from], path[to + 1])) ++to;
+    out.push_back(path[to]);
+    from = to;
+  }
+  return out;
+}
+
 RefinedPath RefinePath(const std::vector<Eigen::Vector3f>& shortest,
                        const std::vector<Eigen::Vector3f>& candidates,
                        const std::vector<float>& dimension, const PointIndex& obstacles,
-                       const PointIndex& ground, const RefineParams& p) {
+                       const PointIndex& ground, const RefineParams& p,
+                       const std::function<bool(const Eigen::Vector3f&)>& drivable) {
   if (dimension.size() != candidates.size()) {
     throw PlannerInputError("refinement: give one dimension per candidate point");
   }
@@ -92,11 +115,10 @@ RefinedPath RefinePath(const std::vector<Eigen::Vector3f>& shortest,
       queue.push_back(i);
     }
   }
-  if (queue.empty()) return fallback;
   std::stable_sort(queue.begin(), queue.end(),
                    [&](std::size_t a, std::size_t b) { return dimension[a] < dimension[b]; });
-  // (arc position along the path, control point)
-  std::vector<std::pair<std::size_t, Eigen::Vector3f>> controls;
+  // (arc position along the path, control point) of the pulled samples
+  std::vector<std::pair<std::size_t, Eigen::Vector3f>> pulled;
   std::vector<bool> alive(samples.size(), true);
   std::size_t remaining = samples.size() - 2;  // the ends stay as they are
   alive.front() = alive.back() = false;
@@ -120,7 +142,7 @@ RefinedPath RefinePath(const std::vector<Eigen::Vector3f>& shortest,
     const Eigen::Vector3f control = distance > p.pull
                                         ? Eigen::Vector3f(pc + toward * (p.pull / distance))
                                         : Eigen::Vector3f(pc + toward);
-    controls.emplace_back(static_cast<std::size_t>(closest), control);
+    pulled.emplace_back(static_cast<std::size_t>(closest), control);
     for (std::size_t s = 0; s < samples.size(); ++s) {
       if (alive[s] && (samples[s] - pc).norm() < p.removal_radius) {
         alive[s] = false;
@@ -128,25 +150,49 @@ RefinedPath RefinePath(const std::vector<Eigen::Vector3f>& shortest,
       }
     }
   }
-  for (std::size_t s = 0; s < samples.size(); ++s) {
-    if (alive[s]) controls.emplace_back(s, samples[s]);  // unclaimed samples keep the path
-  }
-  controls.emplace_back(0, samples.front());
-  controls.emplace_back(samples.size() - 1, samples.back());
-  std::stable_sort(controls.begin(), controls.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  RefinedPath refined;
-  for (const auto& c : controls) refined.control.push_back(c.second);
-  refined.points = CubicBSpline(refined.control, p.sample_step);
-  for (const Eigen::Vector3f& q : refined.points) {
+  // Unclaimed samples keep the path, one per control_step: the cubic's support spans three
+  // of them, so corners are rounded over about three control steps. When the pulled curve
+  // breaks a rule (a pull toward an under-scanned spot by a wall), the path's own samples alone
+  // round its corners, at control_step and then at half of it.
+  const auto fits = [&](const Eigen::Vector3f& q) {
     float to_obstacle = 1e30f, to_ground = 1e30f;
     if (obstacles.size() > 0) obstacles.Nearest(q, &to_obstacle);
     if (ground.size() > 0) ground.Nearest(q, &to_ground);
-    if (to_obstacle < p.clearance || to_ground > p.ground_reach) return fallback;
+    return to_obstacle >= p.clearance && to_ground <= p.ground_reach && (!drivable || drivable(q));
+  };
+  const auto curve = [&](const std::vector<std::pair<std::size_t, Eigen::Vector3f>>& pulls,
+                         const std::vector<bool>& kept, float spacing) {
+    const auto every =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(spacing / p.sample_step)));
+    std::vector<std::pair<std::size_t, Eigen::Vector3f>> controls = pulls;
+    for (std::size_t s = 0; s < samples.size(); ++s) {
+      const bool end = s == 0 || s + 1 == samples.size();
+      if (end || (kept[s] && s % every == 0)) controls.emplace_back(s, samples[s]);
+    }
+    std::stable_sort(controls.begin(), controls.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    RefinedPath r;
+    for (const auto& c : controls) r.control.push_back(c.second);
+    r.points = CubicBSpline(r.control, p.sample_step);
+    r.length = PolylineLength(r.points);
+    return r;
+  };
+  if (!pulled.empty()) {
+    RefinedPath refined = curve(pulled, alive, p.control_step);
+    if (std::all_of(refined.points.begin(), refined.points.end(), fits)) {
+      refined.refined = true;
+      return refined;
+    }
   }
-  refined.refined = true;
-  refined.length = PolylineLength(refined.points);
-  return refined;
+  const std::vector<bool> every_sample(samples.size(), true);
+  for (const float spacing : {p.control_step, 0.5f * p.control_step}) {
+    RefinedPath smoothed = curve({}, every_sample, spacing);
+    if (std::all_of(smoothed.points.begin(), smoothed.points.end(), fits)) {
+      smoothed.smoothed = true;
+      return smoothed;
+    }
+  }
+  return fallback;
 }
 
 }  // namespace autoscan::planner

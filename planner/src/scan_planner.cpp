@@ -488,9 +488,14 @@ void ScanPlanner::PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& 
     result.reason = std::string("path to the target: ") + PathStatusName(shortest.status);
     return;
   }
-  result.shortest = shortest.points;
-  result.path = shortest.points;
-  result.length = shortest.length;
+  // Corners cut where the straight line stays drivable: the geodesic's own shortening, kept by
+  // the "without refinement" ablation.
+  Timed(result.ms.geodesic, [&] {
+    result.shortest = Shortcut(shortest.points, params_.refine.sample_step,
+                               [&](const Eigen::Vector3f& q) { return Drivable(built, q); });
+  });
+  result.path = result.shortest;
+  result.length = PolylineLength(result.shortest);
   if (params_.refine_path && shortest.points.size() >= 2) Refine(c, built, result);
   if (result.length > c.budget) {
     result.status = PlanStatus::kDoneBudget;
@@ -504,22 +509,31 @@ void ScanPlanner::PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& 
   }
 }
 
+// Whether the robot's centre may pass `q`, as it may a graph node: over ground scanned all
+// around, within reach of the graph's ground and keeping the clearance from obstacles.
+bool ScanPlanner::Drivable(const CycleGraph& built, const Eigen::Vector3f& q) const {
+  float to_obstacle = std::numeric_limits<float>::infinity(), to_ground = to_obstacle;
+  if (built.obstacles.size() > 0) built.obstacles.Nearest(q, &to_obstacle);
+  if (built.graph.ground().size() > 0) built.graph.ground().Nearest(q, &to_ground);
+  return to_obstacle >= params_.geodesic.clearance && to_ground <= params_.refine.ground_reach &&
+         built.support.Around(q);
+}
+
 // Scan quality near the path (Sec. V-A), then the quality-driven refinement (Sec. V-B).
 void ScanPlanner::Refine(const Cycle& c, const CycleGraph& built, PlanResult& result) {
   std::vector<Eigen::Vector3f> candidates;
   std::vector<float> dimension;
   Timed(result.ms.fractal, [&] { dimension = QualityNearPath(c, result.shortest, candidates); });
   Timed(result.ms.refinement, [&] {
-    const RefinedPath refined = RefinePath(result.shortest, candidates, dimension, built.obstacles,
-                                           built.graph.ground(), params_.refine);
     // The curve must stand on ground scanned all around as the graph's nodes do.
-    const bool supported =
-        std::all_of(refined.points.begin(), refined.points.end(),
-                    [&](const Eigen::Vector3f& q) { return built.support.Around(q); });
-    if (!supported) return;
+    const RefinedPath refined = RefinePath(
+        result.shortest, candidates, dimension, built.obstacles, built.graph.ground(),
+        params_.refine, [&](const Eigen::Vector3f& q) { return built.support.Around(q); });
+    if (!refined.refined && !refined.smoothed) return;
     result.path = refined.points;
     result.length = refined.length;
     result.refined = refined.refined;
+    result.smoothed = refined.smoothed;
   });
 }
 

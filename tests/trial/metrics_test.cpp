@@ -79,6 +79,24 @@ TEST(ScanAccuracy, SummarisesDistancesToTheSurface) {
   EXPECT_EQ(bodies3, bodies);
 }
 
+// Per path the turning over the length, the median over paths, and the sharp vertices: an L
+// of two 5 m legs turns pi/2 over 10 m at one sharp vertex; a straight line not at all; a
+// repeated vertex adds nothing.
+TEST(TurnsOf, IsThePlannedPathsTurningPerMetre) {
+  const std::vector<Eigen::Vector3f> ell = {{0, 0, 0}, {5, 0, 0}, {5, 0, 0}, {5, 5, 0}};
+  const std::vector<Eigen::Vector3f> line = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  const std::vector<Eigen::Vector3f> gentle = {{0, 0, 0}, {1, 0, 0}, {2, 0.1f, 0}};
+  const PathTurns one = TurnsOf({ell});
+  EXPECT_NEAR(one.median_rad_per_m, std::numbers::pi / 2 / 10, 1e-6);
+  EXPECT_EQ(one.sharp, 1);
+  EXPECT_EQ(one.vertices, 1);
+  const PathTurns three = TurnsOf({ell, line, gentle});
+  EXPECT_NEAR(three.median_rad_per_m, std::atan(0.1) / (1.0 + std::hypot(1.0, 0.1)), 1e-6);
+  EXPECT_EQ(three.sharp, 1);
+  EXPECT_EQ(three.vertices, 3);
+  EXPECT_EQ(TurnsOf({}).median_rad_per_m, 0.0);
+}
+
 TEST(IntegratedCurvature, IsTheTurningOfTheDrivenPath) {
   std::vector<Eigen::Vector2d> line, circle, corner;
   for (int i = 0; i <= 1000; ++i) line.emplace_back(0.01 * i, 0.0);

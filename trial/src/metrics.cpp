@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "autoscan/core/pose.h"
+#include "autoscan/core/statistics.h"
 #include "autoscan/core/thread_pool.h"
 
 namespace autoscan::trial {
@@ -114,6 +115,32 @@ double IntegratedCurvature(const std::vector<Eigen::Vector2d>& path, double step
     last = p;
   }
   return total;
+}
+
+PathTurns TurnsOf(const std::vector<std::vector<Eigen::Vector3f>>& paths) {
+  PathTurns out;
+  std::vector<double> per_metre;
+  for (const std::vector<Eigen::Vector3f>& path : paths) {
+    double turned = 0.0, length = 0.0, heading = 0.0;
+    bool have_heading = false;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const Eigen::Vector2d d = (path[i] - path[i - 1]).head<2>().cast<double>();
+      if (d.norm() < 1e-4) continue;  // a repeated vertex has no direction
+      length += d.norm();
+      const double h = std::atan2(d.y(), d.x());
+      if (have_heading) {
+        const double turn = std::abs(core::WrapAngle(h - heading));
+        turned += turn;
+        ++out.vertices;
+        out.sharp += turn > std::numbers::pi / 6.0;
+      }
+      heading = h;
+      have_heading = true;
+    }
+    if (length > 0.0) per_metre.push_back(turned / length);
+  }
+  out.median_rad_per_m = core::MedianOf(per_metre);
+  return out;
 }
 
 }  // namespace autoscan::trial

@@ -37,6 +37,8 @@ class PaperPlanner final : public ScanningPlanner {
     out.reason = r.reason;
     out.path = r.path;
     out.length = r.length;
+    out.refined = r.refined;
+    out.smoothed = r.smoothed;
     out.target = r.target;
     out.sites.reserve(r.sites.size());
     for (const planner::Site& s : r.sites) {

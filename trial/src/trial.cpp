@@ -339,7 +339,7 @@ void Trial::Adopt(const PlanOutcome& r) {
   plan_.retreat = false;
   plan_.block.Clear();
   ++r_.plans_adopted;
-  r_.plans.push_back({Now(), r.path});
+  r_.plans.push_back({Now(), r.path, r.refined, r.smoothed});
   // Obstacle points for the tracker's forward check: off the ground, up to the robot's height.
   obstacles_ = std::make_unique<planner::PointIndex>(planner_->ObstaclesNear(
       RobotPosition(), kObstacleRadius, kObstacleBelow, p_.supervisor.obstacle_height));

@@ -8,6 +8,7 @@
 #include "autoscan/core/atomic_file.h"
 #include "autoscan/core/errors.h"
 #include "autoscan/core/version.h"
+#include "autoscan/trial/metrics.h"
 #include "file_hash.h"
 
 namespace autoscan::trial {
@@ -23,6 +24,26 @@ nlohmann::json ParamsObject(const ParamValues& values) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [key, value] : values) out[key] = value;
   return out;
+}
+
+// The plans: how many, how many refined, and how much the adopted paths turn.
+nlohmann::json PlansJson(const TrialResult& r) {
+  std::vector<std::vector<Eigen::Vector3f>> paths;
+  long refined = 0, smoothed = 0;
+  for (const PlanRecord& p : r.plans) {
+    paths.push_back(p.path);
+    refined += p.refined;
+    smoothed += p.smoothed;
+  }
+  const PathTurns turns = TurnsOf(paths);
+  return {{"cycles", r.plan_cycles},
+          {"adopted", r.plans_adopted},
+          {"last_status", r.last_plan_status},
+          {"refined", refined},
+          {"smoothed", smoothed},
+          {"turn_rad_per_m_median", turns.median_rad_per_m},
+          {"turns_over_30_deg", turns.sharp},
+          {"turns", turns.vertices}};
 }
 
 nlohmann::json FaultsJson(const TrialResult& r) {
@@ -193,10 +214,7 @@ std::string MetricsJson(const TrialSpec& spec, const TrialResult& r) {
       {"integrated_curvature_rad", r.integrated_curvature_rad},
       {"collisions", CollisionsJson(r)},
       {"faults", FaultsJson(r)},
-      {"plans",
-       {{"cycles", r.plan_cycles},
-        {"adopted", r.plans_adopted},
-        {"last_status", r.last_plan_status}}},
+      {"plans", PlansJson(r)},
       {"sites", r.planner_counters},
       {"revolutions", r.revolutions},
       {"map_points", r.map.points.size()},

@@ -3,6 +3,7 @@
 /// cubic B-spline whose control points are pulled toward under-scanned points.
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "autoscan/core/params.h"
@@ -16,6 +17,7 @@ struct RefineParams {
   float pull = 1.5f;
   float removal_radius = 2.0f;
   float sample_step = 0.25f;
+  float control_step = 1.0f;
   float max_dimension = 2.0f;
   float search_radius = 3.0f;
   float clearance = 1.0f;
@@ -37,8 +39,10 @@ std::vector<Eigen::Vector3f> CubicBSpline(const std::vector<Eigen::Vector3f>& co
 struct RefinedPath {
   std::vector<Eigen::Vector3f> points;
   std::vector<Eigen::Vector3f> control;  // the B-spline's control points (empty on fallback)
-  bool refined = false;  // false: the shortest path came back (nothing to pull toward, or the
-                         // curve broke the clearance or left the ground)
+  bool refined = false;                  // pulled toward under-scanned points (Sec. V-B)
+  bool smoothed = false;  // not pulled (nothing to pull toward, or the pulled curve broke a
+                          // rule): the path's corners rounded by the B-spline alone
+                          // neither: the shortest path came back
   double length = 0.0;
 };
 
@@ -46,12 +50,23 @@ struct RefinedPath {
 /// are taken in ascending order of dimension; each picks the closest remaining path sample p_c,
 /// moves it `pull` toward itself across the ground (x, y) to form a control point, and removes the
 /// samples within r_c of p_c, until no sample is left (samples no point claimed stay as control
-/// points). Control points are ordered along the path, the ends kept. A curve that breaks the
-/// clearance against `obstacles` or leaves the ground falls back to the shortest path.
+/// points, one per control_step). Control points are ordered along the path, the ends kept; with
+/// nothing under-scanned, or where the pulled curve breaks the clearance against `obstacles`,
+/// leaves the ground or fails `drivable` (when given), the B-spline of the path's own samples
+/// rounds its corners (control points every control_step, then every half of it); where that
+/// breaks a rule too, the shortest path comes back.
 RefinedPath RefinePath(const std::vector<Eigen::Vector3f>& shortest,
                        const std::vector<Eigen::Vector3f>& candidates,
                        const std::vector<float>& dimension, const PointIndex& obstacles,
-                       const PointIndex& ground, const RefineParams& params = {});
+                       const PointIndex& ground, const RefineParams& params = {},
+                       const std::function<bool(const Eigen::Vector3f&)>& drivable = {});
+
+/// The path with corners cut: from each kept vertex, the farthest later vertex whose straight
+/// segment is `drivable` at every `step` along it is kept next (greedy string pulling, as
+/// any-angle planners shorten a grid path). The ends are kept; a path of fewer than three
+/// vertices comes back as it is.
+std::vector<Eigen::Vector3f> Shortcut(const std::vector<Eigen::Vector3f>& path, float step,
+                                      const std::function<bool(const Eigen::Vector3f&)>& drivable);
 
 /// Length of a polyline [m].
 double PolylineLength(const std::vector<Eigen::Vector3f>& polyline);

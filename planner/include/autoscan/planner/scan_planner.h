@@ -83,9 +83,10 @@ struct PlanResult {
   PlanStatus status = PlanStatus::kDoneNoSites;
   std::string reason;
   std::vector<Eigen::Vector3f> path;      // robot to target; empty unless kPath
-  std::vector<Eigen::Vector3f> shortest;  // the geodesic before refinement
+  std::vector<Eigen::Vector3f> shortest;  // the geodesic, its corners cut, before refinement
   double length = 0.0;                    // of `path` [m]
-  bool refined = false;
+  bool refined = false;                   // path: pulled toward under-scanned points
+  bool smoothed = false;                  // path: the shortest's corners rounded, not pulled
   std::vector<Site> sites;                // the active set after this cycle
   int target = -1;                        // index into sites
   std::vector<int> tour;                  // BE visiting order (indices into sites) when the TSP ran
@@ -140,6 +141,7 @@ class ScanPlanner {
   void ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanResult& result) const;
   std::vector<int> OnlineTour(const Cycle& c, const GroundGraph& graph) const;
   void PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result);
+  bool Drivable(const CycleGraph& built, const Eigen::Vector3f& q) const;
   void Refine(const Cycle& c, const CycleGraph& built, PlanResult& result);
   std::vector<float> QualityNearPath(const Cycle& c, const std::vector<Eigen::Vector3f>& path,
                                      std::vector<Eigen::Vector3f>& candidates);

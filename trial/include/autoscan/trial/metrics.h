@@ -56,4 +56,14 @@ Accuracy ScanAccuracy(const std::vector<Eigen::Vector3f>& points, const sim::Sur
 /// of the direction of travel between samples taken every `step` metres along it.
 double IntegratedCurvature(const std::vector<Eigen::Vector2d>& path, double step = 0.25);
 
+/// How much a set of planned paths turns: per path, the absolute heading changes at its
+/// vertices over its length; the median of that over the paths, and the vertices turning by
+/// more than 30 degrees.
+struct PathTurns {
+  double median_rad_per_m = 0.0;
+  long sharp = 0;     // vertices turning by more than 30 degrees
+  long vertices = 0;  // vertices where the heading is defined on both sides
+};
+PathTurns TurnsOf(const std::vector<std::vector<Eigen::Vector3f>>& paths);
+
 }  // namespace autoscan::trial

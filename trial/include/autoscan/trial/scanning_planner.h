@@ -77,6 +77,8 @@ struct PlanOutcome {
   std::string reason;       // one line: why
   std::vector<Eigen::Vector3f> path;  // robot to target, world frame [m]; kPath only
   double length = 0.0;                // of `path` [m]
+  bool refined = false;               // `path` pulled toward under-scanned points
+  bool smoothed = false;              // `path` the shortest's corners rounded, not pulled
   int target = -1;                    // index into `sites` of the target; kPath only
   std::vector<PlannerSite> sites;     // the active set after this cycle
   std::vector<DisplayLayer> layers;   // extra layers to draw

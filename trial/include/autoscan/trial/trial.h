@@ -81,6 +81,8 @@ struct FaultEvent {
 struct PlanRecord {
   double t = 0.0;  // trial time [s]
   std::vector<Eigen::Vector3f> path;
+  bool refined = false;   // pulled toward under-scanned points by the planner's refinement
+  bool smoothed = false;  // its corners rounded, not pulled
 };
 struct SitesRecord {
   double t = 0.0;  // trial time [s]
