@@ -73,12 +73,11 @@ void ComputeObservability(const std::vector<Eigen::Vector3f>& ground,
   // Hull 0 from the current viewpoint, then one per past viewpoint: independent of each other.
   std::vector<bool> on_ground(all.size(), false);
   std::fill(on_ground.begin(), on_ground.begin() + static_cast<long>(ground.size()), true);
-  std::vector<Visibility> seen(past_viewpoints.size() + 1);
-  core::ParallelFor(pool, static_cast<int>(seen.size()), [&](int k) {
-    seen[static_cast<std::size_t>(k)] =
-        VisibleFrom(all, k == 0 ? viewpoint : past_viewpoints[static_cast<std::size_t>(k - 1)],
-                    params.visibility, on_ground);
-  });
+  // The current viewpoint first, then the past ones.
+  std::vector<Eigen::Vector3f> viewpoints = {viewpoint};
+  viewpoints.insert(viewpoints.end(), past_viewpoints.begin(), past_viewpoints.end());
+  const std::vector<Visibility> seen =
+      VisibleFromEach(all, viewpoints, params.visibility, on_ground, pool);
   field.rho.assign(ground.size(), 0.0f);
   for (std::size_t i = 0; i < ground.size(); ++i) field.rho[i] = seen[0].visible[i] ? 1.0f : 0.0f;
   for (std::size_t k = 1; k < seen.size(); ++k) {

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
-#include <unordered_map>
 
 #include "autoscan/core/thread_pool.h"
+#include "buckets.h"
 
 namespace autoscan::planner {
 namespace {
@@ -18,7 +18,69 @@ constexpr std::size_t kMaxNeighbours = 64;  // more: every k-th, evenly through 
 constexpr float kOwnShare = 0.25f;          // of the spread, the point's own residual at least
 constexpr std::size_t kBlock = 1024;
 
-std::int64_t CellKey(std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); }
+}  // namespace
+
+namespace {
+
+// Ground points by square cells of the radius, each cell's coordinates contiguous and in index
+// order (the neighbour scan reads them in sequence rather than gathering them from the map).
+class StepCells {
+ public:
+  StepCells(const std::vector<Eigen::Vector3f>& points, const std::vector<bool>& ground,
+            float radius)
+      : inv_(1.0f / radius) {
+    std::vector<std::uint32_t> members;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (ground[i]) members.push_back(static_cast<std::uint32_t>(i));
+    }
+    if (members.empty()) return;
+    lo_ = hi_ = CellOf(points[members.front()]);
+    for (const std::uint32_t i : members) {
+      const auto c = CellOf(points[i]);
+      lo_ = {std::min(lo_.first, c.first), std::min(lo_.second, c.second)};
+      hi_ = {std::max(hi_.first, c.first), std::max(hi_.second, c.second)};
+    }
+    nx_ = hi_.first - lo_.first + 1;
+    const std::int64_t ny = hi_.second - lo_.second + 1;
+    dense_ = nx_ * ny <= kMostDenseCells ? static_cast<std::uint64_t>(nx_ * ny) : 0;
+    std::vector<std::uint64_t> keys(members.size());
+    for (std::size_t k = 0; k < members.size(); ++k) keys[k] = Key(CellOf(points[members[k]]));
+    buckets_ = detail::GroupByKey(keys, dense_);
+    xyz_.resize(members.size());
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      xyz_[k] = points[members[buckets_.order[k]]];
+    }
+  }
+  std::pair<std::int64_t, std::int64_t> CellOf(const Eigen::Vector3f& p) const {
+    return {static_cast<std::int64_t>(std::floor(p.x() * inv_)),
+            static_cast<std::int64_t>(std::floor(p.y() * inv_))};
+  }
+  // The coordinates of cell (cx, cy)'s points, [first, last) of xyz(); empty when it has none.
+  std::pair<std::uint32_t, std::uint32_t> Range(std::int64_t cx, std::int64_t cy) const {
+    if (xyz_.empty() || cx < lo_.first || cx > hi_.first || cy < lo_.second || cy > hi_.second) {
+      return {0, 0};
+    }
+    const long g = buckets_.Find(Key({cx, cy}));
+    if (g < 0) return {0, 0};
+    return {buckets_.start[static_cast<std::size_t>(g)],
+            buckets_.start[static_cast<std::size_t>(g) + 1]};
+  }
+  const std::vector<Eigen::Vector3f>& xyz() const { return xyz_; }
+
+ private:
+  static constexpr std::int64_t kMostDenseCells = 1 << 22;
+  std::uint64_t Key(std::pair<std::int64_t, std::int64_t> c) const {
+    const auto x = static_cast<std::uint64_t>(c.first - lo_.first);
+    const auto y = static_cast<std::uint64_t>(c.second - lo_.second);
+    return dense_ > 0 ? y * static_cast<std::uint64_t>(nx_) + x : (y << 32) | x;
+  }
+  float inv_;
+  std::pair<std::int64_t, std::int64_t> lo_{0, 0}, hi_{0, 0};
+  std::int64_t nx_ = 0;
+  std::uint64_t dense_ = 0;
+  detail::Buckets buckets_;
+  std::vector<Eigen::Vector3f> xyz_;  // by cell, in index order within each
+};
 
 }  // namespace
 
@@ -26,19 +88,9 @@ std::vector<bool> FindSteps(const std::vector<Eigen::Vector3f>& points,
                             const std::vector<bool>& ground, float radius, float max_step,
                             core::ThreadPool* pool) {
   std::vector<bool> step(points.size(), false);
-  // Ground points by square cells of `radius`: a point's neighbours lie in its 3 x 3 cells.
-  std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells;
-  const float inv = 1.0f / radius;
-  const auto cell_of = [&](const Eigen::Vector3f& p) {
-    return std::pair<std::int64_t, std::int64_t>(
-        static_cast<std::int64_t>(std::floor(p.x() * inv)),
-        static_cast<std::int64_t>(std::floor(p.y() * inv)));
-  };
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!ground[i]) continue;
-    const auto [cx, cy] = cell_of(points[i]);
-    cells[CellKey(cx, cy)].push_back(static_cast<std::uint32_t>(i));
-  }
+  // A point's neighbours lie in its 3 x 3 cells.
+  const StepCells cells(points, ground, radius);
+  const std::vector<Eigen::Vector3f>& xyz = cells.xyz();
   std::vector<std::uint8_t> flags(points.size(), 0);  // vector<bool> is not safe to share
   const float r2 = radius * radius;
   core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
@@ -47,32 +99,32 @@ std::vector<bool> FindSteps(const std::vector<Eigen::Vector3f>& points,
     for (std::size_t i = begin; i < end; ++i) {
       if (!ground[i]) continue;
       const Eigen::Vector3f& p = points[i];
-      const auto [cx, cy] = cell_of(p);
+      const auto [cx, cy] = cells.CellOf(p);
       // The 3 x 3 cells' points within the radius, in cell and index order; kept without a
       // branch (a point inside or outside the circle is a coin toss the predictor loses).
-      std::array<const std::vector<std::uint32_t>*, 9> around{};
+      std::array<std::pair<std::uint32_t, std::uint32_t>, 9> around{};
       std::size_t candidates = 0, listed = 0;
       for (std::int64_t dx = -1; dx <= 1; ++dx) {
         for (std::int64_t dy = -1; dy <= 1; ++dy) {
-          const auto it = cells.find(CellKey(cx + dx, cy + dy));
-          if (it == cells.end()) continue;
-          around[listed++] = &it->second;
-          candidates += it->second.size();
+          const auto range = cells.Range(cx + dx, cy + dy);
+          if (range.first == range.second) continue;
+          around[listed++] = range;
+          candidates += range.second - range.first;
         }
       }
       near.resize(candidates);
       std::size_t kept = 0;
       for (std::size_t c = 0; c < listed; ++c) {
-        for (const std::uint32_t j : *around[c]) {
+        for (std::uint32_t j = around[c].first; j < around[c].second; ++j) {
           near[kept] = j;
-          kept += (points[j] - p).head<2>().squaredNorm() <= r2 ? 1 : 0;
+          kept += (xyz[j] - p).head<2>().squaredNorm() <= r2 ? 1 : 0;
         }
       }
       near.resize(kept);
       if (near.size() < kMinNeighbours) continue;
       const std::size_t stride = (near.size() + kMaxNeighbours - 1) / kMaxNeighbours;
       sample.clear();
-      for (std::size_t k = 0; k < near.size(); k += stride) sample.push_back(points[near[k]]);
+      for (std::size_t k = 0; k < near.size(); k += stride) sample.push_back(xyz[near[k]]);
       // z = a (x - mx) + b (y - my) + mz by least squares, in double about the point.
       double mx = 0, my = 0, mz = 0;
       for (const Eigen::Vector3f& q : sample) {

@@ -20,10 +20,11 @@ namespace {
 // A splat's half-size as a fraction of its voxel: 0.5 tiles a surface sampled one point per
 // voxel; the rest closes the gaps between points that sit off their voxels' centres.
 constexpr float kSplatHalf = 0.6f;
-// A point with no surface (vegetation, edges) is splatted at half that: foliage lets rays through
-// between its points. Measured on the bench scenes: rooty_forest's recall 0.913 -> 0.957 and
-// square_trees' 0.900 -> 0.967, precision above 0.95 on every scene.
-constexpr float kLoneSplat = 0.5f;
+// A point with no surface (vegetation, edges) is splatted at 0.4 of that: foliage lets rays
+// through between its points. Measured on the bench scenes (bench planner --closed-loop): at 1,
+// rooty_forest's recall 0.913 and square_trees' 0.900; at 0.5, 0.957 and 0.945; at 0.4, 0.970
+// and 0.952, precision 0.971 or more on every scene.
+constexpr float kLoneSplat = 0.4f;
 // Ground nearer than a point hides it when the terrain's horizon passes above the point by more
 // than this: the map's ground voxels sit a few centimetres off the surface, and on gentle
 // slopes the line of sight to a visible point grazes them (valley: ground recall 0.91 with 0,
@@ -66,9 +67,8 @@ Polar ToPolar(const Eigen::Vector3f& d, const Eigen::Vector3f& n, float voxel) {
   return p;
 }
 
-// Each point's surface normal: up on ground; elsewhere the least-spread direction of the
-// non-ground points in its voxel and the 26 around it where they lie on a plane (the least
-// spread under a quarter of the middle one), else none (zero: vegetation, edges, lone points).
+}  // namespace
+
 std::vector<Eigen::Vector3f> SurfaceNormals(const ThinnedCloud& cloud, float voxel) {
   std::vector<Eigen::Vector3f> normals(cloud.points.size(), Eigen::Vector3f::Zero());
   core::VoxelIndex index;
@@ -110,6 +110,8 @@ std::vector<Eigen::Vector3f> SurfaceNormals(const ThinnedCloud& cloud, float vox
   }
   return normals;
 }
+
+namespace {
 
 // The pixel along one axis that holds `at` (in pixels from the axis's first lower edge).
 long Own(float at) { return static_cast<long>(std::floor(at)); }
@@ -164,7 +166,7 @@ std::vector<bool> DepthBufferVisible(const ThinnedCloud& cloud, const Eigen::Vec
                                      const VisibilityParams& params) {
   const std::size_t n = cloud.points.size();
   const float voxel = params.surface_voxel > 0.0f ? params.surface_voxel : params.tolerance;
-  const std::vector<Eigen::Vector3f> normals = SurfaceNormals(cloud, voxel);
+  const std::vector<Eigen::Vector3f>& normals = cloud.normals;
   std::vector<Polar> polar(n);
   float lowest = kInf, highest = -kInf;
   for (std::size_t i = 0; i < n; ++i) {

@@ -10,9 +10,15 @@
 namespace autoscan::planner::detail {
 
 struct ThinnedCloud {
-  std::vector<Eigen::Vector3f> points;  // finite, one per voxel
-  std::vector<bool> ground;             // per point: on ground (its surface faces up)
+  std::vector<Eigen::Vector3f> points;   // finite, one per voxel
+  std::vector<bool> ground;              // per point: on ground (its surface faces up)
+  std::vector<Eigen::Vector3f> normals;  // the depth buffer's: SurfaceNormals
 };
+
+/// Each point's surface normal: up on ground; elsewhere the least-spread direction of the
+/// non-ground points in its voxel and the 26 around it where they lie on a plane (the least
+/// spread under a quarter of the middle one), else none (zero: vegetation, edges, lone points).
+std::vector<Eigen::Vector3f> SurfaceNormals(const ThinnedCloud& cloud, float voxel);
 
 /// GHPR with the linear kernel of Eq. (5) or the exponential one: a point is visible when its
 /// image is a vertex of the hull of the images and the viewpoint. `degenerate` is set (and every
@@ -21,7 +27,7 @@ std::vector<bool> GhprVisible(const ThinnedCloud& cloud, const Eigen::Vector3f& 
                               const VisibilityParams& params, bool& degenerate);
 
 /// A spherical depth buffer: every non-ground point splatted as a disc of its voxel's size on
-/// its surface (the plane of its neighbours; facing the viewpoint, at half the size, where they
+/// its surface (the plane of its neighbours; facing the viewpoint, at 0.4 of the size, where they
 /// make none), every ground point lying flat; hidden when a splat nearer by more than the
 /// tolerance covers its pixel, or when ground nearer by more than the tolerance rises above it
 /// in its azimuth (the terrain's horizon) by more than 2 cm.

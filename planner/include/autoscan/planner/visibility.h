@@ -11,6 +11,10 @@
 
 #include "autoscan/core/params.h"
 
+namespace autoscan::core {
+class ThreadPool;
+}  // namespace autoscan::core
+
 namespace autoscan::planner {
 
 /// How VisibleFrom decides.
@@ -62,5 +66,13 @@ struct Visibility {
 /// labels that are not one per point.
 Visibility VisibleFrom(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& viewpoint,
                        const VisibilityParams& params = {}, const std::vector<bool>& ground = {});
+
+/// VisibleFrom for each of `viewpoints`, the points thinned (and their surfaces found) once, the
+/// viewpoints on the pool's threads (the answers do not depend on their number).
+std::vector<Visibility> VisibleFromEach(const std::vector<Eigen::Vector3f>& points,
+                                        const std::vector<Eigen::Vector3f>& viewpoints,
+                                        const VisibilityParams& params = {},
+                                        const std::vector<bool>& ground = {},
+                                        core::ThreadPool* pool = nullptr);
 
 }  // namespace autoscan::planner
