@@ -734,6 +734,8 @@ TEST(Cli, RunRefusesBadInputWithOneLineAndExitTwo) {
       {"run " + yard + " --planner papr", "unknown planner (did you mean 'paper'?)"},
       {"run " + yard + " --param tracker.sped=1", "did you mean 'tracker.speed'?"},
       {"run " + yard + " --param tracker.speed=fast", "is not a finite number"},
+      {"run " + yard + " --param planner.visibility=hull",
+       "--param planner.visibility: 'hull' is not one of ghpr, ghpr-exp, depth, rays"},
       {"run " + yard + " --budget-s 0", "--budget-s: must be a positive number"},
       {"run " + yard + " --budget-wh -2", "--budget-wh: must be a positive number"},
       {"run " + yard + " --budget-m 10 --budget-s 10", "excludes"},
@@ -775,14 +777,20 @@ TEST(Cli, RunWritesATrialFolderAndReplacesItOnlyWithForce) {
   const Result again = RunAutoscan("run " + yard + " --budget-m 20 --out " + out);
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.output.find("pass --force"), std::string::npos) << again.output;
-  const Result forced = RunAutoscan("run --param tracker.speed=0.8 --param trial.plan-period=3 " +
-                                    yard + " --budget-m 3 --quiet --force --out " + out);
+  const Result forced = RunAutoscan(
+      "run --param tracker.speed=0.8 --param trial.plan-period=3 --param planner.visibility=ghpr " +
+      yard + " --budget-m 3 --quiet --force --out " + out);
   EXPECT_EQ(forced.code, 0) << forced.output;
   EXPECT_TRUE(forced.output.empty()) << forced.output;  // --quiet: nothing on stderr
   const auto replaced = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
   EXPECT_EQ(replaced["budget"]["kind"], "distance");
   EXPECT_EQ(replaced["params"]["tracker.speed"], 0.8);
   EXPECT_EQ(replaced["params"]["trial.plan-period"], 3.0);
+  EXPECT_EQ(replaced["params"]["planner.visibility"], 0.0);  // a choice by name, stored by index
+  EXPECT_EQ(metrics["params"]["planner.visibility"], 2.0);   // the default: depth
+  for (const char* key : {"refined", "smoothed", "turn_rad_per_m_median", "turns_over_30_deg"}) {
+    EXPECT_TRUE(metrics["plans"].contains(key)) << key;
+  }
   EXPECT_GT(metrics["distance_m"].get<double>(), 0.5);
   const Result help = RunAutoscan("run --help");
   EXPECT_NE(help.output.find("planner.nms-radius"), std::string::npos) << help.output;
