@@ -33,8 +33,8 @@ struct VisibilityParams {
   /// the measurements behind 300.
   double alpha = 300.0;
   /// The exponential kernel's exponent (Katz and Tal 2015, Sec. 4): closer to 0 marks more
-  /// points visible.
-  double exponent = -0.05;
+  /// points visible; docs/planner.md gives the measurements behind -0.002.
+  double exponent = -0.002;
   /// GHPR's hull is taken over one point per voxel (0: every point); each point gets its voxel's
   /// answer. Keeps the hull small on dense maps.
   float voxel = 0.3f;
