@@ -212,7 +212,10 @@ PlannerBench::PlannerBench(const BenchPlannerOptions& o)
   X_RL_ = sim::LidarMount(lidar_spec_, simulation_->vehicle().model());
   planner_params_ = PlannerParamsFrom(o);
   planner_ = std::make_unique<planner::ScanPlanner>(planner_params_);
-  const core::ParamDoc method = planner::VisibilityParamTable().Docs().front();
+  core::ParamDoc method;
+  for (const core::ParamDoc& d : planner::VisibilityParamTable().Docs()) {
+    if (d.key == "visibility") method = d;
+  }
   const auto own = planner_params_.guidance.visibility.method;
   visibility_.push_back({own, core::FormatValue(method, static_cast<double>(own)), {}, {}});
   for (std::size_t k = 0; k < method.choices.size(); ++k) {

@@ -39,8 +39,7 @@ detail::ThinnedCloud Thin(const std::vector<Eigen::Vector3f>& points,
   }
   // The depth buffer's splats lie on the points' surfaces, the same from every viewpoint.
   if (params.method == VisibilityMethod::kDepth) {
-    cloud.normals = detail::SurfaceNormals(
-        cloud, params.surface_voxel > 0.0f ? params.surface_voxel : params.tolerance);
+    cloud.normals = detail::SurfaceNormals(cloud, detail::SurfaceSize(params));
   }
   return cloud;
 }

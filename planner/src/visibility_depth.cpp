@@ -165,7 +165,7 @@ class SphereGrid {
 std::vector<bool> DepthBufferVisible(const ThinnedCloud& cloud, const Eigen::Vector3f& viewpoint,
                                      const VisibilityParams& params) {
   const std::size_t n = cloud.points.size();
-  const float voxel = params.surface_voxel > 0.0f ? params.surface_voxel : params.tolerance;
+  const float voxel = SurfaceSize(params);
   const std::vector<Eigen::Vector3f>& normals = cloud.normals;
   std::vector<Polar> polar(n);
   float lowest = kInf, highest = -kInf;

@@ -15,6 +15,12 @@ struct ThinnedCloud {
   std::vector<Eigen::Vector3f> normals;  // the depth buffer's: SurfaceNormals
 };
 
+/// The depth buffer's splats and the rays' voxels: surface_voxel, or the tolerance where the
+/// points are not thinned (surface_voxel 0).
+inline float SurfaceSize(const VisibilityParams& params) {
+  return params.surface_voxel > 0.0f ? params.surface_voxel : params.tolerance;
+}
+
 /// Each point's surface normal: up on ground; elsewhere the least-spread direction of the
 /// non-ground points in its voxel and the 26 around it where they lie on a plane (the least
 /// spread under a quarter of the middle one), else none (zero: vegetation, edges, lone points).

@@ -112,8 +112,7 @@ class OccupancyGrid {
 
 std::vector<bool> RayTraversalVisible(const ThinnedCloud& cloud, const Eigen::Vector3f& viewpoint,
                                       const VisibilityParams& params) {
-  const OccupancyGrid grid(cloud,
-                           params.surface_voxel > 0.0f ? params.surface_voxel : params.tolerance);
+  const OccupancyGrid grid(cloud, SurfaceSize(params));
   std::vector<bool> visible(cloud.points.size(), true);
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const Eigen::Vector3f d = cloud.points[i] - viewpoint;

@@ -41,6 +41,11 @@ Result RunAutoscan(const std::string& args) {
 
 std::string World(const std::string& name) { return test::SourcePath("worlds/" + name + ".yaml"); }
 
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
 std::size_t CountLines(const std::string& path) {
   std::ifstream in(path);
   std::size_t n = 0;
@@ -121,8 +126,7 @@ TEST(Cli, DriveWritesItsOutputs) {
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"trajectory.tum", "timeline.csv", "metrics.json"})
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
-  std::ifstream metrics_file(fs::path(out) / "metrics.json");
-  const nlohmann::json m = nlohmann::json::parse(metrics_file);
+  const nlohmann::json m = ReadJson(fs::path(out) / "metrics.json");
   EXPECT_EQ(m["status"], "completed");
   EXPECT_NEAR(m["distance_m"].get<double>(), 0.5 * 4,
               0.3);  // 0.5 m/s for 4 s, minus spin-up and stop
@@ -253,8 +257,7 @@ TEST(Cli, DriveSavesEachRevolution) {
     EXPECT_TRUE(fs::exists(fs::path(dir.Path("scans")) / name)) << name;
   }
   EXPECT_EQ(CountLines(dir.Path("scans/scans.csv")), 11u);
-  std::ifstream metrics_file(dir.Path("run/metrics.json"));
-  const nlohmann::json m = nlohmann::json::parse(metrics_file);
+  const nlohmann::json m = ReadJson(dir.Path("run/metrics.json"));
   EXPECT_EQ(m["lidar"]["revolutions"], 10);
 }
 
@@ -265,8 +268,7 @@ TEST(Cli, BenchLidarCastsInAGivenWorldOrSaysWhyNot) {
                                test::SourcePath("tests/data/trial_yard.yaml") + " --json " + json);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("trial_yard.yaml"), std::string::npos) << r.output;
-  std::ifstream in(json);
-  const nlohmann::json m = nlohmann::json::parse(in);
+  const nlohmann::json m = ReadJson(json);
   EXPECT_EQ(m["world"], test::SourcePath("tests/data/trial_yard.yaml"));
   EXPECT_EQ(m["rays_per_revolution"], 72000);  // Pandar40P: 40 channels x 1,800 columns
   for (const char* rate : {"baseline_rays_per_s", "rays_per_s_1_thread", "rays_per_s_2_threads"}) {
@@ -286,8 +288,7 @@ TEST(Cli, BenchPlannerScoresVisibilityByRangeAndSurface) {
   const Result r = RunAutoscan("bench planner --quiet --cmd \"0.6,0,6;0.6,0.3,8\" --world " +
                                test::SourcePath("tests/data/trial_yard.yaml") + " --json " + json);
   ASSERT_EQ(r.code, 0) << r.output;
-  std::ifstream in(json);
-  const nlohmann::json m = nlohmann::json::parse(in);
+  const nlohmann::json m = ReadJson(json);
   long range_visible = 0, class_visible = 0, range_called = 0, class_called = 0;
   for (const auto& [band, c] : m["visibility_by_range"].items()) {
     range_visible += c["visible"].get<long>();
@@ -508,8 +509,7 @@ TEST(Cli, TrackDrivesAPathAndWritesItsErrors) {
   const Result r = RunAutoscan("track " + World("flat") + " --path " + dir.Path("l.csv") +
                                " --quiet --out " + dir.Path("t"));
   ASSERT_EQ(r.code, 0) << r.output;
-  std::ifstream summary_file(dir.Path("t/summary.json"));
-  const nlohmann::json s = nlohmann::json::parse(summary_file);
+  const nlohmann::json s = ReadJson(dir.Path("t/summary.json"));
   EXPECT_EQ(s["status"], "arrived");
   EXPECT_LT(s["cross_track_max_m"].get<double>(), 0.3);
   EXPECT_GT(s["distance_m"].get<double>(), 10.0);
@@ -544,8 +544,7 @@ TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
       " --display-points 5000 --out " + dir.Path("run"));
   if (r.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << r.output;
   ASSERT_EQ(r.code, 0) << r.output;
-  std::ifstream metrics_file(dir.Path("run/metrics.json"));
-  const nlohmann::json m = nlohmann::json::parse(metrics_file);
+  const nlohmann::json m = ReadJson(dir.Path("run/metrics.json"));
   EXPECT_EQ(m["video"]["frames"], 30);    // 3 s at 10 frames per simulated second
   EXPECT_EQ(m["video"]["snapshots"], 3);  // at 0, 1 and 2 s
   // Every revolution's points reach the display cloud, which keeps within its budget.
@@ -562,8 +561,7 @@ TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 3);
-  std::ifstream cut_file(dir.Path("cut/metrics.json"));
-  const nlohmann::json cut = nlohmann::json::parse(cut_file);
+  const nlohmann::json cut = ReadJson(dir.Path("cut/metrics.json"));
   EXPECT_EQ(cut["status"], "interrupted");
   EXPECT_GT(cut["video"]["frames"].get<int>(), 0);
   // An MP4 that was finished ends with its index; a truncated one would lack the 'moov' box.
@@ -771,7 +769,7 @@ TEST(Cli, RunWritesATrialFolderAndReplacesItOnlyWithForce) {
   const Result r = RunAutoscan("run " + yard + " --budget-m 20 --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("autoscan run: "), std::string::npos) << r.output;
-  const auto metrics = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
+  const auto metrics = ReadJson(out + "/metrics.json");
   EXPECT_TRUE(metrics["status"] == "budget" || metrics["status"] == "completed")
       << metrics["reason"];
   const Result again = RunAutoscan("run " + yard + " --budget-m 20 --out " + out);
@@ -782,7 +780,7 @@ TEST(Cli, RunWritesATrialFolderAndReplacesItOnlyWithForce) {
       yard + " --budget-m 3 --quiet --force --out " + out);
   EXPECT_EQ(forced.code, 0) << forced.output;
   EXPECT_TRUE(forced.output.empty()) << forced.output;  // --quiet: nothing on stderr
-  const auto replaced = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
+  const auto replaced = ReadJson(out + "/metrics.json");
   EXPECT_EQ(replaced["budget"]["kind"], "distance");
   EXPECT_EQ(replaced["params"]["tracker.speed"], 0.8);
   EXPECT_EQ(replaced["params"]["trial.plan-period"], 3.0);

@@ -39,10 +39,10 @@ std::vector<Eigen::Vector3f> CubicBSpline(const std::vector<Eigen::Vector3f>& co
 struct RefinedPath {
   std::vector<Eigen::Vector3f> points;
   std::vector<Eigen::Vector3f> control;  // the B-spline's control points (empty on fallback)
-  bool refined = false;                  // pulled toward under-scanned points (Sec. V-B)
+  // Neither set: the shortest path came back.
+  bool refined = false;   // pulled toward under-scanned points (Sec. V-B)
   bool smoothed = false;  // not pulled (nothing to pull toward, or the pulled curve broke a
                           // rule): the path's corners rounded by the B-spline alone
-                          // neither: the shortest path came back
   double length = 0.0;
 };
 
