@@ -41,6 +41,7 @@ autoscan_add_test_suite(planner_tests
   SOURCES planner/fractal_test.cpp planner/frontier_test.cpp planner/geodesic_test.cpp
           planner/ground_test.cpp planner/guidance_test.cpp planner/point_index_test.cpp
           planner/refine_test.cpp planner/scan_planner_test.cpp planner/steps_test.cpp planner/tour_test.cpp
+          planner/baselines_test.cpp
           planner/tracker_test.cpp planner/visibility_test.cpp
   LIBRARIES autoscan::planner)
 
@@ -53,7 +54,7 @@ autoscan_add_test_suite(render_tests
 autoscan_add_test_suite(trial_tests
   SOURCES trial/course_test.cpp trial/map_worker_test.cpp trial/metrics_test.cpp
           trial/registry_test.cpp trial/scene_test.cpp trial/snapshot_test.cpp trial/spawn_test.cpp
-          trial/supervisor_test.cpp
+          trial/supervisor_test.cpp trial/baselines_trial_test.cpp
           trial/tracking_test.cpp trial/trial_test.cpp
   LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
 target_include_directories(trial_tests PRIVATE ${PROJECT_SOURCE_DIR}/trial/src)

@@ -1,6 +1,7 @@
 // `autoscan params`: every parameter key of a trial with its default, unit, range, meaning and
 // source; --markdown as a table; --doc the whole of docs/parameters.md, which is made by it.
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <memory>
@@ -28,6 +29,35 @@ std::string Sentence(std::string text) {
   return text + ".";
 }
 
+// Whether `docs` holds `d` with the same default.
+bool Holds(const std::vector<core::ParamDoc>& docs, const core::ParamDoc& d) {
+  return std::any_of(docs.begin(), docs.end(), [&](const core::ParamDoc& e) {
+    return e.key == d.key && e.default_value == d.default_value;
+  });
+}
+
+// A planner's keys for the page: the table, or, for a planner that has every key of one listed
+// before it (the baselines that run the paper's cycle), that planner's name and its own others.
+std::string PlannerKeys(const trial::PlannerEntry& p,
+                        const std::vector<const trial::PlannerEntry*>& listed) {
+  const std::vector<core::ParamDoc> docs = p.docs();
+  for (const trial::PlannerEntry* earlier : listed) {
+    const std::vector<core::ParamDoc> shared = earlier->docs();
+    if (!std::all_of(shared.begin(), shared.end(),
+                     [&](const core::ParamDoc& d) { return Holds(docs, d); })) {
+      continue;
+    }
+    std::vector<core::ParamDoc> own;
+    for (const core::ParamDoc& d : docs) {
+      if (!Holds(shared, d)) own.push_back(d);
+    }
+    const std::string keys = "Every key of planner `" + earlier->name + "`, with its defaults";
+    if (own.empty()) return keys + ".\n\n";
+    return keys + "; and its own:\n\n" + core::MarkdownTable(own) + "\n";
+  }
+  return core::MarkdownTable(docs) + "\n";
+}
+
 // The page docs/parameters.md: every registered component's table, then the world file's.
 std::string ParametersPage() {
   std::string page =
@@ -40,9 +70,11 @@ std::string ParametersPage() {
       "page that explains the choice; measured figures are in [results.md](results.md).\n\n";
   page += "## The trial loop (`trial.*`, `energy.*`, `metrics.*`)\n\n" +
           core::MarkdownTable(trial::LoopParamTable().Docs()) + "\n";
+  std::vector<const trial::PlannerEntry*> listed;
   for (const trial::PlannerEntry* p : trial::Planners()) {
     page += "## Planner `" + p->name + "` (`" + p->prefix + "*`)\n\n" + Sentence(p->description) +
-            "\n\n" + core::MarkdownTable(p->docs()) + "\n";
+            "\n\n" + PlannerKeys(*p, listed);
+    listed.push_back(p);
   }
   for (const trial::TrackerEntry* t : trial::Trackers()) {
     page += "## Tracker `" + t->name + "` (`" + t->prefix + "*`)\n\n" + Sentence(t->description) +

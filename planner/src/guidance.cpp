@@ -55,7 +55,7 @@ void ComputeExplorability(const std::vector<Eigen::Vector3f>& ground,
   field.phi_m = MedialTerm(ground, obstacles, params.sigma);
   field.phi.resize(ground.size());
   for (std::size_t i = 0; i < ground.size(); ++i) {
-    field.phi[i] = params.omega * field.phi_d[i] + (1.0f - params.omega) * field.phi_m[i];  // (4)
+    field.phi[i] = Explorability(field.phi_d[i], field.phi_m[i], params);  // (4)
   }
 }
 
@@ -178,6 +178,8 @@ std::string SiteKindName(SiteKind kind) {
       return "BE";
     case SiteKind::kFrontier:
       return "FR";
+    case SiteKind::kWalk:
+      return "RW";
   }
   return "?";
 }

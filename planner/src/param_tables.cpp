@@ -105,7 +105,17 @@ const core::ParamTable<GuidanceParams>& GuidanceParamTable() {
           .Add("smoothing-sigma", &GuidanceParams::smoothing_sigma, "m", Range::Positive(),
                "Gaussian kernel g of the smoothed observability rho~",
                "ours: the paper gives none, docs/planner.md#observability")
-          .Nest(&GuidanceParams::visibility, VisibilityParamTable(), "");
+          .Nest(&GuidanceParams::visibility, VisibilityParamTable(), "")
+          .Add("phi-d", &GuidanceParams::distance_term, "", Range::Closed(0, 1),
+               "Eq. (4) with the distance term phi_d (1) or without it (0: phi = phi_m, the "
+               "paper's ablation)",
+               "paper Sec. VI, ablation study")
+          .Add("phi-m", &GuidanceParams::medial_term, "", Range::Closed(0, 1),
+               "Eq. (4) with the medial term phi_m (1) or without it (0: phi = phi_d, the "
+               "paper's ablation; OA sites are still told by phi_m)",
+               "paper Sec. VI, ablation study")
+          .Rule([](const GuidanceParams& p) { return p.distance_term || p.medial_term; }, "phi-d",
+                "1 (Eq. 4 needs one of its terms) as 0 is", "phi-m");
   return table;
 }
 
@@ -332,7 +342,36 @@ void TourParams::Validate() const { ValidateAsPlannerInput(TourParamTable(), *th
 void FractalParams::Validate() const { ValidateAsPlannerInput(FractalParamTable(), *this); }
 void RefineParams::Validate() const { ValidateAsPlannerInput(RefineParamTable(), *this); }
 void FrontierParams::Validate() const { ValidateAsPlannerInput(FrontierParamTable(), *this); }
-void PlannerParams::Validate() const { ValidateAsPlannerInput(PlannerParamTable(), *this); }
+const core::ParamTable<RandomWalkParams>& RandomWalkParamTable() {
+  static const auto table =
+      core::ParamTable<RandomWalkParams>()
+          .Add("radius", &RandomWalkParams::radius, "m", Range::Positive(),
+               "the random walk's next goal is drawn among the ground it reaches within this "
+               "geodesic distance",
+               "ours: inside sigma, so that a leg ends on ground the planning area has split; "
+               "docs/planner.md#baselines-and-ablations")
+          .Add("min-distance", &RandomWalkParams::min_distance, "m", Range::NonNegative(),
+               "... and no nearer than this (when nothing qualifies: anywhere it reaches)",
+               "ours: twice the reach radius, so that every leg moves the robot")
+          .Rule([](const RandomWalkParams& p) { return p.min_distance < p.radius; }, "min-distance",
+                "<", "radius");
+  return table;
+}
+
+const core::ParamTable<PlannerParams>& RandomWalkPlannerParamTable() {
+  static const auto table = [] {
+    core::ParamTable<PlannerParams> t = PlannerParamTable();
+    t.Nest(&PlannerParams::walk, RandomWalkParamTable(), "walk-");
+    return t;
+  }();
+  return table;
+}
+
+void RandomWalkParams::Validate() const { ValidateAsPlannerInput(RandomWalkParamTable(), *this); }
+void PlannerParams::Validate() const {
+  ValidateAsPlannerInput(PlannerParamTable(), *this);
+  if (rule == TargetRule::kRandomWalk) ValidateAsPlannerInput(RandomWalkPlannerParamTable(), *this);
+}
 void TrackerParams::Validate() const { ValidateAsPlannerInput(TrackerParamTable(), *this); }
 
 }  // namespace autoscan::planner

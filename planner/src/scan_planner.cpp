@@ -160,7 +160,8 @@ ScanPlanner::ScanPlanner(const PlannerParams& params)
     : params_((params.Validate(), params)),
       map_(params.map),
       frontier_(params.frontier.cell),
-      pool_(std::make_unique<core::ThreadPool>(std::max(1, params.threads))) {}
+      pool_(std::make_unique<core::ThreadPool>(std::max(1, params.threads))),
+      walk_draws_(params.walk.seed) {}
 
 void ScanPlanner::Integrate(const std::vector<Eigen::Vector3f>& points_W,
                             const Eigen::Vector3f& sensor, double t) {
@@ -223,6 +224,15 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   cycle.t = t;
   cycle.budget = remaining_budget;
   Timed(result.ms.ground, [&] { SplitGround(cycle, result); });
+  if (params_.rule == TargetRule::kRandomWalk) {
+    const CycleGraph built = cycle.graph_build.get();
+    result.ms.geodesic = built.ms;
+    Timed(result.ms.tour, [&] { ChooseWalkGoal(cycle, built.graph, result); });
+    result.site_distance = SiteDistances(cycle);
+    if (result.target >= 0) PlanPath(cycle, built, result);
+    result.ms.total = Ms(start);
+    return result;
+  }
   Timed(result.ms.distance, [&] { DistanceField(cycle); });
   Timed(result.ms.medial, [&] { MedialField(cycle); });
   Timed(result.ms.observability, [&] { ObservabilityField(cycle); });
@@ -241,6 +251,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
     result.ms.geodesic = built.ms;
     Timed(result.ms.geodesic, [&] { Reachability(cycle, built.graph); });
     Timed(result.ms.tour, [&] { ChooseTarget(cycle, built.graph, result); });
+    result.site_distance = SiteDistances(cycle);
     if (result.target >= 0) PlanPath(cycle, built, result);
     // Sites that stay out of reach plan after plan (beyond ground the robot cannot drive, a
     // drop's rim) are given up, so that the run ends instead of backing off for ever.
@@ -318,8 +329,7 @@ void ScanPlanner::MedialField(Cycle& c) {
   field.phi.resize(c.ground_pts.size());
   std::vector<MapPoint>& mp = map_.points();
   for (std::size_t k = 0; k < c.area.size(); ++k) {
-    const float now =
-        params_.guidance.omega * field.phi_d[k] + (1.0f - params_.guidance.omega) * field.phi_m[k];
+    const float now = Explorability(field.phi_d[k], field.phi_m[k], params_.guidance);
     MapPoint& m = mp[c.area[k]];
     m.phi = std::min(m.phi, now);
     field.phi[k] = m.phi;
@@ -419,7 +429,9 @@ void ScanPlanner::ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanRes
   const auto geodesic_to = [&](int s) {
     return static_cast<double>(c.from_robot[static_cast<std::size_t>(c.site_node[s])]);
   };
-  if (!c.reachable_oa.empty()) {
+  if (params_.rule == TargetRule::kGreedy) {
+    result.target = GreedySite(c);
+  } else if (!c.reachable_oa.empty()) {
     result.target =
         *std::min_element(c.reachable_oa.begin(), c.reachable_oa.end(),
                           [&](int a, int b) { return geodesic_to(a) < geodesic_to(b); });
@@ -445,6 +457,79 @@ void ScanPlanner::ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanRes
       result.tour.clear();
     }
   }
+}
+
+std::vector<float> ScanPlanner::SiteDistances(const Cycle& c) {
+  std::vector<float> d(c.site_node.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t s = 0; s < d.size(); ++s) {
+    if (c.site_node[s] >= 0) d[s] = c.from_robot[static_cast<std::size_t>(c.site_node[s])];
+  }
+  return d;
+}
+
+// The greedy alternative of the paper's Fig. comparison: of all reachable sites, OA and BE alike,
+// the one of least d / max(tau_floor, tau) (the TSP's leg cost: the most tau per metre); the
+// lower index on a tie. -1 when none is reachable.
+int ScanPlanner::GreedySite(const Cycle& c) const {
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (const std::vector<int>* ids : {&c.reachable_oa, &c.reachable_be}) {
+    for (const int s : *ids) {
+      const double d = c.from_robot[static_cast<std::size_t>(c.site_node[s])];
+      const double cost = d / std::max(params_.tau_floor, active_[static_cast<std::size_t>(s)].tau);
+      if (cost < best_cost || (cost == best_cost && s < best)) {
+        best = s;
+        best_cost = cost;
+      }
+    }
+  }
+  return best;
+}
+
+// The random walk: the goal is kept until reached (within the reach radius, or marked visited),
+// given up (blacklisted) or cut off; then a new one is drawn, uniformly among the graph's nodes
+// the robot reaches at a geodesic distance in [min_distance, radius] (anywhere it reaches when
+// none is), off blacklisted ground. The draw is the seed's: mt19937_64, whose sequence the
+// standard fixes, reduced by a modulo (std::uniform_int_distribution differs between standard
+// libraries). The goal stands as the one active site, of kind RW.
+void ScanPlanner::ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult& result) {
+  const long robot_node = graph.Attach(c.robot);
+  c.from_robot = graph.DistancesFrom(robot_node);
+  const auto reachable = [&](const Eigen::Vector3f& q) {
+    const long node = graph.Attach(q);
+    return node >= 0 && std::isfinite(c.from_robot[static_cast<std::size_t>(node)]);
+  };
+  if (walk_goal_ && (Horizontal(*walk_goal_, c.robot) < params_.reach_radius ||
+                     NearVisited(*walk_goal_, params_.reach_radius) || Blacklisted(*walk_goal_) ||
+                     !reachable(*walk_goal_))) {
+    walk_goal_.reset();
+  }
+  if (!walk_goal_) {
+    std::vector<std::size_t> near, anywhere;
+    const std::vector<Eigen::Vector3f>& nodes = graph.ground().points();
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      const float d = c.from_robot[n];
+      if (!std::isfinite(d) || d < params_.reach_radius || Blacklisted(nodes[n])) continue;
+      anywhere.push_back(n);
+      if (d >= params_.walk.min_distance && d <= params_.walk.radius) near.push_back(n);
+    }
+    const std::vector<std::size_t>& pool = near.empty() ? anywhere : near;
+    if (!pool.empty()) walk_goal_ = nodes[pool[walk_draws_() % pool.size()]];
+  }
+  active_.clear();
+  if (!walk_goal_) {
+    result.status = PlanStatus::kNoReachableSite;
+    result.reason = "random walk: no ground the robot reaches";
+    return;
+  }
+  c.site_node = {graph.Attach(*walk_goal_)};
+  Site goal;
+  goal.p = *walk_goal_;
+  goal.tau = 1.0f;
+  goal.kind = SiteKind::kWalk;
+  active_.push_back(goal);
+  result.sites = active_;
+  result.target = 0;
 }
 
 // The online TSP over the reachable BE sites from the robot (node 0), legs of Eq. (8)'s cost;

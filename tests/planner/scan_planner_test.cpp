@@ -9,37 +9,13 @@
 #include <limits>
 
 #include "autoscan/planner/planner_error.h"
+#include "synthetic_scenes.h"
 
 namespace autoscan::planner {
 namespace {
 
-// Flat ground 50 x 50 m every 0.1 m and a wall at x = 6, |y| <= 4, 0..2.5 m high.
-struct Scene {
-  std::vector<Eigen::Vector3f> points;
-  Scene() {
-    for (float x = -25; x <= 25; x += 0.1f)
-      for (float y = -25; y <= 25; y += 0.1f) points.emplace_back(x, y, 0.0f);
-    for (float y = -4; y <= 4; y += 0.05f)
-      for (float z = 0.05f; z <= 2.5f; z += 0.05f) points.emplace_back(6.0f, y, z);
-  }
-  static bool Blocked(const Eigen::Vector3f& v, const Eigen::Vector3f& p) {
-    if ((v.x() - 6.0f) * (p.x() - 6.0f) >= -1e-6f) return false;  // same side of the wall plane
-    const float s = (6.0f - v.x()) / (p.x() - v.x());
-    const Eigen::Vector3f hit = v + s * (p - v);
-    return std::abs(hit.y()) <= 4.0f && hit.z() >= 0.0f && hit.z() <= 2.5f;
-  }
-  // What a 15 m sensor at `v` sees: visible points in range.
-  std::vector<Eigen::Vector3f> Scan(const Eigen::Vector3f& v) const {
-    std::vector<Eigen::Vector3f> seen;
-    for (const auto& p : points) {
-      if ((p - v).norm() <= 15.0f && !Blocked(v, p)) seen.push_back(p);
-    }
-    return seen;
-  }
-};
-
-const Scene& TheScene() {
-  static const Scene scene;
+const test::WallScene& TheScene() {
+  static const test::WallScene scene;
   return scene;
 }
 

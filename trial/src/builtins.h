@@ -7,6 +7,8 @@
 namespace autoscan::trial {
 
 PlannerEntry PaperPlannerEntry();
+PlannerEntry GreedyPlannerEntry();
+PlannerEntry RandomWalkPlannerEntry();
 TrackerEntry PurePursuitTrackerEntry();
 
 }  // namespace autoscan::trial

@@ -1,5 +1,6 @@
-// The paper's planner (planner::ScanPlanner, Algorithm 1) behind the planner interface: keys
-// "planner.*", registered as "paper".
+// The paper's planner (planner::ScanPlanner, Algorithm 1) behind the planner interface, keys
+// "planner.*": registered as "paper", and with its target rule swapped as the baselines that
+// share the rest of its cycle ("greedy", "random-walk").
 
 #include <algorithm>
 #include <array>
@@ -15,14 +16,19 @@ namespace {
 
 constexpr char kPrefix[] = "planner.";
 
-planner::PlannerParams ParamsFrom(const ParamOverrides& overrides) {
-  return ApplyOverrides(planner::PlannerParamTable(), kPrefix, overrides);
+using Table = core::ParamTable<planner::PlannerParams>;
+
+planner::PlannerParams ParamsFrom(const Table& table, planner::TargetRule rule,
+                                  const ParamOverrides& overrides) {
+  planner::PlannerParams p = ApplyOverrides(table, kPrefix, overrides);
+  p.rule = rule;
+  return p;
 }
 
 class PaperPlanner final : public ScanningPlanner {
  public:
-  PaperPlanner(const PlannerSetup& setup, const ParamOverrides& overrides)
-      : params_(WithSetup(ParamsFrom(overrides), setup)), planner_(params_) {}
+  PaperPlanner(const PlannerSetup& setup, const planner::PlannerParams& params)
+      : params_(WithSetup(params, setup)), planner_(params_) {}
 
   void Integrate(const Revolution& r) override {
     planner_.Integrate(r.points_W, r.X_WL.translation().cast<float>(), r.t);
@@ -103,6 +109,7 @@ class PaperPlanner final : public ScanningPlanner {
     p.threads = setup.threads;
     p.geodesic.max_step = static_cast<float>(setup.drive.max_step);
     p.geodesic.max_slope_deg = static_cast<float>(setup.drive.max_slope_deg);
+    p.walk.seed = setup.seed;
     return p;
   }
   static PlanOutcome::Status StatusOf(planner::PlanStatus s) {
@@ -123,23 +130,44 @@ class PaperPlanner final : public ScanningPlanner {
   planner::ScanPlanner planner_;
 };
 
+// An entry for ScanPlanner with `rule`, its keys those of `table` under "planner.".
+PlannerEntry ScanPlannerEntry(std::string name, std::string description, planner::TargetRule rule,
+                              const Table& table) {
+  PlannerEntry e;
+  e.name = std::move(name);
+  e.description = std::move(description);
+  e.prefix = kPrefix;
+  e.docs = [&table] { return table.Docs(kPrefix); };
+  e.resolve = [&table, rule](const ParamOverrides& o) {
+    return table.Values(ParamsFrom(table, rule, o), kPrefix);
+  };
+  e.make = [&table, rule](const PlannerSetup& setup, const ParamOverrides& o) {
+    return std::make_unique<PaperPlanner>(setup, ParamsFrom(table, rule, o));
+  };
+  return e;
+}
+
 }  // namespace
 
 PlannerEntry PaperPlannerEntry() {
-  PlannerEntry e;
-  e.name = "paper";
-  e.description =
-      "the paper's Algorithm 1: guidance field, visit sites, online TSP, geodesic path, "
-      "B-spline refinement";
-  e.prefix = kPrefix;
-  e.docs = [] { return planner::PlannerParamTable().Docs(kPrefix); };
-  e.resolve = [](const ParamOverrides& o) {
-    return planner::PlannerParamTable().Values(ParamsFrom(o), kPrefix);
-  };
-  e.make = [](const PlannerSetup& setup, const ParamOverrides& o) {
-    return std::make_unique<PaperPlanner>(setup, o);
-  };
-  return e;
+  return ScanPlannerEntry("paper",
+                          "the paper's Algorithm 1: guidance field, visit sites, online TSP, "
+                          "geodesic path, B-spline refinement",
+                          planner::TargetRule::kPaperTour, planner::PlannerParamTable());
+}
+
+PlannerEntry GreedyPlannerEntry() {
+  return ScanPlannerEntry("greedy",
+                          "the paper's sites without the online TSP: always the site of the most "
+                          "tau per metre of geodesic (the paper's greedy alternative)",
+                          planner::TargetRule::kGreedy, planner::PlannerParamTable());
+}
+
+PlannerEntry RandomWalkPlannerEntry() {
+  return ScanPlannerEntry("random-walk",
+                          "a random reachable ground point within planner.walk-radius, driven to, "
+                          "then another (deterministic per seed)",
+                          planner::TargetRule::kRandomWalk, planner::RandomWalkPlannerParamTable());
 }
 
 }  // namespace autoscan::trial

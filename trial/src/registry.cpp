@@ -48,6 +48,8 @@ Registry<PlannerEntry>& PlannerRegistry() {
   static Registry<PlannerEntry>* registry = [] {
     auto* r = new Registry<PlannerEntry>;  // never destroyed: entries outlive static users
     r->Add(PaperPlannerEntry());
+    r->Add(GreedyPlannerEntry());
+    r->Add(RandomWalkPlannerEntry());
     return r;
   }();
   return *registry;

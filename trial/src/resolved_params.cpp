@@ -1,5 +1,7 @@
 #include "resolved_params.h"
 
+#include <algorithm>
+
 #include "param_overrides.h"
 
 namespace autoscan::trial {
@@ -8,13 +10,31 @@ namespace {
 using core::Range;
 
 // A key that no part of this trial has: another planner's or tracker's, or a typo.
-[[noreturn]] void RefuseKey(const std::string& key, const ResolvedParams& r) {
+// Whether `entry` has the key `key`.
+template <class Entry>
+bool Knows(const Entry& entry, const std::string& key) {
+  const std::vector<core::ParamDoc> docs = entry.docs();
+  return std::any_of(docs.begin(), docs.end(),
+                     [&](const core::ParamDoc& d) { return d.key == key; });
+}
+
+// A planner other than `own` that has `key`: one whose keys it is (planners may share a prefix,
+// as the paper's and the baselines that run its cycle do), else one of its prefix.
+const PlannerEntry* OtherPlannerOf(const std::string& key, const PlannerEntry* own) {
   for (const PlannerEntry* p : Planners()) {
-    if (p != r.planner && HasPrefix(key, p->prefix)) {
-      throw core::InputError("--param " + key + ": a parameter of planner '" + p->name +
-                             "'; this trial runs planner '" + r.planner->name +
-                             "' (choose it with --planner " + p->name + ")");
-    }
+    if (p != own && Knows(*p, key)) return p;
+  }
+  for (const PlannerEntry* p : Planners()) {
+    if (p != own && p->prefix != own->prefix && HasPrefix(key, p->prefix)) return p;
+  }
+  return nullptr;
+}
+
+[[noreturn]] void RefuseKey(const std::string& key, const ResolvedParams& r) {
+  if (const PlannerEntry* p = OtherPlannerOf(key, r.planner)) {
+    throw core::InputError("--param " + key + ": a parameter of planner '" + p->name +
+                           "'; this trial runs planner '" + r.planner->name +
+                           "' (choose it with --planner " + p->name + ")");
   }
   for (const TrackerEntry* t : Trackers()) {
     if (t != r.tracker && HasPrefix(key, t->prefix)) {
@@ -58,6 +78,14 @@ ResolvedParams ResolveParams(const std::string& planner, const std::string& trac
   ResolvedParams r;
   r.planner = &FindPlanner(planner);
   r.tracker = &FindTracker(tracker);
+  // Another planner's key under this one's prefix is named as such, before this planner's own
+  // table calls it unknown.
+  for (const auto& [key, value] : overrides) {
+    if (HasPrefix(key, r.planner->prefix) && !Knows(*r.planner, key) &&
+        OtherPlannerOf(key, r.planner) != nullptr) {
+      RefuseKey(key, r);
+    }
+  }
   r.loop = ApplyOverrides(LoopParamTable(), "", overrides);
   r.values = LoopParamTable().Values(r.loop);
   for (auto& v : r.planner->resolve(overrides)) r.values.push_back(std::move(v));

@@ -191,6 +191,7 @@ Eigen::Vector3f SiteColor(const std::string& kind) {
   if (kind == "BE") return {1.0f, 0.62f, 0.05f};        // branch entry: orange
   if (kind == "OA") return {0.15f, 0.55f, 1.0f};        // open area: blue
   if (kind == "FR") return {0.9f, 0.2f, 0.85f};         // frontier: magenta
+  if (kind == "RW") return {0.2f, 0.85f, 0.3f};         // a random walk's goal: green
   if (kind == "visited") return {0.55f, 0.55f, 0.55f};  // retired: grey
   return {1.0f, 1.0f, 1.0f};
 }

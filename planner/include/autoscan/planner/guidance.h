@@ -23,6 +23,10 @@ struct GuidanceParams {
   float lambda = 0.7f;
   float smoothing_sigma = 1.0f;
   VisibilityParams visibility;
+  /// The paper's ablation (Sec. VI, Fig. ablation (b)): Eq. (4) without one of its terms, the
+  /// other taking all the weight (omega 0 or 1). At least one stays on.
+  bool distance_term = true;
+  bool medial_term = true;
 
   /// Throws PlannerInputError naming the key, the value and the rule.
   void Validate() const;
@@ -39,6 +43,13 @@ struct GuidanceField {
   std::vector<float> rho_smooth;  // rho~: rho convolved with g
   std::vector<float> tau;         // Eq. (6): lambda phi + (1 - lambda) rho~ (phi as given)
 };
+
+/// Eq. (4): omega phi_d + (1 - omega) phi_m, or the one term left on by the ablation switches.
+inline float Explorability(float phi_d, float phi_m, const GuidanceParams& params) {
+  if (!params.distance_term) return phi_m;
+  if (!params.medial_term) return phi_d;
+  return params.omega * phi_d + (1.0f - params.omega) * phi_m;
+}
 
 /// Eq. (2) alone: 1 - exp(-|p - p_r|^2 / sigma^2) per ground point.
 std::vector<float> DistanceTerm(const std::vector<Eigen::Vector3f>& ground,
@@ -83,8 +94,8 @@ GuidanceField ComputeGuidance(const std::vector<Eigen::Vector3f>& ground,
 
 /// A visit site.
 /// kFrontier: a site ScanPlanner adds beside unscanned ground that no guidance site is near.
-enum class SiteKind { kOpenArea, kBranchEntry, kFrontier };
-std::string SiteKindName(SiteKind kind);  // "OA", "BE" or "FR"
+enum class SiteKind { kOpenArea, kBranchEntry, kFrontier, kWalk };
+std::string SiteKindName(SiteKind kind);  // "OA", "BE", "FR" or "RW" (a random walk's goal)
 
 struct Site {
   Eigen::Vector3f p = Eigen::Vector3f::Zero();

@@ -4,7 +4,10 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <memory>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,28 @@
 #include "autoscan/planner/tour.h"
 
 namespace autoscan::planner {
+
+/// How a cycle chooses its target on the scanned ground. The planners registered beside "paper"
+/// set it (their name says which; it is not a key): the rest of the cycle (map, ground split,
+/// path graph, geodesic path, refinement) is the same for all, so a comparison isolates the
+/// choice of where to go.
+enum class TargetRule {
+  kPaperTour,   // Algorithm 1: OA sites greedily, else the online TSP over BE sites
+  kGreedy,      // the paper's sites, always the one of least d / max(tau floor, tau)
+  kRandomWalk,  // a random reachable ground point within walk.radius, driven to, then another
+};
+
+/// The random walk's params. Key, unit, range, meaning and source of each: RandomWalkParamTable().
+struct RandomWalkParams {
+  float radius = 10.0f;
+  float min_distance = 3.0f;
+  std::uint64_t seed = 0;  // the trial's
+
+  /// Throws PlannerInputError naming the key, the value and the rule.
+  void Validate() const;
+};
+/// Key, unit, valid range, meaning and source of every field of RandomWalkParams.
+const core::ParamTable<RandomWalkParams>& RandomWalkParamTable();
 
 /// The paper's planner's params: its components' and its own. Key, unit, range, meaning and
 /// source of each: PlannerParamTable(); `threads` and `region` come from the trial.
@@ -46,6 +71,8 @@ struct PlannerParams {
   double history_spacing = 8.0;
   float reach_radius = 1.5f;
   float tau_floor = 0.5f;
+  TargetRule rule = TargetRule::kPaperTour;
+  RandomWalkParams walk;  // for TargetRule::kRandomWalk
   /// Threads for the stages that split (GHPR per viewpoint, box counting) and for the path graph,
   /// built beside the guidance field from 2 threads on: the plan is the same whatever their
   /// number.
@@ -59,6 +86,8 @@ struct PlannerParams {
 };
 /// Key, unit, valid range, meaning and source of every field of PlannerParams.
 const core::ParamTable<PlannerParams>& PlannerParamTable();
+/// The same with the random walk's keys ("walk-*") added.
+const core::ParamTable<PlannerParams>& RandomWalkPlannerParamTable();
 
 enum class PlanStatus { kPath, kDoneNoSites, kDoneBudget, kNoReachableSite };
 const char* PlanStatusName(PlanStatus status);
@@ -88,6 +117,7 @@ struct PlanResult {
   bool refined = false;                   // path: pulled toward under-scanned points
   bool smoothed = false;                  // path: the shortest's corners rounded, not pulled
   std::vector<Site> sites;                // the active set after this cycle
+  std::vector<float> site_distance;       // geodesic from the robot per site; inf: unreachable
   int target = -1;                        // index into sites
   std::vector<int> tour;                  // BE visiting order (indices into sites) when the TSP ran
   std::size_t frontier_cells = 0;         // unknown cells beside scanned ground, inside the region
@@ -140,6 +170,9 @@ class ScanPlanner {
   void Reachability(Cycle& c, const GroundGraph& graph) const;
   void ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanResult& result) const;
   std::vector<int> OnlineTour(const Cycle& c, const GroundGraph& graph) const;
+  int GreedySite(const Cycle& c) const;
+  static std::vector<float> SiteDistances(const Cycle& c);
+  void ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult& result);
   void PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result);
   bool Drivable(const CycleGraph& built, const Eigen::Vector3f& q) const;
   void Refine(const Cycle& c, const CycleGraph& built, PlanResult& result);
@@ -165,6 +198,8 @@ class ScanPlanner {
   std::size_t frontier_cells_ = 0;
   std::vector<Eigen::Vector3f> frontier_ground_;  // the last cycle's frontier, as PlanResult's
   std::unique_ptr<core::ThreadPool> pool_;        // params_.threads in all
+  std::optional<Eigen::Vector3f> walk_goal_;      // the random walk's, until reached or given up
+  std::mt19937_64 walk_draws_;                    // seeded by walk.seed
 };
 
 }  // namespace autoscan::planner

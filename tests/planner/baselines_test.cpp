@@ -1,0 +1,174 @@
+// The baselines that share the paper planner's cycle (greedy, random walk) and the paper's
+// ablation switches (docs/planner.md#baselines-and-ablations).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "autoscan/planner/planner_error.h"
+#include "autoscan/planner/scan_planner.h"
+#include "synthetic_scenes.h"
+
+namespace autoscan::planner {
+namespace {
+
+const test::WallScene& Scene() {
+  static const test::WallScene scene;
+  return scene;
+}
+
+const Eigen::Vector3f kSensor(0, 0, 1.2f);
+
+// One scan from 1.2 m above the origin into `planner`, one plan from the origin.
+PlanResult ScanAndPlan(ScanPlanner& planner) {
+  planner.Integrate(Scene().Scan(kSensor), kSensor, 0.0);
+  return planner.Plan({0, 0, 0}, 0.0, 1000.0);
+}
+
+// Per map point after one plan: phi, rho and rho~.
+struct Fields {
+  std::vector<float> phi, rho, rho_smooth;
+};
+
+Fields FieldsAfterOnePlan(const PlannerParams& params) {
+  ScanPlanner planner(params);
+  (void)ScanAndPlan(planner);
+  Fields f;
+  for (const MapPoint& m : planner.map().points()) {
+    f.phi.push_back(m.phi);
+    f.rho.push_back(m.rho);
+    f.rho_smooth.push_back(m.rho_smooth);
+  }
+  return f;
+}
+
+TEST(PlannerAblations, EachSwitchRemovesItsTermAndNothingElse) {
+  const Fields all = FieldsAfterOnePlan({});
+  const auto with = [](auto set) {
+    PlannerParams p;
+    set(p.guidance);
+    return FieldsAfterOnePlan(p);
+  };
+  const Fields no_distance = with([](GuidanceParams& g) { g.distance_term = false; });
+  const Fields medial_only = with([](GuidanceParams& g) { g.omega = 0.0f; });
+  const Fields no_medial = with([](GuidanceParams& g) { g.medial_term = false; });
+  const Fields distance_only = with([](GuidanceParams& g) { g.omega = 1.0f; });
+  // phi is the other term alone, bit for bit; the observability is untouched.
+  EXPECT_EQ(no_distance.phi, medial_only.phi);
+  EXPECT_EQ(no_medial.phi, distance_only.phi);
+  for (const Fields* ablated : {&no_distance, &no_medial}) {
+    EXPECT_NE(ablated->phi, all.phi);
+    EXPECT_EQ(ablated->rho, all.rho);
+    EXPECT_EQ(ablated->rho_smooth, all.rho_smooth);
+  }
+  PlannerParams none;
+  none.guidance.distance_term = none.guidance.medial_term = false;
+  try {
+    ScanPlanner planner(none);
+    FAIL() << "both terms off was accepted";
+  } catch (const PlannerInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("phi-d = 0: must be 1"), std::string::npos) << e.what();
+  }
+}
+
+// The cost the greedy rule minimises: geodesic / max(tau floor, tau).
+double GreedyCost(const PlanResult& r, std::size_t s, float tau_floor) {
+  return r.site_distance[s] / std::max(tau_floor, r.sites[s].tau);
+}
+
+// 2 m in front of the wall at x = 6: the nearest sites lie beside the wall (phi_m low, tau about
+// 0.5), the open ground west is farther and richer (tau about 0.87).
+TEST(GreedyPlanner, TakesTheReachableSiteOfTheMostTauPerMetre) {
+  const Eigen::Vector3f robot(4, 0, 0), sensor = robot + Eigen::Vector3f(0, 0, 1.2f);
+  const auto plan = [&](TargetRule rule) {
+    PlannerParams params;
+    params.rule = rule;
+    ScanPlanner planner(params);
+    planner.Integrate(Scene().Scan(sensor), sensor, 0.0);
+    return planner.Plan(robot, 0.0, 1000.0);
+  };
+  const PlanResult r = plan(TargetRule::kGreedy);
+  ASSERT_EQ(r.status, PlanStatus::kPath) << r.reason;
+  ASSERT_EQ(r.site_distance.size(), r.sites.size());
+  const auto target = static_cast<std::size_t>(r.target);
+  const float floor = PlannerParams{}.tau_floor;
+  std::size_t nearest = target;
+  for (std::size_t s = 0; s < r.sites.size(); ++s) {
+    if (!std::isfinite(r.site_distance[s])) continue;
+    EXPECT_LE(GreedyCost(r, target, floor), GreedyCost(r, s, floor)) << s;
+    if (r.site_distance[s] < r.site_distance[nearest]) nearest = s;
+  }
+  EXPECT_LT(r.sites[target].p.x(), 0.0f);  // the open branch
+  EXPECT_GT(r.sites[target].tau, r.sites[nearest].tau);
+  EXPECT_LT((r.path.back() - r.sites[target].p).norm(), 1.0f);
+  // The paper's rule on the same input takes the nearest OA site, the one beside the wall.
+  const PlanResult p = plan(TargetRule::kPaperTour);
+  ASSERT_EQ(p.status, PlanStatus::kPath) << p.reason;
+  const Site& paper_target = p.sites[static_cast<std::size_t>(p.target)];
+  EXPECT_EQ(paper_target.kind, SiteKind::kOpenArea);
+  EXPECT_GT(paper_target.p.x(), 0.0f);
+  EXPECT_LT((paper_target.p - r.sites[nearest].p).norm(), 1e-3f);
+}
+
+PlannerParams WalkParams(std::uint64_t seed) {
+  PlannerParams params;
+  params.rule = TargetRule::kRandomWalk;
+  params.walk.seed = seed;
+  return params;
+}
+
+// The goals of `draws` plans from the origin, each marked visited before the next.
+std::vector<Eigen::Vector3f> WalkGoals(std::uint64_t seed, int draws) {
+  ScanPlanner planner(WalkParams(seed));
+  std::vector<Eigen::Vector3f> goals;
+  for (int k = 0; k < draws; ++k) {
+    const PlanResult r = ScanAndPlan(planner);
+    EXPECT_EQ(r.status, PlanStatus::kPath) << r.reason;
+    if (r.target < 0) break;
+    goals.push_back(r.sites[static_cast<std::size_t>(r.target)].p);
+    planner.MarkVisited(goals.back());
+  }
+  return goals;
+}
+
+TEST(RandomWalkPlanner, TheSeedDecidesTheGoals) {
+  const std::vector<Eigen::Vector3f> a = WalkGoals(1, 6);
+  ASSERT_EQ(a.size(), 6u);
+  EXPECT_EQ(WalkGoals(1, 6), a);
+  EXPECT_NE(WalkGoals(2, 6), a);
+  // Six draws from one place are not all the same goal.
+  int distinct = 0;
+  for (std::size_t k = 1; k < a.size(); ++k) distinct += (a[k] - a[0]).norm() > 1.0f;
+  EXPECT_GE(distinct, 4);
+}
+
+TEST(RandomWalkPlanner, KeepsItsGoalUntilReachedAndDrawsWithinTheRadius) {
+  const PlannerParams params = WalkParams(7);
+  ScanPlanner planner(params);
+  const PlanResult first = ScanAndPlan(planner);
+  ASSERT_EQ(first.status, PlanStatus::kPath) << first.reason;
+  ASSERT_EQ(first.sites.size(), 1u);
+  EXPECT_EQ(SiteKindName(first.sites[0].kind), "RW");
+  const Eigen::Vector3f goal = first.sites[0].p;
+  EXPECT_GE(first.site_distance[0], params.walk.min_distance);
+  EXPECT_LE(first.site_distance[0], params.walk.radius);
+  // The path keeps the clearance from the wall at x = 6, |y| <= 4.
+  for (const Eigen::Vector3f& q : first.path) {
+    const float dy = std::max(0.0f, std::abs(q.y()) - 4.0f);
+    EXPECT_GE(std::hypot(q.x() - 6.0f, dy), params.geodesic.clearance - 0.05f) << q.transpose();
+  }
+  // The next plan keeps it; once given up, no goal near it is drawn again.
+  EXPECT_EQ(ScanAndPlan(planner).sites[0].p, goal);
+  planner.Blacklist(goal);
+  for (int k = 0; k < 5; ++k) {
+    const PlanResult r = ScanAndPlan(planner);
+    ASSERT_EQ(r.status, PlanStatus::kPath) << r.reason;
+    EXPECT_GT((r.sites[0].p - goal).head<2>().norm(), 0.5f * params.sites.nms_radius);
+    planner.MarkVisited(r.sites[0].p);
+  }
+}
+
+}  // namespace
+}  // namespace autoscan::planner

@@ -1,0 +1,103 @@
+// The baselines through the whole trial loop: registered by name, their keys their own, a random
+// walk that the seed decides and that keeps off the walls of a closed room.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "autoscan/trial/scanning_planner.h"
+#include "autoscan/trial/trial.h"
+#include "autoscan/trial/trial_folder.h"
+#include "test_support.h"
+
+namespace autoscan::trial {
+namespace {
+
+namespace fs = std::filesystem;
+
+TrialSpec RoomTrial(const std::string& planner, std::uint64_t seed) {
+  TrialSpec spec;
+  spec.world = test::SourcePath("tests/data/box_room.yaml");
+  spec.planner = planner;
+  spec.seed = seed;
+  spec.budget = {BudgetKind::kTime, 40.0};
+  spec.threads = 1;
+  return spec;
+}
+
+// The robot's (x, y) through trajectory.tum (t x y z qx qy qz qw per line).
+std::vector<Eigen::Vector2d> TrajectoryXY(const fs::path& folder) {
+  std::ifstream in(folder / "trajectory.tum");
+  std::vector<Eigen::Vector2d> xy;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    double t = 0, x = 0, y = 0;
+    row >> t >> x >> y;
+    xy.emplace_back(x, y);
+  }
+  return xy;
+}
+
+TEST(Baselines, AreRegisteredWithThePapersCycleKeys) {
+  for (const char* name : {"greedy", "random-walk"}) {
+    const PlannerEntry& e = FindPlanner(name);
+    EXPECT_EQ(e.prefix, "planner.") << name;
+    EXPECT_FALSE(e.description.empty()) << name;
+  }
+  // The walk's own keys belong to it alone, and say so to a trial of another planner.
+  TrialSpec spec = RoomTrial("paper", 1);
+  spec.params = {{"planner.walk-radius", 5.0}};
+  const std::string e = test::ErrorOf<core::InputError>([&] { ValidateSpec(spec); });
+  EXPECT_NE(e.find("--param planner.walk-radius: a parameter of planner 'random-walk'; this "
+                   "trial runs planner 'paper' (choose it with --planner random-walk)"),
+            std::string::npos)
+      << e;
+  spec.planner = "random-walk";
+  EXPECT_NO_THROW(ValidateSpec(spec));
+  spec.params = {{"planner.walk-radius", 5.0}, {"planner.walk-min-distance", 6.0}};
+  const std::string rule = test::ErrorOf<core::InputError>([&] { ValidateSpec(spec); });
+  EXPECT_NE(rule.find("planner.walk-min-distance = 6: must be < planner.walk-radius (5)"),
+            std::string::npos)
+      << rule;
+  spec.params = {{"planner.phi-d", 0.0}, {"planner.phi-m", 0.0}};
+  const std::string terms = test::ErrorOf<core::InputError>([&] { ValidateSpec(spec); });
+  EXPECT_NE(terms.find("planner.phi-d = 0: must be 1"), std::string::npos) << terms;
+}
+
+TEST(Baselines, ARandomWalkIsTheSeedsAndNeverDrivesIntoAWall) {
+  test::ScratchDir dir;
+  const fs::path folder = dir.path() / "walk";
+  const TrialResult a = RunTrialToFolder(RoomTrial("random-walk", 1), folder.string(), false);
+  EXPECT_EQ(a.planner, "random-walk");
+  EXPECT_TRUE(EndedNormally(a.status)) << a.reason;
+  EXPECT_EQ(a.collisions, 0);
+  EXPECT_GT(a.distance_m, 10.0);
+  EXPECT_GE(a.plans_adopted, 3);
+  // Inside the walls (16 x 16 m inside, 0.3 m thick), the Husky's half width and more away.
+  const std::vector<Eigen::Vector2d> xy = TrajectoryXY(folder);
+  ASSERT_GT(xy.size(), 100u);
+  for (const Eigen::Vector2d& p : xy) {
+    EXPECT_LT(p.cwiseAbs().maxCoeff(), 8.0 - 0.35) << p.transpose();
+  }
+  const TrialResult again = RunTrial(RoomTrial("random-walk", 1));
+  EXPECT_EQ(again.distance_m, a.distance_m);
+  EXPECT_EQ(again.end_position, a.end_position);
+  const TrialResult other = RunTrial(RoomTrial("random-walk", 2));
+  EXPECT_EQ(other.collisions, 0);
+  EXPECT_NE(other.end_position, a.end_position);
+}
+
+TEST(Baselines, GreedyScansTheRoomThroughTheSameLoop) {
+  const TrialResult r = RunTrial(RoomTrial("greedy", 1));
+  EXPECT_EQ(r.planner, "greedy");
+  EXPECT_TRUE(EndedNormally(r.status)) << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GT(r.coverage, 0.8);
+}
+
+}  // namespace
+}  // namespace autoscan::trial
