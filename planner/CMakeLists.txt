@@ -6,6 +6,7 @@ autoscan_add_module(planner
   src/geodesic.cpp
   src/ground.cpp
   src/guidance.cpp
+  src/next_best_view.cpp
   src/point_index.cpp
   src/refine.cpp
   src/scan_planner.cpp

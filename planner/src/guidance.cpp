@@ -180,6 +180,8 @@ std::string SiteKindName(SiteKind kind) {
       return "FR";
     case SiteKind::kWalk:
       return "RW";
+    case SiteKind::kView:
+      return "NV";
   }
   return "?";
 }

@@ -358,19 +358,69 @@ const core::ParamTable<RandomWalkParams>& RandomWalkParamTable() {
   return table;
 }
 
+namespace {
+
+// The paper planner's table and a target rule's own keys under `prefix`.
+template <class Q>
+core::ParamTable<PlannerParams> PlannerTableWith(Q PlannerParams::*member,
+                                                 const core::ParamTable<Q>& own,
+                                                 const std::string& prefix) {
+  core::ParamTable<PlannerParams> t = PlannerParamTable();
+  t.Nest(member, own, prefix);
+  return t;
+}
+
+}  // namespace
+
 const core::ParamTable<PlannerParams>& RandomWalkPlannerParamTable() {
-  static const auto table = [] {
-    core::ParamTable<PlannerParams> t = PlannerParamTable();
-    t.Nest(&PlannerParams::walk, RandomWalkParamTable(), "walk-");
-    return t;
-  }();
+  static const auto table = PlannerTableWith(&PlannerParams::walk, RandomWalkParamTable(), "walk-");
   return table;
 }
 
+const core::ParamTable<NextBestViewParams>& NextBestViewParamTable() {
+  using P = NextBestViewParams;
+  static const auto table =
+      core::ParamTable<P>()
+          .Add("candidates", &P::candidates, "", Range::AtLeast(1),
+               "candidate views per plan: the reachable path-graph nodes within nbv-radius, every "
+               "k-th of them",
+               "ours: docs/planner.md#baselines-and-ablations")
+          .Add("radius", &P::radius, "m", Range::Positive(),
+               "candidates within this geodesic distance of the robot",
+               "ours: a little beyond sigma, as the paper plans within sigma")
+          .Add("range", &P::range, "m", Range::Positive(), "the simulated sweep's reach",
+               "ours: within metrics.coverage-range (30 m), where the LiDAR's ground returns "
+               "still count")
+          .Add("rays", &P::rays, "", Range::AtLeast(8), "rays of the simulated sweep, evenly",
+               "ours: 2 deg apart, a cell's width at 14 m")
+          .Add("cell", &P::cell, "m", Range::Positive(), "cell of the sweep's grid",
+               "ours: the frontier grid's (planner.frontier-cell)")
+          .Add("lambda", &P::lambda, "1/m", Range::NonNegative(),
+               "gain x exp(-lambda x geodesic): how dear the way there is",
+               "Bircher et al. 2016 (gain x exp(-lambda c)); ours: 0.1, a view 7 m farther must "
+               "reveal twice as much")
+          .Add("min-gain", &P::min_gain, "", Range::AtLeast(1),
+               "the run ends when no view reveals this many unknown cells",
+               "ours: 25 cells of 0.5 m, about 6 m^2")
+          .Rule([](const P& p) { return p.range >= p.cell; }, "range", ">=", "cell");
+  return table;
+}
+
+const core::ParamTable<PlannerParams>& NextBestViewPlannerParamTable() {
+  static const auto table = PlannerTableWith(&PlannerParams::nbv, NextBestViewParamTable(), "nbv-");
+  return table;
+}
+
+void NextBestViewParams::Validate() const {
+  ValidateAsPlannerInput(NextBestViewParamTable(), *this);
+}
 void RandomWalkParams::Validate() const { ValidateAsPlannerInput(RandomWalkParamTable(), *this); }
 void PlannerParams::Validate() const {
   ValidateAsPlannerInput(PlannerParamTable(), *this);
   if (rule == TargetRule::kRandomWalk) ValidateAsPlannerInput(RandomWalkPlannerParamTable(), *this);
+  if (rule == TargetRule::kNextBestView) {
+    ValidateAsPlannerInput(NextBestViewPlannerParamTable(), *this);
+  }
 }
 void TrackerParams::Validate() const { ValidateAsPlannerInput(TrackerParamTable(), *this); }
 

@@ -224,10 +224,17 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   cycle.t = t;
   cycle.budget = remaining_budget;
   Timed(result.ms.ground, [&] { SplitGround(cycle, result); });
-  if (params_.rule == TargetRule::kRandomWalk) {
+  // The rules that read no guidance field skip its stages.
+  if (params_.rule == TargetRule::kRandomWalk || params_.rule == TargetRule::kNextBestView) {
     const CycleGraph built = cycle.graph_build.get();
     result.ms.geodesic = built.ms;
-    Timed(result.ms.tour, [&] { ChooseWalkGoal(cycle, built.graph, result); });
+    Timed(result.ms.tour, [&] {
+      if (params_.rule == TargetRule::kRandomWalk) {
+        ChooseWalkGoal(cycle, built.graph, result);
+      } else {
+        ChooseView(cycle, built.graph, result);
+      }
+    });
     result.site_distance = SiteDistances(cycle);
     if (result.target >= 0) PlanPath(cycle, built, result);
     result.ms.total = Ms(start);
@@ -530,6 +537,96 @@ void ScanPlanner::ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult&
   active_.push_back(goal);
   result.sites = active_;
   result.target = 0;
+}
+
+// Greedy next-best-view: every k-th of the path graph's nodes the robot reaches within
+// nbv.radius (off visited and blacklisted ground, inside the region) is a candidate; each is
+// scored by the unknown cells a sweep from it would reveal on the map (ViewGrid) times
+// exp(-lambda x geodesic); the best is the target. When no candidate there reveals nbv.min_gain
+// cells, the candidates are drawn from all the ground it reaches (the receding horizon widened
+// to the whole map, so that ground left behind is still gone back to); the run ends when none
+// does. Candidates stand as sites of kind NV, their value the gain over the best's.
+void ScanPlanner::ChooseView(Cycle& c, const GroundGraph& graph, PlanResult& result) {
+  const NextBestViewParams& nbv = params_.nbv;
+  const long robot_node = graph.Attach(c.robot);
+  c.from_robot = graph.DistancesFrom(robot_node);
+  const std::vector<Eigen::Vector3f>& nodes = graph.ground().points();
+  const auto eligible_within = [&](float radius) {
+    std::vector<std::size_t> eligible;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      const float d = c.from_robot[n];
+      if (!std::isfinite(d) || d > radius || !InRegion(nodes[n]) || Blacklisted(nodes[n]) ||
+          NearVisited(nodes[n], 0.5f * params_.sites.nms_radius)) {
+        continue;
+      }
+      eligible.push_back(n);
+    }
+    return eligible;
+  };
+  int best = -1, best_gain = 0;
+  for (const float radius : {nbv.radius, std::numeric_limits<float>::infinity()}) {
+    const std::vector<std::size_t> eligible = eligible_within(radius);
+    best_gain = ScoreViews(c, nodes, eligible, best);
+    if (best_gain >= nbv.min_gain) break;
+  }
+  result.sites = active_;
+  if (active_.empty()) {
+    result.status = PlanStatus::kNoReachableSite;
+    result.reason = "next-best-view: no candidate view the robot reaches";
+  } else if (best_gain < nbv.min_gain) {
+    result.status = PlanStatus::kDoneNoSites;
+    result.reason = "next-best-view: the best of " + std::to_string(active_.size()) +
+                    " views reveals " + std::to_string(best_gain) + " unknown cells, below " +
+                    std::to_string(nbv.min_gain);
+  } else {
+    result.target = best;
+  }
+}
+
+// Every k-th of `eligible` (at most nbv.candidates) as the active sites, scored on a ViewGrid over
+// them and the sweep's reach; sets `best` to the site of the best score, returns the most
+// unknown cells any of them reveals.
+int ScanPlanner::ScoreViews(Cycle& c, const std::vector<Eigen::Vector3f>& nodes,
+                            const std::vector<std::size_t>& eligible, int& best) {
+  const NextBestViewParams& nbv = params_.nbv;
+  active_.clear();
+  c.site_node.clear();
+  best = -1;
+  if (eligible.empty()) return 0;
+  const std::size_t stride =
+      (eligible.size() + static_cast<std::size_t>(nbv.candidates) - 1) / nbv.candidates;
+  Eigen::Vector2f lo = nodes[eligible.front()].head<2>(), hi = lo;
+  for (std::size_t k = 0; k < eligible.size(); k += stride) {
+    lo = lo.cwiseMin(nodes[eligible[k]].head<2>());
+    hi = hi.cwiseMax(nodes[eligible[k]].head<2>());
+  }
+  const ViewGrid grid(map_.points(), 0.5f * (lo + hi), 0.5f * (hi - lo).maxCoeff() + nbv.range,
+                      nbv.cell, [&](const Eigen::Vector2f& p) {
+                        return InRegion({p.x(), p.y(), 0.0f});
+                      });
+  std::vector<int> gains;
+  int best_gain = 0;
+  double best_score = -1.0;
+  for (std::size_t k = 0; k < eligible.size(); k += stride) {
+    const std::size_t n = eligible[k];
+    const int gain = grid.SweepGain(nodes[n].head<2>(), nbv.range, nbv.rays);
+    const double score = gain * std::exp(-static_cast<double>(nbv.lambda) * c.from_robot[n]);
+    Site s;
+    s.p = nodes[n];
+    s.kind = SiteKind::kView;
+    active_.push_back(s);
+    c.site_node.push_back(static_cast<long>(n));
+    gains.push_back(gain);
+    if (score > best_score) {
+      best_score = score;
+      best = static_cast<int>(active_.size()) - 1;
+    }
+    best_gain = std::max(best_gain, gain);
+  }
+  for (std::size_t s = 0; s < active_.size(); ++s) {
+    active_[s].tau = best_gain > 0 ? static_cast<float>(gains[s]) / best_gain : 0.0f;
+  }
+  return best_gain;
 }
 
 // The online TSP over the reachable BE sites from the robot (node 0), legs of Eq. (8)'s cost;

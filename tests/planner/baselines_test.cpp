@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "autoscan/planner/next_best_view.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/scan_planner.h"
 #include "synthetic_scenes.h"
@@ -168,6 +169,102 @@ TEST(RandomWalkPlanner, KeepsItsGoalUntilReachedAndDrawsWithinTheRadius) {
     EXPECT_GT((r.sites[0].p - goal).head<2>().norm(), 0.5f * params.sites.nms_radius);
     planner.MarkVisited(r.sites[0].p);
   }
+}
+
+}  // namespace
+}  // namespace autoscan::planner
+
+namespace autoscan::planner {
+namespace {
+
+// A corridor along x in [-10, 10], 5 m wide between walls 2 m high at y = +-2.5, closed by a
+// wall at x = 10 and open at x = -10 onto ground never scanned: every point of it, as one scan
+// from above (x0, 0).
+std::vector<Eigen::Vector3f> Corridor() {
+  std::vector<Eigen::Vector3f> points;
+  for (float x = -10; x <= 10; x += 0.1f) {
+    for (float y = -2.4f; y <= 2.4f; y += 0.1f) points.emplace_back(x, y, 0.0f);
+    for (float z = 0.05f; z <= 2.0f; z += 0.1f) {
+      points.emplace_back(x, -2.5f, z);
+      points.emplace_back(x, 2.5f, z);
+    }
+  }
+  for (float y = -2.5f; y <= 2.5f; y += 0.1f) {
+    for (float z = 0.05f; z <= 2.0f; z += 0.1f) points.emplace_back(10.0f, y, z);
+  }
+  return points;
+}
+
+PlanResult PlanInCorridor(PlannerParams params, float x0) {
+  params.rule = TargetRule::kNextBestView;
+  ScanPlanner planner(params);
+  const Eigen::Vector3f sensor(x0, 0, 1.2f);
+  planner.Integrate(Corridor(), sensor, 0.0);
+  return planner.Plan({x0, 0, 0}, 0.0, 1000.0);
+}
+
+TEST(ViewGrid, ASweepCountsTheUnknownCellsItReachesOnceAndStopsAtAWall) {
+  // Known open ground over [-5, 5]^2 but for an unknown 2 x 2 m patch at x in [2, 4], y in
+  // [-1, 1]; a wall (obstacle points 1 m up on the ground) at x in [-3.5, -3] across it, and a
+  // kerb (0.1 m up) at x in [1, 1.5] that rays pass over.
+  std::vector<MapPoint> map;
+  const auto add = [&](float x, float y, float z, bool ground) {
+    MapPoint m;
+    m.p = {x, y, z};
+    m.ground = ground;
+    m.labelled = true;
+    map.push_back(m);
+  };
+  for (float x = -4.95f; x < 5; x += 0.1f) {
+    for (float y = -4.95f; y < 5; y += 0.1f) {
+      const bool patch = x > 2 && x < 4 && y > -1 && y < 1;
+      if (!patch) add(x, y, 0.0f, true);
+      if (x > -3.5f && x < -3.0f) add(x, y, 1.0f, false);
+      if (x > 1.0f && x < 1.5f) add(x, y, 0.1f, false);
+    }
+  }
+  const ViewGrid grid(map, {0, 0}, 5.0f, 0.5f);
+  EXPECT_EQ(grid.At({3, 0}), ViewGrid::kUnknown);
+  EXPECT_EQ(grid.At({-3.25f, 0}), ViewGrid::kBlocking);
+  EXPECT_EQ(grid.At({0, 0}), ViewGrid::kOpen);
+  EXPECT_EQ(grid.At({1.25f, 0}), ViewGrid::kOpen);
+  // From (0, 0) the patch (16 cells) is in view; from behind the wall it is not.
+  EXPECT_EQ(grid.SweepGain({0, 0}, 8.0f, 720), 16);
+  EXPECT_EQ(grid.SweepGain({0, 0}, 8.0f, 720), 16);  // a second sweep counts afresh
+  EXPECT_EQ(grid.SweepGain({-4, 0}, 8.0f, 720), 0);
+  EXPECT_EQ(grid.SweepGain({0, 0}, 1.5f, 720), 0);  // out of reach
+  // A region that leaves the patch out leaves nothing to reveal.
+  const ViewGrid outside(map, {0, 0}, 5.0f, 0.5f,
+                         [](const Eigen::Vector2f& p) { return p.x() < 0; });
+  EXPECT_EQ(outside.SweepGain({0, 0}, 8.0f, 720), 0);
+}
+
+TEST(NextBestViewPlanner, GoesToTheOpenEndNotTheNearerClosedOne) {
+  const PlanResult r = PlanInCorridor({}, 4.0f);
+  ASSERT_EQ(r.status, PlanStatus::kPath) << r.reason;
+  ASSERT_GE(r.target, 0);
+  const Site& target = r.sites[static_cast<std::size_t>(r.target)];
+  EXPECT_EQ(SiteKindName(target.kind), "NV");
+  EXPECT_EQ(target.tau, 1.0f);  // the most revealing view
+  EXPECT_LT(target.p.x(), -4.0f) << target.p.transpose();
+  EXPECT_LE(r.sites.size(), static_cast<std::size_t>(PlannerParams{}.nbv.candidates));
+  EXPECT_GE(r.sites.size(), 10u);
+  // Views at the closed end reveal less than those at the open one.
+  float closed_end = 0.0f, open_end = 0.0f;
+  for (const Site& s : r.sites) {
+    if (s.p.x() > 6.0f) closed_end = std::max(closed_end, s.tau);
+    if (s.p.x() < -6.0f) open_end = std::max(open_end, s.tau);
+  }
+  EXPECT_LT(closed_end, open_end);
+}
+
+TEST(NextBestViewPlanner, EndsWhenNoViewRevealsEnough) {
+  // The region is the corridor itself: all of it scanned, nothing inside left to reveal.
+  PlannerParams params;
+  params.region = {{-10, -2.5f}, {10, -2.5f}, {10, 2.5f}, {-10, 2.5f}};
+  const PlanResult r = PlanInCorridor(params, 4.0f);
+  EXPECT_EQ(r.status, PlanStatus::kDoneNoSites) << r.reason;
+  EXPECT_NE(r.reason.find("below 25"), std::string::npos) << r.reason;
 }
 
 }  // namespace

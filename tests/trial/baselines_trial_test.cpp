@@ -43,7 +43,7 @@ std::vector<Eigen::Vector2d> TrajectoryXY(const fs::path& folder) {
 }
 
 TEST(Baselines, AreRegisteredWithThePapersCycleKeys) {
-  for (const char* name : {"greedy", "random-walk"}) {
+  for (const char* name : {"greedy", "random-walk", "nbv"}) {
     const PlannerEntry& e = FindPlanner(name);
     EXPECT_EQ(e.prefix, "planner.") << name;
     EXPECT_FALSE(e.description.empty()) << name;
@@ -91,12 +91,18 @@ TEST(Baselines, ARandomWalkIsTheSeedsAndNeverDrivesIntoAWall) {
   EXPECT_NE(other.end_position, a.end_position);
 }
 
-TEST(Baselines, GreedyScansTheRoomThroughTheSameLoop) {
-  const TrialResult r = RunTrial(RoomTrial("greedy", 1));
-  EXPECT_EQ(r.planner, "greedy");
-  EXPECT_TRUE(EndedNormally(r.status)) << r.reason;
-  EXPECT_EQ(r.collisions, 0);
-  EXPECT_GT(r.coverage, 0.8);
+TEST(Baselines, GreedyAndNextBestViewScanTheRoomThroughTheSameLoop) {
+  for (const char* planner : {"greedy", "nbv"}) {
+    const TrialResult r = RunTrial(RoomTrial(planner, 1));
+    EXPECT_EQ(r.planner, planner);
+    EXPECT_TRUE(EndedNormally(r.status)) << planner << ": " << r.reason;
+    EXPECT_EQ(r.collisions, 0) << planner;
+    EXPECT_GT(r.coverage, 0.8) << planner;
+    // The next-best-view rule ends the trial itself once the room holds nothing unknown.
+    if (std::string(planner) == "nbv") {
+      EXPECT_EQ(r.status, TrialStatus::kCompleted) << r.reason;
+    }
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ namespace autoscan::trial {
 PlannerEntry PaperPlannerEntry();
 PlannerEntry GreedyPlannerEntry();
 PlannerEntry RandomWalkPlannerEntry();
+PlannerEntry NextBestViewPlannerEntry();
 TrackerEntry PurePursuitTrackerEntry();
 
 }  // namespace autoscan::trial

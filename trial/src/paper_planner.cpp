@@ -170,4 +170,13 @@ PlannerEntry RandomWalkPlannerEntry() {
                           planner::TargetRule::kRandomWalk, planner::RandomWalkPlannerParamTable());
 }
 
+PlannerEntry NextBestViewPlannerEntry() {
+  return ScanPlannerEntry("nbv",
+                          "greedy next-best-view (Bircher et al. 2016): candidate views on the "
+                          "scanned ground scored by the unknown cells a simulated sweep on the "
+                          "map reveals x exp(-lambda x path length)",
+                          planner::TargetRule::kNextBestView,
+                          planner::NextBestViewPlannerParamTable());
+}
+
 }  // namespace autoscan::trial

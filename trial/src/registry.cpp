@@ -50,6 +50,7 @@ Registry<PlannerEntry>& PlannerRegistry() {
     r->Add(PaperPlannerEntry());
     r->Add(GreedyPlannerEntry());
     r->Add(RandomWalkPlannerEntry());
+    r->Add(NextBestViewPlannerEntry());
     return r;
   }();
   return *registry;

@@ -18,6 +18,7 @@
 #include "autoscan/planner/geodesic.h"
 #include "autoscan/planner/ground.h"
 #include "autoscan/planner/guidance.h"
+#include "autoscan/planner/next_best_view.h"
 #include "autoscan/planner/point_index.h"
 #include "autoscan/planner/refine.h"
 #include "autoscan/planner/scan_map.h"
@@ -30,9 +31,10 @@ namespace autoscan::planner {
 /// path graph, geodesic path, refinement) is the same for all, so a comparison isolates the
 /// choice of where to go.
 enum class TargetRule {
-  kPaperTour,   // Algorithm 1: OA sites greedily, else the online TSP over BE sites
-  kGreedy,      // the paper's sites, always the one of least d / max(tau floor, tau)
-  kRandomWalk,  // a random reachable ground point within walk.radius, driven to, then another
+  kPaperTour,     // Algorithm 1: OA sites greedily, else the online TSP over BE sites
+  kGreedy,        // the paper's sites, always the one of least d / max(tau floor, tau)
+  kRandomWalk,    // a random reachable ground point within walk.radius, driven to, then another
+  kNextBestView,  // the candidate view of the most unknown cells revealed x exp(-lambda d)
 };
 
 /// The random walk's params. Key, unit, range, meaning and source of each: RandomWalkParamTable().
@@ -72,7 +74,8 @@ struct PlannerParams {
   float reach_radius = 1.5f;
   float tau_floor = 0.5f;
   TargetRule rule = TargetRule::kPaperTour;
-  RandomWalkParams walk;  // for TargetRule::kRandomWalk
+  RandomWalkParams walk;   // for TargetRule::kRandomWalk
+  NextBestViewParams nbv;  // for TargetRule::kNextBestView
   /// Threads for the stages that split (GHPR per viewpoint, box counting) and for the path graph,
   /// built beside the guidance field from 2 threads on: the plan is the same whatever their
   /// number.
@@ -88,6 +91,8 @@ struct PlannerParams {
 const core::ParamTable<PlannerParams>& PlannerParamTable();
 /// The same with the random walk's keys ("walk-*") added.
 const core::ParamTable<PlannerParams>& RandomWalkPlannerParamTable();
+/// The same with the next-best-view rule's keys ("nbv-*") added.
+const core::ParamTable<PlannerParams>& NextBestViewPlannerParamTable();
 
 enum class PlanStatus { kPath, kDoneNoSites, kDoneBudget, kNoReachableSite };
 const char* PlanStatusName(PlanStatus status);
@@ -173,6 +178,9 @@ class ScanPlanner {
   int GreedySite(const Cycle& c) const;
   static std::vector<float> SiteDistances(const Cycle& c);
   void ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult& result);
+  void ChooseView(Cycle& c, const GroundGraph& graph, PlanResult& result);
+  int ScoreViews(Cycle& c, const std::vector<Eigen::Vector3f>& nodes,
+                 const std::vector<std::size_t>& eligible, int& best);
   void PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result);
   bool Drivable(const CycleGraph& built, const Eigen::Vector3f& q) const;
   void Refine(const Cycle& c, const CycleGraph& built, PlanResult& result);
