@@ -7,6 +7,7 @@ autoscan_add_module(planner
   src/ground.cpp
   src/guidance.cpp
   src/next_best_view.cpp
+  src/octree_frontier.cpp
   src/point_index.cpp
   src/refine.cpp
   src/scan_planner.cpp
@@ -24,4 +25,8 @@ autoscan_add_module(planner
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 target_include_directories(autoscan_planner PRIVATE ${NANOFLANN_INCLUDE_DIR})
 find_package(Qhull REQUIRED)
-target_link_libraries(autoscan_planner PUBLIC autoscan::core Eigen3::Eigen PRIVATE Qhull::qhull_r)
+# OctoMap (Debian liboctomap-dev), the octree of the frontier explorer, also stays private.
+find_package(octomap 1.9 REQUIRED)
+target_link_libraries(autoscan_planner PUBLIC autoscan::core Eigen3::Eigen
+                      PRIVATE Qhull::qhull_r ${OCTOMAP_LIBRARIES})
+target_include_directories(autoscan_planner SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -177,7 +177,8 @@ class PlannerBench {
   planner::PlannerParams planner_params_;
   std::unique_ptr<planner::ScanPlanner> planner_;
   std::unique_ptr<sim::RayCaster> caster_;
-  std::vector<std::vector<double>> ms_ = std::vector<std::vector<double>>(10);
+  std::vector<std::vector<double>> ms_ =
+      std::vector<std::vector<double>>(planner::StageTimes::kNames.size());
   std::vector<double> area_ground_, area_obstacles_, map_points_;
   std::vector<std::string> statuses_;
   double start_ = 0, next_plan_ = 0;
@@ -289,7 +290,7 @@ void PlannerBench::Plan() {
   const double t = simulation_->time();
   const Eigen::Vector3f robot = simulation_->vehicle().state().X_WR.translation().cast<float>();
   const planner::PlanResult r = planner_->Plan(robot, t, 1e9);
-  const std::array<double, 10> values = r.ms.Values();
+  const auto values = r.ms.Values();
   for (std::size_t k = 0; k < values.size(); ++k) ms_[k].push_back(values[k]);
   area_ground_.push_back(static_cast<double>(r.area_ground));
   area_obstacles_.push_back(static_cast<double>(r.area_obstacles));
@@ -335,10 +336,11 @@ void PlannerBench::ScoreQuality(const Eigen::Vector3f& robot) {
 int PlannerBench::Report() const {
   const auto& names = planner::StageTimes::kNames;
   nlohmann::json report = {
-      {"world", world_}, {"cycles", ms_[9].size()}, {"sensor", lidar_spec_.name}};
+      {"world", world_}, {"cycles", ms_.back().size()}, {"sensor", lidar_spec_.name}};
   std::printf("  %-14s %9s %9s %9s   (ms over %zu planning cycles)\n", "stage", "median", "p95",
-              "max", ms_[9].size());
+              "max", ms_.back().size());
   for (std::size_t k = 0; k < names.size(); ++k) {
+    if (std::string_view(names[k]) == "octree") continue;  // the frontier explorer's alone
     const core::Spread m = core::SpreadOf(ms_[k]);
     std::printf("  %-14s %9.1f %9.1f %9.1f\n", names[k], m.median, m.p95, m.max);
     report["ms"][names[k]] = {{"median", m.median}, {"p95", m.p95}, {"max", m.max}};

@@ -182,6 +182,8 @@ std::string SiteKindName(SiteKind kind) {
       return "RW";
     case SiteKind::kView:
       return "NV";
+    case SiteKind::kExplore:
+      return "EX";
   }
   return "?";
 }

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "autoscan/planner/obstacle_band.h"
+
 namespace autoscan::planner {
 
 ViewGrid::ViewGrid(const std::vector<MapPoint>& map, const Eigen::Vector2f& centre, float half,
@@ -25,7 +27,9 @@ ViewGrid::ViewGrid(const std::vector<MapPoint>& map, const Eigen::Vector2f& cent
     const long k = Index(m.p.head<2>());
     if (k < 0 || !m.labelled || m.ground) continue;
     const float above = m.p.z() - lowest[static_cast<std::size_t>(k)];
-    if (above >= kBlocksFrom && above <= kBlocksTo) state_[static_cast<std::size_t>(k)] = kBlocking;
+    if (above >= kObstacleBandLow && above <= kObstacleBandHigh) {
+      state_[static_cast<std::size_t>(k)] = kBlocking;
+    }
   }
   worth_.assign(cells, false);
   stamp_.assign(cells, 0);

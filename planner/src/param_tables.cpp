@@ -411,6 +411,41 @@ const core::ParamTable<PlannerParams>& NextBestViewPlannerParamTable() {
   return table;
 }
 
+const core::ParamTable<FrontierExplorerParams>& FrontierExplorerParamTable() {
+  using P = FrontierExplorerParams;
+  static const auto table =
+      core::ParamTable<P>()
+          .Add("resolution", &P::resolution, "m", Range::Positive(), "the octree's voxel",
+               "ours: about the planning voxel's scale; 0.05-0.2 m indoors in OctoMap's "
+               "examples, coarser outdoors (docs/planner.md#baselines-and-ablations)")
+          .Add("max-range", &P::max_range, "m", Range::Positive(),
+               "rays are cut here: free up to it, no end voxel beyond",
+               "ours: within metrics.coverage-range (30 m)")
+          .Add("every", &P::every, "", Range::AtLeast(1),
+               "every k-th revolution is inserted (2 Hz at the LiDAR's 10 Hz)",
+               "ours: measured in docs/results.md#baselines")
+          .Add("potential-scale", &P::potential_scale, "", Range::NonNegative(),
+               "cost = potential-scale x geodesic - gain-scale x size", "explore_lite: 3.0")
+          .Add("gain-scale", &P::gain_scale, "", Range::NonNegative(), "... the size's weight",
+               "explore_lite: 1.0")
+          .Add("min-size", &P::min_size, "m", Range::NonNegative(),
+               "frontier clusters smaller than this are ignored",
+               "explore_lite: min_frontier_size 0.75 m")
+          .Add("blacklist-radius", &P::blacklist_radius, "m", Range::NonNegative(),
+               "a cluster whose centroid lies this close to a given-up goal is not chosen again",
+               "ours: explore_lite blacklists the frontier it failed to reach");
+  return table;
+}
+
+const core::ParamTable<PlannerParams>& FrontierPlannerParamTable() {
+  static const auto table =
+      PlannerTableWith(&PlannerParams::explore, FrontierExplorerParamTable(), "explore-");
+  return table;
+}
+
+void FrontierExplorerParams::Validate() const {
+  ValidateAsPlannerInput(FrontierExplorerParamTable(), *this);
+}
 void NextBestViewParams::Validate() const {
   ValidateAsPlannerInput(NextBestViewParamTable(), *this);
 }
@@ -421,6 +456,7 @@ void PlannerParams::Validate() const {
   if (rule == TargetRule::kNextBestView) {
     ValidateAsPlannerInput(NextBestViewPlannerParamTable(), *this);
   }
+  if (rule == TargetRule::kFrontier) ValidateAsPlannerInput(FrontierPlannerParamTable(), *this);
 }
 void TrackerParams::Validate() const { ValidateAsPlannerInput(TrackerParamTable(), *this); }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <utility>
 
 #include "autoscan/core/thread_pool.h"
 #include "autoscan/core/voxel_key.h"
@@ -161,7 +162,10 @@ ScanPlanner::ScanPlanner(const PlannerParams& params)
       map_(params.map),
       frontier_(params.frontier.cell),
       pool_(std::make_unique<core::ThreadPool>(std::max(1, params.threads))),
-      walk_draws_(params.walk.seed) {}
+      walk_draws_(params.walk.seed),
+      octree_(params.rule == TargetRule::kFrontier
+                  ? std::make_unique<OctreeFrontier>(params.explore)
+                  : nullptr) {}
 
 void ScanPlanner::Integrate(const std::vector<Eigen::Vector3f>& points_W,
                             const Eigen::Vector3f& sensor, double t) {
@@ -169,6 +173,10 @@ void ScanPlanner::Integrate(const std::vector<Eigen::Vector3f>& points_W,
     throw PlannerInputError("planner: the sensor position and time must be finite");
   }
   map_.Integrate(points_W, t);
+  if (octree_ && revolutions_ % params_.explore.every == 0) {
+    octree_ms_ += octree_->Insert(points_W, sensor);
+  }
+  ++revolutions_;
   field_set_.resize(map_.size(), false);
   viewpoints_.emplace_back(t, sensor);
 }
@@ -225,14 +233,18 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   cycle.budget = remaining_budget;
   Timed(result.ms.ground, [&] { SplitGround(cycle, result); });
   // The rules that read no guidance field skip its stages.
-  if (params_.rule == TargetRule::kRandomWalk || params_.rule == TargetRule::kNextBestView) {
+  result.ms.octree = std::exchange(octree_ms_, 0.0);
+  if (params_.rule == TargetRule::kRandomWalk || params_.rule == TargetRule::kNextBestView ||
+      params_.rule == TargetRule::kFrontier) {
     const CycleGraph built = cycle.graph_build.get();
     result.ms.geodesic = built.ms;
     Timed(result.ms.tour, [&] {
       if (params_.rule == TargetRule::kRandomWalk) {
         ChooseWalkGoal(cycle, built.graph, result);
-      } else {
+      } else if (params_.rule == TargetRule::kNextBestView) {
         ChooseView(cycle, built.graph, result);
+      } else {
+        ChooseFrontier(cycle, built.graph, result);
       }
     });
     result.site_distance = SiteDistances(cycle);
@@ -581,6 +593,66 @@ void ScanPlanner::ChooseView(Cycle& c, const GroundGraph& graph, PlanResult& res
   } else {
     result.target = best;
   }
+}
+
+// Frontier exploration as explore_lite chooses (potential x distance - gain x size) on the
+// octree's projected map: its frontier cells inside the region, clustered; clusters smaller than
+// explore.min_size, near a given-up goal or within the dismiss radius of a reached one are
+// skipped. Each cluster's goal is the reachable graph node nearest its centroid; the cluster of
+// least potential_scale x geodesic - gain_scale x size is the target. None left: the run ends.
+void ScanPlanner::ChooseFrontier(Cycle& c, const GroundGraph& graph, PlanResult& result) {
+  const FrontierExplorerParams& ex = params_.explore;
+  const long robot_node = graph.Attach(c.robot);
+  c.from_robot = graph.DistancesFrom(robot_node);
+  const std::vector<Eigen::Vector3f>& nodes = graph.ground().points();
+  std::vector<std::size_t> reachable;
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (std::isfinite(c.from_robot[n])) reachable.push_back(n);
+  }
+  octree_->Project();
+  active_.clear();
+  c.site_node.clear();
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  float largest = 0.0f;
+  for (const FrontierCluster& cluster :
+       octree_->Clusters([&](const Eigen::Vector3f& p) { return InRegion(p); })) {
+    if (cluster.size_m < ex.min_size || reachable.empty() ||
+        NearVisited(cluster.centroid, params_.frontier.dismiss_radius) ||
+        std::any_of(blacklist_.begin(), blacklist_.end(), [&](const Eigen::Vector3f& b) {
+          return Horizontal(b, cluster.centroid) < ex.blacklist_radius;
+        })) {
+      continue;
+    }
+    const std::size_t goal =
+        *std::min_element(reachable.begin(), reachable.end(), [&](std::size_t a, std::size_t b) {
+          return Horizontal(nodes[a], cluster.centroid) < Horizontal(nodes[b], cluster.centroid);
+        });
+    if (Blacklisted(nodes[goal]) || NearVisited(nodes[goal], params_.reach_radius)) continue;
+    const double cost = ex.potential_scale * c.from_robot[goal] -
+                        static_cast<double>(ex.gain_scale) * cluster.size_m;
+    Site s;
+    s.p = nodes[goal];
+    s.kind = SiteKind::kExplore;
+    s.tau = cluster.size_m;  // normalised below
+    s.frontier = static_cast<int>(cluster.cells);
+    active_.push_back(s);
+    c.site_node.push_back(static_cast<long>(goal));
+    largest = std::max(largest, cluster.size_m);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = static_cast<int>(active_.size()) - 1;
+    }
+  }
+  for (Site& s : active_) s.tau /= largest;
+  result.sites = active_;
+  result.frontier_cells = octree_->FrontierCells().size();
+  if (best < 0) {
+    result.status = PlanStatus::kDoneNoSites;
+    result.reason = "frontier: no frontier cluster left to explore";
+    return;
+  }
+  result.target = best;
 }
 
 // Every k-th of `eligible` (at most nbv.candidates) as the active sites, scored on a ViewGrid over

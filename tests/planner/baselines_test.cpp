@@ -8,6 +8,7 @@
 #include <string>
 
 #include "autoscan/planner/next_best_view.h"
+#include "autoscan/planner/octree_frontier.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/scan_planner.h"
 #include "synthetic_scenes.h"
@@ -265,6 +266,93 @@ TEST(NextBestViewPlanner, EndsWhenNoViewRevealsEnough) {
   const PlanResult r = PlanInCorridor(params, 4.0f);
   EXPECT_EQ(r.status, PlanStatus::kDoneNoSites) << r.reason;
   EXPECT_NE(r.reason.find("below 25"), std::string::npos) << r.reason;
+}
+
+}  // namespace
+}  // namespace autoscan::planner
+
+namespace autoscan::planner {
+namespace {
+
+TEST(OctreeFrontier, ARayMarksItsWayFreeAndItsEndOccupied) {
+  FrontierExplorerParams params;
+  OctreeFrontier octree(params);
+  const Eigen::Vector3f sensor(0.1f, 0.1f, 0.1f);
+  octree.Insert({{5.1f, 0.1f, 0.1f}, {40.1f, 3.1f, 0.1f}}, sensor);
+  EXPECT_EQ(octree.At({2.5f, 0.1f, 0.1f}), OctreeFrontier::State::kFree);
+  EXPECT_EQ(octree.At({5.1f, 0.1f, 0.1f}), OctreeFrontier::State::kOccupied);
+  EXPECT_EQ(octree.At({0.1f, 3.1f, 0.1f}), OctreeFrontier::State::kUnknown);
+  // A return beyond max_range: free up to it, nothing known beyond, no end voxel.
+  const Eigen::Vector3f dir = (Eigen::Vector3f(40.1f, 3.1f, 0.1f) - sensor).normalized();
+  EXPECT_EQ(octree.At(sensor + (params.max_range - 1.0f) * dir), OctreeFrontier::State::kFree);
+  EXPECT_EQ(octree.At(sensor + (params.max_range + 1.0f) * dir), OctreeFrontier::State::kUnknown);
+  EXPECT_EQ(octree.At({40.1f, 3.1f, 0.1f}), OctreeFrontier::State::kUnknown);
+  EXPECT_GT(octree.memory_bytes(), 0u);
+  EXPECT_GT(octree.leaves(), 10u);
+}
+
+TEST(OctreeFrontier, TheProjectedMapsFrontierIsTheRimOfTheGroundSeen) {
+  FrontierExplorerParams params;
+  OctreeFrontier octree(params);
+  // Ground over x in [-4, 4], |y| <= 4, and a wall 1.5 m high along x = 2.05, |y| <= 1.
+  std::vector<Eigen::Vector3f> points;
+  for (float x = -3.95f; x < 4; x += 0.1f) {
+    for (float y = -3.95f; y < 4; y += 0.1f) points.emplace_back(x, y, 0.05f);
+  }
+  for (float y = -0.95f; y < 1; y += 0.1f) {
+    for (float z = 0.15f; z < 1.5f; z += 0.1f) points.emplace_back(2.05f, y, z);
+  }
+  octree.Insert(points, {0, 0, 1.0f});
+  octree.Project();
+  EXPECT_EQ(octree.CellAt(-1.0f, 0.5f), OctreeFrontier::Cell::kFree);
+  EXPECT_EQ(octree.CellAt(2.1f, 0.1f), OctreeFrontier::Cell::kObstacle);
+  EXPECT_EQ(octree.CellAt(6.0f, 0.0f), OctreeFrontier::Cell::kUnknown);
+  // The frontier: free cells on the square's rim, at the ground's height.
+  const std::vector<Eigen::Vector3f> frontier = octree.FrontierCells();
+  EXPECT_GT(frontier.size(), 40u);
+  for (const Eigen::Vector3f& c : frontier) {
+    EXPECT_GT(c.head<2>().cwiseAbs().maxCoeff(), 3.5f) << c.transpose();
+    EXPECT_NEAR(c.z(), 0.2f, 0.21f);
+    EXPECT_EQ(octree.CellAt(c.x(), c.y()), OctreeFrontier::Cell::kFree);
+  }
+  // The rim is one ring; the half of it with x < 0 is one arc.
+  EXPECT_EQ(octree.Clusters([](const Eigen::Vector3f&) { return true; }).size(), 1u);
+  const std::vector<FrontierCluster> west =
+      octree.Clusters([](const Eigen::Vector3f& c) { return c.x() < 0; });
+  ASSERT_EQ(west.size(), 1u);
+  EXPECT_LT(west[0].centroid.x(), -1.0f);
+  EXPECT_NEAR(west[0].size_m, static_cast<float>(west[0].cells) * params.resolution, 1e-4f);
+  EXPECT_TRUE(octree.Clusters([](const Eigen::Vector3f&) { return false; }).empty());
+}
+
+PlanResult ExploreCorridor(ScanPlanner& planner, float x0) {
+  const Eigen::Vector3f sensor(x0, 0, 1.2f);
+  planner.Integrate(Corridor(), sensor, 0.0);
+  return planner.Plan({x0, 0, 0}, 0.0, 1000.0);
+}
+
+PlannerParams FrontierParams() {
+  PlannerParams params;
+  params.rule = TargetRule::kFrontier;
+  return params;
+}
+
+TEST(FrontierPlanner, FirstGoesToTheUnexploredSideAndNeverBackToAGivenUpGoal) {
+  ScanPlanner planner(FrontierParams());
+  const PlanResult r = ExploreCorridor(planner, 4.0f);
+  ASSERT_EQ(r.status, PlanStatus::kPath) << r.reason;
+  const Site& target = r.sites[static_cast<std::size_t>(r.target)];
+  EXPECT_EQ(SiteKindName(target.kind), "EX");
+  EXPECT_LT(target.p.x(), -6.0f) << target.p.transpose();  // the open end, not the closed one
+  EXPECT_GT(r.frontier_cells, 0u);
+  EXPECT_GT(r.ms.octree, 0.0);
+  // Given up, that goal's cluster is not chosen again.
+  planner.Blacklist(target.p);
+  const PlanResult next = ExploreCorridor(planner, 4.0f);
+  if (next.target >= 0) {
+    const Site& again = next.sites[static_cast<std::size_t>(next.target)];
+    EXPECT_GT((again.p - target.p).head<2>().norm(), FrontierExplorerParams{}.blacklist_radius);
+  }
 }
 
 }  // namespace

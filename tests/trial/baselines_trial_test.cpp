@@ -43,7 +43,7 @@ std::vector<Eigen::Vector2d> TrajectoryXY(const fs::path& folder) {
 }
 
 TEST(Baselines, AreRegisteredWithThePapersCycleKeys) {
-  for (const char* name : {"greedy", "random-walk", "nbv"}) {
+  for (const char* name : {"greedy", "random-walk", "nbv", "frontier"}) {
     const PlannerEntry& e = FindPlanner(name);
     EXPECT_EQ(e.prefix, "planner.") << name;
     EXPECT_FALSE(e.description.empty()) << name;
@@ -91,16 +91,21 @@ TEST(Baselines, ARandomWalkIsTheSeedsAndNeverDrivesIntoAWall) {
   EXPECT_NE(other.end_position, a.end_position);
 }
 
-TEST(Baselines, GreedyAndNextBestViewScanTheRoomThroughTheSameLoop) {
-  for (const char* planner : {"greedy", "nbv"}) {
+TEST(Baselines, GreedyNextBestViewAndFrontierScanTheRoomThroughTheSameLoop) {
+  for (const char* planner : {"greedy", "nbv", "frontier"}) {
     const TrialResult r = RunTrial(RoomTrial(planner, 1));
     EXPECT_EQ(r.planner, planner);
     EXPECT_TRUE(EndedNormally(r.status)) << planner << ": " << r.reason;
     EXPECT_EQ(r.collisions, 0) << planner;
     EXPECT_GT(r.coverage, 0.8) << planner;
-    // The next-best-view rule ends the trial itself once the room holds nothing unknown.
-    if (std::string(planner) == "nbv") {
+    // The next-best-view and frontier rules end the trial themselves once the room holds
+    // nothing unknown; the frontier explorer reports its octree.
+    if (std::string(planner) != "greedy") {
       EXPECT_EQ(r.status, TrialStatus::kCompleted) << r.reason;
+    }
+    if (std::string(planner) == "frontier") {
+      EXPECT_GT(r.planner_counters.at("octree_bytes"), 0);
+      EXPECT_GT(r.planner_counters.at("octree_leaves"), 0);
     }
   }
 }

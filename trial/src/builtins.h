@@ -10,6 +10,7 @@ PlannerEntry PaperPlannerEntry();
 PlannerEntry GreedyPlannerEntry();
 PlannerEntry RandomWalkPlannerEntry();
 PlannerEntry NextBestViewPlannerEntry();
+PlannerEntry FrontierPlannerEntry();
 TrackerEntry PurePursuitTrackerEntry();
 
 }  // namespace autoscan::trial

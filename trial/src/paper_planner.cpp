@@ -54,7 +54,7 @@ class PaperPlanner final : public ScanningPlanner {
     }
     // The frontier the sites are rewarded by, magenta as FR sites are drawn.
     out.layers.push_back({"frontier", r.frontier, SiteColor("FR")});
-    const std::array<double, 10> ms = r.ms.Values();
+    const auto ms = r.ms.Values();
     for (std::size_t k = 0; k < ms.size(); ++k) {
       out.stage_ms.push_back({planner::StageTimes::kNames[k], ms[k]});
     }
@@ -99,8 +99,14 @@ class PaperPlanner final : public ScanningPlanner {
   }
 
   std::map<std::string, long> Counters() const override {
-    return {{"visited", static_cast<long>(planner_.visited().size())},
-            {"blacklisted", static_cast<long>(planner_.blacklisted().size())}};
+    std::map<std::string, long> counters = {
+        {"visited", static_cast<long>(planner_.visited().size())},
+        {"blacklisted", static_cast<long>(planner_.blacklisted().size())}};
+    if (const planner::OctreeFrontier* octree = planner_.octree()) {
+      counters["octree_bytes"] = static_cast<long>(octree->memory_bytes());
+      counters["octree_leaves"] = static_cast<long>(octree->leaves());
+    }
+    return counters;
   }
 
  private:
@@ -177,6 +183,13 @@ PlannerEntry NextBestViewPlannerEntry() {
                           "map reveals x exp(-lambda x path length)",
                           planner::TargetRule::kNextBestView,
                           planner::NextBestViewPlannerParamTable());
+}
+
+PlannerEntry FrontierPlannerEntry() {
+  return ScanPlannerEntry("frontier",
+                          "frontier exploration on an OctoMap octree (the paper's ROS comparison; "
+                          "explore_lite's cost: potential x distance - gain x size)",
+                          planner::TargetRule::kFrontier, planner::FrontierPlannerParamTable());
 }
 
 }  // namespace autoscan::trial

@@ -51,6 +51,7 @@ Registry<PlannerEntry>& PlannerRegistry() {
     r->Add(GreedyPlannerEntry());
     r->Add(RandomWalkPlannerEntry());
     r->Add(NextBestViewPlannerEntry());
+    r->Add(FrontierPlannerEntry());
     return r;
   }();
   return *registry;

@@ -94,8 +94,9 @@ GuidanceField ComputeGuidance(const std::vector<Eigen::Vector3f>& ground,
 
 /// A visit site.
 /// kFrontier: a site ScanPlanner adds beside unscanned ground that no guidance site is near.
-enum class SiteKind { kOpenArea, kBranchEntry, kFrontier, kWalk, kView };
-/// "OA", "BE", "FR", "RW" (a random walk's goal) or "NV" (a next-best-view candidate).
+enum class SiteKind { kOpenArea, kBranchEntry, kFrontier, kWalk, kView, kExplore };
+/// "OA", "BE", "FR", "RW" (a random walk's goal), "NV" (a next-best-view candidate) or "EX" (an
+/// octree frontier cluster's goal).
 std::string SiteKindName(SiteKind kind);
 
 struct Site {

@@ -3,9 +3,8 @@
 /// exploration"): candidate views on the scanned ground, each scored by what a simulated sweep
 /// from there would reveal on the planner's own map, weighted by exp(-lambda x path length).
 /// The sweep model is 2D: rays over a grid of the map's points around the robot, blocked by
-/// cells that hold obstacle points 0.3 to 2 m above the cell's lowest point (a wall, a trunk, a
-/// parked car; not a kerb, not a canopy the beams pass under), counting the cells with no map
-/// point at all.
+/// cells that hold obstacle points in the obstacle band (obstacle_band.h), counting the cells
+/// with no map point at all.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -53,8 +52,7 @@ class ViewGrid {
   int SweepGain(const Eigen::Vector2f& from, float range, int rays) const;
 
  private:
-  static constexpr float kBlocksFrom = 0.3f, kBlocksTo = 2.0f;  // above the cell's lowest [m]
-  long Index(const Eigen::Vector2f& p) const;                   // -1 outside
+  long Index(const Eigen::Vector2f& p) const;  // -1 outside
   Eigen::Vector2f lo_;
   float cell_;
   int n_;

@@ -19,6 +19,7 @@
 #include "autoscan/planner/ground.h"
 #include "autoscan/planner/guidance.h"
 #include "autoscan/planner/next_best_view.h"
+#include "autoscan/planner/octree_frontier.h"
 #include "autoscan/planner/point_index.h"
 #include "autoscan/planner/refine.h"
 #include "autoscan/planner/scan_map.h"
@@ -35,6 +36,7 @@ enum class TargetRule {
   kGreedy,        // the paper's sites, always the one of least d / max(tau floor, tau)
   kRandomWalk,    // a random reachable ground point within walk.radius, driven to, then another
   kNextBestView,  // the candidate view of the most unknown cells revealed x exp(-lambda d)
+  kFrontier,      // the OctoMap frontier cluster of least potential x d - gain x size
 };
 
 /// The random walk's params. Key, unit, range, meaning and source of each: RandomWalkParamTable().
@@ -74,8 +76,9 @@ struct PlannerParams {
   float reach_radius = 1.5f;
   float tau_floor = 0.5f;
   TargetRule rule = TargetRule::kPaperTour;
-  RandomWalkParams walk;   // for TargetRule::kRandomWalk
-  NextBestViewParams nbv;  // for TargetRule::kNextBestView
+  RandomWalkParams walk;           // for TargetRule::kRandomWalk
+  NextBestViewParams nbv;          // for TargetRule::kNextBestView
+  FrontierExplorerParams explore;  // for TargetRule::kFrontier
   /// Threads for the stages that split (GHPR per viewpoint, box counting) and for the path graph,
   /// built beside the guidance field from 2 threads on: the plan is the same whatever their
   /// number.
@@ -93,6 +96,8 @@ const core::ParamTable<PlannerParams>& PlannerParamTable();
 const core::ParamTable<PlannerParams>& RandomWalkPlannerParamTable();
 /// The same with the next-best-view rule's keys ("nbv-*") added.
 const core::ParamTable<PlannerParams>& NextBestViewPlannerParamTable();
+/// The same with the frontier explorer's keys ("explore-*") added.
+const core::ParamTable<PlannerParams>& FrontierPlannerParamTable();
 
 enum class PlanStatus { kPath, kDoneNoSites, kDoneBudget, kNoReachableSite };
 const char* PlanStatusName(PlanStatus status);
@@ -102,14 +107,15 @@ const char* PlanStatusName(PlanStatus status);
 /// beside the field's stages: with more than one thread the stages can sum to more than `total`.
 struct StageTimes {
   double ground = 0, distance = 0, medial = 0, observability = 0, sites = 0, tour = 0, geodesic = 0,
-         fractal = 0, refinement = 0, total = 0;
-  /// The stages' names and values, in the order above.
-  static constexpr std::array<const char*, 10> kNames = {
-      "ground", "distance", "medial",  "observability", "sites",
-      "tour",   "geodesic", "fractal", "refinement",    "total"};
-  std::array<double, 10> Values() const {
-    return {ground, distance, medial,  observability, sites,
-            tour,   geodesic, fractal, refinement,    total};
+         fractal = 0, refinement = 0, octree = 0, total = 0;
+  /// The stages' names and values, in the order above. `octree`: the frontier explorer's
+  /// insertions since the last plan (they run as scans arrive, so not inside `total`).
+  static constexpr std::array<const char*, 11> kNames = {
+      "ground",   "distance", "medial",     "observability", "sites", "tour",
+      "geodesic", "fractal",  "refinement", "octree",        "total"};
+  std::array<double, 11> Values() const {
+    return {ground,   distance, medial,     observability, sites, tour,
+            geodesic, fractal,  refinement, octree,        total};
   }
 };
 
@@ -159,6 +165,8 @@ class ScanPlanner {
   /// NMS radius of `p` again, and active ones there are dropped.
   void Blacklist(const Eigen::Vector3f& p);
   const std::vector<Eigen::Vector3f>& blacklisted() const { return blacklist_; }
+  /// The frontier explorer's octree (TargetRule::kFrontier), else null.
+  const OctreeFrontier* octree() const { return octree_.get(); }
 
  private:
   struct Cycle;       // one planning cycle's working data, passed from stage to stage
@@ -179,6 +187,7 @@ class ScanPlanner {
   static std::vector<float> SiteDistances(const Cycle& c);
   void ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult& result);
   void ChooseView(Cycle& c, const GroundGraph& graph, PlanResult& result);
+  void ChooseFrontier(Cycle& c, const GroundGraph& graph, PlanResult& result);
   int ScoreViews(Cycle& c, const std::vector<Eigen::Vector3f>& nodes,
                  const std::vector<std::size_t>& eligible, int& best);
   void PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result);
@@ -208,6 +217,9 @@ class ScanPlanner {
   std::unique_ptr<core::ThreadPool> pool_;        // params_.threads in all
   std::optional<Eigen::Vector3f> walk_goal_;      // the random walk's, until reached or given up
   std::mt19937_64 walk_draws_;                    // seeded by walk.seed
+  std::unique_ptr<OctreeFrontier> octree_;        // TargetRule::kFrontier only
+  long revolutions_ = 0;                          // integrated so far
+  double octree_ms_ = 0.0;                        // insertions since the last plan
 };
 
 }  // namespace autoscan::planner

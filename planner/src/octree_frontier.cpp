@@ -1,0 +1,208 @@
+#include "autoscan/planner/octree_frontier.h"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include "autoscan/planner/obstacle_band.h"
+
+namespace autoscan::planner {
+namespace {
+
+using CellKey = std::pair<long, long>;  // a column: x and y in cells of the resolution
+
+// A column of the projected map: its ground (lowest occupied voxel's bottom and the voxel's
+// centre height) and whether anything stands in the obstacle band above it.
+struct Column {
+  float ground_bottom = std::numeric_limits<float>::infinity();
+  float ground_z = 0.0f;
+  float free_bottom = std::numeric_limits<float>::infinity();  // lowest free voxel's bottom
+  bool obstacle = false;
+};
+
+}  // namespace
+
+struct OctreeFrontier::Impl {
+  explicit Impl(const FrontierExplorerParams& p) : params(p), tree(p.resolution) {}
+
+  CellKey KeyOf(float x, float y) const {
+    return {static_cast<long>(std::floor(x / params.resolution)),
+            static_cast<long>(std::floor(y / params.resolution))};
+  }
+  // Calls visit(cell) for every column an octree leaf of edge `size` centred at (x, y) covers.
+  template <class Visit>
+  void ForColumns(double x, double y, double size, const Visit& visit) const {
+    const double half = 0.5 * size - 0.25 * params.resolution;  // centres strictly inside
+    const CellKey lo = KeyOf(static_cast<float>(x - half), static_cast<float>(y - half));
+    const CellKey hi = KeyOf(static_cast<float>(x + half), static_cast<float>(y + half));
+    for (long cx = lo.first; cx <= hi.first; ++cx) {
+      for (long cy = lo.second; cy <= hi.second; ++cy) visit(CellKey{cx, cy});
+    }
+  }
+  Cell State(const CellKey& k) const {
+    const auto it = columns.find(k);
+    if (it == columns.end()) return Cell::kUnknown;
+    return it->second.obstacle ? Cell::kObstacle : Cell::kFree;
+  }
+
+  FrontierExplorerParams params;
+  octomap::OcTree tree;
+  std::map<CellKey, Column> columns;  // the projected map: columns with ground seen
+};
+
+OctreeFrontier::OctreeFrontier(const FrontierExplorerParams& params)
+    : impl_((params.Validate(), std::make_unique<Impl>(params))) {}
+OctreeFrontier::~OctreeFrontier() = default;
+OctreeFrontier::OctreeFrontier(OctreeFrontier&&) noexcept = default;
+OctreeFrontier& OctreeFrontier::operator=(OctreeFrontier&&) noexcept = default;
+
+double OctreeFrontier::Insert(const std::vector<Eigen::Vector3f>& points_W,
+                              const Eigen::Vector3f& sensor) {
+  const auto start = std::chrono::steady_clock::now();
+  octomap::Pointcloud cloud;
+  cloud.reserve(points_W.size());
+  for (const Eigen::Vector3f& p : points_W) {
+    if (p.allFinite()) cloud.push_back(p.x(), p.y(), p.z());
+  }
+  // Discretized: one ray per endpoint voxel, each voxel updated once per scan.
+  impl_->tree.insertPointCloud(cloud, octomap::point3d(sensor.x(), sensor.y(), sensor.z()),
+                               impl_->params.max_range, false, true);
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+OctreeFrontier::State OctreeFrontier::At(const Eigen::Vector3f& p) const {
+  const octomap::OcTreeNode* node = impl_->tree.search(p.x(), p.y(), p.z());
+  if (node == nullptr) return State::kUnknown;
+  return impl_->tree.isNodeOccupied(node) ? State::kOccupied : State::kFree;
+}
+
+// Over the leaves (a pruned leaf covers several columns): each column's lowest occupied and lowest
+// free voxel; then the columns no return came from but rays grazed (a free voxel within one voxel
+// of a neighbour's ground: the gaps between the far rings of a scan) are taken as free ground,
+// the others dropped as unknown; then what stands in the obstacle band above each ground.
+void OctreeFrontier::Project() {
+  Impl& m = *impl_;
+  m.columns.clear();
+  const octomap::OcTree& tree = m.tree;
+  const float res = m.params.resolution;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    const double size = it.getSize();
+    const auto bottom = static_cast<float>(it.getZ() - 0.5 * size);
+    const bool occupied = tree.isNodeOccupied(*it);
+    m.ForColumns(it.getX(), it.getY(), size, [&](const CellKey& k) {
+      Column& c = m.columns[k];
+      if (!occupied) {
+        c.free_bottom = std::min(c.free_bottom, bottom);
+      } else if (bottom < c.ground_bottom) {
+        c.ground_bottom = bottom;
+        c.ground_z = bottom + 0.5f * res;
+      }
+    });
+  }
+  std::vector<std::pair<CellKey, Column>> grazed;
+  for (auto it = m.columns.begin(); it != m.columns.end();) {
+    if (std::isfinite(it->second.ground_bottom)) {
+      ++it;
+      continue;
+    }
+    const Column* lowest = nullptr;
+    for (long dx = -1; dx <= 1; ++dx) {
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto n = m.columns.find({it->first.first + dx, it->first.second + dy});
+        if (n == m.columns.end() || !std::isfinite(n->second.ground_bottom)) continue;
+        if (lowest == nullptr || n->second.ground_bottom < lowest->ground_bottom) {
+          lowest = &n->second;
+        }
+      }
+    }
+    if (lowest != nullptr && it->second.free_bottom <= lowest->ground_bottom + res) {
+      Column c = *lowest;
+      c.obstacle = false;
+      grazed.emplace_back(it->first, c);
+    }
+    it = m.columns.erase(it);
+  }
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double size = it.getSize();
+    const auto bottom = static_cast<float>(it.getZ() - 0.5 * size);
+    m.ForColumns(it.getX(), it.getY(), size, [&](const CellKey& k) {
+      const auto c = m.columns.find(k);
+      // The voxel starts inside the band above the column's ground voxel (a pruned one may
+      // reach higher).
+      const float above = bottom - c->second.ground_bottom;
+      if (above >= kObstacleBandLow && above <= kObstacleBandHigh) c->second.obstacle = true;
+    });
+  }
+  for (auto& [k, c] : grazed) m.columns.emplace(k, c);
+}
+
+OctreeFrontier::Cell OctreeFrontier::CellAt(float x, float y) const {
+  return impl_->State(impl_->KeyOf(x, y));
+}
+
+std::vector<Eigen::Vector3f> OctreeFrontier::FrontierCells() const {
+  const Impl& m = *impl_;
+  std::vector<Eigen::Vector3f> cells;
+  for (const auto& [k, column] : m.columns) {
+    if (column.obstacle) continue;
+    const CellKey around[4] = {{k.first + 1, k.second},
+                               {k.first - 1, k.second},
+                               {k.first, k.second + 1},
+                               {k.first, k.second - 1}};
+    if (std::none_of(std::begin(around), std::end(around),
+                     [&](const CellKey& n) { return m.State(n) == Cell::kUnknown; })) {
+      continue;
+    }
+    cells.emplace_back((static_cast<float>(k.first) + 0.5f) * m.params.resolution,
+                       (static_cast<float>(k.second) + 0.5f) * m.params.resolution,
+                       column.ground_z);
+  }
+  return cells;
+}
+
+std::vector<FrontierCluster> OctreeFrontier::Clusters(
+    const std::function<bool(const Eigen::Vector3f&)>& keep) const {
+  std::map<CellKey, Eigen::Vector3f> cells;
+  for (const Eigen::Vector3f& c : FrontierCells()) {
+    if (keep(c)) cells.emplace(impl_->KeyOf(c.x(), c.y()), c);
+  }
+  std::vector<FrontierCluster> clusters;
+  std::map<CellKey, bool> done;
+  for (const auto& [seed, unused] : cells) {
+    if (done[seed]) continue;
+    FrontierCluster cluster;
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    std::vector<CellKey> todo{seed};
+    done[seed] = true;
+    while (!todo.empty()) {
+      const CellKey cell = todo.back();
+      todo.pop_back();
+      ++cluster.cells;
+      sum += cells.at(cell);
+      for (long dx = -1; dx <= 1; ++dx) {
+        for (long dy = -1; dy <= 1; ++dy) {
+          const CellKey next{cell.first + dx, cell.second + dy};
+          if (!cells.contains(next) || done[next]) continue;
+          done[next] = true;
+          todo.push_back(next);
+        }
+      }
+    }
+    cluster.centroid = sum / static_cast<float>(cluster.cells);
+    cluster.size_m = static_cast<float>(cluster.cells) * impl_->params.resolution;
+    clusters.push_back(cluster);
+  }
+  return clusters;
+}
+
+std::size_t OctreeFrontier::memory_bytes() const { return impl_->tree.memoryUsage(); }
+std::size_t OctreeFrontier::leaves() const { return impl_->tree.getNumLeafNodes(); }
+
+}  // namespace autoscan::planner
