@@ -401,7 +401,8 @@ const core::ParamTable<NextBestViewParams>& NextBestViewParamTable() {
                "reveal twice as much")
           .Add("min-gain", &P::min_gain, "", Range::AtLeast(1),
                "the run ends when no view reveals this many unknown cells",
-               "ours: 25 cells of 0.5 m, about 6 m^2")
+               "ours: 5 cells of 0.5 m; with 25 courtyard seed 1 ended at 84 % coverage (pockets "
+               "behind walls left), with 5 at 99.9 %")
           .Rule([](const P& p) { return p.range >= p.cell; }, "range", ">=", "cell");
   return table;
 }

@@ -265,7 +265,7 @@ TEST(NextBestViewPlanner, EndsWhenNoViewRevealsEnough) {
   params.region = {{-10, -2.5f}, {10, -2.5f}, {10, 2.5f}, {-10, 2.5f}};
   const PlanResult r = PlanInCorridor(params, 4.0f);
   EXPECT_EQ(r.status, PlanStatus::kDoneNoSites) << r.reason;
-  EXPECT_NE(r.reason.find("below 25"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("below 5"), std::string::npos) << r.reason;
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ struct NextBestViewParams {
   int rays = 180;
   float cell = 0.5f;
   float lambda = 0.1f;
-  int min_gain = 25;
+  int min_gain = 5;
 
   /// Throws PlannerInputError naming the key, the value and the rule.
   void Validate() const;
