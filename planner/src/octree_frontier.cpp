@@ -22,6 +22,7 @@ struct Column {
   float ground_bottom = std::numeric_limits<float>::infinity();
   float ground_z = 0.0f;
   float free_bottom = std::numeric_limits<float>::infinity();  // lowest free voxel's bottom
+  bool grazed = false;  // no return from its ground: a neighbour's, rays passed just above
   bool obstacle = false;
 };
 
@@ -34,25 +35,43 @@ struct OctreeFrontier::Impl {
     return {static_cast<long>(std::floor(x / params.resolution)),
             static_cast<long>(std::floor(y / params.resolution))};
   }
-  // Calls visit(cell) for every column an octree leaf of edge `size` centred at (x, y) covers.
+  static constexpr std::size_t kOutside = ~std::size_t{0};
+  // The index of a cell key's column on the projection's grid, or kOutside.
+  std::size_t IndexOf(const CellKey& k) const {
+    const long x = k.first - lo.first, y = k.second - lo.second;
+    if (x < 0 || y < 0 || x >= nx || y >= ny) return kOutside;
+    return static_cast<std::size_t>(y * nx + x);
+  }
+  const Column* Find(const CellKey& k) const {
+    const std::size_t i = IndexOf(k);
+    return i == kOutside ? nullptr : &columns[i];
+  }
+  // Calls visit(column) for every column an octree leaf of edge `size` centred at (x, y) covers.
   template <class Visit>
-  void ForColumns(double x, double y, double size, const Visit& visit) const {
+  void ForColumns(double x, double y, double size, const Visit& visit) {
     const double half = 0.5 * size - 0.25 * params.resolution;  // centres strictly inside
-    const CellKey lo = KeyOf(static_cast<float>(x - half), static_cast<float>(y - half));
-    const CellKey hi = KeyOf(static_cast<float>(x + half), static_cast<float>(y + half));
-    for (long cx = lo.first; cx <= hi.first; ++cx) {
-      for (long cy = lo.second; cy <= hi.second; ++cy) visit(CellKey{cx, cy});
+    const CellKey a = KeyOf(static_cast<float>(x - half), static_cast<float>(y - half));
+    const CellKey b = KeyOf(static_cast<float>(x + half), static_cast<float>(y + half));
+    for (long cy = a.second; cy <= b.second; ++cy) {
+      for (long cx = a.first; cx <= b.first; ++cx) {
+        const std::size_t i = IndexOf({cx, cy});
+        if (i != kOutside) visit(columns[i]);
+      }
     }
   }
   Cell State(const CellKey& k) const {
-    const auto it = columns.find(k);
-    if (it == columns.end()) return Cell::kUnknown;
-    return it->second.obstacle ? Cell::kObstacle : Cell::kFree;
+    const Column* c = Find(k);
+    if (c == nullptr || !std::isfinite(c->ground_bottom)) return Cell::kUnknown;
+    return c->obstacle ? Cell::kObstacle : Cell::kFree;
   }
 
   FrontierExplorerParams params;
   octomap::OcTree tree;
-  std::map<CellKey, Column> columns;  // the projected map: columns with ground seen
+  // The projected map: a dense grid over the octree's extent (a column with no ground is
+  // unknown).
+  CellKey lo{0, 0};
+  long nx = 0, ny = 0;
+  std::vector<Column> columns;
 };
 
 OctreeFrontier::OctreeFrontier(const FrontierExplorerParams& params)
@@ -88,15 +107,24 @@ OctreeFrontier::State OctreeFrontier::At(const Eigen::Vector3f& p) const {
 // the others dropped as unknown; then what stands in the obstacle band above each ground.
 void OctreeFrontier::Project() {
   Impl& m = *impl_;
-  m.columns.clear();
   const octomap::OcTree& tree = m.tree;
   const float res = m.params.resolution;
+  m.columns.clear();
+  m.nx = m.ny = 0;
+  if (tree.size() == 0) return;
+  double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+  tree.getMetricMin(x0, y0, z0);
+  tree.getMetricMax(x1, y1, z1);
+  m.lo = m.KeyOf(static_cast<float>(x0), static_cast<float>(y0));
+  const CellKey hi = m.KeyOf(static_cast<float>(x1), static_cast<float>(y1));
+  m.nx = hi.first - m.lo.first + 1;
+  m.ny = hi.second - m.lo.second + 1;
+  m.columns.assign(static_cast<std::size_t>(m.nx * m.ny), Column{});
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     const double size = it.getSize();
     const auto bottom = static_cast<float>(it.getZ() - 0.5 * size);
     const bool occupied = tree.isNodeOccupied(*it);
-    m.ForColumns(it.getX(), it.getY(), size, [&](const CellKey& k) {
-      Column& c = m.columns[k];
+    m.ForColumns(it.getX(), it.getY(), size, [&](Column& c) {
       if (!occupied) {
         c.free_bottom = std::min(c.free_bottom, bottom);
       } else if (bottom < c.ground_bottom) {
@@ -105,42 +133,41 @@ void OctreeFrontier::Project() {
       }
     });
   }
-  std::vector<std::pair<CellKey, Column>> grazed;
-  for (auto it = m.columns.begin(); it != m.columns.end();) {
-    if (std::isfinite(it->second.ground_bottom)) {
-      ++it;
-      continue;
-    }
-    const Column* lowest = nullptr;
-    for (long dx = -1; dx <= 1; ++dx) {
+  // Grazed columns take their lowest grounded neighbour's ground, from the ground seen before
+  // this pass (no column's taking spreads to the next).
+  const std::vector<Column> seen = m.columns;
+  for (long y = 0; y < m.ny; ++y) {
+    for (long x = 0; x < m.nx; ++x) {
+      Column& c = m.columns[static_cast<std::size_t>(y * m.nx + x)];
+      if (std::isfinite(c.ground_bottom) || !std::isfinite(c.free_bottom)) continue;
+      const Column* lowest = nullptr;
       for (long dy = -1; dy <= 1; ++dy) {
-        const auto n = m.columns.find({it->first.first + dx, it->first.second + dy});
-        if (n == m.columns.end() || !std::isfinite(n->second.ground_bottom)) continue;
-        if (lowest == nullptr || n->second.ground_bottom < lowest->ground_bottom) {
-          lowest = &n->second;
+        for (long dx = -1; dx <= 1; ++dx) {
+          const long ax = x + dx, ay = y + dy;
+          if (ax < 0 || ay < 0 || ax >= m.nx || ay >= m.ny) continue;
+          const Column& n = seen[static_cast<std::size_t>(ay * m.nx + ax)];
+          if (!std::isfinite(n.ground_bottom)) continue;
+          if (lowest == nullptr || n.ground_bottom < lowest->ground_bottom) lowest = &n;
         }
       }
+      if (lowest != nullptr && c.free_bottom <= lowest->ground_bottom + res) {
+        c.ground_bottom = lowest->ground_bottom;
+        c.ground_z = lowest->ground_z;
+        c.grazed = true;
+      }
     }
-    if (lowest != nullptr && it->second.free_bottom <= lowest->ground_bottom + res) {
-      Column c = *lowest;
-      c.obstacle = false;
-      grazed.emplace_back(it->first, c);
-    }
-    it = m.columns.erase(it);
   }
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const double size = it.getSize();
     const auto bottom = static_cast<float>(it.getZ() - 0.5 * size);
-    m.ForColumns(it.getX(), it.getY(), size, [&](const CellKey& k) {
-      const auto c = m.columns.find(k);
+    m.ForColumns(it.getX(), it.getY(), size, [&](Column& c) {
       // The voxel starts inside the band above the column's ground voxel (a pruned one may
       // reach higher).
-      const float above = bottom - c->second.ground_bottom;
-      if (above >= kObstacleBandLow && above <= kObstacleBandHigh) c->second.obstacle = true;
+      const float above = bottom - c.ground_bottom;
+      if (!c.grazed && above >= kObstacleBandLow && above <= kObstacleBandHigh) c.obstacle = true;
     });
   }
-  for (auto& [k, c] : grazed) m.columns.emplace(k, c);
 }
 
 OctreeFrontier::Cell OctreeFrontier::CellAt(float x, float y) const {
@@ -150,19 +177,22 @@ OctreeFrontier::Cell OctreeFrontier::CellAt(float x, float y) const {
 std::vector<Eigen::Vector3f> OctreeFrontier::FrontierCells() const {
   const Impl& m = *impl_;
   std::vector<Eigen::Vector3f> cells;
-  for (const auto& [k, column] : m.columns) {
-    if (column.obstacle) continue;
-    const CellKey around[4] = {{k.first + 1, k.second},
-                               {k.first - 1, k.second},
-                               {k.first, k.second + 1},
-                               {k.first, k.second - 1}};
-    if (std::none_of(std::begin(around), std::end(around),
-                     [&](const CellKey& n) { return m.State(n) == Cell::kUnknown; })) {
-      continue;
+  for (long y = 0; y < m.ny; ++y) {
+    for (long x = 0; x < m.nx; ++x) {
+      const CellKey k{m.lo.first + x, m.lo.second + y};
+      if (m.State(k) != Cell::kFree) continue;
+      const CellKey around[4] = {{k.first + 1, k.second},
+                                 {k.first - 1, k.second},
+                                 {k.first, k.second + 1},
+                                 {k.first, k.second - 1}};
+      if (std::none_of(std::begin(around), std::end(around),
+                       [&](const CellKey& n) { return m.State(n) == Cell::kUnknown; })) {
+        continue;
+      }
+      cells.emplace_back((static_cast<float>(k.first) + 0.5f) * m.params.resolution,
+                         (static_cast<float>(k.second) + 0.5f) * m.params.resolution,
+                         m.Find(k)->ground_z);
     }
-    cells.emplace_back((static_cast<float>(k.first) + 0.5f) * m.params.resolution,
-                       (static_cast<float>(k.second) + 0.5f) * m.params.resolution,
-                       column.ground_z);
   }
   return cells;
 }
