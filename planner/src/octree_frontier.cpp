@@ -198,11 +198,9 @@ std::vector<Eigen::Vector3f> OctreeFrontier::FrontierCells() const {
 }
 
 std::vector<FrontierCluster> OctreeFrontier::Clusters(
-    const std::function<bool(const Eigen::Vector3f&)>& keep) const {
+    const std::vector<Eigen::Vector3f>& frontier) const {
   std::map<CellKey, Eigen::Vector3f> cells;
-  for (const Eigen::Vector3f& c : FrontierCells()) {
-    if (keep(c)) cells.emplace(impl_->KeyOf(c.x(), c.y()), c);
-  }
+  for (const Eigen::Vector3f& c : frontier) cells.emplace(impl_->KeyOf(c.x(), c.y()), c);
   std::vector<FrontierCluster> clusters;
   std::map<CellKey, bool> done;
   for (const auto& [seed, unused] : cells) {

@@ -424,8 +424,7 @@ void ScanPlanner::UpdateSites(Cycle& c) {
 // Geodesic distances from the robot over the graph built beside the field; which sites it
 // reaches.
 void ScanPlanner::Reachability(Cycle& c, const GroundGraph& graph) const {
-  const long robot_node = graph.Attach(c.robot);
-  c.from_robot = graph.DistancesFrom(robot_node);
+  c.from_robot = graph.DistancesFrom(graph.Attach(c.robot));
   c.site_node.resize(active_.size());
   for (std::size_t s = 0; s < active_.size(); ++s) {
     c.site_node[s] = graph.Attach(active_[s].p);
@@ -512,8 +511,7 @@ int ScanPlanner::GreedySite(const Cycle& c) const {
 // standard fixes, reduced by a modulo (std::uniform_int_distribution differs between standard
 // libraries). The goal stands as the one active site, of kind RW.
 void ScanPlanner::ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult& result) {
-  const long robot_node = graph.Attach(c.robot);
-  c.from_robot = graph.DistancesFrom(robot_node);
+  c.from_robot = graph.DistancesFrom(graph.Attach(c.robot));
   const auto reachable = [&](const Eigen::Vector3f& q) {
     const long node = graph.Attach(q);
     return node >= 0 && std::isfinite(c.from_robot[static_cast<std::size_t>(node)]);
@@ -560,8 +558,7 @@ void ScanPlanner::ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult&
 // does. Candidates stand as sites of kind NV, their value the gain over the best's.
 void ScanPlanner::ChooseView(Cycle& c, const GroundGraph& graph, PlanResult& result) {
   const NextBestViewParams& nbv = params_.nbv;
-  const long robot_node = graph.Attach(c.robot);
-  c.from_robot = graph.DistancesFrom(robot_node);
+  c.from_robot = graph.DistancesFrom(graph.Attach(c.robot));
   const std::vector<Eigen::Vector3f>& nodes = graph.ground().points();
   const auto eligible_within = [&](float radius) {
     std::vector<std::size_t> eligible;
@@ -602,8 +599,7 @@ void ScanPlanner::ChooseView(Cycle& c, const GroundGraph& graph, PlanResult& res
 // least potential_scale x geodesic - gain_scale x size is the target. None left: the run ends.
 void ScanPlanner::ChooseFrontier(Cycle& c, const GroundGraph& graph, PlanResult& result) {
   const FrontierExplorerParams& ex = params_.explore;
-  const long robot_node = graph.Attach(c.robot);
-  c.from_robot = graph.DistancesFrom(robot_node);
+  c.from_robot = graph.DistancesFrom(graph.Attach(c.robot));
   const std::vector<Eigen::Vector3f>& nodes = graph.ground().points();
   std::vector<std::size_t> reachable;
   for (std::size_t n = 0; n < nodes.size(); ++n) {
@@ -615,8 +611,10 @@ void ScanPlanner::ChooseFrontier(Cycle& c, const GroundGraph& graph, PlanResult&
   int best = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   float largest = 0.0f;
-  for (const FrontierCluster& cluster :
-       octree_->Clusters([&](const Eigen::Vector3f& p) { return InRegion(p); })) {
+  std::vector<Eigen::Vector3f> frontier = octree_->FrontierCells();
+  result.frontier_cells = frontier.size();
+  std::erase_if(frontier, [&](const Eigen::Vector3f& p) { return !InRegion(p); });
+  for (const FrontierCluster& cluster : octree_->Clusters(frontier)) {
     if (cluster.size_m < ex.min_size || reachable.empty() ||
         NearVisited(cluster.centroid, params_.frontier.dismiss_radius) ||
         std::any_of(blacklist_.begin(), blacklist_.end(), [&](const Eigen::Vector3f& b) {
@@ -646,7 +644,6 @@ void ScanPlanner::ChooseFrontier(Cycle& c, const GroundGraph& graph, PlanResult&
   }
   for (Site& s : active_) s.tau /= largest;
   result.sites = active_;
-  result.frontier_cells = octree_->FrontierCells().size();
   if (best < 0) {
     result.status = PlanStatus::kDoneNoSites;
     result.reason = "frontier: no frontier cluster left to explore";

@@ -316,13 +316,14 @@ TEST(OctreeFrontier, TheProjectedMapsFrontierIsTheRimOfTheGroundSeen) {
     EXPECT_EQ(octree.CellAt(c.x(), c.y()), OctreeFrontier::Cell::kFree);
   }
   // The rim is one ring; the half of it with x < 0 is one arc.
-  EXPECT_EQ(octree.Clusters([](const Eigen::Vector3f&) { return true; }).size(), 1u);
-  const std::vector<FrontierCluster> west =
-      octree.Clusters([](const Eigen::Vector3f& c) { return c.x() < 0; });
+  EXPECT_EQ(octree.Clusters(frontier).size(), 1u);
+  std::vector<Eigen::Vector3f> west_cells = frontier;
+  std::erase_if(west_cells, [](const Eigen::Vector3f& c) { return c.x() >= 0; });
+  const std::vector<FrontierCluster> west = octree.Clusters(west_cells);
   ASSERT_EQ(west.size(), 1u);
   EXPECT_LT(west[0].centroid.x(), -1.0f);
   EXPECT_NEAR(west[0].size_m, static_cast<float>(west[0].cells) * params.resolution, 1e-4f);
-  EXPECT_TRUE(octree.Clusters([](const Eigen::Vector3f&) { return false; }).empty());
+  EXPECT_TRUE(octree.Clusters({}).empty());
 }
 
 PlanResult ExploreCorridor(ScanPlanner& planner, float x0) {

@@ -11,7 +11,6 @@
 
 #include <Eigen/Core>
 #include <cstddef>
-#include <functional>
 #include <memory>
 #include <vector>
 
@@ -66,10 +65,9 @@ class OctreeFrontier {
   Cell CellAt(float x, float y) const;
   /// The frontier cells' ground points (the cell's centre at its ground voxel's height), by cell.
   std::vector<Eigen::Vector3f> FrontierCells() const;
-  /// The frontier cells whose ground point `keep` accepts, grouped 8-connected; in the order of
-  /// their first cell (deterministic).
-  std::vector<FrontierCluster> Clusters(
-      const std::function<bool(const Eigen::Vector3f&)>& keep) const;
+  /// Frontier cells (FrontierCells(), or some of them) grouped 8-connected; in the order of their
+  /// first cell (deterministic).
+  std::vector<FrontierCluster> Clusters(const std::vector<Eigen::Vector3f>& cells) const;
 
   std::size_t memory_bytes() const;
   std::size_t leaves() const;
