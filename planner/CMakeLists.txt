@@ -1,6 +1,9 @@
 # The scanning planner and tracker: pure geometry on point clouds and poses. No Bullet, no GL and
 # nothing from sim/, so it runs on a real robot's scans unchanged.
 autoscan_add_module(planner
+  src/clearance_map.cpp
+  src/closed_polyline.cpp
+  src/fermat_spiral.cpp
   src/fractal.cpp
   src/frontier.cpp
   src/geodesic.cpp
@@ -8,8 +11,10 @@ autoscan_add_module(planner
   src/guidance.cpp
   src/next_best_view.cpp
   src/octree_frontier.cpp
+  src/offset_contours.cpp
   src/point_index.cpp
   src/refine.cpp
+  src/route_legs.cpp
   src/scan_planner.cpp
   src/scan_map.cpp
   src/steps.cpp
@@ -27,6 +32,8 @@ target_include_directories(autoscan_planner PRIVATE ${NANOFLANN_INCLUDE_DIR})
 find_package(Qhull REQUIRED)
 # OctoMap (Debian liboctomap-dev), the octree of the frontier explorer, also stays private.
 find_package(octomap 1.9 REQUIRED)
+# Clipper (Debian libpolyclipping-dev), the Fermat spiral's polygon offsets, also stays private.
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 target_link_libraries(autoscan_planner PUBLIC autoscan::core Eigen3::Eigen
-                      PRIVATE Qhull::qhull_r ${OCTOMAP_LIBRARIES})
+                      PRIVATE Qhull::qhull_r ${OCTOMAP_LIBRARIES} PkgConfig::POLYCLIPPING)
 target_include_directories(autoscan_planner SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
-  libqhull-dev libnanoflann-dev libgdal-dev libsdformat-dev libembree-dev liboctomap-dev
+  libqhull-dev libnanoflann-dev libgdal-dev libsdformat-dev libembree-dev liboctomap-dev libpolyclipping-dev
 )
 
 missing=()

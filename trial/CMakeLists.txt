@@ -6,6 +6,7 @@ autoscan_add_module(trial
   src/course.cpp
   src/drive.cpp
   src/file_hash.cpp
+  src/known_area.cpp
   src/map_worker.cpp
   src/metrics.cpp
   src/paper_planner.cpp

@@ -184,6 +184,8 @@ std::string SiteKindName(SiteKind kind) {
       return "NV";
     case SiteKind::kExplore:
       return "EX";
+    case SiteKind::kRoute:
+      return "FS";
   }
   return "?";
 }

@@ -444,6 +444,45 @@ const core::ParamTable<PlannerParams>& FrontierPlannerParamTable() {
   return table;
 }
 
+const core::ParamTable<FermatSpiralParams>& FermatSpiralParamTable() {
+  using P = FermatSpiralParams;
+  static const auto table =
+      core::ParamTable<P>()
+          .Add("range", &P::range, "m", Range::Positive(),
+               "the LiDAR's useful range for ground coverage: spacing w = 2 x range x (1 - "
+               "overlap)",
+               "ours: within planner.nbv-range (20 m); the far ground rings are sparse and "
+               "shadowed (docs/planner.md#fermat-spiral)")
+          .Add("overlap", &P::overlap, "", Range::Closed(0.0, 0.9),
+               "how much two neighbouring passes' swaths overlap",
+               "ours: Wu et al. 2019 space the passes one swath apart (0); 0.3 leaves room for "
+               "what trees and walls shadow")
+          .Add("margin", &P::margin, "m", Range::Positive(),
+               "the outermost contour's distance inside the drivable area's edge",
+               "ours: the paper's path clearance (planner.clearance, 1 m) and 0.5 m more: at 1 m "
+               "the "
+               "tracker's forward check stopped the robot at corners")
+          .Add("clearance", &P::clearance, "m", Range::Positive(),
+               "the route keeps the robot's centre at least this far from undrivable ground "
+               "(nearer points dropped, links rerouted; about fermat-margin where there is room)",
+               "ours: half the Husky's diagonal (0.6 m)")
+          .Add("leg", &P::leg, "m", Range::Positive(),
+               "the route is driven in legs of this length, each leg's end one target",
+               "ours: long enough that the tracker's approach slow-down (tracker.approach) is "
+               "rare")
+          .Rule([](const P& p) { return p.clearance <= p.margin; }, "clearance", "<=", "margin");
+  return table;
+}
+
+const core::ParamTable<PlannerParams>& FermatSpiralPlannerParamTable() {
+  static const auto table =
+      PlannerTableWith(&PlannerParams::fermat, FermatSpiralParamTable(), "fermat-");
+  return table;
+}
+
+void FermatSpiralParams::Validate() const {
+  ValidateAsPlannerInput(FermatSpiralParamTable(), *this);
+}
 void FrontierExplorerParams::Validate() const {
   ValidateAsPlannerInput(FrontierExplorerParamTable(), *this);
 }
@@ -458,6 +497,9 @@ void PlannerParams::Validate() const {
     ValidateAsPlannerInput(NextBestViewPlannerParamTable(), *this);
   }
   if (rule == TargetRule::kFrontier) ValidateAsPlannerInput(FrontierPlannerParamTable(), *this);
+  if (rule == TargetRule::kCoverageRoute) {
+    ValidateAsPlannerInput(FermatSpiralPlannerParamTable(), *this);
+  }
 }
 void TrackerParams::Validate() const { ValidateAsPlannerInput(TrackerParamTable(), *this); }
 

@@ -211,6 +211,19 @@ namespace {
 constexpr std::size_t kBlock = 1 << 16;    // map voxels per block of a pass over the map
 constexpr std::size_t kQueryBlock = 4096;  // points per block of nearest-point queries
 
+// A planned path of result.length is driven (`driven` says where to), unless it costs more than
+// the budget left: then the run ends.
+void Judge(PlanResult& result, double budget, const char* what, std::string driven) {
+  if (result.length > budget) {
+    result.status = PlanStatus::kDoneBudget;
+    result.reason = std::string("the next ") + what + " (" + std::to_string(result.length) +
+                    " m) is longer than the remaining budget (" + std::to_string(budget) + " m)";
+  } else {
+    result.status = PlanStatus::kPath;
+    result.reason = std::move(driven);
+  }
+}
+
 // Runs a stage and adds its wall time to `ms`.
 template <class Stage>
 void Timed(double& ms, const Stage& stage) {
@@ -234,6 +247,11 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   Timed(result.ms.ground, [&] { SplitGround(cycle, result); });
   // The rules that read no guidance field skip its stages.
   result.ms.octree = std::exchange(octree_ms_, 0.0);
+  if (params_.rule == TargetRule::kCoverageRoute) {
+    Timed(result.ms.tour, [&] { FollowRoute(cycle, result); });
+    result.ms.total = Ms(start);
+    return result;
+  }
   if (params_.rule == TargetRule::kRandomWalk || params_.rule == TargetRule::kNextBestView ||
       params_.rule == TargetRule::kFrontier) {
     const CycleGraph built = cycle.graph_build.get();
@@ -318,9 +336,11 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
       mp[near[k]].labelled = true;
     }
     // It reads the labels and positions, which nothing after this changes.
-    c.graph_build = std::async(
-        params_.threads > 1 ? std::launch::async : std::launch::deferred,
-        [this, &c] { return BuildCycleGraph(map_.points(), c.positions, c.robot, params_); });
+    // A known route asks for the path graph only to get back to it: built then, if at all.
+    const bool beside = params_.threads > 1 && params_.rule != TargetRule::kCoverageRoute;
+    c.graph_build = std::async(beside ? std::launch::async : std::launch::deferred, [this, &c] {
+      return BuildCycleGraph(map_.points(), c.positions, c.robot, params_);
+    });
     frontier_.Mark(pts, ground);
   }
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
@@ -652,6 +672,67 @@ void ScanPlanner::ChooseFrontier(Cycle& c, const GroundGraph& graph, PlanResult&
   result.target = best;
 }
 
+// A known route's legs in order: the target is the current leg's end, the path the route from the
+// robot's place on it (not the geodesic: the route is the method's path). The next legs' ends
+// stand as sites of kind FS. A leg longer than the budget left ends the run, as a path does.
+void ScanPlanner::FollowRoute(Cycle& c, PlanResult& result) {
+  if (!route_) throw PlannerInputError("planner: the coverage route was not set before planning");
+  const std::optional<RouteLegs::Leg> leg = route_->Current(c.robot, params_.reach_radius);
+  active_.clear();
+  if (!leg) {
+    result.status = PlanStatus::kDoneNoSites;
+    result.reason = "fermat-spiral: the route is driven to its end (" +
+                    std::to_string(route_->legs()) + " legs)";
+    return;
+  }
+  constexpr std::size_t kShown = 5;  // leg ends drawn ahead
+  for (const Eigen::Vector3f& end : route_->Upcoming(kShown)) {
+    Site s;
+    s.p = end;
+    s.tau = 1.0f;
+    s.kind = SiteKind::kRoute;
+    active_.push_back(s);
+  }
+  result.sites = active_;
+  result.target = 0;
+  result.path = leg->path;
+  result.length = leg->length;
+  // Off the route (backed off, or round a stretch it could not drive): back onto it by the
+  // geodesic over the scanned ground, as the other rules' paths go.
+  constexpr float kRejoin = 2.0f;  // [m] farther from the route than this
+  if (Horizontal(result.path[0], result.path[1]) > kRejoin) {
+    Timed(result.ms.geodesic, [&] {
+      const CycleGraph built = c.graph_build.get();
+      const GeodesicPath back = built.graph.Find(c.robot, result.path[1]);
+      if (back.status != PathStatus::kFound) return;
+      std::vector<Eigen::Vector3f> path =
+          Shortcut(back.points, params_.refine.sample_step,
+                   [&](const Eigen::Vector3f& q) { return Drivable(built, q); });
+      path.insert(path.end(), leg->path.begin() + 2, leg->path.end());
+      result.path = std::move(path);
+      result.length = PolylineLength(result.path);
+    });
+  }
+  result.shortest = result.path;
+  Judge(result, c.budget, "leg",
+        "leg " + std::to_string(route_->driven() + 1) + " of " + std::to_string(route_->legs()));
+}
+
+void ScanPlanner::AdvanceRoute(const Eigen::Vector3f& target) {
+  if (!route_) return;
+  const std::vector<Eigen::Vector3f> end = route_->Upcoming(1);
+  if (!end.empty() && Horizontal(end.front(), target) < params_.reach_radius) route_->Advance();
+}
+
+void ScanPlanner::MarkVisited(const Eigen::Vector3f& p) {
+  visited_.push_back(p);
+  AdvanceRoute(p);
+}
+
+void ScanPlanner::SetRoute(std::vector<Eigen::Vector3f> route) {
+  route_ = std::make_unique<RouteLegs>(std::move(route), params_.fermat.leg);
+}
+
 // Every k-th of `eligible` (at most nbv.candidates) as the active sites, scored on a ViewGrid over
 // them and the sweep's reach; sets `best` to the site of the best score, returns the most
 // unknown cells any of them reveals.
@@ -748,16 +829,9 @@ void ScanPlanner::PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& 
   result.path = result.shortest;
   result.length = PolylineLength(result.shortest);
   if (params_.refine_path && shortest.points.size() >= 2) Refine(c, built, result);
-  if (result.length > c.budget) {
-    result.status = PlanStatus::kDoneBudget;
-    result.reason = "the next path (" + std::to_string(result.length) +
-                    " m) is longer than the remaining budget (" + std::to_string(c.budget) + " m)";
-  } else {
-    result.status = PlanStatus::kPath;
-    result.reason = std::string("to ") +
-                    SiteKindName(active_[static_cast<std::size_t>(result.target)].kind) + " site " +
-                    std::to_string(result.target);
-  }
+  Judge(result, c.budget, "path",
+        std::string("to ") + SiteKindName(active_[static_cast<std::size_t>(result.target)].kind) +
+            " site " + std::to_string(result.target));
 }
 
 // Whether the robot's centre may pass `q`, as it may a graph node: over ground scanned all
@@ -888,6 +962,7 @@ std::vector<Site> ScanPlanner::KeepRewarding(std::vector<Site> sites, const Poin
 
 void ScanPlanner::Blacklist(const Eigen::Vector3f& p) {
   blacklist_.push_back(p);
+  AdvanceRoute(p);
   active_.erase(std::remove_if(active_.begin(), active_.end(),
                                [&](const Site& s) { return Blacklisted(s.p); }),
                 active_.end());

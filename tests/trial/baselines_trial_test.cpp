@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -43,7 +45,7 @@ std::vector<Eigen::Vector2d> TrajectoryXY(const fs::path& folder) {
 }
 
 TEST(Baselines, AreRegisteredWithThePapersCycleKeys) {
-  for (const char* name : {"greedy", "random-walk", "nbv", "frontier"}) {
+  for (const char* name : {"greedy", "random-walk", "nbv", "frontier", "fermat-spiral"}) {
     const PlannerEntry& e = FindPlanner(name);
     EXPECT_EQ(e.prefix, "planner.") << name;
     EXPECT_FALSE(e.description.empty()) << name;
@@ -107,6 +109,43 @@ TEST(Baselines, GreedyNextBestViewAndFrontierScanTheRoomThroughTheSameLoop) {
       EXPECT_GT(r.planner_counters.at("octree_bytes"), 0);
       EXPECT_GT(r.planner_counters.at("octree_leaves"), 0);
     }
+  }
+}
+
+TEST(Baselines, TheFermatSpiralDrivesItsRouteOverTheKnownRoomAndSaysItKnewIt) {
+  test::ScratchDir dir;
+  const fs::path folder = dir.path() / "spiral";
+  TrialSpec spec = RoomTrial("fermat-spiral", 1);
+  spec.budget = {BudgetKind::kTime, 150.0};
+  const TrialResult r = RunTrialToFolder(spec, folder.string(), false);
+  EXPECT_EQ(r.status, TrialStatus::kCompleted) << r.reason;
+  EXPECT_NE(r.reason.find("route is driven to its end"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GT(r.coverage, 0.9);
+  EXPECT_TRUE(r.planner_knows_scene);
+  // One contour 1.5 m inside the walls (13 x 13 m round), the crate driven round.
+  EXPECT_EQ(r.planner_counters.at("route_levels"), 1);
+  EXPECT_GT(r.planner_counters.at("route_length_m"), 45);
+  EXPECT_EQ(r.planner_counters.at("route_legs_driven"), r.planner_counters.at("route_legs"));
+  std::ifstream metrics(folder / "metrics.json");
+  const std::string text((std::istreambuf_iterator<char>(metrics)), {});
+  EXPECT_NE(text.find("\"planner_knows_scene\": true"), std::string::npos);
+  // It drove round the room along its walls, never into them nor into the crate.
+  const std::vector<Eigen::Vector2d> xy = TrajectoryXY(folder);
+  ASSERT_GT(xy.size(), 100u);
+  double widest = 0.0;
+  for (const Eigen::Vector2d& p : xy) {
+    EXPECT_LT(p.cwiseAbs().maxCoeff(), 8.0 - 0.35) << p.transpose();
+    EXPECT_GT((p - Eigen::Vector2d(3, -2)).cwiseAbs().maxCoeff(), 0.75 + 0.3) << p.transpose();
+    widest = std::max(widest, p.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(widest, 5.5);  // out along the walls, not round the middle
+  // Without the world the planner refuses to start.
+  PlannerSetup blind;
+  EXPECT_THROW(FindPlanner("fermat-spiral").make(blind, {}), core::InputError);
+  // The planners that explore do not read the world.
+  for (const char* name : {"paper", "greedy", "random-walk", "nbv", "frontier"}) {
+    EXPECT_FALSE(FindPlanner(name).needs_known_scene) << name;
   }
 }
 

@@ -11,6 +11,7 @@ PlannerEntry GreedyPlannerEntry();
 PlannerEntry RandomWalkPlannerEntry();
 PlannerEntry NextBestViewPlannerEntry();
 PlannerEntry FrontierPlannerEntry();
+PlannerEntry FermatSpiralPlannerEntry();
 TrackerEntry PurePursuitTrackerEntry();
 
 }  // namespace autoscan::trial

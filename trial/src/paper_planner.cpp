@@ -1,14 +1,19 @@
 // The paper's planner (planner::ScanPlanner, Algorithm 1) behind the planner interface, keys
 // "planner.*": registered as "paper", and with its target rule swapped as the baselines that
-// share the rest of its cycle ("greedy", "random-walk").
+// share the rest of its cycle ("greedy", "random-walk", "nbv", "frontier", "fermat-spiral").
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <functional>
+#include <optional>
 
+#include "autoscan/core/errors.h"
 #include "autoscan/planner/scan_planner.h"
 #include "autoscan/trial/scene.h"
 #include "autoscan/trial/supervisor.h"
 #include "builtins.h"
+#include "known_area.h"
 #include "param_overrides.h"
 
 namespace autoscan::trial {
@@ -25,16 +30,31 @@ planner::PlannerParams ParamsFrom(const Table& table, planner::TargetRule rule,
   return p;
 }
 
+// A route known in advance (TargetRule::kCoverageRoute), made from the robot's start at the first
+// plan, with what to report of it under metrics.json's "sites".
+struct KnownRoute {
+  std::vector<Eigen::Vector3f> points;
+  std::map<std::string, long> counters;
+};
+using RouteMaker = std::function<KnownRoute(const Eigen::Vector3f& start)>;
+
 class PaperPlanner final : public ScanningPlanner {
  public:
-  PaperPlanner(const PlannerSetup& setup, const planner::PlannerParams& params)
-      : params_(WithSetup(params, setup)), planner_(params_) {}
+  PaperPlanner(const PlannerSetup& setup, const planner::PlannerParams& params,
+               RouteMaker make_route = {})
+      : params_(WithSetup(params, setup)), planner_(params_), make_route_(std::move(make_route)) {}
 
   void Integrate(const Revolution& r) override {
     planner_.Integrate(r.points_W, r.X_WL.translation().cast<float>(), r.t);
   }
 
   PlanOutcome Plan(const PlanRequest& request) override {
+    if (make_route_) {
+      KnownRoute route =
+          std::exchange(make_route_, nullptr)(request.X_WR.translation().cast<float>());
+      route_counters_ = std::move(route.counters);
+      planner_.SetRoute(std::move(route.points));
+    }
     const planner::PlanResult r =
         planner_.Plan(request.X_WR.translation().cast<float>(), request.t, request.budget_left_m);
     PlanOutcome out;
@@ -106,6 +126,11 @@ class PaperPlanner final : public ScanningPlanner {
       counters["octree_bytes"] = static_cast<long>(octree->memory_bytes());
       counters["octree_leaves"] = static_cast<long>(octree->leaves());
     }
+    if (const planner::RouteLegs* route = planner_.route()) {
+      counters.insert(route_counters_.begin(), route_counters_.end());
+      counters["route_legs"] = static_cast<long>(route->legs());
+      counters["route_legs_driven"] = static_cast<long>(route->driven());
+    }
     return counters;
   }
 
@@ -134,7 +159,31 @@ class PaperPlanner final : public ScanningPlanner {
 
   planner::PlannerParams params_;
   planner::ScanPlanner planner_;
+  RouteMaker make_route_;
+  std::map<std::string, long> route_counters_;
 };
+
+// The Fermat-spiral route over the world's drivable area from `start`, on the terrain.
+KnownRoute FermatRoute(const sim::World& world, const planner::DrivableRaster& area,
+                       const planner::FermatSpiralParams& params, const Eigen::Vector3f& start) {
+  const planner::CoverageRoute route =
+      planner::FermatSpiralRoute(area, start.head<2>().cast<double>(), params);
+  KnownRoute known;
+  for (const Eigen::Vector2d& q : route.points) {
+    const std::optional<double> z = world.TerrainHeight(q.x(), q.y());
+    known.points.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()),
+                              z ? static_cast<float>(*z) : start.z());
+  }
+  if (known.points.size() < 2) known.points.push_back(start);
+  known.counters = {{"route_length_m", std::lround(route.length)},
+                    {"route_spacing_mm", std::lround(1000.0 * route.spacing)},
+                    {"route_levels", route.levels},
+                    {"route_contours", route.contours},
+                    {"route_regions", route.regions},
+                    {"route_rerouted_links", route.rerouted},
+                    {"route_contours_left_out", route.left_out}};
+  return known;
+}
 
 // An entry for ScanPlanner with `rule`, its keys those of `table` under "planner.".
 PlannerEntry ScanPlannerEntry(std::string name, std::string description, planner::TargetRule rule,
@@ -154,6 +203,41 @@ PlannerEntry ScanPlannerEntry(std::string name, std::string description, planner
 }
 
 }  // namespace
+
+PlannerEntry FermatSpiralPlannerEntry() {
+  const Table& table = planner::FermatSpiralPlannerParamTable();
+  constexpr planner::TargetRule kRule = planner::TargetRule::kCoverageRoute;
+  PlannerEntry e = ScanPlannerEntry(
+      "fermat-spiral",
+      "Fermat-spiral coverage (Zhao et al. 2016, Wu et al. 2019) of the drivable area read from "
+      "the world (the method needs the scene known): contour-parallel offsets, spiralled and "
+      "joined into one route, driven leg by leg",
+      kRule, table);
+  e.needs_known_scene = true;
+  e.make = [&table](const PlannerSetup& setup, const ParamOverrides& o) {
+    const planner::PlannerParams params = ParamsFrom(table, kRule, o);
+    if (!setup.known_scene) {
+      throw core::InputError(
+          "fermat-spiral: the planner needs the scene known (PlannerSetup::"
+          "known_scene), as its entry's needs_known_scene says");
+    }
+    const sim::World& world = *setup.known_scene;
+    planner::DrivableRaster area = KnownDrivableArea(world, setup.drive);
+    if (std::none_of(area.drivable.begin(), area.drivable.end(),
+                     [](std::uint8_t v) { return v; })) {
+      throw core::InputError(world.spec().file +
+                             ": region: no drivable ground for the fermat-spiral planner "
+                             "(inside the region, off the objects and within the drive's "
+                             "max_slope_deg); widen the region or pick another planner");
+    }
+    RouteMaker make_route = [&world, area = std::move(area),
+                             fermat = params.fermat](const Eigen::Vector3f& start) {
+      return FermatRoute(world, area, fermat, start);
+    };
+    return std::make_unique<PaperPlanner>(setup, params, std::move(make_route));
+  };
+  return e;
+}
 
 PlannerEntry PaperPlannerEntry() {
   return ScanPlannerEntry("paper",

@@ -52,6 +52,7 @@ Registry<PlannerEntry>& PlannerRegistry() {
     r->Add(RandomWalkPlannerEntry());
     r->Add(NextBestViewPlannerEntry());
     r->Add(FrontierPlannerEntry());
+    r->Add(FermatSpiralPlannerEntry());
     return r;
   }();
   return *registry;

@@ -194,6 +194,7 @@ Eigen::Vector3f SiteColor(const std::string& kind) {
   if (kind == "RW") return {0.2f, 0.85f, 0.3f};         // a random walk's goal: green
   if (kind == "NV") return {0.95f, 0.85f, 0.1f};        // a next-best-view candidate: yellow
   if (kind == "EX") return {0.1f, 0.85f, 0.9f};         // an octree frontier's goal: cyan
+  if (kind == "FS") return {1.0f, 0.35f, 0.3f};         // a Fermat-spiral leg's end: coral
   if (kind == "visited") return {0.55f, 0.55f, 0.55f};  // retired: grey
   return {1.0f, 1.0f, 1.0f};
 }

@@ -561,6 +561,7 @@ TrialResult Trial::Finish() {
   r.robot_file = simulation_->vehicle().model().source_file;
   r.sensor = lidar_->spec().name;
   r.planner = spec_.planner;
+  r.planner_knows_scene = params_.planner->needs_known_scene;
   r.tracker = spec_.tracker;
   r.seed = spec_.seed;
   r.spawn = inputs_.world.robot.spawn;

@@ -181,6 +181,7 @@ std::string MetricsJson(const TrialSpec& spec, const TrialResult& r) {
       {"robot", r.robot_file},
       {"sensor", r.sensor},
       {"planner", r.planner},
+      {"planner_knows_scene", r.planner_knows_scene},
       {"tracker", r.tracker},
       {"seed", r.seed},
       {"spawn", {{"x", r.spawn.x}, {"y", r.spawn.y}, {"yaw", r.spawn.yaw}}},

@@ -94,9 +94,9 @@ GuidanceField ComputeGuidance(const std::vector<Eigen::Vector3f>& ground,
 
 /// A visit site.
 /// kFrontier: a site ScanPlanner adds beside unscanned ground that no guidance site is near.
-enum class SiteKind { kOpenArea, kBranchEntry, kFrontier, kWalk, kView, kExplore };
-/// "OA", "BE", "FR", "RW" (a random walk's goal), "NV" (a next-best-view candidate) or "EX" (an
-/// octree frontier cluster's goal).
+enum class SiteKind { kOpenArea, kBranchEntry, kFrontier, kWalk, kView, kExplore, kRoute };
+/// "OA", "BE", "FR", "RW" (a random walk's goal), "NV" (a next-best-view candidate), "EX" (an
+/// octree frontier cluster's goal) or "FS" (the end of a leg of a Fermat-spiral route).
 std::string SiteKindName(SiteKind kind);
 
 struct Site {

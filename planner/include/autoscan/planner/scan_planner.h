@@ -13,6 +13,7 @@
 
 #include "autoscan/core/params.h"
 #include "autoscan/core/thread_pool.h"
+#include "autoscan/planner/fermat_spiral.h"
 #include "autoscan/planner/fractal.h"
 #include "autoscan/planner/frontier.h"
 #include "autoscan/planner/geodesic.h"
@@ -22,6 +23,7 @@
 #include "autoscan/planner/octree_frontier.h"
 #include "autoscan/planner/point_index.h"
 #include "autoscan/planner/refine.h"
+#include "autoscan/planner/route_legs.h"
 #include "autoscan/planner/scan_map.h"
 #include "autoscan/planner/tour.h"
 
@@ -32,11 +34,12 @@ namespace autoscan::planner {
 /// path graph, geodesic path, refinement) is the same for all, so a comparison isolates the
 /// choice of where to go.
 enum class TargetRule {
-  kPaperTour,     // Algorithm 1: OA sites greedily, else the online TSP over BE sites
-  kGreedy,        // the paper's sites, always the one of least d / max(tau floor, tau)
-  kRandomWalk,    // a random reachable ground point within walk.radius, driven to, then another
-  kNextBestView,  // the candidate view of the most unknown cells revealed x exp(-lambda d)
-  kFrontier,      // the OctoMap frontier cluster of least potential x d - gain x size
+  kPaperTour,      // Algorithm 1: OA sites greedily, else the online TSP over BE sites
+  kGreedy,         // the paper's sites, always the one of least d / max(tau floor, tau)
+  kRandomWalk,     // a random reachable ground point within walk.radius, driven to, then another
+  kNextBestView,   // the candidate view of the most unknown cells revealed x exp(-lambda d)
+  kFrontier,       // the OctoMap frontier cluster of least potential x d - gain x size
+  kCoverageRoute,  // the next leg of a route known in advance (SetRoute), driven as it is
 };
 
 /// The random walk's params. Key, unit, range, meaning and source of each: RandomWalkParamTable().
@@ -79,6 +82,7 @@ struct PlannerParams {
   RandomWalkParams walk;           // for TargetRule::kRandomWalk
   NextBestViewParams nbv;          // for TargetRule::kNextBestView
   FrontierExplorerParams explore;  // for TargetRule::kFrontier
+  FermatSpiralParams fermat;       // for TargetRule::kCoverageRoute
   /// Threads for the stages that split (GHPR per viewpoint, box counting) and for the path graph,
   /// built beside the guidance field from 2 threads on: the plan is the same whatever their
   /// number.
@@ -98,6 +102,8 @@ const core::ParamTable<PlannerParams>& RandomWalkPlannerParamTable();
 const core::ParamTable<PlannerParams>& NextBestViewPlannerParamTable();
 /// The same with the frontier explorer's keys ("explore-*") added.
 const core::ParamTable<PlannerParams>& FrontierPlannerParamTable();
+/// The same with the Fermat-spiral coverage's keys ("fermat-*") added.
+const core::ParamTable<PlannerParams>& FermatSpiralPlannerParamTable();
 
 enum class PlanStatus { kPath, kDoneNoSites, kDoneBudget, kNoReachableSite };
 const char* PlanStatusName(PlanStatus status);
@@ -160,13 +166,18 @@ class ScanPlanner {
   const std::vector<Eigen::Vector3f>& visited() const { return visited_; }
   /// Records a site as visited (the robot came within reach of it): no site is proposed within
   /// the reach radius of `p` again.
-  void MarkVisited(const Eigen::Vector3f& p) { visited_.push_back(p); }
+  void MarkVisited(const Eigen::Vector3f& p);
   /// Gives up on a site the robot could not reach (a stall): no site is proposed within half the
   /// NMS radius of `p` again, and active ones there are dropped.
   void Blacklist(const Eigen::Vector3f& p);
   const std::vector<Eigen::Vector3f>& blacklisted() const { return blacklist_; }
   /// The frontier explorer's octree (TargetRule::kFrontier), else null.
   const OctreeFrontier* octree() const { return octree_.get(); }
+  /// The route TargetRule::kCoverageRoute drives, cut into legs of fermat.leg (before the first
+  /// plan). Throws PlannerInputError for a route of fewer than 2 points.
+  void SetRoute(std::vector<Eigen::Vector3f> route);
+  /// The route being driven (TargetRule::kCoverageRoute, once set), else null.
+  const RouteLegs* route() const { return route_.get(); }
 
  private:
   struct Cycle;       // one planning cycle's working data, passed from stage to stage
@@ -188,6 +199,8 @@ class ScanPlanner {
   void ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult& result);
   void ChooseView(Cycle& c, const GroundGraph& graph, PlanResult& result);
   void ChooseFrontier(Cycle& c, const GroundGraph& graph, PlanResult& result);
+  void FollowRoute(Cycle& c, PlanResult& result);
+  void AdvanceRoute(const Eigen::Vector3f& target);  // past the leg ending at target, if current
   int ScoreViews(Cycle& c, const std::vector<Eigen::Vector3f>& nodes,
                  const std::vector<std::size_t>& eligible, int& best);
   void PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result);
@@ -218,6 +231,7 @@ class ScanPlanner {
   std::optional<Eigen::Vector3f> walk_goal_;      // the random walk's, until reached or given up
   std::mt19937_64 walk_draws_;                    // seeded by walk.seed
   std::unique_ptr<OctreeFrontier> octree_;        // TargetRule::kFrontier only
+  std::unique_ptr<RouteLegs> route_;              // TargetRule::kCoverageRoute only
   long revolutions_ = 0;                          // integrated so far
   double octree_ms_ = 0.0;                        // insertions since the last plan
 };

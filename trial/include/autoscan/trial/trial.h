@@ -108,6 +108,7 @@ struct TrialResult {
   std::string reason;
   // What ran.
   std::string world_file, robot_file, sensor, planner, tracker;
+  bool planner_knows_scene = false;  // the planner read the world itself (a coverage planner)
   /// (role, file) of every file the trial read: world, robot, sensor, meshes.
   std::vector<std::pair<std::string, std::string>> inputs;
   std::uint64_t seed = 0;
