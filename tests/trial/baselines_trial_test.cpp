@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "autoscan/trial/plan_files.h"
 #include "autoscan/trial/scanning_planner.h"
 #include "autoscan/trial/trial.h"
 #include "autoscan/trial/trial_folder.h"
@@ -140,6 +141,17 @@ TEST(Baselines, TheFermatSpiralDrivesItsRouteOverTheKnownRoomAndSaysItKnewIt) {
     widest = std::max(widest, p.cwiseAbs().maxCoeff());
   }
   EXPECT_GT(widest, 5.5);  // out along the walls, not round the middle
+  // The route it planned is in the folder, in the walls; a trial that replaces it takes it away.
+  const std::vector<Eigen::Vector3d> route = ReadPathCsv((folder / "route.csv").string());
+  EXPECT_EQ(route.size(), r.route.size());
+  ASSERT_GT(route.size(), 50u);
+  for (const Eigen::Vector3d& q : route) {
+    EXPECT_LT(q.head<2>().cwiseAbs().maxCoeff(), 8.0 - 1.0) << q.transpose();
+  }
+  TrialSpec greedy = RoomTrial("greedy", 1);
+  greedy.budget = {BudgetKind::kTime, 3.0};
+  RunTrialToFolder(greedy, folder.string(), true);
+  EXPECT_FALSE(fs::exists(folder / "route.csv"));
   // Without the world the planner refuses to start.
   PlannerSetup blind;
   EXPECT_THROW(FindPlanner("fermat-spiral").make(blind, {}), core::InputError);

@@ -32,11 +32,11 @@ planner::PlannerParams ParamsFrom(const Table& table, planner::TargetRule rule,
 
 // A route known in advance (TargetRule::kCoverageRoute), made from the robot's start at the first
 // plan, with what to report of it under metrics.json's "sites".
-struct KnownRoute {
+struct PlannedRoute {
   std::vector<Eigen::Vector3f> points;
   std::map<std::string, long> counters;
 };
-using RouteMaker = std::function<KnownRoute(const Eigen::Vector3f& start)>;
+using RouteMaker = std::function<PlannedRoute(const Eigen::Vector3f& start)>;
 
 class PaperPlanner final : public ScanningPlanner {
  public:
@@ -50,7 +50,7 @@ class PaperPlanner final : public ScanningPlanner {
 
   PlanOutcome Plan(const PlanRequest& request) override {
     if (make_route_) {
-      KnownRoute route =
+      PlannedRoute route =
           std::exchange(make_route_, nullptr)(request.X_WR.translation().cast<float>());
       route_counters_ = std::move(route.counters);
       planner_.SetRoute(std::move(route.points));
@@ -118,6 +118,11 @@ class PaperPlanner final : public ScanningPlanner {
     return cloud;
   }
 
+  std::vector<Eigen::Vector3f> KnownRoute() const override {
+    const planner::RouteLegs* route = planner_.route();
+    return route ? route->points() : std::vector<Eigen::Vector3f>{};
+  }
+
   std::map<std::string, long> Counters() const override {
     std::map<std::string, long> counters = {
         {"visited", static_cast<long>(planner_.visited().size())},
@@ -164,11 +169,11 @@ class PaperPlanner final : public ScanningPlanner {
 };
 
 // The Fermat-spiral route over the world's drivable area from `start`, on the terrain.
-KnownRoute FermatRoute(const sim::World& world, const planner::DrivableRaster& area,
-                       const planner::FermatSpiralParams& params, const Eigen::Vector3f& start) {
+PlannedRoute FermatRoute(const sim::World& world, const planner::DrivableRaster& area,
+                         const planner::FermatSpiralParams& params, const Eigen::Vector3f& start) {
   const planner::CoverageRoute route =
       planner::FermatSpiralRoute(area, start.head<2>().cast<double>(), params);
-  KnownRoute known;
+  PlannedRoute known;
   for (const Eigen::Vector2d& q : route.points) {
     const std::optional<double> z = world.TerrainHeight(q.x(), q.y());
     known.points.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()),

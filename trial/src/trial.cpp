@@ -597,6 +597,7 @@ void Trial::FillMetrics(TrialResult& r) const {
   r.scanned_cells = coverage_->scanned_cells();
   r.integrated_curvature_rad = IntegratedCurvature(driven_);
   r.planner_counters = planner_->Counters();
+  r.route = planner_->KnownRoute();
   r.end_position = end.X_WR.translation();
   r.end_yaw = core::YawOf(end.X_WR);
   r.end_upright = end.upright;

@@ -92,6 +92,16 @@ std::string PlanCsv(const std::vector<PlanRecord>& plans) {
   return out;
 }
 
+std::string RouteCsv(const std::vector<Eigen::Vector3f>& route) {
+  std::string out = "x,y,z\n";
+  char row[120];
+  for (const Eigen::Vector3f& q : route) {
+    std::snprintf(row, sizeof row, "%.3f,%.3f,%.3f\n", q.x(), q.y(), q.z());
+    out += row;
+  }
+  return out;
+}
+
 std::string SitesCsv(const std::vector<SitesRecord>& sets) {
   std::string out = "t,site,x,y,z,tau,kind\n";
   char row[200];
@@ -247,6 +257,12 @@ void WriteTrialFolder(const TrialSpec& spec, const TrialResult& r, const std::st
   core::WriteFileAtomically(file("trajectory.tum"), TrajectoryTum(r.timeline));
   core::WriteFileAtomically(file("plan.csv"), PlanCsv(r.plans));
   core::WriteFileAtomically(file("sites.csv"), SitesCsv(r.site_sets));
+  if (r.route.empty()) {
+    std::error_code ec;
+    fs::remove(file("route.csv"), ec);  // a replaced trial's, if it had one
+  } else {
+    core::WriteFileAtomically(file("route.csv"), RouteCsv(r.route));
+  }
   core::WriteFileAtomically(file("spec.json"), SpecJson(spec, r));
   core::WriteFileAtomically(file("metrics.json"), MetricsJson(spec, r));
 }

@@ -30,6 +30,7 @@ class RouteLegs {
   /// The ends of the current leg and the `count` - 1 after it.
   std::vector<Eigen::Vector3f> Upcoming(std::size_t count) const;
 
+  const std::vector<Eigen::Vector3f>& points() const { return route_; }
   std::size_t legs() const { return ends_.size(); }
   std::size_t driven() const { return next_; }
   double length() const { return along_.back(); }

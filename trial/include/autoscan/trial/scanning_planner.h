@@ -112,6 +112,9 @@ class ScanningPlanner {
   virtual sim::FieldCloud Map() const = 0;
   /// Counters for metrics.json under "sites" (e.g. visited, blacklisted).
   virtual std::map<std::string, long> Counters() const = 0;
+  /// The route planned in advance, for a planner that drives one (a coverage route; the trial
+  /// folder's route.csv); empty for a planner that chooses as it goes.
+  virtual std::vector<Eigen::Vector3f> KnownRoute() const { return {}; }
 };
 
 /// What a planner is built with besides its params.

@@ -108,7 +108,8 @@ struct TrialResult {
   std::string reason;
   // What ran.
   std::string world_file, robot_file, sensor, planner, tracker;
-  bool planner_knows_scene = false;  // the planner read the world itself (a coverage planner)
+  bool planner_knows_scene = false;    // the planner read the world itself (a coverage planner)
+  std::vector<Eigen::Vector3f> route;  // route.csv: the planner's route planned in advance, if any
   /// (role, file) of every file the trial read: world, robot, sensor, meshes.
   std::vector<std::pair<std::string, std::string>> inputs;
   std::uint64_t seed = 0;
