@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -49,11 +50,15 @@ class PaperPlanner final : public ScanningPlanner {
   }
 
   PlanOutcome Plan(const PlanRequest& request) override {
+    double route_ms = 0.0;  // planning the route in advance, at the first plan
     if (make_route_) {
+      const auto start = std::chrono::steady_clock::now();
       PlannedRoute route =
           std::exchange(make_route_, nullptr)(request.X_WR.translation().cast<float>());
       route_counters_ = std::move(route.counters);
       planner_.SetRoute(std::move(route.points));
+      route_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count();
     }
     const planner::PlanResult r =
         planner_.Plan(request.X_WR.translation().cast<float>(), request.t, request.budget_left_m);
@@ -76,7 +81,10 @@ class PaperPlanner final : public ScanningPlanner {
     out.layers.push_back({"frontier", r.frontier, SiteColor("FR")});
     const auto ms = r.ms.Values();
     for (std::size_t k = 0; k < ms.size(); ++k) {
-      out.stage_ms.push_back({planner::StageTimes::kNames[k], ms[k]});
+      // A planner with a route planned in advance shows that as a stage of its first plan.
+      if (k + 1 == ms.size() && planner_.route()) out.stage_ms.push_back({"route", route_ms});
+      out.stage_ms.push_back(
+          {planner::StageTimes::kNames[k], ms[k] + (k + 1 == ms.size() ? route_ms : 0.0)});
     }
     return out;
   }
