@@ -77,8 +77,12 @@ class PaperPlanner final : public ScanningPlanner {
       out.sites.push_back(
           {s.p, s.tau, std::max<double>(params_.tau_floor, s.tau), planner::SiteKindName(s.kind)});
     }
-    // The frontier the sites are rewarded by, magenta as FR sites are drawn.
+    // The frontier the sites are rewarded by, magenta as FR sites are drawn; a route planned in
+    // advance, coral as its legs' ends.
     out.layers.push_back({"frontier", r.frontier, SiteColor("FR")});
+    if (const planner::RouteLegs* route = planner_.route()) {
+      out.layers.push_back({"route", route->points(), SiteColor("FS")});
+    }
     const auto ms = r.ms.Values();
     for (std::size_t k = 0; k < ms.size(); ++k) {
       // A planner with a route planned in advance shows that as a stage of its first plan.
