@@ -17,12 +17,13 @@ class ClosedPolyline {
   Eigen::Vector2d At(double s) const;
   /// The arc length of the point nearest p; `distance` (may be null) gets how far it is.
   double Nearest(const Eigen::Vector2d& p, double* distance = nullptr) const;
+  /// s taken modulo the length, in [0, length).
+  double Wrap(double s) const;
   /// Appends the points from arc length s over `along` metres, forward (along > 0) or backward,
   /// both ends and every corner passed included.
   void Walk(double s, double along, std::vector<Eigen::Vector2d>& out) const;
 
  private:
-  double Wrap(double s) const;
   std::vector<Eigen::Vector2d> corners_;
   std::vector<double> start_;  // arc length at each corner; start_[0] = 0
   double length_ = 0.0;

@@ -110,9 +110,7 @@ class SpiralBuilder {
         if (placed_[static_cast<std::size_t>(child)] || !Reachable(child)) continue;
         const NearestPair pair = Nearest(ring, Ring(child));
         const double offset = along > 0 ? pair.on_a - from : from - pair.on_a;
-        const double at =
-            std::fmod(std::fmod(offset, ring.length()) + ring.length(), ring.length());
-        detours.push_back({std::min(at, std::abs(along)), child, pair.on_b});
+        detours.push_back({std::min(ring.Wrap(offset), std::abs(along)), child, pair.on_b});
       }
       std::sort(detours.begin(), detours.end(), [](const Detour& a, const Detour& b) {
         return a.at < b.at || (a.at == b.at && a.child < b.child);
@@ -121,7 +119,6 @@ class SpiralBuilder {
     const double sign = along > 0 ? 1.0 : -1.0;
     double done = 0.0;
     for (const Detour& d : detours) {
-      if (placed_[static_cast<std::size_t>(d.child)]) continue;
       ring.Walk(from + sign * done, sign * (d.at - done), route_);
       Cover(d.child, d.entry);
       done = d.at;
@@ -219,8 +216,7 @@ std::vector<Eigen::Vector2d> Resample(const std::vector<Eigen::Vector2d>& route)
 CoverageRoute FermatSpiralRoute(const DrivableRaster& area, const Eigen::Vector2d& start,
                                 const FermatSpiralParams& params) {
   params.Validate();
-  if (area.nx <= 0 || area.ny <= 0 ||
-      std::none_of(area.drivable.begin(), area.drivable.end(), [](std::uint8_t v) { return v; })) {
+  if (!area.AnyDrivable()) {
     throw PlannerInputError("fermat-spiral: the known area has no drivable cell");
   }
   CoverageRoute route;

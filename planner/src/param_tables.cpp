@@ -460,8 +460,7 @@ const core::ParamTable<FermatSpiralParams>& FermatSpiralParamTable() {
           .Add("margin", &P::margin, "m", Range::Positive(),
                "the outermost contour's distance inside the drivable area's edge",
                "ours: the paper's path clearance (planner.clearance, 1 m) and 0.5 m more: at 1 m "
-               "the "
-               "tracker's forward check stopped the robot at corners")
+               "the tracker's forward check stopped the robot at corners")
           .Add("clearance", &P::clearance, "m", Range::Positive(),
                "the route keeps the robot's centre at least this far from undrivable ground "
                "(nearer points dropped, links rerouted; about fermat-margin where there is room)",

@@ -240,8 +240,7 @@ PlannerEntry FermatSpiralPlannerEntry() {
     }
     const sim::World& world = *setup.known_scene;
     planner::DrivableRaster area = KnownDrivableArea(world, setup.drive);
-    if (std::none_of(area.drivable.begin(), area.drivable.end(),
-                     [](std::uint8_t v) { return v; })) {
+    if (!area.AnyDrivable()) {
       throw core::InputError(world.spec().file +
                              ": region: no drivable ground for the fermat-spiral planner "
                              "(inside the region, off the objects and within the drive's "

@@ -8,6 +8,7 @@
 /// scene known: it reads the drivable area, never the robot's scans. docs/planner.md#fermat-spiral.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct DrivableRaster {
   bool At(long ix, long iy) const {
     return ix >= 0 && iy >= 0 && ix < nx && iy < ny &&
            drivable[static_cast<std::size_t>(iy * nx + ix)] != 0;
+  }
+  bool AnyDrivable() const {
+    return std::any_of(drivable.begin(), drivable.end(), [](std::uint8_t v) { return v != 0; });
   }
   Eigen::Vector2d Centre(long ix, long iy) const {
     return origin + cell * Eigen::Vector2d(static_cast<double>(ix), static_cast<double>(iy));
