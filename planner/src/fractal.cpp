@@ -170,19 +170,37 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
       if (cells.size() < 2) continue;
       // C(P, eps_k): the fewest occupied boxes over the 8 grids shifted by 0 or half a box per
       // axis. A surface lying on a box boundary would otherwise count twice at the fine levels
-      // where noise spreads it over both sides, and bias the slope low.
+      // where noise spreads it over both sides, and bias the slope low. With u = c >> k a cell's
+      // index at level k's half box, its level-k box is u >> 1 unshifted and (u + 1) >> 1
+      // shifted, so each level counts over the distinct u of the level before, halved: the same
+      // counts from ever fewer cells.
+      const auto key_of = [&](const std::array<std::uint32_t, 3>& u, int shift) {
+        std::uint32_t key = 0;
+        for (int a = 0; a < 3; ++a) key = (key << bits) | ((u[a] + ((shift >> a) & 1)) >> 1);
+        return key;
+      };
+      const auto distinct = [&](std::vector<std::array<std::uint32_t, 3>>& us) {
+        std::size_t kept = 0;
+        for (const auto& u : us) {
+          const std::uint32_t key = (u[0] << (2 * bits)) | (u[1] << bits) | u[2];
+          if (occupied[key]) continue;
+          occupied[key] = true;
+          set_keys.push_back(key);
+          us[kept++] = u;
+        }
+        us.resize(kept);
+        for (const std::uint32_t key : set_keys) occupied[key] = false;
+        set_keys.clear();
+      };
+      distinct(cells);
       std::vector<double> y(levels);
       double y_mean = 0.0;
       for (int k = 0; k < levels; ++k) {
         std::size_t fewest = cells.size();
         for (int shift = 0; shift < 8; ++shift) {
           std::size_t count = 0;
-          for (const auto& c : cells) {
-            std::uint32_t key = 0;
-            for (int a = 0; a < 3; ++a) {
-              const std::uint32_t offset = (shift >> a) & 1 ? (1u << k) : 0u;
-              key = (key << bits) | ((c[a] + offset) >> (k + 1));
-            }
+          for (const auto& u : cells) {
+            const std::uint32_t key = key_of(u, shift);
             if (!occupied[key]) {
               occupied[key] = true;
               set_keys.push_back(key);
@@ -195,6 +213,8 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
         }
         y[k] = std::log(static_cast<double>(fewest));
         y_mean += y[k] / levels;
+        for (auto& u : cells) u = {u[0] >> 1, u[1] >> 1, u[2] >> 1};
+        distinct(cells);
       }
       double cov = 0.0;
       for (int k = 0; k < levels; ++k) cov += (x[k] - x_mean) * (y[k] - y_mean);

@@ -55,8 +55,9 @@ const core::ParamTable<GroundParams>& GroundParamTable() {
           .Add("column-height", &GroundParams::column_height, "m", Range::Positive(),
                "... returns between this and 1 m above it", "ours: docs/planner.md#ground-split")
           .Add("step-radius", &GroundParams::step_radius, "m", Range::Positive(),
-               "ground within this of a point is fitted with a plane; a spread of residuals over "
-               "the robot's max_step there is a step (an obstacle)",
+               "ground within this of a cell's centre (cells of half this) is fitted with a "
+               "plane; a spread of residuals over the robot's max_step there is a step (an "
+               "obstacle)",
                "ours: docs/planner.md#steps-and-drop-offs")
           .Add("drop-reach", &GroundParams::drop_reach, "m", Range::Positive(),
                "ground lower than the robot could drive to within this of a point puts the point "

@@ -13,10 +13,9 @@
 namespace autoscan::planner {
 namespace {
 
-constexpr std::size_t kMinNeighbours = 6;   // fewer: no plane worth fitting, no step called
-constexpr std::size_t kMaxNeighbours = 64;  // more: every k-th, evenly through the cells
-constexpr float kOwnShare = 0.25f;          // of the spread, the point's own residual at least
-constexpr std::size_t kBlock = 1024;
+constexpr std::size_t kMinNeighbours = 6;  // fewer: no plane worth fitting, no step called
+constexpr float kOwnShare = 0.25f;         // of the spread, the point's own residual at least
+constexpr std::size_t kBlock = 256;        // cells
 
 }  // namespace
 
@@ -47,8 +46,13 @@ class StepCells {
     for (std::size_t k = 0; k < members.size(); ++k) keys[k] = Key(CellOf(points[members[k]]));
     buckets_ = detail::GroupByKey(keys, dense_);
     xyz_.resize(members.size());
+    members_.resize(members.size());
     for (std::size_t k = 0; k < members.size(); ++k) {
-      xyz_[k] = points[members[buckets_.order[k]]];
+      members_[k] = members[buckets_.order[k]];
+      xyz_[k] = points[members_[k]];
+    }
+    for (std::size_t g = 0; g + 1 < buckets_.start.size(); ++g) {
+      if (buckets_.start[g] < buckets_.start[g + 1]) occupied_.push_back(g);
     }
   }
   std::pair<std::int64_t, std::int64_t> CellOf(const Eigen::Vector3f& p) const {
@@ -66,6 +70,19 @@ class StepCells {
             buckets_.start[static_cast<std::size_t>(g) + 1]};
   }
   const std::vector<Eigen::Vector3f>& xyz() const { return xyz_; }
+  /// Per entry of xyz(), the index of its point.
+  const std::vector<std::uint32_t>& members() const { return members_; }
+  /// The cells that hold points, in key order.
+  std::size_t size() const { return occupied_.size(); }
+  std::pair<std::int64_t, std::int64_t> CellAt(std::size_t k) const {
+    const std::uint64_t key = dense_ > 0 ? occupied_[k] : buckets_.keys[occupied_[k]];
+    const auto x = dense_ > 0 ? key % static_cast<std::uint64_t>(nx_) : key & 0xffffffffu;
+    const auto y = dense_ > 0 ? key / static_cast<std::uint64_t>(nx_) : key >> 32;
+    return {lo_.first + static_cast<std::int64_t>(x), lo_.second + static_cast<std::int64_t>(y)};
+  }
+  std::pair<std::uint32_t, std::uint32_t> RangeAt(std::size_t k) const {
+    return {buckets_.start[occupied_[k]], buckets_.start[occupied_[k] + 1]};
+  }
 
  private:
   static constexpr std::int64_t kMostDenseCells = 1 << 22;
@@ -79,8 +96,92 @@ class StepCells {
   std::int64_t nx_ = 0;
   std::uint64_t dense_ = 0;
   detail::Buckets buckets_;
-  std::vector<Eigen::Vector3f> xyz_;  // by cell, in index order within each
+  std::vector<Eigen::Vector3f> xyz_;    // by cell, in index order within each
+  std::vector<std::uint32_t> members_;  // the point of each entry of xyz_
+  std::vector<std::size_t> occupied_;   // groups of buckets_ that hold points
 };
+
+}  // namespace
+
+namespace {
+
+// A plane z = a (x - mx) + b (y - my) + mz fitted by least squares to points, in double about a
+// point o; the spread of its residuals over the points.
+struct StepPlane {
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  double mx = 0, my = 0, mz = 0, a = 0, b = 0;
+  double lo = 0, hi = 0;
+  double Residual(const Eigen::Vector3f& q) const {
+    return (q.z() - o.z() - mz) - a * (q.x() - o.x() - mx) - b * (q.y() - o.y() - my);
+  }
+};
+
+// The cells of a neighbourhood: offsets (in cells of radius / 2) whose centres lie within the
+// radius of the centre cell's.
+constexpr std::array<std::pair<int, int>, 13> kAround = {{{0, 0},
+                                                          {-1, 0},
+                                                          {1, 0},
+                                                          {0, -1},
+                                                          {0, 1},
+                                                          {-1, -1},
+                                                          {-1, 1},
+                                                          {1, -1},
+                                                          {1, 1},
+                                                          {-2, 0},
+                                                          {2, 0},
+                                                          {0, -2},
+                                                          {0, 2}}};
+
+template <typename EachPoint>
+void ForAround(const StepCells& cells, std::int64_t cx, std::int64_t cy, EachPoint&& each) {
+  const std::vector<Eigen::Vector3f>& xyz = cells.xyz();
+  for (const auto& [dx, dy] : kAround) {
+    const auto [first, last] = cells.Range(cx + dx, cy + dy);
+    for (std::uint32_t j = first; j < last; ++j) each(xyz[j]);
+  }
+}
+
+// The plane of the ground around cell (cx, cy); false when it holds too few points to fit one.
+bool FitAround(const StepCells& cells, std::int64_t cx, std::int64_t cy, const Eigen::Vector3f& o,
+               StepPlane& plane) {
+  plane.o = o.cast<double>();
+  // Raw moments about o (within a metre of it, so the central ones lose nothing to cancellation).
+  std::size_t n = 0;
+  double sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+  ForAround(cells, cx, cy, [&](const Eigen::Vector3f& q) {
+    const double x = q.x() - o.x(), y = q.y() - o.y(), z = q.z() - o.z();
+    sx += x;
+    sy += y;
+    sz += z;
+    sxx += x * x;
+    sxy += x * y;
+    syy += y * y;
+    sxz += x * z;
+    syz += y * z;
+    ++n;
+  });
+  if (n < kMinNeighbours) return false;
+  const double count = static_cast<double>(n);
+  plane.mx = sx / count;
+  plane.my = sy / count;
+  plane.mz = sz / count;
+  sxx -= count * plane.mx * plane.mx;
+  sxy -= count * plane.mx * plane.my;
+  syy -= count * plane.my * plane.my;
+  sxz -= count * plane.mx * plane.mz;
+  syz -= count * plane.my * plane.mz;
+  const double det = sxx * syy - sxy * sxy;
+  if (det > 1e-12 * (sxx + syy) * (sxx + syy)) {
+    plane.a = (sxz * syy - syz * sxy) / det;
+    plane.b = (syz * sxx - sxz * sxy) / det;
+  }
+  ForAround(cells, cx, cy, [&](const Eigen::Vector3f& q) {
+    const double r = plane.Residual(q);
+    plane.lo = std::min(plane.lo, r);
+    plane.hi = std::max(plane.hi, r);
+  });
+  return true;
+}
 
 }  // namespace
 
@@ -88,80 +189,25 @@ std::vector<bool> FindSteps(const std::vector<Eigen::Vector3f>& points,
                             const std::vector<bool>& ground, float radius, float max_step,
                             core::ThreadPool* pool) {
   std::vector<bool> step(points.size(), false);
-  // A point's neighbours lie in its 3 x 3 cells.
-  const StepCells cells(points, ground, radius);
-  const std::vector<Eigen::Vector3f>& xyz = cells.xyz();
+  // One plane per cell of radius / 2, over the cells within the radius (a disc of about the
+  // radius around the cell's centre), judging every ground point of the cell.
+  const float cell = 0.5f * radius;
+  const StepCells cells(points, ground, cell);
+  const std::vector<std::uint32_t>& members = cells.members();
   std::vector<std::uint8_t> flags(points.size(), 0);  // vector<bool> is not safe to share
-  const float r2 = radius * radius;
-  core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
-    std::vector<std::uint32_t> near;
-    std::vector<Eigen::Vector3f> sample;
-    for (std::size_t i = begin; i < end; ++i) {
-      if (!ground[i]) continue;
-      const Eigen::Vector3f& p = points[i];
-      const auto [cx, cy] = cells.CellOf(p);
-      // The 3 x 3 cells' points within the radius, in cell and index order; kept without a
-      // branch (a point inside or outside the circle is a coin toss the predictor loses).
-      std::array<std::pair<std::uint32_t, std::uint32_t>, 9> around{};
-      std::size_t candidates = 0, listed = 0;
-      for (std::int64_t dx = -1; dx <= 1; ++dx) {
-        for (std::int64_t dy = -1; dy <= 1; ++dy) {
-          const auto range = cells.Range(cx + dx, cy + dy);
-          if (range.first == range.second) continue;
-          around[listed++] = range;
-          candidates += range.second - range.first;
-        }
+  core::ParallelForBlocks(pool, cells.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t g = begin; g < end; ++g) {
+      const auto [cx, cy] = cells.CellAt(g);
+      const auto [first, last] = cells.RangeAt(g);
+      StepPlane plane;
+      const Eigen::Vector3f o((static_cast<float>(cx) + 0.5f) * cell,
+                              (static_cast<float>(cy) + 0.5f) * cell, cells.xyz()[first].z());
+      if (!FitAround(cells, cx, cy, o, plane)) continue;
+      const double spread = plane.hi - plane.lo;
+      if (spread <= max_step) continue;
+      for (std::uint32_t j = first; j < last; ++j) {
+        if (std::abs(plane.Residual(cells.xyz()[j])) >= kOwnShare * spread) flags[members[j]] = 1;
       }
-      near.resize(candidates);
-      std::size_t kept = 0;
-      for (std::size_t c = 0; c < listed; ++c) {
-        for (std::uint32_t j = around[c].first; j < around[c].second; ++j) {
-          near[kept] = j;
-          kept += (xyz[j] - p).head<2>().squaredNorm() <= r2 ? 1 : 0;
-        }
-      }
-      near.resize(kept);
-      if (near.size() < kMinNeighbours) continue;
-      const std::size_t stride = (near.size() + kMaxNeighbours - 1) / kMaxNeighbours;
-      sample.clear();
-      for (std::size_t k = 0; k < near.size(); k += stride) sample.push_back(xyz[near[k]]);
-      // z = a (x - mx) + b (y - my) + mz by least squares, in double about the point.
-      double mx = 0, my = 0, mz = 0;
-      for (const Eigen::Vector3f& q : sample) {
-        mx += q.x() - p.x();
-        my += q.y() - p.y();
-        mz += q.z() - p.z();
-      }
-      const double n = static_cast<double>(sample.size());
-      mx /= n;
-      my /= n;
-      mz /= n;
-      double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
-      for (const Eigen::Vector3f& q : sample) {
-        const double x = q.x() - p.x() - mx, y = q.y() - p.y() - my, z = q.z() - p.z() - mz;
-        sxx += x * x;
-        sxy += x * y;
-        syy += y * y;
-        sxz += x * z;
-        syz += y * z;
-      }
-      const double det = sxx * syy - sxy * sxy;
-      double a = 0, b = 0;
-      if (det > 1e-12 * (sxx + syy) * (sxx + syy)) {
-        a = (sxz * syy - syz * sxy) / det;
-        b = (syz * sxx - sxz * sxy) / det;
-      }
-      const auto residual = [&](const Eigen::Vector3f& q) {
-        return (q.z() - p.z() - mz) - a * (q.x() - p.x() - mx) - b * (q.y() - p.y() - my);
-      };
-      double lo = 0, hi = 0;
-      for (const Eigen::Vector3f& q : sample) {
-        const double r = residual(q);
-        lo = std::min(lo, r);
-        hi = std::max(hi, r);
-      }
-      const double spread = hi - lo;
-      if (spread > max_step && std::abs(residual(p)) >= kOwnShare * spread) flags[i] = 1;
     }
   });
   for (std::size_t i = 0; i < points.size(); ++i) step[i] = flags[i] != 0;

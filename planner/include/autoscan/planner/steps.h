@@ -2,13 +2,14 @@
 /// Steps in the ground the robot cannot drive over: roots, kerbs, rock edges, the rim of a drop.
 ///
 /// The ground split keeps everything within its tolerance (0.15 m) of the lower envelope, which
-/// lets a 13 cm root or a 15 cm kerb pass as ground; the Husky climbs 8 cm. Around each ground
-/// point, the ground points within `radius` (horizontally) are fitted with a plane by least
-/// squares: a slope is no step. Where their residuals spread over more than `max_step` and the
-/// point's own residual is at least a quarter of that spread, the point sits on a step (the top
-/// of a root or kerb, the foot beside it, the rim of a drop whose lower ground was seen): it is
-/// an obstacle, so that paths keep their clearance from it. Noise on the ground (Pandar40P: 2 cm
-/// in range, under 1 cm in height on ground seen at low elevation) spreads far less than a step.
+/// lets a 13 cm root or a 15 cm kerb pass as ground; the Husky climbs 8 cm. On square cells of
+/// radius / 2, the ground points of the cells whose centres lie within `radius` of a cell's centre
+/// are fitted with a plane by least squares: a slope is no step. Where their residuals spread
+/// over more than `max_step`, each of the cell's points whose own residual is at least a quarter
+/// of that spread sits on a step (the top of a root or kerb, the foot beside it, the rim of a drop
+/// whose lower ground was seen): it is an obstacle, so that paths keep their clearance from it.
+/// Noise on the ground (Pandar40P: 2 cm in range, under 1 cm in height on ground seen at low
+/// elevation) spreads far less than a step.
 
 #include <Eigen/Core>
 #include <vector>
