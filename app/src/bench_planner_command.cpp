@@ -265,7 +265,7 @@ void PlannerBench::Command() {
   if (tracker_) {
     const Eigen::Isometry3d& X = simulation.vehicle().state().X_WR;
     const planner::TrackerCommand c =
-        tracker_->Compute({X.translation().head<2>(), core::YawOf(X)});
+        tracker_->Compute({X.translation().head<2>(), core::YawOf(X), simulation.time()});
     if (c.arrived) tracker_.reset();
     command = {c.v, c.w};
   }

@@ -312,6 +312,17 @@ const core::ParamTable<TrackerParams>& TrackerParamTable() {
                "ours: skid steer slides while it turns, docs/tracker.md")
           .Add("escape-speed", &TrackerParams::escape_speed, "m/s", Range::NonNegative(),
                "speed of that move", "ours: docs/tracker.md")
+          .Add("rotate-hold-after", &TrackerParams::rotate_hold_after, "s", Range::NonNegative(),
+               "turning in place, the robot is held where it is this long after the turn began "
+               "...",
+               "ours: a robot driving at 1 m/s has braked by then (3 m/s^2), docs/tracker.md")
+          .Add("rotate-hold-gain", &TrackerParams::rotate_hold_gain, "1/s", Range::NonNegative(),
+               "... with a forward speed of this per metre it is behind that point (ahead: "
+               "backwards; 0: not held) ...",
+               "ours: skid steer walks along its heading while it turns on a slope, "
+               "docs/tracker.md")
+          .Add("rotate-hold-speed", &TrackerParams::rotate_hold_speed, "m/s", Range::NonNegative(),
+               "... at most this", "ours: above the 0.33 m/s walk measured")
           .Add("max-yaw-rate", &TrackerParams::max_yaw_rate, "rad/s", Range::Positive(),
                "largest commanded yaw rate", "ours, below husky_control's 2.0 rad/s")
           .Add("collision-time", &TrackerParams::collision_time, "s", Range::NonNegative(),

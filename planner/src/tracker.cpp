@@ -115,6 +115,28 @@ PurePursuit::PurePursuit(std::vector<Eigen::Vector2d> path, const TrackerParams&
   params_.Validate();
 }
 
+double PurePursuit::RotationSpeed(const TrackerPose& pose, const PointIndex* obstacles) {
+  if (params_.rotate_clearance > 0) {
+    const double r = params_.rotate_clearance;
+    const AlongClearance near = ClearanceAlong(pose, obstacles, r, 2.0 * r);
+    const bool away_backwards = near.ahead < r && near.behind > near.ahead && near.behind >= r;
+    const bool away_forwards = near.behind < r && near.ahead > near.behind && near.ahead >= r;
+    if (away_backwards || away_forwards) {
+      turn_anchor_ = pose.p;  // the turn goes on from where the move away took it
+      return away_forwards ? params_.escape_speed : -params_.escape_speed;
+    }
+  }
+  if (!turn_anchor_) turn_start_ = pose.t;
+  if (!turn_anchor_ || pose.t - turn_start_ < params_.rotate_hold_after) {
+    turn_anchor_ = pose.p;  // braking from the drive before: not pulled back
+    return 0.0;
+  }
+  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  const double behind_anchor = (*turn_anchor_ - pose.p).dot(heading);
+  return std::clamp(params_.rotate_hold_gain * behind_anchor, -params_.rotate_hold_speed,
+                    params_.rotate_hold_speed);
+}
+
 TrackerCommand PurePursuit::Compute(const TrackerPose& pose, const PointIndex* obstacles) {
   TrackerCommand c;
   const double remaining_to_end = (path_.back() - pose.p).norm();
@@ -137,17 +159,10 @@ TrackerCommand PurePursuit::Compute(const TrackerPose& pose, const PointIndex* o
     // The path heads away (or starts behind): turn toward it first.
     c.rotating = true;
     c.w = std::copysign(params_.rotate_speed, bearing);
-    if (params_.rotate_clearance > 0) {
-      const double r = params_.rotate_clearance;
-      const AlongClearance near = ClearanceAlong(pose, obstacles, r, 2.0 * r);
-      if (near.ahead < r && near.behind > near.ahead && near.behind >= r) {
-        c.v = -params_.escape_speed;
-      } else if (near.behind < r && near.ahead > near.behind && near.ahead >= r) {
-        c.v = params_.escape_speed;
-      }
-    }
+    c.v = RotationSpeed(pose, obstacles);
     return c;
   }
+  turn_anchor_.reset();
   c.curvature = PursuitCurvature(target_R);
   c.v = RegulatedSpeed(c.curvature, std::min(remaining, remaining_to_end + c.lookahead), params_);
   c.w = std::clamp(c.v * c.curvature, -params_.max_yaw_rate, params_.max_yaw_rate);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/point_index.h"
@@ -143,6 +144,59 @@ TEST(Tracker, TurningInPlaceMovesAwayFromANearObstacle) {
   EXPECT_EQ(PurePursuit(path).Compute(pose, &both).v, 0.0);
   // Off: rotate_clearance 0.
   EXPECT_EQ(PurePursuit(path, {.rotate_clearance = 0.0}).Compute(pose, &ahead).v, 0.0);
+}
+
+// Turns in place toward a path behind while the ground carries the robot backwards at `walk`
+// (skid steer on a side slope), at 50 Hz, starting at `speed` and braking at 3 m/s^2 toward
+// what is asked (the Husky's limit); returns how far the turn ends from where the robot was when
+// the hold began (rotate_hold_after into the turn) and, in `slowest`, the most negative speed
+// asked.
+double TurnOnASlope(const TrackerParams& params, double walk, double speed = 0.0,
+                    double* slowest = nullptr) {
+  PurePursuit tracker({{0, 0}, {-5, 0}}, params);
+  TrackerPose pose{{0, 0}, 0.0, 0.0};
+  const double dt = 0.02;
+  std::optional<Eigen::Vector2d> held_at;
+  double least = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    const TrackerCommand c = tracker.Compute(pose);
+    if (!c.rotating) break;
+    if (!held_at && pose.t >= params.rotate_hold_after) held_at = pose.p;
+    least = std::min(least, c.v);
+    speed += std::clamp(c.v - speed, -3.0 * dt, 3.0 * dt);
+    pose.p += (speed - walk) * dt * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw));
+    pose.yaw += c.w * dt;
+    pose.t += dt;
+  }
+  if (slowest != nullptr) *slowest = least;
+  return held_at ? (pose.p - *held_at).norm() : 0.0;
+}
+
+TEST(Tracker, TurningInPlaceHoldsWhereItStopped) {
+  // Without the hold a 0.3 m/s walk takes the robot 0.45 m after the first half second; with
+  // it, the robot stays near where it was then: walk / gain (the P controller's steady error) along
+  // its heading, and what the turning heading has not yet brought in line with it across.
+  const double walk = 0.3;
+  const double unheld = TurnOnASlope({.rotate_hold_gain = 0.0}, walk);
+  const double held = TurnOnASlope({}, walk);
+  EXPECT_GT(unheld, 0.4);
+  EXPECT_LT(held, 0.15);
+  EXPECT_LT(held, unheld / 4.0);
+  // Coasting into the turn at 0.8 m/s on level ground, it is not pulled back.
+  double slowest = 0.0;
+  EXPECT_LT(TurnOnASlope({}, 0.0, 0.8, &slowest), 0.02);
+  EXPECT_GE(slowest, 0.0);
+  // Standing on level ground the hold asks for nothing.
+  PurePursuit level({{0, 0}, {-5, 0}});
+  const double after = TrackerParams{}.rotate_hold_after;
+  EXPECT_EQ(level.Compute({{0, 0}, 0.0, 0.0}).v, 0.0);
+  // Still braking (before rotate_hold_after) it is not pulled back; then it is, from where it
+  // had stopped, at most rotate_hold_speed.
+  EXPECT_EQ(level.Compute({{0.3, 0}, 0.0, 0.5 * after}).v, 0.0);
+  EXPECT_EQ(level.Compute({{0.3, 0}, 0.0, after}).v, 0.0);
+  EXPECT_DOUBLE_EQ(level.Compute({{0.4, 0}, 0.0, after + 0.1}).v, -0.4);
+  EXPECT_DOUBLE_EQ(level.Compute({{1.3, 0}, 0.0, after + 0.2}).v,
+                   -TrackerParams{}.rotate_hold_speed);
 }
 
 TEST(Tracker, EscapeDirectionBacksAwayFromTheNearerObstacle) {

@@ -95,8 +95,8 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
     if (simulation.time() >= next - 1e-9) {
       next += 1.0 / spec.rate;
       const Eigen::Isometry3d& X = vehicle.state().X_WR;
-      const planner::TrackerCommand c =
-          tracker->Compute({X.translation().head<2>(), core::YawOf(X)}, nullptr);
+      const planner::TrackerCommand c = tracker->Compute(
+          {X.translation().head<2>(), core::YawOf(X), simulation.time() - start}, nullptr);
       if (c.arrived) {
         summary = {"arrived", "the tracker arrived at the path's end"};
         break;

@@ -156,7 +156,7 @@ class Trial {
   }
   planner::TrackerPose RobotPose() const {
     const Eigen::Isometry3d& X = simulation_->vehicle().state().X_WR;
-    return {X.translation().head<2>(), core::YawOf(X)};
+    return {X.translation().head<2>(), core::YawOf(X), Now()};
   }
   std::vector<std::string> OverlayLines() const;
 

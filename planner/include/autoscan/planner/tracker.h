@@ -4,6 +4,7 @@
 /// rotation in place toward a path that starts behind, and a forward collision check.
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "autoscan/core/params.h"
@@ -29,6 +30,14 @@ struct TrackerParams {
   /// side is clearer: skid steer slides while it turns, downhill on a slope.
   double rotate_clearance = 0.9;
   double escape_speed = 0.3;
+  /// Turning in place, the robot is held where it stopped: skid steer on a side slope walks
+  /// along its heading while it turns (0.3 m/s on hills' 12 degree side slope). Once the turn is
+  /// rotate_hold_after old (a robot that was driving has braked by then), a forward speed of
+  /// rotate_hold_gain x the distance behind that point (ahead: backwards), at most
+  /// rotate_hold_speed, cancels the walk.
+  double rotate_hold_after = 0.5;
+  double rotate_hold_gain = 4.0;
+  double rotate_hold_speed = 0.5;
   double max_yaw_rate = 1.5;
   double collision_time = 1.0;
   double collision_radius = 0.45;
@@ -43,6 +52,7 @@ const core::ParamTable<TrackerParams>& TrackerParamTable();
 struct TrackerPose {
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
   double yaw = 0.0;
+  double t = 0.0;  // when the robot was there [s]
 };
 
 struct TrackerCommand {
@@ -97,9 +107,15 @@ class PurePursuit {
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
 
  private:
+  // The forward speed while turning in place: away from an obstacle too near ahead or behind,
+  // else back to where it stopped.
+  double RotationSpeed(const TrackerPose& pose, const PointIndex* obstacles);
+
   std::vector<Eigen::Vector2d> path_;
   TrackerParams params_;
   std::size_t progress_ = 0;
+  std::optional<Eigen::Vector2d> turn_anchor_;  // where the robot stopped in the current turn
+  double turn_start_ = 0.0;                     // when that turn began [s]
 };
 
 }  // namespace autoscan::planner
