@@ -1,3 +1,4 @@
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -117,6 +118,27 @@ double Decode(const char* bytes, char type, int size) {
   }
 }
 
+// A header's POINTS is checked against the bytes after the header before anything is sized by
+// it: binary data holds each point's record, ascii data at least a character and a separator a
+// point (the last point's may end the file).
+void CheckPointsFit(std::istream& in, const Header& h, const std::string& path) {
+  const std::istream::pos_type data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto left = static_cast<std::uintmax_t>(in.tellg() - data_start);
+  in.seekg(data_start);
+  std::uintmax_t per_point = 2;
+  if (h.binary) {
+    per_point = 0;
+    for (const int size : h.sizes) per_point += static_cast<std::uintmax_t>(size);
+  }
+  const std::uintmax_t last_separator = h.binary ? 0 : 1;
+  if (per_point > 0 && h.points > (left + last_separator) / per_point) {
+    throw InputError(path + ": PCD data is shorter than its POINTS " + std::to_string(h.points) +
+                     " say (" + std::to_string(left) + " bytes after the header, at least " +
+                     std::to_string(per_point) + " a point); fix POINTS (and WIDTH x HEIGHT)");
+  }
+}
+
 }  // namespace
 
 const std::vector<float>& PcdCloud::Field(const std::string& field) const {
@@ -133,6 +155,7 @@ PcdCloud ReadPcd(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": point cloud file not found");
   const Header h = ReadHeader(in, path);
+  CheckPointsFit(in, h, path);
   PcdCloud cloud;
   cloud.file = path;
   cloud.viewpoint = h.viewpoint;

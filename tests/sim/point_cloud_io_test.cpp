@@ -132,6 +132,21 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
                            "binary\n123"))
                 .find("shorter than its POINTS 2"),
             std::string::npos);
+  // A count beyond what the file holds is refused before anything is sized by it.
+  for (const std::string data : {"binary", "ascii"}) {
+    EXPECT_NE(error_of(write("big.pcd",
+                             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 16000000000000000000\n"
+                             "HEIGHT 1\nPOINTS 16000000000000000000\nDATA " +
+                                 data + "\n1 2 3\n"))
+                  .find("shorter than its POINTS 16000000000000000000"),
+              std::string::npos)
+        << data;
+  }
+  // The last ascii value may end the file.
+  EXPECT_EQ(
+      ReadPcd(write("e.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA ascii\n7 8 9"))
+          .points_W[0],
+      Eigen::Vector3f(7, 8, 9));
   EXPECT_NE(error_of(write("z.pcd", "FIELDS y x z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 0\nDATA ascii\n"))
                 .find("x y z first"),
             std::string::npos);
