@@ -10,6 +10,7 @@
 #include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
 #include "buckets.h"
+#include "square_minimum.h"
 
 namespace autoscan::planner {
 
@@ -20,19 +21,51 @@ using Flags = std::vector<std::uint8_t>;  // per point; bytes, so threads can se
 // Points (or cells) per block shared among the threads.
 constexpr std::size_t kBlock = 4096;
 
-// The slope envelope at `at`: the least (lowest return + slope x horizontal distance) over the
-// cells of `lowest` (an nx x ny grid of each cell's lowest return, z infinite where empty) within
-// `reach` cells of (cx, cy) and `radius` metres of `at`; infinite when there is none.
-float EnvelopeAt(const std::vector<Eigen::Vector3f>& lowest, int nx, int ny, int cx, int cy,
-                 int reach, float radius, float slope, const Eigen::Vector3f& at) {
-  float e = std::numeric_limits<float>::infinity();
-  for (int y = std::max(0, cy - reach); y <= std::min(ny - 1, cy + reach); ++y) {
-    for (int x = std::max(0, cx - reach); x <= std::min(nx - 1, cx + reach); ++x) {
-      const Eigen::Vector3f& l = lowest[static_cast<std::size_t>(y) * nx + x];
-      if (l.z() == std::numeric_limits<float>::infinity()) continue;
-      const float d = (l.head<2>() - at.head<2>()).norm();
-      if (d <= radius) e = std::min(e, l.z() + slope * d);
+// The cells within `reach` cells of a cell, by the least distance between a point of that cell
+// and one of the other (`gap`, a hair less so that rounding cannot make a real distance
+// smaller), nearest first.
+struct ConeOffset {
+  int dx, dy;
+  float gap;
+};
+std::vector<ConeOffset> ConeOffsets(int reach, float size) {
+  std::vector<ConeOffset> offsets;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const float gx = static_cast<float>(std::max(0, std::abs(dx) - 1));
+      const float gy = static_cast<float>(std::max(0, std::abs(dy) - 1));
+      offsets.push_back({dx, dy, size * std::hypot(gx, gy) * (1.0f - 1e-5f)});
     }
+  }
+  std::stable_sort(offsets.begin(), offsets.end(),
+                   [](const ConeOffset& a, const ConeOffset& b) { return a.gap < b.gap; });
+  return offsets;
+}
+
+// Each cell's lowest return's height, infinite where the cell is empty.
+std::vector<float> Heights(const std::vector<Eigen::Vector3f>& lowest) {
+  std::vector<float> z(lowest.size());
+  for (std::size_t k = 0; k < lowest.size(); ++k) z[k] = lowest[k].z();
+  return z;
+}
+
+// The slope envelope at `at` (a point of cell (cx, cy)): the least (lowest return + slope x
+// horizontal distance) over the cells of `lowest` (an nx x ny grid of each cell's lowest return,
+// z infinite where empty) among `offsets` and within `radius` metres of `at`; infinite when there
+// is none. `floor` is the least lowest return over the offsets' square: once floor + slope x gap
+// reaches the least found, no farther cell can give less, and the scan stops.
+float EnvelopeAt(const std::vector<Eigen::Vector3f>& lowest, int nx, int ny, int cx, int cy,
+                 const std::vector<ConeOffset>& offsets, float floor, float radius, float slope,
+                 const Eigen::Vector3f& at) {
+  float e = std::numeric_limits<float>::infinity();
+  for (const ConeOffset& o : offsets) {
+    if (floor + slope * o.gap >= e) break;
+    const int x = cx + o.dx, y = cy + o.dy;
+    if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
+    const Eigen::Vector3f& l = lowest[static_cast<std::size_t>(y) * nx + x];
+    if (l.z() == std::numeric_limits<float>::infinity()) continue;
+    const float d = (l.head<2>() - at.head<2>()).norm();
+    if (d <= radius) e = std::min(e, l.z() + slope * d);
   }
   return e;
 }
@@ -72,14 +105,16 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
     if (q.z() < f.z()) f = q;
   }
   const int reach = static_cast<int>(std::ceil(p.wide_window / p.window));
+  const std::vector<ConeOffset> offsets = ConeOffsets(reach, p.window);
+  const std::vector<float> floor = detail::SquareMinimum(Heights(coarse), mx, my, reach);
   std::vector<float> allowed(fine.size(), inf);  // highest ground at each fine cell's lowest
   core::ParallelForBlocks(pool, fine.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     int bx = 0, by = 0;
     for (std::size_t k = begin; k < end; ++k) {
       const Eigen::Vector3f& f = fine[k];
       if (f.z() == inf) continue;
-      index(f, p.window, mx, my, bx, by);
-      allowed[k] = EnvelopeAt(coarse, mx, my, bx, by, reach, p.wide_window, slope, f);
+      const std::size_t b = index(f, p.window, mx, my, bx, by);
+      allowed[k] = EnvelopeAt(coarse, mx, my, bx, by, offsets, floor[b], p.wide_window, slope, f);
     }
   });
   core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
@@ -198,13 +233,15 @@ CellExtremes ExtremesPerCell(const std::vector<Eigen::Vector3f>& points, const G
 std::vector<float> Envelopes(const std::vector<Eigen::Vector3f>& lowest, const Grid& g,
                              const GroundParams& p, float slope, core::ThreadPool* pool) {
   const int reach = static_cast<int>(std::ceil(p.window / p.cell));
+  const std::vector<ConeOffset> offsets = ConeOffsets(reach, p.cell);
+  const std::vector<float> floor = detail::SquareMinimum(Heights(lowest), g.nx, g.ny, reach);
   std::vector<float> envelope(lowest.size(), kInf);
   core::ParallelFor(pool, g.ny, [&](int cy) {
     for (int cx = 0; cx < g.nx; ++cx) {
-      const Eigen::Vector3f& here = lowest[static_cast<std::size_t>(cy) * g.nx + cx];
-      if (here.z() == kInf) continue;
-      envelope[static_cast<std::size_t>(cy) * g.nx + cx] =
-          EnvelopeAt(lowest, g.nx, g.ny, cx, cy, reach, p.window, slope, here);
+      const std::size_t c = static_cast<std::size_t>(cy) * g.nx + cx;
+      if (lowest[c].z() == kInf) continue;
+      envelope[c] =
+          EnvelopeAt(lowest, g.nx, g.ny, cx, cy, offsets, floor[c], p.window, slope, lowest[c]);
     }
   });
   return envelope;

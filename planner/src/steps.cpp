@@ -9,6 +9,7 @@
 
 #include "autoscan/core/thread_pool.h"
 #include "buckets.h"
+#include "square_minimum.h"
 
 namespace autoscan::planner {
 namespace {
@@ -246,7 +247,7 @@ std::vector<bool> FindDrops(const std::vector<Eigen::Vector3f>& points,
   const int span = static_cast<int>(std::ceil(reach / cell));
   const float diagonal = cell * 1.41421356f;
   // The cells within reach, as offsets with what the robot could climb over their distance:
-  // the same for every cell, so worked out once.
+  // the same for every cell, so worked out once, and nearest first.
   struct Offset {
     int dx, dy;
     float climbable;
@@ -258,13 +259,21 @@ std::vector<bool> FindDrops(const std::vector<Eigen::Vector3f>& points,
       if (d <= reach) within.push_back({dx, dy, climb * (d + diagonal)});
     }
   }
+  std::stable_sort(within.begin(), within.end(),
+                   [](const Offset& a, const Offset& b) { return a.climbable < b.climbable; });
+  // The lowest ground within the square of the reach around each cell: no offset can give less
+  // than it + max_step + its own climbable, so the scan stops once that bound passes the least
+  // found (the same least as a scan of every offset).
+  const std::vector<float> floor_near = detail::SquareMinimum(lowest, nx, ny, span);
   std::vector<float> rim(lowest.size(), inf);
   for (int cy = 0; cy < ny; ++cy) {
     for (int cx = 0; cx < nx; ++cx) {
       const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
       if (lowest[c] == inf) continue;
+      const float floor_here = floor_near[c] + max_step;
       float least = inf;
       for (const Offset& o : within) {
+        if (floor_here + o.climbable >= least) break;
         const int x = cx + o.dx, y = cy + o.dy;
         if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
         const float other = lowest[static_cast<std::size_t>(y) * nx + x];
