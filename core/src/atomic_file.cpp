@@ -91,12 +91,12 @@ std::optional<StagingOwner> StagingOwner::Parse(const std::string& suffix) {
   return owner;
 }
 
-std::vector<std::string> RemoveStaleStaging(const std::string& final_dir) {
+std::vector<std::string> RemoveStaleStaging(const std::string& final_dir,
+                                            const StagingOwner& here) {
   std::vector<std::string> removed;
   const fs::path parent = fs::absolute(final_dir).parent_path();
   std::string prefix(".");
   prefix.append(fs::path(final_dir).filename().string()).append(".partial.");
-  const StagingOwner here = StagingOwner::Here();
   std::error_code ec;
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
@@ -122,7 +122,8 @@ StagedDir::StagedDir(std::string final_dir, bool replace) : final_dir_(std::move
   const fs::path parent = fs::absolute(final_dir_).parent_path();
   std::error_code ec;
   fs::create_directories(parent, ec);
-  for (const std::string& stale : RemoveStaleStaging(final_dir_)) {
+  const StagingOwner here = StagingOwner::Here();
+  for (const std::string& stale : RemoveStaleStaging(final_dir_, here)) {
     std::fprintf(stderr, "autoscan: removed %s, a staging folder whose run on this host is gone\n",
                  stale.c_str());
   }
@@ -130,7 +131,7 @@ StagedDir::StagedDir(std::string final_dir, bool replace) : final_dir_(std::move
   // "." + str).
   std::string staging_name(".");
   staging_name.append(fs::path(final_dir_).filename().string()).append(".partial.");
-  staging_name.append(StagingOwner::Here().Suffix());
+  staging_name.append(here.Suffix());
   staging_dir_ = (parent / staging_name).string();
   fs::remove_all(staging_dir_, ec);
   if (!fs::create_directory(staging_dir_, ec)) {

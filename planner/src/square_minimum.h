@@ -10,31 +10,27 @@
 namespace autoscan::planner::detail {
 
 /// The least of `grid` (nx x ny, row by row) over the square of `half` cells either side of each
-/// cell, clipped to the grid: a row pass, then a column pass.
+/// cell, clipped to the grid: a pass along the rows, then one along the columns.
 inline std::vector<float> SquareMinimum(const std::vector<float>& grid, int nx, int ny, int half) {
-  const auto at = [nx](int x, int y) {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(x);
+  // The least over `half` cells either side along one axis: `n` cells `stride` apart in each of
+  // the lines that start `line_step` apart.
+  const auto pass = [half](const std::vector<float>& in, int n, int lines, std::size_t stride,
+                           std::size_t line_step) {
+    std::vector<float> out(in.size());
+    for (int l = 0; l < lines; ++l) {
+      const std::size_t base = static_cast<std::size_t>(l) * line_step;
+      for (int i = 0; i < n; ++i) {
+        float m = std::numeric_limits<float>::infinity();
+        for (int k = std::max(0, i - half); k <= std::min(n - 1, i + half); ++k) {
+          m = std::min(m, in[base + static_cast<std::size_t>(k) * stride]);
+        }
+        out[base + static_cast<std::size_t>(i) * stride] = m;
+      }
+    }
+    return out;
   };
-  std::vector<float> rows(grid.size()), out(grid.size());
-  for (int y = 0; y < ny; ++y) {
-    for (int x = 0; x < nx; ++x) {
-      float m = std::numeric_limits<float>::infinity();
-      for (int k = std::max(0, x - half); k <= std::min(nx - 1, x + half); ++k) {
-        m = std::min(m, grid[at(k, y)]);
-      }
-      rows[at(x, y)] = m;
-    }
-  }
-  for (int y = 0; y < ny; ++y) {
-    for (int x = 0; x < nx; ++x) {
-      float m = std::numeric_limits<float>::infinity();
-      for (int k = std::max(0, y - half); k <= std::min(ny - 1, y + half); ++k) {
-        m = std::min(m, rows[at(x, k)]);
-      }
-      out[at(x, y)] = m;
-    }
-  }
-  return out;
+  const auto row = static_cast<std::size_t>(nx);
+  return pass(pass(grid, nx, ny, 1, row), ny, nx, row, 1);
 }
 
 }  // namespace autoscan::planner::detail

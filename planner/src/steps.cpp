@@ -18,17 +18,12 @@ constexpr std::size_t kMinNeighbours = 6;  // fewer: no plane worth fitting, no 
 constexpr float kOwnShare = 0.25f;         // of the spread, the point's own residual at least
 constexpr std::size_t kBlock = 256;        // cells
 
-}  // namespace
-
-namespace {
-
-// Ground points by square cells of the radius, each cell's coordinates contiguous and in index
+// Ground points by square cells of `cell` metres, each cell's coordinates contiguous and in index
 // order (the neighbour scan reads them in sequence rather than gathering them from the map).
 class StepCells {
  public:
-  StepCells(const std::vector<Eigen::Vector3f>& points, const std::vector<bool>& ground,
-            float radius)
-      : inv_(1.0f / radius) {
+  StepCells(const std::vector<Eigen::Vector3f>& points, const std::vector<bool>& ground, float cell)
+      : inv_(1.0f / cell) {
     std::vector<std::uint32_t> members;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (ground[i]) members.push_back(static_cast<std::uint32_t>(i));
@@ -101,10 +96,6 @@ class StepCells {
   std::vector<std::uint32_t> members_;  // the point of each entry of xyz_
   std::vector<std::size_t> occupied_;   // groups of buckets_ that hold points
 };
-
-}  // namespace
-
-namespace {
 
 // A plane z = a (x - mx) + b (y - my) + mz fitted by least squares to points, in double about a
 // point o; the spread of its residuals over the points.

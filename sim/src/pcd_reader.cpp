@@ -119,18 +119,15 @@ double Decode(const char* bytes, char type, int size) {
 }
 
 // A header's POINTS is checked against the bytes after the header before anything is sized by
-// it: binary data holds each point's record, ascii data at least a character and a separator a
-// point (the last point's may end the file).
-void CheckPointsFit(std::istream& in, const Header& h, const std::string& path) {
+// it: binary data holds each point's record (`record_bytes`), ascii data at least a character
+// and a separator a point (the last point's may end the file).
+void CheckPointsFit(std::istream& in, const Header& h, std::size_t record_bytes,
+                    const std::string& path) {
   const std::istream::pos_type data_start = in.tellg();
   in.seekg(0, std::ios::end);
   const auto left = static_cast<std::uintmax_t>(in.tellg() - data_start);
   in.seekg(data_start);
-  std::uintmax_t per_point = 2;
-  if (h.binary) {
-    per_point = 0;
-    for (const int size : h.sizes) per_point += static_cast<std::uintmax_t>(size);
-  }
+  const std::uintmax_t per_point = h.binary ? record_bytes : 2u;
   const std::uintmax_t last_separator = h.binary ? 0 : 1;
   if (per_point > 0 && h.points > (left + last_separator) / per_point) {
     throw InputError(path + ": PCD data is shorter than its POINTS " + std::to_string(h.points) +
@@ -155,21 +152,21 @@ PcdCloud ReadPcd(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": point cloud file not found");
   const Header h = ReadHeader(in, path);
-  CheckPointsFit(in, h, path);
-  PcdCloud cloud;
-  cloud.file = path;
-  cloud.viewpoint = h.viewpoint;
-  cloud.fields.assign(h.fields.begin() + 3, h.fields.end());
-  cloud.values.assign(cloud.fields.size(), std::vector<float>(h.points));
-  cloud.points_W.resize(h.points);
   const std::size_t n_fields = h.fields.size();
-  std::vector<double> record(n_fields);
   std::vector<std::size_t> offsets(n_fields, 0);
   std::size_t record_bytes = 0;
   for (std::size_t f = 0; f < n_fields; ++f) {
     offsets[f] = record_bytes;
     record_bytes += static_cast<std::size_t>(h.sizes[f]);
   }
+  CheckPointsFit(in, h, record_bytes, path);
+  PcdCloud cloud;
+  cloud.file = path;
+  cloud.viewpoint = h.viewpoint;
+  cloud.fields.assign(h.fields.begin() + 3, h.fields.end());
+  cloud.values.assign(cloud.fields.size(), std::vector<float>(h.points));
+  cloud.points_W.resize(h.points);
+  std::vector<double> record(n_fields);
   std::vector<char> data;
   if (h.binary) {
     data.resize(record_bytes * h.points);

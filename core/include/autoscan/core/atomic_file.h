@@ -32,7 +32,8 @@ struct StagingOwner {
 /// Removes the staging folders of `final_dir` (".NAME.partial.HOST.BOOT.PID" beside it) left by
 /// runs of this host that are gone (another boot, or no such process); returns their paths.
 /// Other hosts' folders and names of any other form are left alone.
-std::vector<std::string> RemoveStaleStaging(const std::string& final_dir);
+std::vector<std::string> RemoveStaleStaging(const std::string& final_dir,
+                                            const StagingOwner& here = StagingOwner::Here());
 
 /// An output folder built as a hidden sibling (".NAME.partial.HOST.BOOT.PID") and renamed into
 /// place by Commit(), so that a run that fails leaves no folder behind. A run killed outright
