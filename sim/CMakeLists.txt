@@ -10,7 +10,8 @@ autoscan_add_module(sim
   src/mesh.cpp
   src/ground_truth.cpp
   src/surface_distance.cpp
-  src/pcd_reader.cpp
+  src/pcd_header.cpp
+  src/pcl_files.cpp
   src/point_cloud_io.cpp
   src/ray_caster.cpp
   src/ray_convex.cpp
@@ -33,7 +34,8 @@ autoscan_add_module(sim
 )
 target_link_libraries(autoscan_sim
   PUBLIC autoscan::core Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp GDAL::GDAL sdformat12::sdformat12 Threads::Threads)
+  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML yaml-cpp assimp::assimp GDAL::GDAL sdformat12::sdformat12 Threads::Threads
+          autoscan_pcl_io)
 # The data folder is found from the library's own place (sim/src/data_dir.cpp): the installed
 # share folder beside its lib folder, or the source tree for a library still in the build tree.
 file(RELATIVE_PATH AUTOSCAN_LIB_TO_DATA_DIR "${CMAKE_INSTALL_FULL_LIBDIR}"

@@ -11,6 +11,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libqhull-dev libnanoflann-dev libgdal-dev libsdformat-dev libembree-dev liboctomap-dev libpolyclipping-dev
+  libpcl-dev
 )
 
 missing=()

@@ -26,37 +26,46 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-Eigen::Vector3f ParseVector3(const std::string& text, const std::string& flag) {
+Eigen::Vector3d ParseVector3(const std::string& text, const std::string& flag) {
   std::stringstream in(text);
   std::string token;
-  Eigen::Vector3f v;
+  Eigen::Vector3d v;
   int k = 0;
   while (std::getline(in, token, ',')) {
     if (k == 3) throw core::InputError(flag + " '" + text + "': give x,y,z (three numbers)");
-    v[k++] = static_cast<float>(core::ParseFiniteNumber(token, flag));
+    v[k++] = core::ParseFiniteNumber(token, flag);
   }
   if (k != 3) throw core::InputError(flag + " '" + text + "': give x,y,z (three numbers)");
   return v;
 }
 
-std::vector<Eigen::Vector3f> ParseHistory(const std::string& text) {
+// A position given in the file's coordinates, as an offset from the cloud's origin.
+Eigen::Vector3f InCloud(const sim::FieldCloud& cloud, const std::string& text,
+                        const std::string& flag) {
+  return (ParseVector3(text, flag) - cloud.origin).cast<float>();
+}
+
+std::vector<Eigen::Vector3f> ParseHistory(const sim::FieldCloud& cloud, const std::string& text) {
   std::vector<Eigen::Vector3f> out;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ';');) {
     if (item.find_first_not_of(" ") != std::string::npos)
-      out.push_back(ParseVector3(item, "--history"));
+      out.push_back(InCloud(cloud, item, "--history"));
   }
   return out;
 }
 
 // Every action's options; the parameter flags come from the planner's tables.
 struct CloudOptions {
-  std::string action;     // ground, visibility, fractal or guidance
-  std::string in, out;    // input cloud (.pcd, .ply, .bin, .xyz), output PCD
-  std::string viewpoint;  // x,y,z: visibility (required), guidance (default: the robot)
-  std::string robot;      // x,y,z: guidance
-  std::string history;    // past viewpoints "x,y,z;x,y,z": guidance
-  std::string sites;      // guidance: sites CSV to write
+  std::string action;            // ground, visibility, fractal or guidance
+  std::string in, out;           // input cloud (.pcd, .ply, .bin, .xyz), output PCD
+  std::string viewpoint;         // x,y,z: visibility (required), guidance (default: the robot)
+  std::string robot;             // x,y,z: guidance
+  std::string history;           // past viewpoints "x,y,z;x,y,z": guidance
+  std::string sites;             // guidance: sites CSV to write
+  std::string origin = "auto";   // x,y,z or auto: where the points' float offsets start
+  bool apply_viewpoint = false;  // place a sensor-frame PCD by its VIEWPOINT
+  bool compress = false;         // write DATA binary_compressed
   TableFlags<planner::GroundParams> ground{planner::GroundParamTable(), "ground-"};
   TableFlags<planner::VisibilityParams> visibility{planner::VisibilityParamTable(), ""};
   TableFlags<planner::FractalParams> fractal{planner::FractalParamTable(), "fractal-"};
@@ -73,12 +82,12 @@ std::vector<float> AsFloats(const std::vector<bool>& flags) {
 // With simulator labels in the input, how the split compares with them (the planner never sees
 // the labels).
 void ReportGroundAgainstLabels(const sim::FieldCloud& cloud, const std::vector<bool>& ground) {
-  const std::vector<float>* labels = cloud.Find("label");
-  if (labels == nullptr) return;
-  const float ground_label = static_cast<float>(sim::SemanticClass::kGround);
+  const sim::CloudField* labels = cloud.Find("label");
+  if (labels == nullptr || labels->type.count != 1) return;
+  const double ground_label = static_cast<double>(sim::SemanticClass::kGround);
   long tp = 0, fp = 0, fn = 0;
   for (std::size_t i = 0; i < ground.size(); ++i) {
-    const bool truth = (*labels)[i] == ground_label;
+    const bool truth = labels->values[i] == ground_label;
     tp += ground[i] && truth;
     fp += ground[i] && !truth;
     fn += !ground[i] && truth;
@@ -88,12 +97,27 @@ void ReportGroundAgainstLabels(const sim::FieldCloud& cloud, const std::vector<b
               tp + fn > 0 ? double(tp) / double(tp + fn) : 0.0, static_cast<long>(ground.size()));
 }
 
+// What reading left out or shifted, before the stage runs.
+void ReportRead(const sim::FieldCloud& cloud) {
+  if (cloud.dropped > 0) {
+    std::printf("%s: dropped %zu points whose x, y or z is not finite (NaN placeholders)%s\n",
+                cloud.file.c_str(), cloud.dropped,
+                cloud.height > 1 ? "" : "; the output is unorganised");
+  }
+  if (!cloud.origin.isZero()) {
+    std::printf(
+        "%s: origin %.3f,%.3f,%.3f (points kept as offsets from it; --robot, --viewpoint "
+        "and the output are in the file's coordinates)\n",
+        cloud.file.c_str(), cloud.origin.x(), cloud.origin.y(), cloud.origin.z());
+  }
+}
+
 void Guidance(const CloudOptions& o, sim::FieldCloud& cloud) {
   if (o.robot.empty()) throw core::InputError("cloud guidance needs --robot x,y,z");
-  const Eigen::Vector3f robot = ParseVector3(o.robot, "--robot");
+  const Eigen::Vector3f robot = InCloud(cloud, o.robot, "--robot");
   const Eigen::Vector3f viewpoint =
-      o.viewpoint.empty() ? robot : ParseVector3(o.viewpoint, "--viewpoint");
-  const std::vector<Eigen::Vector3f> history = ParseHistory(o.history);
+      o.viewpoint.empty() ? robot : InCloud(cloud, o.viewpoint, "--viewpoint");
+  const std::vector<Eigen::Vector3f> history = ParseHistory(cloud, o.history);
   const planner::GuidanceParams params = o.guidance.Apply();
   const std::vector<bool> ground = planner::SegmentGround(cloud.points, o.ground.Apply());
   // The planning area: ground within sigma of the robot; obstacles within 2 sigma occlude and
@@ -132,9 +156,10 @@ void Guidance(const CloudOptions& o, sim::FieldCloud& cloud) {
     char row[256];
     for (std::size_t s = 0; s < sites.size(); ++s) {
       const planner::Site& site = sites[s];
-      std::snprintf(row, sizeof row, "%zu,%.4f,%.4f,%.4f,%.5f,%s,%.5f,%.5f,%zu\n", s, site.p.x(),
-                    site.p.y(), site.p.z(), site.tau, planner::SiteKindName(site.kind).c_str(),
-                    site.phi_m, site.rho_smooth, area[site.point]);
+      const Eigen::Vector3d p = cloud.origin + site.p.cast<double>();  // the file's coordinates
+      std::snprintf(row, sizeof row, "%zu,%.4f,%.4f,%.4f,%.5f,%s,%.5f,%.5f,%zu\n", s, p.x(), p.y(),
+                    p.z(), site.tau, planner::SiteKindName(site.kind).c_str(), site.phi_m,
+                    site.rho_smooth, area[site.point]);
       csv += row;
     }
     core::WriteFileAtomically(o.sites, csv);
@@ -145,13 +170,11 @@ int Run(const CloudOptions& o) {
   if (std::filesystem::path(o.out).extension() != ".pcd") {
     throw core::InputError("-o " + o.out + ": the output is a PCD file; name it *.pcd");
   }
-  sim::FieldCloud cloud = sim::ReadCloudFile(o.in);
-  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-    if (!cloud.points[i].allFinite()) {
-      throw core::InputError(o.in + ": point " + std::to_string(i) +
-                             " is not finite; remove NaN points before planning on the cloud");
-    }
-  }
+  sim::ReadOptions read;
+  if (o.origin != "auto") read.origin = ParseVector3(o.origin, "--origin");
+  read.apply_viewpoint = o.apply_viewpoint;
+  sim::FieldCloud cloud = sim::ReadCloudFile(o.in, read);
+  ReportRead(cloud);
   const auto start = std::chrono::steady_clock::now();
   if (o.action == "ground") {
     const std::vector<bool> ground = planner::SegmentGround(cloud.points, o.ground.Apply());
@@ -166,7 +189,7 @@ int Run(const CloudOptions& o) {
     const std::vector<bool> ground =
         ghpr ? std::vector<bool>{} : planner::SegmentGround(cloud.points, o.ground.Apply());
     const planner::Visibility v = planner::VisibleFrom(
-        cloud.points, ParseVector3(o.viewpoint, "--viewpoint"), params, ground);
+        cloud.points, InCloud(cloud, o.viewpoint, "--viewpoint"), params, ground);
     if (v.degenerate) std::printf("visibility: degenerate hull; every point marked visible\n");
     cloud.Set("visible", AsFloats(v.visible));
   } else if (o.action == "fractal") {
@@ -176,7 +199,8 @@ int Run(const CloudOptions& o) {
   }
   const double ms =
       1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  sim::WriteFieldPcd(cloud, o.out);
+  sim::WriteCloudPcd(cloud, o.out,
+                     o.compress ? sim::PcdEncoding::kBinaryCompressed : sim::PcdEncoding::kBinary);
   std::printf("%s: %zu points, %s in %.0f ms -> %s\n", o.in.c_str(), cloud.points.size(),
               o.action.c_str(), ms, o.out.c_str());
   return kExitDone;
@@ -209,6 +233,12 @@ void AddCloudCommand(CLI::App& app, Commands& commands) {
     CLI::App* a = Subcommand(*cloud, action.name, action.help);
     Required(*a, "in", o->in, "Input cloud: .pcd, .ply, .bin (KITTI) or .xyz");
     Required(*a, "-o,--out", o->out, "Output PCD: every input point and field, plus the new ones");
+    WithDefault(*a, "--origin", o->origin,
+                "x,y,z or auto: coordinates are kept as float offsets from it (auto: zero within "
+                "1 km of zero, else the cloud's centre in whole metres)");
+    Flag(*a, "--apply-viewpoint", o->apply_viewpoint,
+         "Place a sensor-frame PCD by its VIEWPOINT (autoscan scan --frame sensor, drive --scans)");
+    Flag(*a, "--compress", o->compress, "Write the output as DATA binary_compressed");
     const std::string name = action.name;
     if (name == "visibility" || name == "guidance") {
       Optional(*a, "--viewpoint", o->viewpoint, "Sensor position x,y,z [m]");

@@ -37,11 +37,13 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
            "Robot pose x,y,yaw_deg, drawn there even where the robot overlaps an object "
            "(default: the end of --trajectory, else the world's spawn)");
   WithDefault(*cmd, "--color", s.color,
-              "Cloud colouring: height, label, or a scalar field: a PCD field of --cloud "
+              "Cloud colouring: height, label, or a scalar field: a field of --cloud "
               "(confidence maps [0, 1], others their range) or intensity with --scan");
   WithDefault(*cmd, "--camera", s.camera, "chase, top, orbit or fixed (the world's camera)");
   Optional(*cmd, "--cloud", s.cloud,
-           "PCD file to draw (sensor-frame files are placed by their VIEWPOINT)");
+           "Cloud file to draw: .pcd, .ply, .bin (KITTI) or .xyz, in the world's coordinates");
+  Flag(*cmd, "--apply-viewpoint", s.apply_viewpoint,
+       "Place a sensor-frame PCD (autoscan scan --frame sensor, drive --scans) by its VIEWPOINT");
   Flag(*cmd, "--scan", s.scan, "Take one LiDAR sweep from the pose and draw it");
   Optional(*cmd, "--path", s.path,
            "Path CSV to draw as a line: x,y[,z] columns; with t, the latest plan");

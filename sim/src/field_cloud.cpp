@@ -1,16 +1,23 @@
 #include "autoscan/sim/field_cloud.h"
 
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "autoscan/core/atomic_file.h"
-#include "autoscan/sim/errors.h"
-#include "autoscan/sim/point_cloud_io.h"
+#include "autoscan/core/errors.h"
+#include "pcd_header.h"
+#include "pcl_files.h"
 
 namespace autoscan::sim {
 namespace {
+
+using detail::RawCloud;
+
+constexpr FieldType kF4{'F', 4, 1};
 
 std::string Slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -20,185 +27,209 @@ std::string Slurp(const std::string& path) {
   return s.str();
 }
 
-FieldCloud ReadKitti(const std::string& path) {
+// x y z and then `others`, as KITTI and XYZ text files lay them out.
+RawCloud RawOf(std::vector<double> x, std::vector<double> y, std::vector<double> z,
+               std::vector<CloudField> others = {}) {
+  RawCloud raw;
+  raw.points = x.size();
+  raw.width = static_cast<std::uint32_t>(raw.points);
+  raw.fields = {{"x", kF4, std::move(x)}, {"y", kF4, std::move(y)}, {"z", kF4, std::move(z)}};
+  for (CloudField& f : others) raw.fields.push_back(std::move(f));
+  return raw;
+}
+
+RawCloud ReadKitti(const std::string& path) {
   const std::string data = Slurp(path);
   if (data.size() % 16 != 0) {
     throw core::InputError(path + ": KITTI .bin size " + std::to_string(data.size()) +
                            " is not a multiple of 16 bytes (float32 x y z intensity)");
   }
-  FieldCloud c;
-  c.fields = {"intensity"};
-  c.values.resize(1);
+  std::vector<double> xyzi[4];
   for (std::size_t i = 0; i < data.size(); i += 16) {
     float v[4];
     std::memcpy(v, data.data() + i, 16);
-    c.points.emplace_back(v[0], v[1], v[2]);
-    c.values[0].push_back(v[3]);
+    for (int k = 0; k < 4; ++k) xyzi[k].push_back(v[k]);
   }
-  return c;
+  return RawOf(std::move(xyzi[0]), std::move(xyzi[1]), std::move(xyzi[2]),
+               {{"intensity", kF4, std::move(xyzi[3])}});
 }
 
-FieldCloud ReadXyz(const std::string& path) {
+RawCloud ReadXyz(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw core::InputError(path + ": point cloud file not found");
-  FieldCloud c;
+  std::vector<double> xyz[3];
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    std::istringstream words(line);
-    float x, y, z;
-    if (!(words >> x >> y >> z)) {
-      throw core::InputError(path + ":" + std::to_string(number) + ": expected x y z numbers");
-    }
-    c.points.emplace_back(x, y, z);
-  }
-  return c;
-}
-
-int PlySize(const std::string& type) {
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32")
-    return 4;
-  if (type == "double" || type == "float64") return 8;
-  return 0;
-}
-
-double PlyValue(const char* p, const std::string& type) {
-  auto load = [p](auto v) {
-    std::memcpy(&v, p, sizeof v);
-    return static_cast<double>(v);
-  };
-  if (type == "char" || type == "int8") return load(std::int8_t{});
-  if (type == "uchar" || type == "uint8") return load(std::uint8_t{});
-  if (type == "short" || type == "int16") return load(std::int16_t{});
-  if (type == "ushort" || type == "uint16") return load(std::uint16_t{});
-  if (type == "int" || type == "int32") return load(std::int32_t{});
-  if (type == "uint" || type == "uint32") return load(std::uint32_t{});
-  if (type == "float" || type == "float32") return load(float{});
-  return load(double{});
-}
-
-FieldCloud ReadPly(const std::string& path) {
-  const std::string data = Slurp(path);
-  const std::size_t end = data.find("end_header\n");
-  if (data.rfind("ply", 0) != 0 || end == std::string::npos)
-    throw core::InputError(path + ": not a PLY file (no 'ply' ... 'end_header')");
-  std::istringstream header(data.substr(0, end));
-  std::string line, format;
-  std::size_t count = 0;
-  std::vector<std::pair<std::string, std::string>> properties;  // (type, name) of vertex
-  bool in_vertex = false;
-  while (std::getline(header, line)) {
-    std::istringstream w(line);
-    std::string key;
-    w >> key;
-    if (key == "format") {
-      w >> format;
-    } else if (key == "element") {
-      std::string name;
-      w >> name;
-      in_vertex = name == "vertex";
-      if (in_vertex) w >> count;
-    } else if (key == "property" && in_vertex) {
-      std::string type, name;
-      w >> type >> name;
-      if (type == "list" || PlySize(type) == 0)
-        throw core::InputError(path + ": vertex property '" + line + "' is not a scalar type");
-      properties.emplace_back(type, name);
-    }
-  }
-  if (properties.size() < 3 || properties[0].second != "x" || properties[1].second != "y" ||
-      properties[2].second != "z")
-    throw core::InputError(path + ": PLY vertices need x y z as their first properties");
-  if (format != "binary_little_endian" && format != "ascii")
-    throw core::InputError(path + ": PLY format " + format +
-                           " is not supported; use binary_little_endian or ascii");
-  FieldCloud c;
-  for (std::size_t k = 3; k < properties.size(); ++k) c.fields.push_back(properties[k].second);
-  c.values.resize(c.fields.size());
-  std::vector<double> v(properties.size());
-  std::size_t offset = end + std::strlen("end_header\n");
-  std::istringstream text(format == "ascii" ? data.substr(offset) : std::string());
-  for (std::size_t i = 0; i < count; ++i) {
-    for (std::size_t k = 0; k < properties.size(); ++k) {
-      if (format == "ascii") {
-        if (!(text >> v[k]))
-          throw core::InputError(path + ": PLY vertex " + std::to_string(i) + " is short");
-        continue;
+    // strtod, not >>: "nan" placeholders read (and are dropped with the others).
+    const char* at = line.c_str();
+    double v[3];
+    for (double& value : v) {
+      char* end = nullptr;
+      value = std::strtod(at, &end);
+      if (end == at || (*end != '\0' && !std::isspace(static_cast<unsigned char>(*end)))) {
+        throw core::InputError(path + ":" + std::to_string(number) + ": expected x y z numbers");
       }
-      const int size = PlySize(properties[k].first);
-      if (offset + static_cast<std::size_t>(size) > data.size())
-        throw core::InputError(path + ": PLY data ends before its " + std::to_string(count) +
-                               " vertices");
-      v[k] = PlyValue(data.data() + offset, properties[k].first);
-      offset += static_cast<std::size_t>(size);
+      at = end;
     }
-    c.points.emplace_back(static_cast<float>(v[0]), static_cast<float>(v[1]),
-                          static_cast<float>(v[2]));
-    for (std::size_t k = 3; k < properties.size(); ++k)
-      c.values[k - 3].push_back(static_cast<float>(v[k]));
+    for (int k = 0; k < 3; ++k) xyz[k].push_back(v[k]);
   }
-  return c;
+  return RawOf(std::move(xyz[0]), std::move(xyz[1]), std::move(xyz[2]));
+}
+
+std::size_t CoordinateField(const RawCloud& raw, const char* name, const std::string& path) {
+  for (std::size_t k = 0; k < raw.fields.size(); ++k) {
+    if (raw.fields[k].name != name) continue;
+    if (raw.fields[k].type.count != 1) {
+      throw core::InputError(path + ": field " + name + " has COUNT " +
+                             std::to_string(raw.fields[k].type.count) + "; x y z need COUNT 1");
+    }
+    return k;
+  }
+  throw core::InputError(path + ": the cloud has no field " + name + "; it needs x, y and z");
+}
+
+// The centre of the points' bounds rounded to whole metres, or zero for a cloud near zero.
+Eigen::Vector3d AutoOrigin(const std::vector<Eigen::Vector3d>& xyz) {
+  if (xyz.empty()) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d lo = xyz.front(), hi = xyz.front();
+  for (const Eigen::Vector3d& p : xyz) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) <= kAutoOriginBeyond) {
+    return Eigen::Vector3d::Zero();
+  }
+  return (0.5 * (lo + hi)).array().round().matrix();
+}
+
+FieldCloud FromRaw(RawCloud raw, const std::string& path, const ReadOptions& options,
+                   const Eigen::Isometry3d& viewpoint) {
+  const std::size_t ix = CoordinateField(raw, "x", path), iy = CoordinateField(raw, "y", path),
+                    iz = CoordinateField(raw, "z", path);
+  FieldCloud cloud;
+  cloud.file = path;
+  cloud.double_xyz = raw.fields[ix].type.size == 8 || raw.fields[iy].type.size == 8 ||
+                     raw.fields[iz].type.size == 8;
+  cloud.viewpoint = options.apply_viewpoint ? Eigen::Isometry3d::Identity() : viewpoint;
+  std::vector<Eigen::Vector3d> xyz;
+  std::vector<std::size_t> kept;
+  xyz.reserve(raw.points);
+  for (std::size_t i = 0; i < raw.points; ++i) {
+    Eigen::Vector3d p(raw.fields[ix].values[i], raw.fields[iy].values[i], raw.fields[iz].values[i]);
+    if (options.apply_viewpoint) p = viewpoint * p;
+    if (!p.allFinite()) continue;
+    xyz.push_back(p);
+    kept.push_back(i);
+  }
+  cloud.dropped = raw.points - kept.size();
+  cloud.origin = options.origin ? *options.origin : AutoOrigin(xyz);
+  cloud.points.reserve(xyz.size());
+  for (const Eigen::Vector3d& p : xyz) cloud.points.push_back((p - cloud.origin).cast<float>());
+  cloud.width = cloud.dropped == 0 ? raw.width : static_cast<std::uint32_t>(kept.size());
+  cloud.height = cloud.dropped == 0 ? raw.height : 1;
+  for (std::size_t k = 0; k < raw.fields.size(); ++k) {
+    if (k == ix || k == iy || k == iz) continue;
+    CloudField& f = raw.fields[k];
+    if (cloud.dropped > 0) {
+      const auto count = static_cast<std::size_t>(f.type.count);
+      std::vector<double> values;
+      values.reserve(kept.size() * count);
+      for (const std::size_t i : kept) {
+        values.insert(values.end(), f.values.begin() + i * count,
+                      f.values.begin() + (i + 1) * count);
+      }
+      f.values = std::move(values);
+    }
+    cloud.fields.push_back(std::move(f));
+  }
+  return cloud;
 }
 
 }  // namespace
 
-const std::vector<float>* FieldCloud::Find(const std::string& name) const {
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (fields[i] == name) return &values[i];
+const CloudField* FieldCloud::Find(const std::string& name) const {
+  for (const CloudField& f : fields) {
+    if (f.name == name) return &f;
   }
   return nullptr;
 }
 
-void FieldCloud::Set(const std::string& name, std::vector<float> v) {
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (fields[i] == name) {
-      values[i] = std::move(v);
+std::vector<float> FieldCloud::Floats(const std::string& name) const {
+  const CloudField* f = Find(name);
+  if (f == nullptr || f->type.count != 1) {
+    std::string known = "x, y, z";
+    for (const CloudField& g : fields) {
+      if (g.type.count == 1) known += ", " + g.name;
+    }
+    throw core::InputError(file + ": no field '" + name + "' with one value per point (it has " +
+                           known + ")");
+  }
+  return std::vector<float>(f->values.begin(), f->values.end());
+}
+
+void FieldCloud::Set(const std::string& name, const std::vector<float>& values) {
+  Set(name, kF4, std::vector<double>(values.begin(), values.end()));
+}
+
+void FieldCloud::Set(const std::string& name, FieldType type, std::vector<double> values) {
+  for (CloudField& f : fields) {
+    if (f.name == name) {
+      f.type = type;
+      f.values = std::move(values);
       return;
     }
   }
-  fields.push_back(name);
-  values.push_back(std::move(v));
+  fields.push_back({name, type, std::move(values)});
 }
 
-FieldCloud ReadCloudFile(const std::string& path) {
+FieldCloud ReadCloudFile(const std::string& path, const ReadOptions& options) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".pcd") {
-    sim::PcdCloud pcd = sim::ReadPcd(path);
-    FieldCloud c;
-    c.points = std::move(pcd.points_W);
-    c.fields = std::move(pcd.fields);
-    c.values = std::move(pcd.values);
-    return c;
+  if (options.apply_viewpoint && ext != ".pcd") {
+    throw core::InputError(path + ": only PCD files carry a VIEWPOINT to place the points by");
   }
-  if (ext == ".ply") return ReadPly(path);
-  if (ext == ".bin") return ReadKitti(path);
-  if (ext == ".xyz" || ext == ".txt") return ReadXyz(path);
+  if (ext == ".pcd") {
+    const Eigen::Isometry3d viewpoint = detail::CheckPcdFile(path);
+    return FromRaw(detail::ReadPcdWithPcl(path), path, options, viewpoint);
+  }
+  const Eigen::Isometry3d none = Eigen::Isometry3d::Identity();
+  if (ext == ".ply") {
+    if (!std::filesystem::exists(path)) {
+      throw core::InputError(path + ": point cloud file not found");
+    }
+    return FromRaw(detail::ReadPlyWithPcl(path), path, options, none);
+  }
+  if (ext == ".bin") return FromRaw(ReadKitti(path), path, options, none);
+  if (ext == ".xyz" || ext == ".txt") return FromRaw(ReadXyz(path), path, options, none);
   throw core::InputError(path + ": unknown point cloud type '" + ext +
                          "'; use .pcd, .ply, .bin (KITTI) or .xyz");
 }
 
-void WriteFieldPcd(const FieldCloud& c, const std::string& path) {
-  std::ostringstream h;
-  h << "# .PCD v0.7 - autoscan cloud\nVERSION 0.7\nFIELDS x y z";
-  for (const std::string& f : c.fields) h << ' ' << f;
-  h << "\nSIZE 4 4 4";
-  for (std::size_t i = 0; i < c.fields.size(); ++i) h << " 4";
-  h << "\nTYPE F F F";
-  for (std::size_t i = 0; i < c.fields.size(); ++i) h << " F";
-  h << "\nCOUNT 1 1 1";
-  for (std::size_t i = 0; i < c.fields.size(); ++i) h << " 1";
-  h << "\nWIDTH " << c.points.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
-    << c.points.size() << "\nDATA binary\n";
-  std::string out = h.str();
-  out.reserve(out.size() + c.points.size() * 4 * (3 + c.fields.size()));
-  for (std::size_t i = 0; i < c.points.size(); ++i) {
-    out.append(reinterpret_cast<const char*>(c.points[i].data()), 12);
-    for (const auto& v : c.values) out.append(reinterpret_cast<const char*>(&v[i]), 4);
+void WriteCloudPcd(const FieldCloud& cloud, const std::string& path, PcdEncoding encoding) {
+  const std::size_t n = cloud.points.size();
+  RawCloud raw;
+  raw.points = n;
+  raw.width = cloud.width;
+  raw.height = cloud.height;
+  const bool doubles = cloud.double_xyz || !cloud.origin.isZero();
+  const FieldType xyz_type{'F', doubles ? 8 : 4, 1};
+  std::vector<double> xyz[3];
+  for (auto& axis : xyz) axis.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = cloud.Stored(i);
+    for (int k = 0; k < 3; ++k) xyz[k][i] = p[k];
   }
-  core::WriteFileAtomically(path, out);
+  raw.fields = {{"x", xyz_type, std::move(xyz[0])},
+                {"y", xyz_type, std::move(xyz[1])},
+                {"z", xyz_type, std::move(xyz[2])}};
+  for (const CloudField& f : cloud.fields) {
+    if (f.values.size() != n * static_cast<std::size_t>(f.type.count)) {
+      throw core::Error(path + ": field " + f.name + " holds " + std::to_string(f.values.size()) +
+                        " values for " + std::to_string(n) + " points");
+    }
+    raw.fields.push_back(f);
+  }
+  detail::WritePcdWithPcl(raw, cloud.viewpoint, cloud.comment, path, encoding);
 }
 
 }  // namespace autoscan::sim

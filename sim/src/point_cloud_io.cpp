@@ -6,6 +6,7 @@
 
 #include "autoscan/core/atomic_file.h"
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/field_cloud.h"
 
 namespace autoscan::sim {
 namespace {
@@ -33,24 +34,33 @@ void PutRecord(std::string& out, const LidarPoint& p, ScanFrame frame, double st
   Put(out, static_cast<std::uint8_t>(p.label));
 }
 
-std::string Pcd(const LidarScan& scan, ScanFrame frame, const Eigen::Isometry3d& X_WL) {
-  std::ostringstream header;
-  const Eigen::Quaterniond q(X_WL.linear());
-  const Eigen::Vector3d t =
-      frame == ScanFrame::kSensor ? Eigen::Vector3d(X_WL.translation()) : Eigen::Vector3d::Zero();
-  const Eigen::Quaterniond r = frame == ScanFrame::kSensor ? q : Eigen::Quaterniond::Identity();
-  header.precision(9);
-  header << "# .PCD v0.7 - autoscan LiDAR scan ("
-         << (frame == ScanFrame::kSensor ? "sensor" : "world") << " frame, time relative to "
-         << scan.start_time << " s)\n"
-         << "VERSION 0.7\nFIELDS x y z intensity ring time label\nSIZE 4 4 4 4 2 8 1\nTYPE F F F F "
-            "U F U\n"
-         << "COUNT 1 1 1 1 1 1 1\nWIDTH " << scan.points.size() << "\nHEIGHT 1\nVIEWPOINT " << t.x()
-         << ' ' << t.y() << ' ' << t.z() << ' ' << r.w() << ' ' << r.x() << ' ' << r.y() << ' '
-         << r.z() << "\nPOINTS " << scan.points.size() << "\nDATA binary\n";
-  std::string out = header.str();
-  for (const LidarPoint& p : scan.points) PutRecord(out, p, frame, scan.start_time);
-  return out;
+// The scan as a cloud of its fields, the frame and the time base in the header's comment.
+FieldCloud AsCloud(const LidarScan& scan, ScanFrame frame, const Eigen::Isometry3d& X_WL) {
+  FieldCloud cloud;
+  const std::size_t n = scan.points.size();
+  std::vector<double> intensity(n), ring(n), time(n), label(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const LidarPoint& p = scan.points[i];
+    cloud.points.push_back(Coordinates(p, frame));
+    intensity[i] = p.intensity;
+    ring[i] = p.ring;
+    time[i] = p.time - scan.start_time;
+    label[i] = static_cast<double>(static_cast<std::uint8_t>(p.label));
+  }
+  cloud.width = static_cast<std::uint32_t>(n);
+  cloud.Set("intensity", {'F', 4, 1}, std::move(intensity));
+  cloud.Set("ring", {'U', 2, 1}, std::move(ring));
+  cloud.Set("time", {'F', 8, 1}, std::move(time));
+  cloud.Set("label", {'U', 1, 1}, std::move(label));
+  if (frame == ScanFrame::kSensor) cloud.viewpoint = X_WL;
+  std::ostringstream comment;
+  comment.precision(9);
+  comment << ".PCD v0.7 - autoscan LiDAR scan ("
+          << (frame == ScanFrame::kSensor ? "sensor frame, VIEWPOINT the sensor pose"
+                                          : "world frame")
+          << ", time relative to " << scan.start_time << " s)";
+  cloud.comment = comment.str();
+  return cloud;
 }
 
 std::string Ply(const LidarScan& scan, ScanFrame frame) {
@@ -84,7 +94,7 @@ void WriteScan(const LidarScan& scan, const std::string& path, ScanFrame frame,
                const Eigen::Isometry3d& X_WL) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".pcd") {
-    core::WriteFileAtomically(path, Pcd(scan, frame, X_WL));
+    WriteCloudPcd(AsCloud(scan, frame, X_WL), path);
   } else if (ext == ".ply") {
     core::WriteFileAtomically(path, Ply(scan, frame));
   } else if (ext == ".bin") {

@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "autoscan/render/image.h"
-#include "autoscan/sim/point_cloud_io.h"
+#include "autoscan/sim/field_cloud.h"
 #include "test_support.h"
 
 namespace autoscan {
@@ -401,17 +401,19 @@ TEST(Cli, AScanSeenFromItsOwnOriginIsVisibleInEveryBand) {
                           dir.Path("s.pcd"))
                   .code,
               0);
-    const Eigen::Vector3d v = sim::ReadPcd(dir.Path("s.pcd")).viewpoint.translation();
+    const Eigen::Vector3d v = sim::ReadCloudFile(dir.Path("s.pcd")).viewpoint.translation();
     const std::string viewpoint =
         std::to_string(v.x()) + "," + std::to_string(v.y()) + "," + std::to_string(v.z());
-    const Result r = RunAutoscan("cloud visibility " + dir.Path("s.pcd") + " -o " +
-                                 dir.Path("v.pcd") + " --viewpoint " + viewpoint);
+    // The sensor-frame scan placed in the world by its VIEWPOINT.
+    const Result r =
+        RunAutoscan("cloud visibility " + dir.Path("s.pcd") + " --apply-viewpoint -o " +
+                    dir.Path("v.pcd") + " --viewpoint " + viewpoint);
     ASSERT_EQ(r.code, 0) << r.output;
-    const sim::PcdCloud seen = sim::ReadPcd(dir.Path("v.pcd"));
-    const std::vector<float>& visible = seen.Field("visible");
+    const sim::FieldCloud seen = sim::ReadCloudFile(dir.Path("v.pcd"));
+    const std::vector<float> visible = seen.Floats("visible");
     std::array<int, 3> total{}, marked{};
     for (std::size_t i = 0; i < visible.size(); ++i) {
-      const double range = (seen.points_W[i].cast<double>() - v).norm();
+      const double range = (seen.points[i].cast<double>() - v).norm();
       const std::size_t band = range < 6 ? 0 : range < 12 ? 1 : 2;
       if (range >= 24) continue;
       ++total[band];
@@ -436,26 +438,27 @@ TEST(Cli, CloudCommandsKeepEveryPointAndAddTheirFields) {
                         " --pose 0,0,0 --sensor vlp16 --frame world --out " + dir.Path("s.pcd"))
                 .code,
             0);
-  const sim::PcdCloud input = sim::ReadPcd(dir.Path("s.pcd"));
+  const sim::FieldCloud input = sim::ReadCloudFile(dir.Path("s.pcd"));
   const Result ground =
       RunAutoscan("cloud ground " + dir.Path("s.pcd") + " -o " + dir.Path("g.pcd"));
   ASSERT_EQ(ground.code, 0) << ground.output;
   EXPECT_NE(ground.output.find("ground precision"), std::string::npos) << ground.output;
-  const sim::PcdCloud g = sim::ReadPcd(dir.Path("g.pcd"));
-  ASSERT_EQ(g.points_W.size(), input.points_W.size());
-  EXPECT_EQ(g.points_W.front(), input.points_W.front());  // same order
-  EXPECT_EQ(g.points_W.back(), input.points_W.back());
-  EXPECT_EQ(g.Field("ring"), input.Field("ring"));  // input fields kept
-  const std::vector<float>& flags = g.Field("ground");
+  const sim::FieldCloud g = sim::ReadCloudFile(dir.Path("g.pcd"));
+  ASSERT_EQ(g.points.size(), input.points.size());
+  EXPECT_EQ(g.points.front(), input.points.front());  // same order
+  EXPECT_EQ(g.points.back(), input.points.back());
+  EXPECT_EQ(g.Find("ring")->values, input.Find("ring")->values);  // input fields kept
+  EXPECT_EQ(g.Find("ring")->type, input.Find("ring")->type);      // with their types
+  const std::vector<float> flags = g.Floats("ground");
   EXPECT_GT(std::count(flags.begin(), flags.end(), 1.0f), 1000);
   const Result guidance =
       RunAutoscan("cloud guidance " + dir.Path("s.pcd") + " -o " + dir.Path("t.pcd") +
                   " --robot 0,0,0.5 --viewpoint 0,0,1.2 --history \"3,3,1.2\" --sites " +
                   dir.Path("sites.csv"));
   ASSERT_EQ(guidance.code, 0) << guidance.output;
-  const sim::PcdCloud t = sim::ReadPcd(dir.Path("t.pcd"));
+  const sim::FieldCloud t = sim::ReadCloudFile(dir.Path("t.pcd"));
   for (const char* f : {"ground", "phi_d", "phi_m", "phi", "rho", "rho_smooth", "tau"}) {
-    EXPECT_EQ(t.Field(f).size(), input.points_W.size()) << f;
+    EXPECT_EQ(t.Floats(f).size(), input.points.size()) << f;
   }
   std::ifstream sites(dir.Path("sites.csv"));
   std::string header, first;
@@ -476,12 +479,28 @@ TEST(Cli, CloudCommandsKeepEveryPointAndAddTheirFields) {
                 .code,
             0);
   EXPECT_EQ(RunAutoscan("cloud ground " + dir.Path("s.bin") + " -o " + dir.Path("b.pcd")).code, 0);
-  std::ofstream(dir.Path("nan.xyz")) << "0 0 0\n1 nan 0\n";
+  // NaN placeholder points are left out and counted; --compress writes binary_compressed.
+  std::ofstream(dir.Path("nan.xyz")) << "0 0 0\n1 nan 0\n1 0 0\n0 1 0\n";
+  const Result nan =
+      RunAutoscan("cloud ground " + dir.Path("nan.xyz") + " --compress -o " + dir.Path("nan.pcd"));
+  ASSERT_EQ(nan.code, 0) << nan.output;
+  EXPECT_NE(nan.output.find("dropped 1 points whose x, y or z is not finite"), std::string::npos)
+      << nan.output;
+  EXPECT_EQ(sim::ReadCloudFile(dir.Path("nan.pcd")).points.size(), 3u);
+  std::ifstream compressed(dir.Path("nan.pcd"));
+  std::stringstream nan_text;
+  nan_text << compressed.rdbuf();
+  EXPECT_NE(nan_text.str().find("DATA binary_compressed"), std::string::npos);
+  std::ofstream(dir.Path("word.xyz")) << "0 0 0\n1 one 0\n";
   std::ofstream(dir.Path("p.xyz")) << "0 0 0\n1 0 0\n0 1 0\n";
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"cloud visibility " + dir.Path("s.pcd") + " -o " + dir.Path("x.pcd"), "needs --viewpoint"},
-      {"cloud ground " + dir.Path("nan.xyz") + " -o " + dir.Path("x.pcd"),
-       "nan.xyz:2: expected x y z numbers"},
+      {"cloud ground " + dir.Path("word.xyz") + " -o " + dir.Path("x.pcd"),
+       "word.xyz:2: expected x y z numbers"},
+      {"cloud ground " + dir.Path("p.xyz") + " --origin 1,2 -o " + dir.Path("x.pcd"),
+       "--origin '1,2': give x,y,z"},
+      {"cloud ground " + dir.Path("p.xyz") + " --apply-viewpoint -o " + dir.Path("x.pcd"),
+       "only PCD files carry a VIEWPOINT"},
       {"cloud ground " + dir.Path("s.las") + " -o " + dir.Path("x.pcd"),
        "unknown point cloud type"},
       {"cloud ground " + dir.Path("p.xyz") + " -o " + dir.Path("x.ply"), "name it *.pcd"},

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/field_cloud.h"
 #include "test_support.h"
 
 namespace autoscan::sim {
@@ -82,26 +83,34 @@ TEST(PointCloudIo, PlyAndKittiBinLayouts) {
   EXPECT_EQ(v[3], 0.5f);
 }
 
-TEST(PointCloudIo, PcdReadsBackThroughItsViewpoint) {
+// As PCL keeps it: VIEWPOINT is the acquisition pose and the points stay as stored, unless the
+// reader is asked to place them by it.
+TEST(PointCloudIo, PcdKeepsItsViewpointAndPlacesByItWhenAsked) {
   test::ScratchDir dir;
   const Eigen::Isometry3d X_WL =
       Eigen::Translation3d(5, -2, 1) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
   WriteScan(TwoPoints(), dir.Path("s.pcd"), ScanFrame::kSensor, X_WL);
-  const PcdCloud cloud = ReadPcd(dir.Path("s.pcd"));
-  ASSERT_EQ(cloud.points_W.size(), 2u);
+  const FieldCloud stored = ReadCloudFile(dir.Path("s.pcd"));
+  ASSERT_EQ(stored.points.size(), 2u);
+  EXPECT_EQ(stored.points[0], Eigen::Vector3f(1, 2, 3));
+  EXPECT_LT((stored.viewpoint.matrix() - X_WL.matrix()).norm(), 1e-6);
+  const FieldCloud placed =
+      ReadCloudFile(dir.Path("s.pcd"), {.origin = std::nullopt, .apply_viewpoint = true});
   const Eigen::Vector3f expected = (X_WL * Eigen::Vector3d(1, 2, 3)).cast<float>();
-  EXPECT_LT((cloud.points_W[0] - expected).norm(), 1e-5f);
-  EXPECT_EQ(cloud.fields, (std::vector<std::string>{"intensity", "ring", "time", "label"}));
-  EXPECT_EQ(cloud.Field("ring"), (std::vector<float>{7, 39}));
-  EXPECT_EQ(cloud.Field("label")[0], static_cast<float>(SemanticClass::kBuilding));
-  EXPECT_NEAR(cloud.Field("time")[1], 0.025f, 1e-6f);
-  try {
-    cloud.Field("confidence");
-    ADD_FAILURE() << "no such field";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("it has x, y, z, intensity, ring"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_LT((placed.points[0] - expected).norm(), 1e-5f);
+  EXPECT_TRUE(placed.viewpoint.isApprox(Eigen::Isometry3d::Identity()));
+  std::vector<std::string> names;
+  for (const CloudField& f : placed.fields) names.push_back(f.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"intensity", "ring", "time", "label"}));
+  EXPECT_EQ(placed.Find("ring")->type, (FieldType{'U', 2, 1}));
+  EXPECT_EQ(placed.Floats("ring"), (std::vector<float>{7, 39}));
+  EXPECT_EQ(placed.Floats("label")[0], static_cast<float>(SemanticClass::kBuilding));
+  EXPECT_NEAR(placed.Find("time")->values[1], 0.025, 1e-12);
+  const std::string e = test::ErrorOf<InputError>([&] { placed.Floats("confidence"); });
+  EXPECT_NE(e.find("it has x, y, z, intensity, ring"), std::string::npos) << e;
+  // The header says what the file holds.
+  EXPECT_NE(Read(dir.Path("s.pcd")).find("sensor frame, VIEWPOINT the sensor pose"),
+            std::string::npos);
 }
 
 TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
@@ -114,18 +123,23 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
       write("a.pcd",
             "VERSION 0.7\nFIELDS x y z confidence\nSIZE 4 4 4 4\nTYPE F F F F\n"
             "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3 0.5\n4 5 6 0.25\n");
-  const PcdCloud cloud = ReadPcd(ascii);
-  EXPECT_EQ(cloud.points_W[1], Eigen::Vector3f(4, 5, 6));
-  EXPECT_EQ(cloud.Field("confidence"), (std::vector<float>{0.5f, 0.25f}));
+  const FieldCloud cloud = ReadCloudFile(ascii);
+  EXPECT_EQ(cloud.points[1], Eigen::Vector3f(4, 5, 6));
+  EXPECT_EQ(cloud.Floats("confidence"), (std::vector<float>{0.5f, 0.25f}));
   const auto error_of = [](const std::string& path) {
-    return test::ErrorOf<InputError>([&] { ReadPcd(path); });
+    return test::ErrorOf<InputError>([&] { ReadCloudFile(path); });
   };
   EXPECT_NE(error_of(dir.Path("missing.pcd")).find("not found"), std::string::npos);
   EXPECT_NE(error_of(write("n.pcd", "hello\n")).find("no DATA line"), std::string::npos);
   EXPECT_NE(error_of(write("c.pcd",
                            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA "
                            "ascii\n1 2 3\n4 5\n"))
-                .find("point 1 field z"),
+                .find("point 1 field z is missing"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("w.pcd",
+                           "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA "
+                           "ascii\n1 2 3\n4 5 abc\n"))
+                .find("point 1 field z: 'abc' is not a number"),
             std::string::npos);
   EXPECT_NE(error_of(write("s.pcd",
                            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA "
@@ -143,17 +157,27 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
         << data;
   }
   // The last ascii value may end the file.
-  EXPECT_EQ(
-      ReadPcd(write("e.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA ascii\n7 8 9"))
-          .points_W[0],
-      Eigen::Vector3f(7, 8, 9));
-  EXPECT_NE(error_of(write("z.pcd", "FIELDS y x z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 0\nDATA ascii\n"))
-                .find("x y z first"),
-            std::string::npos);
+  EXPECT_EQ(ReadCloudFile(
+                write("e.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA ascii\n7 8 9"))
+                .points[0],
+            Eigen::Vector3f(7, 8, 9));
+  // x y z may come in any order, among other fields.
+  EXPECT_EQ(ReadCloudFile(write("z.pcd",
+                                "FIELDS i y x z\nSIZE 4 4 4 4\nTYPE F F F F\nPOINTS 1\nDATA "
+                                "ascii\n9 2 1 3\n"))
+                .points[0],
+            Eigen::Vector3f(1, 2, 3));
+  EXPECT_NE(
+      error_of(write("n3.pcd", "FIELDS x y i\nSIZE 4 4 4\nTYPE F F F\nPOINTS 0\nDATA ascii\n"))
+          .find("needs fields x, y and z"),
+      std::string::npos);
   EXPECT_NE(error_of(write("l.pcd",
                            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 0\nDATA "
-                           "binary_compressed\n"))
-                .find("binary_compressed is not supported"),
+                           "zipped\n"))
+                .find("DATA 'zipped' is not an encoding PCD has"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("t.pcd", "FIELDS x y z\nSIZE 4 4 3\nTYPE F F F\nPOINTS 0\nDATA ascii\n"))
+                .find("field z (TYPE F, SIZE 3, COUNT 1) is not a PCD type"),
             std::string::npos);
 }
 

@@ -12,7 +12,7 @@
 #include <stop_token>
 #include <string>
 
-#include "autoscan/sim/point_cloud_io.h"
+#include "autoscan/sim/field_cloud.h"
 #include "autoscan/trial/plan_files.h"
 #include "autoscan/trial/trial_folder.h"
 #include "test_support.h"
@@ -133,12 +133,12 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
   // The plans and sites read back with the project's own readers; the map has its fields.
   EXPECT_GE(ReadPathCsv((a / "plan.csv").string()).size(), 2u);
   EXPECT_FALSE(ReadSitesCsv((a / "sites.csv").string()).empty());
-  const sim::PcdCloud map = sim::ReadPcd((a / "map.pcd").string());
-  EXPECT_EQ(map.points_W.size(), m["map_points"].get<std::size_t>());
+  const sim::FieldCloud map = sim::ReadCloudFile((a / "map.pcd").string());
+  EXPECT_EQ(map.points.size(), m["map_points"].get<std::size_t>());
   for (const char* field : {"label", "confidence", "ground", "hits", "scans"}) {
-    EXPECT_EQ(map.Field(field).size(), map.points_W.size()) << field;
+    EXPECT_EQ(map.Floats(field).size(), map.points.size()) << field;
   }
-  for (const float c : map.Field("confidence")) {
+  for (const float c : map.Floats("confidence")) {
     EXPECT_GE(c, 0.0f);
     EXPECT_LE(c, 1.0f);
   }

@@ -14,8 +14,8 @@
 #include "autoscan/render/render_errors.h"
 #include "autoscan/render/renderer.h"
 #include "autoscan/sim/errors.h"
+#include "autoscan/sim/field_cloud.h"
 #include "autoscan/sim/lidar.h"
-#include "autoscan/sim/point_cloud_io.h"
 #include "autoscan/sim/simulation.h"
 #include "autoscan/trial/plan_files.h"
 #include "autoscan/trial/scene.h"
@@ -30,14 +30,21 @@ struct CloudToDraw {
   std::vector<float> values;
 };
 
-CloudToDraw FromPcd(const std::string& file, const std::string& color) {
-  sim::PcdCloud pcd = sim::ReadPcd(file);
+// A cloud file in the world's coordinates: no origin shift; a sensor-frame scan placed by its
+// VIEWPOINT when asked.
+CloudToDraw FromFile(const std::string& file, bool apply_viewpoint, const std::string& color) {
+  sim::ReadOptions read;
+  read.origin = Eigen::Vector3d::Zero();
+  read.apply_viewpoint = apply_viewpoint;
+  sim::FieldCloud cloud = sim::ReadCloudFile(file, read);
   CloudToDraw c;
-  c.points = std::move(pcd.points_W);
+  c.points = std::move(cloud.points);
   if (color == "label") {
-    for (const float v : pcd.Field("label")) c.labels.push_back(static_cast<sim::SemanticClass>(v));
+    for (const float v : cloud.Floats("label")) {
+      c.labels.push_back(static_cast<sim::SemanticClass>(v));
+    }
   } else if (color != "height") {
-    c.values = pcd.Field(color);
+    c.values = cloud.Floats(color);
   }
   return c;
 }
@@ -123,7 +130,7 @@ SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
   }
   // Input files before EGL and physics, so a typo fails fast.
   CloudToDraw cloud;
-  if (!o.cloud.empty()) cloud = FromPcd(o.cloud, o.color);
+  if (!o.cloud.empty()) cloud = FromFile(o.cloud, o.apply_viewpoint, o.color);
   std::vector<Eigen::Vector3d> path;
   if (!o.path.empty()) path = ReadPathCsv(o.path);
   std::vector<SiteRecord> sites;

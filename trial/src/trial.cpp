@@ -626,9 +626,7 @@ void Trial::FillMap(TrialResult& r) const {
   }
   r.map.points = std::move(planner_map.points);
   r.map.Set("label", std::move(label));
-  for (std::size_t k = 0; k < planner_map.fields.size(); ++k) {
-    r.map.Set(planner_map.fields[k], std::move(planner_map.values[k]));
-  }
+  for (sim::CloudField& f : planner_map.fields) r.map.Set(f.name, f.type, std::move(f.values));
 }
 
 }  // namespace

@@ -251,7 +251,7 @@ std::string MetricsJson(const TrialSpec& spec, const TrialResult& r) {
 
 void WriteTrialFolder(const TrialSpec& spec, const TrialResult& r, const std::string& dir) {
   const auto file = [&](const char* name) { return (fs::path(dir) / name).string(); };
-  sim::WriteFieldPcd(r.map, file("map.pcd"));
+  sim::WriteCloudPcd(r.map, file("map.pcd"));
   core::WriteFileAtomically(file("timeline.csv"),
                             TimelineCsv(r.timeline, r.wheels, r.timeline_extra));
   core::WriteFileAtomically(file("trajectory.tum"), TrajectoryTum(r.timeline));

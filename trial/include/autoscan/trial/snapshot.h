@@ -1,5 +1,5 @@
 #pragma once
-/// One off-screen picture of a world with the robot at a pose, and optionally a cloud (a PCD
+/// One off-screen picture of a world with the robot at a pose, and optionally a cloud (a cloud
 /// file or a LiDAR sweep from the pose), a path and sites from CSV files and a driven trajectory
 /// (TUM): `autoscan render`.
 
@@ -15,7 +15,8 @@ struct SnapshotSpec {
   std::optional<core::Pose2> pose;  // the robot's pose; default: the trajectory's last pose, else
                                     // the world's spawn
   std::string camera = "chase";     // chase, top, orbit or fixed
-  std::string cloud;                // optional PCD file to draw
+  std::string cloud;                // optional cloud file to draw (.pcd, .ply, .bin, .xyz)
+  bool apply_viewpoint = false;     // place a sensor-frame PCD by its VIEWPOINT
   bool scan = false;                // take one LiDAR sweep from the pose and draw it
   std::string color = "height";     // height, label or a scalar field (a PCD field, intensity)
   std::string path;                 // optional path CSV (x,y[,z]; the latest t) drawn as a line
