@@ -7,6 +7,7 @@ autoscan_add_module(trial
   src/drive.cpp
   src/file_hash.cpp
   src/known_area.cpp
+  src/localization.cpp
   src/map_worker.cpp
   src/metrics.cpp
   src/paper_planner.cpp

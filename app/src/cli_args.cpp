@@ -3,6 +3,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "autoscan/core/did_you_mean.h"
 #include "autoscan/core/errors.h"
 #include "autoscan/core/params.h"
 #include "autoscan/trial/path_tracker.h"
@@ -41,6 +42,20 @@ trial::ParamOverrides ParseParams(const std::vector<std::string>& assignments) {
 void AddParamOption(CLI::App& cmd, std::vector<std::string>& assignments) {
   Repeated(cmd, "--param", assignments,
            "key=value, repeatable (the keys: below, or `autoscan params`)");
+}
+
+void AddLocalizationOption(CLI::App& cmd, std::string& name) {
+  WithDefault(cmd, "--localization", name,
+              "Where the planner, the tracker and the map believe the robot is: truth, or "
+              "odometry (wheels and a gyro, drifting); metrics stay against the truth");
+}
+
+trial::LocalizationMode LocalizationModeOf(const std::string& name) {
+  const std::vector<std::string> names = trial::LocalizationParamTable().Docs().front().choices;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return static_cast<trial::LocalizationMode>(k);
+  }
+  throw core::InputError("--localization '" + name + "': use " + core::JoinNames(names));
 }
 
 void BudgetFlags::Add(CLI::App& cmd) {

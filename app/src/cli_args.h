@@ -23,6 +23,11 @@ trial::ParamOverrides ParseParams(const std::vector<std::string>& assignments);
 /// Adds the repeatable `--param key=value` option.
 void AddParamOption(CLI::App& cmd, std::vector<std::string>& assignments);
 
+/// --localization NAME (truth, odometry): where the planner, tracker and map believe the robot is.
+void AddLocalizationOption(CLI::App& cmd, std::string& name);
+/// The mode --localization names; InputError naming the valid ones otherwise.
+trial::LocalizationMode LocalizationModeOf(const std::string& name);
+
 /// The budget flags (--budget-m, --budget-s, --budget-wh; at most one).
 struct BudgetFlags {
   std::optional<double> metres, seconds, watt_hours;

@@ -16,10 +16,12 @@ struct DriveOptions {
   std::string out;
   bool force = false;
   bool quiet = false;
+  std::string localization = "truth";
 };
 
 int Run(DriveOptions& o, Interrupts& interrupts) {
   o.spec.recorder.overlay = !o.no_overlay;
+  o.spec.localization.mode = LocalizationModeOf(o.localization);
   trial::DriveHooks hooks;
   if (!o.quiet) {
     hooks.progress = [](double t, double total) {
@@ -59,6 +61,7 @@ void AddDriveCommand(CLI::App& app, Commands& commands) {
   Optional(*cmd, "--sensor", s.sensor,
            "Sensor preset or spec file for --scans; default: the world's");
   WithDefault(*cmd, "--threads", s.threads, "Ray-casting threads for --scans (0: every core)");
+  AddLocalizationOption(*cmd, o->localization);
   AddRecorderFlags(*cmd, s.recorder, o->no_overlay);
   commands.push_back({cmd, [o](Interrupts& i) { return Run(*o, i); }});
 }

@@ -23,11 +23,13 @@ struct RunOptions {
   bool force = false;
   bool quiet = false;
   std::string from;  // a trial folder to replay
+  std::string localization = "truth";
 };
 
 // The flags that say what the trial is: a replay takes them all from the stored spec.
-const std::vector<std::string> kSpecFlags = {"world",    "--planner", "--tracker", "--robot",
-                                             "--sensor", "--seed",    "--param"};
+const std::vector<std::string> kSpecFlags = {"world",   "--planner",     "--tracker",
+                                             "--robot", "--sensor",      "--seed",
+                                             "--param", "--localization"};
 
 void PrintProgress(const trial::TrialProgress& p) {
   std::fprintf(stderr,
@@ -52,7 +54,9 @@ trial::TrialSpec SpecOf(const RunOptions& o, const CLI::App& cmd) {
   if (o.from.empty()) {
     if (o.spec.world.empty()) throw core::InputError("run: give a WORLD file (or --from TRIALDIR)");
     trial::TrialSpec spec = o.spec;
-    spec.params = ParseParams(o.params);
+    std::vector<std::string> assignments = o.params;
+    if (Given(cmd, "--localization")) assignments.push_back("localization.mode=" + o.localization);
+    spec.params = ParseParams(assignments);
     spec.budget = o.budget.Resolve();
     spec.recorder.overlay = !o.no_overlay;
     return spec;
@@ -126,6 +130,7 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
   AddRecorderFlags(*cmd, s.recorder, o->no_overlay);
   o->budget.Add(*cmd);
   AddParamOption(*cmd, o->params);
+  AddLocalizationOption(*cmd, o->localization);
   Footer(*cmd, TrialHelpFooter(s.planner, s.tracker));
   commands.push_back({cmd, [o, cmd](Interrupts& i) { return Run(*o, *cmd, i); }});
 }

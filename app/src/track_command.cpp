@@ -20,6 +20,7 @@ struct TrackOptions {
   std::string out;
   bool force = false;
   bool quiet = false;
+  std::string localization = "truth";
 };
 
 int Run(TrackOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
@@ -27,6 +28,7 @@ int Run(TrackOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
     if (Given(cmd, "--" + key)) o.spec.params.emplace_back(key, value);
   }
   for (const auto& p : ParseParams(o.params)) o.spec.params.push_back(p);
+  o.spec.localization.mode = LocalizationModeOf(o.localization);
   for (const Eigen::Vector3d& p : trial::ReadPathCsv(o.spec.path_file)) {
     o.spec.path.push_back(p.head<2>());
   }
@@ -65,6 +67,7 @@ void AddTrackCommand(CLI::App& app, Commands& commands) {
                 d.meaning + (d.unit.empty() ? "" : " [" + d.unit + "]"));
   }
   AddParamOption(*cmd, o->params);
+  AddLocalizationOption(*cmd, o->localization);
   commands.push_back({cmd, [o, cmd](Interrupts& i) { return Run(*o, *cmd, i); }});
 }
 

@@ -142,6 +142,34 @@ TEST(Cli, DriveWritesItsOutputs) {
   }
 }
 
+// On hills with slip the wheels alone, integrated flat (the drive's odometry_error_m), lose
+// the robot by far more than dead reckoning with a gyro and the AHRS's tilt does.
+TEST(Cli, DriveLogsTheBeliefOfDeadReckoningBesideTheTruth) {
+  test::ScratchDir dir;
+  const std::string out = dir.Path("hills");
+  const Result r = RunAutoscan("drive " + World("hills") +
+                               " --cmd \"0.8,0.3,20;0.8,-0.3,20\" --localization odometry --out " +
+                               out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json m = ReadJson(fs::path(out) / "metrics.json");
+  const nlohmann::json& l = m["localization"];
+  EXPECT_EQ(l["mode"], "odometry");
+  const double believed_error =
+      l["drift_percent"].get<double>() / 100 * m["distance_m"].get<double>();
+  EXPECT_GT(believed_error, 0.0);
+  EXPECT_LT(believed_error, 0.5 * m["odometry_error_m"].get<double>());
+  EXPECT_LE(l["ate_rmse_m"].get<double>(), l["ate_max_m"].get<double>());
+  EXPECT_TRUE(l["rpe_10m_m"].is_number());
+  EXPECT_NE(ReadFile(fs::path(out) / "trajectory_estimated.tum"),
+            ReadFile(fs::path(out) / "trajectory.tum"));
+  const Result bad = RunAutoscan("drive " + World("flat") + " --cmd \"1,0,1\" --localization gps" +
+                                 " --out " + dir.Path("x"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--localization 'gps': use truth, odometry"), std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(fs::exists(dir.Path("x")));
+}
+
 TEST(Cli, BadInputIsOneLineExitTwoAndNoOutput) {
   test::ScratchDir dir;
   const std::string bad_world =
@@ -540,6 +568,15 @@ TEST(Cli, TrackDrivesAPathAndWritesItsErrors) {
             "t,x,y,yaw,v_cmd,w_cmd,v,w,cross_track,heading_error,speed_error,progress,rotating,"
             "blocked");
   EXPECT_TRUE(fs::exists(dir.Path("t/trajectory.tum")));
+  EXPECT_EQ(s["localization"]["mode"], "truth");
+  // The tracker can go by dead reckoning; its errors stay the truth's.
+  const Result odometry = RunAutoscan("track " + World("flat") + " --path " + dir.Path("l.csv") +
+                                      " --localization odometry --quiet --out " + dir.Path("o"));
+  ASSERT_EQ(odometry.code, 0) << odometry.output;
+  const nlohmann::json o = ReadJson(dir.Path("o/summary.json"));
+  EXPECT_EQ(o["localization"]["mode"], "odometry");
+  EXPECT_GT(o["localization"]["ate_max_m"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(dir.Path("o/trajectory_estimated.tum")));
   std::ofstream(dir.Path("one.csv")) << "x,y\n0,0\n";
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"--path " + dir.Path("l.csv") + " --tracker.speed -1", "speed = -1: must be > 0"},
@@ -838,7 +875,7 @@ TEST(Cli, RunFromATrialFolderReplaysItAndRefusesToChangeIt) {
   EXPECT_EQ(ma, mb);
   for (const std::string& flag :
        std::vector<std::string>{" --seed 4", " --param tracker.speed=1", " --budget-s 9",
-                                " --planner paper", " " + yard}) {
+                                " --planner paper", " --localization odometry", " " + yard}) {
     const Result r = RunAutoscan("run --from " + dir.Path("t") + flag + " --out " + dir.Path("x"));
     EXPECT_EQ(r.code, 2) << flag << ": " << r.output;
     EXPECT_NE(r.output.find("replays the stored spec"), std::string::npos) << r.output;

@@ -67,8 +67,8 @@ nlohmann::json MetricsOf(const fs::path& dir) {
 }
 
 // The files that must be the same, bit for bit, when a trial is run again.
-constexpr const char* kDataFiles[] = {"timeline.csv", "trajectory.tum", "map.pcd", "plan.csv",
-                                      "sites.csv"};
+constexpr const char* kDataFiles[] = {"timeline.csv", "trajectory.tum", "trajectory_estimated.tum",
+                                      "map.pcd",      "plan.csv",       "sites.csv"};
 
 TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
   test::ScratchDir dir;
@@ -158,6 +158,46 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
   again.erase("compute");
   EXPECT_EQ(first, again);
   for (const char* f : kDataFiles) EXPECT_TRUE(Read(a / f) == Read(b / f)) << f;
+}
+
+// With the truth the belief is the truth. With dead reckoning whose gyro carries a large bias the
+// belief drifts: the planner, the tracker and the map go by it, so the map's points stand off
+// the true surfaces, while the metrics (the trajectory, collisions, coverage) stay the truth's.
+TEST(Trial, OdometryDriftShowsInTheMapAndTheLocalizationMetrics) {
+  test::ScratchDir dir;
+  const fs::path truth = dir.path() / "truth", odometry = dir.path() / "odometry";
+  RunTrialToFolder(ShortTrial(2), truth.string(), false);
+  const nlohmann::json t = MetricsOf(truth);
+  EXPECT_EQ(t["localization"]["mode"], "truth");
+  EXPECT_EQ(t["localization"]["ate_max_m"].get<double>(), 0.0);
+  const auto poses = [](const fs::path& file) {  // past the comment line
+    const std::string text = Read(file);
+    return text.substr(text.find('\n'));
+  };
+  EXPECT_EQ(poses(truth / "trajectory_estimated.tum"), poses(truth / "trajectory.tum"));
+
+  TrialSpec spec = ShortTrial(2);
+  spec.params = {{"localization.mode", 1.0}, {"localization.gyro-turn-on-bias", 0.02}};
+  const TrialResult r = RunTrialToFolder(spec, odometry.string(), false);
+  const nlohmann::json o = MetricsOf(odometry);
+  EXPECT_EQ(o["localization"]["mode"], "odometry");
+  EXPECT_EQ(o["params"]["localization.mode"], 1.0);
+  const double ate = o["localization"]["ate_rmse_m"].get<double>();
+  EXPECT_GT(ate, 0.05);
+  EXPECT_EQ(ate, r.localization_error.ate_rmse_m);
+  EXPECT_GE(o["localization"]["ate_max_m"].get<double>(), ate);
+  EXPECT_GT(o["localization"]["drift_percent"].get<double>(), 0.0);
+  // The believed trajectory is the one that drifted; the true one is what the physics drove.
+  const std::vector<TumPose> believed =
+      ReadTumTrajectory((odometry / "trajectory_estimated.tum").string());
+  const std::vector<TumPose> driven = ReadTumTrajectory((odometry / "trajectory.tum").string());
+  ASSERT_EQ(believed.size(), driven.size());
+  EXPECT_NEAR(
+      (believed.back().p - driven.back().p).norm(),
+      o["localization"]["drift_percent"].get<double>() / 100.0 * o["distance_m"].get<double>(),
+      0.2 * ate + 0.01);
+  // The map carries the drift: its points lie farther from the true surfaces.
+  EXPECT_GT(o["accuracy"]["rmse_m"].get<double>(), 2.0 * t["accuracy"]["rmse_m"].get<double>());
 }
 
 TEST(Trial, ReplaysFromItsFolderBitForBit) {

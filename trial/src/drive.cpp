@@ -16,6 +16,7 @@
 #include "autoscan/sim/simulation.h"
 #include "autoscan/trial/course.h"
 #include "autoscan/trial/timeline.h"
+#include "localization_json.h"
 #include "recorder.h"
 
 namespace autoscan::trial {
@@ -108,6 +109,7 @@ class Drive {
   std::unique_ptr<core::StagedDir> out_;
   std::unique_ptr<sim::Simulation> simulation_;
   std::unique_ptr<RevolutionWriter> scans_;
+  std::unique_ptr<Localizer> localizer_;  // from the course's start
   std::chrono::steady_clock::time_point wall_start_;
   std::vector<TimelineRow> rows_;
   double log_period_ = 0, next_log_ = 0, course_start_ = 0, settle_time_ = 0;
@@ -160,7 +162,7 @@ void Drive::Record() {
   slip_sum_ += vehicle.state().slip;
   ++steps_;
   if (simulation_->time() - course_start_ >= next_log_ - 1e-9) {
-    rows_.push_back({simulation_->time(), vehicle.state(), {}});
+    rows_.push_back({simulation_->time(), vehicle.state(), {}, localizer_->X_WR()});
     next_log_ += log_period_;
   }
 }
@@ -182,9 +184,10 @@ DriveSummary Drive::Run() {
   wall_start_ = std::chrono::steady_clock::now();
   const sim::Vehicle& vehicle = simulation_->vehicle();
   log_period_ = 1.0 / spec_.log_hz;
-  rows_.push_back({simulation_->time(), vehicle.state(), {}});
+  rows_.push_back({simulation_->time(), vehicle.state(), {}, std::nullopt});
   settle_time_ = simulation_->Settle();
   course_start_ = simulation_->time();
+  localizer_ = std::make_unique<Localizer>(vehicle, spec_.localization, 0);
   next_log_ = log_period_;
   if (scans_)
     scans_->Update(vehicle.state().X_WR, course_start_);  // the first column, at the start
@@ -198,6 +201,7 @@ DriveSummary Drive::Run() {
     segment_end += course_[i].duration;
     while (!stopped && simulation_->time() < segment_end - 0.5 * simulation_->world().step()) {
       simulation_->Step();
+      localizer_->Step(simulation_->world().step());
       Record();
       stopped = Stopped();
       if (!stopped && hooks_.progress && simulation_->time() >= next_progress) {
@@ -208,7 +212,7 @@ DriveSummary Drive::Run() {
   }
   // The end, unless the last step already logged it.
   if (rows_.back().t != simulation_->time())
-    rows_.push_back({simulation_->time(), vehicle.state(), {}});
+    rows_.push_back({simulation_->time(), vehicle.state(), {}, localizer_->X_WR()});
   Write();
   return summary_;
 }
@@ -242,6 +246,7 @@ void Drive::Write() {
       {"end_state", PoseJson(end)},
       {"odometry_end", {{"x", end.odometry.x}, {"y", end.odometry.y}, {"yaw", end.odometry.yaw}}},
       {"odometry_error_m", odom_error},
+      {"localization", LocalizationJson(spec_.localization.mode, CompareRows(rows_))},
       {"physics_steps", steps_},
       {"physics_hz", world_.physics.step_hz},
       {"effective_track_m", vehicle.params().effective_track},
@@ -250,6 +255,7 @@ void Drive::Write() {
   };
   core::WriteFileAtomically(out_->File("timeline.csv"), TimelineCsv(rows_, vehicle.wheels()));
   core::WriteFileAtomically(out_->File("trajectory.tum"), TrajectoryTum(rows_));
+  core::WriteFileAtomically(out_->File("trajectory_estimated.tum"), TrajectoryTum(rows_, true));
   if (recorder_) {
     recorder_->Close();
     metrics["video"] = {{"file", spec_.recorder.video},

@@ -67,7 +67,8 @@ const core::ParamTable<LoopParams>& LoopParamTable() {
                "coverage grid cell", "ours: docs/trial.md#metrics")
           .Add("metrics.coverage-range", &P::coverage_range, "m", Range::Positive(),
                "ground returns count for coverage up to this range",
-               "ours: about 2.5 sigma; docs/trial.md#metrics");
+               "ours: about 2.5 sigma; docs/trial.md#metrics")
+          .Nest(&P::localization, LocalizationParamTable(), "localization.");
   return table;
 }
 

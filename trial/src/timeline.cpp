@@ -47,11 +47,14 @@ std::string TimelineCsv(const std::vector<TimelineRow>& rows,
   return out;
 }
 
-std::string TrajectoryTum(const std::vector<TimelineRow>& rows) {
-  std::string out = "# t x y z qx qy qz qw (root link in world, metres, TUM format)\n";
+std::string TrajectoryTum(const std::vector<TimelineRow>& rows, bool believed) {
+  std::string out = believed ? "# t x y z qx qy qz qw (root link in world as the robot believed "
+                               "it, metres, TUM format)\n"
+                             : "# t x y z qx qy qz qw (root link in world, metres, TUM format)\n";
   for (const TimelineRow& r : rows) {
-    const Eigen::Vector3d p = r.state.X_WR.translation();
-    const Eigen::Quaterniond q(r.state.X_WR.linear());
+    const Eigen::Isometry3d& X = believed && r.believed ? *r.believed : r.state.X_WR;
+    const Eigen::Vector3d p = X.translation();
+    const Eigen::Quaterniond q(X.linear());
     Append(out, "%.6f", r.t);
     for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) Append(out, " %.9g", v);
     out += '\n';

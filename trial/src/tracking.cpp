@@ -12,6 +12,7 @@
 #include "autoscan/sim/simulation.h"
 #include "autoscan/trial/path_tracker.h"
 #include "autoscan/trial/timeline.h"
+#include "localization_json.h"
 
 namespace autoscan::trial {
 namespace {
@@ -84,6 +85,7 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
   sim::Simulation simulation(world);
   simulation.Settle();
   const sim::Vehicle& vehicle = simulation.vehicle();
+  Localizer localizer(vehicle, spec.localization, 0);
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<TimelineRow> rows;
   Errors errors;
@@ -94,7 +96,7 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
   while (simulation.time() - start < spec.timeout) {
     if (simulation.time() >= next - 1e-9) {
       next += 1.0 / spec.rate;
-      const Eigen::Isometry3d& X = vehicle.state().X_WR;
+      const Eigen::Isometry3d& X = localizer.X_WR();
       const planner::TrackerCommand c = tracker->Compute(
           {X.translation().head<2>(), core::YawOf(X), simulation.time() - start}, nullptr);
       if (c.arrived) {
@@ -103,9 +105,10 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
       }
       simulation.vehicle().SetCommand({c.v, c.w});
       errors.Add(simulation.time() - start, vehicle.state(), c, path);
-      rows.push_back({simulation.time(), vehicle.state(), {}});
+      rows.push_back({simulation.time(), vehicle.state(), {}, localizer.X_WR()});
     }
     simulation.Step();
+    localizer.Step(simulation.world().step());
     slip_sum += vehicle.state().slip;
     ++steps;
     if (!vehicle.state().upright) {
@@ -118,7 +121,7 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
     }
   }
   if (rows.empty() || rows.back().t != simulation.time()) {
-    rows.push_back({simulation.time(), vehicle.state(), {}});
+    rows.push_back({simulation.time(), vehicle.state(), {}, localizer.X_WR()});
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -145,12 +148,14 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
       {"energy_j", vehicle.state().energy},
       {"tracker_hz", spec.rate},
       {"tracker", spec.tracker},
+      {"localization", LocalizationJson(spec.localization.mode, CompareRows(rows))},
       {"params", params},
       // Wall-clock figures: everything outside "compute" is a function of the inputs.
       {"compute", {{"wall_time_s", wall}}},
   };
   core::WriteFileAtomically(dir.File("tracking.csv"), errors.csv);
   core::WriteFileAtomically(dir.File("trajectory.tum"), TrajectoryTum(rows));
+  core::WriteFileAtomically(dir.File("trajectory_estimated.tum"), TrajectoryTum(rows, true));
   core::WriteFileAtomically(dir.File("summary.json"), json.dump(2) + "\n");
   dir.Commit();
   return summary;

@@ -13,6 +13,7 @@
 #include "autoscan/sim/lidar.h"
 #include "autoscan/sim/simulation.h"
 #include "autoscan/trial/path_tracker.h"
+#include "localization_json.h"
 #include "map_worker.h"
 #include "recorder.h"
 #include "resolved_params.h"
@@ -151,13 +152,15 @@ class Trial {
   double WallSeconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   }
-  Eigen::Vector3f RobotPosition() const {
-    return simulation_->vehicle().state().X_WR.translation().cast<float>();
-  }
+  // Where the robot believes it is: what the planner, the tracker, the map and the supervisor's
+  // rules go by (the physics and the metrics go by the truth).
+  const Eigen::Isometry3d& Believed() const { return localizer_->X_WR(); }
+  Eigen::Vector3f RobotPosition() const { return Believed().translation().cast<float>(); }
   planner::TrackerPose RobotPose() const {
-    const Eigen::Isometry3d& X = simulation_->vehicle().state().X_WR;
+    const Eigen::Isometry3d& X = Believed();
     return {X.translation().head<2>(), core::YawOf(X), Now()};
   }
+
   std::vector<std::string> OverlayLines() const;
 
   const TrialSpec& spec_;
@@ -191,7 +194,9 @@ class Trial {
   std::vector<std::string> stage_names_;
   std::vector<std::vector<double>> stage_ms_;  // per stage, one value per cycle
   CollisionEpisodes episodes_;
-  std::vector<Eigen::Vector2d> driven_;
+  std::vector<Eigen::Vector2d> driven_;       // believed: the way back for a retreat
+  std::vector<Eigen::Vector2d> true_driven_;  // the truth: the driven path's curvature
+  std::unique_ptr<Localizer> localizer_;
   // What the result reports, filled in as the trial runs and completed by Finish().
   TrialResult r_;
   // Each revolution's points go into the planner's map on a thread of their own, in order, while
@@ -221,6 +226,7 @@ void Trial::Setup() {
   if (params_.planner->needs_known_scene) setup.known_scene = &simulation_->world();
   planner_ = params_.planner->make(setup, spec_.params);
   coverage_ = std::make_unique<Coverage>(simulation_->world(), p_.coverage_cell, p_.coverage_range);
+  localizer_ = std::make_unique<Localizer>(simulation_->vehicle(), p_.localization, spec_.seed);
   start_ = simulation_->time();
   start_distance_ = simulation_->vehicle().state().distance;
   start_energy_ = simulation_->vehicle().state().energy;
@@ -251,12 +257,23 @@ std::vector<std::string> Trial::OverlayLines() const {
 }
 
 void Trial::OnRevolution() {
-  const sim::LidarScan& scan = lidar_->revolution();
+  const sim::LidarScan& truth = lidar_->revolution();
   ++r_.revolutions;
+  // The returns where the robot believes they are: moved by the belief's error at the
+  // revolution's end (its change within a revolution is far below the sensor's noise).
+  const bool localized = localizer_->mode() != LocalizationMode::kTruth;
+  sim::LidarScan believed;
+  if (localized) {
+    const Eigen::Isometry3f error =
+        (Believed() * simulation_->vehicle().state().X_WR.inverse()).cast<float>();
+    believed.points = truth.points;
+    for (sim::LidarPoint& p : believed.points) p.p_W = error * p.p_W;
+  }
+  const sim::LidarScan& scan = localized ? believed : truth;
   Revolution revolution;
   revolution.points_W.reserve(scan.points.size());
   for (const sim::LidarPoint& p : scan.points) revolution.points_W.push_back(p.p_W);
-  revolution.X_WL = simulation_->vehicle().state().X_WR * X_RL_;
+  revolution.X_WL = Believed() * X_RL_;
   revolution.t = simulation_->time();
   {
     const StageClock::Scope timed(clock_, StageClock::kCoverage);
@@ -283,7 +300,7 @@ void Trial::Plan(bool forced) {
   replan_ = false;
   next_plan_ = simulation_->time() + p_.supervisor.plan_period;
   PlanRequest request;
-  request.X_WR = simulation_->vehicle().state().X_WR;
+  request.X_WR = Believed();
   request.t = simulation_->time();
   request.budget_left_m = budget_.RemainingMetres();
   PlanOutcome r;
@@ -497,7 +514,8 @@ void Trial::Log() {
                          s,
                          {budget_.energy_j(), budget_.used(), coverage_->Fraction(),
                           coverage_->IoU(), static_cast<double>(r_.collisions), plan_.target.x(),
-                          plan_.target.y(), static_cast<double>(static_cast<int>(mode_))}});
+                          plan_.target.y(), static_cast<double>(static_cast<int>(mode_))},
+                         Believed()});
 }
 
 void Trial::Progress() {
@@ -522,8 +540,10 @@ void Trial::Step() {
     const StageClock::Scope timed(clock_, StageClock::kPhysics);
     if (simulation.time() >= next_track_ - 1e-9) Track();
     simulation.Step();
+    localizer_->Step(simulation.world().step());
   }
-  driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
+  driven_.push_back(Believed().translation().head<2>());
+  true_driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
   bool revolution = false;
   {
     const StageClock::Scope timed(clock_, StageClock::kLidar);
@@ -545,7 +565,8 @@ TrialResult Trial::Run() {
   const sim::Simulation& simulation = *simulation_;
   lidar_->Update(simulation.vehicle().state().X_WR * X_RL_, simulation.time());
   Log();
-  driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
+  driven_.push_back(Believed().translation().head<2>());
+  true_driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
   while (!ended_) Step();
   Log();
   return Finish();
@@ -595,7 +616,9 @@ void Trial::FillMetrics(TrialResult& r) const {
   r.coverage_cell_m = coverage_->cell();
   r.drivable_cells = coverage_->truth_cells();
   r.scanned_cells = coverage_->scanned_cells();
-  r.integrated_curvature_rad = IntegratedCurvature(driven_);
+  r.integrated_curvature_rad = IntegratedCurvature(true_driven_);
+  r.localization = p_.localization.mode;
+  r.localization_error = CompareRows(r.timeline);
   r.planner_counters = planner_->Counters();
   r.route = planner_->KnownRoute();
   r.end_position = end.X_WR.translation();

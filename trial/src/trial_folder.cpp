@@ -10,6 +10,7 @@
 #include "autoscan/core/version.h"
 #include "autoscan/trial/metrics.h"
 #include "file_hash.h"
+#include "localization_json.h"
 
 namespace autoscan::trial {
 namespace {
@@ -222,6 +223,7 @@ std::string MetricsJson(const TrialSpec& spec, const TrialResult& r) {
         {"rmse_m", r.accuracy.rmse},
         {"p95_m", r.accuracy.p95},
         {"mean_m", r.accuracy.mean}}},
+      {"localization", LocalizationJson(r.localization, r.localization_error)},
       {"integrated_curvature_rad", r.integrated_curvature_rad},
       {"collisions", CollisionsJson(r)},
       {"faults", FaultsJson(r)},
@@ -255,6 +257,7 @@ void WriteTrialFolder(const TrialSpec& spec, const TrialResult& r, const std::st
   core::WriteFileAtomically(file("timeline.csv"),
                             TimelineCsv(r.timeline, r.wheels, r.timeline_extra));
   core::WriteFileAtomically(file("trajectory.tum"), TrajectoryTum(r.timeline));
+  core::WriteFileAtomically(file("trajectory_estimated.tum"), TrajectoryTum(r.timeline, true));
   core::WriteFileAtomically(file("plan.csv"), PlanCsv(r.plans));
   core::WriteFileAtomically(file("sites.csv"), SitesCsv(r.site_sets));
   if (r.route.empty()) {

@@ -1,12 +1,13 @@
 #pragma once
 /// A scripted drive: the robot holds each twist of a course for its duration, on the physics
 /// clock, with an optional LiDAR (one PCD per revolution) and recording. Writes a drive folder:
-/// timeline.csv, trajectory.tum, metrics.json (docs/cli.md#drive).
+/// timeline.csv, trajectory.tum, trajectory_estimated.tum, metrics.json (docs/cli.md#drive).
 
 #include <functional>
 #include <stop_token>
 #include <string>
 
+#include "autoscan/trial/localization.h"
 #include "autoscan/trial/recording.h"
 
 namespace autoscan::trial {
@@ -19,6 +20,9 @@ struct DriveSpec {
   std::string sensor;        // sensor preset or spec file for the scans; empty: the world's
   int threads = 0;           // ray-casting threads, 0: every core
   RecorderOptions recorder;  // video and snapshots
+  /// Where the robot believes it is (logged beside the truth: trajectory_estimated.tum and
+  /// metrics.json's "localization"); the gyro's draws take seed 0.
+  LocalizationParams localization;
 };
 
 struct DriveHooks {

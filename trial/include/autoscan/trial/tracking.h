@@ -1,8 +1,8 @@
 #pragma once
 /// A tracker driving a given path on the physics clock, for controller tuning: the robot starts
 /// on the path's first point facing its second, and the tracker drives until it arrives, times
-/// out, flips or is stopped. Writes tracking.csv (errors per tick), trajectory.tum and
-/// summary.json (docs/cli.md#track).
+/// out, flips or is stopped. Writes tracking.csv (errors per tick, against the truth),
+/// trajectory.tum, trajectory_estimated.tum and summary.json (docs/cli.md#track).
 
 #include <Eigen/Core>
 #include <functional>
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "autoscan/trial/localization.h"
 #include "autoscan/trial/scanning_planner.h"
 
 namespace autoscan::trial {
@@ -22,6 +23,8 @@ struct TrackingSpec {
   ParamOverrides params;                 // its params, by full key
   double rate = 50.0;                    // tracker ticks per simulated second
   double timeout = 300.0;                // simulated seconds before giving up
+  /// Where the tracker believes the robot is; the errors are the truth's. Gyro draws: seed 0.
+  LocalizationParams localization;
 };
 
 struct TrackingSummary {

@@ -17,6 +17,7 @@
 
 #include "autoscan/core/pose.h"
 #include "autoscan/trial/budget.h"
+#include "autoscan/trial/localization.h"
 #include "autoscan/trial/metrics.h"
 #include "autoscan/trial/recording.h"
 #include "autoscan/trial/scanning_planner.h"
@@ -52,6 +53,7 @@ struct LoopParams {
   double idle_power_w = 60.0;
   double coverage_cell = 0.5;
   double coverage_range = 30.0;
+  LocalizationParams localization;  // "localization.*"
 
   /// Throws core::InputError naming the key, the value and the rule.
   void Validate() const;
@@ -125,6 +127,8 @@ struct TrialResult {
   std::size_t drivable_cells = 0, scanned_cells = 0;
   std::optional<double> time_to_90_s, distance_to_90_m;  // when coverage first reached 90 %
   Accuracy accuracy;
+  LocalizationMode localization = LocalizationMode::kTruth;
+  LocalizationError localization_error;  // the belief against the truth, at the timeline's rows
   double integrated_curvature_rad = 0.0;
   long collisions = 0;
   double contact_time_s = 0.0;
