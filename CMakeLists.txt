@@ -31,8 +31,9 @@ find_package(GDAL 3 REQUIRED)
 find_package(sdformat12 REQUIRED)
 # The yardstick column of `autoscan bench lidar` (app/src/embree_reference.cpp).
 find_package(embree 3 REQUIRED)
-# PCD and PLY files (sim/src/pcl_files.cpp, the one file that includes PCL).
-include(cmake/PclIo.cmake)
+# PCD and PLY files (sim/src/pcl_files.cpp) and LiDAR odometry (trial/src/scan_registration.cpp):
+# the two files that include PCL.
+include(cmake/Pcl.cmake)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)

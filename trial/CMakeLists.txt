@@ -8,6 +8,7 @@ autoscan_add_module(trial
   src/file_hash.cpp
   src/known_area.cpp
   src/localization.cpp
+  src/scan_registration.cpp
   src/map_worker.cpp
   src/metrics.cpp
   src/paper_planner.cpp
@@ -27,4 +28,8 @@ autoscan_add_module(trial
 )
 target_link_libraries(autoscan_trial
   PUBLIC autoscan::core autoscan::sim autoscan::planner autoscan::render
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIBAV Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIBAV Threads::Threads autoscan_pcl_registration)
+# PCL's registration templates are instantiated here, and GCC 12 warns inside them (Eigen's SVD,
+# an SSE load) at -O3; our own code keeps every warning.
+set_source_files_properties(src/scan_registration.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-array-bounds")

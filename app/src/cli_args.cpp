@@ -46,8 +46,9 @@ void AddParamOption(CLI::App& cmd, std::vector<std::string>& assignments) {
 
 void AddLocalizationOption(CLI::App& cmd, std::string& name) {
   WithDefault(cmd, "--localization", name,
-              "Where the planner, the tracker and the map believe the robot is: truth, or "
-              "odometry (wheels and a gyro, drifting); metrics stay against the truth");
+              "Where the planner, the tracker and the map believe the robot is: truth, odometry "
+              "(wheels and a gyro, drifting) or lidar (LiDAR odometry, PCL); metrics stay "
+              "against the truth");
 }
 
 trial::LocalizationMode LocalizationModeOf(const std::string& name) {

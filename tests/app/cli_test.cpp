@@ -162,10 +162,29 @@ TEST(Cli, DriveLogsTheBeliefOfDeadReckoningBesideTheTruth) {
   EXPECT_TRUE(l["rpe_10m_m"].is_number());
   EXPECT_NE(ReadFile(fs::path(out) / "trajectory_estimated.tum"),
             ReadFile(fs::path(out) / "trajectory.tum"));
+  // A slip-heavy turn course among walls: LiDAR odometry keeps the belief far closer than dead
+  // reckoning does, and writes no scan files unless asked.
+  double ate[2] = {0, 0};
+  const char* modes[2] = {"odometry", "lidar"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string folder = dir.Path(std::string("court-") + modes[k]);
+    const Result court = RunAutoscan("drive " + World("bench/courtyard") +
+                                     " --cmd \"0.8,0.3,20;0.8,-0.3,20\" --localization " +
+                                     modes[k] + " --quiet --out " + folder);
+    ASSERT_EQ(court.code, 0) << court.output;
+    const nlohmann::json c = ReadJson(fs::path(folder) / "metrics.json");
+    EXPECT_EQ(c["localization"]["mode"], modes[k]);
+    EXPECT_FALSE(c.contains("lidar"));
+    ate[k] = c["localization"]["ate_rmse_m"].get<double>();
+    if (k == 1) {
+      EXPECT_GT(c["localization"]["registrations"]["tried"].get<long>(), 20);
+    }
+  }
+  EXPECT_LT(ate[1], 0.5 * ate[0]);
   const Result bad = RunAutoscan("drive " + World("flat") + " --cmd \"1,0,1\" --localization gps" +
                                  " --out " + dir.Path("x"));
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.output.find("--localization 'gps': use truth, odometry"), std::string::npos)
+  EXPECT_NE(bad.output.find("--localization 'gps': use truth, odometry, lidar"), std::string::npos)
       << bad.output;
   EXPECT_FALSE(fs::exists(dir.Path("x")));
 }

@@ -198,6 +198,37 @@ TEST(Trial, OdometryDriftShowsInTheMapAndTheLocalizationMetrics) {
       0.2 * ate + 0.01);
   // The map carries the drift: its points lie farther from the true surfaces.
   EXPECT_GT(o["accuracy"]["rmse_m"].get<double>(), 2.0 * t["accuracy"]["rmse_m"].get<double>());
+
+  // LiDAR odometry on the same biased gyro: registrations pull the belief back.
+  spec.params[0].second = static_cast<double>(LocalizationMode::kLidar);
+  const fs::path lidar = dir.path() / "lidar";
+  const TrialResult l = RunTrialToFolder(spec, lidar.string(), false);
+  EXPECT_TRUE(EndedNormally(l.status)) << TrialStatusName(l.status) << ": " << l.reason;
+  EXPECT_GT(l.registrations.tried, 20);
+  EXPECT_LT(l.registrations.refused, l.registrations.tried / 4);
+  EXPECT_LT(l.localization_error.ate_rmse_m, 0.5 * ate);
+  EXPECT_LT(MetricsOf(lidar)["accuracy"]["rmse_m"].get<double>(),
+            o["accuracy"]["rmse_m"].get<double>());
+  EXPECT_GT(MetricsOf(lidar)["compute"]["registration_ms"]["median"].get<double>(), 0.0);
+}
+
+// Registration that never passes its checks leaves the robot lost: the run ends with status
+// `lost`, its folder written whole.
+TEST(Trial, LiDAROdometryThatKeepsFailingEndsTheRunLost) {
+  test::ScratchDir dir;
+  TrialSpec spec = ShortTrial(2);
+  spec.params = {{"localization.mode", static_cast<double>(LocalizationMode::kLidar)},
+                 {"localization.max-fitness", 1e-9},
+                 {"localization.lost-after", 3}};
+  const TrialResult r = RunTrialToFolder(spec, (dir.path() / "lost").string(), false);
+  EXPECT_EQ(r.status, TrialStatus::kLost);
+  EXPECT_FALSE(EndedNormally(r.status));
+  EXPECT_EQ(r.registrations.refused, 3);
+  EXPECT_EQ(r.registrations.diverged, 3);
+  const nlohmann::json m = MetricsOf(dir.path() / "lost");
+  EXPECT_EQ(m["status"], "lost");
+  EXPECT_EQ(m["localization"]["registrations"]["refused"], 3);
+  for (const char* f : kDataFiles) EXPECT_TRUE(fs::is_regular_file(dir.path() / "lost" / f)) << f;
 }
 
 TEST(Trial, ReplaysFromItsFolderBitForBit) {

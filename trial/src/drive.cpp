@@ -37,14 +37,15 @@ nlohmann::json PoseJson(const sim::VehicleState& s) {
           {"upright", s.upright}};
 }
 
-// Saves each finished LiDAR revolution as DIR/scan_NNNNNN.pcd (sensor frame, each point as
-// measured at its own time; VIEWPOINT = the sensor pose at the revolution's end) and lists
-// them in DIR/scans.csv.
+// Runs the LiDAR; with a folder, saves each finished revolution as DIR/scan_NNNNNN.pcd (sensor
+// frame, each point as measured at its own time; VIEWPOINT = the sensor pose at the revolution's
+// end) and lists them in DIR/scans.csv. Without one (LiDAR odometry alone) it writes nothing.
 class RevolutionWriter {
  public:
   RevolutionWriter(const sim::World& world, const sim::LidarSpec& spec,
                    const sim::RobotModel& robot, std::string dir, int threads)
       : lidar_(world, spec, threads), X_RL_(sim::LidarMount(spec, robot)), dir_(std::move(dir)) {
+    if (dir_.empty()) return;
     std::error_code ec;
     fs::create_directories(dir_, ec);
     if (!fs::is_directory(dir_))
@@ -56,6 +57,10 @@ class RevolutionWriter {
     const Eigen::Isometry3d X_WL = X_WR * X_RL_;
     if (!lidar_.Update(X_WL, time)) return false;
     const sim::LidarScan& scan = lidar_.revolution();
+    ++count_;
+    latest_.clear();
+    for (const sim::LidarPoint& p : scan.points) latest_.push_back(p.p_W);
+    if (dir_.empty()) return true;
     char name[32];
     std::snprintf(name, sizeof name, "scan_%06llu.pcd",
                   static_cast<unsigned long long>(scan.index));
@@ -67,14 +72,15 @@ class RevolutionWriter {
                   scan.points.size(), X_WL.translation().x(), X_WL.translation().y(),
                   X_WL.translation().z(), q.x(), q.y(), q.z(), q.w());
     index_ += row;
-    ++count_;
-    latest_.clear();
-    for (const sim::LidarPoint& p : scan.points) latest_.push_back(p.p_W);
     return true;
   }
+  const sim::LidarScan& revolution() const { return lidar_.revolution(); }
+  const Eigen::Isometry3d& X_RL() const { return X_RL_; }
   /// World points of the last finished revolution.
   const std::vector<Eigen::Vector3f>& LatestCloud() const { return latest_; }
-  void Finish() { core::WriteFileAtomically((fs::path(dir_) / "scans.csv").string(), index_); }
+  void Finish() {
+    if (!dir_.empty()) core::WriteFileAtomically((fs::path(dir_) / "scans.csv").string(), index_);
+  }
   std::size_t count() const { return count_; }
   const sim::LidarSpec& spec() const { return lidar_.spec(); }
 
@@ -142,7 +148,9 @@ void Drive::Setup(const std::string& out, bool force) {
     for (const std::string& w : robot.warnings) hooks_.warning(w);
   }
   std::optional<sim::LidarSpec> lidar_spec;
-  if (!spec_.scans.empty()) lidar_spec = sim::SensorFor(world_, spec_.sensor);
+  if (!spec_.scans.empty() || spec_.localization.mode == LocalizationMode::kLidar) {
+    lidar_spec = sim::SensorFor(world_, spec_.sensor);
+  }
   simulation_ = std::make_unique<sim::Simulation>(world_, robot);
   if (lidar_spec) {
     scans_ = std::make_unique<RevolutionWriter>(simulation_->world(), *lidar_spec, robot,
@@ -154,8 +162,9 @@ void Drive::Setup(const std::string& out, bool force) {
 // (every 1 / log_hz seconds of simulated time, at the first step past).
 void Drive::Record() {
   const sim::Vehicle& vehicle = simulation_->vehicle();
-  if (scans_ && scans_->Update(vehicle.state().X_WR, simulation_->time()) && recorder_) {
-    recorder_->AddPoints(simulation_->world(), scans_->LatestCloud());
+  if (scans_ && scans_->Update(vehicle.state().X_WR, simulation_->time())) {
+    localizer_->OnRevolution(scans_->revolution(), simulation_->time());
+    if (recorder_) recorder_->AddPoints(simulation_->world(), scans_->LatestCloud());
   }
   if (recorder_) recorder_->Update(*simulation_);
   max_penetration_ = std::max(max_penetration_, vehicle.state().max_penetration);
@@ -187,7 +196,8 @@ DriveSummary Drive::Run() {
   rows_.push_back({simulation_->time(), vehicle.state(), {}, std::nullopt});
   settle_time_ = simulation_->Settle();
   course_start_ = simulation_->time();
-  localizer_ = std::make_unique<Localizer>(vehicle, spec_.localization, 0);
+  localizer_ = std::make_unique<Localizer>(vehicle, spec_.localization, 0,
+                                           scans_ ? scans_->X_RL() : Eigen::Isometry3d::Identity());
   next_log_ = log_period_;
   if (scans_)
     scans_->Update(vehicle.state().X_WR, course_start_);  // the first column, at the start
@@ -201,7 +211,7 @@ DriveSummary Drive::Run() {
     segment_end += course_[i].duration;
     while (!stopped && simulation_->time() < segment_end - 0.5 * simulation_->world().step()) {
       simulation_->Step();
-      localizer_->Step(simulation_->world().step());
+      localizer_->Step(simulation_->time(), simulation_->world().step());
       Record();
       stopped = Stopped();
       if (!stopped && hooks_.progress && simulation_->time() >= next_progress) {
@@ -246,7 +256,8 @@ void Drive::Write() {
       {"end_state", PoseJson(end)},
       {"odometry_end", {{"x", end.odometry.x}, {"y", end.odometry.y}, {"yaw", end.odometry.yaw}}},
       {"odometry_error_m", odom_error},
-      {"localization", LocalizationJson(spec_.localization.mode, CompareRows(rows_))},
+      {"localization",
+       LocalizationJson(spec_.localization.mode, CompareRows(rows_), localizer_->registrations())},
       {"physics_steps", steps_},
       {"physics_hz", world_.physics.step_hz},
       {"effective_track_m", vehicle.params().effective_track},
@@ -267,7 +278,7 @@ void Drive::Write() {
                         {"camera", spec_.recorder.camera},
                         {"snapshots", recorder_->snapshots()}};
   }
-  if (scans_) {
+  if (!spec_.scans.empty()) {
     metrics["lidar"] = {
         {"sensor", scans_->spec().name}, {"revolutions", scans_->count()}, {"folder", spec_.scans}};
     scans_->Finish();

@@ -1,23 +1,35 @@
 #include "autoscan/trial/localization.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "autoscan/core/errors.h"
 #include "autoscan/core/pose.h"
 #include "localization_json.h"
+#include "scan_registration.h"
 
 namespace autoscan::trial {
 namespace {
 
-constexpr double kRpeLength = 10.0;  // [m] of true path per relative pose pair
+constexpr double kRpeLength = 10.0;    // [m] of true path per relative pose pair
+constexpr double kDeskewWindow = 0.3;  // [s] of dead reckoning kept to deskew a revolution
 // Mixed into the seed for the gyro's draws, so that they are not the sensor noise's.
 constexpr std::uint64_t kGyroSeed = 0x9e3779b97f4a7c15ull;
 
 }  // namespace
 
 const char* LocalizationModeName(LocalizationMode mode) {
-  return mode == LocalizationMode::kOdometry ? "odometry" : "truth";
+  switch (mode) {
+    case LocalizationMode::kOdometry:
+      return "odometry";
+    case LocalizationMode::kLidar:
+      return "lidar";
+    default:
+      return "truth";
+  }
 }
 
 const core::ParamTable<LocalizationParams>& LocalizationParamTable() {
@@ -27,7 +39,7 @@ const core::ParamTable<LocalizationParams>& LocalizationParamTable() {
   // 0.005 deg/s/sqrt(Hz), bias instability 8 deg/h.
   static const auto table =
       core::ParamTable<P>()
-          .AddChoice("mode", &P::mode, {"truth", "odometry"},
+          .AddChoice("mode", &P::mode, {"truth", "odometry", "lidar"},
                      "where the planner, the tracker and the map believe the robot is",
                      "ours: docs/trial.md#localization")
           .Add("gyro-noise-density", &P::gyro_noise_density, "rad/s/sqrt(Hz)", Range::NonNegative(),
@@ -38,7 +50,43 @@ const core::ParamTable<LocalizationParams>& LocalizationParamTable() {
                "ours: the datasheet's bias instability (8 deg/h) reached in about 100 s")
           .Add("gyro-turn-on-bias", &P::gyro_turn_on_bias, "rad/s", Range::NonNegative(),
                "sigma of the bias left after the start-up calibration (drawn once per trial)",
-               "ours: the datasheet's bias instability, 8 deg/h");
+               "ours: the datasheet's bias instability, 8 deg/h")
+          .AddChoice("registration", &P::registration, {"gicp", "ndt"},
+                     "LiDAR odometry's registration (PCL)", "ours: docs/results.md#lidar-odometry")
+          .Add("register-every", &P::register_every, "revolutions", Range::AtLeast(1),
+               "revolutions between registrations (dead reckoning in between)",
+               "ours: docs/results.md#lidar-odometry")
+          .Add("scan-voxel", &P::scan_voxel, "m", Range::Positive(),
+               "a scan thinned to one point per voxel before registration", "ours")
+          .Add("submap-voxel", &P::submap_voxel, "m", Range::Positive(),
+               "the submap thinned likewise", "ours")
+          .Add("submap-keyframes", &P::submap_keyframes, "", Range::AtLeast(1),
+               "keyframes the submap keeps (the newest)", "ours: about 20 m of driving")
+          .Add("keyframe-distance", &P::keyframe_distance, "m", Range::Positive(),
+               "distance moved since the last keyframe that makes a new one", "ours")
+          .Add("keyframe-angle", &P::keyframe_angle, "rad", Range::Positive(),
+               "angle turned likewise", "ours: about 30 deg")
+          .Add("ndt-resolution", &P::ndt_resolution, "m", Range::Positive(), "NDT's cell",
+               "PCL's NDT tutorial: 1 m for outdoor scans")
+          .Add("max-correspondence", &P::max_correspondence, "m", Range::Positive(),
+               "GICP's correspondence distance, and the fitness's", "ours")
+          .Add("iterations", &P::iterations, "", Range::AtLeast(1),
+               "registration iterations at most", "ours")
+          .Add("max-fitness", &P::max_fitness, "m^2", Range::Positive(),
+               "mean squared distance of the registered scan to the submap above which the "
+               "result is refused (the prediction kept)",
+               "ours")
+          .Add("max-jump", &P::max_jump, "m", Range::Positive(),
+               "a result this far from the prediction is refused",
+               "ours: half the Husky's 1 m/s over a registration's 1 s")
+          .Add("max-turn", &P::max_turn, "rad", Range::Positive(),
+               "a result turned this far from the prediction is refused", "ours")
+          .Add("min-conditioning", &P::min_conditioning, "", Range::NonNegative(),
+               "a scan whose normals pin translation down less than this (smallest / largest "
+               "eigenvalue of the sum of n n^T) is degenerate: the prediction is kept",
+               "ours: docs/results.md#lidar-odometry")
+          .Add("lost-after", &P::lost_after, "", Range::AtLeast(1),
+               "registrations refused in a row that end a trial `lost`", "ours: 40 s at 1 Hz");
   return table;
 }
 
@@ -79,24 +127,103 @@ void DeadReckoning::Step(double wheel_speed, double yaw_rate, const Eigen::Isome
 }
 
 Localizer::Localizer(const sim::Vehicle& vehicle, const LocalizationParams& params,
-                     std::uint64_t seed)
-    : vehicle_(vehicle), mode_(params.mode) {
-  if (mode_ == LocalizationMode::kOdometry) {
+                     std::uint64_t seed, const Eigen::Isometry3d& X_RL)
+    : vehicle_(vehicle), params_(params), X_RL_(X_RL), believed_(vehicle.state().X_WR) {
+  if (params_.mode != LocalizationMode::kTruth) {
     dead_reckoning_.emplace(vehicle.state().X_WR, params, seed ^ kGyroSeed);
+  }
+  if (params_.mode == LocalizationMode::kLidar) {
+    registration_ = std::make_unique<ScanRegistration>(params);
   }
 }
 
-void Localizer::Step(double dt) {
-  if (!dead_reckoning_) return;
+Localizer::~Localizer() = default;
+
+void Localizer::Step(double t, double dt) {
   const sim::VehicleState& s = vehicle_.state();
+  if (!dead_reckoning_) {
+    believed_ = s.X_WR;
+    return;
+  }
   double spin = 0.0;
   for (const double w : s.wheel_speed) spin += w;
   if (!s.wheel_speed.empty()) spin /= static_cast<double>(s.wheel_speed.size());
   dead_reckoning_->Step(spin * vehicle_.wheel_radius(), s.w_W.z(), s.X_WR, dt);
+  believed_ = correction_ * dead_reckoning_->X_WR();
+  if (registration_) {
+    recent_.emplace_back(t, dead_reckoning_->X_WR());
+    while (recent_.size() > 2 && recent_.front().first < t - kDeskewWindow) recent_.pop_front();
+  }
 }
 
-const Eigen::Isometry3d& Localizer::X_WR() const {
-  return dead_reckoning_ ? dead_reckoning_->X_WR() : vehicle_.state().X_WR;
+// Dead reckoning's pose at `t`, between the steps around it (the nearest end outside them).
+Eigen::Isometry3d Localizer::DeadReckoningAt(double t) const {
+  if (recent_.empty()) return dead_reckoning_->X_WR();
+  if (t <= recent_.front().first) return recent_.front().second;
+  if (t >= recent_.back().first) return recent_.back().second;
+  const auto after = std::lower_bound(recent_.begin(), recent_.end(), t,
+                                      [](const auto& entry, double v) { return entry.first < v; });
+  const auto& [t1, X1] = *after;
+  const auto& [t0, X0] = *(after - 1);
+  const double s = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = (1.0 - s) * X0.translation() + s * X1.translation();
+  X.linear() =
+      Eigen::Quaterniond(X0.linear()).slerp(s, Eigen::Quaterniond(X1.linear())).toRotationMatrix();
+  return X;
+}
+
+void Localizer::OnRevolution(const sim::LidarScan& revolution, double now) {
+  if (!registration_) return;
+  if (revolutions_++ % params_.register_every != 0) return;
+  // Deskewed: each point from the sensor's pose at its own time to the one at the revolution's
+  // end, by dead reckoning's motion in between (one transform per column's time).
+  const Eigen::Isometry3d end_inverse = (DeadReckoningAt(now) * X_RL_).inverse();
+  std::vector<Eigen::Vector3f> scan_L(revolution.points.size());
+  double column_time = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Isometry3f to_end = Eigen::Isometry3f::Identity();
+  for (std::size_t i = 0; i < scan_L.size(); ++i) {
+    const sim::LidarPoint& p = revolution.points[i];
+    if (p.time != column_time) {
+      column_time = p.time;
+      to_end = (end_inverse * DeadReckoningAt(column_time) * X_RL_).cast<float>();
+    }
+    scan_L[i] = to_end * p.p_L;
+  }
+  Register(scan_L);
+}
+
+void Localizer::Register(const std::vector<Eigen::Vector3f>& scan_L) {
+  const Eigen::Isometry3d guess = believed_ * X_RL_;
+  if (!registration_->HasSubmap()) {
+    registration_->AddKeyframe(scan_L, guess);
+    last_keyframe_ = guess;
+    return;
+  }
+  ++counts_.tried;
+  const auto start = std::chrono::steady_clock::now();
+  const Registration r = registration_->Register(scan_L, guess);
+  counts_.ms.push_back(
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  const Eigen::Isometry3d delta = guess.inverse() * r.X_WL;
+  const bool jumped = delta.translation().norm() > params_.max_jump ||
+                      Eigen::AngleAxisd(delta.linear()).angle() > params_.max_turn;
+  const bool diverged = !r.converged || !(r.fitness <= params_.max_fitness);
+  if (r.degenerate || diverged || jumped) {
+    ++counts_.refused;
+    ++refused_in_a_row_;
+    ++(r.degenerate ? counts_.degenerate : diverged ? counts_.diverged : counts_.jumped);
+    return;
+  }
+  refused_in_a_row_ = 0;
+  believed_ = r.X_WL * X_RL_.inverse();
+  correction_ = believed_ * dead_reckoning_->X_WR().inverse();
+  const Eigen::Isometry3d moved = last_keyframe_->inverse() * r.X_WL;
+  if (moved.translation().norm() >= params_.keyframe_distance ||
+      Eigen::AngleAxisd(moved.linear()).angle() >= params_.keyframe_angle) {
+    registration_->AddKeyframe(scan_L, r.X_WL);
+    last_keyframe_ = r.X_WL;
+  }
 }
 
 LocalizationError CompareTrajectories(const std::vector<Eigen::Isometry3d>& truth,
@@ -146,12 +273,19 @@ LocalizationError CompareRows(const std::vector<TimelineRow>& rows) {
   return CompareTrajectories(truth, believed);
 }
 
-nlohmann::json LocalizationJson(LocalizationMode mode, const LocalizationError& error) {
+nlohmann::json LocalizationJson(LocalizationMode mode, const LocalizationError& error,
+                                const RegistrationCounts& registrations) {
   return {{"mode", LocalizationModeName(mode)},
           {"ate_rmse_m", error.ate_rmse_m},
           {"ate_max_m", error.ate_max_m},
           {"rpe_10m_m", error.rpe_10m_m ? nlohmann::json(*error.rpe_10m_m) : nlohmann::json()},
-          {"drift_percent", error.drift_percent}};
+          {"drift_percent", error.drift_percent},
+          {"registrations",
+           {{"tried", registrations.tried},
+            {"refused", registrations.refused},
+            {"degenerate", registrations.degenerate},
+            {"diverged", registrations.diverged},
+            {"jumped", registrations.jumped}}}};
 }
 
 }  // namespace autoscan::trial

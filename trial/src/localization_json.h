@@ -8,7 +8,8 @@
 
 namespace autoscan::trial {
 
-nlohmann::json LocalizationJson(LocalizationMode mode, const LocalizationError& error);
+nlohmann::json LocalizationJson(LocalizationMode mode, const LocalizationError& error,
+                                const RegistrationCounts& registrations = {});
 
 /// The belief against the truth at each row (a row without a belief believed the truth).
 LocalizationError CompareRows(const std::vector<TimelineRow>& rows);

@@ -14,9 +14,18 @@ namespace autoscan::trial {
 
 class StageClock {
  public:
-  enum Stage : std::size_t { kPhysics, kLidar, kMap, kCoverage, kPlanner, kRecorder, kCount };
-  static constexpr std::array<std::string_view, kCount> kNames = {"physics",  "lidar",   "map",
-                                                                  "coverage", "planner", "video"};
+  enum Stage : std::size_t {
+    kPhysics,
+    kLidar,
+    kMap,
+    kCoverage,
+    kPlanner,
+    kRecorder,
+    kLocalization,
+    kCount
+  };
+  static constexpr std::array<std::string_view, kCount> kNames = {
+      "physics", "lidar", "map", "coverage", "planner", "video", "localization"};
 
   /// Adds the wall time from its construction to its destruction to one stage.
   class Scope {

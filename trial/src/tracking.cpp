@@ -9,6 +9,7 @@
 #include "autoscan/core/errors.h"
 #include "autoscan/core/pose.h"
 #include "autoscan/core/version.h"
+#include "autoscan/sim/lidar.h"
 #include "autoscan/sim/simulation.h"
 #include "autoscan/trial/path_tracker.h"
 #include "autoscan/trial/timeline.h"
@@ -85,7 +86,16 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
   sim::Simulation simulation(world);
   simulation.Settle();
   const sim::Vehicle& vehicle = simulation.vehicle();
-  Localizer localizer(vehicle, spec.localization, 0);
+  // LiDAR odometry needs the LiDAR, which tracking otherwise does without.
+  std::optional<sim::Lidar> lidar;
+  Eigen::Isometry3d X_RL = Eigen::Isometry3d::Identity();
+  if (spec.localization.mode == LocalizationMode::kLidar) {
+    const sim::LidarSpec lidar_spec = sim::SensorFor(world);
+    lidar.emplace(simulation.world(), lidar_spec);
+    X_RL = sim::LidarMount(lidar_spec, vehicle.model());
+    lidar->Update(vehicle.state().X_WR * X_RL, simulation.time());
+  }
+  Localizer localizer(vehicle, spec.localization, 0, X_RL);
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<TimelineRow> rows;
   Errors errors;
@@ -108,7 +118,10 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
       rows.push_back({simulation.time(), vehicle.state(), {}, localizer.X_WR()});
     }
     simulation.Step();
-    localizer.Step(simulation.world().step());
+    localizer.Step(simulation.time(), simulation.world().step());
+    if (lidar && lidar->Update(vehicle.state().X_WR * X_RL, simulation.time())) {
+      localizer.OnRevolution(lidar->revolution(), simulation.time());
+    }
     slip_sum += vehicle.state().slip;
     ++steps;
     if (!vehicle.state().upright) {
@@ -148,7 +161,8 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
       {"energy_j", vehicle.state().energy},
       {"tracker_hz", spec.rate},
       {"tracker", spec.tracker},
-      {"localization", LocalizationJson(spec.localization.mode, CompareRows(rows))},
+      {"localization",
+       LocalizationJson(spec.localization.mode, CompareRows(rows), localizer.registrations())},
       {"params", params},
       // Wall-clock figures: everything outside "compute" is a function of the inputs.
       {"compute", {{"wall_time_s", wall}}},

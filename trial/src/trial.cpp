@@ -226,7 +226,8 @@ void Trial::Setup() {
   if (params_.planner->needs_known_scene) setup.known_scene = &simulation_->world();
   planner_ = params_.planner->make(setup, spec_.params);
   coverage_ = std::make_unique<Coverage>(simulation_->world(), p_.coverage_cell, p_.coverage_range);
-  localizer_ = std::make_unique<Localizer>(simulation_->vehicle(), p_.localization, spec_.seed);
+  localizer_ =
+      std::make_unique<Localizer>(simulation_->vehicle(), p_.localization, spec_.seed, X_RL_);
   start_ = simulation_->time();
   start_distance_ = simulation_->vehicle().state().distance;
   start_energy_ = simulation_->vehicle().state().energy;
@@ -259,6 +260,15 @@ std::vector<std::string> Trial::OverlayLines() const {
 void Trial::OnRevolution() {
   const sim::LidarScan& truth = lidar_->revolution();
   ++r_.revolutions;
+  if (localizer_->mode() == LocalizationMode::kLidar) {
+    const StageClock::Scope timed(clock_, StageClock::kLocalization);
+    localizer_->OnRevolution(truth, simulation_->time());
+    if (localizer_->lost()) {
+      End(TrialStatus::kLost, "LiDAR odometry refused " +
+                                  std::to_string(p_.localization.lost_after) +
+                                  " registrations in a row at t = " + std::to_string(Now()) + " s");
+    }
+  }
   // The returns where the robot believes they are: moved by the belief's error at the
   // revolution's end (its change within a revolution is far below the sensor's noise).
   const bool localized = localizer_->mode() != LocalizationMode::kTruth;
@@ -540,7 +550,7 @@ void Trial::Step() {
     const StageClock::Scope timed(clock_, StageClock::kPhysics);
     if (simulation.time() >= next_track_ - 1e-9) Track();
     simulation.Step();
-    localizer_->Step(simulation.world().step());
+    localizer_->Step(simulation.time(), simulation.world().step());
   }
   driven_.push_back(Believed().translation().head<2>());
   true_driven_.push_back(simulation.vehicle().state().X_WR.translation().head<2>());
@@ -619,6 +629,10 @@ void Trial::FillMetrics(TrialResult& r) const {
   r.integrated_curvature_rad = IntegratedCurvature(true_driven_);
   r.localization = p_.localization.mode;
   r.localization_error = CompareRows(r.timeline);
+  r.registrations = localizer_->registrations();
+  const core::Spread registration = core::SpreadOf(r.registrations.ms);
+  r.compute.registration_ms_median = registration.median;
+  r.compute.registration_ms_p95 = registration.p95;
   r.planner_counters = planner_->Counters();
   r.route = planner_->KnownRoute();
   r.end_position = end.X_WR.translation();
@@ -668,6 +682,8 @@ const char* TrialStatusName(TrialStatus status) {
       return "planner error";
     case TrialStatus::kInterrupted:
       return "interrupted";
+    case TrialStatus::kLost:
+      return "lost";
   }
   return "?";
 }

@@ -72,10 +72,12 @@ nlohmann::json ComputeJson(const ComputeFigures& c) {
   }
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [name, seconds] : c.stage_wall_s) stages[name] = seconds;
-  return {{"wall_time_s", c.wall_time_s},
-          {"real_time_factor", c.real_time_factor},
-          {"planner_ms", std::move(planner_ms)},
-          {"stage_wall_s", std::move(stages)}};
+  return {
+      {"wall_time_s", c.wall_time_s},
+      {"real_time_factor", c.real_time_factor},
+      {"planner_ms", std::move(planner_ms)},
+      {"stage_wall_s", std::move(stages)},
+      {"registration_ms", {{"median", c.registration_ms_median}, {"p95", c.registration_ms_p95}}}};
 }
 
 std::string PlanCsv(const std::vector<PlanRecord>& plans) {
@@ -223,7 +225,7 @@ std::string MetricsJson(const TrialSpec& spec, const TrialResult& r) {
         {"rmse_m", r.accuracy.rmse},
         {"p95_m", r.accuracy.p95},
         {"mean_m", r.accuracy.mean}}},
-      {"localization", LocalizationJson(r.localization, r.localization_error)},
+      {"localization", LocalizationJson(r.localization, r.localization_error, r.registrations)},
       {"integrated_curvature_rad", r.integrated_curvature_rad},
       {"collisions", CollisionsJson(r)},
       {"faults", FaultsJson(r)},

@@ -1,23 +1,29 @@
 #pragma once
 /// Where the robot believes it is. `truth`: the simulator's pose. `odometry`: dead reckoning
-/// from the wheels and a gyro, drifting as a real Husky's does. The planner, the tracker and the
-/// map use the belief; every metric is taken against the truth, and the belief's own error is
-/// measured (ATE, RPE, drift: CompareTrajectories). docs/trial.md#localization.
+/// from the wheels and a gyro, drifting as a real Husky's does. `lidar`: LiDAR odometry, scans
+/// registered to a submap of earlier ones, predicted by dead reckoning. The planner, the tracker
+/// and the map use the belief; every metric is taken against the truth, and the belief's own error
+/// is measured (ATE, RPE, drift: CompareTrajectories). docs/trial.md#localization.
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <deque>
+#include <memory>
 #include <optional>
 #include <random>
 #include <vector>
 
 #include "autoscan/core/params.h"
+#include "autoscan/sim/lidar_scan.h"
 #include "autoscan/sim/vehicle.h"
 
 namespace autoscan::trial {
 
-enum class LocalizationMode { kTruth, kOdometry };
-/// "truth", "odometry".
+enum class LocalizationMode { kTruth, kOdometry, kLidar };
+/// "truth", "odometry", "lidar".
 const char* LocalizationModeName(LocalizationMode mode);
+
+enum class RegistrationMethod { kGicp, kNdt };
 
 /// The gyro's errors (a MEMS IMU's datasheet figures, LocalizationParamTable() names the source)
 /// and the mode. Keys under "localization." (`autoscan params`).
@@ -26,6 +32,22 @@ struct LocalizationParams {
   double gyro_noise_density = 8.7e-5;  // angle random walk [rad/s/sqrt(Hz)]
   double gyro_bias_walk = 3.9e-6;      // bias random walk [rad/s/sqrt(s)]
   double gyro_turn_on_bias = 3.9e-5;  // the bias left after the start-up calibration, sigma [rad/s]
+  // LiDAR odometry (mode lidar).
+  RegistrationMethod registration = RegistrationMethod::kGicp;
+  int register_every = 10;          // revolutions between registrations
+  double scan_voxel = 0.7;          // the scan thinned to one point per voxel [m]
+  double submap_voxel = 0.3;        // the submap likewise [m]
+  int submap_keyframes = 10;        // keyframes the submap keeps, the newest
+  double keyframe_distance = 2.0;   // [m] moved since the last keyframe that makes a new one
+  double keyframe_angle = 0.5;      // [rad] turned likewise
+  double ndt_resolution = 1.0;      // NDT's cell [m]
+  double max_correspondence = 1.0;  // GICP's correspondence distance, and the fitness's [m]
+  int iterations = 30;              // the registration's at most
+  double max_fitness = 0.1;         // mean squared distance above which a result is refused [m^2]
+  double max_jump = 0.5;            // a result this far from the prediction is refused [m]
+  double max_turn = 0.2;            // likewise in rotation [rad]
+  double min_conditioning = 0.005;  // TranslationConditioning below which a scan is degenerate
+  int lost_after = 40;              // registrations refused in a row that end a run `lost`
 
   /// Throws core::InputError naming the key, the value and the rule.
   void Validate() const;
@@ -57,21 +79,54 @@ class DeadReckoning {
   double bias_ = 0.0;
 };
 
-/// A simulated robot's belief: the truth, or dead reckoning fed from the vehicle's wheels and
-/// rate of turn after each physics step.
+/// What LiDAR odometry did: registrations tried, refused (the prediction kept instead) and why.
+struct RegistrationCounts {
+  long tried = 0, refused = 0;
+  long degenerate = 0, diverged = 0, jumped = 0;  // the reasons, one each per refusal
+  std::vector<double> ms;                         // wall time per registration (machine's)
+};
+
+class ScanRegistration;
+
+/// A simulated robot's belief: the truth; dead reckoning fed from the vehicle's wheels and rate
+/// of turn after each physics step; or that dead reckoning corrected by registering LiDAR
+/// revolutions (OnRevolution).
 class Localizer {
  public:
-  /// Starts where the vehicle stands now. `seed`: the gyro's draws (the trial's seed).
-  Localizer(const sim::Vehicle& vehicle, const LocalizationParams& params, std::uint64_t seed);
-  /// After each physics step of `dt` seconds.
-  void Step(double dt);
-  const Eigen::Isometry3d& X_WR() const;
-  LocalizationMode mode() const { return mode_; }
+  /// Starts where the vehicle stands now. `seed`: the gyro's draws (the trial's seed). `X_RL`:
+  /// the LiDAR's mount on the root link (mode lidar).
+  Localizer(const sim::Vehicle& vehicle, const LocalizationParams& params, std::uint64_t seed,
+            const Eigen::Isometry3d& X_RL = Eigen::Isometry3d::Identity());
+  ~Localizer();
+  Localizer(const Localizer&) = delete;
+  Localizer& operator=(const Localizer&) = delete;
+  /// After each physics step of `dt` seconds ending at simulated time `t`.
+  void Step(double t, double dt);
+  /// After each LiDAR revolution (points in the sensor frame at their own times, the revolution
+  /// ending now): every localization.register-every-th is deskewed by dead reckoning's motion and
+  /// registered; a result the checks accept becomes the belief.
+  void OnRevolution(const sim::LidarScan& revolution, double now);
+  const Eigen::Isometry3d& X_WR() const { return believed_; }
+  LocalizationMode mode() const { return params_.mode; }
+  const RegistrationCounts& registrations() const { return counts_; }
+  /// localization.lost-after registrations refused in a row.
+  bool lost() const { return refused_in_a_row_ >= params_.lost_after; }
 
  private:
+  Eigen::Isometry3d DeadReckoningAt(double t) const;
+  void Register(const std::vector<Eigen::Vector3f>& scan_L);
   const sim::Vehicle& vehicle_;
-  LocalizationMode mode_;
+  LocalizationParams params_;
+  Eigen::Isometry3d X_RL_;
   std::optional<DeadReckoning> dead_reckoning_;
+  Eigen::Isometry3d correction_ = Eigen::Isometry3d::Identity();  // belief = correction x DR
+  Eigen::Isometry3d believed_;
+  std::deque<std::pair<double, Eigen::Isometry3d>> recent_;  // dead reckoning, per step
+  std::unique_ptr<ScanRegistration> registration_;
+  std::optional<Eigen::Isometry3d> last_keyframe_;  // X_WL
+  long revolutions_ = 0;
+  long refused_in_a_row_ = 0;
+  RegistrationCounts counts_;
 };
 
 /// The believed pose's error along a trajectory: poses at the same times.

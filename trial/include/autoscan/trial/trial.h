@@ -60,8 +60,16 @@ struct LoopParams {
 };
 const core::ParamTable<LoopParams>& LoopParamTable();
 
-enum class TrialStatus { kCompleted, kBudget, kFlipped, kFell, kPlannerError, kInterrupted };
-/// "completed", "budget", "flipped", "fell", "planner error", "interrupted".
+enum class TrialStatus {
+  kCompleted,
+  kBudget,
+  kFlipped,
+  kFell,
+  kPlannerError,
+  kInterrupted,
+  kLost  // LiDAR odometry refused localization.lost-after registrations in a row
+};
+/// "completed", "budget", "flipped", "fell", "planner error", "interrupted", "lost".
 const char* TrialStatusName(TrialStatus status);
 /// Ended as the paper's loop ends (no targets left, or the budget): completed or budget.
 bool EndedNormally(TrialStatus status);
@@ -102,7 +110,8 @@ struct ComputeFigures {
     double median = 0, p95 = 0, max = 0;
   };
   std::vector<Stage> planner_ms;
-  std::vector<std::pair<std::string, double>> stage_wall_s;  // physics, lidar, map, ...
+  std::vector<std::pair<std::string, double>> stage_wall_s;    // physics, lidar, map, ...
+  double registration_ms_median = 0, registration_ms_p95 = 0;  // LiDAR odometry's, per scan
 };
 
 struct TrialResult {
@@ -129,6 +138,7 @@ struct TrialResult {
   Accuracy accuracy;
   LocalizationMode localization = LocalizationMode::kTruth;
   LocalizationError localization_error;  // the belief against the truth, at the timeline's rows
+  RegistrationCounts registrations;      // LiDAR odometry's (mode lidar)
   double integrated_curvature_rad = 0.0;
   long collisions = 0;
   double contact_time_s = 0.0;
