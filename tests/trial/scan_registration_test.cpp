@@ -66,8 +66,8 @@ TEST(ScanRegistration, RecoversAKnownOffsetInAStructuredScene) {
   }
 }
 
-// On open flat ground nothing holds a scan along the ground: degenerate, however well the
-// points fit.
+// On open flat ground nothing holds a scan along the ground: degenerate, and the prediction
+// stands along it (however well the points would fit 0.3 m away), while the height is held.
 TEST(ScanRegistration, AFeaturelessPlaneIsDegenerate) {
   const Scene flat("worlds/flat.yaml");
   const std::vector<Eigen::Vector3f> plane = SweepFrom(*flat.world, flat.lidar, SensorAt(0, 0, 0));
@@ -75,8 +75,13 @@ TEST(ScanRegistration, AFeaturelessPlaneIsDegenerate) {
   LocalizationParams params;
   ScanRegistration registration(params);
   registration.AddKeyframe(plane, SensorAt(0, 0, 0));
-  const Registration r = registration.Register(plane, SensorAt(0.3, 0, 0));
+  Eigen::Isometry3d guess = SensorAt(0.3, 0, 0);
+  guess.translation().z() += 0.2;
+  const Registration r = registration.Register(plane, guess);
   EXPECT_TRUE(r.degenerate);
+  EXPECT_NEAR(r.X_WL.translation().x(), 0.3, 1e-3);
+  EXPECT_NEAR(r.X_WL.translation().y(), 0.0, 1e-3);
+  EXPECT_NEAR(r.X_WL.translation().z(), 1.2, 0.05);  // the ground holds the height
   const Scene courtyard("worlds/bench/courtyard.yaml");
   const double structured =
       TranslationConditioning(SweepFrom(*courtyard.world, courtyard.lidar, SensorAt(0, 0, 0)));

@@ -76,14 +76,19 @@ const core::ParamTable<LocalizationParams>& LocalizationParamTable() {
                "mean squared distance of the registered scan to the submap above which the "
                "result is refused (the prediction kept)",
                "ours")
-          .Add("max-jump", &P::max_jump, "m", Range::Positive(),
-               "a result this far from the prediction is refused",
-               "ours: half the Husky's 1 m/s over a registration's 1 s")
-          .Add("max-turn", &P::max_turn, "rad", Range::Positive(),
-               "a result turned this far from the prediction is refused", "ours")
+          .Add("max-jump", &P::max_jump, "m/s", Range::Positive(),
+               "a result farther from the prediction than this per second of dead reckoning "
+               "since the last accepted one (at least one) is refused",
+               "ours: half the Husky's 1 m/s")
+          .Add("max-turn", &P::max_turn, "rad/s", Range::Positive(), "likewise in rotation", "ours")
+          .Add("max-source-points", &P::max_source_points, "", Range::AtLeast(10),
+               "a thinned scan with more points is cut to every k-th (the registration's time "
+               "grows with them)",
+               "ours: docs/results.md#lidar-odometry")
           .Add("min-conditioning", &P::min_conditioning, "", Range::NonNegative(),
                "a scan whose normals pin translation down less than this (smallest / largest "
-               "eigenvalue of the sum of n n^T) is degenerate: the prediction is kept",
+               "eigenvalue of the sum of n n^T) is degenerate: along its weak directions the "
+               "prediction is kept",
                "ours: docs/results.md#lidar-odometry")
           .Add("lost-after", &P::lost_after, "", Range::AtLeast(1),
                "registrations refused in a row that end a trial `lost`", "ours: 40 s at 1 Hz");
@@ -176,6 +181,7 @@ Eigen::Isometry3d Localizer::DeadReckoningAt(double t) const {
 void Localizer::OnRevolution(const sim::LidarScan& revolution, double now) {
   if (!registration_) return;
   if (revolutions_++ % params_.register_every != 0) return;
+  now_ = now;
   // Deskewed: each point from the sensor's pose at its own time to the one at the revolution's
   // end, by dead reckoning's motion in between (one transform per column's time).
   const Eigen::Isometry3d end_inverse = (DeadReckoningAt(now) * X_RL_).inverse();
@@ -198,6 +204,7 @@ void Localizer::Register(const std::vector<Eigen::Vector3f>& scan_L) {
   if (!registration_->HasSubmap()) {
     registration_->AddKeyframe(scan_L, guess);
     last_keyframe_ = guess;
+    last_accepted_ = now_;
     return;
   }
   ++counts_.tried;
@@ -206,16 +213,20 @@ void Localizer::Register(const std::vector<Eigen::Vector3f>& scan_L) {
   counts_.ms.push_back(
       1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   const Eigen::Isometry3d delta = guess.inverse() * r.X_WL;
-  const bool jumped = delta.translation().norm() > params_.max_jump ||
-                      Eigen::AngleAxisd(delta.linear()).angle() > params_.max_turn;
+  // Dead reckoning drifts for as long as no registration was accepted: the allowed jump grows.
+  const double unchecked = std::max(1.0, now_ - last_accepted_);
+  const bool jumped = delta.translation().norm() > params_.max_jump * unchecked ||
+                      Eigen::AngleAxisd(delta.linear()).angle() > params_.max_turn * unchecked;
   const bool diverged = !r.converged || !(r.fitness <= params_.max_fitness);
-  if (r.degenerate || diverged || jumped) {
+  if (r.degenerate) ++counts_.degenerate;  // accepted where it holds, the guess elsewhere
+  if (diverged || jumped) {
     ++counts_.refused;
     ++refused_in_a_row_;
-    ++(r.degenerate ? counts_.degenerate : diverged ? counts_.diverged : counts_.jumped);
+    ++(diverged ? counts_.diverged : counts_.jumped);
     return;
   }
   refused_in_a_row_ = 0;
+  last_accepted_ = now_;
   believed_ = r.X_WL * X_RL_.inverse();
   correction_ = believed_ * dead_reckoning_->X_WR().inverse();
   const Eigen::Isometry3d moved = last_keyframe_->inverse() * r.X_WL;

@@ -131,12 +131,19 @@ Registration ScanRegistration::Register(const std::vector<Eigen::Vector3f>& scan
   Registration r;
   r.X_WL = guess;
   if (!impl_->target) return r;
-  const Cloud::Ptr source = Thinned(ToCloud(scan_L, Eigen::Isometry3f::Identity()),
-                                    static_cast<float>(impl_->p.scan_voxel));
+  Cloud::Ptr source = Thinned(ToCloud(scan_L, Eigen::Isometry3f::Identity()),
+                              static_cast<float>(impl_->p.scan_voxel));
+  const auto cap = static_cast<std::size_t>(impl_->p.max_source_points);
+  if (source->size() > cap) {  // every k-th of the voxel filter's order
+    const std::size_t stride = (source->size() + cap - 1) / cap;
+    auto cut = std::make_shared<Cloud>();
+    for (std::size_t i = 0; i < source->size(); i += stride) cut->push_back((*source)[i]);
+    source = cut;
+  }
   r.source_points = static_cast<int>(source->size());
   std::vector<Eigen::Vector3f> thinned;
   for (const pcl::PointXYZ& q : *source) thinned.emplace_back(q.x, q.y, q.z);
-  r.degenerate = TranslationConditioning(thinned) < impl_->p.min_conditioning;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> information(TranslationInformation(thinned));
   pcl::Registration<pcl::PointXYZ, pcl::PointXYZ>& method = impl_->Method();
   method.setInputSource(source);
   Cloud aligned;
@@ -146,6 +153,17 @@ Registration ScanRegistration::Register(const std::vector<Eigen::Vector3f>& scan
   r.X_WL.matrix() = method.getFinalTransformation().cast<double>();
   // Keep the rotation a rotation after the float round trip.
   r.X_WL.linear() = Eigen::Quaterniond(r.X_WL.linear()).normalized().toRotationMatrix();
+  // Along weakly held directions (in the scan's frame, seen in the world by the guess) the
+  // registration's shift is left out: the guess stands there, nothing is invented.
+  const Eigen::Vector3d& eigen = information.eigenvalues();
+  Eigen::Vector3d shift = r.X_WL.translation() - guess.translation();
+  for (int k = 0; k < 3; ++k) {
+    if (eigen(2) > 0.0 && eigen(k) / eigen(2) >= impl_->p.min_conditioning) continue;
+    const Eigen::Vector3d weak = guess.linear() * information.eigenvectors().col(k);
+    shift -= weak.dot(shift) * weak;
+    r.degenerate = true;
+  }
+  r.X_WL.translation() = guess.translation() + shift;
   return r;
 }
 
@@ -164,15 +182,20 @@ void ScanRegistration::AddKeyframe(const std::vector<Eigen::Vector3f>& scan_L,
   impl_->RebuildTarget();
 }
 
-double TranslationConditioning(const std::vector<Eigen::Vector3f>& points, int neighbours) {
-  if (points.size() < static_cast<std::size_t>(neighbours)) return 0.0;
+Eigen::Matrix3d TranslationInformation(const std::vector<Eigen::Vector3f>& points, int neighbours) {
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  if (points.size() < static_cast<std::size_t>(neighbours)) return information;
   for (const Eigen::Matrix3d& a :
        LocalAxes(ToCloud(points, Eigen::Isometry3f::Identity()), neighbours)) {
     information += a.col(0) * a.col(0).transpose();  // the normal
   }
+  return information;
+}
+
+double TranslationConditioning(const std::vector<Eigen::Vector3f>& points, int neighbours) {
   const Eigen::Vector3d eigen =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(information).eigenvalues();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(TranslationInformation(points, neighbours))
+          .eigenvalues();
   return eigen(2) > 0.0 ? std::max(0.0, eigen(0)) / eigen(2) : 0.0;
 }
 

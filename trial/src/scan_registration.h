@@ -15,8 +15,10 @@ namespace autoscan::trial {
 struct Registration {
   Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();  // the scan's registered pose
   bool converged = false;
-  bool degenerate = false;  // the scan constrains some direction of translation too little
-  double fitness = 0.0;     // mean squared distance of the source to the target [m^2]
+  /// The scan pins some direction of translation down too little (a corridor, open flat
+  /// ground): along those directions X_WL keeps the guess, in the others the registration's.
+  bool degenerate = false;
+  double fitness = 0.0;  // mean squared distance of the source to the target [m^2]
   int source_points = 0;
 };
 
@@ -41,10 +43,13 @@ class ScanRegistration {
   std::unique_ptr<Impl> impl_;
 };
 
-/// How well a scan's points pin down translation: the smallest over the largest eigenvalue of
-/// the sum of n n^T over the points' normals (PCA of each point's `neighbours` nearest). A flat
-/// plane gives about 0 (nothing holds it along the plane); a scene with walls in two directions
-/// and ground, up to 1.
+/// How a scan's points pin translation down: the sum of n n^T over the points' normals (PCA of
+/// each point's `neighbours` nearest), in the points' frame. Nothing holds translation along an
+/// eigenvector of small eigenvalue: on a flat plane, both horizontal directions.
+Eigen::Matrix3d TranslationInformation(const std::vector<Eigen::Vector3f>& points,
+                                       int neighbours = 10);
+/// Its smallest over its largest eigenvalue: about 0 for a plane, up to 1 for a scene with
+/// surfaces facing every way.
 double TranslationConditioning(const std::vector<Eigen::Vector3f>& points, int neighbours = 10);
 
 }  // namespace autoscan::trial

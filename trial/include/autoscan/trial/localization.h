@@ -43,9 +43,11 @@ struct LocalizationParams {
   double ndt_resolution = 1.0;      // NDT's cell [m]
   double max_correspondence = 1.0;  // GICP's correspondence distance, and the fitness's [m]
   int iterations = 30;              // the registration's at most
-  double max_fitness = 0.1;         // mean squared distance above which a result is refused [m^2]
-  double max_jump = 0.5;            // a result this far from the prediction is refused [m]
-  double max_turn = 0.2;            // likewise in rotation [rad]
+  double max_fitness = 0.5;         // mean squared distance above which a result is refused [m^2]
+  double max_jump = 0.5;  // a result this far from the prediction per second of dead reckoning
+                          // since the last accepted one is refused [m/s]
+  double max_turn = 0.2;  // likewise in rotation [rad/s]
+  int max_source_points = 1500;     // the thinned scan cut to at most this many (every k-th)
   double min_conditioning = 0.005;  // TranslationConditioning below which a scan is degenerate
   int lost_after = 40;              // registrations refused in a row that end a run `lost`
 
@@ -79,11 +81,13 @@ class DeadReckoning {
   double bias_ = 0.0;
 };
 
-/// What LiDAR odometry did: registrations tried, refused (the prediction kept instead) and why.
+/// What LiDAR odometry did: registrations tried, refused (the prediction kept instead) and why,
+/// and those of degenerate scans (applied only along the directions the scan holds).
 struct RegistrationCounts {
   long tried = 0, refused = 0;
-  long degenerate = 0, diverged = 0, jumped = 0;  // the reasons, one each per refusal
-  std::vector<double> ms;                         // wall time per registration (machine's)
+  long diverged = 0, jumped = 0;  // the reasons, one each per refusal
+  long degenerate = 0;
+  std::vector<double> ms;  // wall time per registration (machine's)
 };
 
 class ScanRegistration;
@@ -125,6 +129,8 @@ class Localizer {
   std::unique_ptr<ScanRegistration> registration_;
   std::optional<Eigen::Isometry3d> last_keyframe_;  // X_WL
   long revolutions_ = 0;
+  double last_accepted_ = 0.0;  // when a registration was last accepted (or the start) [s]
+  double now_ = 0.0;
   long refused_in_a_row_ = 0;
   RegistrationCounts counts_;
 };
