@@ -261,8 +261,8 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
     }
   }
   Table table({"scene", "seed", "status", "coverage_%", "iou", "dist_to_90_m", "time_s",
-               "distance_m", "curvature_rad", "collisions", "planner_median_ms", "planner_p95_ms",
-               "wall_s", "real_time_x"});
+               "distance_m", "curvature_rad", "collisions", "map_rmse_mm", "ate_m",
+               "planner_median_ms", "planner_p95_ms", "wall_s", "real_time_x"});
   fs::create_directories(o.out);
   RunJobs(jobs, o, interrupts);
   bool all_normal = true;
@@ -280,7 +280,10 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
                Number(coverage, "%.1f"), Number(m["coverage"]["iou"], "%.3f"),
                Number(m["coverage"]["distance_to_90_m"], "%.0f"), Number(m["sim_time_s"], "%.0f"),
                Number(m["distance_m"], "%.0f"), Number(m["integrated_curvature_rad"], "%.1f"),
-               std::to_string(collisions), Number(c["planner_ms"]["total"]["median"], "%.0f"),
+               std::to_string(collisions),
+               Number(1e3 * m["accuracy"]["rmse_m"].get<double>(), "%.0f"),
+               m.contains("localization") ? Number(m["localization"]["ate_rmse_m"], "%.2f") : "",
+               Number(c["planner_ms"]["total"]["median"], "%.0f"),
                Number(c["planner_ms"]["total"]["p95"], "%.0f"), Number(c["wall_time_s"], "%.0f"),
                Number(c["real_time_factor"], "%.1f")});
     if (scenes.empty() || scenes.back().first != job.scene)
