@@ -45,16 +45,17 @@ long Coverage::Index(double x, double y) const {
   return static_cast<long>(fy) * nx_ + static_cast<long>(fx);
 }
 
-void Coverage::Add(const std::vector<sim::LidarPoint>& points) {
-  for (const sim::LidarPoint& p : points) {
-    if (p.label != sim::SemanticClass::kGround || p.range > range_) continue;
-    const long k = Index(p.p_W.x(), p.p_W.y());
+void Coverage::Add(const std::vector<sim::LidarPoint>& points, const Eigen::Isometry3f* moved) {
+  for (const sim::LidarPoint& point : points) {
+    if (point.label != sim::SemanticClass::kGround || point.range > range_) continue;
+    const Eigen::Vector3f p_W = moved ? *moved * point.p_W : point.p_W;
+    const long k = Index(p_W.x(), p_W.y());
     if (k < 0) continue;
     std::uint8_t& state = state_[static_cast<std::size_t>(k)];
     if ((state & kScanned) != 0) continue;
     // The cell's centre must be in the region, as DrivableCells asks of its cells.
-    const Eigen::Vector2d centre((std::floor(p.p_W.x() / cell_) + 0.5) * cell_,
-                                 (std::floor(p.p_W.y() / cell_) + 0.5) * cell_);
+    const Eigen::Vector2d centre((std::floor(p_W.x() / cell_) + 0.5) * cell_,
+                                 (std::floor(p_W.y() / cell_) + 0.5) * cell_);
     if (!region_.Contains(centre)) continue;
     state |= kScanned;
     ++scanned_;

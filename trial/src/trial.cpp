@@ -272,22 +272,18 @@ void Trial::OnRevolution() {
   // The returns where the robot believes they are: moved by the belief's error at the
   // revolution's end (its change within a revolution is far below the sensor's noise).
   const bool localized = localizer_->mode() != LocalizationMode::kTruth;
-  sim::LidarScan believed;
-  if (localized) {
-    const Eigen::Isometry3f error =
-        (Believed() * simulation_->vehicle().state().X_WR.inverse()).cast<float>();
-    believed.points = truth.points;
-    for (sim::LidarPoint& p : believed.points) p.p_W = error * p.p_W;
-  }
-  const sim::LidarScan& scan = localized ? believed : truth;
+  const Eigen::Isometry3f error =
+      (Believed() * simulation_->vehicle().state().X_WR.inverse()).cast<float>();
   Revolution revolution;
-  revolution.points_W.reserve(scan.points.size());
-  for (const sim::LidarPoint& p : scan.points) revolution.points_W.push_back(p.p_W);
+  revolution.points_W.reserve(truth.points.size());
+  for (const sim::LidarPoint& p : truth.points) {
+    revolution.points_W.push_back(localized ? error * p.p_W : p.p_W);
+  }
   revolution.X_WL = Believed() * X_RL_;
   revolution.t = simulation_->time();
   {
     const StageClock::Scope timed(clock_, StageClock::kCoverage);
-    coverage_->Add(scan.points);
+    coverage_->Add(truth.points, localized ? &error : nullptr);
   }
   if (!r_.time_to_90_s && coverage_->Fraction() >= kCoverageMark) {
     r_.time_to_90_s = Now();

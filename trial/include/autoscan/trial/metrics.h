@@ -18,7 +18,9 @@ namespace autoscan::trial {
 class Coverage {
  public:
   Coverage(const sim::World& world, double cell, double range);
-  void Add(const std::vector<sim::LidarPoint>& points);
+  /// Counts the ground returns among `points`, at their p_W moved by `moved` when given (where
+  /// a localized robot believes they are).
+  void Add(const std::vector<sim::LidarPoint>& points, const Eigen::Isometry3f* moved = nullptr);
   /// |scanned and drivable| / |drivable|.
   double Fraction() const;
   /// |scanned and drivable| / |scanned or drivable|.
