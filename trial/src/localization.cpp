@@ -91,7 +91,7 @@ const core::ParamTable<LocalizationParams>& LocalizationParamTable() {
                "prediction is kept",
                "ours: docs/results.md#lidar-odometry")
           .Add("lost-after", &P::lost_after, "", Range::AtLeast(1),
-               "registrations refused in a row that end a trial `lost`", "ours: 40 s at 1 Hz");
+               "registrations refused in a row that end a trial `lost`", "ours: a minute at 1.5 s");
   return table;
 }
 

@@ -34,7 +34,7 @@ struct LocalizationParams {
   double gyro_turn_on_bias = 3.9e-5;  // the bias left after the start-up calibration, sigma [rad/s]
   // LiDAR odometry (mode lidar).
   RegistrationMethod registration = RegistrationMethod::kGicp;
-  int register_every = 10;          // revolutions between registrations
+  int register_every = 15;          // revolutions between registrations
   double scan_voxel = 0.7;          // the scan thinned to one point per voxel [m]
   double submap_voxel = 0.3;        // the submap likewise [m]
   int submap_keyframes = 10;        // keyframes the submap keeps, the newest
