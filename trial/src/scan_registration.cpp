@@ -18,8 +18,9 @@ namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
-constexpr int kCovarianceNeighbours = 20;  // GICP's default
-constexpr double kPlaneEpsilon = 1e-3;     // GICP's default
+constexpr int kCovarianceNeighbours = 20;    // GICP's default
+constexpr double kPlaneEpsilon = 1e-3;       // GICP's default
+constexpr int kConditioningNeighbours = 10;  // TranslationInformation's default
 
 Cloud::Ptr ToCloud(const std::vector<Eigen::Vector3f>& points, const Eigen::Isometry3f& X) {
   auto cloud = std::make_shared<Cloud>();
@@ -77,6 +78,16 @@ Covariances PlaneCovariances(const Cloud::ConstPtr& cloud, int k, double epsilon
                           a.col(1) * a.col(1).transpose() + a.col(2) * a.col(2).transpose());
   }
   return covariances;
+}
+
+// TranslationInformation of a cloud: the sum of its points' normals' n n^T.
+Eigen::Matrix3d InformationOf(const Cloud::ConstPtr& cloud, int neighbours) {
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  if (cloud->size() < static_cast<std::size_t>(neighbours)) return information;
+  for (const Eigen::Matrix3d& a : LocalAxes(cloud, neighbours)) {
+    information += a.col(0) * a.col(0).transpose();  // the normal
+  }
+  return information;
 }
 
 struct Keyframe {
@@ -141,9 +152,8 @@ Registration ScanRegistration::Register(const std::vector<Eigen::Vector3f>& scan
     source = cut;
   }
   r.source_points = static_cast<int>(source->size());
-  std::vector<Eigen::Vector3f> thinned;
-  for (const pcl::PointXYZ& q : *source) thinned.emplace_back(q.x, q.y, q.z);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> information(TranslationInformation(thinned));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> information(
+      InformationOf(source, kConditioningNeighbours));
   pcl::Registration<pcl::PointXYZ, pcl::PointXYZ>& method = impl_->Method();
   method.setInputSource(source);
   Cloud aligned;
@@ -183,13 +193,7 @@ void ScanRegistration::AddKeyframe(const std::vector<Eigen::Vector3f>& scan_L,
 }
 
 Eigen::Matrix3d TranslationInformation(const std::vector<Eigen::Vector3f>& points, int neighbours) {
-  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
-  if (points.size() < static_cast<std::size_t>(neighbours)) return information;
-  for (const Eigen::Matrix3d& a :
-       LocalAxes(ToCloud(points, Eigen::Isometry3f::Identity()), neighbours)) {
-    information += a.col(0) * a.col(0).transpose();  // the normal
-  }
-  return information;
+  return InformationOf(ToCloud(points, Eigen::Isometry3f::Identity()), neighbours);
 }
 
 double TranslationConditioning(const std::vector<Eigen::Vector3f>& points, int neighbours) {

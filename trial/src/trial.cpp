@@ -273,7 +273,8 @@ void Trial::OnRevolution() {
   // revolution's end (its change within a revolution is far below the sensor's noise).
   const bool localized = localizer_->mode() != LocalizationMode::kTruth;
   const Eigen::Isometry3f error =
-      (Believed() * simulation_->vehicle().state().X_WR.inverse()).cast<float>();
+      localized ? (Believed() * simulation_->vehicle().state().X_WR.inverse()).cast<float>()
+                : Eigen::Isometry3f::Identity();
   Revolution revolution;
   revolution.points_W.reserve(truth.points.size());
   for (const sim::LidarPoint& p : truth.points) {
