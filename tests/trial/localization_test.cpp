@@ -6,6 +6,9 @@
 #include <numbers>
 
 #include "autoscan/core/errors.h"
+#include "autoscan/sim/lidar.h"
+#include "autoscan/sim/simulation.h"
+#include "test_support.h"
 
 namespace autoscan::trial {
 namespace {
@@ -111,6 +114,62 @@ TEST(CompareTrajectories, AteRpeAndDriftOfALinearDrift) {
   const std::vector<Eigen::Isometry3d> short_truth(truth.begin(), truth.begin() + 40);
   EXPECT_FALSE(CompareTrajectories(short_truth, short_truth).rpe_10m_m.has_value());
   EXPECT_THROW(CompareTrajectories(truth, short_truth), core::Error);
+}
+
+// Per revolution of a drive on trial_yard with a strongly biased gyro: the LiDAR odometry's
+// correction of dead reckoning (its belief against that of dead reckoning on the same draws).
+std::vector<Eigen::Isometry3d> LidarCorrections(int latency, int threads) {
+  const sim::WorldSpec world = sim::LoadWorldSpec(test::SourcePath("tests/data/trial_yard.yaml"));
+  sim::Simulation simulation(world);
+  simulation.Settle();
+  const sim::LidarSpec spec = sim::SensorFor(world);
+  sim::Lidar lidar(simulation.world(), spec, threads);
+  const Eigen::Isometry3d X_RL = sim::LidarMount(spec, simulation.vehicle().model());
+  LocalizationParams p;
+  p.gyro_turn_on_bias = 0.02;
+  p.mode = LocalizationMode::kOdometry;
+  Localizer odometry(simulation.vehicle(), p, 1, X_RL);
+  p.mode = LocalizationMode::kLidar;
+  p.register_every = 4;
+  p.latency = latency;
+  Localizer lidar_odometry(simulation.vehicle(), p, 1, X_RL);
+  simulation.vehicle().SetCommand({0.6, 0.15});
+  std::vector<Eigen::Isometry3d> corrections;
+  lidar.Update(simulation.vehicle().state().X_WR * X_RL, simulation.time());
+  while (corrections.size() < 60) {
+    simulation.Step();
+    odometry.Step(simulation.time(), simulation.world().step());
+    lidar_odometry.Step(simulation.time(), simulation.world().step());
+    if (!lidar.Update(simulation.vehicle().state().X_WR * X_RL, simulation.time())) continue;
+    odometry.OnRevolution(lidar.revolution(), simulation.time());
+    lidar_odometry.OnRevolution(lidar.revolution(), simulation.time());
+    corrections.push_back(lidar_odometry.X_WR() * odometry.X_WR().inverse());
+  }
+  return corrections;
+}
+
+// The registration runs beside the simulation: its result reaches the belief at the end of the
+// revolution localization.latency after its scan's, and never in between, whatever the number of
+// threads. Scans 0, 4, 8, ... are registered (scan 0 makes the submap).
+TEST(Localizer, LiDARCorrectionsLandLatencyRevolutionsAfterTheirScan) {
+  for (const int latency : {1, 3}) {
+    const std::vector<Eigen::Isometry3d> c = LidarCorrections(latency, 2);
+    int landed = 0, due = 0;
+    for (std::size_t r = 1; r < c.size(); ++r) {
+      const bool changed = !c[r].isApprox(c[r - 1], 1e-12);
+      const bool collects = r >= 4u + latency && (r - latency) % 4 == 0;
+      if (!collects) {
+        EXPECT_FALSE(changed) << "latency " << latency << ", revolution " << r;
+        continue;
+      }
+      ++due;
+      landed += changed ? 1 : 0;
+    }
+    EXPECT_GE(due, 12);
+    EXPECT_GE(landed, due * 3 / 4) << "latency " << latency;
+  }
+  const std::vector<Eigen::Isometry3d> one = LidarCorrections(3, 1), two = LidarCorrections(3, 2);
+  for (std::size_t r = 0; r < one.size(); ++r) EXPECT_EQ(one[r].matrix(), two[r].matrix()) << r;
 }
 
 }  // namespace

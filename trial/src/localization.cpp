@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <numbers>
 
@@ -56,6 +57,10 @@ const core::ParamTable<LocalizationParams>& LocalizationParamTable() {
           .Add("register-every", &P::register_every, "revolutions", Range::AtLeast(1),
                "revolutions between registrations (dead reckoning in between)",
                "ours: docs/results.md#lidar-odometry")
+          .Add("latency", &P::latency, "revolutions", Range::AtLeast(1),
+               "revolutions from a registered scan's end to its result correcting the belief (the "
+               "registration runs beside the simulation meanwhile; at most register-every)",
+               "ours: docs/results.md#lidar-odometry")
           .Add("scan-voxel", &P::scan_voxel, "m", Range::Positive(),
                "a scan thinned to one point per voxel before registration", "ours")
           .Add("submap-voxel", &P::submap_voxel, "m", Range::Positive(),
@@ -72,6 +77,10 @@ const core::ParamTable<LocalizationParams>& LocalizationParamTable() {
                "GICP's correspondence distance, and the fitness's", "ours")
           .Add("iterations", &P::iterations, "", Range::AtLeast(1),
                "registration iterations at most", "ours")
+          .Add("step-epsilon", &P::step_epsilon, "m", Range::Positive(),
+               "the registration has converged once an iteration moves the scan less than this "
+               "(PCL's transformation epsilon; GICP's rotation test is PCL's default, 2e-3)",
+               "ours: docs/results.md#lidar-odometry")
           .Add("max-fitness", &P::max_fitness, "m^2", Range::Positive(),
                "mean squared distance of the registered scan to the submap above which the "
                "result is refused (the prediction kept)",
@@ -178,12 +187,28 @@ Eigen::Isometry3d Localizer::DeadReckoningAt(double t) const {
   return X;
 }
 
+struct Localizer::Attempt {
+  std::vector<Eigen::Vector3f> scan_L;  // deskewed, in the sensor frame
+  Eigen::Isometry3d guess;              // X_WL predicted: the belief when it started
+  Eigen::Isometry3d dead_reckoning;     // X_WR by dead reckoning then
+  double t = 0.0;                       // the revolution's end [s]
+  long due = 0;                         // the revolution whose end collects it
+  double ms = 0.0;                      // Register's wall time
+  std::future<Registration> result;
+};
+
 void Localizer::OnRevolution(const sim::LidarScan& revolution, double now) {
   if (!registration_) return;
-  if (revolutions_++ % params_.register_every != 0) return;
-  now_ = now;
-  // Deskewed: each point from the sensor's pose at its own time to the one at the revolution's
-  // end, by dead reckoning's motion in between (one transform per column's time).
+  const long index = revolutions_++;
+  if (attempt_ && index >= attempt_->due) Collect();
+  if (index % params_.register_every != 0) return;
+  Start(Deskewed(revolution, now), now, index + params_.latency);
+}
+
+// Each point moved from the sensor's pose at its own time to the one at the revolution's end,
+// by dead reckoning's motion in between (one transform per column's time).
+std::vector<Eigen::Vector3f> Localizer::Deskewed(const sim::LidarScan& revolution,
+                                                 double now) const {
   const Eigen::Isometry3d end_inverse = (DeadReckoningAt(now) * X_RL_).inverse();
   std::vector<Eigen::Vector3f> scan_L(revolution.points.size());
   double column_time = std::numeric_limits<double>::quiet_NaN();
@@ -196,25 +221,44 @@ void Localizer::OnRevolution(const sim::LidarScan& revolution, double now) {
     }
     scan_L[i] = to_end * p.p_L;
   }
-  Register(scan_L);
+  return scan_L;
 }
 
-void Localizer::Register(const std::vector<Eigen::Vector3f>& scan_L) {
+void Localizer::Start(std::vector<Eigen::Vector3f> scan_L, double now, long due) {
   const Eigen::Isometry3d guess = believed_ * X_RL_;
-  if (!registration_->HasSubmap()) {
-    registration_->AddKeyframe(scan_L, guess);
-    last_keyframe_ = guess;
-    last_accepted_ = now_;
+  if (!last_keyframe_) {  // the first scan makes the submap
+    AddKeyframe(std::move(scan_L), guess);
+    last_accepted_ = now;
     return;
   }
+  Collect();  // a latency beyond register-every: the one before first
+  AwaitKeyframe();
+  attempt_ = std::make_unique<Attempt>();
+  Attempt& a = *attempt_;
+  a.scan_L = std::move(scan_L);
+  a.guess = guess;
+  a.dead_reckoning = dead_reckoning_->X_WR();
+  a.t = now;
+  a.due = due;
+  a.result = std::async(std::launch::async, [this, &a] {
+    const auto start = std::chrono::steady_clock::now();
+    Registration r = registration_->Register(a.scan_L, a.guess);
+    a.ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  });
+}
+
+// The registration under way: checked, and if accepted the belief's correction from now on (dead
+// reckoning carries it on from the pose it had when the scan ended).
+void Localizer::Collect() {
+  if (!attempt_) return;
+  const std::unique_ptr<Attempt> a = std::move(attempt_);
+  const Registration r = a->result.get();
   ++counts_.tried;
-  const auto start = std::chrono::steady_clock::now();
-  const Registration r = registration_->Register(scan_L, guess);
-  counts_.ms.push_back(
-      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  const Eigen::Isometry3d delta = guess.inverse() * r.X_WL;
+  counts_.ms.push_back(a->ms);
+  const Eigen::Isometry3d delta = a->guess.inverse() * r.X_WL;
   // Dead reckoning drifts for as long as no registration was accepted: the allowed jump grows.
-  const double unchecked = std::max(1.0, now_ - last_accepted_);
+  const double unchecked = std::max(1.0, a->t - last_accepted_);
   const bool jumped = delta.translation().norm() > params_.max_jump * unchecked ||
                       Eigen::AngleAxisd(delta.linear()).angle() > params_.max_turn * unchecked;
   const bool diverged = !r.converged || !(r.fitness <= params_.max_fitness);
@@ -226,15 +270,25 @@ void Localizer::Register(const std::vector<Eigen::Vector3f>& scan_L) {
     return;
   }
   refused_in_a_row_ = 0;
-  last_accepted_ = now_;
-  believed_ = r.X_WL * X_RL_.inverse();
-  correction_ = believed_ * dead_reckoning_->X_WR().inverse();
+  last_accepted_ = a->t;
+  correction_ = r.X_WL * X_RL_.inverse() * a->dead_reckoning.inverse();
+  believed_ = correction_ * dead_reckoning_->X_WR();
   const Eigen::Isometry3d moved = last_keyframe_->inverse() * r.X_WL;
   if (moved.translation().norm() >= params_.keyframe_distance ||
       Eigen::AngleAxisd(moved.linear()).angle() >= params_.keyframe_angle) {
-    registration_->AddKeyframe(scan_L, r.X_WL);
-    last_keyframe_ = r.X_WL;
+    AddKeyframe(std::move(a->scan_L), r.X_WL);
   }
+}
+
+void Localizer::AddKeyframe(std::vector<Eigen::Vector3f> scan_L, const Eigen::Isometry3d& X_WL) {
+  last_keyframe_ = X_WL;
+  keyframe_ = std::async(std::launch::async, [this, scan = std::move(scan_L), X_WL] {
+    registration_->AddKeyframe(scan, X_WL);
+  });
+}
+
+void Localizer::AwaitKeyframe() {
+  if (keyframe_.valid()) keyframe_.get();
 }
 
 LocalizationError CompareTrajectories(const std::vector<Eigen::Isometry3d>& truth,

@@ -126,11 +126,11 @@ ScanRegistration::ScanRegistration(const LocalizationParams& params)
   impl_->p = params;
   impl_->gicp.setMaxCorrespondenceDistance(params.max_correspondence);
   impl_->gicp.setMaximumIterations(params.iterations);
-  impl_->gicp.setTransformationEpsilon(1e-6);
+  impl_->gicp.setTransformationEpsilon(params.step_epsilon);
   impl_->ndt.setResolution(static_cast<float>(params.ndt_resolution));
   impl_->ndt.setStepSize(0.1);
   impl_->ndt.setMaximumIterations(params.iterations);
-  impl_->ndt.setTransformationEpsilon(1e-4);
+  impl_->ndt.setTransformationEpsilon(params.step_epsilon);
 }
 
 ScanRegistration::~ScanRegistration() = default;

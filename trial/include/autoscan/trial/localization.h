@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <deque>
+#include <future>
 #include <memory>
 #include <optional>
 #include <random>
@@ -34,7 +35,8 @@ struct LocalizationParams {
   double gyro_turn_on_bias = 3.9e-5;  // the bias left after the start-up calibration, sigma [rad/s]
   // LiDAR odometry (mode lidar).
   RegistrationMethod registration = RegistrationMethod::kGicp;
-  int register_every = 15;          // revolutions between registrations
+  int register_every = 15;  // revolutions between registrations
+  int latency = 1;  // revolutions from a scan to its registration's result (at most register_every)
   double scan_voxel = 0.7;          // the scan thinned to one point per voxel [m]
   double submap_voxel = 0.3;        // the submap likewise [m]
   int submap_keyframes = 10;        // keyframes the submap keeps, the newest
@@ -43,6 +45,7 @@ struct LocalizationParams {
   double ndt_resolution = 1.0;      // NDT's cell [m]
   double max_correspondence = 1.0;  // GICP's correspondence distance, and the fitness's [m]
   int iterations = 30;              // the registration's at most
+  double step_epsilon = 1e-4;       // [m] an iteration moving the scan less ends the registration
   double max_fitness = 0.5;         // mean squared distance above which a result is refused [m^2]
   double max_jump = 0.5;  // a result this far from the prediction per second of dead reckoning
                           // since the last accepted one is refused [m/s]
@@ -108,7 +111,10 @@ class Localizer {
   void Step(double t, double dt);
   /// After each LiDAR revolution (points in the sensor frame at their own times, the revolution
   /// ending now): every localization.register-every-th is deskewed by dead reckoning's motion and
-  /// registered; a result the checks accept becomes the belief.
+  /// registered on a thread of its own while the simulation drives on; localization.latency
+  /// revolutions later the result is collected, and one the checks accept corrects the belief from
+  /// then on (a LiDAR odometry's latency, counted in revolutions, not in the machine's time: the
+  /// belief is the same on every machine).
   void OnRevolution(const sim::LidarScan& revolution, double now);
   const Eigen::Isometry3d& X_WR() const { return believed_; }
   LocalizationMode mode() const { return params_.mode; }
@@ -117,8 +123,14 @@ class Localizer {
   bool lost() const { return refused_in_a_row_ >= params_.lost_after; }
 
  private:
+  struct Attempt;  // a registration under way
   Eigen::Isometry3d DeadReckoningAt(double t) const;
-  void Register(const std::vector<Eigen::Vector3f>& scan_L);
+  std::vector<Eigen::Vector3f> Deskewed(const sim::LidarScan& revolution, double now) const;
+  void Start(std::vector<Eigen::Vector3f> scan_L, double now, long due);
+  void Collect();
+  void AddKeyframe(std::vector<Eigen::Vector3f> scan_L, const Eigen::Isometry3d& X_WL);
+  void AwaitKeyframe();
+
   const sim::Vehicle& vehicle_;
   LocalizationParams params_;
   Eigen::Isometry3d X_RL_;
@@ -130,9 +142,13 @@ class Localizer {
   std::optional<Eigen::Isometry3d> last_keyframe_;  // X_WL
   long revolutions_ = 0;
   double last_accepted_ = 0.0;  // when a registration was last accepted (or the start) [s]
-  double now_ = 0.0;
   long refused_in_a_row_ = 0;
   RegistrationCounts counts_;
+  // Work on registration_ off the main thread, one piece at a time: a registration (collected
+  // at the next revolution) or a keyframe being added (awaited before the next registration).
+  // Last among the members: joined before what they use is destroyed.
+  std::unique_ptr<Attempt> attempt_;
+  std::future<void> keyframe_;
 };
 
 /// The believed pose's error along a trajectory: poses at the same times.
