@@ -20,6 +20,7 @@ add_executable(autoscan
   src/bench_physics_command.cpp
   src/bench_planner_command.cpp
   src/bench_trials_command.cpp
+  src/trial_workers.cpp
   src/bench_lidar_command.cpp
   src/bench_lidar_scenes.cpp
   src/embree_reference.cpp

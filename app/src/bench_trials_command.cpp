@@ -1,12 +1,7 @@
 // `autoscan bench trials`: the benchmark suite over seeds, as one table and a summary per scene.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -23,6 +18,8 @@
 #include "autoscan/trial/trial_folder.h"
 #include "cli_args.h"
 #include "command.h"
+#include "table_text.h"
+#include "trial_workers.h"
 
 namespace autoscan::app {
 namespace {
@@ -61,79 +58,30 @@ std::vector<std::string> SuiteWorlds() {
   return worlds;
 }
 
-std::string Number(const nlohmann::json& v, const char* format) {
-  if (!v.is_number()) return "";
-  char text[32];
-  std::snprintf(text, sizeof text, format, v.get<double>());
-  return text;
-}
-
 struct Job {
   std::string scene;
   int seed = 1;
-  trial::TrialSpec spec;
-  std::string out;  // its trial folder
 };
 
-// Runs one trial in a child process: exit 0 once its folder is written, 2 on an input error
-// (printed), 1 on anything else.
-pid_t StartJob(const Job& job, bool force, Interrupts& interrupts) {
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) throw core::InputError("bench trials: cannot start a worker process (fork failed)");
-  if (pid > 0) return pid;
-  interrupts.RestartAfterFork();
-  int code = 0;
-  try {
-    trial::TrialHooks hooks;
-    hooks.stop = interrupts.Token();
-    trial::RunTrialToFolder(job.spec, job.out, force, hooks);
-  } catch (const core::InputError& e) {
-    std::fprintf(stderr, "autoscan: %s\n", e.what());
-    code = 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "autoscan: %s\n", e.what());
-    code = 1;
-  }
-  std::fflush(nullptr);
-  _exit(code);
-}
-
-// Every job, at most `jobs` at once; throws when one failed (after the others have ended).
-void RunJobs(const std::vector<Job>& all, const BenchTrialsOptions& o, Interrupts& interrupts) {
-  std::map<pid_t, std::size_t> running;
-  std::size_t next = 0;
+// Every trial, at most `jobs` at once; throws when one failed (after the others have ended).
+void RunJobs(const std::vector<Job>& all, const std::vector<TrialJob>& trials,
+             const BenchTrialsOptions& o, Interrupts& interrupts) {
   std::string failed;
-  // A Ctrl-C reaches the workers too (they end their trials "interrupted" and write them); no
-  // new trial starts after it.
-  const std::stop_token stop = interrupts.Token();
-  const bool quiet = o.quiet;
-  while ((next < all.size() && !stop.stop_requested()) || !running.empty()) {
-    while (next < all.size() && !stop.stop_requested() &&
-           static_cast<int>(running.size()) < o.jobs) {
-      if (!quiet) {
-        std::fprintf(stderr, "bench trials: %s seed %d ...\n", all[next].scene.c_str(),
-                     all[next].seed);
-      }
-      running[StartJob(all[next], o.force, interrupts)] = next;
-      ++next;
+  TrialJobEvents events;
+  const auto say = [&](std::size_t k, const char* what) {
+    if (!o.quiet) {
+      std::fprintf(stderr, "bench trials: %s seed %d %s\n", all[k].scene.c_str(), all[k].seed,
+                   what);
     }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0 && errno == EINTR) continue;
-    if (pid < 0) break;
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const Job& job = all[it->second];
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      failed += (failed.empty() ? "" : ", ") + job.scene + " seed " + std::to_string(job.seed);
-    } else if (!quiet) {
-      std::fprintf(stderr, "bench trials: %s seed %d done\n", job.scene.c_str(), job.seed);
-    }
-    running.erase(it);
-  }
-  if (next < all.size()) {
-    throw core::InputError("bench trials: interrupted; " + std::to_string(all.size() - next) +
+  };
+  events.started = [&](std::size_t k) { say(k, "..."); };
+  events.ended = [&](std::size_t k, bool ok) {
+    if (ok) return say(k, "done");
+    failed += (failed.empty() ? "" : ", ") + all[k].scene + " seed " + std::to_string(all[k].seed);
+  };
+  const std::size_t started = RunTrialJobs(trials, o.jobs, o.force, interrupts, events);
+  if (started < all.size()) {
+    throw core::InputError("bench trials: interrupted; " + std::to_string(all.size() - started) +
                            " trials not started");
   }
   if (!failed.empty()) {
@@ -244,11 +192,12 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int threads = o.threads > 0 ? o.threads : std::max(1, cores / o.jobs);
   std::vector<Job> jobs;
+  std::vector<TrialJob> trials;
   for (const std::string& world : worlds) {
     const std::string scene = fs::path(world).stem().string();
     for (int seed = 1; seed <= o.seeds; ++seed) {
-      Job job{
-          scene, seed, {}, (fs::path(o.out) / (scene + "-seed" + std::to_string(seed))).string()};
+      jobs.push_back({scene, seed});
+      TrialJob job{{}, (fs::path(o.out) / (scene + "-seed" + std::to_string(seed))).string(), ""};
       trial::TrialSpec& t = job.spec;
       t.world = world;
       t.planner = o.planner;
@@ -257,18 +206,19 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
       t.budget = budget;
       t.params = params;
       t.threads = threads;
-      jobs.push_back(std::move(job));
+      trials.push_back(std::move(job));
     }
   }
   Table table({"scene", "seed", "status", "coverage_%", "iou", "dist_to_90_m", "time_s",
                "distance_m", "curvature_rad", "collisions", "map_rmse_mm", "ate_m",
                "planner_median_ms", "planner_p95_ms", "wall_s", "real_time_x"});
   fs::create_directories(o.out);
-  RunJobs(jobs, o, interrupts);
+  RunJobs(jobs, trials, o, interrupts);
   bool all_normal = true;
   std::vector<std::pair<std::string, SceneTally>> scenes;  // in the table's order
-  for (const Job& job : jobs) {
-    const nlohmann::json m = ReadMetrics(job.out);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& job = jobs[k];
+    const nlohmann::json m = ReadMetrics(trials[k].out);
     const std::string status = m["status"].get<std::string>();
     const bool normal = status == trial::TrialStatusName(trial::TrialStatus::kCompleted) ||
                         status == trial::TrialStatusName(trial::TrialStatus::kBudget);

@@ -24,14 +24,7 @@ core::Pose2 ParsePose(const std::string& text) {
 }
 
 trial::ParamOverrides ParseParams(const std::vector<std::string>& assignments) {
-  // Every planner's and tracker's keys, so that a choice takes its name whichever is chosen.
-  std::vector<core::ParamDoc> docs = trial::LoopParamTable().Docs();
-  for (const trial::PlannerEntry* p : trial::Planners()) {
-    for (core::ParamDoc& d : p->docs()) docs.push_back(std::move(d));
-  }
-  for (const trial::TrackerEntry* t : trial::Trackers()) {
-    for (core::ParamDoc& d : t->docs()) docs.push_back(std::move(d));
-  }
+  const std::vector<core::ParamDoc> docs = trial::AllParamDocs();
   trial::ParamOverrides overrides;
   for (const std::string& a : assignments) {
     overrides.push_back(core::ParseAssignment(a, "--param", docs));

@@ -17,19 +17,19 @@ extern "C" {
 
 namespace autoscan::trial {
 
-std::string FileSha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path + ": cannot be read to take its hash");
-  const std::unique_ptr<AVSHA, void (*)(void*)> sha(av_sha_alloc(), av_free);
+namespace {
+
+using Sha = std::unique_ptr<AVSHA, void (*)(void*)>;
+
+Sha NewSha256() {
+  Sha sha(av_sha_alloc(), av_free);
   if (!sha || av_sha_init(sha.get(), 256) < 0) throw core::Error("SHA-256: out of memory");
-  std::vector<char> buffer(1 << 16);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const auto n = static_cast<std::size_t>(in.gcount());
-    if (n > 0) av_sha_update(sha.get(), reinterpret_cast<const std::uint8_t*>(buffer.data()), n);
-  }
+  return sha;
+}
+
+std::string HexDigest(AVSHA* sha) {
   std::array<std::uint8_t, 32> digest{};
-  av_sha_final(sha.get(), digest.data());
+  av_sha_final(sha, digest.data());
   std::string hex;
   char byte[3];
   for (const std::uint8_t b : digest) {
@@ -37,6 +37,27 @@ std::string FileSha256(const std::string& path) {
     hex += byte;
   }
   return hex;
+}
+
+}  // namespace
+
+std::string FileSha256(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path + ": cannot be read to take its hash");
+  const Sha sha = NewSha256();
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    if (n > 0) av_sha_update(sha.get(), reinterpret_cast<const std::uint8_t*>(buffer.data()), n);
+  }
+  return HexDigest(sha.get());
+}
+
+std::string TextSha256(const std::string& text) {
+  const Sha sha = NewSha256();
+  av_sha_update(sha.get(), reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+  return HexDigest(sha.get());
 }
 
 }  // namespace autoscan::trial

@@ -1,5 +1,6 @@
 #pragma once
-// SHA-256 of a file's bytes, in hex: spec.json records the inputs a trial read this way.
+// SHA-256 in hex: of a file's bytes (spec.json records the inputs a trial read this way) and of
+// a text (an experiment's trial ids).
 
 #include <string>
 
@@ -7,5 +8,7 @@ namespace autoscan::trial {
 
 /// Lower-case hex SHA-256 of the file's contents. Throws core::InputError when it cannot be read.
 std::string FileSha256(const std::string& path);
+/// Lower-case hex SHA-256 of `text`'s bytes.
+std::string TextSha256(const std::string& text);
 
 }  // namespace autoscan::trial

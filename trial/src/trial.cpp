@@ -710,4 +710,15 @@ std::vector<core::ParamDoc> ParamDocsFor(const std::string& planner, const std::
   return docs;
 }
 
+std::vector<core::ParamDoc> AllParamDocs() {
+  std::vector<core::ParamDoc> docs = LoopParamTable().Docs();
+  for (const PlannerEntry* p : Planners()) {
+    for (core::ParamDoc& d : p->docs()) docs.push_back(std::move(d));
+  }
+  for (const TrackerEntry* t : Trackers()) {
+    for (core::ParamDoc& d : t->docs()) docs.push_back(std::move(d));
+  }
+  return docs;
+}
+
 }  // namespace autoscan::trial

@@ -199,5 +199,8 @@ TrialResult RunTrial(const TrialSpec& spec, const TrialHooks& hooks = {});
 /// Every parameter key of a trial with `planner` and `tracker`, with its doc and default: the
 /// loop's, the supervisor's, the planner's and the tracker's.
 std::vector<core::ParamDoc> ParamDocsFor(const std::string& planner, const std::string& tracker);
+/// Every parameter key of any trial: the loop's and every registered planner's and tracker's
+/// (what a `key=value` is parsed against, so that a choice takes its name whichever is chosen).
+std::vector<core::ParamDoc> AllParamDocs();
 
 }  // namespace autoscan::trial

@@ -1,0 +1,25 @@
+#pragma once
+// Cells of the CSV and Markdown tables the commands write.
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace autoscan::app {
+
+// A CSV cell: quoted when it holds a comma, a quote or a line break.
+inline std::string Cell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+inline std::string Number(const nlohmann::json& v, const char* format) {
+  if (!v.is_number()) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, format, v.get<double>());
+  return text;
+}
+
+}  // namespace autoscan::app
