@@ -20,6 +20,10 @@ add_executable(autoscan
   src/bench_physics_command.cpp
   src/bench_planner_command.cpp
   src/bench_trials_command.cpp
+  src/experiment_command.cpp
+  src/experiment_folder.cpp
+  src/experiment_slurm.cpp
+  src/subprocess.cpp
   src/trial_workers.cpp
   src/bench_lidar_command.cpp
   src/bench_lidar_scenes.cpp

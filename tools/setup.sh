@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages autoscan needs to build and test, only those missing.
+# Installs the Debian 12 packages autoscan needs to build and test, only those missing
+# (slurm-wlm and munge: `experiment run --slurm` and its test on a one-node cluster).
 # Runs apt-get update at most once. Needs root (or sudo) when something is missing.
 set -euo pipefail
 
@@ -12,6 +13,7 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libqhull-dev libnanoflann-dev libgdal-dev libsdformat-dev libembree-dev liboctomap-dev libpolyclipping-dev
   libpcl-dev
+  slurm-wlm munge
 )
 
 missing=()

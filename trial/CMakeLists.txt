@@ -5,6 +5,7 @@ autoscan_add_module(trial
   src/budget.cpp
   src/course.cpp
   src/drive.cpp
+  src/experiment.cpp
   src/file_hash.cpp
   src/known_area.cpp
   src/localization.cpp
@@ -28,7 +29,8 @@ autoscan_add_module(trial
 )
 target_link_libraries(autoscan_trial
   PUBLIC autoscan::core autoscan::sim autoscan::planner autoscan::render
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIBAV Threads::Threads autoscan_pcl_registration)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIBAV Threads::Threads autoscan_pcl_registration
+          yaml-cpp)
 # PCL's registration templates are instantiated here, and GCC 12 warns inside them (Eigen's SVD,
 # an SSE load) at -O3; our own code keeps every warning.
 set_source_files_properties(src/scan_registration.cpp PROPERTIES

@@ -35,6 +35,8 @@ void AddWorldImportCommand(CLI::App& world, Commands& commands);
 void AddParamsCommand(CLI::App& app, Commands& commands);
 void AddCalibrateCommand(CLI::App& app, Commands& commands);
 void AddMeshCommand(CLI::App& app, Commands& commands);
+/// `experiment` and its subcommands: run.
+void AddExperimentCommand(CLI::App& app, Commands& commands);
 /// `bench` and its subcommands: physics, lidar, render, planner, trials.
 void AddBenchCommand(CLI::App& app, Commands& commands);
 void AddBenchPhysicsCommand(CLI::App& bench, Commands& commands);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   AddTrackCommand(app, commands);
   AddWorldCommand(app, commands);
   AddBenchCommand(app, commands);
+  AddExperimentCommand(app, commands);
   AddScanCommand(app, commands);
   AddCloudCommand(app, commands);
   AddRenderCommand(app, commands);

@@ -3,7 +3,7 @@
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world_import.h"
 #include "autoscan/sim/world_spec.h"
-#include "yaml_fields.h"
+#include "autoscan/sim/yaml_fields.h"
 
 namespace autoscan::sim {
 

@@ -9,7 +9,7 @@
 #include "autoscan/core/pose.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world_spec.h"
-#include "yaml_fields.h"
+#include "autoscan/sim/yaml_fields.h"
 
 namespace autoscan::sim {
 namespace {

@@ -10,7 +10,7 @@
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar_spec.h"
 #include "resource_uri.h"
-#include "yaml_fields.h"
+#include "autoscan/sim/yaml_fields.h"
 
 namespace autoscan::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "yaml_fields.h"
+#include "autoscan/sim/yaml_fields.h"
 
 #include <algorithm>
 #include <cmath>

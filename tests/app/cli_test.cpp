@@ -15,29 +15,13 @@
 
 #include "autoscan/render/image.h"
 #include "autoscan/sim/field_cloud.h"
+#include "cli_support.h"
 #include "test_support.h"
 
 namespace autoscan {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result RunAutoscan(const std::string& args) {
-  const std::string command = std::string(AUTOSCAN_TEST_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string World(const std::string& name) { return test::SourcePath("worlds/" + name + ".yaml"); }
 
@@ -55,13 +39,6 @@ std::size_t CountLines(const std::string& path) {
 
 // Each (arguments, expected message) case exits 2 with one line holding the message, and leaves
 // no `out` behind.
-std::string ReadFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void ExpectRefused(const std::vector<std::pair<std::string, std::string>>& cases,
                    const std::string& out) {
   for (const auto& [args, expected] : cases) {
@@ -77,10 +54,26 @@ TEST(Cli, VersionAndHelp) {
   const Result v = RunAutoscan("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_NE(v.output.find("autoscan 0."), std::string::npos) << v.output;
-  for (const char* sub :
-       {"run", "drive", "track", "world check", "bench physics", "bench lidar", "bench render",
-        "bench planner", "bench trials", "scan", "render", "cloud ground", "cloud visibility",
-        "cloud fractal", "cloud guidance", "params", "calibrate", "mesh terrain", "mesh husky"}) {
+  for (const char* sub : {"run",
+                          "drive",
+                          "track",
+                          "world check",
+                          "bench physics",
+                          "bench lidar",
+                          "bench render",
+                          "bench planner",
+                          "bench trials",
+                          "scan",
+                          "render",
+                          "cloud ground",
+                          "cloud visibility",
+                          "cloud fractal",
+                          "cloud guidance",
+                          "params",
+                          "calibrate",
+                          "mesh terrain",
+                          "mesh husky",
+                          "experiment run"}) {
     const Result h = RunAutoscan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.output.find("Usage"), std::string::npos) << sub << ": " << h.output;

@@ -1,0 +1,112 @@
+// `autoscan experiment run` as a user runs it: trial folders and index.csv, a second run that
+// finds everything done, a resume that runs only the missing trial, a bad spec refused whole.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_support.h"
+#include "test_support.h"
+
+namespace autoscan {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> Lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// index.csv's lines without the wall_time_s column (the machine's figure).
+std::vector<std::string> IndexWithoutWallTime(const fs::path& file) {
+  std::vector<std::string> out;
+  for (const std::string& line : Lines(file)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    if (cells.size() > 14) cells.erase(cells.begin() + 14);
+    std::string joined;
+    for (const std::string& c : cells) joined += c + ",";
+    out.push_back(joined);
+  }
+  return out;
+}
+
+TEST(ExperimentCli, RunsEveryTrialOnceAndResumesOnlyWhatIsMissing) {
+  test::ScratchDir dir;
+  const fs::path spec = dir.path() / "sweep.yaml";
+  std::ofstream(spec) << "kind: run\n"
+                      << "worlds: [" << test::SourcePath("tests/data/trial_yard.yaml") << "]\n"
+                      << "planners: [paper, random-walk]\n"
+                      << "seeds: [1]\n"
+                      << "budget: {time_s: 4}\n";
+  const fs::path out = dir.path() / "out";
+  const Result listed =
+      RunAutoscan("experiment run " + spec.string() + " --out " + out.string() + " --dry-run");
+  EXPECT_EQ(listed.code, 0) << listed.output;
+  EXPECT_NE(listed.output.find("sweep: 2 trials, 0 done, 2 to run"), std::string::npos)
+      << listed.output;
+  EXPECT_FALSE(fs::exists(out));
+  const Result r =
+      RunAutoscan("experiment run " + spec.string() + " --out " + out.string() + " --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("2/2 done, 0 failed"), std::string::npos) << r.output;
+  const std::vector<std::string> index = Lines(out / "index.csv");
+  ASSERT_EQ(index.size(), 3u);
+  EXPECT_EQ(index[0].rfind("id,world,planner,tracker,sensor,seed,budget_kind,budget,", 0), 0u);
+  for (std::size_t k = 1; k < index.size(); ++k) {
+    const std::string id = index[k].substr(0, index[k].find(','));
+    EXPECT_TRUE(fs::is_regular_file(out / "trials" / id / "metrics.json")) << id;
+    EXPECT_TRUE(fs::is_regular_file(out / "trials" / id / "spec.json")) << id;
+    EXPECT_NE(index[k].find(",budget,"), std::string::npos) << index[k];  // the trial's status
+  }
+  EXPECT_NE(index[1].find(",paper,"), std::string::npos);
+  EXPECT_NE(index[2].find(",random-walk,"), std::string::npos);
+  const std::vector<std::string> whole = IndexWithoutWallTime(out / "index.csv");
+
+  // Again: nothing to run, the folders as they were.
+  const std::string first = index[1].substr(0, index[1].find(','));
+  const auto written = fs::last_write_time(out / "trials" / first / "metrics.json");
+  const Result again = RunAutoscan("experiment run " + spec.string() + " --out " + out.string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("2 done already, 0 to run"), std::string::npos) << again.output;
+  EXPECT_EQ(fs::last_write_time(out / "trials" / first / "metrics.json"), written);
+
+  // A trial lost (as after a crash): only it runs, and the index is as before.
+  fs::remove_all(out / "trials" / first);
+  const Result resumed = RunAutoscan("experiment run " + spec.string() + " --out " + out.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("1 done already, 1 to run"), std::string::npos) << resumed.output;
+  EXPECT_EQ(IndexWithoutWallTime(out / "index.csv"), whole);
+  EXPECT_EQ(fs::last_write_time(out / "trials" / first / "metrics.json") > written, true);
+}
+
+TEST(ExperimentCli, RefusesABadSpecOrAForeignFolderBeforeRunningAnything) {
+  test::ScratchDir dir;
+  const fs::path spec = dir.path() / "bad.yaml";
+  std::ofstream(spec) << "kind: run\nworlds: [" << test::SourcePath("tests/data/trial_yard.yaml")
+                      << "]\nseeds: [1]\nparams: {planner.sigma: [12, -3]}\n";
+  const fs::path out = dir.path() / "out";
+  const Result r = RunAutoscan("experiment run " + spec.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("planner.sigma"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  std::ofstream(spec) << "kind: run\nworlds: [" << test::SourcePath("tests/data/trial_yard.yaml")
+                      << "]\n";
+  fs::create_directories(out);
+  std::ofstream(out / "notes.txt") << "mine\n";
+  const Result foreign = RunAutoscan("experiment run " + spec.string() + " --out " + out.string());
+  EXPECT_EQ(foreign.code, 2) << foreign.output;
+  EXPECT_NE(foreign.output.find("no experiment wrote"), std::string::npos) << foreign.output;
+  EXPECT_FALSE(fs::exists(out / "index.csv"));
+}
+
+}  // namespace
+}  // namespace autoscan

@@ -1,0 +1,359 @@
+#include "autoscan/trial/experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "autoscan/core/errors.h"
+#include "autoscan/sim/lidar_spec.h"
+#include "autoscan/sim/world_spec.h"
+#include "autoscan/sim/yaml_fields.h"
+#include "autoscan/trial/path_tracker.h"
+#include "file_hash.h"
+
+namespace autoscan::trial {
+namespace {
+
+namespace fs = std::filesystem;
+using sim::detail::Fields;
+using sim::detail::LocateNode;
+
+const std::vector<std::string> kKeys = {"kind",     "name",    "worlds",       "planners",
+                                        "trackers", "sensors", "seeds",        "budget",
+                                        "budgets",  "params",  "combinations", "threads"};
+constexpr std::size_t kMaxTrials = 100000;  // a grid beyond this is a typo, not an experiment
+
+[[noreturn]] void FailAt(const YAML::Node& node, const std::string& file,
+                         const std::string& message) {
+  throw core::InputError(LocateNode(node, file) + ": " + message);
+}
+
+// A relative path: against the spec's folder where the file is there, else against autoscan's
+// data folder (worlds/..., robots/...), else as given (the current directory).
+std::string Resolve(const std::string& path, const fs::path& spec_dir) {
+  const fs::path p(path);
+  if (p.is_absolute()) return path;
+  for (const fs::path& base : {spec_dir, fs::path(sim::DataDir())}) {
+    std::error_code ec;
+    if (fs::is_regular_file(base / p, ec)) return (base / p).lexically_normal().string();
+  }
+  return path;
+}
+
+// A value as a list of scalars: one scalar, or a sequence of them (`where` names it).
+std::vector<YAML::Node> Scalars(const YAML::Node& n, const std::string& file,
+                                const std::string& where) {
+  std::vector<YAML::Node> out;
+  if (n.IsScalar()) out.push_back(n);
+  if (n.IsSequence()) {
+    for (const YAML::Node& item : n) {
+      if (!item.IsScalar()) FailAt(item, file, where + " lists a value that is not a single value");
+      out.push_back(item);
+    }
+    if (out.empty()) FailAt(n, file, where + " is an empty list: give at least one value");
+  }
+  if (!n.IsScalar() && !n.IsSequence()) FailAt(n, file, where + " must be a value or a list");
+  return out;
+}
+
+std::vector<YAML::Node> Scalars(const Fields& f, const std::string& key) {
+  return Scalars(f.Child(key), f.file(), key);
+}
+
+std::vector<std::string> Strings(const Fields& f, const std::string& key,
+                                 const std::vector<std::string>& fallback) {
+  if (!f.Has(key)) return fallback;
+  std::vector<std::string> out;
+  for (const YAML::Node& n : Scalars(f, key)) out.push_back(n.as<std::string>());
+  return out;
+}
+
+// `seeds`: a list of whole numbers >= 0, or {first: A, last: B}.
+std::vector<std::uint64_t> Seeds(const Fields& f) {
+  if (!f.Has("seeds")) return {1};
+  const YAML::Node n = f.Child("seeds");
+  std::vector<std::uint64_t> seeds;
+  const auto whole = [&](const YAML::Node& v) {
+    double d = 0;
+    try {
+      d = v.as<double>();
+    } catch (const YAML::Exception&) {
+      FailAt(v, f.file(), "seeds: '" + v.as<std::string>() + "' is not a whole number");
+    }
+    if (!(d >= 0) || d != std::floor(d) || d > 1e15) {
+      FailAt(v, f.file(), "seeds: " + v.as<std::string>() + " is not a whole number >= 0");
+    }
+    return static_cast<std::uint64_t>(d);
+  };
+  if (n.IsMap()) {
+    const Fields range(n, f.file(), "seeds", {"first", "last"});
+    const int first = range.Integer("first", 1, core::Range::AtLeast(0));
+    const int last = range.Integer("last", first, core::Range::AtLeast(0));
+    if (last < first) range.Fail("last", " is below first: nothing to run");
+    for (int s = first; s <= last; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
+    return seeds;
+  }
+  for (const YAML::Node& v : Scalars(f, "seeds")) seeds.push_back(whole(v));
+  return seeds;
+}
+
+// A budget mapping with one key: time_s, distance_m or energy_wh.
+Budget BudgetOf(const YAML::Node& n, const std::string& file, const std::string& where) {
+  const Fields b(n, file, where, {"time_s", "distance_m", "energy_wh"});
+  const std::vector<std::pair<std::string, BudgetKind>> kinds = {
+      {"time_s", BudgetKind::kTime},
+      {"distance_m", BudgetKind::kDistance},
+      {"energy_wh", BudgetKind::kEnergy}};
+  std::vector<Budget> given;
+  for (const auto& [key, kind] : kinds) {
+    if (b.Has(key)) given.push_back({kind, b.RequiredNumber(key, core::Range::Positive())});
+  }
+  if (given.size() != 1) b.Fail("", " must give exactly one of time_s, distance_m, energy_wh");
+  return given.front();
+}
+
+std::vector<Budget> Budgets(const Fields& f) {
+  if (f.Has("budget") && f.Has("budgets")) f.Fail("budgets", ": give budget or budgets, not both");
+  if (f.Has("budget")) return {BudgetOf(f.Child("budget"), f.file(), "budget")};
+  if (!f.Has("budgets")) return {Budget{}};
+  const YAML::Node n = f.Child("budgets");
+  if (!n.IsSequence() || n.size() == 0) f.Fail("budgets", " must be a non-empty list of budgets");
+  std::vector<Budget> out;
+  for (const YAML::Node& item : n) out.push_back(BudgetOf(item, f.file(), "budgets"));
+  return out;
+}
+
+// One parameter setting: key -> value, parsed as `--param key=value` is.
+using Setting = std::vector<std::pair<std::string, double>>;
+
+std::pair<std::string, double> Assignment(const std::string& key, const YAML::Node& value,
+                                          const std::string& file,
+                                          const std::vector<core::ParamDoc>& docs) {
+  try {
+    return core::ParseAssignment(key + "=" + value.as<std::string>(), "params", docs);
+  } catch (const core::InputError& e) {
+    FailAt(value, file, e.what());
+  }
+}
+
+// `params`: each key's values (one, a list, or {from, to, step}); their cross product, the
+// first key varying slowest.
+std::vector<Setting> Grid(const Fields& f, const std::vector<core::ParamDoc>& docs) {
+  std::vector<Setting> grid = {{}};
+  if (!f.Has("params")) return grid;
+  const YAML::Node n = f.Child("params");
+  if (!n.IsMap()) f.Fail("params", " must map parameter keys to values, lists or ranges");
+  for (const auto& entry : n) {
+    const std::string key = entry.first.as<std::string>();
+    std::vector<std::pair<std::string, double>> values;
+    if (entry.second.IsMap()) {
+      const Fields r(entry.second, f.file(), "params." + key, {"from", "to", "step"});
+      const double from = r.RequiredNumber("from"), to = r.RequiredNumber("to");
+      const double step = r.RequiredNumber("step", core::Range::Positive());
+      if (to < from) r.Fail("to", " is below from: an empty range");
+      const auto count = static_cast<long>(std::floor((to - from) / step + 1e-9)) + 1;
+      if (count > static_cast<long>(kMaxTrials)) r.Fail("step", " makes too many values");
+      for (long k = 0; k < count; ++k) {
+        YAML::Node v(from + static_cast<double>(k) * step);
+        values.push_back(Assignment(key, v, f.file(), docs));
+      }
+    } else {
+      for (const YAML::Node& v : Scalars(entry.second, f.file(), "params." + key)) {
+        values.push_back(Assignment(key, v, f.file(), docs));
+      }
+    }
+    std::vector<Setting> next;
+    for (const Setting& s : grid) {
+      for (const auto& v : values) {
+        Setting more = s;
+        more.push_back(v);
+        next.push_back(std::move(more));
+      }
+    }
+    grid = std::move(next);
+    if (grid.size() > kMaxTrials) f.Fail("params", " makes too many combinations");
+  }
+  return grid;
+}
+
+// `combinations`: a list of settings, each key -> one value, crossed with the grid.
+std::vector<Setting> Combinations(const Fields& f, const std::vector<core::ParamDoc>& docs) {
+  if (!f.Has("combinations")) return {{}};
+  const YAML::Node n = f.Child("combinations");
+  if (!n.IsSequence() || n.size() == 0) {
+    f.Fail("combinations", " must be a non-empty list of settings (key: value mappings)");
+  }
+  std::vector<Setting> out;
+  for (const YAML::Node& item : n) {
+    if (!item.IsMap()) FailAt(item, f.file(), "combinations: each entry maps keys to one value");
+    Setting s;
+    for (const auto& entry : item) {
+      if (!entry.second.IsScalar()) {
+        FailAt(entry.second, f.file(), "combinations: one value per key in an entry");
+      }
+      s.push_back(Assignment(entry.first.as<std::string>(), entry.second, f.file(), docs));
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// "key=value;...": a choice by its name, a number in full precision.
+std::string SettingText(const Setting& s, const std::vector<core::ParamDoc>& docs) {
+  std::string text;
+  for (const auto& [key, value] : s) {
+    const auto doc = std::find_if(docs.begin(), docs.end(),
+                                  [&](const core::ParamDoc& d) { return d.key == key; });
+    const auto index = static_cast<std::size_t>(value);
+    std::string shown;
+    if (doc != docs.end() && index < doc->choices.size() && value == static_cast<double>(index)) {
+      shown = doc->choices[index];
+    } else {
+      char number[32];
+      std::snprintf(number, sizeof number, "%.17g", value);
+      shown = number;
+    }
+    text.append(text.empty() ? "" : ";").append(key).append("=").append(shown);
+  }
+  return text;
+}
+
+// The world's (and a sensor file's) contents go into the id, not their paths.
+std::string ContentHash(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec) ? FileSha256(path) : path;
+}
+
+std::string TrialIdOf(const ExperimentTrial& t, const std::string& kind) {
+  const TrialSpec& s = t.spec;
+  nlohmann::json settings = {{"kind", kind},
+                             {"world", ContentHash(s.world)},
+                             {"sensor", s.sensor.empty() ? "" : ContentHash(s.sensor)},
+                             {"planner", s.planner},
+                             {"tracker", s.tracker},
+                             {"seed", s.seed},
+                             {"budget", {BudgetKindName(s.budget.kind), s.budget.value}},
+                             {"params", t.settings}};
+  const std::string hash = TextSha256(settings.dump()).substr(0, 8);
+  return t.world_name + "-" + s.planner + "-seed" + std::to_string(s.seed) + "-" + hash;
+}
+
+void CheckNames(const Fields& f, const std::vector<std::string>& planners,
+                const std::vector<std::string>& trackers) {
+  for (const std::string& p : planners) {
+    try {
+      FindPlanner(p);
+    } catch (const core::InputError& e) {
+      f.Fail("planners", std::string(": ") + e.what());
+    }
+  }
+  for (const std::string& t : trackers) {
+    try {
+      FindTracker(t);
+    } catch (const core::InputError& e) {
+      f.Fail("trackers", std::string(": ") + e.what());
+    }
+  }
+}
+
+void CheckWorlds(const Fields& f, const std::vector<std::string>& worlds,
+                 const std::vector<std::string>& sensors) {
+  for (const std::string& w : worlds) {
+    std::error_code ec;
+    if (!fs::is_regular_file(w, ec)) {
+      f.Fail("worlds", ": " + w +
+                           ": not found beside the spec, in autoscan's data folder (worlds/...) or "
+                           "from the current directory");
+    }
+    try {
+      const sim::WorldSpec world = sim::LoadWorldSpec(w);
+      for (const std::string& s : sensors) sim::SensorFor(world, s);
+    } catch (const core::InputError& e) {
+      f.Fail("worlds", std::string(": ") + e.what());
+    }
+  }
+}
+
+}  // namespace
+
+Experiment LoadExperiment(const std::string& file) {
+  const YAML::Node root = sim::detail::LoadYamlFile(file);
+  const Fields f(root, file, "experiment", kKeys);
+  Experiment e;
+  e.file = file;
+  e.kind = f.RequiredString("kind");
+  if (e.kind != "run") {
+    f.Fail("kind", ": '" + e.kind + "' is not a kind this version runs; use run");
+  }
+  e.name = f.String("name", fs::path(file).stem().string());
+  e.threads = f.Integer("threads", 0, core::Range::AtLeast(0));
+  const fs::path dir = fs::path(file).parent_path();
+  if (!f.Has("worlds")) f.Fail("", ": no worlds: give worlds: [FILE, ...]");
+  std::vector<std::string> worlds;
+  for (const std::string& w : Strings(f, "worlds", {})) worlds.push_back(Resolve(w, dir));
+  std::vector<std::string> sensors;
+  for (const std::string& s : Strings(f, "sensors", {""})) {
+    sensors.push_back(s.empty() ? s : Resolve(s, dir));
+  }
+  const std::vector<std::string> planners = Strings(f, "planners", {"paper"});
+  const std::vector<std::string> trackers = Strings(f, "trackers", {"pure-pursuit"});
+  CheckNames(f, planners, trackers);
+  const std::vector<std::uint64_t> seeds = Seeds(f);
+  const std::vector<Budget> budgets = Budgets(f);
+  const std::vector<core::ParamDoc> docs = AllParamDocs();
+  const std::vector<Setting> grid = Grid(f, docs), listed = Combinations(f, docs);
+  CheckWorlds(f, worlds, sensors);
+  const std::size_t total = worlds.size() * sensors.size() * planners.size() * trackers.size() *
+                            budgets.size() * listed.size() * grid.size() * seeds.size();
+  if (total > kMaxTrials) f.Fail("", ": " + std::to_string(total) + " trials is too many");
+  for (const std::string& world : worlds) {
+    for (const std::string& sensor : sensors) {
+      for (const std::string& planner : planners) {
+        for (const std::string& tracker : trackers) {
+          for (const Budget& budget : budgets) {
+            for (const Setting& l : listed) {
+              for (const Setting& g : grid) {
+                Setting setting = l;
+                setting.insert(setting.end(), g.begin(), g.end());
+                for (const std::uint64_t seed : seeds) {
+                  ExperimentTrial t;
+                  t.world_name = fs::path(world).stem().string();
+                  t.spec.world = world;
+                  t.spec.sensor = sensor;
+                  t.spec.planner = planner;
+                  t.spec.tracker = tracker;
+                  t.spec.budget = budget;
+                  t.spec.params = setting;
+                  t.spec.seed = seed;
+                  t.settings = SettingText(setting, docs);
+                  try {
+                    ValidateSpec(t.spec);
+                  } catch (const core::InputError& err) {
+                    f.Fail(f.Has("params") || !f.Has("combinations") ? "params" : "combinations",
+                           std::string(": ") + err.what());
+                  }
+                  t.id = TrialIdOf(t, e.kind);
+                  e.trials.push_back(std::move(t));
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  // Two entries with the same settings (a world listed twice) would share a folder.
+  std::map<std::string, std::size_t> seen;
+  for (const ExperimentTrial& t : e.trials) {
+    if (++seen[t.id] > 1) f.Fail("", ": two trials have the same settings (" + t.id + ")");
+  }
+  return e;
+}
+
+std::string ExperimentTrialDir(const std::string& out, const ExperimentTrial& trial) {
+  return (fs::path(out) / "trials" / trial.id).string();
+}
+
+}  // namespace autoscan::trial
