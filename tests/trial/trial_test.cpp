@@ -68,7 +68,8 @@ nlohmann::json MetricsOf(const fs::path& dir) {
 
 // The files that must be the same, bit for bit, when a trial is run again.
 constexpr const char* kDataFiles[] = {"timeline.csv", "trajectory.tum", "trajectory_estimated.tum",
-                                      "map.pcd",      "plan.csv",       "sites.csv"};
+                                      "map.pcd",      "plan.csv",       "sites.csv",
+                                      "progress.csv"};
 
 TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
   test::ScratchDir dir;
@@ -77,7 +78,7 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
 
   // Every file is there and parses.
   for (const char* f : {"metrics.json", "timeline.csv", "trajectory.tum", "map.pcd", "plan.csv",
-                        "sites.csv", "spec.json"}) {
+                        "sites.csv", "progress.csv", "spec.json"}) {
     EXPECT_TRUE(fs::is_regular_file(a / f)) << f;
   }
   const nlohmann::json m = MetricsOf(a);
@@ -163,6 +164,40 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
 // With the truth the belief is the truth. With dead reckoning whose gyro carries a large bias the
 // belief drifts: the planner, the tracker and the map go by it, so the map's points stand off
 // the true surfaces, while the metrics (the trajectory, collisions, coverage) stay the truth's.
+// progress.csv: a row every metrics.progress-every simulated seconds with what a report plots,
+// the last at the trial's end with metrics.json's figures (its accuracy on every map point).
+TEST(Trial, ProgressRowsFollowTheTrialToItsMetrics) {
+  test::ScratchDir dir;
+  TrialSpec spec = ShortTrial(2);
+  spec.params = {{"metrics.progress-every", 5.0}, {"metrics.progress-points", 500.0}};
+  const TrialResult r = RunTrialToFolder(spec, (dir.path() / "t").string(), false);
+  const std::vector<std::vector<double>> c =
+      Columns(dir.path() / "t" / "progress.csv",
+              {"t", "distance_m", "coverage", "map_points", "accuracy_points", "rmse_m",
+               "hausdorff_m", "integrated_curvature_rad"});
+  const std::size_t n = c[0].size();
+  ASSERT_GE(n, 3u);
+  ASSERT_EQ(n, r.progress.size());
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    EXPECT_NEAR(c[0][k], 5.0 * static_cast<double>(k + 1), 0.01) << k;
+    EXPECT_LE(c[4][k], 500.0) << k;  // a sample
+    EXPECT_GT(c[4][k], 250.0) << k;
+    EXPECT_GT(c[5][k], 0.0) << k;
+  }
+  for (std::size_t k = 1; k < n; ++k) {
+    EXPECT_GE(c[1][k], c[1][k - 1]);  // distance, coverage and curvature only grow
+    EXPECT_GE(c[2][k], c[2][k - 1]);
+    EXPECT_GE(c[7][k], c[7][k - 1]);
+  }
+  const nlohmann::json m = MetricsOf(dir.path() / "t");
+  EXPECT_NEAR(c[0][n - 1], m["sim_time_s"].get<double>(), 1e-3);
+  EXPECT_NEAR(c[2][n - 1], m["coverage"]["fraction"].get<double>(), 1e-6);
+  EXPECT_EQ(c[3][n - 1], c[4][n - 1]);  // every point
+  EXPECT_NEAR(c[5][n - 1], m["accuracy"]["rmse_m"].get<double>(), 1e-6);
+  EXPECT_NEAR(c[6][n - 1], m["accuracy"]["hausdorff_m"].get<double>(), 1e-6);
+  EXPECT_NEAR(c[7][n - 1], m["integrated_curvature_rad"].get<double>(), 1e-4);
+}
+
 TEST(Trial, OdometryDriftShowsInTheMapAndTheLocalizationMetrics) {
   test::ScratchDir dir;
   const fs::path truth = dir.path() / "truth", odometry = dir.path() / "odometry";

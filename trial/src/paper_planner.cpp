@@ -130,6 +130,13 @@ class PaperPlanner final : public ScanningPlanner {
     return cloud;
   }
 
+  std::pair<std::vector<Eigen::Vector3f>, std::size_t> MapSample(
+      std::size_t at_most) const override {
+    const std::vector<planner::MapPoint>& points = planner_.map().points();
+    return {EveryKth(points, at_most, [](const planner::MapPoint& m) { return m.p; }),
+            points.size()};
+  }
+
   std::vector<Eigen::Vector3f> KnownRoute() const override {
     const planner::RouteLegs* route = planner_.route();
     return route ? route->points() : std::vector<Eigen::Vector3f>{};

@@ -71,6 +71,13 @@ Registry<TrackerEntry>& TrackerRegistry() {
 
 void RegisterPlanner(PlannerEntry entry) { PlannerRegistry().Add(std::move(entry)); }
 std::vector<const PlannerEntry*> Planners() { return PlannerRegistry().All(); }
+
+std::pair<std::vector<Eigen::Vector3f>, std::size_t> ScanningPlanner::MapSample(
+    std::size_t at_most) const {
+  const sim::FieldCloud map = Map();
+  return {EveryKth(map.points, at_most, [](const Eigen::Vector3f& p) { return p; }),
+          map.points.size()};
+}
 const PlannerEntry& FindPlanner(const std::string& name) {
   return PlannerRegistry().Find(name, "planner");
 }

@@ -68,6 +68,14 @@ const core::ParamTable<LoopParams>& LoopParamTable() {
           .Add("metrics.coverage-range", &P::coverage_range, "m", Range::Positive(),
                "ground returns count for coverage up to this range",
                "ours: about 2.5 sigma; docs/trial.md#metrics")
+          .Add("metrics.progress-every", &P::progress_every, "s", Range::Positive(),
+               "simulated seconds between progress.csv's rows (coverage, accuracy, curvature so "
+               "far)",
+               "ours: docs/trial.md#the-trial-folder")
+          .Add("metrics.progress-points", &P::progress_points, "", Range::AtLeast(1),
+               "a progress row's accuracy is taken on every k-th map point, at most this many "
+               "(the last row on all of them)",
+               "ours: about 17 ms a row; docs/trial.md#the-trial-folder")
           .Nest(&P::localization, LocalizationParamTable(), "localization.");
   return table;
 }

@@ -139,9 +139,11 @@ class Trial {
   void CountCollisions(const sim::VehicleState& s);
   void Log();
   void Progress();
+  void RecordProgress();
+  const sim::SurfaceDistance& TrueSurfaces();
   TrialResult Finish();
   void FillMetrics(TrialResult& r) const;
-  void FillMap(TrialResult& r) const;
+  void FillMap(TrialResult& r);
   void End(TrialStatus status, const std::string& reason) {
     if (ended_) return;
     ended_ = true;
@@ -182,6 +184,7 @@ class Trial {
   StageClock clock_;
   double start_ = 0, start_distance_ = 0, start_energy_ = 0;
   double next_track_ = 0, next_plan_ = 0, next_log_ = 0, next_progress_ = 0;
+  double next_progress_row_ = 0;
   double backoff_until_ = -1;
   double backoff_direction_ = -1;  // +1 forward, -1 reverse
   bool replan_ = true;             // plan after the next revolution
@@ -197,6 +200,7 @@ class Trial {
   std::vector<Eigen::Vector2d> driven_;       // believed: the way back for a retreat
   std::vector<Eigen::Vector2d> true_driven_;  // the truth: the driven path's curvature
   std::unique_ptr<Localizer> localizer_;
+  std::unique_ptr<sim::SurfaceDistance> true_surfaces_;  // built at the first accuracy taken
   // What the result reports, filled in as the trial runs and completed by Finish().
   TrialResult r_;
   // Each revolution's points go into the planner's map on a thread of their own, in order, while
@@ -233,6 +237,7 @@ void Trial::Setup() {
   start_energy_ = simulation_->vehicle().state().energy;
   next_track_ = next_log_ = start_;
   next_progress_ = hooks_.every;
+  next_progress_row_ = p_.progress_every;
 }
 
 // Before the physics: without an EGL display nothing else is worth doing.
@@ -564,6 +569,30 @@ void Trial::Step() {
   }
   if (simulation.time() >= next_log_ - 1e-9) Log();
   if (Now() >= next_progress_) Progress();
+  if (Now() >= next_progress_row_ - 1e-9) RecordProgress();
+}
+
+const sim::SurfaceDistance& Trial::TrueSurfaces() {
+  if (!true_surfaces_)
+    true_surfaces_ = std::make_unique<sim::SurfaceDistance>(simulation_->world());
+  return *true_surfaces_;
+}
+
+// A row of progress.csv: the map's accuracy on a sample of its points (the map as the revolutions
+// so far made it: the queue drained first).
+void Trial::RecordProgress() {
+  next_progress_row_ += p_.progress_every;
+  AwaitMap();
+  const auto [sample, points] = planner_->MapSample(static_cast<std::size_t>(p_.progress_points));
+  ProgressRow row;
+  row.t = Now();
+  row.distance_m = simulation_->vehicle().state().distance - start_distance_;
+  row.coverage = coverage_->Fraction();
+  row.iou = coverage_->IoU();
+  row.map_points = points;
+  row.accuracy = ScanAccuracy(sample, TrueSurfaces(), 2.0, nullptr, lidar_->threads());
+  row.integrated_curvature_rad = IntegratedCurvature(true_driven_);
+  r_.progress.push_back(row);
 }
 
 TrialResult Trial::Run() {
@@ -597,6 +626,16 @@ TrialResult Trial::Finish() {
   r.inputs = InputFiles(inputs_);
   FillMetrics(r);
   FillMap(r);
+  // The last row: the trial's end, its accuracy on every point.
+  ProgressRow last;
+  last.t = r.sim_time_s;
+  last.distance_m = r.distance_m;
+  last.coverage = r.coverage;
+  last.iou = r.iou;
+  last.map_points = r.map.points.size();
+  last.accuracy = r.accuracy;
+  last.integrated_curvature_rad = r.integrated_curvature_rad;
+  r.progress.push_back(last);
   r.wheels = simulation_->vehicle().wheels();
   r.timeline_extra = kExtraColumns;
   if (recorder_) {
@@ -646,11 +685,10 @@ void Trial::FillMetrics(TrialResult& r) const {
 
 // The planner's map with the class of the nearest true surface of each point ("label", ground
 // truth) in front of the planner's own fields, and the scan's accuracy against those surfaces.
-void Trial::FillMap(TrialResult& r) const {
+void Trial::FillMap(TrialResult& r) {
   sim::FieldCloud planner_map = planner_->Map();
-  const sim::SurfaceDistance truth(simulation_->world());
   std::vector<int> bodies;
-  r.accuracy = ScanAccuracy(planner_map.points, truth, 2.0, &bodies, lidar_->threads());
+  r.accuracy = ScanAccuracy(planner_map.points, TrueSurfaces(), 2.0, &bodies, lidar_->threads());
   std::vector<float> label(bodies.size(), NAN);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (bodies[i] >= 0) {

@@ -95,6 +95,21 @@ std::string PlanCsv(const std::vector<PlanRecord>& plans) {
   return out;
 }
 
+std::string ProgressCsv(const std::vector<ProgressRow>& rows) {
+  std::string out =
+      "t,distance_m,coverage,iou,map_points,accuracy_points,rmse_m,p95_m,hausdorff_m,mean_m,"
+      "integrated_curvature_rad\n";
+  char row[320];
+  for (const ProgressRow& r : rows) {
+    std::snprintf(row, sizeof row, "%.3f,%.3f,%.6f,%.6f,%zu,%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", r.t,
+                  r.distance_m, r.coverage, r.iou, r.map_points, r.accuracy.points, r.accuracy.rmse,
+                  r.accuracy.p95, r.accuracy.hausdorff, r.accuracy.mean,
+                  r.integrated_curvature_rad);
+    out += row;
+  }
+  return out;
+}
+
 std::string RouteCsv(const std::vector<Eigen::Vector3f>& route) {
   std::string out = "x,y,z\n";
   char row[120];
@@ -262,6 +277,7 @@ void WriteTrialFolder(const TrialSpec& spec, const TrialResult& r, const std::st
   core::WriteFileAtomically(file("trajectory_estimated.tum"), TrajectoryTum(r.timeline, true));
   core::WriteFileAtomically(file("plan.csv"), PlanCsv(r.plans));
   core::WriteFileAtomically(file("sites.csv"), SitesCsv(r.site_sets));
+  core::WriteFileAtomically(file("progress.csv"), ProgressCsv(r.progress));
   if (r.route.empty()) {
     std::error_code ec;
     fs::remove(file("route.csv"), ec);  // a replaced trial's, if it had one

@@ -110,12 +110,26 @@ class ScanningPlanner {
                                                      float below, double above) const = 0;
   /// The map as map.pcd stores it: every point with the planner's per-point values.
   virtual sim::FieldCloud Map() const = 0;
+  /// Every k-th of Map()'s points, k the least that leaves at most `at_most` (the accuracy over
+  /// time is taken on them), and how many points the map has. By default from Map().
+  virtual std::pair<std::vector<Eigen::Vector3f>, std::size_t> MapSample(std::size_t at_most) const;
   /// Counters for metrics.json under "sites" (e.g. visited, blacklisted).
   virtual std::map<std::string, long> Counters() const = 0;
   /// The route planned in advance, for a planner that drives one (a coverage route; the trial
   /// folder's route.csv); empty for a planner that chooses as it goes.
   virtual std::vector<Eigen::Vector3f> KnownRoute() const { return {}; }
 };
+
+/// position(item) of every k-th item, k the least that leaves at most `at_most`.
+template <class T, class Position>
+std::vector<Eigen::Vector3f> EveryKth(const std::vector<T>& items, std::size_t at_most,
+                                      const Position& position) {
+  const std::size_t n = items.size();
+  const std::size_t stride = at_most == 0 || n <= at_most ? 1 : (n + at_most - 1) / at_most;
+  std::vector<Eigen::Vector3f> sample;
+  for (std::size_t i = 0; i < n; i += stride) sample.push_back(position(items[i]));
+  return sample;
+}
 
 /// What a planner is built with besides its params.
 struct PlannerSetup {

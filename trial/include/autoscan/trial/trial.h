@@ -53,6 +53,8 @@ struct LoopParams {
   double idle_power_w = 60.0;
   double coverage_cell = 0.5;
   double coverage_range = 30.0;
+  double progress_every = 10.0;     // [s] between progress.csv's rows
+  int progress_points = 20000;      // a progress row's accuracy on at most this many map points
   LocalizationParams localization;  // "localization.*"
 
   /// Throws core::InputError naming the key, the value and the rule.
@@ -98,6 +100,19 @@ struct SitesRecord {
   double t = 0.0;  // trial time [s]
   std::vector<PlannerSite> sites;
   std::vector<Eigen::Vector3f> visited;
+};
+
+/// The trial so far, every metrics.progress-every simulated seconds and at its end
+/// (progress.csv): what a report plots over time and over distance.
+struct ProgressRow {
+  double t = 0.0;  // trial time [s]
+  double distance_m = 0.0;
+  double coverage = 0.0, iou = 0.0;
+  std::size_t map_points = 0;
+  /// The map's accuracy, on every k-th of its points (at most metrics.progress-points; the last
+  /// row on all of them, as metrics.json): from a sample the Hausdorff distance is a lower bound.
+  Accuracy accuracy;
+  double integrated_curvature_rad = 0.0;  // of the true path so far
 };
 
 /// Wall time figures: everything else in a result is a function of the spec alone.
@@ -166,6 +181,7 @@ struct TrialResult {
   std::vector<std::string> timeline_extra;  // its extra columns' names
   std::vector<PlanRecord> plans;            // plan.csv
   std::vector<SitesRecord> site_sets;       // sites.csv
+  std::vector<ProgressRow> progress;        // progress.csv
   sim::FieldCloud map;                      // map.pcd: the planner's map with "label" first
 };
 
