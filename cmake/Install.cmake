@@ -9,3 +9,5 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/autoscanConfigVersion.cm
 install(FILES "${PROJECT_BINARY_DIR}/autoscanConfig.cmake" "${PROJECT_BINARY_DIR}/autoscanConfigVersion.cmake"
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoscan)
 install(DIRECTORY worlds robots DESTINATION ${CMAKE_INSTALL_DATADIR}/autoscan)
+# The experiment report's script (autoscan experiment report runs it from the data folder).
+install(FILES tools/experiment_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/autoscan/tools)

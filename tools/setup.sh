@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages autoscan needs to build and test, only those missing
-# (slurm-wlm and munge: `experiment run --slurm` and its test on a one-node cluster).
+# (slurm-wlm and munge: `experiment run --slurm` and its test on a one-node cluster;
+# python3-matplotlib: `experiment report`'s plots).
 # Runs apt-get update at most once. Needs root (or sudo) when something is missing.
 set -euo pipefail
 
@@ -14,6 +15,7 @@ packages=(
   libqhull-dev libnanoflann-dev libgdal-dev libsdformat-dev libembree-dev liboctomap-dev libpolyclipping-dev
   libpcl-dev
   slurm-wlm munge
+  python3-matplotlib
 )
 
 missing=()

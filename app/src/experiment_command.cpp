@@ -9,10 +9,12 @@
 #include <thread>
 
 #include "autoscan/core/errors.h"
+#include "autoscan/sim/world_spec.h"
 #include "autoscan/trial/experiment.h"
 #include "command.h"
 #include "experiment_folder.h"
 #include "experiment_slurm.h"
+#include "subprocess.h"
 #include "trial_workers.h"
 
 namespace autoscan::app {
@@ -28,6 +30,11 @@ struct ExperimentRunOptions {
   bool quiet = false;
   bool dry_run = false;
   SlurmOptions slurm;
+};
+
+struct ExperimentReportOptions {
+  std::string dir;
+  std::string out;  // default: DIR/report
 };
 
 struct ExperimentTaskOptions {
@@ -222,6 +229,42 @@ void AddRunSubcommand(CLI::App& experiment, Commands& commands) {
                       }});
 }
 
+// The report is drawn by tools/experiment_report.py with matplotlib: Debian's python3 first (where
+// python3-matplotlib installs), else the python3 on PATH.
+int Report(const ExperimentReportOptions& o) {
+  const fs::path script = fs::path(sim::DataDir()) / "tools" / "experiment_report.py";
+  if (!fs::is_regular_file(script)) {
+    throw core::InputError(script.string() + ": the report's script is missing (reinstall)");
+  }
+  std::error_code ec;
+  const std::string python = fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3";
+  std::vector<std::string> argv = {python, script.string(), o.dir};
+  if (!o.out.empty()) argv.insert(argv.end(), {"--out", o.out});
+  const CommandOutput r = RunProgram(argv);
+  if (r.code == 0) {
+    std::fputs(r.output.c_str(), stdout);
+    return kExitDone;
+  }
+  std::string message = r.output;
+  while (!message.empty() && message.back() == '\n') message.pop_back();
+  const std::string prefix = "autoscan: error: ";
+  if (message.rfind(prefix, 0) == 0 && message.find('\n') == std::string::npos) {
+    throw core::InputError(message.substr(prefix.size()));
+  }
+  throw core::Error("experiment report: " + script.string() + " failed: " + message);
+}
+
+void AddReportSubcommand(CLI::App& experiment, Commands& commands) {
+  auto o = std::make_shared<ExperimentReportOptions>();
+  CLI::App* report = Subcommand(
+      experiment, "report",
+      "An experiment's report: trials.csv, summary.csv, plots (PNG and SVG), index.html and "
+      "report.md in DIR/report");
+  Required(*report, "dir", o->dir, "The experiment's output folder");
+  Optional(*report, "--out", o->out, "The report's folder (default: DIR/report)");
+  commands.push_back({report, [o](Interrupts&) { return Report(*o); }});
+}
+
 void AddTaskSubcommand(CLI::App& experiment, Commands& commands) {
   auto o = std::make_shared<ExperimentTaskOptions>();
   CLI::App* task = Subcommand(
@@ -244,6 +287,7 @@ void AddExperimentCommand(CLI::App& app, Commands& commands) {
       app, "experiment", "Sweeps of trials from one YAML spec, resumable (docs/experiments.md)");
   NeedsSubcommand(*experiment);
   AddRunSubcommand(*experiment, commands);
+  AddReportSubcommand(*experiment, commands);
   AddTaskSubcommand(*experiment, commands);
 }
 

@@ -73,7 +73,9 @@ TEST(Cli, VersionAndHelp) {
                           "calibrate",
                           "mesh terrain",
                           "mesh husky",
-                          "experiment run"}) {
+                          "experiment run",
+                          "experiment report",
+                          "experiment task"}) {
     const Result h = RunAutoscan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.output.find("Usage"), std::string::npos) << sub << ": " << h.output;

@@ -85,6 +85,47 @@ TEST(ExperimentCli, RunsEveryTrialOnceAndResumesOnlyWhatIsMissing) {
   EXPECT_EQ(fs::last_write_time(out / "trials" / first / "metrics.json") > written, true);
 }
 
+// The report of a small sweep: its tables (a row per trial, one per group of seeds), a plot per
+// curve in PNG and SVG, and a page that shows them all without the network.
+TEST(ExperimentCli, ReportsTablesPlotsAndAPage) {
+  test::ScratchDir dir;
+  const fs::path spec = dir.path() / "two.yaml";
+  std::ofstream(spec) << "kind: run\nworlds: [" << test::SourcePath("tests/data/trial_yard.yaml")
+                      << "]\nplanners: [paper, random-walk]\nseeds: [1, 2]\n"
+                      << "budget: {time_s: 6}\nparams: {metrics.progress-every: 2}\n";
+  const fs::path out = dir.path() / "out";
+  ASSERT_EQ(RunAutoscan("experiment run " + spec.string() + " --out " + out.string() +
+                        " --jobs 2 --quiet")
+                .code,
+            0);
+  const Result r = RunAutoscan("experiment report " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("4 trials, 4 with a folder; 5 plots"), std::string::npos) << r.output;
+  const fs::path report = out / "report";
+  EXPECT_EQ(Lines(report / "trials.csv").size(), 5u);
+  const std::vector<std::string> summary = Lines(report / "summary.csv");
+  ASSERT_EQ(summary.size(), 3u);  // paper and random-walk, two seeds each
+  EXPECT_NE(summary[1].find(",paper,"), std::string::npos) << summary[1];
+  EXPECT_NE(summary[1].find(",2,2,"), std::string::npos) << summary[1];  // seeds, ran
+  const std::string page = ReadFile(report / "index.html");
+  const std::string md = ReadFile(report / "report.md");
+  for (const char* curve : {"coverage_time", "coverage_distance", "rmse_time", "hausdorff_time",
+                            "curvature_distance"}) {
+    const std::string stem = std::string("trial_yard-") + curve;
+    EXPECT_EQ(ReadFile(report / "plots" / (stem + ".png")).substr(1, 3), "PNG") << stem;
+    EXPECT_NE(ReadFile(report / "plots" / (stem + ".svg")).find("<svg"), std::string::npos);
+    EXPECT_NE(page.find("plots/" + stem + ".png"), std::string::npos) << stem;
+    EXPECT_NE(md.find("plots/" + stem + ".png"), std::string::npos) << stem;
+  }
+  EXPECT_EQ(page.find("http"), std::string::npos);  // opens from disk: nothing fetched
+  EXPECT_NE(page.find("Planner stages"), std::string::npos);
+
+  const Result foreign = RunAutoscan("experiment report " + (dir.path() / "none").string());
+  EXPECT_EQ(foreign.code, 2) << foreign.output;
+  EXPECT_NE(foreign.output.find("index.csv: not found"), std::string::npos) << foreign.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "none"));
+}
+
 TEST(ExperimentCli, RefusesABadSpecOrAForeignFolderBeforeRunningAnything) {
   test::ScratchDir dir;
   const fs::path spec = dir.path() / "bad.yaml";

@@ -1,0 +1,305 @@
+#!/usr/bin/env python3
+"""An experiment's report: tables, plots and one page (what `autoscan experiment report` runs).
+
+Reads DIR/index.csv and each trial folder's metrics.json and progress.csv (docs/trial.md);
+writes OUT (DIR/report by default): trials.csv, summary.csv, plots/*.png and *.svg, index.html
+and report.md. Plots are drawn with matplotlib (Debian: python3-matplotlib). A group is the
+trials that differ only in their seed; curves are the group's mean with the seeds' range as a
+band. docs/experiments.md#the-report describes every file.
+"""
+
+import argparse
+import csv
+import html
+import json
+import math
+import os
+import statistics
+import sys
+import tempfile
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("autoscan: error: experiment report needs matplotlib: install python3-matplotlib "
+             "(bash tools/setup.sh does)")
+
+GROUP_KEYS = ["world", "planner", "tracker", "sensor", "budget_kind", "budget", "settings"]
+# (column, metrics.json path, scale): one number per trial for trials.csv and summary.csv.
+METRICS = [
+    ("coverage_percent", ("coverage", "fraction"), 100.0),
+    ("iou", ("coverage", "iou"), 1.0),
+    ("time_to_90_s", ("coverage", "time_to_90_s"), 1.0),
+    ("distance_to_90_m", ("coverage", "distance_to_90_m"), 1.0),
+    ("distance_m", ("distance_m",), 1.0),
+    ("sim_time_s", ("sim_time_s",), 1.0),
+    ("rmse_mm", ("accuracy", "rmse_m"), 1000.0),
+    ("hausdorff_m", ("accuracy", "hausdorff_m"), 1.0),
+    ("integrated_curvature_rad", ("integrated_curvature_rad",), 1.0),
+    ("collisions", ("collisions", "count"), 1.0),
+    ("energy_wh", ("energy", "total_wh"), 1.0),
+    ("planner_median_ms", ("compute", "planner_ms", "total", "median"), 1.0),
+    ("real_time_factor", ("compute", "real_time_factor"), 1.0),
+]
+SUMMARY = ["coverage_percent", "time_to_90_s", "distance_to_90_m", "distance_m", "rmse_mm",
+           "hausdorff_m", "integrated_curvature_rad", "collisions"]
+# (name, x column, y column, y scale, x label, y label) of the curves drawn per world.
+CURVES = [
+    ("coverage_time", "t", "coverage", 100.0, "time [s]", "coverage [%]"),
+    ("coverage_distance", "distance_m", "coverage", 100.0, "distance driven [m]", "coverage [%]"),
+    ("rmse_time", "t", "rmse_m", 1000.0, "time [s]", "map RMSE [mm]"),
+    ("hausdorff_time", "t", "hausdorff_m", 1.0, "time [s]", "map Hausdorff distance [m]"),
+    ("curvature_distance", "distance_m", "integrated_curvature_rad", 1.0, "distance driven [m]",
+     "integrated curvature [rad]"),
+]
+
+
+def write_atomically(path, text, mode="w"):
+    folder = os.path.dirname(path) or "."
+    fd, temporary = tempfile.mkstemp(dir=folder, prefix=".partial-")
+    with os.fdopen(fd, mode) as f:
+        f.write(text)
+    os.replace(temporary, path)
+
+
+def table_csv(header, rows):
+    lines = [",".join(header)]
+    for row in rows:
+        cells = []
+        for value in row:
+            text = "" if value is None else str(value)
+            if any(c in text for c in ',"\n'):
+                text = '"' + text.replace('"', '""') + '"'
+            cells.append(text)
+        lines.append(",".join(cells))
+    return "\n".join(lines) + "\n"
+
+
+def lookup(metrics, path, scale):
+    value = metrics
+    for key in path:
+        if not isinstance(value, dict) or key not in value:
+            return None
+        value = value[key]
+    return None if value is None else float(value) * scale
+
+
+def number(value, digits=2):
+    return "" if value is None else f"{value:.{digits}f}"
+
+
+def read_progress(path):
+    if not os.path.isfile(path):
+        return []
+    with open(path, newline="") as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def load_trials(folder):
+    index = os.path.join(folder, "index.csv")
+    if not os.path.isfile(index):
+        sys.exit(f"autoscan: error: {index}: not found; is {folder} an experiment's output "
+                 "folder (autoscan experiment run ... --out DIR)?")
+    with open(index, newline="") as f:
+        rows = list(csv.DictReader(f))
+    trials = []
+    for row in rows:
+        trial = dict(row)
+        path = os.path.join(folder, row["folder"], "metrics.json")
+        trial["metrics"] = json.load(open(path)) if os.path.isfile(path) else None
+        trial["progress"] = read_progress(os.path.join(folder, row["folder"], "progress.csv"))
+        trial["method"] = row["planner"] + (f" [{row['settings']}]" if row["settings"] else "")
+        trial["group"] = tuple(row[k] for k in GROUP_KEYS)
+        trials.append(trial)
+    return trials
+
+
+def spread(values):
+    values = [v for v in values if v is not None]
+    if not values:
+        return None, None, None, None
+    sd = statistics.stdev(values) if len(values) > 1 else 0.0
+    return statistics.mean(values), sd, min(values), max(values)
+
+
+def groups_of(trials):
+    groups = {}
+    for t in trials:
+        groups.setdefault(t["group"], []).append(t)
+    return groups
+
+
+def sampled(progress, x, y, scale, grid):
+    """y at each grid x, linear between rows; after the last row its value (the trial ended)."""
+    xs = [row[x] for row in progress]
+    ys = [row[y] * scale for row in progress]
+    out, j = [], 0
+    for g in grid:
+        while j + 1 < len(xs) and xs[j + 1] < g:
+            j += 1
+        if j + 1 >= len(xs) or g <= xs[j]:
+            out.append(ys[j] if g >= xs[j] else ys[0])
+        else:
+            s = (g - xs[j]) / (xs[j + 1] - xs[j]) if xs[j + 1] > xs[j] else 1.0
+            out.append(ys[j] + s * (ys[j + 1] - ys[j]))
+    return out
+
+
+def draw_curves(trials, plots, world):
+    figures = []
+    groups = groups_of([t for t in trials if t["world"] == world and t["progress"]])
+    if not groups:
+        return figures
+    for name, x, y, scale, xlabel, ylabel in CURVES:
+        fig, ax = plt.subplots(figsize=(7, 4.2))
+        for members in groups.values():
+            # From where every seed has a row (the first, 10 s in) to the last seed's end.
+            begin = max(t["progress"][0][x] for t in members)
+            end = max(t["progress"][-1][x] for t in members)
+            grid = [begin + (end - begin) * k / 200 for k in range(201)]
+            curves = [sampled(t["progress"], x, y, scale, grid) for t in members]
+            mean = [statistics.mean(c[k] for c in curves) for k in range(len(grid))]
+            line, = ax.plot(grid, mean, label=f"{members[0]['method']} ({len(members)} seeds)")
+            if len(curves) > 1:
+                low = [min(c[k] for c in curves) for k in range(len(grid))]
+                high = [max(c[k] for c in curves) for k in range(len(grid))]
+                ax.fill_between(grid, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_title(f"{world}: {ylabel.split(' [')[0]} over {xlabel.split(' [')[0]}")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        stem = f"{world}-{name}"
+        for extension in ("png", "svg"):
+            final = os.path.join(plots, f"{stem}.{extension}")
+            partial = os.path.join(plots, f".partial-{stem}.{extension}")
+            fig.savefig(partial, dpi=110, format=extension)
+            os.replace(partial, final)
+        plt.close(fig)
+        figures.append((stem, f"{world}: {ylabel} over {xlabel}"))
+    return figures
+
+
+def stage_table(trials):
+    """Per method: each planner stage's median of the trials' medians and largest maximum."""
+    methods, stages = {}, []
+    for t in trials:
+        m = t["metrics"]
+        if not m:
+            continue
+        for stage, figures in m.get("compute", {}).get("planner_ms", {}).items():
+            if stage not in stages:
+                stages.append(stage)
+            entry = methods.setdefault(t["method"], {}).setdefault(stage, ([], []))
+            entry[0].append(figures["median"])
+            entry[1].append(figures["max"])
+    header = ["stage"] + [f"{name} median (max) [ms]" for name in methods]
+    rows = []
+    for stage in stages:
+        row = [stage]
+        for per_stage in methods.values():
+            medians, maxima = per_stage.get(stage, ([], []))
+            row.append(f"{statistics.median(medians):.1f} ({max(maxima):.1f})" if medians else "")
+        rows.append(row)
+    return header, rows
+
+
+def html_table(header, rows):
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in row) + "</tr>"
+                   for row in rows)
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def md_table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) if c not in ("", None) else "-" for c in row) + " |"
+              for row in rows]
+    return "\n".join(lines)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folder", help="the experiment's output folder")
+    parser.add_argument("--out", help="the report's folder (default: FOLDER/report)")
+    args = parser.parse_args()
+    out = args.out or os.path.join(args.folder, "report")
+    plots = os.path.join(out, "plots")
+    trials = load_trials(args.folder)  # refuses a folder that is not an experiment's
+    os.makedirs(plots, exist_ok=True)
+    name = json.load(open(os.path.join(args.folder, "experiment.json"))).get("name", "experiment") \
+        if os.path.isfile(os.path.join(args.folder, "experiment.json")) else "experiment"
+
+    columns = ["id"] + GROUP_KEYS + ["seed", "status"] + [c for c, _, _ in METRICS]
+    trial_rows = []
+    for t in trials:
+        values = [lookup(t["metrics"], p, s) if t["metrics"] else None for _, p, s in METRICS]
+        t["values"] = dict(zip([c for c, _, _ in METRICS], values))
+        trial_rows.append([t["id"]] + [t[k] for k in GROUP_KEYS] + [t["seed"], t["status"]] +
+                          [number(v, 4) for v in values])
+    write_atomically(os.path.join(out, "trials.csv"), table_csv(columns, trial_rows))
+
+    summary_header = GROUP_KEYS + ["seeds", "ran"]
+    for c in SUMMARY:
+        summary_header += [f"{c}_mean", f"{c}_sd", f"{c}_min", f"{c}_max"]
+    summary_rows, shown_rows = [], []
+    for key, members in groups_of(trials).items():
+        ran = [t for t in members if t["metrics"]]
+        row, shown = list(key) + [len(members), len(ran)], [members[0]["world"],
+                                                            members[0]["method"], len(ran)]
+        for c in SUMMARY:
+            mean, sd, low, high = spread([t["values"][c] for t in ran])
+            row += [number(mean, 4), number(sd, 4), number(low, 4), number(high, 4)]
+            shown.append("" if mean is None else f"{mean:.1f} ({low:.1f}-{high:.1f})"
+                         if c != "hausdorff_m" else f"{mean:.2f} ({low:.2f}-{high:.2f})")
+        summary_rows.append(row)
+        shown_rows.append(shown)
+    write_atomically(os.path.join(out, "summary.csv"), table_csv(summary_header, summary_rows))
+
+    figures = []
+    for world in sorted({t["world"] for t in trials}):
+        figures += draw_curves(trials, plots, world)
+    stage_header, stage_rows = stage_table(trials)
+
+    shown_header = ["world", "method", "seeds"] + [f"{c} mean (range)" for c in SUMMARY]
+    failed = [t for t in trials if t["status"] in ("error", "pending")]
+    status_line = (f"{len(trials)} trials, {len(trials) - len(failed)} with a folder"
+                   + (f"; {len(failed)} failed or not run: "
+                      + ", ".join(t["id"] for t in failed) if failed else ""))
+    videos = [(t["id"], os.path.relpath(os.path.join(args.folder, t["folder"], "video.mp4"), out))
+              for t in trials if os.path.isfile(os.path.join(args.folder, t["folder"], "video.mp4"))]
+
+    page = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(name)}</title>",
+            "<style>body{font-family:sans-serif;margin:2em;max-width:75em}"
+            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;"
+            "padding:0.2em 0.5em;font-size:90%}img{max-width:48%;margin:0.5%}</style></head><body>",
+            f"<h1>Experiment {html.escape(name)}</h1><p>{html.escape(status_line)}</p>",
+            "<h2>Per group (mean and range over seeds)</h2>", html_table(shown_header, shown_rows),
+            "<h2>Curves</h2>"]
+    page += [f"<img src='plots/{stem}.png' alt='{html.escape(title)}' title='{html.escape(title)}'>"
+             for stem, title in figures]
+    page += ["<h2>Planner stages</h2>", html_table(stage_header, stage_rows)]
+    if videos:
+        page.append("<h2>Videos</h2>")
+        page += [f"<p>{html.escape(i)}</p><video controls preload='metadata' width='640' "
+                 f"src='{html.escape(v)}'></video>" for i, v in videos]
+    page += ["<h2>Trials</h2>", html_table(columns, trial_rows), "</body></html>"]
+    write_atomically(os.path.join(out, "index.html"), "\n".join(page) + "\n")
+
+    md = [f"# Experiment {name}", "", status_line, "", "## Per group (mean and range over seeds)",
+          "", md_table(shown_header, shown_rows), "", "## Curves", ""]
+    md += [f"![{title}](plots/{stem}.png)" for stem, title in figures]
+    md += ["", "## Planner stages", "", md_table(stage_header, stage_rows), ""]
+    if videos:
+        md += ["## Videos", ""] + [f"- [{i}]({v})" for i, v in videos] + [""]
+    md += ["## Trials", "", md_table(columns, trial_rows), ""]
+    write_atomically(os.path.join(out, "report.md"), "\n".join(md))
+    print(f"{name}: {status_line}; {len(figures)} plots; {os.path.join(out, 'index.html')}")
+
+
+if __name__ == "__main__":
+    main()
