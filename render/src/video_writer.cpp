@@ -104,6 +104,12 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   v.codec->width = width;
   v.codec->height = height;
   v.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  // HD video's colours, said in the stream: BT.709 primaries, transfer and matrix, limited
+  // range (players that guess pick BT.601 for small frames and shift the colours).
+  v.codec->color_primaries = AVCOL_PRI_BT709;
+  v.codec->color_trc = AVCOL_TRC_BT709;
+  v.codec->colorspace = AVCOL_SPC_BT709;
+  v.codec->color_range = AVCOL_RANGE_MPEG;
   v.codec->time_base = AVRational{1, fps};
   v.codec->framerate = AVRational{fps, 1};
   v.codec->gop_size = fps;
@@ -119,9 +125,12 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   rc = avio_open(&v.format->pb, v.temp.c_str(), AVIO_FLAG_WRITE);
   if (rc < 0)
     throw RenderInputError(path + ": cannot write (" + AvError(rc) + "); check the folder");
-  // No edit list: players that honour one would hide the first frame of the stream.
+  // No edit list: players that honour one would hide the first frame of the stream. The index
+  // (moov) at the front (+faststart, moved there when the file is finished): a browser plays
+  // the video as it loads.
   AVDictionary* options = nullptr;
   av_dict_set(&options, "use_editlist", "0", 0);
+  av_dict_set(&options, "movflags", "+faststart", 0);
   rc = avformat_write_header(v.format, &options);
   av_dict_free(&options);
   if (rc < 0) {
@@ -136,6 +145,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   v.packet = av_packet_alloc();
   v.scale = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
                            SWS_BILINEAR, nullptr, nullptr, nullptr);
+  // RGB (full range) to BT.709 YUV (limited range), as the stream says.
+  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+  sws_setColorspaceDetails(v.scale, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
   v.open = true;
 }
 

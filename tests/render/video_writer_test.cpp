@@ -9,6 +9,8 @@ extern "C" {
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "autoscan/render/render_errors.h"
 #include "test_support.h"
@@ -21,6 +23,11 @@ struct Decoded {
   int width = 0, height = 0;
   AVCodecID codec = AV_CODEC_ID_NONE;
   AVPixelFormat format = AV_PIX_FMT_NONE;
+  AVColorPrimaries primaries = AVCOL_PRI_UNSPECIFIED;
+  AVColorTransferCharacteristic transfer = AVCOL_TRC_UNSPECIFIED;
+  AVColorSpace matrix = AVCOL_SPC_UNSPECIFIED;
+  AVColorRange range = AVCOL_RANGE_UNSPECIFIED;
+  double first_luma = -1;  // the first frame's mean Y
 };
 
 // Decodes every frame of a video file with libavformat/libavcodec.
@@ -35,6 +42,10 @@ Decoded Decode(const std::string& path) {
   d.width = par->width;
   d.height = par->height;
   d.format = static_cast<AVPixelFormat>(par->format);
+  d.primaries = par->color_primaries;
+  d.transfer = par->color_trc;
+  d.matrix = par->color_space;
+  d.range = par->color_range;
   const AVCodec* decoder = avcodec_find_decoder(par->codec_id);
   AVCodecContext* ctx = avcodec_alloc_context3(decoder);
   avcodec_parameters_to_context(ctx, par);
@@ -42,7 +53,14 @@ Decoded Decode(const std::string& path) {
   AVPacket* packet = av_packet_alloc();
   AVFrame* frame = av_frame_alloc();
   auto drain = [&] {
-    while (avcodec_receive_frame(ctx, frame) >= 0) ++d.frames;
+    while (avcodec_receive_frame(ctx, frame) >= 0) {
+      if (d.frames++ > 0) continue;
+      double sum = 0;
+      for (int y = 0; y < frame->height; ++y) {
+        for (int x = 0; x < frame->width; ++x) sum += frame->data[0][y * frame->linesize[0] + x];
+      }
+      d.first_luma = sum / (static_cast<double>(frame->width) * frame->height);
+    }
   };
   while (av_read_frame(format, packet) >= 0) {
     if (packet->stream_index == index) {
@@ -86,6 +104,29 @@ TEST(VideoWriter, ThreeSecondsAtTenFpsDecodeToThirtyFrames) {
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     entries += e.is_regular_file();
   EXPECT_EQ(entries, 1u);  // no temporary left behind
+}
+
+// Browsers play it as it loads (the index first) and show its colours as rendered: BT.709 tags,
+// and pure red encoded with BT.709's matrix (limited-range Y 16 + 219 x 0.2126 = 63; BT.601's
+// would be 82).
+TEST(VideoWriter, StreamsFromTheStartWithBT709Colours) {
+  test::ScratchDir dir;
+  VideoWriter video(dir.Path("red.mp4"), 64, 64, 5);
+  Image red;
+  red.width = red.height = 64;
+  for (int i = 0; i < 64 * 64; ++i) red.rgb.insert(red.rgb.end(), {255, 0, 0});
+  for (int i = 0; i < 5; ++i) video.Write(red);
+  video.Close();
+  const Decoded d = Decode(dir.Path("red.mp4"));
+  EXPECT_EQ(d.primaries, AVCOL_PRI_BT709);
+  EXPECT_EQ(d.transfer, AVCOL_TRC_BT709);
+  EXPECT_EQ(d.matrix, AVCOL_SPC_BT709);
+  EXPECT_EQ(d.range, AVCOL_RANGE_MPEG);
+  EXPECT_NEAR(d.first_luma, 63.0, 3.0);
+  std::ifstream in(dir.Path("red.mp4"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_NE(bytes.find("moov"), std::string::npos);
+  EXPECT_LT(bytes.find("moov"), bytes.find("mdat"));  // +faststart
 }
 
 TEST(VideoWriter, AWriterNeverClosedLeavesNoFile) {
