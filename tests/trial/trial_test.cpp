@@ -165,7 +165,8 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
 // belief drifts: the planner, the tracker and the map go by it, so the map's points stand off
 // the true surfaces, while the metrics (the trajectory, collisions, coverage) stay the truth's.
 // progress.csv: a row every metrics.progress-every simulated seconds with what a report plots,
-// the last at the trial's end with metrics.json's figures (its accuracy on every map point).
+// the last at the trial's end with metrics.json's figures (its accuracy on a sample of the map
+// there too: near metrics.json's, taken on every point).
 TEST(Trial, ProgressRowsFollowTheTrialToItsMetrics) {
   test::ScratchDir dir;
   TrialSpec spec = ShortTrial(2);
@@ -178,8 +179,10 @@ TEST(Trial, ProgressRowsFollowTheTrialToItsMetrics) {
   const std::size_t n = c[0].size();
   ASSERT_GE(n, 3u);
   ASSERT_EQ(n, r.progress.size());
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    EXPECT_NEAR(c[0][k], 5.0 * static_cast<double>(k + 1), 0.01) << k;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k + 1 < n) {
+      EXPECT_NEAR(c[0][k], 5.0 * static_cast<double>(k + 1), 0.01) << k;
+    }
     EXPECT_LE(c[4][k], 500.0) << k;  // a sample
     EXPECT_GT(c[4][k], 250.0) << k;
     EXPECT_GT(c[5][k], 0.0) << k;
@@ -192,9 +195,10 @@ TEST(Trial, ProgressRowsFollowTheTrialToItsMetrics) {
   const nlohmann::json m = MetricsOf(dir.path() / "t");
   EXPECT_NEAR(c[0][n - 1], m["sim_time_s"].get<double>(), 1e-3);
   EXPECT_NEAR(c[2][n - 1], m["coverage"]["fraction"].get<double>(), 1e-6);
-  EXPECT_EQ(c[3][n - 1], c[4][n - 1]);  // every point
-  EXPECT_NEAR(c[5][n - 1], m["accuracy"]["rmse_m"].get<double>(), 1e-6);
-  EXPECT_NEAR(c[6][n - 1], m["accuracy"]["hausdorff_m"].get<double>(), 1e-6);
+  EXPECT_EQ(c[3][n - 1], m["accuracy"]["points"].get<double>());
+  EXPECT_NEAR(c[5][n - 1], m["accuracy"]["rmse_m"].get<double>(),
+              0.25 * m["accuracy"]["rmse_m"].get<double>());
+  EXPECT_LE(c[6][n - 1], m["accuracy"]["hausdorff_m"].get<double>());  // a lower bound
   EXPECT_NEAR(c[7][n - 1], m["integrated_curvature_rad"].get<double>(), 1e-4);
 }
 

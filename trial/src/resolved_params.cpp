@@ -73,8 +73,7 @@ const core::ParamTable<LoopParams>& LoopParamTable() {
                "far)",
                "ours: docs/trial.md#the-trial-folder")
           .Add("metrics.progress-points", &P::progress_points, "", Range::AtLeast(1),
-               "a progress row's accuracy is taken on every k-th map point, at most this many "
-               "(the last row on all of them)",
+               "a progress row's accuracy is taken on every k-th map point, at most this many",
                "ours: about 17 ms a row; docs/trial.md#the-trial-folder")
           .Nest(&P::localization, LocalizationParamTable(), "localization.");
   return table;

@@ -626,16 +626,9 @@ TrialResult Trial::Finish() {
   r.inputs = InputFiles(inputs_);
   FillMetrics(r);
   FillMap(r);
-  // The last row: the trial's end, its accuracy on every point.
-  ProgressRow last;
-  last.t = r.sim_time_s;
-  last.distance_m = r.distance_m;
-  last.coverage = r.coverage;
-  last.iou = r.iou;
-  last.map_points = r.map.points.size();
-  last.accuracy = r.accuracy;
-  last.integrated_curvature_rad = r.integrated_curvature_rad;
-  r.progress.push_back(last);
+  // The last row, at the trial's end (unless one was just taken): its accuracy on the same kind
+  // of sample as the rows before, so that a curve over time has no step at its end.
+  if (r.progress.empty() || r.progress.back().t < Now() - 1e-9) RecordProgress();
   r.wheels = simulation_->vehicle().wheels();
   r.timeline_extra = kExtraColumns;
   if (recorder_) {

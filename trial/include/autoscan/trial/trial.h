@@ -109,8 +109,8 @@ struct ProgressRow {
   double distance_m = 0.0;
   double coverage = 0.0, iou = 0.0;
   std::size_t map_points = 0;
-  /// The map's accuracy, on every k-th of its points (at most metrics.progress-points; the last
-  /// row on all of them, as metrics.json): from a sample the Hausdorff distance is a lower bound.
+  /// The map's accuracy, on every k-th of its points (at most metrics.progress-points): from a
+  /// sample the Hausdorff distance is a lower bound (metrics.json's is on every point).
   Accuracy accuracy;
   double integrated_curvature_rad = 0.0;  // of the true path so far
 };
