@@ -27,7 +27,8 @@ except ImportError:
     sys.exit("autoscan: error: experiment report needs matplotlib: install python3-matplotlib "
              "(bash tools/setup.sh does)")
 
-GROUP_KEYS = ["world", "planner", "tracker", "sensor", "budget_kind", "budget", "settings"]
+GROUP_KEYS = ["world", "planner", "tracker", "sensor", "budget_kind", "budget", "path",
+              "settings"]
 # (column, metrics.json path, scale): one number per trial for trials.csv and summary.csv.
 METRICS = [
     ("coverage_percent", ("coverage", "fraction"), 100.0),
@@ -43,6 +44,16 @@ METRICS = [
     ("energy_wh", ("energy", "total_wh"), 1.0),
     ("planner_median_ms", ("compute", "planner_ms", "total", "median"), 1.0),
     ("real_time_factor", ("compute", "real_time_factor"), 1.0),
+]
+# A tracking run's (kind track): summary.json's figures.
+TRACK_METRICS = [
+    ("cross_track_rms_m", ("cross_track_rms_m",), 1.0),
+    ("cross_track_max_m", ("cross_track_max_m",), 1.0),
+    ("heading_error_rms_rad", ("heading_error_rms_rad",), 1.0),
+    ("time_s", ("time_to_finish_s",), 1.0),
+    ("distance_m", ("distance_m",), 1.0),
+    ("energy_wh", ("energy_j",), 1.0 / 3600.0),
+    ("mean_slip_m_s", ("mean_slip_m_s",), 1.0),
 ]
 SUMMARY = ["coverage_percent", "time_to_90_s", "distance_to_90_m", "distance_m", "rmse_mm",
            "hausdorff_m", "integrated_curvature_rad", "collisions"]
@@ -108,11 +119,19 @@ def load_trials(folder):
     trials = []
     for row in rows:
         trial = dict(row)
-        path = os.path.join(folder, row["folder"], "metrics.json")
-        trial["metrics"] = json.load(open(path)) if os.path.isfile(path) else None
+        for key in GROUP_KEYS + ["seed"]:  # an index from before a column existed
+            trial.setdefault(key, "")
+        trial["metrics"] = None
+        for name in ("metrics.json", "summary.json"):  # a trial's, a tracking run's
+            path = os.path.join(folder, row["folder"], name)
+            if os.path.isfile(path):
+                trial["metrics"] = json.load(open(path))
+                break
+        trial["tracking"] = read_progress(os.path.join(folder, row["folder"], "tracking.csv"))
         trial["progress"] = read_progress(os.path.join(folder, row["folder"], "progress.csv"))
-        trial["method"] = row["planner"] + (f" [{row['settings']}]" if row["settings"] else "")
-        trial["group"] = tuple(row[k] for k in GROUP_KEYS)
+        base = row["planner"] or row["tracker"]
+        trial["method"] = base + (f" [{row['settings']}]" if row["settings"] else "")
+        trial["group"] = tuple(row.get(k, "") for k in GROUP_KEYS)
         trials.append(trial)
     return trials
 
@@ -148,6 +167,22 @@ def sampled(progress, x, y, scale, grid):
     return out
 
 
+def finish(fig, ax, xlabel, ylabel, title, legend_size, plots, stem):
+    """Labels, grid and legend, then the figure as PNG and SVG, each written beside and moved
+    into place."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=legend_size)
+    fig.tight_layout()
+    for extension in ("png", "svg"):
+        partial = os.path.join(plots, f".partial-{stem}.{extension}")
+        fig.savefig(partial, dpi=110, format=extension)
+        os.replace(partial, os.path.join(plots, f"{stem}.{extension}"))
+    plt.close(fig)
+
+
 def draw_curves(trials, plots, world):
     figures = []
     groups = groups_of([t for t in trials if t["world"] == world and t["progress"]])
@@ -167,20 +202,32 @@ def draw_curves(trials, plots, world):
                 low = [min(c[k] for c in curves) for k in range(len(grid))]
                 high = [max(c[k] for c in curves) for k in range(len(grid))]
                 ax.fill_between(grid, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
-        ax.set_xlabel(xlabel)
-        ax.set_ylabel(ylabel)
-        ax.set_title(f"{world}: {ylabel.split(' [')[0]} over {xlabel.split(' [')[0]}")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
         stem = f"{world}-{name}"
-        for extension in ("png", "svg"):
-            final = os.path.join(plots, f"{stem}.{extension}")
-            partial = os.path.join(plots, f".partial-{stem}.{extension}")
-            fig.savefig(partial, dpi=110, format=extension)
-            os.replace(partial, final)
-        plt.close(fig)
+        finish(fig, ax, xlabel, ylabel,
+               f"{world}: {ylabel.split(' [')[0]} over {xlabel.split(' [')[0]}", 8, plots, stem)
         figures.append((stem, f"{world}: {ylabel} over {xlabel}"))
+    return figures
+
+
+def draw_tracking(trials, plots):
+    """Per world and path: each setting's cross-track error over the distance driven."""
+    figures = []
+    for world, path in sorted({(t["world"], t["path"]) for t in trials if t["tracking"]}):
+        fig, ax = plt.subplots(figsize=(7, 4.2))
+        for t in trials:
+            if t["world"] != world or t["path"] != path or not t["tracking"]:
+                continue
+            rows, along, distance = t["tracking"], [], 0.0
+            for k, row in enumerate(rows):
+                if k:
+                    distance += math.hypot(row["x"] - rows[k - 1]["x"], row["y"] - rows[k - 1]["y"])
+                along.append(distance)
+            ax.plot(along, [abs(row["cross_track"]) for row in rows], label=t["method"],
+                    linewidth=1)
+        stem = f"{world}-{path}-cross_track"
+        finish(fig, ax, "distance driven [m]", "|cross-track error| [m]",
+               f"{world}, {path}: cross-track error along the path", 7, plots, stem)
+        figures.append((stem, f"{world}, {path}: cross-track error over distance"))
     return figures
 
 
@@ -234,38 +281,43 @@ def main():
     name = json.load(open(os.path.join(args.folder, "experiment.json"))).get("name", "experiment") \
         if os.path.isfile(os.path.join(args.folder, "experiment.json")) else "experiment"
 
-    columns = ["id"] + GROUP_KEYS + ["seed", "status"] + [c for c, _, _ in METRICS]
+    track = any(t["path"] for t in trials)
+    metrics = TRACK_METRICS if track else METRICS
+    summary_metrics = [c for c, _, _ in TRACK_METRICS] if track else SUMMARY
+    columns = ["id"] + GROUP_KEYS + ["seed", "status"] + [c for c, _, _ in metrics]
     trial_rows = []
     for t in trials:
-        values = [lookup(t["metrics"], p, s) if t["metrics"] else None for _, p, s in METRICS]
-        t["values"] = dict(zip([c for c, _, _ in METRICS], values))
+        values = [lookup(t["metrics"], p, s) if t["metrics"] else None for _, p, s in metrics]
+        t["values"] = dict(zip([c for c, _, _ in metrics], values))
         trial_rows.append([t["id"]] + [t[k] for k in GROUP_KEYS] + [t["seed"], t["status"]] +
                           [number(v, 4) for v in values])
     write_atomically(os.path.join(out, "trials.csv"), table_csv(columns, trial_rows))
 
     summary_header = GROUP_KEYS + ["seeds", "ran"]
-    for c in SUMMARY:
+    for c in summary_metrics:
         summary_header += [f"{c}_mean", f"{c}_sd", f"{c}_min", f"{c}_max"]
     summary_rows, shown_rows = [], []
     for key, members in groups_of(trials).items():
         ran = [t for t in members if t["metrics"]]
         row, shown = list(key) + [len(members), len(ran)], [members[0]["world"],
                                                             members[0]["method"], len(ran)]
-        for c in SUMMARY:
+        for c in summary_metrics:
             mean, sd, low, high = spread([t["values"][c] for t in ran])
             row += [number(mean, 4), number(sd, 4), number(low, 4), number(high, 4)]
-            shown.append("" if mean is None else f"{mean:.1f} ({low:.1f}-{high:.1f})"
-                         if c != "hausdorff_m" else f"{mean:.2f} ({low:.2f}-{high:.2f})")
+            digits = 1 if c in SUMMARY and c != "hausdorff_m" else 3
+            shown.append("" if mean is None else
+                         f"{mean:.{digits}f} ({low:.{digits}f}-{high:.{digits}f})")
         summary_rows.append(row)
         shown_rows.append(shown)
     write_atomically(os.path.join(out, "summary.csv"), table_csv(summary_header, summary_rows))
 
-    figures = []
-    for world in sorted({t["world"] for t in trials}):
+    figures = draw_tracking(trials, plots) if track else []
+    for world in sorted({t["world"] for t in trials}) if not track else []:
         figures += draw_curves(trials, plots, world)
     stage_header, stage_rows = stage_table(trials)
 
-    shown_header = ["world", "method", "seeds"] + [f"{c} mean (range)" for c in SUMMARY]
+    shown_header = ["world", "method", "seeds" if not track else "runs"] + \
+        [f"{c} mean (range)" for c in summary_metrics]
     failed = [t for t in trials if t["status"] in ("error", "pending")]
     status_line = (f"{len(trials)} trials, {len(trials) - len(failed)} with a folder"
                    + (f"; {len(failed)} failed or not run: "

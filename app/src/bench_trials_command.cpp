@@ -197,7 +197,10 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
     const std::string scene = fs::path(world).stem().string();
     for (int seed = 1; seed <= o.seeds; ++seed) {
       jobs.push_back({scene, seed});
-      TrialJob job{{}, (fs::path(o.out) / (scene + "-seed" + std::to_string(seed))).string(), ""};
+      TrialJob job{{},
+                   (fs::path(o.out) / (scene + "-seed" + std::to_string(seed))).string(),
+                   "",
+                   std::nullopt};
       trial::TrialSpec& t = job.spec;
       t.world = world;
       t.planner = o.planner;

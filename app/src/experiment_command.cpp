@@ -57,9 +57,7 @@ class Sweep {
       fs::remove(dir + ".error", ec);  // tried again
       states_.back() = TrialState{};
       todo_.push_back(k);
-      TrialJob job{e.trials[k].spec, dir, dir + ".error"};
-      job.spec.threads = threads;
-      jobs_.push_back(std::move(job));
+      jobs_.push_back(JobFor(e.trials[k], dir, threads));
     }
     WriteIndex(out_, e_, states_);
   }

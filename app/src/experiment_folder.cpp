@@ -54,10 +54,20 @@ void PrepareExperimentFolder(const fs::path& out, const trial::Experiment& e) {
   core::WriteFileAtomically((out / "experiment.json").string(), marker.dump(2) + "\n");
 }
 
+TrialJob JobFor(const trial::ExperimentTrial& trial, const std::string& dir, int threads) {
+  TrialJob job{trial.spec, dir, dir + ".error", std::nullopt};
+  job.spec.threads = threads;
+  if (!trial.path_name.empty()) job.tracking = trial.tracking;
+  return job;
+}
+
 TrialState StateOf(const std::string& dir) {
   TrialState s;
-  const nlohmann::json m =
+  nlohmann::json m =
       nlohmann::json::parse(ReadText(fs::path(dir) / "metrics.json"), nullptr, false);
+  if (!m.is_object()) {  // a tracking run's
+    m = nlohmann::json::parse(ReadText(fs::path(dir) / "summary.json"), nullptr, false);
+  }
   if (m.is_object() && m.contains("status")) {
     s.status = m["status"].get<std::string>();
     s.reason = m.value("reason", "");
@@ -74,32 +84,51 @@ TrialState StateOf(const std::string& dir) {
   return s;
 }
 
+namespace {
+
+// A number at `path` in a JSON object, scaled, as text ("" where it is missing).
+std::string Field(const nlohmann::json& m, std::initializer_list<const char*> path,
+                  const char* format, double scale = 1.0) {
+  const nlohmann::json* v = &m;
+  for (const char* key : path) {
+    if (!v->is_object() || !v->contains(key)) return "";
+    v = &(*v)[key];
+  }
+  return v->is_number() ? Number(v->get<double>() * scale, format) : "";
+}
+
+}  // namespace
+
 void WriteIndex(const fs::path& out, const trial::Experiment& e,
                 const std::vector<TrialState>& states) {
   std::string csv =
       "id,world,planner,tracker,sensor,seed,budget_kind,budget,settings,status,reason,"
-      "coverage_percent,distance_m,sim_time_s,wall_time_s,folder\n";
+      "coverage_percent,distance_m,sim_time_s,wall_time_s,path,cross_track_rms_m,"
+      "cross_track_max_m,folder\n";
   for (std::size_t k = 0; k < e.trials.size(); ++k) {
     const trial::ExperimentTrial& t = e.trials[k];
     const TrialState& s = states[k];
     const nlohmann::json& m = s.metrics;
-    const bool ran = m.is_object();
+    const bool track = !t.path_name.empty();
     const std::vector<std::string> cells = {
         t.id,
         t.world_name,
-        t.spec.planner,
-        t.spec.tracker,
+        track ? "" : t.spec.planner,
+        track ? t.tracking.tracker : t.spec.tracker,
         t.spec.sensor,
-        std::to_string(t.spec.seed),
-        trial::BudgetKindName(t.spec.budget.kind),
-        Number(t.spec.budget.value, "%.17g"),
+        track ? "" : std::to_string(t.spec.seed),
+        track ? "" : trial::BudgetKindName(t.spec.budget.kind),
+        track ? "" : Number(t.spec.budget.value, "%.17g"),
         t.settings,
         s.status,
         s.reason,
-        ran ? Number(100.0 * m["coverage"]["fraction"].get<double>(), "%.2f") : "",
-        ran ? Number(m["distance_m"], "%.2f") : "",
-        ran ? Number(m["sim_time_s"], "%.2f") : "",
-        ran ? Number(m["compute"]["wall_time_s"], "%.1f") : "",
+        Field(m, {"coverage", "fraction"}, "%.2f", 100.0),
+        Field(m, {"distance_m"}, "%.2f"),
+        track ? Field(m, {"time_to_finish_s"}, "%.2f") : Field(m, {"sim_time_s"}, "%.2f"),
+        Field(m, {"compute", "wall_time_s"}, "%.1f"),
+        t.path_name,
+        Field(m, {"cross_track_rms_m"}, "%.4f"),
+        Field(m, {"cross_track_max_m"}, "%.4f"),
         (fs::path("trials") / t.id).string()};
     for (std::size_t c = 0; c < cells.size(); ++c) csv += (c ? "," : "") + Cell(cells[c]);
     csv += "\n";

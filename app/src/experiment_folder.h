@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "autoscan/trial/experiment.h"
+#include "trial_workers.h"
 
 namespace autoscan::app {
 
@@ -24,8 +25,11 @@ struct TrialState {
   nlohmann::json metrics;  // null unless its folder is written
 };
 
-/// From the trial's folder (metrics.json) or its DIR.error file.
+/// From the trial's folder (metrics.json, or a tracking run's summary.json) or its DIR.error.
 TrialState StateOf(const std::string& dir);
+
+/// The job that runs `trial` into `dir` (its error file beside it) with `threads`.
+TrialJob JobFor(const trial::ExperimentTrial& trial, const std::string& dir, int threads);
 
 /// OUT/index.csv, one row per trial in the spec's order (docs/experiments.md), atomically.
 void WriteIndex(const std::filesystem::path& out, const trial::Experiment& e,

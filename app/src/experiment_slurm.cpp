@@ -125,8 +125,7 @@ int RunArrayTask(const std::string& spec, const fs::path& out, int index, int th
       std::printf("%s: done already\n", id.c_str());
       return 0;
     }
-    TrialJob job{t.spec, dir, dir + ".error"};
-    job.spec.threads = threads;
+    const TrialJob job = JobFor(t, dir, threads);
     std::error_code ec;
     fs::remove(job.error_file, ec);
     return RunTrialJob(job, false, std::move(stop));

@@ -45,9 +45,13 @@ int RunTrialJob(const TrialJob& job, bool force, std::stop_token stop) {
   int code = 0;
   std::string message;
   try {
-    trial::TrialHooks hooks;
-    hooks.stop = std::move(stop);
-    trial::RunTrialToFolder(job.spec, job.out, force, hooks);
+    if (job.tracking) {
+      trial::RunTrackingToFolder(*job.tracking, job.out, force, std::move(stop));
+    } else {
+      trial::TrialHooks hooks;
+      hooks.stop = std::move(stop);
+      trial::RunTrialToFolder(job.spec, job.out, force, hooks);
+    }
   } catch (const core::InputError& e) {
     message = e.what();
     code = 2;

@@ -3,10 +3,12 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <stop_token>
 #include <string>
 #include <vector>
 
+#include "autoscan/trial/tracking.h"
 #include "autoscan/trial/trial.h"
 #include "interrupts.h"
 
@@ -16,6 +18,8 @@ struct TrialJob {
   trial::TrialSpec spec;
   std::string out;         // its trial folder
   std::string error_file;  // where a failure's one-line message is written (empty: stderr only)
+  /// Set: a tracking run (autoscan track) instead of the trial.
+  std::optional<trial::TrackingSpec> tracking;
 };
 
 struct TrialJobEvents {

@@ -126,6 +126,35 @@ TEST(ExperimentCli, ReportsTablesPlotsAndAPage) {
   EXPECT_FALSE(fs::exists(dir.path() / "none"));
 }
 
+// A tracking sweep: each run's folder (summary.json, tracking.csv), its cross-track figures in
+// the index, and a report with the cross-track error along the path per setting.
+TEST(ExperimentCli, TrackSweepsRunAndReportCrossTrackErrors) {
+  test::ScratchDir dir;
+  const fs::path spec = dir.path() / "track.yaml";
+  std::ofstream(spec) << "kind: track\nworlds: [worlds/flat.yaml]\n"
+                      << "paths: [worlds/paths/dogleg.csv]\n"
+                      << "params: {tracker.lookahead-time: [0.6, 1.2]}\n";
+  const fs::path out = dir.path() / "out";
+  const Result r = RunAutoscan("experiment run " + spec.string() + " --out " + out.string() +
+                               " --jobs 2 --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::vector<std::string> index = Lines(out / "index.csv");
+  ASSERT_EQ(index.size(), 3u);
+  for (std::size_t k = 1; k < index.size(); ++k) {
+    const std::string id = index[k].substr(0, index[k].find(','));
+    EXPECT_TRUE(fs::is_regular_file(out / "trials" / id / "summary.json")) << id;
+    EXPECT_TRUE(fs::is_regular_file(out / "trials" / id / "tracking.csv")) << id;
+    EXPECT_NE(index[k].find(",arrived,"), std::string::npos) << index[k];
+    EXPECT_NE(index[k].find(",dogleg,0."), std::string::npos) << index[k];  // RMS cross-track
+  }
+  const Result report = RunAutoscan("experiment report " + out.string());
+  ASSERT_EQ(report.code, 0) << report.output;
+  EXPECT_EQ(ReadFile(out / "report" / "plots" / "flat-dogleg-cross_track.png").substr(1, 3), "PNG");
+  const std::vector<std::string> trials = Lines(out / "report" / "trials.csv");
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_NE(trials[0].find("cross_track_rms_m,cross_track_max_m"), std::string::npos);
+}
+
 TEST(ExperimentCli, RefusesABadSpecOrAForeignFolderBeforeRunningAnything) {
   test::ScratchDir dir;
   const fs::path spec = dir.path() / "bad.yaml";

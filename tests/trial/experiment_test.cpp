@@ -81,6 +81,46 @@ TEST(Experiment, CombinationsAreCrossedWithTheGrid) {
   EXPECT_EQ(e.trials[0].spec.seed, 1u);  // the default seed
 }
 
+// kind track: worlds x paths x trackers x settings, each a tracking run with its tracker's keys
+// and localization.* for its belief.
+TEST(Experiment, TrackSweepsExpandToTrackingRuns) {
+  test::ScratchDir dir;
+  const std::string text =
+      "kind: track\nworlds: [worlds/flat.yaml, worlds/hills.yaml]\n"
+      "paths: [worlds/paths/dogleg.csv]\ntimeout: 40\n"
+      "params: {tracker.lookahead-time: [0.6, 1.2]}\n"
+      "combinations: [{localization.mode: truth}, {localization.mode: odometry}]\n";
+  const Experiment e = LoadExperiment(WriteSpec(dir, "track.yaml", text));
+  EXPECT_EQ(e.kind, "track");
+  ASSERT_EQ(e.trials.size(), 2u * 2u * 2u);
+  const ExperimentTrial& t = e.trials[1];
+  EXPECT_EQ(t.path_name, "dogleg");
+  EXPECT_EQ(t.id.rfind("flat-dogleg-pure-pursuit-", 0), 0u) << t.id;
+  EXPECT_EQ(t.settings, "localization.mode=truth;tracker.lookahead-time=1.2");
+  EXPECT_EQ(t.tracking.timeout, 40.0);
+  EXPECT_GE(t.tracking.path.size(), 2u);
+  const std::vector<std::pair<std::string, double>> params = {{"tracker.lookahead-time", 1.2}};
+  EXPECT_EQ(t.tracking.params, params);
+  EXPECT_EQ(e.trials[2].tracking.localization.mode, LocalizationMode::kOdometry);
+  EXPECT_EQ(e.trials[4].world_name, "hills");
+
+  for (const auto& [bad, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"kind: track\nworlds: [worlds/flat.yaml]\n", "no paths"},
+           {"kind: track\nworlds: [worlds/flat.yaml]\npaths: [worlds/paths/dogleg.csv]\n"
+            "planners: [paper]\n",
+            "a track experiment drives given paths"},
+           {"kind: track\nworlds: [worlds/flat.yaml]\npaths: [none.csv]\n", "none.csv"},
+           {"kind: track\nworlds: [worlds/flat.yaml]\npaths: [worlds/paths/dogleg.csv]\n"
+            "params: {planner.sigma: [9]}\n",
+            "not a parameter of tracker"}}) {
+    EXPECT_NE(test::ErrorOf<core::InputError>([&] {
+                LoadExperiment(WriteSpec(dir, "bad.yaml", bad));
+              }).find(expected),
+              std::string::npos)
+        << bad;
+  }
+}
+
 // Each bad spec: one InputError naming the spec file and line, and what to fix.
 TEST(Experiment, RefusesABadSpecNamingFileLineAndKey) {
   test::ScratchDir dir;
@@ -122,7 +162,9 @@ TEST(Experiment, TheShippedSpecsLoad) {
     ++specs;
     const Experiment e = LoadExperiment(entry.path().string());
     EXPECT_FALSE(e.trials.empty()) << entry.path();
-    for (const ExperimentTrial& t : e.trials) EXPECT_TRUE(fs::is_regular_file(t.spec.world));
+    for (const ExperimentTrial& t : e.trials) {
+      EXPECT_TRUE(fs::is_regular_file(e.kind == "track" ? t.tracking.world : t.spec.world));
+    }
   }
   EXPECT_GE(specs, 1);
 }

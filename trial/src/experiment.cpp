@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include "autoscan/sim/world_spec.h"
 #include "autoscan/sim/yaml_fields.h"
 #include "autoscan/trial/path_tracker.h"
+#include "autoscan/trial/plan_files.h"
 #include "file_hash.h"
 
 namespace autoscan::trial {
@@ -20,9 +22,9 @@ namespace fs = std::filesystem;
 using sim::detail::Fields;
 using sim::detail::LocateNode;
 
-const std::vector<std::string> kKeys = {"kind",     "name",    "worlds",       "planners",
-                                        "trackers", "sensors", "seeds",        "budget",
-                                        "budgets",  "params",  "combinations", "threads"};
+const std::vector<std::string> kKeys = {
+    "paths",   "rate",  "timeout", "kind",    "name",   "worlds",       "planners", "trackers",
+    "sensors", "seeds", "budget",  "budgets", "params", "combinations", "threads"};
 constexpr std::size_t kMaxTrials = 100000;  // a grid beyond this is a typo, not an experiment
 
 [[noreturn]] void FailAt(const YAML::Node& node, const std::string& file,
@@ -211,8 +213,12 @@ std::string SettingText(const Setting& s, const std::vector<core::ParamDoc>& doc
     if (doc != docs.end() && index < doc->choices.size() && value == static_cast<double>(index)) {
       shown = doc->choices[index];
     } else {
+      // The shortest text that reads back as the same double (0.6, not 0.59999999999999998).
       char number[32];
-      std::snprintf(number, sizeof number, "%.17g", value);
+      for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(number, sizeof number, "%.*g", digits, value);
+        if (std::strtod(number, nullptr) == value) break;
+      }
       shown = number;
     }
     text.append(text.empty() ? "" : ";").append(key).append("=").append(shown);
@@ -227,17 +233,27 @@ std::string ContentHash(const std::string& path) {
 }
 
 std::string TrialIdOf(const ExperimentTrial& t, const std::string& kind) {
-  const TrialSpec& s = t.spec;
-  nlohmann::json settings = {{"kind", kind},
-                             {"world", ContentHash(s.world)},
-                             {"sensor", s.sensor.empty() ? "" : ContentHash(s.sensor)},
-                             {"planner", s.planner},
-                             {"tracker", s.tracker},
-                             {"seed", s.seed},
-                             {"budget", {BudgetKindName(s.budget.kind), s.budget.value}},
-                             {"params", t.settings}};
-  const std::string hash = TextSha256(settings.dump()).substr(0, 8);
-  return t.world_name + "-" + s.planner + "-seed" + std::to_string(s.seed) + "-" + hash;
+  nlohmann::json settings = {{"kind", kind}, {"params", t.settings}};
+  std::string name;
+  if (kind == "track") {
+    const TrackingSpec& s = t.tracking;
+    settings["world"] = ContentHash(s.world);
+    settings["path"] = ContentHash(s.path_file);
+    settings["tracker"] = s.tracker;
+    settings["rate"] = s.rate;
+    settings["timeout"] = s.timeout;
+    name = t.world_name + "-" + t.path_name + "-" + s.tracker;
+  } else {
+    const TrialSpec& s = t.spec;
+    settings["world"] = ContentHash(s.world);
+    settings["sensor"] = s.sensor.empty() ? "" : ContentHash(s.sensor);
+    settings["planner"] = s.planner;
+    settings["tracker"] = s.tracker;
+    settings["seed"] = s.seed;
+    settings["budget"] = {BudgetKindName(s.budget.kind), s.budget.value};
+    name = t.world_name + "-" + s.planner + "-seed" + std::to_string(s.seed);
+  }
+  return name + "-" + TextSha256(settings.dump()).substr(0, 8);
 }
 
 void CheckNames(const Fields& f, const std::vector<std::string>& planners,
@@ -278,71 +294,159 @@ void CheckWorlds(const Fields& f, const std::vector<std::string>& worlds,
 
 }  // namespace
 
-Experiment LoadExperiment(const std::string& file) {
-  const YAML::Node root = sim::detail::LoadYamlFile(file);
-  const Fields f(root, file, "experiment", kKeys);
-  Experiment e;
-  e.file = file;
-  e.kind = f.RequiredString("kind");
-  if (e.kind != "run") {
-    f.Fail("kind", ": '" + e.kind + "' is not a kind this version runs; use run");
+namespace {
+
+// What both kinds read: the worlds, the trackers, the settings (listed x grid).
+struct Common {
+  std::vector<std::string> worlds, trackers;
+  std::vector<Setting> settings;
+  std::vector<core::ParamDoc> docs;
+};
+
+// Runs a trial's check; its error is the settings' (params, or combinations alone).
+template <class Check>
+void SettingsChecked(const Fields& f, const Check& check) {
+  try {
+    check();
+  } catch (const core::InputError& err) {
+    f.Fail(f.Has("params") || !f.Has("combinations") ? "params" : "combinations",
+           std::string(": ") + err.what());
   }
-  e.name = f.String("name", fs::path(file).stem().string());
-  e.threads = f.Integer("threads", 0, core::Range::AtLeast(0));
-  const fs::path dir = fs::path(file).parent_path();
-  if (!f.Has("worlds")) f.Fail("", ": no worlds: give worlds: [FILE, ...]");
-  std::vector<std::string> worlds;
-  for (const std::string& w : Strings(f, "worlds", {})) worlds.push_back(Resolve(w, dir));
+}
+
+void ExpandRuns(const Fields& f, const Common& c, Experiment& e) {
+  const fs::path dir = fs::path(f.file()).parent_path();
   std::vector<std::string> sensors;
   for (const std::string& s : Strings(f, "sensors", {""})) {
     sensors.push_back(s.empty() ? s : Resolve(s, dir));
   }
   const std::vector<std::string> planners = Strings(f, "planners", {"paper"});
-  const std::vector<std::string> trackers = Strings(f, "trackers", {"pure-pursuit"});
-  CheckNames(f, planners, trackers);
+  CheckNames(f, planners, {});
   const std::vector<std::uint64_t> seeds = Seeds(f);
   const std::vector<Budget> budgets = Budgets(f);
-  const std::vector<core::ParamDoc> docs = AllParamDocs();
-  const std::vector<Setting> grid = Grid(f, docs), listed = Combinations(f, docs);
-  CheckWorlds(f, worlds, sensors);
-  const std::size_t total = worlds.size() * sensors.size() * planners.size() * trackers.size() *
-                            budgets.size() * listed.size() * grid.size() * seeds.size();
+  CheckWorlds(f, c.worlds, sensors);
+  const std::size_t total = c.worlds.size() * sensors.size() * planners.size() * c.trackers.size() *
+                            budgets.size() * c.settings.size() * seeds.size();
   if (total > kMaxTrials) f.Fail("", ": " + std::to_string(total) + " trials is too many");
-  for (const std::string& world : worlds) {
+  for (const std::string& world : c.worlds) {
     for (const std::string& sensor : sensors) {
       for (const std::string& planner : planners) {
-        for (const std::string& tracker : trackers) {
+        for (const std::string& tracker : c.trackers) {
           for (const Budget& budget : budgets) {
-            for (const Setting& l : listed) {
-              for (const Setting& g : grid) {
-                Setting setting = l;
-                setting.insert(setting.end(), g.begin(), g.end());
-                for (const std::uint64_t seed : seeds) {
-                  ExperimentTrial t;
-                  t.world_name = fs::path(world).stem().string();
-                  t.spec.world = world;
-                  t.spec.sensor = sensor;
-                  t.spec.planner = planner;
-                  t.spec.tracker = tracker;
-                  t.spec.budget = budget;
-                  t.spec.params = setting;
-                  t.spec.seed = seed;
-                  t.settings = SettingText(setting, docs);
-                  try {
-                    ValidateSpec(t.spec);
-                  } catch (const core::InputError& err) {
-                    f.Fail(f.Has("params") || !f.Has("combinations") ? "params" : "combinations",
-                           std::string(": ") + err.what());
-                  }
-                  t.id = TrialIdOf(t, e.kind);
-                  e.trials.push_back(std::move(t));
-                }
+            for (const Setting& setting : c.settings) {
+              for (const std::uint64_t seed : seeds) {
+                ExperimentTrial t;
+                t.world_name = fs::path(world).stem().string();
+                t.spec.world = world;
+                t.spec.sensor = sensor;
+                t.spec.planner = planner;
+                t.spec.tracker = tracker;
+                t.spec.budget = budget;
+                t.spec.params = setting;
+                t.spec.seed = seed;
+                t.settings = SettingText(setting, c.docs);
+                SettingsChecked(f, [&] { ValidateSpec(t.spec); });
+                t.id = TrialIdOf(t, e.kind);
+                e.trials.push_back(std::move(t));
               }
             }
           }
         }
       }
     }
+  }
+}
+
+// A tracking run's settings: the tracker's keys, and localization.* for its belief.
+void ApplyTrackingSetting(const Setting& setting, TrackingSpec& spec) {
+  static const std::string kLocalization = "localization.";
+  for (const auto& [key, value] : setting) {
+    if (key.rfind(kLocalization, 0) == 0) {
+      LocalizationParamTable().Set(spec.localization, key.substr(kLocalization.size()), value);
+    } else {
+      spec.params.emplace_back(key, value);
+    }
+  }
+}
+
+void ExpandTracks(const Fields& f, const Common& c, Experiment& e) {
+  for (const char* key : {"planners", "sensors", "seeds", "budget", "budgets"}) {
+    if (f.Has(key)) f.Fail(key, ": a track experiment drives given paths; leave it out");
+  }
+  if (!f.Has("paths")) f.Fail("", ": no paths: give paths: [PATH.csv, ...]");
+  const fs::path dir = fs::path(f.file()).parent_path();
+  std::vector<std::pair<std::string, std::vector<Eigen::Vector2d>>> paths;
+  for (const std::string& p : Strings(f, "paths", {})) {
+    const std::string file = Resolve(p, dir);
+    std::vector<Eigen::Vector2d> points;
+    try {
+      for (const Eigen::Vector3d& q : ReadPathCsv(file)) points.push_back(q.head<2>());
+    } catch (const core::InputError& err) {
+      f.Fail("paths", std::string(": ") + err.what());
+    }
+    paths.emplace_back(file, std::move(points));
+  }
+  const double rate = f.Number("rate", TrackingSpec{}.rate, core::Range::Positive());
+  const double timeout = f.Number("timeout", TrackingSpec{}.timeout, core::Range::Positive());
+  CheckWorlds(f, c.worlds, {""});
+  for (const std::string& world : c.worlds) {
+    for (const auto& [path_file, path] : paths) {
+      for (const std::string& tracker : c.trackers) {
+        for (const Setting& setting : c.settings) {
+          ExperimentTrial t;
+          t.world_name = fs::path(world).stem().string();
+          t.path_name = fs::path(path_file).stem().string();
+          t.tracking.world = world;
+          t.tracking.path_file = path_file;
+          t.tracking.path = path;
+          t.tracking.tracker = tracker;
+          t.tracking.rate = rate;
+          t.tracking.timeout = timeout;
+          t.settings = SettingText(setting, c.docs);
+          SettingsChecked(f, [&] {
+            ApplyTrackingSetting(setting, t.tracking);
+            ValidateTrackingSpec(t.tracking);
+          });
+          t.id = TrialIdOf(t, e.kind);
+          e.trials.push_back(std::move(t));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Experiment LoadExperiment(const std::string& file) {
+  const YAML::Node root = sim::detail::LoadYamlFile(file);
+  const Fields f(root, file, "experiment", kKeys);
+  Experiment e;
+  e.file = file;
+  e.kind = f.RequiredString("kind");
+  if (e.kind != "run" && e.kind != "track") {
+    f.Fail("kind", ": '" + e.kind + "' is not a kind this version runs; use run or track");
+  }
+  e.name = f.String("name", fs::path(file).stem().string());
+  e.threads = f.Integer("threads", 0, core::Range::AtLeast(0));
+  const fs::path dir = fs::path(file).parent_path();
+  if (!f.Has("worlds")) f.Fail("", ": no worlds: give worlds: [FILE, ...]");
+  Common c;
+  for (const std::string& w : Strings(f, "worlds", {})) c.worlds.push_back(Resolve(w, dir));
+  c.trackers = Strings(f, "trackers", {"pure-pursuit"});
+  CheckNames(f, {}, c.trackers);
+  c.docs = AllParamDocs();
+  const std::vector<Setting> grid = Grid(f, c.docs), listed = Combinations(f, c.docs);
+  for (const Setting& l : listed) {
+    for (const Setting& g : grid) {
+      Setting setting = l;
+      setting.insert(setting.end(), g.begin(), g.end());
+      c.settings.push_back(std::move(setting));
+    }
+  }
+  if (e.kind == "run") {
+    ExpandRuns(f, c, e);
+  } else {
+    ExpandTracks(f, c, e);
   }
   // Two entries with the same settings (a world listed twice) would share a folder.
   std::map<std::string, std::size_t> seen;

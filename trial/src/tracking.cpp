@@ -62,12 +62,11 @@ struct Errors {
 
 }  // namespace
 
-TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string& out, bool force,
-                                    std::stop_token stop) {
+ParamValues ValidateTrackingSpec(const TrackingSpec& spec) {
   if (!(spec.rate > 0)) throw core::InputError("--tracker.rate must be > 0 Hz");
   if (!(spec.timeout > 0)) throw core::InputError("--timeout must be > 0 seconds");
   const TrackerEntry& entry = FindTracker(spec.tracker);
-  const ParamValues values = entry.resolve(spec.params);
+  ParamValues values = entry.resolve(spec.params);
   for (const auto& [key, value] : spec.params) {
     if (key.rfind(entry.prefix, 0) != 0) {
       throw core::InputError("--param " + key + ": not a parameter of tracker '" + entry.name +
@@ -77,6 +76,14 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
   if (spec.path.size() < 2) {
     throw core::InputError(spec.path_file + ": a path needs at least 2 points");
   }
+  spec.localization.Validate();
+  return values;
+}
+
+TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string& out, bool force,
+                                    std::stop_token stop) {
+  const ParamValues values = ValidateTrackingSpec(spec);
+  const TrackerEntry& entry = FindTracker(spec.tracker);
   sim::WorldSpec world = sim::LoadWorldSpec(spec.world);
   std::unique_ptr<PathTracker> tracker = entry.make(spec.params)(spec.path);
   const std::vector<Eigen::Vector2d>& path = spec.path;

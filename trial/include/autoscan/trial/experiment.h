@@ -7,25 +7,29 @@
 #include <string>
 #include <vector>
 
+#include "autoscan/trial/tracking.h"
 #include "autoscan/trial/trial.h"
 
 namespace autoscan::trial {
 
 /// One trial of an experiment.
 struct ExperimentTrial {
-  /// "<world>-<planner>-seed<N>-<8 hex digits>": the digits from the SHA-256 of every setting
-  /// (the world's and the sensor file's contents, not their paths), so the same settings give
-  /// the same id on every machine and a changed world a new one.
+  /// "<world>-<planner>-seed<N>-<8 hex digits>" (kind track: "<world>-<path>-<tracker>-..."):
+  /// the digits from the SHA-256 of every setting (the world's, the sensor's and the path's file
+  /// contents, not their paths), so the same settings give the same id on every machine and a
+  /// changed world a new one.
   std::string id;
   std::string world_name;  // the world file's stem
-  TrialSpec spec;          // threads left at 0: the runner shares the cores out
+  std::string path_name;   // a tracking run's path file's stem
+  TrialSpec spec;          // kind run (threads left at 0: the runner shares the cores out)
+  TrackingSpec tracking;   // kind track
   /// The parameter settings that vary, as "key=value;key=value" (empty: the defaults).
   std::string settings;
 };
 
 struct Experiment {
   std::string file;  // the spec file
-  std::string kind;  // "run"
+  std::string kind;  // "run" (closed-loop trials) or "track" (tracking runs on given paths)
   std::string name;  // the spec's `name`, or its file's stem
   int threads = 0;   // ray-casting threads per trial (0: the cores shared out among the jobs)
   std::vector<ExperimentTrial> trials;  // in the spec's order: worlds, then planners, ... seeds

@@ -33,6 +33,11 @@ struct TrackingSummary {
   double time_s = 0.0, cross_track_rms_m = 0.0, cross_track_max_m = 0.0;
 };
 
+/// Checks the spec without running it (the tracker and its params, the rate, the timeout, the
+/// path's length, the localization's params); returns every tracker parameter's value. Throws
+/// core::InputError.
+ParamValues ValidateTrackingSpec(const TrackingSpec& spec);
+
 /// Runs the tracker into folder `out` (staged: a failed run leaves none). Refuses a non-empty
 /// `out` unless `force`. Throws core::InputError for bad input before the physics starts.
 TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string& out, bool force,
