@@ -15,6 +15,37 @@ usage() { echo "usage: $0 start DIR [CPUS] | stop DIR" >&2; exit 2; }
 action=$1
 dir=$(realpath -m "$2")
 
+# slurmd needs the cgroup hierarchies on /sys/fs/cgroup; a chroot or a bare container may have
+# none there. As root they are mounted as this process's own /proc/self/cgroup lists them (v1
+# controllers, or the v2 tree), recorded in DIR/cgroup-mounts and unmounted by stop.
+ensure_cgroups() {
+  [[ -e /sys/fs/cgroup/cgroup.controllers ]] || mountpoint -q /sys/fs/cgroup/memory ||
+    mountpoint -q /sys/fs/cgroup/systemd && return 0
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "$0: slurmd needs the cgroup filesystem on /sys/fs/cgroup and none is mounted; mount it as root" >&2
+    exit 2
+  fi
+  local mounts=() controllers
+  if grep -qv '^0::' /proc/self/cgroup; then
+    mount -t tmpfs -o mode=755 autoscan-cgroups /sys/fs/cgroup && mounts+=(/sys/fs/cgroup)
+    while IFS=: read -r _ controllers _; do
+      [[ -n $controllers ]] || continue
+      local where=/sys/fs/cgroup/${controllers#name=}
+      mkdir -p "$where"
+      if [[ $controllers == name=* ]]; then
+        mount -t cgroup -o "none,$controllers" cgroup "$where"
+      else
+        mount -t cgroup -o "$controllers" cgroup "$where"
+      fi
+      mounts+=("$where")
+    done < /proc/self/cgroup
+  else
+    mount -t cgroup2 none /sys/fs/cgroup && mounts+=(/sys/fs/cgroup)
+  fi
+  printf '%s\n' "${mounts[@]}" > "$dir/cgroup-mounts"
+  echo "$0: mounted the cgroup hierarchies on /sys/fs/cgroup for slurmd (none were there)" >&2
+}
+
 stop() {
   local name pid
   for name in slurmd slurmctld munged; do
@@ -27,6 +58,10 @@ stop() {
     fi
     rm -f "$dir/$name.pid"
   done
+  if [[ -f "$dir/cgroup-mounts" ]]; then  # what start mounted, the last first
+    tac "$dir/cgroup-mounts" | while read -r where; do umount "$where" 2>/dev/null || true; done
+    rm -f "$dir/cgroup-mounts"
+  fi
 }
 
 wait_for() {  # wait_for SECONDS COMMAND...: until the command succeeds
@@ -41,6 +76,7 @@ start() {
     command -v "$tool" >/dev/null || { echo "$0: $tool not found: install slurm-wlm and munge (bash tools/setup.sh)" >&2; exit 2; }
   done
   mkdir -p "$dir"/{munge,spool,state,log}
+  ensure_cgroups
   local host memory user
   host=$(hostname -s)
   memory=$(awk '/MemTotal/ {print int($2 / 1024 / 2)}' /proc/meminfo)  # below the real memory
@@ -90,6 +126,8 @@ MaxArraySize=100001
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$memory State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
+  # Without systemd (a container, a chroot) slurmd makes its cgroup folders itself.
+  printf 'CgroupPlugin=autodetect\nIgnoreSystemdOnFailure=yes\n' > "$dir/cgroup.conf"
   export SLURM_CONF=$dir/slurm.conf
   slurmctld -f "$dir/slurm.conf" -i
   wait_for 20 scontrol ping || { echo "$0: slurmctld did not answer ($dir/log/slurmctld.log)" >&2; stop; exit 1; }
