@@ -91,8 +91,8 @@ class Sweep {
 
   /// On Slurm: the jobs whose folder or error file appeared since the last look.
   void Look(bool finished) {
+    seen_.resize(jobs_.size(), false);
     for (std::size_t j = 0; j < jobs_.size(); ++j) {
-      if (seen_.size() < jobs_.size()) seen_.resize(jobs_.size(), false);
       if (seen_[j]) continue;
       const TrialState s = StateOf(jobs_[j].out);
       if (s.status == "pending" && !finished) continue;
