@@ -57,7 +57,7 @@ class Sweep {
       fs::remove(dir + ".error", ec);  // tried again
       states_.back() = TrialState{};
       todo_.push_back(k);
-      jobs_.push_back(JobFor(e.trials[k], dir, threads));
+      jobs_.push_back(JobFor(e.trials[k], dir, threads, e.video_fps));
     }
     WriteIndex(out_, e_, states_);
   }

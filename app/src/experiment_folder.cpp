@@ -54,9 +54,14 @@ void PrepareExperimentFolder(const fs::path& out, const trial::Experiment& e) {
   core::WriteFileAtomically((out / "experiment.json").string(), marker.dump(2) + "\n");
 }
 
-TrialJob JobFor(const trial::ExperimentTrial& trial, const std::string& dir, int threads) {
+TrialJob JobFor(const trial::ExperimentTrial& trial, const std::string& dir, int threads,
+                int video_fps) {
   TrialJob job{trial.spec, dir, dir + ".error", std::nullopt};
   job.spec.threads = threads;
+  if (video_fps > 0) {
+    job.spec.recorder.video = (fs::path(dir) / "video.mp4").string();
+    job.spec.recorder.fps = video_fps;
+  }
   if (!trial.path_name.empty()) job.tracking = trial.tracking;
   return job;
 }

@@ -28,8 +28,10 @@ struct TrialState {
 /// From the trial's folder (metrics.json, or a tracking run's summary.json) or its DIR.error.
 TrialState StateOf(const std::string& dir);
 
-/// The job that runs `trial` into `dir` (its error file beside it) with `threads`.
-TrialJob JobFor(const trial::ExperimentTrial& trial, const std::string& dir, int threads);
+/// The job that runs `trial` into `dir` (its error file beside it) with `threads`, recording
+/// dir/video.mp4 when `video_fps` > 0.
+TrialJob JobFor(const trial::ExperimentTrial& trial, const std::string& dir, int threads,
+                int video_fps);
 
 /// OUT/index.csv, one row per trial in the spec's order (docs/experiments.md), atomically.
 void WriteIndex(const std::filesystem::path& out, const trial::Experiment& e,

@@ -125,7 +125,7 @@ int RunArrayTask(const std::string& spec, const fs::path& out, int index, int th
       std::printf("%s: done already\n", id.c_str());
       return 0;
     }
-    const TrialJob job = JobFor(t, dir, threads);
+    const TrialJob job = JobFor(t, dir, threads, e.video_fps);
     std::error_code ec;
     fs::remove(job.error_file, ec);
     return RunTrialJob(job, false, std::move(stop));

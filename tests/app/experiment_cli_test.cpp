@@ -92,7 +92,8 @@ TEST(ExperimentCli, ReportsTablesPlotsAndAPage) {
   const fs::path spec = dir.path() / "two.yaml";
   std::ofstream(spec) << "kind: run\nworlds: [" << test::SourcePath("tests/data/trial_yard.yaml")
                       << "]\nplanners: [paper, random-walk]\nseeds: [1, 2]\n"
-                      << "budget: {time_s: 6}\nparams: {metrics.progress-every: 2}\n";
+                      << "budget: {time_s: 6}\nparams: {metrics.progress-every: 2}\n"
+                      << "video_fps: 2\n";
   const fs::path out = dir.path() / "out";
   ASSERT_EQ(RunAutoscan("experiment run " + spec.string() + " --out " + out.string() +
                         " --jobs 2 --quiet")
@@ -118,6 +119,13 @@ TEST(ExperimentCli, ReportsTablesPlotsAndAPage) {
     EXPECT_NE(md.find("plots/" + stem + ".png"), std::string::npos) << stem;
   }
   EXPECT_EQ(page.find("http"), std::string::npos);  // opens from disk: nothing fetched
+  // Each trial's video, kept in its folder and played on the page.
+  const std::string id = summary.size() > 1 ? Lines(out / "index.csv")[1].substr(
+                                                  0, Lines(out / "index.csv")[1].find(','))
+                                            : "";
+  EXPECT_TRUE(fs::is_regular_file(out / "trials" / id / "video.mp4")) << id;
+  EXPECT_NE(page.find("<video"), std::string::npos);
+  EXPECT_NE(page.find("../trials/" + id + "/video.mp4"), std::string::npos) << id;
   EXPECT_NE(page.find("Planner stages"), std::string::npos);
 
   const Result foreign = RunAutoscan("experiment report " + (dir.path() / "none").string());

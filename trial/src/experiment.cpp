@@ -23,8 +23,8 @@ using sim::detail::Fields;
 using sim::detail::LocateNode;
 
 const std::vector<std::string> kKeys = {
-    "paths",   "rate",  "timeout", "kind",    "name",   "worlds",       "planners", "trackers",
-    "sensors", "seeds", "budget",  "budgets", "params", "combinations", "threads"};
+    "video_fps", "paths",   "rate",  "timeout", "kind",    "name",   "worlds",       "planners",
+    "trackers",  "sensors", "seeds", "budget",  "budgets", "params", "combinations", "threads"};
 constexpr std::size_t kMaxTrials = 100000;  // a grid beyond this is a typo, not an experiment
 
 [[noreturn]] void FailAt(const YAML::Node& node, const std::string& file,
@@ -370,7 +370,7 @@ void ApplyTrackingSetting(const Setting& setting, TrackingSpec& spec) {
 }
 
 void ExpandTracks(const Fields& f, const Common& c, Experiment& e) {
-  for (const char* key : {"planners", "sensors", "seeds", "budget", "budgets"}) {
+  for (const char* key : {"planners", "sensors", "seeds", "budget", "budgets", "video_fps"}) {
     if (f.Has(key)) f.Fail(key, ": a track experiment drives given paths; leave it out");
   }
   if (!f.Has("paths")) f.Fail("", ": no paths: give paths: [PATH.csv, ...]");
@@ -428,6 +428,7 @@ Experiment LoadExperiment(const std::string& file) {
   }
   e.name = f.String("name", fs::path(file).stem().string());
   e.threads = f.Integer("threads", 0, core::Range::AtLeast(0));
+  e.video_fps = f.Integer("video_fps", 0, core::Range::Closed(0, 240));
   const fs::path dir = fs::path(file).parent_path();
   if (!f.Has("worlds")) f.Fail("", ": no worlds: give worlds: [FILE, ...]");
   Common c;

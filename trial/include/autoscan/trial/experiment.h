@@ -32,6 +32,9 @@ struct Experiment {
   std::string kind;  // "run" (closed-loop trials) or "track" (tracking runs on given paths)
   std::string name;  // the spec's `name`, or its file's stem
   int threads = 0;   // ray-casting threads per trial (0: the cores shared out among the jobs)
+  /// Kind run: each trial's video (trials/<id>/video.mp4) at this many frames per simulated
+  /// second; 0: none (the default). An output, not a setting: it is not in the ids.
+  int video_fps = 0;
   std::vector<ExperimentTrial> trials;  // in the spec's order: worlds, then planners, ... seeds
 };
 
