@@ -29,7 +29,7 @@ class LocalSlurm : public ::testing::Test {
     setenv("SLURM_CONF", (cluster_ / "slurm.conf").c_str(), 1);
   }
 
-  // Each daemon by the pid it wrote: SIGTERM, then SIGKILL after 5 s.
+  // Each daemon by the pid it wrote: SIGTERM, then SIGKILL after 5 s; then the script's stop.
   void TearDown() override {
     unsetenv("SLURM_CONF");
     for (const char* name : {"slurmd", "slurmctld", "munged"}) {
@@ -43,6 +43,10 @@ class LocalSlurm : public ::testing::Test {
       }
       kill(static_cast<pid_t>(pid), SIGKILL);
     }
+    // What else the script set up (cgroup mounts where there were none) goes with its stop.
+    const std::string stop = "bash " + test::SourcePath("tools/slurm-local.sh") + " stop " +
+                             cluster_.string() + " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(stop.c_str()), 0);
   }
 
   test::ScratchDir scratch_;
