@@ -226,27 +226,38 @@ std::string SettingText(const Setting& s, const std::vector<core::ParamDoc>& doc
   return text;
 }
 
-// The world's (and a sensor file's) contents go into the id, not their paths.
-std::string ContentHash(const std::string& path) {
-  std::error_code ec;
-  return fs::is_regular_file(path, ec) ? FileSha256(path) : path;
-}
+// The world's (and a sensor's or path's file) contents go into the id, not their paths: each
+// file read and hashed once however many trials name it.
+class ContentHashes {
+ public:
+  const std::string& operator()(const std::string& path) {
+    const auto [it, added] = hashes_.try_emplace(path);
+    if (added) {
+      std::error_code ec;
+      it->second = fs::is_regular_file(path, ec) ? FileSha256(path) : path;
+    }
+    return it->second;
+  }
 
-std::string TrialIdOf(const ExperimentTrial& t, const std::string& kind) {
+ private:
+  std::map<std::string, std::string> hashes_;
+};
+
+std::string TrialIdOf(const ExperimentTrial& t, const std::string& kind, ContentHashes& hashes) {
   nlohmann::json settings = {{"kind", kind}, {"params", t.settings}};
   std::string name;
   if (kind == "track") {
     const TrackingSpec& s = t.tracking;
-    settings["world"] = ContentHash(s.world);
-    settings["path"] = ContentHash(s.path_file);
+    settings["world"] = hashes(s.world);
+    settings["path"] = hashes(s.path_file);
     settings["tracker"] = s.tracker;
     settings["rate"] = s.rate;
     settings["timeout"] = s.timeout;
     name = t.world_name + "-" + t.path_name + "-" + s.tracker;
   } else {
     const TrialSpec& s = t.spec;
-    settings["world"] = ContentHash(s.world);
-    settings["sensor"] = s.sensor.empty() ? "" : ContentHash(s.sensor);
+    settings["world"] = hashes(s.world);
+    settings["sensor"] = s.sensor.empty() ? "" : hashes(s.sensor);
     settings["planner"] = s.planner;
     settings["tracker"] = s.tracker;
     settings["seed"] = s.seed;
@@ -301,6 +312,7 @@ struct Common {
   std::vector<std::string> worlds, trackers;
   std::vector<Setting> settings;
   std::vector<core::ParamDoc> docs;
+  ContentHashes hashes;
 };
 
 // Runs a trial's check; its error is the settings' (params, or combinations alone).
@@ -314,7 +326,7 @@ void SettingsChecked(const Fields& f, const Check& check) {
   }
 }
 
-void ExpandRuns(const Fields& f, const Common& c, Experiment& e) {
+void ExpandRuns(const Fields& f, Common& c, Experiment& e) {
   const fs::path dir = fs::path(f.file()).parent_path();
   std::vector<std::string> sensors;
   for (const std::string& s : Strings(f, "sensors", {""})) {
@@ -346,7 +358,7 @@ void ExpandRuns(const Fields& f, const Common& c, Experiment& e) {
                 t.spec.seed = seed;
                 t.settings = SettingText(setting, c.docs);
                 SettingsChecked(f, [&] { ValidateSpec(t.spec); });
-                t.id = TrialIdOf(t, e.kind);
+                t.id = TrialIdOf(t, e.kind, c.hashes);
                 e.trials.push_back(std::move(t));
               }
             }
@@ -369,7 +381,7 @@ void ApplyTrackingSetting(const Setting& setting, TrackingSpec& spec) {
   }
 }
 
-void ExpandTracks(const Fields& f, const Common& c, Experiment& e) {
+void ExpandTracks(const Fields& f, Common& c, Experiment& e) {
   for (const char* key : {"planners", "sensors", "seeds", "budget", "budgets", "video_fps"}) {
     if (f.Has(key)) f.Fail(key, ": a track experiment drives given paths; leave it out");
   }
@@ -407,7 +419,7 @@ void ExpandTracks(const Fields& f, const Common& c, Experiment& e) {
             ApplyTrackingSetting(setting, t.tracking);
             ValidateTrackingSpec(t.tracking);
           });
-          t.id = TrialIdOf(t, e.kind);
+          t.id = TrialIdOf(t, e.kind, c.hashes);
           e.trials.push_back(std::move(t));
         }
       }
