@@ -25,7 +25,7 @@ endfunction()
 
 autoscan_add_test_suite(core_tests
   SOURCES core/atomic_file_test.cpp core/params_test.cpp core/paths_test.cpp
-          core/thread_pool_test.cpp core/voxel_key_test.cpp
+          core/statistics_test.cpp core/thread_pool_test.cpp core/voxel_key_test.cpp
   LIBRARIES autoscan::core)
 
 # The ray caster's internals are tested against Bullet's own BVH walk: sim/src and Bullet too.

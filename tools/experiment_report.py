@@ -232,8 +232,10 @@ def draw_tracking(trials, plots):
 
 
 def stage_table(trials):
-    """Per method: each planner stage's median of the trials' medians and largest maximum."""
-    methods, stages = {}, []
+    """As the paper's Table II: a row per world and method, and per planner stage the mean over
+    every cycle of those trials and the largest time. Trials written before `mean` and `cycles`
+    were recorded count with their median, one cycle each."""
+    rows_of, stages = {}, []
     for t in trials:
         m = t["metrics"]
         if not m:
@@ -241,16 +243,19 @@ def stage_table(trials):
         for stage, figures in m.get("compute", {}).get("planner_ms", {}).items():
             if stage not in stages:
                 stages.append(stage)
-            entry = methods.setdefault(t["method"], {}).setdefault(stage, ([], []))
-            entry[0].append(figures["median"])
-            entry[1].append(figures["max"])
-    header = ["stage"] + [f"{name} median (max) [ms]" for name in methods]
+            key = (t["world"], t["method"])
+            entry = rows_of.setdefault(key, {}).setdefault(stage, [0.0, 0, []])
+            cycles = figures.get("cycles", 1)
+            entry[0] += figures.get("mean", figures["median"]) * cycles
+            entry[1] += cycles
+            entry[2].append(figures["max"])
+    header = ["world", "method"] + [f"{stage} mean (max) [ms]" for stage in stages]
     rows = []
-    for stage in stages:
-        row = [stage]
-        for per_stage in methods.values():
-            medians, maxima = per_stage.get(stage, ([], []))
-            row.append(f"{statistics.median(medians):.1f} ({max(maxima):.1f})" if medians else "")
+    for (world, method), per_stage in rows_of.items():
+        row = [world, method]
+        for stage in stages:
+            total, cycles, maxima = per_stage.get(stage, [0.0, 0, []])
+            row.append(f"{total / cycles:.1f} ({max(maxima):.1f})" if cycles else "")
         rows.append(row)
     return header, rows
 

@@ -68,7 +68,7 @@ std::string ParametersPage() {
       "`track` also as `--tracker.KEY VALUE`); each planner's and tracker's keys carry its "
       "prefix. \"Paper\" is Huang et al. 2020 ([planner.md](planner.md)); \"ours\" names the "
       "page that explains the choice; measured figures are in [results.md](results.md).\n\n";
-  page += "## The trial loop (`trial.*`, `energy.*`, `metrics.*`)\n\n" +
+  page += "## The trial loop (`trial.*`, `energy.*`, `sensor.*`, `metrics.*`)\n\n" +
           core::MarkdownTable(trial::LoopParamTable().Docs()) + "\n";
   std::vector<const trial::PlannerEntry*> listed;
   for (const trial::PlannerEntry* p : trial::Planners()) {

@@ -7,11 +7,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stop_token>
 #include <string>
 
+#include "autoscan/core/errors.h"
 #include "autoscan/sim/field_cloud.h"
 #include "autoscan/trial/plan_files.h"
 #include "autoscan/trial/trial_folder.h"
@@ -249,6 +251,46 @@ TEST(Trial, OdometryDriftShowsInTheMapAndTheLocalizationMetrics) {
   EXPECT_LT(MetricsOf(lidar)["accuracy"]["rmse_m"].get<double>(),
             o["accuracy"]["rmse_m"].get<double>());
   EXPECT_GT(MetricsOf(lidar)["compute"]["registration_ms"]["median"].get<double>(), 0.0);
+}
+
+// The farthest horizontal distance from a map point to the nearest pose of the driven path.
+double FarthestFromPath(const fs::path& dir) {
+  const sim::FieldCloud map = sim::ReadCloudFile((dir / "map.pcd").string());
+  const std::vector<TumPose> path = ReadTumTrajectory((dir / "trajectory.tum").string());
+  double farthest = 0.0;
+  for (const Eigen::Vector3f& q : map.points) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const TumPose& pose : path) {
+      nearest = std::min(nearest, (q.cast<double>() - pose.p).head<2>().norm());
+    }
+    farthest = std::max(farthest, nearest);
+  }
+  return farthest;
+}
+
+// `sensor.max-range` replaces the sensor file's range: no map point lies farther from the path
+// than it (and the file's 200 m reach well past it); one not beyond min_range is refused.
+TEST(Trial, SensorMaxRangeBoundsWhatTheMapHolds) {
+  test::ScratchDir dir;
+  TrialSpec spec = ShortTrial(2);
+  spec.budget = {BudgetKind::kTime, 8.0};
+  RunTrialToFolder(spec, (dir.path() / "file").string(), false);
+  spec.params = {{"sensor.max-range", 5.0}};
+  RunTrialToFolder(spec, (dir.path() / "short").string(), false);
+  EXPECT_GT(FarthestFromPath(dir.path() / "file"), 10.0);
+  EXPECT_LT(FarthestFromPath(dir.path() / "short"), 5.0 + 0.5);  // the mount's offset, noise
+  EXPECT_EQ(MetricsOf(dir.path() / "short")["params"]["sensor.max-range"], 5.0);
+
+  spec.params = {{"sensor.max-range", 0.2}};
+  try {
+    RunTrial(spec);
+    FAIL() << "a range inside min_range was taken";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor.max-range=0.2: not beyond the sensor's "
+                                         "min_range (0.3 m"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Registration that never passes its checks leaves the robot lost: the run ends with status

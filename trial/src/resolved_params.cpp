@@ -68,6 +68,11 @@ const core::ParamTable<LoopParams>& LoopParamTable() {
           .Add("metrics.coverage-range", &P::coverage_range, "m", Range::Positive(),
                "ground returns count for coverage up to this range",
                "ours: about 2.5 sigma; docs/trial.md#metrics")
+          .Add("sensor.max-range", &P::sensor_max_range, "m", Range::NonNegative(),
+               "the LiDAR's farthest return, in place of the sensor file's max_range (0: the "
+               "file's)",
+               "ours: for the paper's viewing-distance study (Fig. ablation a); "
+               "docs/trial.md#metrics")
           .Add("metrics.progress-every", &P::progress_every, "s", Range::Positive(),
                "simulated seconds between progress.csv's rows (coverage, accuracy, curvature so "
                "far)",

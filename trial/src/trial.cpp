@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "autoscan/core/errors.h"
+#include "autoscan/core/params.h"
 #include "autoscan/core/statistics.h"
 #include "autoscan/planner/point_index.h"
 #include "autoscan/sim/lidar.h"
@@ -76,12 +77,25 @@ struct TrialInputs {
   sim::RobotModel robot;
 };
 
-TrialInputs LoadInputs(const TrialSpec& spec) {
+// The sensor's max_range replaced by `sensor.max-range` where that is set.
+void ApplyMaxRange(double max_range, sim::LidarSpec& sensor) {
+  if (max_range <= 0.0) return;
+  if (max_range <= sensor.min_range) {
+    throw core::InputError("--param sensor.max-range=" + core::FormatNumber(max_range) +
+                           ": not beyond the sensor's min_range (" +
+                           core::FormatNumber(sensor.min_range) + " m in " + sensor.source +
+                           "); give a larger range, or 0 for the file's");
+  }
+  sensor.max_range = max_range;
+}
+
+TrialInputs LoadInputs(const TrialSpec& spec, const LoopParams& p) {
   TrialInputs in;
   in.world = sim::LoadWorldSpec(spec.world);
   if (!spec.robot.empty()) in.world.robot.urdf = spec.robot;
   CheckSpawnInRegion(in.world);
   in.sensor = sim::SensorFor(in.world, spec.sensor);
+  ApplyMaxRange(p.sensor_max_range, in.sensor);
   in.robot = sim::LoadRobotFor(in.world);
   if (spec.seed > 0) {
     sim::World probe(in.world);
@@ -216,7 +230,7 @@ void Trial::Setup() {
     throw core::InputError("--snapshot-every must be >= 0 seconds");
   }
   make_tracker_ = params_.tracker->make(spec_.params);
-  inputs_ = LoadInputs(spec_);
+  inputs_ = LoadInputs(spec_, p_);
   StartRecorder();
   simulation_ = std::make_unique<sim::Simulation>(inputs_.world, inputs_.robot);
   simulation_->Settle();
@@ -671,7 +685,8 @@ void Trial::FillMetrics(TrialResult& r) const {
       r.compute.wall_time_s > 0 ? r.sim_time_s / r.compute.wall_time_s : 0.0;
   for (std::size_t k = 0; k < stage_names_.size(); ++k) {
     const core::Spread m = core::SpreadOf(stage_ms_[k]);
-    r.compute.planner_ms.push_back({stage_names_[k], m.median, m.p95, m.max});
+    r.compute.planner_ms.push_back(
+        {stage_names_[k], m.median, m.p95, m.max, m.mean, stage_ms_[k].size()});
   }
   r.compute.stage_wall_s = clock_.Seconds();
 }

@@ -68,7 +68,11 @@ nlohmann::json CollisionsJson(const TrialResult& r) {
 nlohmann::json ComputeJson(const ComputeFigures& c) {
   nlohmann::json planner_ms = nlohmann::json::object();
   for (const ComputeFigures::Stage& s : c.planner_ms) {
-    planner_ms[s.name] = {{"median", s.median}, {"p95", s.p95}, {"max", s.max}};
+    planner_ms[s.name] = {{"median", s.median},
+                          {"p95", s.p95},
+                          {"max", s.max},
+                          {"mean", s.mean},
+                          {"cycles", s.cycles}};
   }
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [name, seconds] : c.stage_wall_s) stages[name] = seconds;

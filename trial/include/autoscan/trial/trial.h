@@ -35,7 +35,8 @@ struct TrialSpec {
   std::string planner = "paper";         // a registered planner (scanning_planner.h)
   std::string tracker = "pure-pursuit";  // a registered tracker (path_tracker.h)
   /// Overrides of the parameters by key: the planner's and tracker's (under their prefixes),
-  /// the loop's ("trial.*"), "energy.*" and "metrics.*". Every key and its default: ParamDocsFor.
+  /// the loop's ("trial.*"), "energy.*", "sensor.*" and "metrics.*". Every key and its default:
+  /// ParamDocsFor.
   ParamOverrides params;
   std::uint64_t seed = 0;  // 0: the world's spawn and sensor seed; N: a drawn spawn, seed + N
   Budget budget;
@@ -44,8 +45,8 @@ struct TrialSpec {
 };
 
 /// The loop's own params: the supervisor's ("trial.*"), the loop's rates, the idle power
-/// ("energy.*") and the coverage metric's grid ("metrics.*"). Key, unit, range, meaning and
-/// source of each: LoopParamTable() (keys with their prefixes).
+/// ("energy.*"), the LiDAR's range ("sensor.*") and the metrics' ("metrics.*"). Key, unit, range,
+/// meaning and source of each: LoopParamTable() (keys with their prefixes).
 struct LoopParams {
   double tracker_hz = 50.0;
   SupervisorParams supervisor;
@@ -53,6 +54,7 @@ struct LoopParams {
   double idle_power_w = 60.0;
   double coverage_cell = 0.5;
   double coverage_range = 30.0;
+  double sensor_max_range = 0.0;    // [m] the LiDAR's farthest return; 0: the sensor file's
   double progress_every = 10.0;     // [s] between progress.csv's rows
   int progress_points = 20000;      // a progress row's accuracy on at most this many map points
   LocalizationParams localization;  // "localization.*"
@@ -119,10 +121,11 @@ struct ProgressRow {
 struct ComputeFigures {
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;  // simulated over wall time
-  /// Per planner stage: the cycles' median, p95 and maximum [ms], in the planner's order.
+  /// Per planner stage: the cycles' median, p95, maximum and mean [ms], in the planner's order.
   struct Stage {
     std::string name;
-    double median = 0, p95 = 0, max = 0;
+    double median = 0, p95 = 0, max = 0, mean = 0;
+    std::size_t cycles = 0;
   };
   std::vector<Stage> planner_ms;
   std::vector<std::pair<std::string, double>> stage_wall_s;    // physics, lidar, map, ...
