@@ -81,6 +81,43 @@ TEST(Experiment, CombinationsAreCrossedWithTheGrid) {
   EXPECT_EQ(e.trials[0].spec.seed, 1u);  // the default seed
 }
 
+// A combination that names its planner runs that planner alone: a planner's own settings beside
+// other planners in one spec. The same settings give the same id as through `planners`.
+TEST(Experiment, ACombinationCanNameItsPlanner) {
+  test::ScratchDir dir;
+  const std::string head = "kind: run\nworlds: [" + Yard() + "]\nseeds: [1, 2]\n";
+  const Experiment e =
+      LoadExperiment(WriteSpec(dir, "p.yaml",
+                               head + "planners: [paper]\ncombinations:\n"
+                                      "  - {planner: paper, planner.visibility: ghpr}\n"
+                                      "  - {}\n"
+                                      "  - {planner: frontier}\n"
+                                      "  - {planner: fermat-spiral, planner.fermat-range: 10}\n"));
+  ASSERT_EQ(e.trials.size(), 4u * 2u);
+  EXPECT_EQ(e.trials[0].spec.planner, "paper");
+  EXPECT_EQ(e.trials[0].settings, "planner.visibility=ghpr");
+  EXPECT_EQ(e.trials[2].spec.planner, "paper");  // {} runs the list's planners
+  EXPECT_EQ(e.trials[2].settings, "");
+  EXPECT_EQ(e.trials[4].spec.planner, "frontier");
+  EXPECT_EQ(e.trials[6].spec.planner, "fermat-spiral");
+  EXPECT_EQ(e.trials[7].settings, "planner.fermat-range=10");
+  const Experiment listed =
+      LoadExperiment(WriteSpec(dir, "l.yaml", head + "planners: [frontier]\n"));
+  EXPECT_EQ(listed.trials[0].id, e.trials[4].id);
+  // The entry's keys are checked against its planner; a planner that does not exist is named.
+  EXPECT_NE(test::ErrorOf<core::InputError>([&] {
+              LoadExperiment(WriteSpec(dir, "bad.yaml",
+                                       head + "combinations: [{planner: frontier, "
+                                              "planner.sigmaa: 3}]\n"));
+            }).find("planner.sigmaa"),
+            std::string::npos);
+  EXPECT_NE(
+      test::ErrorOf<core::InputError>([&] {
+        LoadExperiment(WriteSpec(dir, "bad.yaml", head + "combinations: [{planner: frontire}]\n"));
+      }).find("frontire"),
+      std::string::npos);
+}
+
 // kind track: worlds x paths x trackers x settings, each a tracking run with its tracker's keys
 // and localization.* for its belief.
 TEST(Experiment, TrackSweepsExpandToTrackingRuns) {

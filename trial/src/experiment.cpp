@@ -180,24 +180,42 @@ std::vector<Setting> Grid(const Fields& f, const std::vector<core::ParamDoc>& do
   return grid;
 }
 
-// `combinations`: a list of settings, each key -> one value, crossed with the grid.
-std::vector<Setting> Combinations(const Fields& f, const std::vector<core::ParamDoc>& docs) {
+// One listed setting: the parameters, and the planner it runs instead of `planners` (empty:
+// every planner of the list).
+struct Listed {
+  std::string planner;
+  Setting params;
+};
+
+// `combinations`: a list of settings, each key -> one value, crossed with the grid; an entry's
+// `planner` key names the planner it runs (settings that belong to one planner beside others).
+std::vector<Listed> Combinations(const Fields& f, const std::vector<core::ParamDoc>& docs) {
   if (!f.Has("combinations")) return {{}};
   const YAML::Node n = f.Child("combinations");
   if (!n.IsSequence() || n.size() == 0) {
     f.Fail("combinations", " must be a non-empty list of settings (key: value mappings)");
   }
-  std::vector<Setting> out;
+  std::vector<Listed> out;
   for (const YAML::Node& item : n) {
     if (!item.IsMap()) FailAt(item, f.file(), "combinations: each entry maps keys to one value");
-    Setting s;
+    Listed l;
     for (const auto& entry : item) {
       if (!entry.second.IsScalar()) {
         FailAt(entry.second, f.file(), "combinations: one value per key in an entry");
       }
-      s.push_back(Assignment(entry.first.as<std::string>(), entry.second, f.file(), docs));
+      const std::string key = entry.first.as<std::string>();
+      if (key == "planner") {
+        l.planner = entry.second.as<std::string>();
+        try {
+          FindPlanner(l.planner);
+        } catch (const core::InputError& e) {
+          FailAt(entry.second, f.file(), std::string("combinations: planner: ") + e.what());
+        }
+        continue;
+      }
+      l.params.push_back(Assignment(key, entry.second, f.file(), docs));
     }
-    out.push_back(std::move(s));
+    out.push_back(std::move(l));
   }
   return out;
 }
@@ -311,6 +329,7 @@ namespace {
 struct Common {
   std::vector<std::string> worlds, trackers;
   std::vector<Setting> settings;
+  std::vector<std::string> setting_planners;  // per setting: the planner it names, or empty
   std::vector<core::ParamDoc> docs;
   ContentHashes hashes;
 };
@@ -332,8 +351,21 @@ void ExpandRuns(const Fields& f, Common& c, Experiment& e) {
   for (const std::string& s : Strings(f, "sensors", {""})) {
     sensors.push_back(s.empty() ? s : Resolve(s, dir));
   }
-  const std::vector<std::string> planners = Strings(f, "planners", {"paper"});
-  CheckNames(f, planners, {});
+  const std::vector<std::string> listed = Strings(f, "planners", {"paper"});
+  CheckNames(f, listed, {});
+  // The list's planners, then those only a combination names, each once.
+  std::vector<std::string> planners = listed;
+  for (const std::string& p : c.setting_planners) {
+    if (!p.empty() && std::find(planners.begin(), planners.end(), p) == planners.end()) {
+      planners.push_back(p);
+    }
+  }
+  // Whether the planner runs the setting: the one it names, else every planner of the list.
+  const auto runs = [&](const std::string& planner, std::size_t setting) {
+    const std::string& named = c.setting_planners[setting];
+    return named.empty() ? std::find(listed.begin(), listed.end(), planner) != listed.end()
+                         : named == planner;
+  };
   const std::vector<std::uint64_t> seeds = Seeds(f);
   const std::vector<Budget> budgets = Budgets(f);
   CheckWorlds(f, c.worlds, sensors);
@@ -345,7 +377,9 @@ void ExpandRuns(const Fields& f, Common& c, Experiment& e) {
       for (const std::string& planner : planners) {
         for (const std::string& tracker : c.trackers) {
           for (const Budget& budget : budgets) {
-            for (const Setting& setting : c.settings) {
+            for (std::size_t k = 0; k < c.settings.size(); ++k) {
+              if (!runs(planner, k)) continue;
+              const Setting& setting = c.settings[k];
               for (const std::uint64_t seed : seeds) {
                 ExperimentTrial t;
                 t.world_name = fs::path(world).stem().string();
@@ -384,6 +418,10 @@ void ApplyTrackingSetting(const Setting& setting, TrackingSpec& spec) {
 void ExpandTracks(const Fields& f, Common& c, Experiment& e) {
   for (const char* key : {"planners", "sensors", "seeds", "budget", "budgets", "video_fps"}) {
     if (f.Has(key)) f.Fail(key, ": a track experiment drives given paths; leave it out");
+  }
+  for (const std::string& p : c.setting_planners) {
+    if (!p.empty())
+      f.Fail("combinations", ": planner: a track experiment plans nothing; leave it out");
   }
   if (!f.Has("paths")) f.Fail("", ": no paths: give paths: [PATH.csv, ...]");
   const fs::path dir = fs::path(f.file()).parent_path();
@@ -448,12 +486,13 @@ Experiment LoadExperiment(const std::string& file) {
   c.trackers = Strings(f, "trackers", {"pure-pursuit"});
   CheckNames(f, {}, c.trackers);
   c.docs = AllParamDocs();
-  const std::vector<Setting> grid = Grid(f, c.docs), listed = Combinations(f, c.docs);
-  for (const Setting& l : listed) {
+  const std::vector<Setting> grid = Grid(f, c.docs);
+  for (const Listed& l : Combinations(f, c.docs)) {
     for (const Setting& g : grid) {
-      Setting setting = l;
+      Setting setting = l.params;
       setting.insert(setting.end(), g.begin(), g.end());
       c.settings.push_back(std::move(setting));
+      c.setting_planners.push_back(l.planner);
     }
   }
   if (e.kind == "run") {
