@@ -71,6 +71,10 @@ void AddRecorderFlags(CLI::App& cmd, trial::RecorderOptions& r, bool& no_overlay
   Optional(cmd, "--video", r.video, "Also record an H.264 MP4 (EGL, off-screen)");
   WithDefault(cmd, "--camera", r.camera, "Video camera: chase, top, orbit or fixed");
   WithDefault(cmd, "--fps", r.fps, "Video frames per simulated second");
+  WithDefault(cmd, "--video-crf", r.encoding.crf,
+              "H.264 constant rate factor: 0 lossless, 51 smallest (+6 about halves the size)");
+  WithDefault(cmd, "--video-keyframes", r.encoding.keyframe_seconds,
+              "Seconds of video between keyframes (where a player can seek to)");
   WithDefault(cmd, "--width", r.width, "Video and snapshot width [px]");
   WithDefault(cmd, "--height", r.height, "Video and snapshot height [px]");
   WithDefault(cmd, "--snapshot-every", r.snapshot_every,

@@ -8,8 +8,12 @@ extern "C" {
 }
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "autoscan/render/render_errors.h"
 
@@ -64,7 +68,8 @@ struct VideoWriter::Encoder {
   ~Encoder() { Free(); }
 };
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
+VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps,
+                         const VideoEncoding& encoding)
     : encoder_(std::make_unique<Encoder>()) {
   if (std::filesystem::path(path).extension() != ".mp4") {
     throw RenderInputError(path + ": videos are MP4 files; name it *.mp4");
@@ -77,6 +82,23 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   }
   if (fps < 1 || fps > 240)
     throw RenderInputError(path + ": --fps " + std::to_string(fps) + ": must be in [1, 240]");
+  if (encoding.crf < 0 || encoding.crf > 51) {
+    throw RenderInputError(path + ": --video-crf " + std::to_string(encoding.crf) +
+                           ": must be in [0, 51] (0 lossless, 51 smallest)");
+  }
+  if (!(encoding.keyframe_seconds > 0.0) || encoding.keyframe_seconds > 3600.0) {
+    throw RenderInputError(path + ": --video-keyframes " +
+                           std::to_string(encoding.keyframe_seconds) +
+                           ": must be in (0, 3600] seconds");
+  }
+  static const std::vector<std::string> kPresets = {"ultrafast", "superfast", "veryfast",
+                                                    "faster",    "fast",      "medium",
+                                                    "slow",      "slower",    "veryslow"};
+  if (std::find(kPresets.begin(), kPresets.end(), encoding.preset) == kPresets.end()) {
+    throw RenderInputError(path + ": x264 has no preset '" + encoding.preset +
+                           "'; use one of ultrafast, superfast, veryfast, faster, fast, medium, "
+                           "slow, slower, veryslow");
+  }
   Encoder& v = *encoder_;
   v.path = path;
   v.width = width;
@@ -112,12 +134,13 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   v.codec->color_range = AVCOL_RANGE_MPEG;
   v.codec->time_base = AVRational{1, fps};
   v.codec->framerate = AVRational{fps, 1};
-  v.codec->gop_size = fps;
+  v.codec->gop_size = std::max(
+      1, static_cast<int>(std::lround(encoding.keyframe_seconds * static_cast<double>(fps))));
   // No B-frames: decode order is display order, so every player shows every frame, from the first.
   v.codec->max_b_frames = 0;
   if (v.format->oformat->flags & AVFMT_GLOBALHEADER) v.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  av_opt_set(v.codec->priv_data, "preset", "veryfast", 0);
-  av_opt_set(v.codec->priv_data, "crf", "23", 0);
+  av_opt_set(v.codec->priv_data, "preset", encoding.preset.c_str(), 0);
+  av_opt_set(v.codec->priv_data, "crf", std::to_string(encoding.crf).c_str(), 0);
   int rc = avcodec_open2(v.codec, h264, nullptr);
   if (rc < 0) throw RenderError(path + ": cannot open the H.264 encoder: " + AvError(rc));
   avcodec_parameters_from_context(v.stream->codecpar, v.codec);

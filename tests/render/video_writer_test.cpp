@@ -28,6 +28,7 @@ struct Decoded {
   AVColorSpace matrix = AVCOL_SPC_UNSPECIFIED;
   AVColorRange range = AVCOL_RANGE_UNSPECIFIED;
   double first_luma = -1;  // the first frame's mean Y
+  int keyframes = 0;
 };
 
 // Decodes every frame of a video file with libavformat/libavcodec.
@@ -64,6 +65,7 @@ Decoded Decode(const std::string& path) {
   };
   while (av_read_frame(format, packet) >= 0) {
     if (packet->stream_index == index) {
+      d.keyframes += (packet->flags & AV_PKT_FLAG_KEY) != 0;
       // A full decoder says EAGAIN: take its frames, then hand the packet over again.
       while (avcodec_send_packet(ctx, packet) == AVERROR(EAGAIN)) drain();
       drain();
@@ -127,6 +129,47 @@ TEST(VideoWriter, StreamsFromTheStartWithBT709Colours) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_NE(bytes.find("moov"), std::string::npos);
   EXPECT_LT(bytes.find("moov"), bytes.find("mdat"));  // +faststart
+}
+
+// A textured frame that moves a pixel a frame: what the rate factor has to spend bits on.
+Image Texture(int w, int h, int shift) {
+  Image image;
+  image.width = w;
+  image.height = h;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const auto v = static_cast<std::uint8_t>(((x + shift) * 37 ^ y * 91) * 13);
+      image.rgb.insert(image.rgb.end(), {v, static_cast<std::uint8_t>(v / 2), 80});
+    }
+  }
+  return image;
+}
+
+std::uintmax_t ClipBytes(const std::string& path, const VideoEncoding& encoding) {
+  VideoWriter video(path, 128, 96, 10, encoding);
+  for (int i = 0; i < 20; ++i) video.Write(Texture(128, 96, i));
+  video.Close();
+  return std::filesystem::file_size(path);
+}
+
+// The rate factor trades size for quality, the keyframe spacing sets where a player can seek;
+// values outside x264's ranges are refused.
+TEST(VideoWriter, RateFactorAndKeyframeSpacingAreTheEncodings) {
+  test::ScratchDir dir;
+  EXPECT_LT(2 * ClipBytes(dir.Path("small.mp4"), {40, 10.0}),
+            ClipBytes(dir.Path("fine.mp4"), {18, 10.0}));
+  {
+    VideoWriter video(dir.Path("keys.mp4"), 64, 64, 10, {28, 2.0});
+    for (int i = 0; i < 50; ++i) video.Write(Texture(64, 64, i / 10));  // no scene cuts
+    video.Close();
+  }
+  const Decoded d = Decode(dir.Path("keys.mp4"));
+  EXPECT_EQ(d.frames, 50);
+  EXPECT_EQ(d.keyframes, 3);  // frames 0, 20 and 40
+  EXPECT_THROW(VideoWriter(dir.Path("a.mp4"), 64, 64, 10, {52, 10.0}), RenderInputError);
+  EXPECT_THROW(VideoWriter(dir.Path("a.mp4"), 64, 64, 10, {-1, 10.0}), RenderInputError);
+  EXPECT_THROW(VideoWriter(dir.Path("a.mp4"), 64, 64, 10, {28, 0.0}), RenderInputError);
+  EXPECT_THROW(VideoWriter(dir.Path("a.mp4"), 64, 64, 10, {28, 10.0, "quick"}), RenderInputError);
 }
 
 TEST(VideoWriter, AWriterNeverClosedLeavesNoFile) {

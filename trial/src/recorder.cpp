@@ -14,7 +14,7 @@ TrialRecorder::TrialRecorder(const RecorderOptions& options)
   renderer_ = std::make_unique<render::Renderer>(options_.width, options_.height);
   if (!options_.video.empty()) {
     video_ = std::make_unique<render::VideoWriter>(options_.video, options_.width, options_.height,
-                                                   options_.fps);
+                                                   options_.fps, options_.encoding);
   }
 }
 

@@ -6,12 +6,14 @@
 #include <string>
 
 #include "autoscan/render/display_cloud.h"
+#include "autoscan/render/video_writer.h"
 
 namespace autoscan::trial {
 
 struct RecorderOptions {
   std::string video;               // MP4 path; empty: no video
   int fps = 10;                    // video frames per simulated second
+  render::VideoEncoding encoding;  // the stream's rate factor and keyframe spacing
   std::string camera = "chase";    // chase, top, orbit or fixed
   int width = 1280, height = 720;  // [px]
   double snapshot_every = 0.0;     // PNG every so many simulated seconds; 0: none
