@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "autoscan/planner/tracker.h"
 #include "autoscan/sim/simulation.h"
+#include "autoscan/trial/plan_files.h"
 #include "test_support.h"
 
 namespace autoscan::trial {
@@ -79,6 +81,34 @@ TEST(Tracking, HuskyFollowsALineAndACircleAtOneMetrePerSecond) {
               c.travelled);
   EXPECT_GT(c.travelled, 28.0);
   EXPECT_LT(c.max, 0.15);
+}
+
+}  // namespace
+}  // namespace autoscan::trial
+
+namespace autoscan::trial {
+namespace {
+
+// Every shipped course reads back and starts where the shipped worlds spawn the robot: at the
+// origin, heading +x (worlds/paths/README.md).
+TEST(Courses, EveryShippedCourseStartsAtTheOriginHeadingX) {
+  int courses = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::SourcePath("worlds/paths"))) {
+    if (entry.path().extension() != ".csv") continue;
+    ++courses;
+    const std::vector<Eigen::Vector3d> path = ReadPathCsv(entry.path().string());
+    ASSERT_GE(path.size(), 2u) << entry.path();
+    EXPECT_LT(path[0].head<2>().norm(), 1e-9) << entry.path();
+    const Eigen::Vector2d first = (path[1] - path[0]).head<2>();
+    EXPECT_GT(first.x(), 0.0) << entry.path();
+    EXPECT_LT(std::abs(std::atan2(first.y(), first.x())), 0.3) << entry.path();  // about +x
+    double length = 0.0;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      length += (path[k] - path[k - 1]).head<2>().norm();
+    }
+    EXPECT_GT(length, 10.0) << entry.path();
+  }
+  EXPECT_GE(courses, 9);
 }
 
 }  // namespace
