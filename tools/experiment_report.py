@@ -22,6 +22,8 @@ try:
     import matplotlib
 
     matplotlib.use("Agg")
+    # The same trials give the same files: SVG ids from a fixed salt, no dates in the metadata.
+    matplotlib.rcParams["svg.hashsalt"] = "autoscan"
     import matplotlib.pyplot as plt
 except ImportError:
     sys.exit("autoscan: error: experiment report needs matplotlib: install python3-matplotlib "
@@ -178,7 +180,8 @@ def finish(fig, ax, xlabel, ylabel, title, legend_size, plots, stem):
     fig.tight_layout()
     for extension in ("png", "svg"):
         partial = os.path.join(plots, f".partial-{stem}.{extension}")
-        fig.savefig(partial, dpi=110, format=extension)
+        metadata = {"Date": None} if extension == "svg" else {}
+        fig.savefig(partial, dpi=110, format=extension, metadata=metadata)
         os.replace(partial, os.path.join(plots, f"{stem}.{extension}"))
     plt.close(fig)
 

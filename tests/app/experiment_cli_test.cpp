@@ -127,6 +127,19 @@ TEST(ExperimentCli, ReportsTablesPlotsAndAPage) {
   EXPECT_NE(page.find("<video"), std::string::npos);
   EXPECT_NE(page.find("../trials/" + id + "/video.mp4"), std::string::npos) << id;
   EXPECT_NE(page.find("Planner stages"), std::string::npos);
+  EXPECT_NE(md.find("| world | method | distance mean (max) [ms] |"), std::string::npos);
+  // The same trials give the same report, file for file (no dates, no random SVG ids).
+  ASSERT_EQ(
+      RunAutoscan("experiment report " + out.string() + " --out " + (out / "again").string()).code,
+      0);
+  int files = 0;
+  for (const auto& f : fs::recursive_directory_iterator(report)) {
+    if (!f.is_regular_file()) continue;
+    ++files;
+    EXPECT_EQ(ReadFile(f.path()), ReadFile(out / "again" / fs::relative(f.path(), report)))
+        << f.path();
+  }
+  EXPECT_GE(files, 13);
 
   const Result foreign = RunAutoscan("experiment report " + (dir.path() / "none").string());
   EXPECT_EQ(foreign.code, 2) << foreign.output;
