@@ -169,14 +169,52 @@ def sampled(progress, x, y, scale, grid):
     return out
 
 
-def finish(fig, ax, xlabel, ylabel, title, legend_size, plots, stem):
+def short_labels(methods):
+    """Each method's label without the settings that every one of them shares (said once in the
+    title instead): what tells the curves apart."""
+    parsed = []
+    for m in methods:
+        base, _, rest = m.partition(" [")
+        parsed.append((base, rest.rstrip("]").split(";") if rest else []))
+    common = set.intersection(*(set(s) for _, s in parsed)) if parsed else set()
+    labels = []
+    for base, settings in parsed:
+        kept = [x for x in settings if x not in common]
+        labels.append(base + (f" [{';'.join(kept)}]" if kept else ""))
+    return labels, ";".join(x for x in parsed[0][1] if x in common) if parsed else ""
+
+
+def style(k, count):
+    """Colour and dash of curve k of count: ten colours, then the same with dashes; tab20 beyond
+    twenty."""
+    if count <= 10:
+        return {"color": f"C{k}"}
+    if count <= 20:
+        return {"color": f"C{k % 10}", "linestyle": "-" if k < 10 else "--"}
+    return {"color": plt.get_cmap("tab20")(k % 20), "linestyle": ["-", "--", ":"][k // 20 % 3]}
+
+
+def new_figure(labels):
+    """A figure with room for its legend: inside for a few short labels, else to the right."""
+    longest = max((len(x) for x in labels), default=0)
+    outside = len(labels) > 6 or longest > 45
+    width = 7.0 + (min(longest, 90) * 0.065 if outside else 0.0)
+    fig, ax = plt.subplots(figsize=(width, 4.2 if len(labels) <= 14 else 5.2))
+    return fig, ax, outside
+
+
+def finish(fig, ax, xlabel, ylabel, title, legend_size, plots, stem, outside=False):
     """Labels, grid and legend, then the figure as PNG and SVG, each written beside and moved
     into place."""
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.set_title(title)
+    ax.set_title(title, fontsize=10)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=legend_size)
+    if outside:
+        ax.legend(fontsize=legend_size, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                  borderaxespad=0.0)
+    else:
+        ax.legend(fontsize=legend_size)
     fig.tight_layout()
     for extension in ("png", "svg"):
         partial = os.path.join(plots, f".partial-{stem}.{extension}")
@@ -191,23 +229,26 @@ def draw_curves(trials, plots, world):
     groups = groups_of([t for t in trials if t["world"] == world and t["progress"]])
     if not groups:
         return figures
+    labels, common = short_labels([members[0]["method"] for members in groups.values()])
     for name, x, y, scale, xlabel, ylabel in CURVES:
-        fig, ax = plt.subplots(figsize=(7, 4.2))
-        for members in groups.values():
+        fig, ax, outside = new_figure(labels)
+        for k, members in enumerate(groups.values()):
             # From where every seed has a row (the first, 10 s in) to the last seed's end.
             begin = max(t["progress"][0][x] for t in members)
             end = max(t["progress"][-1][x] for t in members)
-            grid = [begin + (end - begin) * k / 200 for k in range(201)]
+            grid = [begin + (end - begin) * i / 200 for i in range(201)]
             curves = [sampled(t["progress"], x, y, scale, grid) for t in members]
-            mean = [statistics.mean(c[k] for c in curves) for k in range(len(grid))]
-            line, = ax.plot(grid, mean, label=f"{members[0]['method']} ({len(members)} seeds)")
+            mean = [statistics.mean(c[i] for c in curves) for i in range(len(grid))]
+            line, = ax.plot(grid, mean, label=f"{labels[k]} ({len(members)} seeds)",
+                            **style(k, len(groups)))
             if len(curves) > 1:
-                low = [min(c[k] for c in curves) for k in range(len(grid))]
-                high = [max(c[k] for c in curves) for k in range(len(grid))]
+                low = [min(c[i] for c in curves) for i in range(len(grid))]
+                high = [max(c[i] for c in curves) for i in range(len(grid))]
                 ax.fill_between(grid, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
         stem = f"{world}-{name}"
-        finish(fig, ax, xlabel, ylabel,
-               f"{world}: {ylabel.split(' [')[0]} over {xlabel.split(' [')[0]}", 8, plots, stem)
+        title = f"{world}: {ylabel.split(' [')[0]} over {xlabel.split(' [')[0]}"
+        finish(fig, ax, xlabel, ylabel, title + (f"\nall with {common}" if common else ""), 8,
+               plots, stem, outside)
         figures.append((stem, f"{world}: {ylabel} over {xlabel}"))
     return figures
 
@@ -216,20 +257,21 @@ def draw_tracking(trials, plots):
     """Per world and path: each setting's cross-track error over the distance driven."""
     figures = []
     for world, path in sorted({(t["world"], t["path"]) for t in trials if t["tracking"]}):
-        fig, ax = plt.subplots(figsize=(7, 4.2))
-        for t in trials:
-            if t["world"] != world or t["path"] != path or not t["tracking"]:
-                continue
+        runs = [t for t in trials if t["world"] == world and t["path"] == path and t["tracking"]]
+        labels, common = short_labels([t["method"] for t in runs])
+        fig, ax, outside = new_figure(labels)
+        for k, t in enumerate(runs):
             rows, along, distance = t["tracking"], [], 0.0
-            for k, row in enumerate(rows):
-                if k:
-                    distance += math.hypot(row["x"] - rows[k - 1]["x"], row["y"] - rows[k - 1]["y"])
+            for i, row in enumerate(rows):
+                if i:
+                    distance += math.hypot(row["x"] - rows[i - 1]["x"], row["y"] - rows[i - 1]["y"])
                 along.append(distance)
-            ax.plot(along, [abs(row["cross_track"]) for row in rows], label=t["method"],
-                    linewidth=1)
+            ax.plot(along, [abs(row["cross_track"]) for row in rows], label=labels[k],
+                    linewidth=1, **style(k, len(runs)))
         stem = f"{world}-{path}-cross_track"
+        title = f"{world}, {path}: cross-track error along the path"
         finish(fig, ax, "distance driven [m]", "|cross-track error| [m]",
-               f"{world}, {path}: cross-track error along the path", 7, plots, stem)
+               title + (f"\nall with {common}" if common else ""), 7, plots, stem, outside)
         figures.append((stem, f"{world}, {path}: cross-track error over distance"))
     return figures
 
