@@ -140,10 +140,20 @@ int RunHere(Sweep& sweep, const ExperimentRunOptions& o, Interrupts& interrupts)
 int RunOnSlurm(Sweep& sweep, const trial::Experiment& e, const ExperimentRunOptions& o, int threads,
                Interrupts& interrupts) {
   if (sweep.todo().empty()) return sweep.Finish("");
-  const std::string job = SubmitArray(o.out, e, sweep.todo(), threads, o.slurm);
-  std::printf("%s: submitted %zu trial%s as Slurm job %s (%s)\n", e.name.c_str(),
-              sweep.todo().size(), sweep.todo().size() == 1 ? "" : "s", job.c_str(),
-              (fs::path(o.out) / "slurm/array.sh").c_str());
+  // An array submitted before is still queued or running: its tasks read slurm/tasks.txt, so
+  // submitting again would rewrite their list under them and run trials twice. Follow it.
+  std::string job = QueuedArray(o.out);
+  if (!job.empty()) {
+    std::printf(
+        "%s: Slurm job %s from an earlier submission is still in the queue: following it, "
+        "not submitting again\n",
+        e.name.c_str(), job.c_str());
+  } else {
+    job = SubmitArray(o.out, e, sweep.todo(), threads, o.slurm);
+    std::printf("%s: submitted %zu trial%s as Slurm job %s (%s)\n", e.name.c_str(),
+                sweep.todo().size(), sweep.todo().size() == 1 ? "" : "s", job.c_str(),
+                (fs::path(o.out) / "slurm/array.sh").c_str());
+  }
   std::fflush(stdout);
   const std::string later = "Slurm job " + job + " goes on: `squeue -j " + job +
                             "` follows it, `scancel " + job +

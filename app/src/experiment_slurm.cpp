@@ -87,21 +87,35 @@ std::string SubmitArray(const fs::path& out, const trial::Experiment& e,
     throw core::InputError("--slurm: sbatch refused " + script.string() + ": " + why);
   }
   // "JOBID" or "JOBID;CLUSTER".
-  return job.substr(0, job.find(';'));
+  job = job.substr(0, job.find(';'));
+  core::WriteFileAtomically((slurm / "job").string(), job + "\n");
+  return job;
+}
+
+bool ArrayGone(const std::string& job) {
+  const CommandOutput q = RunProgram({"squeue", "-h", "-j", job, "-o", "%T"});
+  // A finished job leaves squeue's list; once purged, squeue calls its id invalid.
+  const bool gone = q.code == 0 ? q.output.find_first_not_of(" \n") == std::string::npos
+                                : q.output.find("Invalid job id") != std::string::npos;
+  if (!gone && q.code != 0 && q.code != 1) {
+    throw core::Error("squeue -j " + job + " failed: " + q.output);
+  }
+  return gone;
+}
+
+std::string QueuedArray(const fs::path& out) {
+  std::ifstream in(out / "slurm" / "job");
+  std::string job;
+  if (!std::getline(in, job) || job.empty()) return "";
+  return ArrayGone(job) ? "" : job;
 }
 
 bool FollowArray(const std::string& job, std::stop_token stop, const std::function<void()>& poll) {
   // sbatch --wait notices the end late (up to 30 s): squeue once a second instead.
   while (!stop.stop_requested()) {
-    const CommandOutput q = RunProgram({"squeue", "-h", "-j", job, "-o", "%T"});
+    const bool gone = ArrayGone(job);
     poll();
-    // A finished job leaves squeue's list; once purged, squeue calls its id invalid.
-    const bool gone = q.code == 0 ? q.output.find_first_not_of(" \n") == std::string::npos
-                                  : q.output.find("Invalid job id") != std::string::npos;
     if (gone) return true;
-    if (q.code != 0 && q.code != 1) {
-      throw core::Error("squeue -j " + job + " failed: " + q.output);
-    }
     Nap(1.0, stop);
   }
   return false;

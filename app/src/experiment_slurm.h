@@ -23,9 +23,15 @@ struct SlurmOptions {
 };
 
 /// Writes OUT/slurm/tasks.txt (the trials' ids, one per array index) and OUT/slurm/array.sh, and
-/// submits it. Returns the job id. Throws core::InputError when sbatch is missing or refuses.
+/// submits it. Returns the job id, also kept in OUT/slurm/job. Throws core::InputError when sbatch
+/// is missing or refuses.
 std::string SubmitArray(const std::filesystem::path& out, const trial::Experiment& e,
                         const std::vector<std::size_t>& trials, int threads, const SlurmOptions& o);
+
+/// Whether the job has no task left in squeue's list. Throws core::Error when squeue fails.
+bool ArrayGone(const std::string& job);
+/// The job OUT/slurm/job names when it still has tasks queued or running, else "".
+std::string QueuedArray(const std::filesystem::path& out);
 
 /// Polls squeue once a second until the job has no task left (true) or `stop` is requested
 /// (false), calling `poll` after each look.

@@ -77,10 +77,19 @@ TEST_F(LocalSlurm, AnArrayGivesTheTrialFoldersOfARunHere) {
   const Result local = RunAutoscan("experiment run " + spec.string() + " --out " + here.string() +
                                    " --jobs 2 --quiet");
   ASSERT_EQ(local.code, 0) << local.output;
+  // Submitted without waiting; the next call, the array still queued, follows it instead of
+  // submitting again.
+  const Result submitted = RunAutoscan("experiment run " + spec.string() + " --out " +
+                                       there.string() + " --slurm --throttle 2 --no-wait");
+  ASSERT_EQ(submitted.code, 0) << submitted.output;
+  EXPECT_NE(submitted.output.find("submitted 4 trials as Slurm job"), std::string::npos)
+      << submitted.output;
   const Result r = RunAutoscan("experiment run " + spec.string() + " --out " + there.string() +
                                " --slurm --throttle 2");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("submitted 4 trials as Slurm job"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("from an earlier submission is still in the queue"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("submitted"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("4/4 done, 0 failed"), std::string::npos) << r.output;
   const std::string script = ReadFile(there / "slurm" / "array.sh");
   EXPECT_NE(script.find("#SBATCH --array=0-3%2"), std::string::npos) << script;
@@ -91,11 +100,24 @@ TEST_F(LocalSlurm, AnArrayGivesTheTrialFoldersOfARunHere) {
   ASSERT_EQ(rows.size(), 5u);
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const std::string id = rows[k].substr(0, rows[k].find(','));
-    for (const char* file : {"timeline.csv", "trajectory.tum", "plan.csv", "sites.csv"}) {
+    for (const char* file :
+         {"timeline.csv", "trajectory.tum", "plan.csv", "sites.csv", "progress.csv"}) {
       EXPECT_EQ(ReadFile(there / "trials" / id / file), ReadFile(here / "trials" / id / file))
           << id << " " << file;
     }
   }
+  // The reports agree: the summary and every plot (only trials.csv holds wall times).
+  ASSERT_EQ(RunAutoscan("experiment report " + here.string()).code, 0);
+  const Result report = RunAutoscan("experiment report " + there.string());
+  ASSERT_EQ(report.code, 0) << report.output;
+  EXPECT_EQ(ReadFile(there / "report" / "summary.csv"), ReadFile(here / "report" / "summary.csv"));
+  int plots = 0;
+  for (const auto& f : fs::directory_iterator(here / "report" / "plots")) {
+    ++plots;
+    EXPECT_EQ(ReadFile(there / "report" / "plots" / f.path().filename()), ReadFile(f.path()))
+        << f.path().filename();
+  }
+  EXPECT_EQ(plots, 2 * 2 * 5);  // two worlds, five curves, PNG and SVG
   // Submitted again, nothing is left to run: no job.
   const Result again =
       RunAutoscan("experiment run " + spec.string() + " --out " + there.string() + " --slurm");
