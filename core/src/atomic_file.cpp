@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "autoscan/core/errors.h"
 
@@ -62,9 +64,20 @@ std::string HostName() {
   return host;
 }
 
-// True while process `pid` exists on this machine (a process of another user counts).
+// Whether Linux lists process `pid` as a zombie: dead, not yet reaped (a killed run's workers
+// stay so where process 1 does not reap orphans, as in many containers).
+bool Zombie(long pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const std::size_t name_end = line.rfind(')');  // "PID (NAME) STATE ...", NAME may hold ')'
+  return name_end != std::string::npos && name_end + 2 < line.size() && line[name_end + 2] == 'Z';
+}
+
+// True while process `pid` runs on this machine (a process of another user counts; a zombie
+// does not).
 bool ProcessAlive(long pid) {
-  return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+  return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM) && !Zombie(pid);
 }
 
 }  // namespace

@@ -79,5 +79,25 @@ TEST(StagedDir, RemovesOnlyThisHostsStaleStagingFolders) {
   EXPECT_FALSE(fs::exists(killed));
 }
 
+// A killed run's workers can stay zombies (dead, not reaped: process 1 in many containers does
+// not reap orphans). Their staging folders are stale all the same.
+TEST(StagedDir, AZombieOwnerCountsAsGone) {
+  test::ScratchDir dir;
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  // Not reaped yet: a zombie until waitpid below. Wait for it to have exited.
+  siginfo_t info{};
+  ASSERT_EQ(::waitid(P_PID, static_cast<id_t>(child), &info, WEXITED | WNOWAIT), 0);
+  const StagingOwner here = StagingOwner::Here();
+  const std::string path =
+      dir.Path(".out.partial." + StagingOwner{here.host, here.boot, child}.Suffix());
+  fs::create_directory(path);
+  const std::vector<std::string> removed = RemoveStaleStaging(dir.Path("out"));
+  ::waitpid(child, nullptr, 0);
+  EXPECT_EQ(removed.size(), 1u);
+  EXPECT_FALSE(fs::exists(path));
+}
+
 }  // namespace
 }  // namespace autoscan::core
