@@ -21,6 +21,7 @@ struct TrackOptions {
   bool force = false;
   bool quiet = false;
   std::string localization = "truth";
+  bool no_overlay = false;
 };
 
 int Run(TrackOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
@@ -29,6 +30,7 @@ int Run(TrackOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
   }
   for (const auto& p : ParseParams(o.params)) o.spec.params.push_back(p);
   o.spec.localization.mode = LocalizationModeOf(o.localization);
+  o.spec.recorder.overlay = !o.no_overlay;
   for (const Eigen::Vector3d& p : trial::ReadPathCsv(o.spec.path_file)) {
     o.spec.path.push_back(p.head<2>());
   }
@@ -68,6 +70,7 @@ void AddTrackCommand(CLI::App& app, Commands& commands) {
   }
   AddParamOption(*cmd, o->params);
   AddLocalizationOption(*cmd, o->localization);
+  AddRecorderFlags(*cmd, s.recorder, o->no_overlay);
   commands.push_back({cmd, [o, cmd](Interrupts& i) { return Run(*o, *cmd, i); }});
 }
 

@@ -606,6 +606,27 @@ TEST(Cli, TrackDrivesAPathAndWritesItsErrors) {
   }
 }
 
+// `track --video` records the run like `drive --video`; a video inside --out lands in the
+// folder; recording changes nothing of the run.
+TEST(Cli, TrackRecordsAVideoOfTheRun) {
+  test::ScratchDir dir;
+  std::ofstream(dir.Path("l.csv")) << "x,y\n0,0\n6,0\n10,3\n";
+  const std::string track = "track " + World("flat") + " --path " + dir.Path("l.csv") + " --quiet";
+  const Result r =
+      RunAutoscan(track + " --video " + dir.Path("v/run.mp4") +
+                  " --fps 5 --width 320 --height 240 --snapshot-every 5 --out " + dir.Path("v"));
+  if (r.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << r.output;
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json s = ReadJson(dir.Path("v/summary.json"));
+  const double seconds = s["time_to_finish_s"].get<double>();
+  EXPECT_NEAR(s["video"]["frames"].get<double>(), 5.0 * seconds, 2.0);
+  EXPECT_EQ(s["video"]["snapshots"], static_cast<int>(seconds / 5.0) + 1);
+  EXPECT_GT(fs::file_size(dir.Path("v/run.mp4")), 1000u);
+  EXPECT_TRUE(fs::exists(dir.Path("v/snapshots/000001.png")));
+  ASSERT_EQ(RunAutoscan(track + " --out " + dir.Path("plain")).code, 0);
+  EXPECT_EQ(ReadFile(dir.Path("plain/tracking.csv")), ReadFile(dir.Path("v/tracking.csv")));
+}
+
 TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
   test::ScratchDir dir;
   const Result r = RunAutoscan(

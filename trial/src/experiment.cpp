@@ -436,8 +436,9 @@ void ExpandTracks(const Fields& f, Common& c, Experiment& e) {
     }
     paths.emplace_back(file, std::move(points));
   }
-  const double rate = f.Number("rate", TrackingSpec{}.rate, core::Range::Positive());
-  const double timeout = f.Number("timeout", TrackingSpec{}.timeout, core::Range::Positive());
+  const TrackingSpec defaults;
+  const double rate = f.Number("rate", defaults.rate, core::Range::Positive());
+  const double timeout = f.Number("timeout", defaults.timeout, core::Range::Positive());
   CheckWorlds(f, c.worlds, {""});
   for (const std::string& world : c.worlds) {
     for (const auto& [path_file, path] : paths) {

@@ -20,6 +20,16 @@ TrialRecorder::TrialRecorder(const RecorderOptions& options)
 
 TrialRecorder::~TrialRecorder() = default;
 
+std::string VideoInStaging(const std::string& video, const std::string& final_dir,
+                           const core::StagedDir& staged) {
+  namespace fs = std::filesystem;
+  if (video.empty()) return video;
+  const fs::path inside = fs::absolute(video).lexically_normal().lexically_relative(
+      fs::absolute(final_dir).lexically_normal());
+  if (inside.empty() || *inside.begin() == "..") return video;
+  return staged.File(inside.string());
+}
+
 int TrialRecorder::frames() const { return video_ ? video_->frames() : 0; }
 
 void TrialRecorder::AddPoints(const sim::World& world,

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "autoscan/core/atomic_file.h"
 #include "autoscan/render/display_cloud.h"
 #include "autoscan/render/renderer.h"
 #include "autoscan/render/video_writer.h"
@@ -66,5 +67,10 @@ class TrialRecorder {
   Eigen::Vector3f smoothed_eye_ = Eigen::Vector3f::Zero();
   bool have_eye_ = false;
 };
+
+/// Where to write a video asked for at `video`: a path inside the output folder `final_dir` is
+/// taken inside its staged folder (it moves into place with it); any other path as it is.
+std::string VideoInStaging(const std::string& video, const std::string& final_dir,
+                           const core::StagedDir& staged);
 
 }  // namespace autoscan::trial

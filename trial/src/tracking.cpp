@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "autoscan/core/atomic_file.h"
@@ -14,6 +16,7 @@
 #include "autoscan/trial/path_tracker.h"
 #include "autoscan/trial/timeline.h"
 #include "localization_json.h"
+#include "recorder.h"
 
 namespace autoscan::trial {
 namespace {
@@ -60,6 +63,33 @@ struct Errors {
   double Rms(double sum) const { return std::sqrt(sum / (samples > 0 ? samples : 1)); }
 };
 
+// The recorder a spec asks for, drawing into the staged folder `dir` of `out` (a video inside
+// `out`, the snapshots); none when it asks for nothing.
+std::unique_ptr<TrialRecorder> StartRecorder(RecorderOptions options, const std::string& out,
+                                             const core::StagedDir& dir) {
+  if (!Records(options)) return nullptr;
+  if (!(options.snapshot_every >= 0)) {
+    throw core::InputError("--snapshot-every must be >= 0 seconds");
+  }
+  options.video = VideoInStaging(options.video, out, dir);
+  if (options.snapshot_every > 0) {
+    options.snapshot_dir = dir.File("snapshots");
+    std::filesystem::create_directories(options.snapshot_dir);
+  }
+  return std::make_unique<TrialRecorder>(options);
+}
+
+// The path drawn in the video: on the terrain, a little above it.
+std::vector<Eigen::Vector3f> PathOnGround(const std::vector<Eigen::Vector2d>& path,
+                                          const sim::World& world) {
+  std::vector<Eigen::Vector3f> out;
+  for (const Eigen::Vector2d& q : path) {
+    const double z = world.TerrainHeight(q.x(), q.y()).value_or(0.0) + 0.05;
+    out.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(z));
+  }
+  return out;
+}
+
 }  // namespace
 
 ParamValues ValidateTrackingSpec(const TrackingSpec& spec) {
@@ -90,8 +120,10 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
   world.robot.spawn = {path[0].x(), path[0].y(),
                        std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x())};
   core::StagedDir dir(out, force);
+  std::unique_ptr<TrialRecorder> recorder = StartRecorder(spec.recorder, out, dir);
   sim::Simulation simulation(world);
   simulation.Settle();
+  if (recorder) recorder->SetPlan(PathOnGround(path, simulation.world()), {});
   const sim::Vehicle& vehicle = simulation.vehicle();
   // LiDAR odometry needs the LiDAR, which tracking otherwise does without.
   std::optional<sim::Lidar> lidar;
@@ -129,6 +161,7 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
     if (lidar && lidar->Update(vehicle.state().X_WR * X_RL, simulation.time())) {
       localizer.OnRevolution(lidar->revolution(), simulation.time());
     }
+    if (recorder) recorder->Update(simulation);
     slip_sum += vehicle.state().slip;
     ++steps;
     if (!vehicle.state().upright) {
@@ -150,7 +183,7 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
   summary.cross_track_max_m = errors.max_ct;
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [key, value] : values) params[key] = value;
-  const nlohmann::json json = {
+  nlohmann::json json = {
       {"kind", "autoscan tracking"},
       {"autoscan_version", core::VersionString()},
       {"world", world.file},
@@ -174,6 +207,14 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
       // Wall-clock figures: everything outside "compute" is a function of the inputs.
       {"compute", {{"wall_time_s", wall}}},
   };
+  if (recorder) {
+    recorder->Close();
+    json["video"] = {{"file", spec.recorder.video},
+                     {"frames", recorder->frames()},
+                     {"fps", spec.recorder.fps},
+                     {"camera", spec.recorder.camera},
+                     {"snapshots", recorder->snapshots()}};
+  }
   core::WriteFileAtomically(dir.File("tracking.csv"), errors.csv);
   core::WriteFileAtomically(dir.File("trajectory.tum"), TrajectoryTum(rows));
   core::WriteFileAtomically(dir.File("trajectory_estimated.tum"), TrajectoryTum(rows, true));

@@ -11,6 +11,7 @@
 #include "autoscan/trial/metrics.h"
 #include "file_hash.h"
 #include "localization_json.h"
+#include "recorder.h"
 
 namespace autoscan::trial {
 namespace {
@@ -300,14 +301,7 @@ TrialResult RunTrialToFolder(const TrialSpec& spec, const std::string& dir, bool
   TrialSpec staged = spec;
   // A video asked for inside the trial folder is written into the staged folder and moves with
   // it; snapshots always go there.
-  if (!spec.recorder.video.empty()) {
-    const fs::path inside = fs::absolute(spec.recorder.video)
-                                .lexically_normal()
-                                .lexically_relative(fs::absolute(dir).lexically_normal());
-    if (!inside.empty() && *inside.begin() != "..") {
-      staged.recorder.video = out.File(inside.string());
-    }
-  }
+  staged.recorder.video = VideoInStaging(spec.recorder.video, dir, out);
   if (spec.recorder.snapshot_every > 0) staged.recorder.snapshot_dir = out.File("snapshots");
   TrialResult result = RunTrial(staged, hooks);
   if (result.video) result.video->file = spec.recorder.video;

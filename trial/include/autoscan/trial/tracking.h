@@ -2,7 +2,8 @@
 /// A tracker driving a given path on the physics clock, for controller tuning: the robot starts
 /// on the path's first point facing its second, and the tracker drives until it arrives, times
 /// out, flips or is stopped. Writes tracking.csv (errors per tick, against the truth),
-/// trajectory.tum, trajectory_estimated.tum and summary.json (docs/cli.md#track).
+/// trajectory.tum, trajectory_estimated.tum and summary.json (docs/cli.md#track), and a video
+/// of the run with the path drawn when asked.
 
 #include <Eigen/Core>
 #include <functional>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "autoscan/trial/localization.h"
+#include "autoscan/trial/recording.h"
 #include "autoscan/trial/scanning_planner.h"
 
 namespace autoscan::trial {
@@ -25,6 +27,7 @@ struct TrackingSpec {
   double timeout = 300.0;                // simulated seconds before giving up
   /// Where the tracker believes the robot is; the errors are the truth's. Gyro draws: seed 0.
   LocalizationParams localization;
+  RecorderOptions recorder;  // video and snapshots of the run (none by default)
 };
 
 struct TrackingSummary {
