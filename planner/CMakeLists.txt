@@ -19,6 +19,7 @@ autoscan_add_module(planner
   src/scan_map.cpp
   src/steps.cpp
   src/tour.cpp
+  src/stanley.cpp
   src/tracker.cpp
   src/visibility.cpp
   src/visibility_depth.cpp

@@ -44,7 +44,7 @@ autoscan_add_test_suite(planner_tests
           planner/ground_test.cpp planner/guidance_test.cpp planner/point_index_test.cpp
           planner/refine_test.cpp planner/scan_planner_test.cpp planner/steps_test.cpp planner/tour_test.cpp
           planner/baselines_test.cpp planner/fermat_spiral_test.cpp
-          planner/tracker_test.cpp planner/visibility_test.cpp
+          planner/stanley_test.cpp planner/tracker_test.cpp planner/visibility_test.cpp
   LIBRARIES autoscan::planner)
 
 autoscan_add_test_suite(render_tests

@@ -15,6 +15,7 @@ autoscan_add_module(trial
   src/paper_planner.cpp
   src/plan_files.cpp
   src/pure_pursuit_tracker.cpp
+  src/stanley_tracker.cpp
   src/recorder.cpp
   src/registry.cpp
   src/resolved_params.cpp

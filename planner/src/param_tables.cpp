@@ -8,6 +8,7 @@
 #include "autoscan/core/params.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/scan_planner.h"
+#include "autoscan/planner/stanley.h"
 #include "autoscan/planner/tracker.h"
 
 namespace autoscan::planner {
@@ -336,7 +337,26 @@ const core::ParamTable<TrackerParams>& TrackerParamTable() {
   return table;
 }
 
+const core::ParamTable<StanleyParams>& StanleyParamTable() {
+  static const auto table =
+      core::ParamTable<StanleyParams>()
+          .Add("gain", &StanleyParams::gain, "1/s", Range::Positive(),
+               "k: the steering term atan(k e / (softening + v)) for a cross-track error e",
+               "Thrun et al. 2006 (Stanley), Sec. 9.2; ours: 1 with heading-gain 4, the best of a "
+               "3 x 3 scan over worlds/paths, docs/tracker.md#stanley")
+          .Add("softening", &StanleyParams::softening, "m/s", Range::Positive(),
+               "k_soft: keeps that term finite at low speed",
+               "Hoffmann et al. 2007 (softening constant); ours: 0.5")
+          .Add("heading-gain", &StanleyParams::heading_gain, "1/s", Range::Positive(),
+               "k_h: yaw rate per radian of the steering angle, beside v x the path's curvature",
+               "ours: the skid-steer form of the law, docs/tracker.md#stanley")
+          .Nest(&StanleyParams::regulation, TrackerParamTable(), "",
+                {"lookahead-time", "min-lookahead", "max-lookahead"});
+  return table;
+}
+
 void MapParams::Validate() const { ValidateAsPlannerInput(MapParamTable(), *this); }
+void StanleyParams::Validate() const { ValidateAsPlannerInput(StanleyParamTable(), *this); }
 void GroundParams::Validate() const { ValidateAsPlannerInput(GroundParamTable(), *this); }
 void VisibilityParams::Validate() const { ValidateAsPlannerInput(VisibilityParamTable(), *this); }
 void GuidanceParams::Validate() const { ValidateAsPlannerInput(GuidanceParamTable(), *this); }

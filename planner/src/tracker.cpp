@@ -64,7 +64,7 @@ Eigen::Vector2d LookaheadPoint(const std::vector<Eigen::Vector2d>& path,
   for (std::size_t i = best_segment; i + 1 < path.size(); ++i) {
     const Eigen::Vector2d next = path[i + 1];
     const double d = (next - at).norm();
-    if (d >= left) return at + (next - at) * (left / d);
+    if (d >= left) return d > 0.0 ? at + (next - at) * (left / d) : at;  // lookahead 0: at
     left -= d;
     at = next;
   }
@@ -106,35 +106,86 @@ int EscapeDirection(const TrackerPose& pose, const PointIndex* obstacles, double
   return c.behind < c.ahead ? 1 : -1;
 }
 
-PurePursuit::PurePursuit(std::vector<Eigen::Vector2d> path, const TrackerParams& params)
-    : path_(std::move(path)), params_(params) {
-  if (path_.size() < 2) throw PlannerInputError("tracker: a path needs at least 2 points");
-  for (const Eigen::Vector2d& q : path_) {
+void CheckTrackerPath(const std::vector<Eigen::Vector2d>& path) {
+  if (path.size() < 2) throw PlannerInputError("tracker: a path needs at least 2 points");
+  for (const Eigen::Vector2d& q : path) {
     if (!q.allFinite()) throw PlannerInputError("tracker: the path has a non-finite point");
   }
-  params_.Validate();
 }
 
-double PurePursuit::RotationSpeed(const TrackerPose& pose, const PointIndex* obstacles) {
-  if (params_.rotate_clearance > 0) {
-    const double r = params_.rotate_clearance;
+double RemainingAlong(const std::vector<Eigen::Vector2d>& path, std::size_t segment,
+                      const Eigen::Vector2d& position) {
+  double remaining = (path[segment + 1] - position).norm();
+  for (std::size_t i = segment + 1; i + 1 < path.size(); ++i) {
+    remaining += (path[i + 1] - path[i]).norm();
+  }
+  return remaining;
+}
+
+void StopIfBlocked(const TrackerPose& pose, const PointIndex* obstacles, const TrackerParams& p,
+                   TrackerCommand& c) {
+  if (obstacles == nullptr || obstacles->size() == 0 || !(p.collision_time > 0)) return;
+  const double v = c.v, w = c.w;
+  const Eigen::Rotation2Dd R_WR(pose.yaw);
+  const int steps = 10;
+  for (int k = 1; k <= steps; ++k) {
+    const double t = p.collision_time * k / steps;
+    const double yaw = w * t;
+    const Eigen::Vector2d local =
+        std::abs(w) > 1e-9 ? Eigen::Vector2d(v / w * std::sin(yaw), v / w * (1.0 - std::cos(yaw)))
+                           : Eigen::Vector2d(v * t, 0.0);
+    const Eigen::Vector2d q = pose.p + R_WR * local;
+    // The index holds obstacle points flattened to z = 0 (see the header).
+    float d = 0.0f;
+    obstacles->Nearest(Eigen::Vector3f(static_cast<float>(q.x()), static_cast<float>(q.y()), 0.0f),
+                       &d);
+    if (d < p.collision_radius) {
+      c.blocked = true;
+      c.v = 0.0;
+      c.w = 0.0;
+      return;
+    }
+  }
+}
+
+bool TurnInPlace::Turn(double toward, const TrackerPose& pose, const PointIndex* obstacles,
+                       const TrackerParams& p, TrackerCommand& c) {
+  if (std::abs(toward) <= p.rotate_angle) {
+    anchor_.reset();
+    return false;
+  }
+  c.rotating = true;
+  c.w = std::copysign(p.rotate_speed, toward);
+  c.v = Speed(pose, obstacles, p);
+  return true;
+}
+
+double TurnInPlace::Speed(const TrackerPose& pose, const PointIndex* obstacles,
+                          const TrackerParams& p) {
+  if (p.rotate_clearance > 0) {
+    const double r = p.rotate_clearance;
     const AlongClearance near = ClearanceAlong(pose, obstacles, r, 2.0 * r);
     const bool away_backwards = near.ahead < r && near.behind > near.ahead && near.behind >= r;
     const bool away_forwards = near.behind < r && near.ahead > near.behind && near.ahead >= r;
     if (away_backwards || away_forwards) {
-      turn_anchor_ = pose.p;  // the turn goes on from where the move away took it
-      return away_forwards ? params_.escape_speed : -params_.escape_speed;
+      anchor_ = pose.p;  // the turn goes on from where the move away took it
+      return away_forwards ? p.escape_speed : -p.escape_speed;
     }
   }
-  if (!turn_anchor_) turn_start_ = pose.t;
-  if (!turn_anchor_ || pose.t - turn_start_ < params_.rotate_hold_after) {
-    turn_anchor_ = pose.p;  // braking from the drive before: not pulled back
+  if (!anchor_) start_ = pose.t;
+  if (!anchor_ || pose.t - start_ < p.rotate_hold_after) {
+    anchor_ = pose.p;  // braking from the drive before: not pulled back
     return 0.0;
   }
   const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
-  const double behind_anchor = (*turn_anchor_ - pose.p).dot(heading);
-  return std::clamp(params_.rotate_hold_gain * behind_anchor, -params_.rotate_hold_speed,
-                    params_.rotate_hold_speed);
+  const double behind_anchor = (*anchor_ - pose.p).dot(heading);
+  return std::clamp(p.rotate_hold_gain * behind_anchor, -p.rotate_hold_speed, p.rotate_hold_speed);
+}
+
+PurePursuit::PurePursuit(std::vector<Eigen::Vector2d> path, const TrackerParams& params)
+    : path_(std::move(path)), params_(params) {
+  CheckTrackerPath(path_);
+  params_.Validate();
 }
 
 TrackerCommand PurePursuit::Compute(const TrackerPose& pose, const PointIndex* obstacles) {
@@ -148,48 +199,18 @@ TrackerCommand PurePursuit::Compute(const TrackerPose& pose, const PointIndex* o
     return c;
   }
   // Remaining path length from the projection: the approach regulation, and progress for callers.
-  double remaining = (path_[progress_ + 1] - pose.p).norm();
-  for (std::size_t i = progress_ + 1; i + 1 < path_.size(); ++i)
-    remaining += (path_[i + 1] - path_[i]).norm();
+  const double remaining = RemainingAlong(path_, progress_, pose.p);
   c.remaining = remaining;
   const Eigen::Rotation2Dd R_WR(pose.yaw);
   const Eigen::Vector2d target_R = R_WR.inverse() * (c.target - pose.p);
   const double bearing = std::atan2(target_R.y(), target_R.x());
-  if (std::abs(bearing) > params_.rotate_angle) {
-    // The path heads away (or starts behind): turn toward it first.
-    c.rotating = true;
-    c.w = std::copysign(params_.rotate_speed, bearing);
-    c.v = RotationSpeed(pose, obstacles);
-    return c;
-  }
-  turn_anchor_.reset();
+  // The path heads away (or starts behind): turn toward it first.
+  if (turn_.Turn(bearing, pose, obstacles, params_, c)) return c;
   c.curvature = PursuitCurvature(target_R);
   c.v = RegulatedSpeed(c.curvature, std::min(remaining, remaining_to_end + c.lookahead), params_);
   c.w = std::clamp(c.v * c.curvature, -params_.max_yaw_rate, params_.max_yaw_rate);
   c.v = std::abs(c.curvature) > 1e-9 ? std::min(c.v, std::abs(c.w / c.curvature)) : c.v;
-  // Forward check: the arc the command drives in collision_time.
-  if (obstacles != nullptr && obstacles->size() > 0 && params_.collision_time > 0) {
-    const int steps = 10;
-    for (int k = 1; k <= steps; ++k) {
-      const double t = params_.collision_time * k / steps;
-      const double yaw = c.w * t;
-      const Eigen::Vector2d local =
-          std::abs(c.w) > 1e-9
-              ? Eigen::Vector2d(c.v / c.w * std::sin(yaw), c.v / c.w * (1.0 - std::cos(yaw)))
-              : Eigen::Vector2d(c.v * t, 0.0);
-      const Eigen::Vector2d q = pose.p + R_WR * local;
-      // The index holds obstacle points flattened to z = 0 (see the header).
-      float d = 0.0f;
-      obstacles->Nearest(
-          Eigen::Vector3f(static_cast<float>(q.x()), static_cast<float>(q.y()), 0.0f), &d);
-      if (d < params_.collision_radius) {
-        c.blocked = true;
-        c.v = 0.0;
-        c.w = 0.0;
-        break;
-      }
-    }
-  }
+  StopIfBlocked(pose, obstacles, params_, c);
   return c;
 }
 

@@ -91,6 +91,25 @@ TEST(ParamTable, ValidateChecksRangesAndRules) {
   EXPECT_EQ(ErrorOf([&] { OuterTable().Validate(o, "x."); }), "x.lo = 3: must be <= x.hi (2)");
 }
 
+// A nested table can leave keys out (a second tracker taking the first one's regulations but
+// not its lookahead); the rules that name a left-out key go with it.
+TEST(ParamTable, NestCanLeaveKeysOut) {
+  struct Holder {
+    Outer outer;
+    double gain = 1.0;
+  };
+  const auto table = ParamTable<Holder>()
+                         .Add("gain", &Holder::gain, "", Range::Positive(), "a gain", "f")
+                         .Nest(&Holder::outer, OuterTable(), "", {"on", "inner-count", "lo"});
+  std::vector<std::string> keys;
+  for (const ParamDoc& d : table.Docs("")) keys.push_back(d.key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"gain", "speed", "inner-radius", "hi"}));
+  Holder h;
+  EXPECT_FALSE(table.Set(h, "on", 0));
+  h.outer.lo = 5.0;  // lo > hi: the rule went with lo
+  EXPECT_EQ(ErrorOf([&] { table.Validate(h); }), "");
+}
+
 TEST(ParamTable, HelpAndMarkdownCarryEveryColumn) {
   const std::vector<ParamDoc> docs = OuterTable().Docs("x.");
   const std::string help = HelpLines(docs);

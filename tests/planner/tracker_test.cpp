@@ -11,44 +11,13 @@
 
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/point_index.h"
+#include "unicycle.h"
 
 namespace autoscan::planner {
 namespace {
 
-std::vector<Eigen::Vector2d> Circle(double radius, double step) {
-  std::vector<Eigen::Vector2d> path;
-  const int n = static_cast<int>(2 * std::numbers::pi * radius / step);
-  for (int i = 0; i <= n; ++i) {
-    const double a = 2 * std::numbers::pi * i / n - std::numbers::pi / 2;  // from (0, -R), CCW
-    path.emplace_back(radius * std::cos(a), radius * std::sin(a) + radius);
-  }
-  return path;
-}
-
-// Drives a unicycle at 50 Hz; returns the largest and RMS cross-track error once the robot has
-// covered `settle` metres.
-std::pair<double, double> DriveUnicycle(PurePursuit& tracker, TrackerPose pose, double seconds,
-                                        double settle) {
-  double max_error = 0, sum2 = 0, travelled = 0;
-  int n = 0;
-  const double dt = 0.02;
-  for (double t = 0; t < seconds; t += dt) {
-    const TrackerCommand c = tracker.Compute(pose);
-    if (c.arrived) break;
-    pose.p +=
-        c.v * dt *
-        Eigen::Vector2d(std::cos(pose.yaw + 0.5 * c.w * dt), std::sin(pose.yaw + 0.5 * c.w * dt));
-    pose.yaw += c.w * dt;
-    travelled += c.v * dt;
-    if (travelled > settle) {
-      const double e = CrossTrackError(tracker.path(), pose.p);
-      max_error = std::max(max_error, e);
-      sum2 += e * e;
-      ++n;
-    }
-  }
-  return {max_error, n > 0 ? std::sqrt(sum2 / n) : 0.0};
-}
+using test::Circle;
+using test::DriveUnicycle;
 
 TEST(Tracker, PlainFunctions) {
   const TrackerParams p;
@@ -71,6 +40,11 @@ TEST(Tracker, PlainFunctions) {
   EXPECT_TRUE(
       LookaheadPoint({{0, 0}, {1, 0}}, {0.5, 0}, 3.0, 0, &segment).isApprox(Eigen::Vector2d(1, 0)));
   EXPECT_NEAR(CrossTrackError({{0, 0}, {10, 0}}, {4, -0.3}), 0.3, 1e-12);
+  // A lookahead of 0 is the projection itself, at a segment's end too (not 0 / 0).
+  EXPECT_TRUE(LookaheadPoint({{0, 0}, {10, 0}, {10, 10}}, {11, -1}, 0.0, 0, &segment)
+                  .isApprox(Eigen::Vector2d(10, 0)));
+  EXPECT_TRUE(
+      LookaheadPoint({{0, 0}, {10, 0}}, {3, 1}, 0.0, 0, &segment).isApprox(Eigen::Vector2d(3, 0)));
   // Past the end of a long first segment the projection moves on to the next one.
   LookaheadPoint({{0, 0}, {6, 0}, {10, 3}}, {7.0, 0.8}, 1.2, 0, &segment);
   EXPECT_EQ(segment, 1u);

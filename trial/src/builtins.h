@@ -13,5 +13,6 @@ PlannerEntry NextBestViewPlannerEntry();
 PlannerEntry FrontierPlannerEntry();
 PlannerEntry FermatSpiralPlannerEntry();
 TrackerEntry PurePursuitTrackerEntry();
+TrackerEntry StanleyTrackerEntry();
 
 }  // namespace autoscan::trial

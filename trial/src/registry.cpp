@@ -62,6 +62,7 @@ Registry<TrackerEntry>& TrackerRegistry() {
   static Registry<TrackerEntry>* registry = [] {
     auto* r = new Registry<TrackerEntry>;
     r->Add(PurePursuitTrackerEntry());
+    r->Add(StanleyTrackerEntry());
     return r;
   }();
   return *registry;

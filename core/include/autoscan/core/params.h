@@ -5,6 +5,7 @@
 /// keys, the `--help` text, metrics.json's "params" block and the parameter tables in docs/ are
 /// all made from that table, so the descriptions cannot drift apart.
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <map>
@@ -111,10 +112,16 @@ class ParamTable {
     return *this;
   }
 
-  /// Adds every field of a nested struct (and its rules) with `prefix` before its keys.
+  /// Adds every field of a nested struct (and its rules) with `prefix` before its keys, but those
+  /// whose keys are in `skip` (and the rules that name them).
   template <class Q>
-  ParamTable& Nest(Q P::*member, const ParamTable<Q>& table, const std::string& prefix) {
+  ParamTable& Nest(Q P::*member, const ParamTable<Q>& table, const std::string& prefix,
+                   const std::vector<std::string>& skip = {}) {
+    const auto skipped = [&](const std::string& key) {
+      return std::find(skip.begin(), skip.end(), key) != skip.end();
+    };
     for (const auto& sub : table.entries()) {
+      if (skipped(sub.doc.key)) continue;
       Entry e;
       e.doc = sub.doc;
       e.doc.key = prefix + sub.doc.key;
@@ -123,6 +130,7 @@ class ParamTable {
       entries_.push_back(std::move(e));
     }
     for (const auto& rule : table.rules()) {
+      if (skipped(rule.lhs) || skipped(rule.rhs)) continue;
       rules_.push_back({[member, holds = rule.holds](const P& p) { return holds(p.*member); },
                         prefix + rule.lhs, rule.relation, prefix + rule.rhs});
     }

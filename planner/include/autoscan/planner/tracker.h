@@ -96,6 +96,36 @@ AlongClearance ClearanceAlong(const TrackerPose& pose, const PointIndex* obstacl
 int EscapeDirection(const TrackerPose& pose, const PointIndex* obstacles, double half_width,
                     double reach);
 
+/// Throws PlannerInputError for a path with fewer than 2 points or a non-finite one.
+void CheckTrackerPath(const std::vector<Eigen::Vector2d>& path);
+/// Path length from `position` to the end: to the end of segment `segment`, then along the rest
+/// [m].
+double RemainingAlong(const std::vector<Eigen::Vector2d>& path, std::size_t segment,
+                      const Eigen::Vector2d& position);
+/// The forward check: stops the command (blocked, v = w = 0) when the arc it drives in
+/// collision_time passes within collision_radius of an obstacle point (flattened to z = 0; none
+/// when `obstacles` is null).
+void StopIfBlocked(const TrackerPose& pose, const PointIndex* obstacles,
+                   const TrackerParams& params, TrackerCommand& command);
+
+/// Turning in place toward a path that heads away: the forward speed that moves away from an
+/// obstacle too near ahead or behind, else holds the robot where it stopped (the rotate_* and
+/// escape_speed params). Keeps the turn's anchor between calls: Reset() once it drives again.
+class TurnInPlace {
+ public:
+  /// Whether the path heads more than rotate_angle away (`toward` [rad], > 0 to the left); then
+  /// `command` turns in place toward it (rotating, the yaw rate, the forward speed). Otherwise
+  /// the robot drives: the turn is over.
+  bool Turn(double toward, const TrackerPose& pose, const PointIndex* obstacles,
+            const TrackerParams& params, TrackerCommand& command);
+
+ private:
+  double Speed(const TrackerPose& pose, const PointIndex* obstacles, const TrackerParams& params);
+
+  std::optional<Eigen::Vector2d> anchor_;  // where the robot stopped in the current turn
+  double start_ = 0.0;                     // when that turn began [s]
+};
+
 /// Keeps the robot's progress along one path between calls (so a path that crosses itself is
 /// followed in order). Throws PlannerInputError for a path with fewer than 2 points or bad params.
 class PurePursuit {
@@ -107,15 +137,10 @@ class PurePursuit {
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
 
  private:
-  // The forward speed while turning in place: away from an obstacle too near ahead or behind,
-  // else back to where it stopped.
-  double RotationSpeed(const TrackerPose& pose, const PointIndex* obstacles);
-
   std::vector<Eigen::Vector2d> path_;
   TrackerParams params_;
   std::size_t progress_ = 0;
-  std::optional<Eigen::Vector2d> turn_anchor_;  // where the robot stopped in the current turn
-  double turn_start_ = 0.0;                     // when that turn began [s]
+  TurnInPlace turn_;
 };
 
 }  // namespace autoscan::planner
