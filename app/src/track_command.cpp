@@ -60,8 +60,12 @@ void AddTrackCommand(CLI::App& app, Commands& commands) {
   WithDefault(*cmd, "--timeout", s.timeout, "Simulated seconds before giving up");
   WithDefault(*cmd, "--tracker", s.tracker, "Path tracker (autoscan run --help lists them)");
   WithDefault(*cmd, "--tracker.rate", s.rate, "Tracker rate [Hz]");
-  // One flag per parameter of the default tracker, named by its key; --param takes any key.
-  const std::vector<core::ParamDoc> docs = trial::FindTracker(s.tracker).docs();
+  // One flag per parameter of every registered tracker, named by its key (a key of another
+  // tracker than --tracker's is refused by name); --param takes any key.
+  std::vector<core::ParamDoc> docs;
+  for (const trial::TrackerEntry* t : trial::Trackers()) {
+    for (core::ParamDoc& d : t->docs()) docs.push_back(std::move(d));
+  }
   o->flag_values.reserve(docs.size());
   for (const core::ParamDoc& d : docs) {
     o->flag_values.emplace_back(d.key, d.default_value);

@@ -591,12 +591,23 @@ TEST(Cli, TrackDrivesAPathAndWritesItsErrors) {
   EXPECT_EQ(o["localization"]["mode"], "odometry");
   EXPECT_GT(o["localization"]["ate_max_m"].get<double>(), 0.0);
   EXPECT_TRUE(fs::exists(dir.Path("o/trajectory_estimated.tum")));
+  // Every tracker's keys are flags; the second tracker drives the same path.
+  const Result stanley =
+      RunAutoscan("track " + World("flat") + " --path " + dir.Path("l.csv") +
+                  " --tracker stanley --stanley.gain 2 --quiet --out " + dir.Path("s"));
+  ASSERT_EQ(stanley.code, 0) << stanley.output;
+  const nlohmann::json st = ReadJson(dir.Path("s/summary.json"));
+  EXPECT_EQ(st["tracker"], "stanley");
+  EXPECT_EQ(st["params"]["stanley.gain"], 2.0);
+  EXPECT_LT(st["cross_track_max_m"].get<double>(), 0.3);
   std::ofstream(dir.Path("one.csv")) << "x,y\n0,0\n";
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"--path " + dir.Path("l.csv") + " --tracker.speed -1", "speed = -1: must be > 0"},
       {"--path " + dir.Path("one.csv"), "at least 2 points"},
       {"--path " + dir.Path("none.csv"), "file not found"},
       {"--path " + dir.Path("l.csv") + " --tracker.rate 0", "--tracker.rate must be > 0"},
+      {"--path " + dir.Path("l.csv") + " --stanley.gain 2",
+       "not a parameter of tracker 'pure-pursuit'"},
   };
   for (const auto& [args, expected] : bad) {
     const Result b = RunAutoscan("track " + World("flat") + " " + args + " --out " + dir.Path("x"));
