@@ -143,6 +143,10 @@ const core::ParamTable<VehicleParams>& VehicleParamTable() {
           .Add("wheel_friction", &P::wheel_friction, "", Range::NonNegative(),
                "wheel-ground friction coefficient (Bullet multiplies it with the ground's)",
                "ours: rubber on soil, 1.0")
+          .Add("command_latency", &P::command_latency, "s", Range::Closed(0, 10),
+               "delay from a command to the wheel motors (a controller's loop, a bus); 0: at once",
+               "ours: 0, the simulated motors take a command at the next step; a plant setting "
+               "to tune a tracker against, docs/worlds.md")
           .Add("max_step", &P::max_step, "m", Range::Positive(),
                "highest step (kerb, root, rock edge) a planner may drive over; anything higher "
                "than this above the ground around it is an obstacle",
@@ -315,14 +319,26 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
 }
 
 void Vehicle::SetCommand(const Twist& command) {
-  target_.v =
+  Twist t;
+  t.v =
       std::isfinite(command.v) ? std::clamp(command.v, -params_.max_speed, params_.max_speed) : 0.0;
-  target_.w = std::isfinite(command.w)
-                  ? std::clamp(command.w, -params_.max_yaw_rate, params_.max_yaw_rate)
-                  : 0.0;
+  t.w = std::isfinite(command.w)
+            ? std::clamp(command.w, -params_.max_yaw_rate, params_.max_yaw_rate)
+            : 0.0;
+  if (params_.command_latency > 0.0) {
+    sent_.emplace_back(clock_ + params_.command_latency, t);
+  } else {
+    target_ = t;
+  }
 }
 
 void Vehicle::Apply(double dt) {
+  // Commands whose latency has passed reach the motors, the latest last.
+  while (!sent_.empty() && sent_.front().first <= clock_ + 1e-9) {
+    target_ = sent_.front().second;
+    sent_.pop_front();
+  }
+  clock_ += dt;
   Twist& cmd = state_.command;
   const double dv = params_.max_linear_accel * dt;
   const double dw = params_.max_angular_accel * dt;

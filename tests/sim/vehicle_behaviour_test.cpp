@@ -88,6 +88,33 @@ TEST(VehicleBehaviour, TurnsInPlaceAtTheCommandedRate) {
   EXPECT_LT(drift, 0.3 * turns);  // < 0.3 m per turn
 }
 
+// robot.drive.command_latency holds each command back that long: the plant a tracker can be
+// tuned against. Without it the wheels answer at the next step.
+TEST(VehicleBehaviour, ACommandLatencyDelaysTheMotors) {
+  for (const double latency : {0.0, 0.3}) {
+    WorldSpec spec = World("flat");
+    spec.robot.drive.command_latency = latency;
+    Simulation sim(spec);
+    sim.Settle(1.0);
+    sim.vehicle().SetCommand({1.0, 0.0});
+    RunFor(sim, 0.25);
+    const double early = sim.vehicle().state().command.v;
+    RunFor(sim, 0.35);  // 0.6 s after the command
+    const double later = sim.vehicle().state().command.v;
+    std::printf("latency %.1f s: ramped command %.3f m/s after 0.25 s, %.3f after 0.6 s\n", latency,
+                early, later);
+    if (latency == 0.0) {
+      EXPECT_GT(early, 0.7);  // 3 m/s^2 for 0.25 s
+    } else {
+      EXPECT_EQ(early, 0.0);  // not arrived yet
+      EXPECT_GT(later, 0.8);  // 0.3 s of ramp
+    }
+  }
+  WorldSpec bad = World("flat");
+  bad.robot.drive.command_latency = -0.1;
+  EXPECT_THROW(bad.robot.drive.Validate(), core::InputError);
+}
+
 TEST(VehicleBehaviour, StopsWithinOneSecond) {
   Simulation sim(World("flat"));
   sim.Settle();

@@ -3,8 +3,10 @@
 /// by hinge motors with a torque limit.
 
 #include <Eigen/Geometry>
+#include <deque>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autoscan/core/pose.h"
@@ -86,7 +88,8 @@ class Vehicle {
   Vehicle(const Vehicle&) = delete;
   Vehicle& operator=(const Vehicle&) = delete;
 
-  /// Sets the twist the motors aim for (clamped to the limits, ramped by the accelerations).
+  /// Sets the twist the motors aim for (clamped to the limits, ramped by the accelerations),
+  /// from robot.drive.command_latency seconds of physics steps on.
   void SetCommand(const Twist& command);
   /// Drives the wheel motors before a physics step of `dt` seconds.
   void Apply(double dt);
@@ -112,6 +115,8 @@ class Vehicle {
   double wheel_radius_ = 0.0;
   Twist target_;
   VehicleState state_;
+  double clock_ = 0.0;                         // the physics time the motors have seen [s]
+  std::deque<std::pair<double, Twist>> sent_;  // commands not due yet: (when due, command)
 };
 
 }  // namespace autoscan::sim

@@ -16,6 +16,7 @@ struct VehicleParams {
   double max_linear_accel = 3.0;
   double max_angular_accel = 6.0;
   double wheel_friction = 1.0;
+  double command_latency = 0.0;  // [s] from a command to the motors
   // What the robot can drive over, for planners (trial::PlannerSetup::limits).
   double max_step = 0.08;
   double max_slope_deg = 30.0;
