@@ -254,7 +254,8 @@ def draw_curves(trials, plots, world):
 
 
 def draw_tracking(trials, plots):
-    """Per world and path: each setting's cross-track error over the distance driven."""
+    """Per world and path: each setting's cross-track error over the distance driven, and its
+    forward speed over time."""
     figures = []
     for world, path in sorted({(t["world"], t["path"]) for t in trials if t["tracking"]}):
         runs = [t for t in trials if t["world"] == world and t["path"] == path and t["tracking"]]
@@ -273,6 +274,16 @@ def draw_tracking(trials, plots):
         finish(fig, ax, "distance driven [m]", "|cross-track error| [m]",
                title + (f"\nall with {common}" if common else ""), 7, plots, stem, outside)
         figures.append((stem, f"{world}, {path}: cross-track error over distance"))
+        fig, ax, outside = new_figure(labels)
+        for k, t in enumerate(runs):
+            times = [row["t"] for row in t["tracking"]]
+            ax.plot(times, [row["v"] for row in t["tracking"]], label=labels[k], linewidth=1,
+                    **style(k, len(runs)))
+        stem = f"{world}-{path}-speed"
+        title = f"{world}, {path}: forward speed over time"
+        finish(fig, ax, "time [s]", "forward speed [m/s]",
+               title + (f"\nall with {common}" if common else ""), 7, plots, stem, outside)
+        figures.append((stem, f"{world}, {path}: forward speed over time"))
     return figures
 
 
