@@ -6,18 +6,10 @@
 #include "autoscan/core/pose.h"
 
 namespace autoscan::planner {
-namespace {
-
-double SegmentHeading(const std::vector<Eigen::Vector2d>& path, std::size_t i) {
-  const Eigen::Vector2d d = path[i + 1] - path[i];
-  return std::atan2(d.y(), d.x());
-}
-
-}  // namespace
 
 double PathCurvatureAt(const std::vector<Eigen::Vector2d>& path, std::size_t i) {
   if (i + 2 >= path.size()) return 0.0;
-  const double turn = core::WrapAngle(SegmentHeading(path, i + 1) - SegmentHeading(path, i));
+  const double turn = core::WrapAngle(PathHeadingAt(path, i + 1) - PathHeadingAt(path, i));
   const double length = 0.5 * ((path[i + 1] - path[i]).norm() + (path[i + 2] - path[i + 1]).norm());
   return length > 1e-9 ? turn / length : 0.0;
 }
@@ -40,7 +32,7 @@ TrackerCommand Stanley::Compute(const TrackerPose& pose, const PointIndex* obsta
     return c;
   }
   c.remaining = RemainingAlong(path_, progress_, pose.p);
-  const double path_heading = SegmentHeading(path_, progress_);
+  const double path_heading = PathHeadingAt(path_, progress_);
   const double heading_error =
       core::WrapAngle(path_heading - pose.yaw);  // > 0: the path heads left
   if (turn_.Turn(heading_error, pose, obstacles, r, c)) return c;

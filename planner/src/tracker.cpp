@@ -106,6 +106,12 @@ int EscapeDirection(const TrackerPose& pose, const PointIndex* obstacles, double
   return c.behind < c.ahead ? 1 : -1;
 }
 
+double PathHeadingAt(const std::vector<Eigen::Vector2d>& path, std::size_t i) {
+  const Eigen::Vector2d d =
+      path[std::min(i + 1, path.size() - 1)] - path[std::min(i, path.size() - 2)];
+  return std::atan2(d.y(), d.x());
+}
+
 void CheckTrackerPath(const std::vector<Eigen::Vector2d>& path) {
   if (path.size() < 2) throw PlannerInputError("tracker: a path needs at least 2 points");
   for (const Eigen::Vector2d& q : path) {

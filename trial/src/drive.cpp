@@ -126,10 +126,8 @@ class Drive {
 
 void Drive::Setup(const std::string& out, bool force) {
   // Rendering first: without an EGL display (or with a bad size) nothing else is worth doing.
+  CheckRecorderOptions(spec_.recorder);
   if (Records(spec_.recorder)) {
-    if (!(spec_.recorder.snapshot_every >= 0)) {
-      throw core::InputError("--snapshot-every must be >= 0 seconds");
-    }
     recorder_ = std::make_unique<TrialRecorder>(spec_.recorder);
   }
   world_ = sim::LoadWorldSpec(spec_.world);

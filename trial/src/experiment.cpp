@@ -328,8 +328,7 @@ namespace {
 // What both kinds read: the worlds, the trackers, the settings (listed x grid).
 struct Common {
   std::vector<std::string> worlds, trackers;
-  std::vector<Setting> settings;
-  std::vector<std::string> setting_planners;  // per setting: the planner it names, or empty
+  std::vector<Listed> settings;  // each listed setting crossed with the grid
   std::vector<core::ParamDoc> docs;
   ContentHashes hashes;
 };
@@ -355,16 +354,16 @@ void ExpandRuns(const Fields& f, Common& c, Experiment& e) {
   CheckNames(f, listed, {});
   // The list's planners, then those only a combination names, each once.
   std::vector<std::string> planners = listed;
-  for (const std::string& p : c.setting_planners) {
-    if (!p.empty() && std::find(planners.begin(), planners.end(), p) == planners.end()) {
-      planners.push_back(p);
+  for (const Listed& l : c.settings) {
+    if (!l.planner.empty() &&
+        std::find(planners.begin(), planners.end(), l.planner) == planners.end()) {
+      planners.push_back(l.planner);
     }
   }
   // Whether the planner runs the setting: the one it names, else every planner of the list.
-  const auto runs = [&](const std::string& planner, std::size_t setting) {
-    const std::string& named = c.setting_planners[setting];
-    return named.empty() ? std::find(listed.begin(), listed.end(), planner) != listed.end()
-                         : named == planner;
+  const auto runs = [&](const std::string& planner, const Listed& l) {
+    return l.planner.empty() ? std::find(listed.begin(), listed.end(), planner) != listed.end()
+                             : l.planner == planner;
   };
   const std::vector<std::uint64_t> seeds = Seeds(f);
   const std::vector<Budget> budgets = Budgets(f);
@@ -377,9 +376,9 @@ void ExpandRuns(const Fields& f, Common& c, Experiment& e) {
       for (const std::string& planner : planners) {
         for (const std::string& tracker : c.trackers) {
           for (const Budget& budget : budgets) {
-            for (std::size_t k = 0; k < c.settings.size(); ++k) {
-              if (!runs(planner, k)) continue;
-              const Setting& setting = c.settings[k];
+            for (const Listed& l : c.settings) {
+              if (!runs(planner, l)) continue;
+              const Setting& setting = l.params;
               for (const std::uint64_t seed : seeds) {
                 ExperimentTrial t;
                 t.world_name = fs::path(world).stem().string();
@@ -419,8 +418,8 @@ void ExpandTracks(const Fields& f, Common& c, Experiment& e) {
   for (const char* key : {"planners", "sensors", "seeds", "budget", "budgets", "video_fps"}) {
     if (f.Has(key)) f.Fail(key, ": a track experiment drives given paths; leave it out");
   }
-  for (const std::string& p : c.setting_planners) {
-    if (!p.empty())
+  for (const Listed& l : c.settings) {
+    if (!l.planner.empty())
       f.Fail("combinations", ": planner: a track experiment plans nothing; leave it out");
   }
   if (!f.Has("paths")) f.Fail("", ": no paths: give paths: [PATH.csv, ...]");
@@ -443,7 +442,8 @@ void ExpandTracks(const Fields& f, Common& c, Experiment& e) {
   for (const std::string& world : c.worlds) {
     for (const auto& [path_file, path] : paths) {
       for (const std::string& tracker : c.trackers) {
-        for (const Setting& setting : c.settings) {
+        for (const Listed& l : c.settings) {
+          const Setting& setting = l.params;
           ExperimentTrial t;
           t.world_name = fs::path(world).stem().string();
           t.path_name = fs::path(path_file).stem().string();
@@ -490,10 +490,9 @@ Experiment LoadExperiment(const std::string& file) {
   const std::vector<Setting> grid = Grid(f, c.docs);
   for (const Listed& l : Combinations(f, c.docs)) {
     for (const Setting& g : grid) {
-      Setting setting = l.params;
-      setting.insert(setting.end(), g.begin(), g.end());
-      c.settings.push_back(std::move(setting));
-      c.setting_planners.push_back(l.planner);
+      Listed crossed = l;
+      crossed.params.insert(crossed.params.end(), g.begin(), g.end());
+      c.settings.push_back(std::move(crossed));
     }
   }
   if (e.kind == "run") {

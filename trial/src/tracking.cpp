@@ -21,13 +21,6 @@
 namespace autoscan::trial {
 namespace {
 
-// Direction of the path at its segment `i`.
-double PathHeading(const std::vector<Eigen::Vector2d>& path, std::size_t i) {
-  const Eigen::Vector2d d =
-      path[std::min(i + 1, path.size() - 1)] - path[std::min(i, path.size() - 2)];
-  return std::atan2(d.y(), d.x());
-}
-
 double PathLength(const std::vector<Eigen::Vector2d>& path) {
   double length = 0;
   for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
@@ -46,7 +39,8 @@ struct Errors {
     const Eigen::Isometry3d& X = s.X_WR;
     const double yaw = core::YawOf(X);
     const double ct = planner::CrossTrackError(path, X.translation().head<2>());
-    const double he = c.rotating ? 0.0 : core::WrapAngle(yaw - PathHeading(path, c.progress));
+    const double he =
+        c.rotating ? 0.0 : core::WrapAngle(yaw - planner::PathHeadingAt(path, c.progress));
     const double se = c.v - s.forward_speed;
     char row[320];
     std::snprintf(row, sizeof row,
@@ -67,10 +61,8 @@ struct Errors {
 // `out`, the snapshots); none when it asks for nothing.
 std::unique_ptr<TrialRecorder> StartRecorder(RecorderOptions options, const std::string& out,
                                              const core::StagedDir& dir) {
+  CheckRecorderOptions(options);
   if (!Records(options)) return nullptr;
-  if (!(options.snapshot_every >= 0)) {
-    throw core::InputError("--snapshot-every must be >= 0 seconds");
-  }
   options.video = VideoInStaging(options.video, out, dir);
   if (options.snapshot_every > 0) {
     options.snapshot_dir = dir.File("snapshots");

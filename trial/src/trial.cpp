@@ -226,9 +226,7 @@ class Trial {
 };
 
 void Trial::Setup() {
-  if (!(spec_.recorder.snapshot_every >= 0)) {
-    throw core::InputError("--snapshot-every must be >= 0 seconds");
-  }
+  CheckRecorderOptions(spec_.recorder);
   make_tracker_ = params_.tracker->make(spec_.params);
   inputs_ = LoadInputs(spec_, p_);
   StartRecorder();
@@ -739,9 +737,7 @@ void ValidateSpec(const TrialSpec& spec) {
   (void)ResolveParams(spec.planner, spec.tracker, spec.params);
   const BudgetMeter check(spec.budget, 0.0);  // throws for a bad value
   (void)check;
-  if (!(spec.recorder.snapshot_every >= 0)) {
-    throw core::InputError("--snapshot-every must be >= 0 seconds");
-  }
+  CheckRecorderOptions(spec.recorder);
 }
 
 TrialResult RunTrial(const TrialSpec& spec, const TrialHooks& hooks) {

@@ -96,6 +96,8 @@ AlongClearance ClearanceAlong(const TrackerPose& pose, const PointIndex* obstacl
 int EscapeDirection(const TrackerPose& pose, const PointIndex* obstacles, double half_width,
                     double reach);
 
+/// Heading of the path's segment `i` (the last one past the end) [rad].
+double PathHeadingAt(const std::vector<Eigen::Vector2d>& path, std::size_t i);
 /// Throws PlannerInputError for a path with fewer than 2 points or a non-finite one.
 void CheckTrackerPath(const std::vector<Eigen::Vector2d>& path);
 /// Path length from `position` to the end: to the end of segment `segment`, then along the rest

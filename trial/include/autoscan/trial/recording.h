@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 
+#include "autoscan/core/errors.h"
 #include "autoscan/render/display_cloud.h"
 #include "autoscan/render/video_writer.h"
 
@@ -21,6 +22,11 @@ struct RecorderOptions {
   std::size_t display_points = render::DisplayCloudParams{}.budget;  // points drawn, at most
   bool overlay = true;  // text panel with sim time, distance, speed, points
 };
+
+/// Throws core::InputError for options no recording can take (a negative snapshot interval).
+inline void CheckRecorderOptions(const RecorderOptions& o) {
+  if (!(o.snapshot_every >= 0)) throw core::InputError("--snapshot-every must be >= 0 seconds");
+}
 
 /// Whether the options ask for anything to be drawn.
 inline bool Records(const RecorderOptions& o) { return !o.video.empty() || o.snapshot_every > 0; }
