@@ -147,6 +147,16 @@ const core::ParamTable<VehicleParams>& VehicleParamTable() {
                "delay from a command to the wheel motors (a controller's loop, a bus); 0: at once",
                "ours: 0, the simulated motors take a command at the next step; a plant setting "
                "to tune a tracker against, docs/worlds.md")
+          .Add("payload_mass", &P::payload_mass, "kg", Range::Closed(0, 500),
+               "a load fixed to the chassis, a point mass at payload_x, _y, _z; 0: none",
+               "Clearpath Husky datasheet: 75 kg maximum payload")
+          .Add("payload_x", &P::payload_x, "m", Range::Closed(-5, 5),
+               "the payload's centre of mass forward of the root link", "ours: 0, centred")
+          .Add("payload_y", &P::payload_y, "m", Range::Closed(-5, 5),
+               "the payload's centre of mass left of the root link", "ours: 0, centred")
+          .Add("payload_z", &P::payload_z, "m", Range::Closed(-5, 5),
+               "the payload's centre of mass above the root link",
+               "ours: 0.3, a load on the top plate (0.2475 m up in robots/husky/husky.urdf)")
           .Add("max_step", &P::max_step, "m", Range::Positive(),
                "highest step (kerb, root, rock edge) a planner may drive over; anything higher "
                "than this above the ground around it is an obstacle",
@@ -232,7 +242,14 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
   Bodies& im = *vehicle->bodies_;
 
   const std::set<std::string> wheel_links = detail::WheelSubtreeLinks(model, wheel_joints);
-  const detail::ChassisMass chassis = detail::ComputeChassisMass(model, wheel_links);
+  std::vector<Inertial> payload;
+  if (params.payload_mass > 0.0) {
+    Inertial load;
+    load.mass = params.payload_mass;
+    load.X_LI.translation() = Eigen::Vector3d(params.payload_x, params.payload_y, params.payload_z);
+    payload.push_back(load);
+  }
+  const detail::ChassisMass chassis = detail::ComputeChassisMass(model, wheel_links, payload);
   const double mass = chassis.mass;
   const Eigen::Vector3d com = chassis.X_RP.translation();
   const Eigen::Isometry3d& X_RP = chassis.X_RP;

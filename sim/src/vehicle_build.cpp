@@ -41,30 +41,36 @@ std::set<std::string> WheelSubtreeLinks(const RobotModel& model,
   return links;
 }
 
-ChassisMass ComputeChassisMass(const RobotModel& model, const std::set<std::string>& wheel_links) {
-  ChassisMass out;
-  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+ChassisMass ComputeChassisMass(const RobotModel& model, const std::set<std::string>& wheel_links,
+                               const std::vector<Inertial>& extra) {
+  std::vector<Inertial> parts;  // each in the root frame
   for (const Link& l : model.links) {
     if (wheel_links.count(l.name) || !l.inertial) continue;
-    const Eigen::Isometry3d X_RI = model.LinkPoseInRoot(l.name) * l.inertial->X_LI;
-    out.mass += l.inertial->mass;
-    first_moment += l.inertial->mass * X_RI.translation();
+    Inertial in_root = *l.inertial;
+    in_root.X_LI = model.LinkPoseInRoot(l.name) * l.inertial->X_LI;
+    parts.push_back(in_root);
   }
+  ChassisMass out;
+  for (const Inertial& p : parts) out.mass += p.mass;
   if (!(out.mass > 0.0)) {
     throw InputError(model.source_file +
                      ": the chassis links have no mass; add <inertial><mass value=...> to '" +
                      model.root_link + "'");
   }
+  parts.insert(parts.end(), extra.begin(), extra.end());
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+  out.mass = 0.0;
+  for (const Inertial& p : parts) {
+    out.mass += p.mass;
+    first_moment += p.mass * p.X_LI.translation();
+  }
   const Eigen::Vector3d com = first_moment / out.mass;
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-  for (const Link& l : model.links) {
-    if (wheel_links.count(l.name) || !l.inertial) continue;
-    const Eigen::Isometry3d X_RI = model.LinkPoseInRoot(l.name) * l.inertial->X_LI;
-    const Eigen::Matrix3d R = X_RI.linear();
-    const Eigen::Vector3d d = X_RI.translation() - com;
-    inertia +=
-        R * l.inertial->inertia * R.transpose() +
-        l.inertial->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  for (const Inertial& p : parts) {
+    const Eigen::Matrix3d R = p.X_LI.linear();
+    const Eigen::Vector3d d = p.X_LI.translation() - com;
+    inertia += R * p.inertia * R.transpose() +
+               p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
   Eigen::Matrix3d axes = eig.eigenvectors();

@@ -27,9 +27,11 @@ struct ChassisMass {
   Eigen::Isometry3d X_RP = Eigen::Isometry3d::Identity();  // principal frame at the COM, in root
   Eigen::Vector3d principal = Eigen::Vector3d::Zero();     // principal moments [kg m^2]
 };
-/// Sums the URDF inertials (parallel-axis theorem) and diagonalises. Throws InputError when the
-/// chassis has no mass.
-ChassisMass ComputeChassisMass(const RobotModel& model, const std::set<std::string>& wheel_links);
+/// Sums the URDF inertials and `extra` masses (a payload, each about its own COM in the root frame)
+/// by the parallel-axis theorem and diagonalises. Throws InputError when the chassis links have
+/// no mass.
+ChassisMass ComputeChassisMass(const RobotModel& model, const std::set<std::string>& wheel_links,
+                               const std::vector<Inertial>& extra = {});
 
 /// The wheel on `joint`: its tyre (first collision, cylinder or sphere), mass and side; sets
 /// X_RW (wheel body frame in root, z along the spin axis) and `sign` (+1 when positive spin

@@ -19,16 +19,42 @@ constexpr double kMaxDriveableEdge = 1.0;
 /// side slopes; 15 holds it (see kCrossInertiaGain in vehicle.cpp) and keeps 150x real time.
 constexpr int kSolverIterations = 15;
 
-// Smooths contacts on the internal edges of triangle meshes so that wheels rolling across a
-// shared edge do not get a kick from the neighbouring triangle's edge normal.
-bool AdjustInternalEdgeContacts(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int part0,
-                                int index0, const btCollisionObjectWrapper* w1, int part1,
-                                int index1) {
+// The terrain's friction zones, when it has some, hang from its collision object.
+const std::vector<FrictionZone>* ZonesOf(const btCollisionObject* object) {
+  return static_cast<const std::vector<FrictionZone>*>(object->getUserPointer());
+}
+
+// Inside a friction zone the contact's friction is the other body's times the zone's, as Bullet
+// combines two bodies' frictions (btManifoldResult::calculateCombinedFriction) everywhere else.
+void ApplyFrictionZones(btManifoldPoint& cp, const btCollisionObject* a,
+                        const btCollisionObject* b) {
+  const std::vector<FrictionZone>* zones = ZonesOf(a);
+  const btCollisionObject* other = b;
+  if (zones == nullptr) {
+    zones = ZonesOf(b);
+    other = a;
+  }
+  if (zones == nullptr) return;
+  const btVector3& p = cp.getPositionWorldOnB();
+  for (const FrictionZone& zone : *zones) {
+    if (PolygonContains(zone.polygon, {p.x(), p.y()})) {
+      cp.m_combinedFriction = other->getFriction() * static_cast<btScalar>(zone.friction);
+      return;
+    }
+  }
+}
+
+// Bullet calls this for every contact point it adds or refreshes on a static body. It smooths
+// contacts on the internal edges of triangle meshes, so that wheels rolling across a shared edge
+// do not get a kick from the neighbouring triangle's edge normal, and applies friction zones.
+bool OnContactPoint(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int part0, int index0,
+                    const btCollisionObjectWrapper* w1, int part1, int index1) {
   if (w1->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE) {
     btAdjustInternalEdgeContacts(cp, w1, w0, part1, index1);
   } else if (w0->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE) {
     btAdjustInternalEdgeContacts(cp, w0, w1, part0, index0);
   }
+  ApplyFrictionZones(cp, w0->getCollisionObject(), w1->getCollisionObject());
   return true;
 }
 
@@ -180,7 +206,7 @@ World::World(const WorldSpec& spec) : bullet_(std::make_unique<BulletState>()) {
                                                          w.solver.get(), w.configuration.get());
   w.dynamics->setGravity(btVector3(0, 0, static_cast<btScalar>(-spec.physics.gravity)));
   w.dynamics->getSolverInfo().m_numIterations = kSolverIterations;
-  gContactAddedCallback = &AdjustInternalEdgeContacts;
+  gContactAddedCallback = &OnContactPoint;
 
   WorldBody terrain;
   terrain.name = "terrain";
@@ -192,6 +218,7 @@ World::World(const WorldSpec& spec) : bullet_(std::make_unique<BulletState>()) {
   w.bodies.push_back(std::move(terrain));
   w.statics.resize(1);
   BuildStatic(w.bodies[0], 0, w.statics[0]);
+  if (!w.spec.terrain.zones.empty()) w.statics[0].object->setUserPointer(&w.spec.terrain.zones);
   w.dynamics->addCollisionObject(w.statics[0].object.get());
 
   for (const ObjectSpec& o : spec.objects) {

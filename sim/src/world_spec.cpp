@@ -9,8 +9,8 @@
 #include "autoscan/core/paths.h"
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/lidar_spec.h"
-#include "resource_uri.h"
 #include "autoscan/sim/yaml_fields.h"
+#include "resource_uri.h"
 
 namespace autoscan::sim {
 namespace {
@@ -153,10 +153,79 @@ HeightmapSpec ReadHeightmap(const Fields& f, const PathBase& base) {
   return h;
 }
 
+// A list of at least three finite [x, y] corners enclosing some area.
+std::vector<Eigen::Vector2d> ReadPolygon(const Fields& f, const std::string& key) {
+  const YAML::Node list = f.Child(key);
+  if (!list.IsSequence() || list.size() < 3) {
+    f.Fail(key, ": must be a list of at least 3 [x, y] corners");
+  }
+  std::vector<Eigen::Vector2d> polygon;
+  for (const auto& corner : list) {
+    const std::string at = detail::LocateNode(corner, f.file()) + ": " + f.where() + "." + key;
+    if (!corner.IsSequence() || corner.size() != 2)
+      throw InputError(at + ": each corner is [x, y]");
+    const double x = corner[0].as<double>();
+    const double y = corner[1].as<double>();
+    if (!std::isfinite(x) || !std::isfinite(y)) throw InputError(at + ": corners must be finite");
+    polygon.emplace_back(x, y);
+  }
+  if (PolygonArea(polygon) <= 0.0) {
+    f.Fail(key, ": encloses no area (corners repeat or lie on a line)");
+  }
+  return polygon;
+}
+
+FrictionZone ReadFrictionZone(const YAML::Node& node, const std::string& file, std::size_t index) {
+  const Fields f(node, file, "terrain.zones[" + std::to_string(index) + "]",
+                 {"name", "polygon", "material", "friction"});
+  if (f.Has("material") == f.Has("friction")) {
+    f.Fail("", ": give exactly one of material (a name: mud, gravel, ...) or friction (a number)");
+  }
+  FrictionZone z;
+  if (f.Has("friction")) {
+    z.friction = f.RequiredNumber("friction", core::Range::NonNegative());
+    z.name = "zone " + std::to_string(index);
+  } else {
+    const std::string material = f.RequiredString("material");
+    std::vector<std::string> names;
+    for (const GroundMaterial& m : GroundMaterials()) {
+      if (material == m.name) z.friction = m.friction;
+      names.emplace_back(m.name);
+    }
+    if (std::find(names.begin(), names.end(), material) == names.end()) {
+      const std::string guess = core::DidYouMean(material, names);
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      f.Fail("material", " = '" + material + "': unknown material" +
+                             (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
+                             " (one of " + list + ", or give friction: a number)");
+    }
+    z.name = material;
+  }
+  z.name = f.String("name", z.name);
+  z.polygon = ReadPolygon(f, "polygon");
+  return z;
+}
+
+std::vector<FrictionZone> ReadFrictionZones(const Fields& f) {
+  std::vector<FrictionZone> zones;
+  if (!f.Has("zones")) return zones;
+  const YAML::Node list = f.Child("zones");
+  if (!list.IsSequence()) {
+    f.Fail("zones", ": must be a list of {polygon: [[x, y], ...], material: NAME or friction: N}");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    zones.push_back(ReadFrictionZone(list[i], f.file(), i));
+  }
+  return zones;
+}
+
 TerrainSpec ReadTerrain(const YAML::Node& node, const std::string& file, const PathBase& base) {
-  const Fields f(node, file, "terrain", {"plane", "heightfield", "heightmap", "mesh", "friction"});
+  const Fields f(node, file, "terrain",
+                 {"plane", "heightfield", "heightmap", "mesh", "friction", "zones"});
   TerrainSpec t;
   t.friction = f.Number("friction", 1.0, core::Range::NonNegative());
+  t.zones = ReadFrictionZones(f);
   const int kinds = f.Has("plane") + f.Has("heightfield") + f.Has("heightmap") + f.Has("mesh");
   if (kinds != 1) {
     f.Fail("", ": give exactly one of plane, heightfield, heightmap or mesh (found " +
@@ -357,25 +426,8 @@ RegionSpec ReadRegion(const YAML::Node& node, const std::string& file) {
     r.radius = d.RequiredNumber("radius", core::Range::Positive());
     return r;
   }
-  const YAML::Node list = f.Child("polygon");
-  if (!list.IsSequence() || list.size() < 3) {
-    f.Fail("polygon", ": must be a list of at least 3 [x, y] corners");
-  }
   r.kind = RegionSpec::Kind::kPolygon;
-  for (const auto& corner : list) {
-    if (!corner.IsSequence() || corner.size() != 2) {
-      throw InputError(detail::LocateNode(corner, file) +
-                       ": region.polygon: each corner is [x, y]");
-    }
-    const double x = corner[0].as<double>();
-    const double y = corner[1].as<double>();
-    if (!std::isfinite(x) || !std::isfinite(y)) {
-      throw InputError(detail::LocateNode(corner, file) +
-                       ": region.polygon: corners must be finite");
-    }
-    r.polygon.emplace_back(x, y);
-  }
-  if (r.Area() <= 0.0) f.Fail("polygon", ": encloses no area (corners repeat or lie on a line)");
+  r.polygon = ReadPolygon(f, "polygon");
   return r;
 }
 
@@ -391,8 +443,7 @@ const char* SemanticClassName(SemanticClass c) {
   return SemanticClassNames()[static_cast<std::size_t>(c)].c_str();
 }
 
-double RegionSpec::Area() const {
-  if (kind == Kind::kDisc) return std::numbers::pi * radius * radius;
+double PolygonArea(const std::vector<Eigen::Vector2d>& polygon) {
   double twice = 0.0;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Eigen::Vector2d& a = polygon[i];
@@ -402,8 +453,7 @@ double RegionSpec::Area() const {
   return 0.5 * std::abs(twice);
 }
 
-bool RegionSpec::Contains(const Eigen::Vector2d& p) const {
-  if (kind == Kind::kDisc) return (p - center).squaredNorm() <= radius * radius;
+bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
     const Eigen::Vector2d& a = polygon[i];
@@ -414,6 +464,33 @@ bool RegionSpec::Contains(const Eigen::Vector2d& p) const {
     }
   }
   return inside;
+}
+
+double RegionSpec::Area() const {
+  if (kind == Kind::kDisc) return std::numbers::pi * radius * radius;
+  return PolygonArea(polygon);
+}
+
+bool RegionSpec::Contains(const Eigen::Vector2d& p) const {
+  if (kind == Kind::kDisc) return (p - center).squaredNorm() <= radius * radius;
+  return PolygonContains(polygon, p);
+}
+
+const std::vector<GroundMaterial>& GroundMaterials() {
+  // Peak tyre-road adhesion coefficients from J. Y. Wong, Theory of Ground Vehicles (Wiley), the
+  // table of average coefficients of road adhesion in Ch. 1; wet grass is ours.
+  static const std::vector<GroundMaterial> materials = {
+      {"dry-asphalt", 0.85, "Wong, asphalt and concrete (dry): 0.8-0.9"},
+      {"wet-asphalt", 0.6, "Wong, asphalt (wet): 0.5-0.7"},
+      {"gravel", 0.6, "Wong, gravel: 0.6"},
+      {"dry-earth", 0.68, "Wong, earth road (dry): 0.68"},
+      {"mud", 0.55, "Wong, earth road (wet): 0.55; a soft mud that sinks is not modelled"},
+      {"wet-grass", 0.35,
+       "ours: no published figure found; between packed snow and wet earth, an assumption"},
+      {"packed-snow", 0.2, "Wong, snow (hard-packed): 0.2"},
+      {"ice", 0.1, "Wong, ice: 0.1"},
+  };
+  return materials;
 }
 
 WorldSpec LoadWorldSpec(const std::string& path) {

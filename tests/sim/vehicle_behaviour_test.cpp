@@ -115,6 +115,41 @@ TEST(VehicleBehaviour, ACommandLatencyDelaysTheMotors) {
   EXPECT_THROW(bad.robot.drive.Validate(), core::InputError);
 }
 
+// A friction zone acts at the wheel contacts inside its polygon and nowhere else: on ice
+// (mu 0.1) the 3 m/s^2 ramp to 1 m/s asks for more grip than there is (0.31 g) and the wheels
+// spin; the same zone away from the robot changes nothing, bit for bit.
+TEST(VehicleBehaviour, AFrictionZoneSlipsTheWheelsInsideItOnly) {
+  struct Run {
+    double max_slip = 0.0;
+    Eigen::Vector3d end;
+  };
+  auto drive = [](const std::vector<Eigen::Vector2d>& ice) {
+    WorldSpec spec = World("flat");
+    if (!ice.empty()) spec.terrain.zones.push_back({"ice", ice, 0.1});
+    Simulation sim(spec);
+    sim.Settle(1.0);
+    sim.vehicle().SetCommand({1.0, 0.0});
+    Run r;
+    const double end = sim.time() + 3.0;
+    while (sim.time() < end) {
+      sim.Step();
+      r.max_slip = std::max(r.max_slip, sim.vehicle().state().slip);
+    }
+    r.end = Position(sim);
+    return r;
+  };
+  const Run dry = drive({});
+  const Run on_ice = drive({{-5, -5}, {30, -5}, {30, 5}, {-5, 5}});
+  const Run ice_elsewhere = drive({{-30, 20}, {-20, 20}, {-20, 30}});
+  std::printf(
+      "1 m/s from rest, 3 s: largest wheel slip %.3f m/s dry, %.3f on ice; %.2f m, %.2f m\n",
+      dry.max_slip, on_ice.max_slip, dry.end.x(), on_ice.end.x());
+  EXPECT_GT(on_ice.max_slip, 3.0 * dry.max_slip);
+  EXPECT_LT(on_ice.end.x(), dry.end.x() - 0.1);  // it got away slower
+  EXPECT_EQ(ice_elsewhere.end, dry.end);
+  EXPECT_EQ(ice_elsewhere.max_slip, dry.max_slip);
+}
+
 TEST(VehicleBehaviour, StopsWithinOneSecond) {
   Simulation sim(World("flat"));
   sim.Settle();
@@ -144,8 +179,9 @@ struct RampResult {
 };
 
 // Drives at 0.5 m/s up the ramp of the lane at y, until the base is on its flat top.
-RampResult ClimbRamp(const std::string& ramp_name) {
+RampResult ClimbRamp(const std::string& ramp_name, double payload_mass = 0.0) {
   WorldSpec spec = World("ramps");
+  spec.robot.drive.payload_mass = payload_mass;
   const ObjectSpec* ramp = nullptr;
   for (const ObjectSpec& o : spec.objects) {
     if (o.name == ramp_name) ramp = &o;
@@ -184,6 +220,17 @@ TEST(VehicleBehaviour, ClimbsTenTwentyAndThirtyDegreeRamps) {
     EXPECT_TRUE(r.reached_top) << name;
     EXPECT_TRUE(r.upright) << name;
   }
+}
+
+// A 75 kg payload (the Husky's rated maximum) on the top plate: 121 kg on 30 degrees needs
+// 121 x 9.81 x sin 30 x 0.1651 / 4 = 24.5 N m per wheel, more than the motors' 20.
+TEST(VehicleBehaviour, APayloadWeighsTheRobotDownToItsTorqueLimit) {
+  WorldSpec spec = World("flat");
+  const double bare = Simulation(spec).vehicle().mass();
+  spec.robot.drive.payload_mass = 75.0;
+  EXPECT_NEAR(Simulation(spec).vehicle().mass(), bare + 75.0, 1e-9);
+  EXPECT_TRUE(ClimbRamp("ramp_20", 75.0).reached_top);
+  EXPECT_FALSE(ClimbRamp("ramp_30", 75.0).reached_top);
 }
 
 TEST(VehicleBehaviour, CannotClimbARampSteeperThanFriction) {

@@ -173,6 +173,40 @@ TEST_F(WorldSpecTest, DegenerateRegionIsRejected) {
   EXPECT_NE(e.find("encloses no area"), std::string::npos) << e;
 }
 
+TEST_F(WorldSpecTest, FrictionZonesNameAMaterialOrAFriction) {
+  const std::string path = dir_.Write("z.yaml", R"(
+terrain:
+  plane: {}
+  zones:
+    - {material: ice, polygon: [[0, 0], [4, 0], [4, 4]]}
+    - {name: puddle, friction: 0.3, polygon: [[10, 0], [12, 0], [12, 2], [10, 2]]}
+)");
+  const WorldSpec w = LoadWorldSpec(path);
+  ASSERT_EQ(w.terrain.zones.size(), 2u);
+  EXPECT_EQ(w.terrain.zones[0].name, "ice");
+  EXPECT_EQ(w.terrain.zones[0].friction, 0.1);
+  EXPECT_EQ(w.terrain.zones[1].name, "puddle");
+  EXPECT_EQ(w.terrain.zones[1].friction, 0.3);
+  EXPECT_TRUE(PolygonContains(w.terrain.zones[1].polygon, {11, 1}));
+  EXPECT_FALSE(PolygonContains(w.terrain.zones[1].polygon, {13, 1}));
+
+  const std::string zone = "terrain:\n  plane: {}\n  zones:\n    - ";
+  const std::string square = "polygon: [[0, 0], [1, 0], [1, 1]]";
+  std::string e = Load(zone + "{material: mudd, " + square + "}\n");
+  EXPECT_NE(e.find("terrain.zones[0].material = 'mudd': unknown material; did you mean 'mud'?"),
+            std::string::npos)
+      << e;
+  e = Load(zone + "{material: mud, friction: 0.2, " + square + "}\n");
+  EXPECT_NE(e.find("exactly one of material"), std::string::npos) << e;
+  e = Load(zone + "{friction: -1, " + square + "}\n");
+  EXPECT_NE(e.find("terrain.zones[0].friction"), std::string::npos) << e;
+  e = Load(zone + "{friction: 0.5, polygon: [[0, 0], [1, 0]]}\n");
+  EXPECT_NE(e.find("terrain.zones[0].polygon: must be a list of at least 3"), std::string::npos)
+      << e;
+  e = Load(zone + "{friction: 0.5, polygon: [[0, 0], [1, .nan], [1, 1]]}\n");
+  EXPECT_NE(e.find("corners must be finite"), std::string::npos) << e;
+}
+
 TEST(WorldSpec, PathsThroughASymlinkedFolderStillNameTheirFiles) {
   // A worlds folder reached through a symbolic link: "LINK/../robots" is the link target's
   // sibling, not the link's; the sensor preset and the robot beside the worlds folder are found.

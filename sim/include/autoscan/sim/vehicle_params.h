@@ -17,6 +17,10 @@ struct VehicleParams {
   double max_angular_accel = 6.0;
   double wheel_friction = 1.0;
   double command_latency = 0.0;  // [s] from a command to the motors
+  double payload_mass = 0.0;     // [kg] a load fixed to the chassis, 0: none
+  double payload_x = 0.0;        // its centre of mass in the root link frame [m]
+  double payload_y = 0.0;
+  double payload_z = 0.3;
   // What the robot can drive over, for planners (trial::PlannerSetup::limits).
   double max_step = 0.08;
   double max_slope_deg = 30.0;

@@ -21,6 +21,30 @@ const char* SemanticClassName(SemanticClass c);
 /// All class names, in enum order.
 const std::vector<std::string>& SemanticClassNames();
 
+/// Area of a polygon given by its corners, either winding [m^2].
+double PolygonArea(const std::vector<Eigen::Vector2d>& polygon);
+/// Whether p lies inside the polygon (even-odd rule).
+bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+
+/// A ground surface with its tyre friction coefficient and where the figure comes from.
+struct GroundMaterial {
+  const char* name;
+  double friction;
+  const char* source;
+};
+/// The materials a friction zone may name (docs/worlds.md lists them with their sources).
+const std::vector<GroundMaterial>& GroundMaterials();
+
+/// A patch of the terrain with its own friction (mud, wet grass, gravel): inside the polygon,
+/// seen from above, a wheel's contact with the terrain gets wheel_friction x `friction` in place
+/// of wheel_friction x terrain.friction. Zones apply to the terrain only, the first that holds a
+/// contact point winning.
+struct FrictionZone {
+  std::string name;                      // the file's name, else its material's
+  std::vector<Eigen::Vector2d> polygon;  // corners in the world's x-y plane [m], >= 3
+  double friction = 1.0;                 // >= 0
+};
+
 struct TerrainSpec {
   enum class Kind { kPlane, kHeightfield, kHeightmap, kMesh };
   Kind kind = Kind::kPlane;
@@ -32,6 +56,7 @@ struct TerrainSpec {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // plane or mesh offset [m]
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // plane or mesh rotation [rad]
   double friction = 1.0;                               // >= 0
+  std::vector<FrictionZone> zones;                     // patches with their own friction
 };
 
 struct ObjectSpec {
