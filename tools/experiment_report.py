@@ -18,16 +18,9 @@ import statistics
 import sys
 import tempfile
 
-try:
-    import matplotlib
+import plotting
 
-    matplotlib.use("Agg")
-    # The same trials give the same files: SVG ids from a fixed salt, no dates in the metadata.
-    matplotlib.rcParams["svg.hashsalt"] = "autoscan"
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit("autoscan: error: experiment report needs matplotlib: install python3-matplotlib "
-             "(bash tools/setup.sh does)")
+plt = plotting.pyplot("experiment report")
 
 GROUP_KEYS = ["world", "planner", "tracker", "sensor", "budget_kind", "budget", "path",
               "settings"]
@@ -109,6 +102,16 @@ def read_progress(path):
         return []
     with open(path, newline="") as f:
         return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def read_course(path):
+    """A path CSV's (x, y) points ('#' lines skipped, a header first); [] when unreadable."""
+    try:
+        with open(path, newline="") as f:
+            lines = [line for line in f if line.strip() and not line.startswith("#")]
+        return [(float(r["x"]), float(r["y"])) for r in csv.DictReader(lines)]
+    except (OSError, KeyError, ValueError):
+        return []
 
 
 def load_trials(folder):
@@ -216,12 +219,7 @@ def finish(fig, ax, xlabel, ylabel, title, legend_size, plots, stem, outside=Fal
     else:
         ax.legend(fontsize=legend_size)
     fig.tight_layout()
-    for extension in ("png", "svg"):
-        partial = os.path.join(plots, f".partial-{stem}.{extension}")
-        metadata = {"Date": None} if extension == "svg" else {}
-        fig.savefig(partial, dpi=110, format=extension, metadata=metadata)
-        os.replace(partial, os.path.join(plots, f"{stem}.{extension}"))
-    plt.close(fig)
+    plotting.save(plt, fig, plots, stem)
 
 
 def draw_curves(trials, plots, world):
@@ -284,6 +282,20 @@ def draw_tracking(trials, plots):
         finish(fig, ax, "time [s]", "forward speed [m/s]",
                title + (f"\nall with {common}" if common else ""), 7, plots, stem, outside)
         figures.append((stem, f"{world}, {path}: forward speed over time"))
+        fig, ax, outside = new_figure(labels + ["the course"])
+        course = read_course((runs[0]["metrics"] or {}).get("path", ""))
+        if course:
+            ax.plot([p[0] for p in course], [p[1] for p in course], color="black", linewidth=4,
+                    alpha=0.25, label="the course")
+        for k, t in enumerate(runs):
+            ax.plot([row["x"] for row in t["tracking"]], [row["y"] for row in t["tracking"]],
+                    label=labels[k], linewidth=1, **style(k, len(runs)))
+        ax.set_aspect("equal", adjustable="datalim")
+        stem = f"{world}-{path}-driven"
+        title = f"{world}, {path}: the driven path over the course, from above"
+        finish(fig, ax, "x [m]", "y [m]", title + (f"\nall with {common}" if common else ""), 7,
+               plots, stem, outside)
+        figures.append((stem, f"{world}, {path}: the driven path over the course (top view)"))
     return figures
 
 

@@ -172,6 +172,9 @@ TEST(ExperimentCli, TrackSweepsRunAndReportCrossTrackErrors) {
   ASSERT_EQ(report.code, 0) << report.output;
   EXPECT_EQ(ReadFile(out / "report" / "plots" / "flat-dogleg-cross_track.png").substr(1, 3), "PNG");
   EXPECT_EQ(ReadFile(out / "report" / "plots" / "flat-dogleg-speed.png").substr(1, 3), "PNG");
+  // The top view draws the course beside the driven paths.
+  const std::string top = ReadFile(out / "report" / "plots" / "flat-dogleg-driven.svg");
+  EXPECT_NE(top.find("the course"), std::string::npos);
   const std::vector<std::string> trials = Lines(out / "report" / "trials.csv");
   ASSERT_EQ(trials.size(), 3u);
   EXPECT_NE(trials[0].find("cross_track_rms_m,cross_track_max_m"), std::string::npos);
