@@ -27,11 +27,13 @@ class WorldSpecTest : public ::testing::Test {
 };
 
 TEST_F(WorldSpecTest, ShippedWorldsLoad) {
-  for (const char* name : {"flat", "hills", "ramps", "valley"}) {
-    const WorldSpec w = LoadWorldSpec(test::SourcePath(std::string("worlds/") + name + ".yaml"));
-    EXPECT_EQ(w.name, name);
+  for (const std::string name : {"flat", "hills", "ramps", "valley", "tuning/side_slope",
+                                 "tuning/climb", "tuning/bumps", "tuning/mud"}) {
+    const WorldSpec w = LoadWorldSpec(test::SourcePath("worlds/" + name + ".yaml"));
+    EXPECT_EQ(w.name, name.substr(name.find('/') + 1));
     EXPECT_FALSE(w.robot.urdf.empty());
   }
+  EXPECT_EQ(LoadWorldSpec(test::SourcePath("worlds/tuning/mud.yaml")).terrain.zones.size(), 3u);
 }
 
 TEST_F(WorldSpecTest, ReadsEveryPart) {
