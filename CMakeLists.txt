@@ -31,6 +31,8 @@ find_package(GDAL 3 REQUIRED)
 find_package(sdformat12 REQUIRED)
 # The yardstick column of `autoscan bench lidar` (app/src/embree_reference.cpp).
 find_package(embree 3 REQUIRED)
+# NLopt: the derivative-free optimisers of `autoscan tune`.
+find_package(NLopt 2.7 REQUIRED)
 # PCD and PLY files (sim/src/pcl_files.cpp) and LiDAR odometry (trial/src/scan_registration.cpp):
 # the two files that include PCL.
 include(cmake/Pcl.cmake)

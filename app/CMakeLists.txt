@@ -8,6 +8,8 @@ add_executable(autoscan
   src/run_command.cpp
   src/drive_command.cpp
   src/track_command.cpp
+  src/tune_command.cpp
+  src/report_script.cpp
   src/world_command.cpp
   src/world_import_command.cpp
   src/scan_command.cpp

@@ -58,7 +58,7 @@ autoscan_add_test_suite(trial_tests
           trial/registry_test.cpp trial/scene_test.cpp trial/snapshot_test.cpp trial/spawn_test.cpp
           trial/supervisor_test.cpp trial/baselines_trial_test.cpp
           trial/tracking_test.cpp trial/trial_test.cpp trial/localization_test.cpp
-          trial/scan_registration_test.cpp trial/experiment_test.cpp
+          trial/scan_registration_test.cpp trial/experiment_test.cpp trial/tuning_test.cpp
   LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
 target_include_directories(trial_tests PRIVATE ${PROJECT_SOURCE_DIR}/trial/src)
 

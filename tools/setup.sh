@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages autoscan needs to build and test, only those missing
 # (slurm-wlm and munge: `experiment run --slurm` and its test on a one-node cluster;
-# python3-matplotlib: `experiment report`'s plots).
+# python3-matplotlib: `experiment report`'s plots; libnlopt-dev: `autoscan tune`'s optimiser).
 # Runs apt-get update at most once. Needs root (or sudo) when something is missing.
 set -euo pipefail
 
@@ -13,7 +13,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libqhull-dev libnanoflann-dev libgdal-dev libsdformat-dev libembree-dev liboctomap-dev libpolyclipping-dev
-  libpcl-dev
+  libpcl-dev libnlopt-dev
   slurm-wlm munge
   python3-matplotlib
 )

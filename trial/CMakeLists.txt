@@ -24,13 +24,17 @@ autoscan_add_module(trial
   src/spawn.cpp
   src/supervisor.cpp
   src/timeline.cpp
+  src/tracker_settings.cpp
   src/tracking.cpp
+  src/tune_folder.cpp
+  src/tuning.cpp
   src/trial.cpp
   src/trial_folder.cpp
 )
 target_link_libraries(autoscan_trial
   PUBLIC autoscan::core autoscan::sim autoscan::planner autoscan::render
   PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIBAV Threads::Threads autoscan_pcl_registration
+          NLopt::nlopt
           yaml-cpp)
 # PCL's registration templates are instantiated here, and GCC 12 warns inside them (Eigen's SVD,
 # an SSE load) at -O3; our own code keeps every warning.

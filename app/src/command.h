@@ -27,6 +27,7 @@ using Commands = std::vector<Command>;
 void AddRunCommand(CLI::App& app, Commands& commands);
 void AddDriveCommand(CLI::App& app, Commands& commands);
 void AddTrackCommand(CLI::App& app, Commands& commands);
+void AddTuneCommand(CLI::App& app, Commands& commands);
 void AddScanCommand(CLI::App& app, Commands& commands);
 void AddCloudCommand(CLI::App& app, Commands& commands);
 void AddRenderCommand(CLI::App& app, Commands& commands);

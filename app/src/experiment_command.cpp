@@ -14,6 +14,7 @@
 #include "command.h"
 #include "experiment_folder.h"
 #include "experiment_slurm.h"
+#include "report_script.h"
 #include "subprocess.h"
 #include "trial_workers.h"
 
@@ -237,29 +238,12 @@ void AddRunSubcommand(CLI::App& experiment, Commands& commands) {
                       }});
 }
 
-// The report is drawn by tools/experiment_report.py with matplotlib: Debian's python3 first (where
-// python3-matplotlib installs), else the python3 on PATH.
+// The report is drawn by tools/experiment_report.py with matplotlib.
 int Report(const ExperimentReportOptions& o) {
-  const fs::path script = fs::path(sim::DataDir()) / "tools" / "experiment_report.py";
-  if (!fs::is_regular_file(script)) {
-    throw core::InputError(script.string() + ": the report's script is missing (reinstall)");
-  }
-  std::error_code ec;
-  const std::string python = fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3";
-  std::vector<std::string> argv = {python, script.string(), o.dir};
-  if (!o.out.empty()) argv.insert(argv.end(), {"--out", o.out});
-  const CommandOutput r = RunProgram(argv);
-  if (r.code == 0) {
-    std::fputs(r.output.c_str(), stdout);
-    return kExitDone;
-  }
-  std::string message = r.output;
-  while (!message.empty() && message.back() == '\n') message.pop_back();
-  const std::string prefix = "autoscan: error: ";
-  if (message.rfind(prefix, 0) == 0 && message.find('\n') == std::string::npos) {
-    throw core::InputError(message.substr(prefix.size()));
-  }
-  throw core::Error("experiment report: " + script.string() + " failed: " + message);
+  std::vector<std::string> args = {o.dir};
+  if (!o.out.empty()) args.insert(args.end(), {"--out", o.out});
+  std::fputs(RunReportScript("experiment_report.py", args).c_str(), stdout);
+  return kExitDone;
 }
 
 void AddReportSubcommand(CLI::App& experiment, Commands& commands) {

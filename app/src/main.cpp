@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   AddRunCommand(app, commands);
   AddDriveCommand(app, commands);
   AddTrackCommand(app, commands);
+  AddTuneCommand(app, commands);
   AddWorldCommand(app, commands);
   AddBenchCommand(app, commands);
   AddExperimentCommand(app, commands);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "autoscan/core/errors.h"
+#include "autoscan/trial/tracker_settings.h"
 #include "autoscan/trial/trial_folder.h"
 #include "cli_args.h"
 #include "command.h"
@@ -24,12 +25,13 @@ struct RunOptions {
   bool quiet = false;
   std::string from;  // a trial folder to replay
   std::string localization = "truth";
+  std::string tracker_params;  // a settings file (tracker_settings.h)
 };
 
 // The flags that say what the trial is: a replay takes them all from the stored spec.
-const std::vector<std::string> kSpecFlags = {"world",   "--planner",     "--tracker",
-                                             "--robot", "--sensor",      "--seed",
-                                             "--param", "--localization"};
+const std::vector<std::string> kSpecFlags = {"world",   "--planner",      "--tracker",
+                                             "--robot", "--sensor",       "--seed",
+                                             "--param", "--localization", "--tracker-params"};
 
 void PrintProgress(const trial::TrialProgress& p) {
   std::fprintf(stderr,
@@ -57,6 +59,10 @@ trial::TrialSpec SpecOf(const RunOptions& o, const CLI::App& cmd) {
     std::vector<std::string> assignments = o.params;
     if (Given(cmd, "--localization")) assignments.push_back("localization.mode=" + o.localization);
     spec.params = ParseParams(assignments);
+    if (!o.tracker_params.empty()) {
+      trial::ApplyTrackerSettings(o.tracker_params, Given(cmd, "--tracker"), spec.tracker,
+                                  spec.params);
+    }
     spec.budget = o.budget.Resolve();
     spec.recorder.overlay = !o.no_overlay;
     return spec;
@@ -114,6 +120,9 @@ void AddRunCommand(CLI::App& app, Commands& commands) {
            "recording flags, --threads and --quiet may be given with it)");
   WithDefault(*cmd, "--planner", s.planner, "Scanning planner (listed below)");
   WithDefault(*cmd, "--tracker", s.tracker, "Path tracker (listed below)");
+  Optional(*cmd, "--tracker-params", o->tracker_params,
+           "A tracker and its params from a YAML file (what `autoscan tune` writes); --param "
+           "wins over it");
   Optional(*cmd, "--robot", s.robot, "URDF file instead of the world's robot");
   Optional(*cmd, "--sensor", s.sensor,
            "Sensor preset (pandar40p, vlp16, paper) or spec file instead of the world's");

@@ -6,6 +6,7 @@
 #include "autoscan/core/params.h"
 #include "autoscan/trial/path_tracker.h"
 #include "autoscan/trial/plan_files.h"
+#include "autoscan/trial/tracker_settings.h"
 #include "autoscan/trial/tracking.h"
 #include "cli_args.h"
 #include "command.h"
@@ -17,6 +18,7 @@ struct TrackOptions {
   trial::TrackingSpec spec;
   std::vector<std::string> params;
   std::vector<std::pair<std::string, double>> flag_values;  // --tracker.KEY flags, by key
+  std::string tracker_params;                               // a settings file (tracker_settings.h)
   std::string out;
   bool force = false;
   bool quiet = false;
@@ -29,6 +31,10 @@ int Run(TrackOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
     if (Given(cmd, "--" + key)) o.spec.params.emplace_back(key, value);
   }
   for (const auto& p : ParseParams(o.params)) o.spec.params.push_back(p);
+  if (!o.tracker_params.empty()) {
+    trial::ApplyTrackerSettings(o.tracker_params, Given(cmd, "--tracker"), o.spec.tracker,
+                                o.spec.params);
+  }
   o.spec.localization.mode = LocalizationModeOf(o.localization);
   o.spec.recorder.overlay = !o.no_overlay;
   for (const Eigen::Vector3d& p : trial::ReadPathCsv(o.spec.path_file)) {
@@ -60,6 +66,12 @@ void AddTrackCommand(CLI::App& app, Commands& commands) {
   WithDefault(*cmd, "--timeout", s.timeout, "Simulated seconds before giving up");
   WithDefault(*cmd, "--tracker", s.tracker, "Path tracker (autoscan run --help lists them)");
   WithDefault(*cmd, "--tracker.rate", s.rate, "Tracker rate [Hz]");
+  WithDefault(*cmd, "--physics-hz", s.physics_hz,
+              "Physics rate [Hz] in [30, 10000] instead of the world's physics.step_hz (0: the "
+              "world's)");
+  Optional(*cmd, "--tracker-params", o->tracker_params,
+           "A tracker and its params from a YAML file (what `autoscan tune` writes); the "
+           "--KEY flags and --param win over it");
   // One flag per parameter of every registered tracker, named by its key (a key of another
   // tracker than --tracker's is refused by name); --param takes any key.
   std::vector<core::ParamDoc> docs;

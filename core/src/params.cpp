@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace autoscan::core {
@@ -28,6 +29,15 @@ std::string FormatNumber(double v) {
   std::ostringstream out;
   out << v;
   return out.str();
+}
+
+std::string FormatExact(double v) {
+  char number[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(number, sizeof number, "%.*g", digits, v);
+    if (std::strtod(number, nullptr) == v) break;
+  }
+  return number;
 }
 
 double ParseFiniteNumber(const std::string& token, const std::string& where) {

@@ -206,7 +206,9 @@ World::World(const WorldSpec& spec) : bullet_(std::make_unique<BulletState>()) {
                                                          w.solver.get(), w.configuration.get());
   w.dynamics->setGravity(btVector3(0, 0, static_cast<btScalar>(-spec.physics.gravity)));
   w.dynamics->getSolverInfo().m_numIterations = kSolverIterations;
-  gContactAddedCallback = &OnContactPoint;
+  // Bullet's one global hook, set once for every world (several run at once on threads).
+  static const bool hooked = (gContactAddedCallback = &OnContactPoint, true);
+  (void)hooked;
 
   WorldBody terrain;
   terrain.name = "terrain";

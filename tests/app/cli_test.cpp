@@ -638,6 +638,66 @@ TEST(Cli, TrackRecordsAVideoOfTheRun) {
   EXPECT_EQ(ReadFile(dir.Path("plain/tracking.csv")), ReadFile(dir.Path("v/tracking.csv")));
 }
 
+// `tune` writes its folder; its best.yaml given to `track --tracker-params` drives the course as
+// the search did; a bad spec is one line, exit 2, and no folder.
+TEST(Cli, TuneWritesParamsThatTrackReplays) {
+  test::ScratchDir dir;
+  std::ofstream(dir.Path("corner.csv")) << "x,y\n0,0\n4,0\n6,3\n";
+  const std::string spec = dir.Path("t.yaml");
+  std::ofstream(spec) << "tracker: stanley\ntraining:\n  - {world: " << World("flat")
+                      << ", path: corner.csv}\nparams:\n  stanley.gain: {min: 0.5, max: 4}\n"
+                      << "evaluations: 5\n";
+  const Result r = RunAutoscan("tune " + spec + " --out " + dir.Path("tune") + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"best.yaml", "evaluations.csv", "courses.csv", "report.md", "summary.json",
+                        "convergence.svg", "convergence.png", "courses.svg"}) {
+    EXPECT_TRUE(fs::exists(dir.Path(std::string("tune/") + f))) << f;
+  }
+  const nlohmann::json summary = ReadJson(dir.Path("tune/summary.json"));
+  EXPECT_EQ(summary["evaluations"], 5);  // beside the defaults' evaluation 0
+  const std::string courses = ReadFile(dir.Path("tune/courses.csv"));
+  const std::size_t tuned = courses.find(",tuned,arrived,");
+  ASSERT_NE(tuned, std::string::npos) << courses;
+  const double rms = std::stod(courses.substr(tuned + std::string(",tuned,arrived,").size()));
+  const Result track = RunAutoscan("track " + World("flat") + " --path " + dir.Path("corner.csv") +
+                                   " --tracker-params " + dir.Path("tune/best.yaml") +
+                                   " --quiet --out " + dir.Path("track"));
+  ASSERT_EQ(track.code, 0) << track.output;
+  const nlohmann::json s = ReadJson(dir.Path("track/summary.json"));
+  EXPECT_EQ(s["tracker"], "stanley");
+  EXPECT_NEAR(s["cross_track_rms_m"].get<double>(), rms, 1e-12);
+
+  std::ofstream(dir.Path("bad.yaml"))
+      << "tracker: stanley\ntraining:\n  - {world: " << World("flat") << ", path: corner.csv}\n"
+      << "params:\n  stanley.gain: {min: 0, max: 4}\n";
+  const Result bad = RunAutoscan("tune " + dir.Path("bad.yaml") + " --out " + dir.Path("bad"));
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("params.stanley.gain.min"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir.Path("bad")));
+}
+
+// SIGINT during a long search: the folder holds the best so far, status interrupted, exit 3.
+TEST(Cli, InterruptedTuneWritesTheBestSoFar) {
+  test::ScratchDir dir;
+  std::ofstream(dir.Path("corner.csv")) << "x,y\n0,0\n4,0\n6,3\n";
+  std::ofstream(dir.Path("t.yaml"))
+      << "training:\n  - {world: " << World("flat") << ", path: corner.csv}\nparams:\n"
+      << "  tracker.lookahead-time: {min: 0.2, max: 2}\n"
+      << "evaluations: 100000\ntolerance: 0\n";
+  const std::string command = "timeout --preserve-status -s INT 3 " +
+                              std::string(AUTOSCAN_TEST_BINARY) + " tune " + dir.Path("t.yaml") +
+                              " --quiet --out " + dir.Path("tune");
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  const nlohmann::json s = ReadJson(dir.Path("tune/summary.json"));
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_GT(s["evaluations"].get<int>(), 0);
+  EXPECT_LT(s["evaluations"].get<int>(), 100000);
+  EXPECT_NE(ReadFile(dir.Path("tune/best.yaml")).find("tracker.lookahead-time: "),
+            std::string::npos);
+}
+
 TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
   test::ScratchDir dir;
   const Result r = RunAutoscan(

@@ -196,6 +196,7 @@ TEST(Experiment, TheShippedSpecsLoad) {
   int specs = 0;
   for (const auto& entry : fs::recursive_directory_iterator(test::SourcePath("experiments"))) {
     if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().parent_path().filename() == "tuning") continue;  // tuning specs: tune's
     ++specs;
     const Experiment e = LoadExperiment(entry.path().string());
     EXPECT_FALSE(e.trials.empty()) << entry.path();

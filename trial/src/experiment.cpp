@@ -14,6 +14,7 @@
 #include "autoscan/trial/path_tracker.h"
 #include "autoscan/trial/plan_files.h"
 #include "file_hash.h"
+#include "spec_paths.h"
 
 namespace autoscan::trial {
 namespace {
@@ -30,18 +31,6 @@ constexpr std::size_t kMaxTrials = 100000;  // a grid beyond this is a typo, not
 [[noreturn]] void FailAt(const YAML::Node& node, const std::string& file,
                          const std::string& message) {
   throw core::InputError(LocateNode(node, file) + ": " + message);
-}
-
-// A relative path: against the spec's folder where the file is there, else against autoscan's
-// data folder (worlds/..., robots/...), else as given (the current directory).
-std::string Resolve(const std::string& path, const fs::path& spec_dir) {
-  const fs::path p(path);
-  if (p.is_absolute()) return path;
-  for (const fs::path& base : {spec_dir, fs::path(sim::DataDir())}) {
-    std::error_code ec;
-    if (fs::is_regular_file(base / p, ec)) return (base / p).lexically_normal().string();
-  }
-  return path;
 }
 
 // A value as a list of scalars: one scalar, or a sequence of them (`where` names it).
@@ -231,13 +220,7 @@ std::string SettingText(const Setting& s, const std::vector<core::ParamDoc>& doc
     if (doc != docs.end() && index < doc->choices.size() && value == static_cast<double>(index)) {
       shown = doc->choices[index];
     } else {
-      // The shortest text that reads back as the same double (0.6, not 0.59999999999999998).
-      char number[32];
-      for (int digits = 15; digits <= 17; ++digits) {
-        std::snprintf(number, sizeof number, "%.*g", digits, value);
-        if (std::strtod(number, nullptr) == value) break;
-      }
-      shown = number;
+      shown = core::FormatExact(value);
     }
     text.append(text.empty() ? "" : ";").append(key).append("=").append(shown);
   }
@@ -348,7 +331,7 @@ void ExpandRuns(const Fields& f, Common& c, Experiment& e) {
   const fs::path dir = fs::path(f.file()).parent_path();
   std::vector<std::string> sensors;
   for (const std::string& s : Strings(f, "sensors", {""})) {
-    sensors.push_back(s.empty() ? s : Resolve(s, dir));
+    sensors.push_back(s.empty() ? s : ResolveSpecPath(s, dir));
   }
   const std::vector<std::string> listed = Strings(f, "planners", {"paper"});
   CheckNames(f, listed, {});
@@ -426,7 +409,7 @@ void ExpandTracks(const Fields& f, Common& c, Experiment& e) {
   const fs::path dir = fs::path(f.file()).parent_path();
   std::vector<std::pair<std::string, std::vector<Eigen::Vector2d>>> paths;
   for (const std::string& p : Strings(f, "paths", {})) {
-    const std::string file = Resolve(p, dir);
+    const std::string file = ResolveSpecPath(p, dir);
     std::vector<Eigen::Vector2d> points;
     try {
       for (const Eigen::Vector3d& q : ReadPathCsv(file)) points.push_back(q.head<2>());
@@ -483,7 +466,7 @@ Experiment LoadExperiment(const std::string& file) {
   const fs::path dir = fs::path(file).parent_path();
   if (!f.Has("worlds")) f.Fail("", ": no worlds: give worlds: [FILE, ...]");
   Common c;
-  for (const std::string& w : Strings(f, "worlds", {})) c.worlds.push_back(Resolve(w, dir));
+  for (const std::string& w : Strings(f, "worlds", {})) c.worlds.push_back(ResolveSpecPath(w, dir));
   c.trackers = Strings(f, "trackers", {"pure-pursuit"});
   CheckNames(f, {}, c.trackers);
   c.docs = AllParamDocs();

@@ -87,6 +87,9 @@ std::vector<Eigen::Vector3f> PathOnGround(const std::vector<Eigen::Vector2d>& pa
 ParamValues ValidateTrackingSpec(const TrackingSpec& spec) {
   if (!(spec.rate > 0)) throw core::InputError("--tracker.rate must be > 0 Hz");
   if (!(spec.timeout > 0)) throw core::InputError("--timeout must be > 0 seconds");
+  if (spec.physics_hz != 0.0 && !(spec.physics_hz >= 30.0 && spec.physics_hz <= 10000.0)) {
+    throw core::InputError("--physics-hz must be in [30, 10000] (0: the world's physics.step_hz)");
+  }
   const TrackerEntry& entry = FindTracker(spec.tracker);
   ParamValues values = entry.resolve(spec.params);
   for (const auto& [key, value] : spec.params) {
@@ -102,18 +105,33 @@ ParamValues ValidateTrackingSpec(const TrackingSpec& spec) {
   return values;
 }
 
-TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string& out, bool force,
-                                    std::stop_token stop) {
-  const ParamValues values = ValidateTrackingSpec(spec);
+namespace {
+
+// One run of a tracking spec, everything its files are made of.
+struct TrackingRun {
+  TrackingSummary summary;
+  ParamValues values;
+  std::string world_file;
+  std::vector<TimelineRow> rows;
+  Errors errors;
+  nlohmann::json localization;
+  double wall_s = 0.0;
+  double physics_step = 0.0;  // [s]
+};
+
+TrackingRun Drive(const TrackingSpec& spec, TrialRecorder* recorder, std::stop_token stop) {
+  TrackingRun run;
+  run.values = ValidateTrackingSpec(spec);
   const TrackerEntry& entry = FindTracker(spec.tracker);
   sim::WorldSpec world = sim::LoadWorldSpec(spec.world);
+  if (spec.physics_hz > 0.0) world.physics.step_hz = spec.physics_hz;
+  run.world_file = world.file;
   std::unique_ptr<PathTracker> tracker = entry.make(spec.params)(spec.path);
   const std::vector<Eigen::Vector2d>& path = spec.path;
   world.robot.spawn = {path[0].x(), path[0].y(),
                        std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x())};
-  core::StagedDir dir(out, force);
-  std::unique_ptr<TrialRecorder> recorder = StartRecorder(spec.recorder, out, dir);
   sim::Simulation simulation(world);
+  run.physics_step = simulation.world().step();
   simulation.Settle();
   if (recorder) recorder->SetPlan(PathOnGround(path, simulation.world()), {});
   const sim::Vehicle& vehicle = simulation.vehicle();
@@ -128,12 +146,13 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
   }
   Localizer localizer(vehicle, spec.localization, 0, X_RL);
   const auto wall_start = std::chrono::steady_clock::now();
-  std::vector<TimelineRow> rows;
-  Errors errors;
+  std::vector<TimelineRow>& rows = run.rows;
+  Errors& errors = run.errors;
   const double start = simulation.time();
   double next = start, slip_sum = 0;
   long steps = 0;
-  TrackingSummary summary{"timeout", "did not reach the end within --timeout"};
+  TrackingSummary& summary = run.summary;
+  summary = {"timeout", "did not reach the end within --timeout"};
   while (simulation.time() - start < spec.timeout) {
     if (simulation.time() >= next - 1e-9) {
       next += 1.0 / spec.rate;
@@ -168,36 +187,59 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
   if (rows.empty() || rows.back().t != simulation.time()) {
     rows.push_back({simulation.time(), vehicle.state(), {}, localizer.X_WR()});
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.time_s = simulation.time() - start;
   summary.cross_track_rms_m = errors.Rms(errors.sum_ct2);
   summary.cross_track_max_m = errors.max_ct;
+  summary.heading_error_rms_rad = errors.Rms(errors.sum_he2);
+  summary.speed_error_rms_m_s = errors.Rms(errors.sum_se2);
+  summary.mean_slip_m_s = steps > 0 ? slip_sum / static_cast<double>(steps) : 0.0;
+  summary.energy_j = vehicle.state().energy;
+  summary.distance_m = vehicle.state().distance;
+  run.localization =
+      LocalizationJson(spec.localization.mode, CompareRows(rows), localizer.registrations());
+  return run;
+}
+
+}  // namespace
+
+TrackingSummary RunTracking(const TrackingSpec& spec, std::stop_token stop) {
+  return Drive(spec, nullptr, stop).summary;
+}
+
+TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string& out, bool force,
+                                    std::stop_token stop) {
+  ValidateTrackingSpec(spec);
+  sim::LoadWorldSpec(spec.world);  // bad input is reported before a folder is made
+  core::StagedDir dir(out, force);
+  std::unique_ptr<TrialRecorder> recorder = StartRecorder(spec.recorder, out, dir);
+  const TrackingRun run = Drive(spec, recorder.get(), stop);
+  const TrackingSummary& summary = run.summary;
   nlohmann::json params = nlohmann::json::object();
-  for (const auto& [key, value] : values) params[key] = value;
+  for (const auto& [key, value] : run.values) params[key] = value;
   nlohmann::json json = {
       {"kind", "autoscan tracking"},
       {"autoscan_version", core::VersionString()},
-      {"world", world.file},
+      {"world", run.world_file},
       {"path", spec.path_file},
-      {"path_length_m", PathLength(path)},
+      {"path_length_m", PathLength(spec.path)},
       {"status", summary.status},
       {"reason", summary.reason},
       {"time_to_finish_s", summary.time_s},
-      {"distance_m", vehicle.state().distance},
+      {"distance_m", summary.distance_m},
       {"cross_track_rms_m", summary.cross_track_rms_m},
       {"cross_track_max_m", summary.cross_track_max_m},
-      {"heading_error_rms_rad", errors.Rms(errors.sum_he2)},
-      {"speed_error_rms_m_s", errors.Rms(errors.sum_se2)},
-      {"mean_slip_m_s", steps > 0 ? slip_sum / static_cast<double>(steps) : 0.0},
-      {"energy_j", vehicle.state().energy},
+      {"heading_error_rms_rad", summary.heading_error_rms_rad},
+      {"speed_error_rms_m_s", summary.speed_error_rms_m_s},
+      {"mean_slip_m_s", summary.mean_slip_m_s},
+      {"energy_j", summary.energy_j},
       {"tracker_hz", spec.rate},
+      {"physics_hz", 1.0 / run.physics_step},
       {"tracker", spec.tracker},
-      {"localization",
-       LocalizationJson(spec.localization.mode, CompareRows(rows), localizer.registrations())},
+      {"localization", run.localization},
       {"params", params},
       // Wall-clock figures: everything outside "compute" is a function of the inputs.
-      {"compute", {{"wall_time_s", wall}}},
+      {"compute", {{"wall_time_s", run.wall_s}}},
   };
   if (recorder) {
     recorder->Close();
@@ -207,9 +249,9 @@ TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string&
                      {"camera", spec.recorder.camera},
                      {"snapshots", recorder->snapshots()}};
   }
-  core::WriteFileAtomically(dir.File("tracking.csv"), errors.csv);
-  core::WriteFileAtomically(dir.File("trajectory.tum"), TrajectoryTum(rows));
-  core::WriteFileAtomically(dir.File("trajectory_estimated.tum"), TrajectoryTum(rows, true));
+  core::WriteFileAtomically(dir.File("tracking.csv"), run.errors.csv);
+  core::WriteFileAtomically(dir.File("trajectory.tum"), TrajectoryTum(run.rows));
+  core::WriteFileAtomically(dir.File("trajectory_estimated.tum"), TrajectoryTum(run.rows, true));
   core::WriteFileAtomically(dir.File("summary.json"), json.dump(2) + "\n");
   dir.Commit();
   return summary;

@@ -72,6 +72,8 @@ double ParseFiniteNumber(const std::string& token, const std::string& where);
 
 /// A number as the docs and --help print it (the shortest form that reads back the same float).
 std::string FormatNumber(double v);
+/// The shortest text that reads back as the same double (0.6, not 0.59999999999999998).
+std::string FormatExact(double v);
 
 /// The table of one params struct P. Fields are numbers (double, float, int, bool, unsigned);
 /// a nested struct's table is added under a key prefix.

@@ -25,6 +25,7 @@ struct TrackingSpec {
   ParamOverrides params;                 // its params, by full key
   double rate = 50.0;                    // tracker ticks per simulated second
   double timeout = 300.0;                // simulated seconds before giving up
+  double physics_hz = 0.0;               // the physics rate, in [30, 10000]; 0: the world's
   /// Where the tracker believes the robot is; the errors are the truth's. Gyro draws: seed 0.
   LocalizationParams localization;
   RecorderOptions recorder;  // video and snapshots of the run (none by default)
@@ -34,12 +35,19 @@ struct TrackingSummary {
   std::string status;  // "arrived", "timeout", "flipped" or "interrupted"
   std::string reason;
   double time_s = 0.0, cross_track_rms_m = 0.0, cross_track_max_m = 0.0;
+  double heading_error_rms_rad = 0.0, speed_error_rms_m_s = 0.0;
+  double mean_slip_m_s = 0.0;  // the wheels' slip (VehicleState::slip) over every physics step
+  double energy_j = 0.0, distance_m = 0.0;
 };
 
 /// Checks the spec without running it (the tracker and its params, the rate, the timeout, the
 /// path's length, the localization's params); returns every tracker parameter's value. Throws
 /// core::InputError.
 ParamValues ValidateTrackingSpec(const TrackingSpec& spec);
+
+/// Runs the tracker and writes nothing: summary.json's figures. Throws core::InputError for bad
+/// input before the physics starts. Runs on the calling thread; several may run at once.
+TrackingSummary RunTracking(const TrackingSpec& spec, std::stop_token stop = {});
 
 /// Runs the tracker into folder `out` (staged: a failed run leaves none). Refuses a non-empty
 /// `out` unless `force`. Throws core::InputError for bad input before the physics starts.
