@@ -11,6 +11,7 @@ autoscan_add_module(sim
   src/ground_truth.cpp
   src/surface_distance.cpp
   src/pcd_header.cpp
+  src/ply_header.cpp
   src/pcl_files.cpp
   src/point_cloud_io.cpp
   src/ray_caster.cpp

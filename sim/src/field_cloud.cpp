@@ -10,6 +10,7 @@
 
 #include "autoscan/core/errors.h"
 #include "pcd_header.h"
+#include "ply_header.h"
 #include "pcl_files.h"
 
 namespace autoscan::sim {
@@ -194,9 +195,7 @@ FieldCloud ReadCloudFile(const std::string& path, const ReadOptions& options) {
   }
   const Eigen::Isometry3d none = Eigen::Isometry3d::Identity();
   if (ext == ".ply") {
-    if (!std::filesystem::exists(path)) {
-      throw core::InputError(path + ": point cloud file not found");
-    }
+    detail::CheckPlyFile(path);
     return FromRaw(detail::ReadPlyWithPcl(path), path, options, none);
   }
   if (ext == ".bin") return FromRaw(ReadKitti(path), path, options, none);

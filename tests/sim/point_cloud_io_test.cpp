@@ -181,6 +181,39 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
             std::string::npos);
 }
 
+// Found by fuzzing (fuzz/corpus/ply/finding-*): a PLY header's count was PCL's to size its cloud
+// by, and a lying one ended in std::bad_alloc (exit 1).
+TEST(PointCloudIo, APlyCountBeyondTheFileIsRefusedBeforeAnythingIsSized) {
+  test::ScratchDir dir;
+  const auto error_of = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir.Path(name), std::ios::binary) << text;
+    return test::ErrorOf<InputError>([&] { ReadCloudFile(dir.Path(name)); });
+  };
+  const std::string vertex = "property float x\nproperty float y\nproperty float z\nend_header\n";
+  for (const std::string format : {"ascii", "binary_little_endian"}) {
+    const std::string e =
+        error_of("v.ply", "ply\nformat " + format + " 1.0\nelement vertex 4000000000\n" + vertex +
+                              "1 2 3\n");
+    EXPECT_NE(e.find("v.ply:3: PLY element 'vertex' says 4000000000 records, more than the 6 "
+                     "bytes after the header can hold"),
+              std::string::npos)
+        << e;
+  }
+  EXPECT_NE(
+      error_of("h.ply", "ply\nformat ascii 1.0\nelement vertex 18446744073709551616\n" + vertex)
+          .find("says 18446744073709551615 records"),
+      std::string::npos);
+  EXPECT_NE(error_of("n.ply", "ply\nformat ascii 1.0\nelement vertex -1\n" + vertex)
+                .find("has count '-1'"),
+            std::string::npos);
+  EXPECT_NE(error_of("e.ply", "ply\nformat ascii 1.0\nelement vertex 1\n").find("no end_header"),
+            std::string::npos);
+  // Counts that fit read as before.
+  std::ofstream(dir.Path("ok.ply")) << "ply\nformat ascii 1.0\nelement vertex 2\n"
+                                    << vertex << "1 2 3\n4 5 6\n";
+  EXPECT_EQ(ReadCloudFile(dir.Path("ok.ply")).points.size(), 2u);
+}
+
 TEST(PointCloudIo, UnknownExtensionIsAnInputError) {
   test::ScratchDir dir;
   const std::string e = test::ErrorOf<InputError>([&] {
