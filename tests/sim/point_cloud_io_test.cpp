@@ -181,8 +181,8 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
             std::string::npos);
 }
 
-// Found by fuzzing (fuzz/corpus/ply/finding-*): a PLY header's count was PCL's to size its cloud
-// by, and a lying one ended in std::bad_alloc (exit 1).
+// Found while writing the fuzz targets (replayed from fuzz/corpus/ply/finding-*): a PLY count was
+// PCL's to size its cloud by, and a lying one ended in std::bad_alloc (exit 1).
 TEST(PointCloudIo, APlyCountBeyondTheFileIsRefusedBeforeAnythingIsSized) {
   test::ScratchDir dir;
   const auto error_of = [&](const std::string& name, const std::string& text) {
