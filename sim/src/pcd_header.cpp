@@ -34,11 +34,13 @@ Header ReadHeader(std::istream& in, const std::string& path) {
   Header h;
   bool have_points = false;
   std::size_t width = 0, height = 1;
+  int number = 0;
   for (std::string line; h.data.empty() && std::getline(in, line);) {
+    ++number;
     std::istringstream words(line);
     std::string key;
     words >> key;
-    if (key.empty() || key[0] == '#') continue;
+    if (key.empty() || key[0] == '#' || key == "VERSION") continue;
     if (key == "FIELDS") {
       for (std::string f; words >> f;) h.fields.push_back(f);
     } else if (key == "SIZE") {
@@ -61,6 +63,11 @@ Header ReadHeader(std::istream& in, const std::string& path) {
         throw InputError(path + ": PCD DATA '" + h.data +
                          "' is not an encoding PCD has; use ascii, binary or binary_compressed");
       }
+    } else {
+      // PCL's reader stops its header at such a line and then reads past its buffers.
+      throw InputError(path + ":" + std::to_string(number) + ": '" + key.substr(0, 40) +
+                       "' is not a PCD header line (VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, "
+                       "HEIGHT, VIEWPOINT, POINTS, DATA or a # comment); fix or remove it");
     }
   }
   if (h.data.empty()) throw InputError(path + ": not a PCD file (no DATA line)");

@@ -130,7 +130,14 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
     return test::ErrorOf<InputError>([&] { ReadCloudFile(path); });
   };
   EXPECT_NE(error_of(dir.Path("missing.pcd")).find("not found"), std::string::npos);
-  EXPECT_NE(error_of(write("n.pcd", "hello\n")).find("no DATA line"), std::string::npos);
+  EXPECT_NE(error_of(write("n.pcd", "# a comment\n")).find("no DATA line"), std::string::npos);
+  // Found by fuzzing (fuzz/corpus/pcd/finding-mangled-header-line.pcd): PCL's reader stops its
+  // header at a line it does not know and then crashed reading the data.
+  EXPECT_NE(error_of(write("h.pcd", "VERSION 0.7\nFIELDS x y z\nVERSxON 0.7\nDATA ascii\n"))
+                .find("h.pcd:3: 'VERSxON' is not a PCD header line"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("hello.pcd", "hello\n")).find("'hello' is not a PCD header line"),
+            std::string::npos);
   EXPECT_NE(error_of(write("c.pcd",
                            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA "
                            "ascii\n1 2 3\n4 5\n"))
