@@ -1,5 +1,6 @@
 #include "pcd_header.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -37,6 +38,18 @@ Header ReadHeader(std::istream& in, const std::string& path) {
   int number = 0;
   for (std::string line; h.data.empty() && std::getline(in, line);) {
     ++number;
+    // PCL splits header lines at spaces, tabs and carriage returns only: another control
+    // character (a vertical tab, a form feed) would join two words and crash its reader.
+    const auto odd = std::find_if(line.begin(), line.end(), [](char c) {
+      const auto u = static_cast<unsigned char>(c);
+      return (u < 0x20 && c != '\t' && c != '\r') || u == 0x7f;
+    });
+    if (odd != line.end()) {
+      throw InputError(path + ":" + std::to_string(number) +
+                       ": a PCD header line holds a control character (byte " +
+                       std::to_string(static_cast<unsigned char>(*odd)) +
+                       "); separate its words with spaces");
+    }
     std::istringstream words(line);
     std::string key;
     words >> key;

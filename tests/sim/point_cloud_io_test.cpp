@@ -138,6 +138,13 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
             std::string::npos);
   EXPECT_NE(error_of(write("hello.pcd", "hello\n")).find("'hello' is not a PCD header line"),
             std::string::npos);
+  // Found by fuzzing (finding-vertical-tab.pcd): "DATA\vascii" is one word to PCL, which then
+  // threw std::out_of_range from its header reader (exit 1).
+  EXPECT_NE(error_of(write("vt.pcd",
+                           "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA\vascii\n"
+                           "1 2 3\n"))
+                .find("vt.pcd:5: a PCD header line holds a control character (byte 11)"),
+            std::string::npos);
   EXPECT_NE(error_of(write("c.pcd",
                            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA "
                            "ascii\n1 2 3\n4 5\n"))
