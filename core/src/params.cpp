@@ -31,6 +31,13 @@ std::string FormatNumber(double v) {
   return out.str();
 }
 
+const ParamDoc* FindDoc(const std::vector<ParamDoc>& docs, const std::string& key) {
+  for (const ParamDoc& d : docs) {
+    if (d.key == key) return &d;
+  }
+  return nullptr;
+}
+
 std::string FormatExact(double v) {
   char number[32];
   for (int digits = 15; digits <= 17; ++digits) {

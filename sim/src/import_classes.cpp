@@ -7,7 +7,7 @@
 
 namespace autoscan::sim {
 
-std::vector<ClassRule> LoadClassRules(const std::string& path) {
+static std::vector<ClassRule> LoadClassRulesUnguarded(const std::string& path) {
   const YAML::Node root = detail::LoadYamlFile(path);
   const detail::Fields f(root, path, "class table", {"classes"});
   const YAML::Node list = f.Child("classes");
@@ -28,6 +28,10 @@ std::vector<ClassRule> LoadClassRules(const std::string& path) {
     rules.push_back(std::move(rule));
   }
   return rules;
+}
+
+std::vector<ClassRule> LoadClassRules(const std::string& path) {
+  return detail::ReadingYaml(path, [&] { return LoadClassRulesUnguarded(path); });
 }
 
 std::string ClassifyModel(const std::vector<ClassRule>& rules,

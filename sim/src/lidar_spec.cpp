@@ -62,7 +62,7 @@ void LidarSpec::Validate() const {
           dropout_at_max_range, "in [0, 1]");
 }
 
-LidarSpec LoadLidarSpec(const std::string& path) {
+static LidarSpec LoadLidarSpecUnguarded(const std::string& path) {
   const YAML::Node root = detail::LoadYamlFile(path);
   const Fields f(root, path, "sensor",
                  {"name", "channels", "horizontal_resolution_deg", "rotation_hz", "min_range",
@@ -114,6 +114,10 @@ LidarSpec LoadLidarSpec(const std::string& path) {
   s.seed = static_cast<std::uint64_t>(f.Integer("seed", 1, core::Range::NonNegative()));
   s.Validate();
   return s;
+}
+
+LidarSpec LoadLidarSpec(const std::string& path) {
+  return detail::ReadingYaml(path, [&] { return LoadLidarSpecUnguarded(path); });
 }
 
 std::string ResolveLidarSpec(const std::string& name, const std::string& base_dir) {

@@ -493,7 +493,7 @@ const std::vector<GroundMaterial>& GroundMaterials() {
   return materials;
 }
 
-WorldSpec LoadWorldSpec(const std::string& path) {
+static WorldSpec LoadWorldSpecUnguarded(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   if (ext == ".world" || ext == ".sdf") {
     throw InputError(path +
@@ -544,6 +544,10 @@ WorldSpec LoadWorldSpec(const std::string& path) {
     w.physics.gravity = p.Number("gravity", w.physics.gravity, core::Range::Closed(0.0, 100.0));
   }
   return w;
+}
+
+WorldSpec LoadWorldSpec(const std::string& path) {
+  return detail::ReadingYaml(path, [&] { return LoadWorldSpecUnguarded(path); });
 }
 
 }  // namespace autoscan::sim

@@ -24,6 +24,14 @@ YAML::Node LoadYamlFile(const std::string& path) {
   }
 }
 
+std::string YamlErrorText(const std::string& file, const YAML::Exception& e) {
+  const std::string at = e.mark.is_null() ? file
+                                          : file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                                                std::to_string(e.mark.column + 1);
+  return at + ": a key or value here is not of the kind its field takes (yaml-cpp: " + e.msg +
+         "); compare it with the format's documentation";
+}
+
 std::string LocateNode(const YAML::Node& node, const std::string& file) {
   const YAML::Mark mark = node.Mark();
   if (mark.is_null() || mark.line < 0) return file;

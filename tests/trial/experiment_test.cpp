@@ -172,6 +172,10 @@ TEST(Experiment, RefusesABadSpecNamingFileLineAndKey) {
       {"kind: run\n" + worlds + "params: {localization.mode: [gps]}\n", "gps"},
       {"kind: run\n" + worlds + "budget: {time_s: 10, distance_m: 5}\n", "exactly one of"},
       {"kind: run\nworlds: [no/such/world.yaml]\n", "no/such/world.yaml"},
+      // Found by fuzzing (fuzz/corpus/experiment/finding-sequence-as-a-key.yaml): a key that is
+      // not a scalar escaped as yaml-cpp's exception (exit 1).
+      {"kind: run\n" + worlds + "combinations:\n  - ? - a\n      - b\n    : 1\n",
+       ":4:7: a key or value here is not of the kind its field takes"},
       {"kind: run\n" + worlds + "params: {planner.sigma: {from: 9, to: 6, step: 1}}\n",
        "below from"},
       {"kind: tune\n" + worlds, "'tune' is not a kind"},

@@ -213,11 +213,10 @@ std::vector<Listed> Combinations(const Fields& f, const std::vector<core::ParamD
 std::string SettingText(const Setting& s, const std::vector<core::ParamDoc>& docs) {
   std::string text;
   for (const auto& [key, value] : s) {
-    const auto doc = std::find_if(docs.begin(), docs.end(),
-                                  [&](const core::ParamDoc& d) { return d.key == key; });
+    const core::ParamDoc* doc = core::FindDoc(docs, key);
     const auto index = static_cast<std::size_t>(value);
     std::string shown;
-    if (doc != docs.end() && index < doc->choices.size() && value == static_cast<double>(index)) {
+    if (doc != nullptr && index < doc->choices.size() && value == static_cast<double>(index)) {
       shown = doc->choices[index];
     } else {
       shown = core::FormatExact(value);
@@ -451,7 +450,7 @@ void ExpandTracks(const Fields& f, Common& c, Experiment& e) {
 
 }  // namespace
 
-Experiment LoadExperiment(const std::string& file) {
+static Experiment LoadExperimentUnguarded(const std::string& file) {
   const YAML::Node root = sim::detail::LoadYamlFile(file);
   const Fields f(root, file, "experiment", kKeys);
   Experiment e;
@@ -489,6 +488,10 @@ Experiment LoadExperiment(const std::string& file) {
     if (++seen[t.id] > 1) f.Fail("", ": two trials have the same settings (" + t.id + ")");
   }
   return e;
+}
+
+Experiment LoadExperiment(const std::string& file) {
+  return sim::detail::ReadingYaml(file, [&] { return LoadExperimentUnguarded(file); });
 }
 
 std::string ExperimentTrialDir(const std::string& out, const ExperimentTrial& trial) {

@@ -6,6 +6,7 @@
 #include "autoscan/core/errors.h"
 #include "autoscan/sim/yaml_fields.h"
 #include "autoscan/trial/path_tracker.h"
+#include "tracker_keys.h"
 
 namespace autoscan::trial {
 namespace {
@@ -13,22 +14,9 @@ namespace {
 using sim::detail::Fields;
 using sim::detail::LocateNode;
 
-const core::ParamDoc& DocOf(const std::vector<core::ParamDoc>& docs, const std::string& key,
-                            const Fields& params, const TrackerEntry& tracker) {
-  const auto doc =
-      std::find_if(docs.begin(), docs.end(), [&](const core::ParamDoc& d) { return d.key == key; });
-  if (doc == docs.end()) {
-    std::vector<std::string> keys;
-    for (const core::ParamDoc& d : docs) keys.push_back(d.key);
-    params.Fail(key, ": not a parameter of tracker '" + tracker.name + "'" +
-                         core::DidYouMeanSuffix(key, keys) + "; `autoscan params` lists its keys");
-  }
-  return *doc;
-}
-
 }  // namespace
 
-TrackerSettings ReadTrackerSettings(const std::string& file) {
+static TrackerSettings ReadTrackerSettingsUnguarded(const std::string& file) {
   const YAML::Node root = sim::detail::LoadYamlFile(file);
   const Fields f(root, file, "settings", {"tracker", "params"});
   TrackerSettings s;
@@ -53,7 +41,7 @@ TrackerSettings ReadTrackerSettings(const std::string& file) {
   const Fields params(map, file, "params", keys);
   const std::vector<core::ParamDoc> docs = entry->docs();
   for (const std::string& key : keys) {
-    const core::ParamDoc& doc = DocOf(docs, key, params, *entry);
+    const core::ParamDoc& doc = TrackerKeyDoc(params, key, docs, entry->name);
     const YAML::Node value = params.Child(key);
     if (!value.IsScalar()) params.Fail(key, ": must be one number");
     double v = 0.0;
@@ -75,6 +63,10 @@ TrackerSettings ReadTrackerSettings(const std::string& file) {
   return s;
 }
 
+TrackerSettings ReadTrackerSettings(const std::string& file) {
+  return sim::detail::ReadingYaml(file, [&] { return ReadTrackerSettingsUnguarded(file); });
+}
+
 std::string TrackerSettingsYaml(const TrackerSettings& settings, const std::string& comment) {
   std::string text;
   std::size_t at = 0;
@@ -88,9 +80,8 @@ std::string TrackerSettingsYaml(const TrackerSettings& settings, const std::stri
   text += "params:\n";
   const std::vector<core::ParamDoc> docs = FindTracker(settings.tracker).docs();
   for (const auto& [key, value] : settings.params) {
-    const auto doc = std::find_if(docs.begin(), docs.end(),
-                                  [&](const core::ParamDoc& d) { return d.key == key; });
-    const bool choice = doc != docs.end() && doc->type == core::ParamType::kChoice;
+    const core::ParamDoc* doc = core::FindDoc(docs, key);
+    const bool choice = doc != nullptr && doc->type == core::ParamType::kChoice;
     text += "  " + key + ": " +
             (choice ? core::FormatValue(*doc, value) : core::FormatExact(value)) + "\n";
   }

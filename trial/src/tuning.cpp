@@ -15,6 +15,7 @@
 #include "autoscan/trial/path_tracker.h"
 #include "autoscan/trial/plan_files.h"
 #include "spec_paths.h"
+#include "tracker_keys.h"
 
 namespace autoscan::trial {
 namespace {
@@ -26,26 +27,6 @@ using sim::detail::LocateNode;
 const std::vector<std::string> kKeys = {"name",  "tracker",   "training",  "held_out",    "params",
                                         "fixed", "objective", "algorithm", "evaluations", "seed",
                                         "rate",  "timeout",   "tolerance"};
-
-const core::ParamDoc* FindDoc(const std::vector<core::ParamDoc>& docs, const std::string& key) {
-  const auto d = std::find_if(docs.begin(), docs.end(),
-                              [&](const core::ParamDoc& doc) { return doc.key == key; });
-  return d == docs.end() ? nullptr : &*d;
-}
-
-// The tracker's parameter `key`, or a failure naming it with the closest key.
-const core::ParamDoc& TrackerDoc(const Fields& f, const std::string& key,
-                                 const std::vector<core::ParamDoc>& docs,
-                                 const std::string& tracker) {
-  const core::ParamDoc* doc = FindDoc(docs, key);
-  if (doc == nullptr) {
-    std::vector<std::string> keys;
-    for (const core::ParamDoc& d : docs) keys.push_back(d.key);
-    f.Fail(key, ": not a parameter of tracker '" + tracker + "'" +
-                    core::DidYouMeanSuffix(key, keys) + "; `autoscan params` lists its keys");
-  }
-  return *doc;
-}
 
 std::vector<TuneCourse> ReadCourses(const Fields& f, const std::string& key, bool required) {
   std::vector<TuneCourse> courses;
@@ -95,7 +76,7 @@ std::vector<TuneBound> ReadBounds(const Fields& f, const std::vector<core::Param
   const Fields params(map, f.file(), "params", keys);
   std::vector<TuneBound> bounds;
   for (const std::string& key : keys) {
-    const core::ParamDoc& doc = TrackerDoc(params, key, docs, tracker);
+    const core::ParamDoc& doc = TrackerKeyDoc(params, key, docs, tracker);
     if (doc.type == core::ParamType::kChoice || doc.type == core::ParamType::kSwitch) {
       params.Fail(key, ": a choice or a switch cannot be searched; give it under fixed:");
     }
@@ -117,7 +98,7 @@ ParamOverrides ReadFixed(const Fields& f, const std::vector<core::ParamDoc>& doc
   for (const auto& item : map) keys.push_back(item.first.as<std::string>());
   const Fields given(map, f.file(), "fixed", keys);
   for (const std::string& key : keys) {
-    const core::ParamDoc& doc = TrackerDoc(given, key, docs, tracker);
+    const core::ParamDoc& doc = TrackerKeyDoc(given, key, docs, tracker);
     for (const TuneBound& b : bounds) {
       if (b.key == key) given.Fail(key, ": is searched under params: as well; give it once");
     }
@@ -246,7 +227,7 @@ const std::vector<std::string>& TuneAlgorithms() {
   return names;
 }
 
-TuneSpec LoadTuneSpec(const std::string& file) {
+static TuneSpec LoadTuneSpecUnguarded(const std::string& file) {
   const YAML::Node root = sim::detail::LoadYamlFile(file);
   const Fields f(root, file, "tune", kKeys);
   TuneSpec spec;
@@ -297,6 +278,10 @@ TuneSpec LoadTuneSpec(const std::string& file) {
     }
   }
   return spec;
+}
+
+TuneSpec LoadTuneSpec(const std::string& file) {
+  return sim::detail::ReadingYaml(file, [&] { return LoadTuneSpecUnguarded(file); });
 }
 
 TrackingSpec CourseTrackingSpec(const TuneSpec& spec, const TuneCourse& course,

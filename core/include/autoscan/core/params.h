@@ -55,6 +55,9 @@ struct ParamDoc {
   std::vector<std::string> choices;  // a choice's names, by index
 };
 
+/// The doc of `key` in `docs`, null when there is none.
+const ParamDoc* FindDoc(const std::vector<ParamDoc>& docs, const std::string& key);
+
 /// "key=value" with a finite number, or with a choice's name where `docs` has the key as a
 /// choice; throws InputError naming `where` otherwise.
 std::pair<std::string, double> ParseAssignment(const std::string& text, const std::string& where,

@@ -73,6 +73,21 @@ void ReadTableFields(const Fields& f, const core::ParamTable<P>& table, P& param
   }
 }
 
+/// "file:line:col: ..." for a yaml-cpp exception met reading `file` (a value of another kind
+/// than the reader converts it to, a key that is not a scalar).
+std::string YamlErrorText(const std::string& file, const YAML::Exception& e);
+
+/// Runs `read`, a reader of `file`'s YAML, turning a yaml-cpp exception that escapes it into
+/// core::InputError (YamlErrorText): every reader of a user's YAML file runs inside one.
+template <class F>
+auto ReadingYaml(const std::string& file, F&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const YAML::Exception& e) {
+    throw core::InputError(YamlErrorText(file, e));
+  }
+}
+
 /// "file:line" of a node (1-based line), or just the file when the node has no mark.
 std::string LocateNode(const YAML::Node& node, const std::string& file);
 
