@@ -10,8 +10,8 @@
 
 #include "autoscan/core/errors.h"
 #include "pcd_header.h"
-#include "ply_header.h"
 #include "pcl_files.h"
+#include "ply_header.h"
 
 namespace autoscan::sim {
 namespace {

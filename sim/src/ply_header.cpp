@@ -73,6 +73,10 @@ void CheckPlyFile(const std::string& path) {
       }
     } else if (keyword == "end_header") {
       ended = true;
+    } else if (keyword != "ply" && keyword != "comment" && keyword != "obj_info") {
+      throw InputError(where + ": '" + keyword.substr(0, 40) +
+                       "' is not a PLY header line (ply, format, comment, obj_info, element, "
+                       "property, end_header); fix or remove it");
     }
   }
   if (!ended) throw InputError(path + ": PLY header has no end_header line; re-save the file");
@@ -80,6 +84,12 @@ void CheckPlyFile(const std::string& path) {
   in.seekg(0, std::ios::end);
   const auto left = static_cast<std::uint64_t>(in.tellg() - data);
   for (const Element& e : elements) {
+    if (e.properties == 0 && e.count > 0) {
+      // PCL's parser loops over such records, reading nothing: a count of 2^64 never ends.
+      throw InputError(path + ":" + std::to_string(e.line) + ": PLY element '" + e.name + "' has " +
+                       std::to_string(e.count) +
+                       " records but no properties; give its properties or a count of 0");
+    }
     // ascii: each value takes a character and a separator at least.
     const std::uint64_t least = format == "ascii" ? 2 * e.properties : e.least_bytes;
     if (least > 0 && e.count > left / least) {

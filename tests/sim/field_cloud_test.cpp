@@ -279,7 +279,7 @@ TEST(FieldCloud, KittiAndXyzStillRead) {
   EXPECT_NE(e.find("only PCD files carry a VIEWPOINT"), std::string::npos) << e;
   const std::string broken = test::ErrorOf<core::InputError>(
       [&] { ReadCloudFile(WriteText(dir, "b.ply", "ply\nformat ascii 1.0\nend\n")); });
-  EXPECT_NE(broken.find("b.ply: PLY header has no end_header line"), std::string::npos) << broken;
+  EXPECT_NE(broken.find("b.ply:3: 'end' is not a PLY header line"), std::string::npos) << broken;
   const std::string no_xyz = test::ErrorOf<core::InputError>([&] {
     ReadCloudFile(WriteText(dir, "i.ply",
                             "ply\nformat ascii 1.0\nelement vertex 1\nproperty float i\n"

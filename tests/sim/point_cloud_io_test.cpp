@@ -222,6 +222,17 @@ TEST(PointCloudIo, APlyCountBeyondTheFileIsRefusedBeforeAnythingIsSized) {
             std::string::npos);
   EXPECT_NE(error_of("e.ply", "ply\nformat ascii 1.0\nelement vertex 1\n").find("no end_header"),
             std::string::npos);
+  // Found by fuzzing (finding-records-without-properties.ply): PCL's parser looped over the
+  // records of an element without properties, for ever at a count of 2^64 - 1.
+  EXPECT_NE(error_of("p.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 18446744073709551615\n"
+                     "end_header\n")
+                .find("p.ply:3: PLY element 'vertex' has 18446744073709551615 records but no "
+                      "properties"),
+            std::string::npos);
+  EXPECT_NE(error_of("k.ply", "ply\nformat ascii 1.0\nelement vertex 1\npropet z\nend_header\n")
+                .find("k.ply:4: 'propet' is not a PLY header line"),
+            std::string::npos);
   // Counts that fit read as before.
   std::ofstream(dir.Path("ok.ply")) << "ply\nformat ascii 1.0\nelement vertex 2\n"
                                     << vertex << "1 2 3\n4 5 6\n";
