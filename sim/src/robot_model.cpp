@@ -41,6 +41,27 @@ std::string OwnerOf(const TiXmlElement* element) {
   return "robot";
 }
 
+// Where `text` stops being UTF-8 without NUL bytes (npos: it does not). TinyXML trusts a UTF-8
+// lead byte for the length of its character: one at the end of the file made it read past the
+// buffer (found by fuzzing).
+std::size_t FirstNonUtf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead == 0             ? 0
+                               : lead < 0x80         ? 1
+                               : (lead >> 5) == 0x6  ? 2
+                               : (lead >> 4) == 0xe  ? 3
+                               : (lead >> 3) == 0x1e ? 4
+                                                     : 0;
+    if (length == 0 || i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
+    }
+    i += length;
+  }
+  return std::string::npos;
+}
+
 struct DocumentOrder {
   std::vector<std::string> links;
   std::vector<std::string> joints;
@@ -49,6 +70,11 @@ struct DocumentOrder {
 // Checks what urdfdom would reject with a vague message: XML syntax and unexpanded xacro
 // substitutions. Returns the order of links and joints in the file.
 DocumentOrder PreScan(const std::string& xml, const std::string& source) {
+  const std::size_t odd = FirstNonUtf8(xml);
+  if (odd != std::string::npos) {
+    throw InputError(source + ": byte " + std::to_string(odd) +
+                     " is not UTF-8 text (a URDF is UTF-8 XML); re-save the file as UTF-8");
+  }
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {

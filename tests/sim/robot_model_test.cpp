@@ -82,6 +82,26 @@ TEST(UrdfLoader, UnexpandedXacroTextNamesTheLineTheJointAndTheFix) {
   EXPECT_NE(e.find("expand the xacro"), std::string::npos) << e;
 }
 
+// Found by fuzzing (fuzz/corpus/urdf/finding-utf8-lead-byte-at-the-end.urdf): TinyXML takes a
+// UTF-8 lead byte's word for its character's length, and one at the file's end made it read
+// past its buffer (AddressSanitizer). Text that is not UTF-8 is refused before TinyXML sees it.
+TEST(UrdfLoader, TextThatIsNotUtf8IsRefusedWithItsByte) {
+  test::ScratchDir dir;
+  const std::string head = "<robot name=\"r\"><link name=\"base\"/>";
+  for (const std::string& tail : {std::string("\xdf"), std::string("\xc9x</robot>"),
+                                 std::string("\xff</robot>"), std::string("\0</robot>", 10)}) {
+    const std::string file = dir.Write("bad.urdf", head + tail);
+    const std::string e = ErrorOf<InputError>([&] { LoadUrdf(file); });
+    EXPECT_NE(e.find("bad.urdf: byte " + std::to_string(head.size()) + " is not UTF-8 text"),
+              std::string::npos)
+        << e;
+  }
+  // Multi-byte characters are text like any other.
+  const std::string ok =
+      dir.Write("ok.urdf", "<robot name=\"r\xc3\xa9\"><link name=\"b\"/></robot>");
+  EXPECT_EQ(ErrorOf<InputError>([&] { LoadUrdf(ok); }).find("UTF-8"), std::string::npos);
+}
+
 TEST(UrdfLoader, AMissingVisualMeshIsAWarningNamingTheLinkAndTheFile) {
   // The robot still loads (visuals are for drawing only): masses and joints as written.
   test::ScratchDir dir;
