@@ -138,6 +138,18 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
             std::string::npos);
   EXPECT_NE(error_of(write("hello.pcd", "hello\n")).find("'hello' is not a PCD header line"),
             std::string::npos);
+  // Found by fuzzing (finding-blank-header-line.pcd): a header line of blanks crashed PCL's
+  // reader; an empty one it skips.
+  EXPECT_NE(error_of(write("b.pcd",
+                           "FIELDS x y z\n \t\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\n"
+                           "DATA ascii\n1 2 3\n"))
+                .find("b.pcd:2: a PCD header line holds only spaces or tabs"),
+            std::string::npos);
+  EXPECT_EQ(ReadCloudFile(write("empty_line.pcd",
+                                "FIELDS x y z\n\nSIZE 4 4 4\nTYPE F F F\n"
+                                "POINTS 1\nDATA ascii\n1 2 3\n"))
+                .points.size(),
+            1u);
   // Found by fuzzing (finding-vertical-tab.pcd): "DATA\vascii" is one word to PCL, which then
   // threw std::out_of_range from its header reader (exit 1).
   EXPECT_NE(error_of(write("vt.pcd",
