@@ -79,6 +79,12 @@ TEST(ParamTable, SetsFieldsThroughNestedTablesAndRefusesBadValuesByKey) {
   EXPECT_EQ(ErrorOf([&] { OuterTable().Set(o, "on", 0.5); }), "on = 0.5: must be 0 or 1");
   EXPECT_EQ(ErrorOf([&] { OuterTable().Set(o, "inner-radius", NAN); }),
             "inner-radius = nan: must be > 0");
+  // Found by fuzzing (a world's heightfield seed of 1e36): a whole number beyond the field's type
+  // was cast to it, which is undefined behaviour; it is refused, nested or not.
+  EXPECT_EQ(ErrorOf([&] { OuterTable().Set(o, "inner-count", 1e36); }),
+            "inner-count = 1e+36: must be below 2.14748e+09 (the largest this field holds)");
+  EXPECT_EQ(o.inner.count, 7);
+  EXPECT_TRUE(OuterTable().Set(o, "on", 1));  // a switch holds 1
 }
 
 TEST(ParamTable, ValidateChecksRangesAndRules) {

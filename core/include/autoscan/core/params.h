@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -92,6 +93,10 @@ class ParamTable {
              std::move(meaning), std::move(source), 0.0,   {}};
     e.get = [member](const P& p) { return static_cast<double>(p.*member); };
     e.set = [member](P& p, double v) { p.*member = static_cast<T>(v); };
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {  // to cast safely
+      e.largest = static_cast<double>(std::numeric_limits<T>::max());
+      e.smallest = static_cast<double>(std::numeric_limits<T>::lowest());
+    }
     e.doc.default_value = e.get(P{});
     entries_.push_back(std::move(e));
     return *this;
@@ -132,6 +137,8 @@ class ParamTable {
       e.doc.key = prefix + sub.doc.key;
       e.get = [member, get = sub.get](const P& p) { return get(p.*member); };
       e.set = [member, set = sub.set](P& p, double v) { set(p.*member, v); };
+      e.smallest = sub.smallest;
+      e.largest = sub.largest;
       entries_.push_back(std::move(e));
     }
     for (const auto& rule : table.rules()) {
@@ -178,6 +185,10 @@ class ParamTable {
     const Entry* e = Find(key);
     if (e == nullptr) return false;
     CheckValue(e->doc, prefix + key, value);
+    if (!(value >= e->smallest && value < e->largest)) {  // a cast beyond the type is undefined
+      throw InputError(prefix + key + " = " + FormatNumber(value) + ": must be below " +
+                       FormatNumber(e->largest) + " (the largest this field holds)");
+    }
     e->set(p, value);
     return true;
   }
@@ -198,6 +209,9 @@ class ParamTable {
     ParamDoc doc;
     std::function<double(const P&)> get;
     std::function<void(P&, double)> set;
+    // An integer field's type's limits (a double at `largest` already overflows it).
+    double smallest = -std::numeric_limits<double>::infinity();
+    double largest = std::numeric_limits<double>::infinity();
   };
   struct RuleEntry {
     std::function<bool(const P&)> holds;
