@@ -7,6 +7,7 @@ include(cmake/Module.cmake)
 
 option(AUTOSCAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AUTOSCAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(AUTOSCAN_BUILD_FUZZ "Build the libFuzzer executable (clang; the fuzz preset)" OFF)
 
 find_program(AUTOSCAN_CCACHE ccache)
 if(AUTOSCAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -49,6 +50,7 @@ add_subdirectory(render)
 add_subdirectory(planner)
 add_subdirectory(trial)
 add_subdirectory(app)
+add_subdirectory(fuzz)
 
 if(AUTOSCAN_BUILD_TESTS)
   enable_testing()

@@ -62,9 +62,15 @@ autoscan_add_test_suite(trial_tests
   LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
 target_include_directories(trial_tests PRIVATE ${PROJECT_SOURCE_DIR}/trial/src)
 
+# The fuzz corpora through the fuzz targets' parsers (fuzz/fuzz_targets.cpp).
+autoscan_add_test_suite(fuzz_tests
+  SOURCES fuzz/replay_test.cpp
+  LIBRARIES autoscan_fuzz_targets)
+
 # The command line, through the program itself.
 autoscan_add_test_suite(cli_tests
   SOURCES app/cli_test.cpp app/experiment_cli_test.cpp app/experiment_slurm_test.cpp
+          app/signals_test.cpp
   LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE AUTOSCAN_TEST_BINARY="$<TARGET_FILE:autoscan>")
 add_dependencies(cli_tests autoscan)

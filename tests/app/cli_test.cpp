@@ -676,28 +676,6 @@ TEST(Cli, TuneWritesParamsThatTrackReplays) {
   EXPECT_FALSE(fs::exists(dir.Path("bad")));
 }
 
-// SIGINT during a long search: the folder holds the best so far, status interrupted, exit 3.
-TEST(Cli, InterruptedTuneWritesTheBestSoFar) {
-  test::ScratchDir dir;
-  std::ofstream(dir.Path("corner.csv")) << "x,y\n0,0\n4,0\n6,3\n";
-  std::ofstream(dir.Path("t.yaml"))
-      << "training:\n  - {world: " << World("flat") << ", path: corner.csv}\nparams:\n"
-      << "  tracker.lookahead-time: {min: 0.2, max: 2}\n"
-      << "evaluations: 100000\ntolerance: 0\n";
-  const std::string command = "timeout --preserve-status -s INT 3 " +
-                              std::string(AUTOSCAN_TEST_BINARY) + " tune " + dir.Path("t.yaml") +
-                              " --quiet --out " + dir.Path("tune");
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 3);
-  const nlohmann::json s = ReadJson(dir.Path("tune/summary.json"));
-  EXPECT_EQ(s["status"], "interrupted");
-  EXPECT_GT(s["evaluations"].get<int>(), 0);
-  EXPECT_LT(s["evaluations"].get<int>(), 100000);
-  EXPECT_NE(ReadFile(dir.Path("tune/best.yaml")).find("tracker.lookahead-time: "),
-            std::string::npos);
-}
-
 TEST(Cli, DriveRecordsAVideoAndSnapshotsEvenWhenInterrupted) {
   test::ScratchDir dir;
   const Result r = RunAutoscan(
