@@ -53,10 +53,12 @@ Header ReadHeader(std::istream& in, const std::string& path) {
     std::istringstream words(line);
     std::string key;
     words >> key;
-    if (key.empty() && line.find_first_not_of("\r") != std::string::npos) {
-      // An empty line is skipped by PCL's reader; one of blanks crashed it (found by fuzzing).
-      throw InputError(path + ":" + std::to_string(number) +
-                       ": a PCD header line holds only spaces or tabs; remove it");
+    if (key.empty() && !line.empty()) {
+      // An empty line is skipped by PCL's reader; one of blanks, even a lone carriage return,
+      // crashed it (found by fuzzing).
+      throw InputError(
+          path + ":" + std::to_string(number) +
+          ": a PCD header line holds only blanks (spaces, tabs, carriage returns); remove it");
     }
     if (key.empty() || key[0] == '#' || key == "VERSION") continue;
     if (key == "FIELDS") {

@@ -143,7 +143,12 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
   EXPECT_NE(error_of(write("b.pcd",
                            "FIELDS x y z\n \t\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\n"
                            "DATA ascii\n1 2 3\n"))
-                .find("b.pcd:2: a PCD header line holds only spaces or tabs"),
+                .find("b.pcd:2: a PCD header line holds only blanks"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("cr.pcd",
+                           "FIELDS x y z\n\r\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\n"
+                           "DATA ascii\n1 2 3\n"))
+                .find("cr.pcd:2: a PCD header line holds only blanks"),
             std::string::npos);
   EXPECT_EQ(ReadCloudFile(write("empty_line.pcd",
                                 "FIELDS x y z\n\nSIZE 4 4 4\nTYPE F F F\n"
