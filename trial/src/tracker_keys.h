@@ -25,4 +25,22 @@ inline const core::ParamDoc& TrackerKeyDoc(const sim::detail::Fields& f, const s
   return *doc;
 }
 
+/// The value `f` gives `key` (described by `doc`): one finite number, or a choice's name, within
+/// the key's range; else fails naming the file, line and key.
+inline double TrackerKeyValue(const sim::detail::Fields& f, const std::string& key,
+                              const core::ParamDoc& doc) {
+  const YAML::Node value = f.Child(key);
+  if (!value.IsScalar()) f.Fail(key, ": must be one number");
+  double v = 0.0;
+  try {
+    v = core::ParseValue(doc, value.as<std::string>(), f.where() + "." + key);
+  } catch (const core::InputError& e) {
+    throw core::InputError(sim::detail::LocateNode(value, f.file()) + ": " + e.what());
+  }
+  if (!doc.range.Accepts(v)) {
+    f.Fail(key, " = " + value.as<std::string>() + ": must be " + doc.range.Describe());
+  }
+  return v;
+}
+
 }  // namespace autoscan::trial

@@ -12,7 +12,6 @@ namespace autoscan::trial {
 namespace {
 
 using sim::detail::Fields;
-using sim::detail::LocateNode;
 
 }  // namespace
 
@@ -42,17 +41,7 @@ static TrackerSettings ReadTrackerSettingsUnguarded(const std::string& file) {
   const std::vector<core::ParamDoc> docs = entry->docs();
   for (const std::string& key : keys) {
     const core::ParamDoc& doc = TrackerKeyDoc(params, key, docs, entry->name);
-    const YAML::Node value = params.Child(key);
-    if (!value.IsScalar()) params.Fail(key, ": must be one number");
-    double v = 0.0;
-    try {
-      v = core::ParseValue(doc, value.as<std::string>(), "params." + key);
-    } catch (const core::InputError& e) {
-      throw core::InputError(LocateNode(value, file) + ": " + e.what());
-    }
-    if (!doc.range.Accepts(v)) {
-      params.Fail(key, " = " + value.as<std::string>() + ": must be " + doc.range.Describe());
-    }
+    const double v = TrackerKeyValue(params, key, doc);
     s.params.emplace_back(key, v);
   }
   try {

@@ -119,12 +119,24 @@ struct TrackingRun {
   double physics_step = 0.0;  // [s]
 };
 
-TrackingRun Drive(const TrackingSpec& spec, TrialRecorder* recorder, std::stop_token stop) {
+// A spec checked and its world loaded: everything bad input can fail on before a run starts.
+struct CheckedTracking {
+  ParamValues values;
+  sim::WorldSpec world;
+};
+
+CheckedTracking Check(const TrackingSpec& spec) {
+  CheckedTracking c{ValidateTrackingSpec(spec), sim::LoadWorldSpec(spec.world)};
+  if (spec.physics_hz > 0.0) c.world.physics.step_hz = spec.physics_hz;
+  return c;
+}
+
+TrackingRun Drive(const TrackingSpec& spec, CheckedTracking checked, TrialRecorder* recorder,
+                  std::stop_token stop) {
   TrackingRun run;
-  run.values = ValidateTrackingSpec(spec);
+  run.values = std::move(checked.values);
   const TrackerEntry& entry = FindTracker(spec.tracker);
-  sim::WorldSpec world = sim::LoadWorldSpec(spec.world);
-  if (spec.physics_hz > 0.0) world.physics.step_hz = spec.physics_hz;
+  sim::WorldSpec& world = checked.world;
   run.world_file = world.file;
   std::unique_ptr<PathTracker> tracker = entry.make(spec.params)(spec.path);
   const std::vector<Eigen::Vector2d>& path = spec.path;
@@ -204,16 +216,15 @@ TrackingRun Drive(const TrackingSpec& spec, TrialRecorder* recorder, std::stop_t
 }  // namespace
 
 TrackingSummary RunTracking(const TrackingSpec& spec, std::stop_token stop) {
-  return Drive(spec, nullptr, stop).summary;
+  return Drive(spec, Check(spec), nullptr, stop).summary;
 }
 
 TrackingSummary RunTrackingToFolder(const TrackingSpec& spec, const std::string& out, bool force,
                                     std::stop_token stop) {
-  ValidateTrackingSpec(spec);
-  sim::LoadWorldSpec(spec.world);  // bad input is reported before a folder is made
+  CheckedTracking checked = Check(spec);  // bad input is reported before a folder is made
   core::StagedDir dir(out, force);
   std::unique_ptr<TrialRecorder> recorder = StartRecorder(spec.recorder, out, dir);
-  const TrackingRun run = Drive(spec, recorder.get(), stop);
+  const TrackingRun run = Drive(spec, std::move(checked), recorder.get(), stop);
   const TrackingSummary& summary = run.summary;
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [key, value] : run.values) params[key] = value;

@@ -22,7 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using sim::detail::Fields;
-using sim::detail::LocateNode;
 
 const std::vector<std::string> kKeys = {"name",  "tracker",   "training",  "held_out",    "params",
                                         "fixed", "objective", "algorithm", "evaluations", "seed",
@@ -102,14 +101,7 @@ ParamOverrides ReadFixed(const Fields& f, const std::vector<core::ParamDoc>& doc
     for (const TuneBound& b : bounds) {
       if (b.key == key) given.Fail(key, ": is searched under params: as well; give it once");
     }
-    const YAML::Node value = given.Child(key);
-    double v = 0.0;
-    try {
-      v = core::ParseValue(doc, value.as<std::string>(), "fixed." + key);
-    } catch (const core::InputError& e) {
-      throw core::InputError(LocateNode(value, f.file()) + ": " + e.what());
-    }
-    if (!doc.range.Accepts(v)) given.Fail(key, ": must be " + doc.range.Describe());
+    const double v = TrackerKeyValue(given, key, doc);
     fixed.emplace_back(key, v);
   }
   return fixed;
