@@ -22,6 +22,8 @@ add_executable(autoscan
   src/bench_physics_command.cpp
   src/bench_planner_command.cpp
   src/bench_trials_command.cpp
+  src/bench_soak_command.cpp
+  src/process_memory.cpp
   src/experiment_command.cpp
   src/experiment_folder.cpp
   src/experiment_slurm.cpp

@@ -10,4 +10,4 @@ install(FILES "${PROJECT_BINARY_DIR}/autoscanConfig.cmake" "${PROJECT_BINARY_DIR
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/autoscan)
 install(DIRECTORY worlds robots DESTINATION ${CMAKE_INSTALL_DATADIR}/autoscan)
 # The experiment report's script (autoscan experiment report runs it from the data folder).
-install(FILES tools/experiment_report.py tools/tune_report.py tools/plotting.py DESTINATION ${CMAKE_INSTALL_DATADIR}/autoscan/tools)
+install(FILES tools/experiment_report.py tools/tune_report.py tools/soak_report.py tools/plotting.py DESTINATION ${CMAKE_INSTALL_DATADIR}/autoscan/tools)

@@ -70,7 +70,7 @@ autoscan_add_test_suite(fuzz_tests
 # The command line, through the program itself.
 autoscan_add_test_suite(cli_tests
   SOURCES app/cli_test.cpp app/experiment_cli_test.cpp app/experiment_slurm_test.cpp
-          app/signals_test.cpp
+          app/signals_test.cpp app/soak_cli_test.cpp
   LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE AUTOSCAN_TEST_BINARY="$<TARGET_FILE:autoscan>")
 add_dependencies(cli_tests autoscan)

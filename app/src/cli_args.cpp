@@ -1,5 +1,6 @@
 #include "cli_args.h"
 
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -52,19 +53,28 @@ trial::LocalizationMode LocalizationModeOf(const std::string& name) {
   throw core::InputError("--localization '" + name + "': use " + core::JoinNames(names));
 }
 
-void BudgetFlags::Add(CLI::App& cmd) {
-  Optional(cmd, "--budget-m", metres, "Distance budget [m]");
-  Optional(cmd, "--budget-s", seconds, "Time budget [s] (the default: 600 s)");
+void BudgetFlags::Add(CLI::App& cmd, const trial::Budget& fallback) {
+  fallback_ = fallback;
+  const auto help = [&](const char* what, trial::BudgetKind kind) {
+    if (kind != fallback.kind) return std::string(what);
+    char text[160];
+    std::snprintf(text, sizeof text, "%s (the default: %g %s)", what, fallback.value,
+                  trial::BudgetUnit(kind));
+    return std::string(text);
+  };
+  Optional(cmd, "--budget-m", metres, help("Distance budget [m]", trial::BudgetKind::kDistance));
+  Optional(cmd, "--budget-s", seconds, help("Time budget [s]", trial::BudgetKind::kTime));
   Optional(cmd, "--budget-wh", watt_hours,
-           "Energy budget [Wh]: wheel motors' mechanical energy plus energy.idle-power");
+           help("Energy budget [Wh]: wheel motors' mechanical energy plus energy.idle-power",
+                trial::BudgetKind::kEnergy));
   Exclusive(cmd, {"--budget-m", "--budget-s", "--budget-wh"});
 }
 
-trial::Budget BudgetFlags::Resolve(const trial::Budget& fallback) const {
+trial::Budget BudgetFlags::Resolve() const {
   if (metres) return {trial::BudgetKind::kDistance, *metres};
   if (seconds) return {trial::BudgetKind::kTime, *seconds};
   if (watt_hours) return {trial::BudgetKind::kEnergy, *watt_hours};
-  return fallback;
+  return fallback_;
 }
 
 void AddRecorderFlags(CLI::App& cmd, trial::RecorderOptions& r, bool& no_overlay) {

@@ -31,10 +31,14 @@ trial::LocalizationMode LocalizationModeOf(const std::string& name);
 /// The budget flags (--budget-m, --budget-s, --budget-wh; at most one).
 struct BudgetFlags {
   std::optional<double> metres, seconds, watt_hours;
-  void Add(CLI::App& cmd);
-  /// The budget they give, `fallback` when none is given.
-  trial::Budget Resolve(const trial::Budget& fallback = {}) const;
+  /// The three flags, --help naming `fallback`, the budget when none is given.
+  void Add(CLI::App& cmd, const trial::Budget& fallback = {});
+  /// The budget they give, the fallback when none is given.
+  trial::Budget Resolve() const;
   bool Given() const { return metres || seconds || watt_hours; }
+
+ private:
+  trial::Budget fallback_;
 };
 
 /// The recording flags of `run` and `drive`: --video, --camera, --fps, --width, --height,

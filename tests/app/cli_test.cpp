@@ -63,6 +63,7 @@ TEST(Cli, VersionAndHelp) {
                           "bench render",
                           "bench planner",
                           "bench trials",
+                          "bench soak",
                           "scan",
                           "render",
                           "cloud ground",

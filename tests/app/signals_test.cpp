@@ -55,7 +55,8 @@ const LongCommand kCommands[] = {
      }},
     {"drive",
      [](const test::ScratchDir& d) {
-       return "drive " + Source("worlds/flat.yaml") + " --cmd 0,1,3600 --quiet --out " + d.Path("o");
+       return "drive " + Source("worlds/flat.yaml") + " --cmd 0,1,3600 --quiet --out " +
+              d.Path("o");
      },
      [](const test::ScratchDir& d) {
        EXPECT_EQ(Json(d.Path("o/metrics.json"))["status"], "interrupted");
@@ -76,6 +77,16 @@ const LongCommand kCommands[] = {
      [](const test::ScratchDir& d) {
        EXPECT_EQ(Json(d.Path("o/courtyard-seed1/metrics.json"))["status"], "interrupted");
        EXPECT_NE(ReadFile(d.Path("o/table.csv")).find("interrupted"), std::string::npos);
+     }},
+    {"bench_soak",
+     [](const test::ScratchDir& d) {
+       return "bench soak " + Source("worlds/bench/courtyard.yaml") + " --every 1 --quiet --out " +
+              d.Path("o");
+     },
+     [](const test::ScratchDir& d) {
+       EXPECT_EQ(Json(d.Path("o/summary.json"))["status"], "interrupted");
+       EXPECT_EQ(Json(d.Path("o/trial/metrics.json"))["status"], "interrupted");
+       EXPECT_TRUE(fs::exists(d.Path("o/memory.png")));
      }},
     {"experiment_run",
      [](const test::ScratchDir& d) {

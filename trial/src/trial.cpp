@@ -555,6 +555,7 @@ void Trial::Progress() {
   p.budget_unit = budget_.unit();
   p.planner_median_ms = stage_ms_.empty() ? 0.0 : core::SpreadOf(stage_ms_.back()).median;
   p.real_time_factor = wall > 0 ? Now() / wall : 0.0;
+  p.map_points = r_.progress.empty() ? 0 : r_.progress.back().map_points;
   hooks_.progress(p);
 }
 
@@ -580,8 +581,9 @@ void Trial::Step() {
     recorder_->Update(simulation, OverlayLines());
   }
   if (simulation.time() >= next_log_ - 1e-9) Log();
-  if (Now() >= next_progress_) Progress();
+  // The row first: a progress report at the same time gives its map size.
   if (Now() >= next_progress_row_ - 1e-9) RecordProgress();
+  if (Now() >= next_progress_) Progress();
 }
 
 const sim::SurfaceDistance& Trial::TrueSurfaces() {

@@ -197,6 +197,7 @@ struct TrialProgress {
   const char* budget_unit = "";
   double planner_median_ms = 0.0;
   double real_time_factor = 0.0;
+  std::size_t map_points = 0;  // the map's size at progress.csv's last row (0 before the first)
 };
 
 struct TrialHooks {
