@@ -1,0 +1,588 @@
+# Soak world (docs/reliability.md): a 300 x 300 m estate, written by worlds/sources/estate.py.
+name: estate
+description: "300 x 300 m estate: rolling ground, 575 objects in copses, hamlets, rocks, walls, poles"
+terrain:
+  heightfield: {size: [310, 310], resolution: 0.5, relief: 4.0, feature_size: 45.0, slope_deg: 0, seed: 2026}
+  friction: 1.0
+objects:
+  - {name: o1, type: wall, position: [-142.3, -140.0, -0.8], yaw_deg: 155, length: 8.8, height: 2.0, thickness: 0.4}
+  - {name: o2, type: tree, position: [-144.4, -82.5, 0], height: 11.3, crown_radius: 1.9, trunk_radius: 0.28}
+  - {name: o3, type: tree, position: [-144.1, -86.3, 0], height: 8.6, crown_radius: 2.2, trunk_radius: 0.28}
+  - {name: o4, type: tree, position: [-133.0, -79.6, 0], height: 11.3, crown_radius: 1.7, trunk_radius: 0.23}
+  - {name: o5, type: tree, position: [-141.1, -80.9, 0], height: 11.1, crown_radius: 1.9, trunk_radius: 0.30}
+  - {name: o6, type: tree, position: [-140.6, -72.5, 0], height: 9.1, crown_radius: 2.2, trunk_radius: 0.24}
+  - {name: o7, type: tree, position: [-135.4, -85.2, 0], height: 10.6, crown_radius: 2.2, trunk_radius: 0.29}
+  - {name: o8, type: tree, position: [-143.5, -77.5, 0], height: 9.1, crown_radius: 2.0, trunk_radius: 0.26}
+  - {name: o9, type: tree, position: [-139.0, -85.2, 0], height: 8.6, crown_radius: 1.5, trunk_radius: 0.28}
+  - {name: o10, type: sphere, position: [-136.5, -19.7, -0.3], radius: 1.4}
+  - {name: o11, type: sphere, position: [-133.5, -22.7, -0.3], radius: 0.8}
+  - {name: o12, type: sphere, position: [-133.1, -27.4, -0.3], radius: 0.8}
+  - {name: o13, type: sphere, position: [-132.5, -16.0, -0.3], radius: 1.6}
+  - {name: o14, type: tree, position: [-137.6, -0.7, 0], height: 7.8, crown_radius: 1.7, trunk_radius: 0.17}
+  - {name: o15, type: tree, position: [-132.9, 3.5, 0], height: 11.7, crown_radius: 1.9, trunk_radius: 0.27}
+  - {name: o16, type: tree, position: [-136.6, 4.9, 0], height: 6.9, crown_radius: 1.9, trunk_radius: 0.22}
+  - {name: o17, type: tree, position: [-132.8, -3.4, 0], height: 8.0, crown_radius: 2.0, trunk_radius: 0.25}
+  - {name: o18, type: tree, position: [-143.5, -4.1, 0], height: 6.4, crown_radius: 1.7, trunk_radius: 0.18}
+  - {name: o19, type: tree, position: [-137.5, -6.5, 0], height: 11.5, crown_radius: 1.3, trunk_radius: 0.23}
+  - {name: o20, type: tree, position: [-144.4, 0.3, 0], height: 11.0, crown_radius: 1.8, trunk_radius: 0.26}
+  - {name: o21, type: tree, position: [-131.4, -6.7, 0], height: 7.1, crown_radius: 2.1, trunk_radius: 0.28}
+  - {name: o22, type: tree, position: [-141.4, 41.7, 0], height: 11.3, crown_radius: 2.0, trunk_radius: 0.21}
+  - {name: o23, type: tree, position: [-141.1, 36.8, 0], height: 10.7, crown_radius: 2.2, trunk_radius: 0.25}
+  - {name: o24, type: tree, position: [-136.0, 41.6, 0], height: 11.8, crown_radius: 1.7, trunk_radius: 0.17}
+  - {name: o25, type: tree, position: [-135.7, 46.9, 0], height: 9.4, crown_radius: 1.9, trunk_radius: 0.23}
+  - {name: o26, type: tree, position: [-143.7, 49.1, 0], height: 6.7, crown_radius: 2.1, trunk_radius: 0.23}
+  - {name: o27, type: tree, position: [-137.2, 53.1, 0], height: 7.5, crown_radius: 2.4, trunk_radius: 0.16}
+  - {name: o28, type: tree, position: [-145.7, 56.3, 0], height: 7.4, crown_radius: 1.6, trunk_radius: 0.16}
+  - {name: o29, type: tree, position: [-135.4, 60.3, 0], height: 9.4, crown_radius: 2.4, trunk_radius: 0.28}
+  - {name: o30, type: tree, position: [-133.5, 53.5, 0], height: 7.9, crown_radius: 1.8, trunk_radius: 0.24}
+  - {name: o31, type: tree, position: [-143.0, 51.5, 0], height: 10.3, crown_radius: 1.3, trunk_radius: 0.21}
+  - {name: o32, type: tree, position: [-134.5, 64.0, 0], height: 9.6, crown_radius: 2.0, trunk_radius: 0.21}
+  - {name: o33, type: box, class: building, position: [-147.9, 78.4, -0.4], yaw_deg: 13, size: [5.2, 8.7, 5.1]}
+  - {name: o34, type: box, class: building, position: [-138.9, 78.7, -0.4], yaw_deg: -2, size: [4.1, 7.5, 4.8]}
+  - {name: o35, type: box, class: building, position: [-129.9, 79.5, -0.4], yaw_deg: 9, size: [4.4, 7.8, 4.9]}
+  - {name: o36, type: box, class: building, position: [-146.6, 98.5, -0.4], yaw_deg: 15, size: [4.5, 4.6, 3.7]}
+  - {name: o37, type: box, class: building, position: [-137.6, 100.3, -0.4], yaw_deg: 3, size: [6.9, 5.5, 5.4]}
+  - {name: o38, type: box, class: building, position: [-128.6, 98.8, -0.4], yaw_deg: -3, size: [5.1, 7.9, 6.5]}
+  - {name: o39, type: tree, position: [-132.3, 120.7, 0], height: 8.8, crown_radius: 2.2, trunk_radius: 0.24}
+  - {name: o40, type: tree, position: [-139.8, 114.7, 0], height: 7.1, crown_radius: 2.0, trunk_radius: 0.17}
+  - {name: o41, type: tree, position: [-143.3, 111.4, 0], height: 11.4, crown_radius: 2.3, trunk_radius: 0.27}
+  - {name: o42, type: tree, position: [-141.5, 117.8, 0], height: 11.0, crown_radius: 2.1, trunk_radius: 0.27}
+  - {name: o43, type: tree, position: [-136.2, 124.6, 0], height: 9.8, crown_radius: 1.4, trunk_radius: 0.21}
+  - {name: o44, type: tree, position: [-145.2, 124.8, 0], height: 10.4, crown_radius: 1.5, trunk_radius: 0.26}
+  - {name: o45, type: tree, position: [-139.8, 124.8, 0], height: 12.0, crown_radius: 1.3, trunk_radius: 0.18}
+  - {name: o46, type: tree, position: [-132.0, 114.4, 0], height: 11.1, crown_radius: 1.9, trunk_radius: 0.24}
+  - {name: o47, type: tree, position: [-136.4, 118.8, 0], height: 11.7, crown_radius: 1.7, trunk_radius: 0.29}
+  - {name: o48, type: tree, position: [-145.4, 135.9, 0], height: 10.9, crown_radius: 2.2, trunk_radius: 0.19}
+  - {name: o49, type: tree, position: [-141.5, 141.5, 0], height: 10.0, crown_radius: 1.5, trunk_radius: 0.21}
+  - {name: o50, type: tree, position: [-137.6, 136.5, 0], height: 9.4, crown_radius: 1.7, trunk_radius: 0.28}
+  - {name: o51, type: tree, position: [-134.3, 138.0, 0], height: 9.9, crown_radius: 1.8, trunk_radius: 0.20}
+  - {name: o52, type: tree, position: [-141.5, 147.5, 0], height: 7.2, crown_radius: 1.8, trunk_radius: 0.28}
+  - {name: o53, type: tree, position: [-138.1, 145.7, 0], height: 11.5, crown_radius: 2.1, trunk_radius: 0.20}
+  - {name: o54, type: tree, position: [-145.3, 143.2, 0], height: 11.0, crown_radius: 1.9, trunk_radius: 0.18}
+  - {name: o55, type: tree, position: [-145.9, 147.5, 0], height: 8.7, crown_radius: 1.9, trunk_radius: 0.26}
+  - {name: o56, type: tree, position: [-115.6, -141.8, 0], height: 11.1, crown_radius: 2.3, trunk_radius: 0.25}
+  - {name: o57, type: tree, position: [-125.4, -139.2, 0], height: 9.3, crown_radius: 1.5, trunk_radius: 0.20}
+  - {name: o58, type: tree, position: [-124.1, -134.4, 0], height: 8.0, crown_radius: 2.3, trunk_radius: 0.26}
+  - {name: o59, type: tree, position: [-119.6, -146.3, 0], height: 6.1, crown_radius: 1.9, trunk_radius: 0.19}
+  - {name: o60, type: tree, position: [-117.4, -138.6, 0], height: 8.0, crown_radius: 2.0, trunk_radius: 0.21}
+  - {name: o61, type: tree, position: [-114.5, -135.3, 0], height: 10.7, crown_radius: 1.8, trunk_radius: 0.28}
+  - {name: o62, type: tree, position: [-118.7, -116.6, 0], height: 10.6, crown_radius: 2.4, trunk_radius: 0.17}
+  - {name: o63, type: tree, position: [-123.4, -118.9, 0], height: 11.8, crown_radius: 2.3, trunk_radius: 0.18}
+  - {name: o64, type: tree, position: [-116.9, -122.6, 0], height: 10.0, crown_radius: 2.1, trunk_radius: 0.16}
+  - {name: o65, type: tree, position: [-120.2, -127.1, 0], height: 8.5, crown_radius: 1.9, trunk_radius: 0.24}
+  - {name: o66, type: wall, position: [-122.7, -79.7, -0.8], yaw_deg: 42, length: 15.5, height: 2.2, thickness: 0.4}
+  - {name: o67, type: box, class: building, position: [-123.5, -61.9, -0.4], yaw_deg: 11, size: [6.5, 4.2, 5.7]}
+  - {name: o68, type: box, class: building, position: [-114.5, -62.9, -0.4], yaw_deg: 9, size: [4.8, 7.8, 4.4]}
+  - {name: o69, type: box, class: building, position: [-121.4, -37.6, -0.4], yaw_deg: 9, size: [6.6, 7.6, 6.4]}
+  - {name: o70, type: sphere, position: [-118.8, 15.5, -0.3], radius: 1.3}
+  - {name: o71, type: sphere, position: [-113.6, 23.7, -0.3], radius: 1.8}
+  - {name: o72, type: sphere, position: [-111.6, 20.9, -0.3], radius: 1.6}
+  - {name: o73, type: sphere, position: [-115.6, 25.7, -0.3], radius: 1.8}
+  - {name: o74, type: sphere, position: [-122.7, 41.9, -0.3], radius: 0.9}
+  - {name: o75, type: sphere, position: [-118.3, 38.3, -0.3], radius: 1.3}
+  - {name: o76, type: sphere, position: [-118.7, 36.4, -0.3], radius: 1.8}
+  - {name: o77, type: wall, position: [-120.6, 60.7, -0.8], yaw_deg: 27, length: 12.4, height: 2.6, thickness: 0.4}
+  - {name: o78, type: wall, position: [-121.9, 138.6, -0.8], yaw_deg: 64, length: 11.7, height: 1.9, thickness: 0.4}
+  - {name: o79, type: tree, position: [-101.0, -136.1, 0], height: 7.8, crown_radius: 1.4, trunk_radius: 0.16}
+  - {name: o80, type: tree, position: [-96.3, -144.7, 0], height: 9.2, crown_radius: 1.8, trunk_radius: 0.17}
+  - {name: o81, type: tree, position: [-108.4, -139.4, 0], height: 10.8, crown_radius: 2.2, trunk_radius: 0.29}
+  - {name: o82, type: tree, position: [-104.7, -137.1, 0], height: 7.9, crown_radius: 1.3, trunk_radius: 0.21}
+  - {name: o83, type: tree, position: [-102.8, -143.7, 0], height: 7.0, crown_radius: 2.2, trunk_radius: 0.15}
+  - {name: o84, type: tree, position: [-96.6, -141.1, 0], height: 6.3, crown_radius: 2.4, trunk_radius: 0.26}
+  - {name: o85, type: tree, position: [-106.7, -146.1, 0], height: 9.1, crown_radius: 2.1, trunk_radius: 0.28}
+  - {name: o86, type: tree, position: [-96.4, -137.5, 0], height: 8.0, crown_radius: 1.5, trunk_radius: 0.29}
+  - {name: o87, type: sphere, position: [-102.7, -118.5, -0.3], radius: 1.6}
+  - {name: o88, type: sphere, position: [-102.5, -118.8, -0.3], radius: 1.3}
+  - {name: o89, type: sphere, position: [-102.3, -115.5, -0.3], radius: 1.3}
+  - {name: o90, type: tree, position: [-101.1, -106.6, 0], height: 8.4, crown_radius: 1.4, trunk_radius: 0.17}
+  - {name: o91, type: tree, position: [-103.1, -99.8, 0], height: 11.9, crown_radius: 1.7, trunk_radius: 0.15}
+  - {name: o92, type: tree, position: [-96.2, -106.7, 0], height: 7.2, crown_radius: 1.6, trunk_radius: 0.27}
+  - {name: o93, type: tree, position: [-98.0, -99.8, 0], height: 9.1, crown_radius: 2.3, trunk_radius: 0.16}
+  - {name: o94, type: tree, position: [-105.4, -104.7, 0], height: 7.0, crown_radius: 2.3, trunk_radius: 0.18}
+  - {name: o95, type: cylinder, position: [-86.5, -81.9, -0.1], radius: 0.15, height: 7.6}
+  - {name: o96, type: cylinder, position: [-97.9, -78.2, -0.1], radius: 0.15, height: 6.1}
+  - {name: o97, type: cylinder, position: [-109.4, -74.5, -0.1], radius: 0.15, height: 8.9}
+  - {name: o98, type: tree, position: [-103.3, -6.9, 0], height: 7.1, crown_radius: 1.8, trunk_radius: 0.16}
+  - {name: o99, type: tree, position: [-100.2, -0.7, 0], height: 10.0, crown_radius: 2.1, trunk_radius: 0.17}
+  - {name: o100, type: tree, position: [-97.6, -6.1, 0], height: 11.7, crown_radius: 2.3, trunk_radius: 0.22}
+  - {name: o101, type: tree, position: [-91.8, 0.5, 0], height: 6.4, crown_radius: 1.3, trunk_radius: 0.23}
+  - {name: o102, type: tree, position: [-98.6, 4.1, 0], height: 6.9, crown_radius: 2.3, trunk_radius: 0.15}
+  - {name: o103, type: tree, position: [-95.0, -3.2, 0], height: 9.7, crown_radius: 2.3, trunk_radius: 0.21}
+  - {name: o104, type: tree, position: [-93.6, 4.0, 0], height: 9.8, crown_radius: 1.8, trunk_radius: 0.17}
+  - {name: o105, type: tree, position: [-92.0, -7.6, 0], height: 7.4, crown_radius: 1.7, trunk_radius: 0.27}
+  - {name: o106, type: tree, position: [-103.8, 3.2, 0], height: 11.1, crown_radius: 2.3, trunk_radius: 0.22}
+  - {name: o107, type: tree, position: [-97.0, 21.4, 0], height: 9.7, crown_radius: 1.5, trunk_radius: 0.18}
+  - {name: o108, type: tree, position: [-103.2, 20.0, 0], height: 8.6, crown_radius: 1.9, trunk_radius: 0.22}
+  - {name: o109, type: tree, position: [-105.0, 24.2, 0], height: 8.3, crown_radius: 1.8, trunk_radius: 0.16}
+  - {name: o110, type: tree, position: [-106.9, 18.6, 0], height: 7.8, crown_radius: 1.3, trunk_radius: 0.24}
+  - {name: o111, type: tree, position: [-97.5, 25.6, 0], height: 8.0, crown_radius: 1.6, trunk_radius: 0.21}
+  - {name: o112, type: tree, position: [-99.7, 29.2, 0], height: 11.9, crown_radius: 2.0, trunk_radius: 0.23}
+  - {name: o113, type: tree, position: [-100.2, 16.2, 0], height: 11.0, crown_radius: 2.3, trunk_radius: 0.19}
+  - {name: o114, type: wall, position: [-99.0, 42.7, -0.8], yaw_deg: 150, length: 10.8, height: 2.1, thickness: 0.4}
+  - {name: o115, type: sphere, position: [-97.4, 63.1, -0.3], radius: 1.3}
+  - {name: o116, type: sphere, position: [-103.1, 63.9, -0.3], radius: 1.6}
+  - {name: o117, type: sphere, position: [-107.3, 56.4, -0.3], radius: 0.8}
+  - {name: o118, type: sphere, position: [-100.3, 59.2, -0.3], radius: 1.6}
+  - {name: o119, type: tree, position: [-93.6, 72.8, 0], height: 8.8, crown_radius: 1.8, trunk_radius: 0.25}
+  - {name: o120, type: tree, position: [-101.8, 77.5, 0], height: 11.0, crown_radius: 1.5, trunk_radius: 0.27}
+  - {name: o121, type: tree, position: [-107.3, 83.6, 0], height: 11.2, crown_radius: 1.7, trunk_radius: 0.18}
+  - {name: o122, type: tree, position: [-96.7, 80.4, 0], height: 6.5, crown_radius: 1.6, trunk_radius: 0.22}
+  - {name: o123, type: sphere, position: [-102.9, 131.9, -0.3], radius: 1.2}
+  - {name: o124, type: sphere, position: [-99.2, 143.1, -0.3], radius: 1.1}
+  - {name: o125, type: box, class: building, position: [-79.9, -122.4, -0.4], yaw_deg: -11, size: [5.8, 5.5, 7.0]}
+  - {name: o126, type: tree, position: [-81.6, -100.5, 0], height: 6.2, crown_radius: 2.0, trunk_radius: 0.23}
+  - {name: o127, type: tree, position: [-75.3, -105.0, 0], height: 7.7, crown_radius: 2.1, trunk_radius: 0.28}
+  - {name: o128, type: tree, position: [-77.0, -100.9, 0], height: 7.2, crown_radius: 2.3, trunk_radius: 0.26}
+  - {name: o129, type: tree, position: [-84.9, -103.5, 0], height: 8.7, crown_radius: 1.7, trunk_radius: 0.23}
+  - {name: o130, type: sphere, position: [-77.8, -17.7, -0.3], radius: 1.4}
+  - {name: o131, type: sphere, position: [-73.5, -14.6, -0.3], radius: 1.8}
+  - {name: o132, type: sphere, position: [-76.1, -19.6, -0.3], radius: 1.0}
+  - {name: o133, type: sphere, position: [-80.6, -24.9, -0.3], radius: 1.0}
+  - {name: o134, type: sphere, position: [-76.3, -15.5, -0.3], radius: 1.5}
+  - {name: o135, type: tree, position: [-77.8, -3.4, 0], height: 11.8, crown_radius: 1.9, trunk_radius: 0.17}
+  - {name: o136, type: tree, position: [-76.3, 3.6, 0], height: 9.7, crown_radius: 1.9, trunk_radius: 0.24}
+  - {name: o137, type: tree, position: [-88.3, -2.9, 0], height: 7.7, crown_radius: 1.4, trunk_radius: 0.21}
+  - {name: o138, type: tree, position: [-80.0, 5.6, 0], height: 6.7, crown_radius: 2.4, trunk_radius: 0.29}
+  - {name: o139, type: cylinder, position: [-70.2, 8.6, -0.1], radius: 0.15, height: 7.2}
+  - {name: o140, type: cylinder, position: [-78.2, 17.4, -0.1], radius: 0.15, height: 6.4}
+  - {name: o141, type: cylinder, position: [-86.3, 26.3, -0.1], radius: 0.15, height: 8.9}
+  - {name: o142, type: wall, position: [-81.3, 62.5, -0.8], yaw_deg: 150, length: 11.5, height: 2.5, thickness: 0.4}
+  - {name: o143, type: box, class: building, position: [-77.1, 96.3, -0.4], yaw_deg: 14, size: [5.2, 6.4, 6.4]}
+  - {name: o144, type: tree, position: [-83.0, 139.5, 0], height: 8.9, crown_radius: 1.8, trunk_radius: 0.24}
+  - {name: o145, type: tree, position: [-86.6, 133.0, 0], height: 8.1, crown_radius: 1.7, trunk_radius: 0.23}
+  - {name: o146, type: tree, position: [-78.2, 134.9, 0], height: 7.5, crown_radius: 2.0, trunk_radius: 0.20}
+  - {name: o147, type: tree, position: [-84.0, 135.8, 0], height: 8.4, crown_radius: 2.2, trunk_radius: 0.16}
+  - {name: o148, type: tree, position: [-75.9, 142.8, 0], height: 9.9, crown_radius: 2.1, trunk_radius: 0.15}
+  - {name: o149, type: tree, position: [-89.3, 138.9, 0], height: 8.8, crown_radius: 2.1, trunk_radius: 0.25}
+  - {name: o150, type: tree, position: [-87.5, 144.7, 0], height: 6.2, crown_radius: 1.5, trunk_radius: 0.25}
+  - {name: o151, type: tree, position: [-81.9, 131.2, 0], height: 8.4, crown_radius: 2.1, trunk_radius: 0.25}
+  - {name: o152, type: tree, position: [-79.4, 143.9, 0], height: 8.1, crown_radius: 1.4, trunk_radius: 0.17}
+  - {name: o153, type: tree, position: [-61.0, -136.5, 0], height: 7.9, crown_radius: 2.1, trunk_radius: 0.26}
+  - {name: o154, type: tree, position: [-65.8, -135.8, 0], height: 10.8, crown_radius: 2.2, trunk_radius: 0.20}
+  - {name: o155, type: tree, position: [-60.1, -141.2, 0], height: 6.5, crown_radius: 1.5, trunk_radius: 0.19}
+  - {name: o156, type: tree, position: [-61.4, -144.9, 0], height: 6.5, crown_radius: 1.5, trunk_radius: 0.26}
+  - {name: o157, type: tree, position: [-54.1, -142.5, 0], height: 7.4, crown_radius: 1.6, trunk_radius: 0.21}
+  - {name: o158, type: tree, position: [-52.6, -125.7, 0], height: 10.3, crown_radius: 2.1, trunk_radius: 0.27}
+  - {name: o159, type: tree, position: [-63.7, -129.1, 0], height: 6.8, crown_radius: 2.2, trunk_radius: 0.21}
+  - {name: o160, type: tree, position: [-53.3, -118.9, 0], height: 7.1, crown_radius: 2.4, trunk_radius: 0.24}
+  - {name: o161, type: tree, position: [-60.2, -118.4, 0], height: 8.4, crown_radius: 1.9, trunk_radius: 0.15}
+  - {name: o162, type: tree, position: [-59.1, -128.1, 0], height: 9.4, crown_radius: 1.4, trunk_radius: 0.28}
+  - {name: o163, type: tree, position: [-55.3, -128.1, 0], height: 11.9, crown_radius: 1.3, trunk_radius: 0.20}
+  - {name: o164, type: tree, position: [-64.2, -117.6, 0], height: 6.8, crown_radius: 1.3, trunk_radius: 0.16}
+  - {name: o165, type: tree, position: [-61.5, -125.2, 0], height: 6.1, crown_radius: 2.3, trunk_radius: 0.22}
+  - {name: o166, type: tree, position: [-58.5, -122.5, 0], height: 6.3, crown_radius: 2.1, trunk_radius: 0.24}
+  - {name: o167, type: tree, position: [-66.6, -103.7, 0], height: 11.8, crown_radius: 2.3, trunk_radius: 0.22}
+  - {name: o168, type: tree, position: [-59.7, -97.1, 0], height: 8.0, crown_radius: 1.7, trunk_radius: 0.27}
+  - {name: o169, type: tree, position: [-56.3, -91.6, 0], height: 7.5, crown_radius: 1.3, trunk_radius: 0.28}
+  - {name: o170, type: tree, position: [-53.5, -98.6, 0], height: 6.8, crown_radius: 1.8, trunk_radius: 0.23}
+  - {name: o171, type: tree, position: [-63.6, -100.8, 0], height: 6.6, crown_radius: 1.5, trunk_radius: 0.24}
+  - {name: o172, type: tree, position: [-66.5, -92.3, 0], height: 10.9, crown_radius: 1.8, trunk_radius: 0.28}
+  - {name: o173, type: tree, position: [-61.6, -93.6, 0], height: 10.7, crown_radius: 2.0, trunk_radius: 0.18}
+  - {name: o174, type: cylinder, position: [-58.4, -94.0, -0.1], radius: 0.15, height: 8.2}
+  - {name: o175, type: cylinder, position: [-58.7, -82.0, -0.1], radius: 0.15, height: 8.7}
+  - {name: o176, type: cylinder, position: [-59.1, -70.0, -0.1], radius: 0.15, height: 6.6}
+  - {name: o177, type: sphere, position: [-62.5, -66.8, -0.3], radius: 1.3}
+  - {name: o178, type: sphere, position: [-67.2, -58.5, -0.3], radius: 1.6}
+  - {name: o179, type: tree, position: [-53.5, -40.1, 0], height: 10.0, crown_radius: 2.0, trunk_radius: 0.30}
+  - {name: o180, type: tree, position: [-59.8, -44.6, 0], height: 6.1, crown_radius: 2.1, trunk_radius: 0.26}
+  - {name: o181, type: tree, position: [-62.8, -36.7, 0], height: 6.8, crown_radius: 2.1, trunk_radius: 0.17}
+  - {name: o182, type: tree, position: [-65.6, -43.8, 0], height: 6.9, crown_radius: 2.1, trunk_radius: 0.17}
+  - {name: o183, type: tree, position: [-58.8, -48.1, 0], height: 7.0, crown_radius: 1.5, trunk_radius: 0.22}
+  - {name: o184, type: tree, position: [-55.9, -43.7, 0], height: 11.9, crown_radius: 2.2, trunk_radius: 0.25}
+  - {name: o185, type: tree, position: [-64.1, -49.0, 0], height: 9.6, crown_radius: 2.1, trunk_radius: 0.16}
+  - {name: o186, type: tree, position: [-61.4, -16.2, 0], height: 11.5, crown_radius: 1.7, trunk_radius: 0.15}
+  - {name: o187, type: tree, position: [-69.5, -22.3, 0], height: 9.1, crown_radius: 1.4, trunk_radius: 0.28}
+  - {name: o188, type: tree, position: [-68.0, -11.3, 0], height: 8.4, crown_radius: 1.4, trunk_radius: 0.16}
+  - {name: o189, type: tree, position: [-66.4, -15.3, 0], height: 9.2, crown_radius: 1.7, trunk_radius: 0.16}
+  - {name: o190, type: tree, position: [-64.8, -21.5, 0], height: 6.3, crown_radius: 1.5, trunk_radius: 0.18}
+  - {name: o191, type: tree, position: [-61.4, -11.6, 0], height: 8.4, crown_radius: 2.1, trunk_radius: 0.24}
+  - {name: o192, type: tree, position: [-55.8, -17.4, 0], height: 9.6, crown_radius: 1.7, trunk_radius: 0.19}
+  - {name: o193, type: tree, position: [-56.5, -12.7, 0], height: 6.8, crown_radius: 1.6, trunk_radius: 0.21}
+  - {name: o194, type: tree, position: [-63.0, -7.3, 0], height: 7.5, crown_radius: 1.4, trunk_radius: 0.23}
+  - {name: o195, type: tree, position: [-58.2, 3.2, 0], height: 7.3, crown_radius: 1.4, trunk_radius: 0.15}
+  - {name: o196, type: tree, position: [-62.0, 4.2, 0], height: 9.2, crown_radius: 2.2, trunk_radius: 0.30}
+  - {name: o197, type: tree, position: [-57.4, -7.1, 0], height: 8.4, crown_radius: 2.0, trunk_radius: 0.27}
+  - {name: o198, type: tree, position: [-64.8, -3.0, 0], height: 8.2, crown_radius: 1.4, trunk_radius: 0.17}
+  - {name: o199, type: tree, position: [-62.2, -0.3, 0], height: 10.3, crown_radius: 1.5, trunk_radius: 0.29}
+  - {name: o200, type: tree, position: [-67.6, 4.0, 0], height: 10.2, crown_radius: 2.2, trunk_radius: 0.28}
+  - {name: o201, type: tree, position: [-67.9, -6.6, 0], height: 10.2, crown_radius: 1.5, trunk_radius: 0.27}
+  - {name: o202, type: tree, position: [-55.5, 0.3, 0], height: 11.6, crown_radius: 1.9, trunk_radius: 0.22}
+  - {name: o203, type: box, class: building, position: [-62.7, 20.4, -0.4], yaw_deg: -3, size: [6.1, 5.4, 4.2]}
+  - {name: o204, type: tree, position: [-60.3, 34.9, 0], height: 12.0, crown_radius: 2.1, trunk_radius: 0.16}
+  - {name: o205, type: tree, position: [-57.8, 44.6, 0], height: 9.7, crown_radius: 1.7, trunk_radius: 0.16}
+  - {name: o206, type: tree, position: [-56.8, 37.0, 0], height: 8.2, crown_radius: 1.3, trunk_radius: 0.24}
+  - {name: o207, type: tree, position: [-63.5, 36.5, 0], height: 8.2, crown_radius: 1.8, trunk_radius: 0.24}
+  - {name: o208, type: box, class: building, position: [-62.4, 100.5, -0.4], yaw_deg: -15, size: [6.3, 7.0, 4.8]}
+  - {name: o209, type: box, class: building, position: [-53.4, 99.8, -0.4], yaw_deg: 10, size: [4.9, 8.1, 7.4]}
+  - {name: o210, type: sphere, position: [-56.4, 122.2, -0.3], radius: 1.6}
+  - {name: o211, type: sphere, position: [-61.6, 119.3, -0.3], radius: 0.6}
+  - {name: o212, type: sphere, position: [-62.2, 117.2, -0.3], radius: 1.7}
+  - {name: o213, type: box, class: building, position: [-60.9, 139.5, -0.4], yaw_deg: 1, size: [4.1, 8.7, 4.6]}
+  - {name: o214, type: tree, position: [-40.0, -139.0, 0], height: 8.4, crown_radius: 1.4, trunk_radius: 0.20}
+  - {name: o215, type: tree, position: [-34.6, -135.1, 0], height: 7.0, crown_radius: 1.9, trunk_radius: 0.24}
+  - {name: o216, type: tree, position: [-40.4, -143.6, 0], height: 6.2, crown_radius: 1.5, trunk_radius: 0.18}
+  - {name: o217, type: tree, position: [-47.1, -137.2, 0], height: 6.8, crown_radius: 1.8, trunk_radius: 0.21}
+  - {name: o218, type: tree, position: [-45.1, -145.0, 0], height: 8.5, crown_radius: 1.9, trunk_radius: 0.30}
+  - {name: o219, type: tree, position: [-40.5, -132.0, 0], height: 7.0, crown_radius: 2.2, trunk_radius: 0.18}
+  - {name: o220, type: tree, position: [-34.0, -143.1, 0], height: 7.1, crown_radius: 2.1, trunk_radius: 0.18}
+  - {name: o221, type: tree, position: [-43.5, -141.4, 0], height: 9.4, crown_radius: 2.1, trunk_radius: 0.22}
+  - {name: o222, type: tree, position: [-36.4, -131.5, 0], height: 8.2, crown_radius: 1.3, trunk_radius: 0.29}
+  - {name: o223, type: sphere, position: [-44.1, -96.4, -0.3], radius: 1.2}
+  - {name: o224, type: sphere, position: [-42.1, -102.3, -0.3], radius: 1.2}
+  - {name: o225, type: sphere, position: [-43.3, -104.4, -0.3], radius: 0.8}
+  - {name: o226, type: sphere, position: [-40.1, -76.8, -0.3], radius: 0.7}
+  - {name: o227, type: sphere, position: [-40.3, -81.4, -0.3], radius: 1.5}
+  - {name: o228, type: sphere, position: [-38.9, -78.9, -0.3], radius: 1.3}
+  - {name: o229, type: sphere, position: [-32.3, -78.7, -0.3], radius: 1.2}
+  - {name: o230, type: tree, position: [-39.2, -55.5, 0], height: 11.0, crown_radius: 2.1, trunk_radius: 0.29}
+  - {name: o231, type: tree, position: [-43.5, -52.8, 0], height: 11.6, crown_radius: 1.6, trunk_radius: 0.16}
+  - {name: o232, type: tree, position: [-47.1, -54.5, 0], height: 6.6, crown_radius: 1.7, trunk_radius: 0.22}
+  - {name: o233, type: tree, position: [-42.0, -61.8, 0], height: 10.5, crown_radius: 1.6, trunk_radius: 0.24}
+  - {name: o234, type: tree, position: [-36.4, -52.9, 0], height: 6.8, crown_radius: 1.4, trunk_radius: 0.25}
+  - {name: o235, type: tree, position: [-47.8, -64.6, 0], height: 8.1, crown_radius: 1.9, trunk_radius: 0.26}
+  - {name: o236, type: tree, position: [-40.0, -52.0, 0], height: 11.1, crown_radius: 2.0, trunk_radius: 0.28}
+  - {name: o237, type: wall, position: [-37.3, -37.9, -0.8], yaw_deg: 91, length: 14.6, height: 2.4, thickness: 0.4}
+  - {name: o238, type: tree, position: [-37.2, -23.9, 0], height: 7.7, crown_radius: 1.6, trunk_radius: 0.20}
+  - {name: o239, type: tree, position: [-41.5, -23.2, 0], height: 11.4, crown_radius: 1.9, trunk_radius: 0.20}
+  - {name: o240, type: tree, position: [-39.3, -17.3, 0], height: 7.6, crown_radius: 2.0, trunk_radius: 0.16}
+  - {name: o241, type: tree, position: [-41.0, -13.9, 0], height: 8.3, crown_radius: 1.7, trunk_radius: 0.28}
+  - {name: o242, type: tree, position: [-44.4, 18.4, 0], height: 6.2, crown_radius: 1.6, trunk_radius: 0.22}
+  - {name: o243, type: tree, position: [-31.8, 21.0, 0], height: 8.3, crown_radius: 2.0, trunk_radius: 0.27}
+  - {name: o244, type: tree, position: [-39.9, 14.1, 0], height: 9.1, crown_radius: 1.7, trunk_radius: 0.24}
+  - {name: o245, type: tree, position: [-39.7, 20.9, 0], height: 9.2, crown_radius: 1.6, trunk_radius: 0.27}
+  - {name: o246, type: tree, position: [-36.4, 18.7, 0], height: 10.2, crown_radius: 1.4, trunk_radius: 0.21}
+  - {name: o247, type: tree, position: [-36.9, 23.8, 0], height: 6.4, crown_radius: 2.2, trunk_radius: 0.25}
+  - {name: o248, type: tree, position: [-32.6, 14.2, 0], height: 9.9, crown_radius: 1.4, trunk_radius: 0.29}
+  - {name: o249, type: sphere, position: [-45.2, 38.1, -0.3], radius: 1.6}
+  - {name: o250, type: sphere, position: [-38.2, 44.7, -0.3], radius: 1.7}
+  - {name: o251, type: sphere, position: [-37.7, 46.7, -0.3], radius: 0.7}
+  - {name: o252, type: tree, position: [-32.3, 143.0, 0], height: 8.2, crown_radius: 2.4, trunk_radius: 0.19}
+  - {name: o253, type: tree, position: [-32.5, 135.7, 0], height: 10.0, crown_radius: 2.0, trunk_radius: 0.26}
+  - {name: o254, type: tree, position: [-41.8, 140.5, 0], height: 10.2, crown_radius: 1.8, trunk_radius: 0.16}
+  - {name: o255, type: tree, position: [-35.3, 146.1, 0], height: 9.3, crown_radius: 1.8, trunk_radius: 0.20}
+  - {name: o256, type: tree, position: [-36.8, 142.3, 0], height: 6.4, crown_radius: 2.3, trunk_radius: 0.19}
+  - {name: o257, type: tree, position: [-30.6, 146.2, 0], height: 7.8, crown_radius: 1.9, trunk_radius: 0.16}
+  - {name: o258, type: tree, position: [-38.3, 135.5, 0], height: 8.7, crown_radius: 1.9, trunk_radius: 0.29}
+  - {name: o259, type: tree, position: [-17.5, -120.9, 0], height: 6.2, crown_radius: 2.4, trunk_radius: 0.28}
+  - {name: o260, type: tree, position: [-26.3, -125.0, 0], height: 9.5, crown_radius: 1.9, trunk_radius: 0.29}
+  - {name: o261, type: tree, position: [-28.6, -118.2, 0], height: 7.3, crown_radius: 2.1, trunk_radius: 0.23}
+  - {name: o262, type: tree, position: [-22.6, -115.9, 0], height: 6.8, crown_radius: 1.4, trunk_radius: 0.22}
+  - {name: o263, type: tree, position: [-24.2, -121.4, 0], height: 11.5, crown_radius: 1.6, trunk_radius: 0.17}
+  - {name: o264, type: sphere, position: [-26.0, -80.7, -0.3], radius: 1.5}
+  - {name: o265, type: sphere, position: [-18.9, -73.7, -0.3], radius: 1.2}
+  - {name: o266, type: sphere, position: [-24.6, -79.9, -0.3], radius: 0.8}
+  - {name: o267, type: sphere, position: [-27.2, -73.9, -0.3], radius: 0.9}
+  - {name: o268, type: sphere, position: [-26.7, -73.7, -0.3], radius: 1.5}
+  - {name: o269, type: sphere, position: [-23.6, -58.2, -0.3], radius: 0.9}
+  - {name: o270, type: sphere, position: [-15.3, -63.4, -0.3], radius: 0.9}
+  - {name: o271, type: sphere, position: [-25.2, -54.2, -0.3], radius: 0.9}
+  - {name: o272, type: wall, position: [-19.5, 22.3, -0.8], yaw_deg: 137, length: 15.4, height: 1.9, thickness: 0.4}
+  - {name: o273, type: box, class: building, position: [-25.8, 39.8, -0.4], yaw_deg: 8, size: [4.9, 7.9, 5.0]}
+  - {name: o274, type: box, class: building, position: [-16.8, 40.8, -0.4], yaw_deg: -3, size: [6.6, 6.4, 7.9]}
+  - {name: o275, type: tree, position: [-17.9, 64.6, 0], height: 10.8, crown_radius: 1.7, trunk_radius: 0.27}
+  - {name: o276, type: tree, position: [-22.3, 68.2, 0], height: 10.3, crown_radius: 1.3, trunk_radius: 0.21}
+  - {name: o277, type: tree, position: [-26.7, 65.2, 0], height: 11.5, crown_radius: 1.4, trunk_radius: 0.27}
+  - {name: o278, type: tree, position: [-19.1, 69.7, 0], height: 8.2, crown_radius: 1.6, trunk_radius: 0.20}
+  - {name: o279, type: tree, position: [-20.2, 60.7, 0], height: 9.4, crown_radius: 1.6, trunk_radius: 0.19}
+  - {name: o280, type: tree, position: [-26.8, 69.7, 0], height: 9.0, crown_radius: 1.6, trunk_radius: 0.20}
+  - {name: o281, type: tree, position: [-22.8, 63.3, 0], height: 9.6, crown_radius: 2.3, trunk_radius: 0.20}
+  - {name: o282, type: tree, position: [-23.3, 57.0, 0], height: 11.6, crown_radius: 2.1, trunk_radius: 0.20}
+  - {name: o283, type: tree, position: [-16.6, 58.6, 0], height: 9.8, crown_radius: 2.1, trunk_radius: 0.28}
+  - {name: o284, type: wall, position: [-19.4, 82.7, -0.8], yaw_deg: 84, length: 14.1, height: 2.0, thickness: 0.4}
+  - {name: o285, type: tree, position: [-25.3, 122.8, 0], height: 9.5, crown_radius: 1.9, trunk_radius: 0.29}
+  - {name: o286, type: tree, position: [-20.2, 114.5, 0], height: 7.1, crown_radius: 1.7, trunk_radius: 0.20}
+  - {name: o287, type: tree, position: [-13.7, 121.3, 0], height: 7.4, crown_radius: 1.3, trunk_radius: 0.26}
+  - {name: o288, type: tree, position: [-19.6, 120.9, 0], height: 7.2, crown_radius: 1.9, trunk_radius: 0.24}
+  - {name: o289, type: tree, position: [-15.3, 116.7, 0], height: 9.2, crown_radius: 2.4, trunk_radius: 0.22}
+  - {name: o290, type: tree, position: [-25.7, 114.8, 0], height: 7.4, crown_radius: 1.8, trunk_radius: 0.27}
+  - {name: o291, type: tree, position: [-5.8, -142.6, 0], height: 7.9, crown_radius: 2.3, trunk_radius: 0.21}
+  - {name: o292, type: tree, position: [2.2, -139.8, 0], height: 9.9, crown_radius: 1.8, trunk_radius: 0.22}
+  - {name: o293, type: tree, position: [-1.8, -142.8, 0], height: 10.8, crown_radius: 2.0, trunk_radius: 0.27}
+  - {name: o294, type: tree, position: [2.0, -144.3, 0], height: 11.7, crown_radius: 1.3, trunk_radius: 0.23}
+  - {name: o295, type: tree, position: [5.8, -145.3, 0], height: 11.5, crown_radius: 1.4, trunk_radius: 0.29}
+  - {name: o296, type: cylinder, position: [-8.4, -126.6, -0.1], radius: 0.15, height: 6.7}
+  - {name: o297, type: cylinder, position: [1.4, -119.8, -0.1], radius: 0.15, height: 6.5}
+  - {name: o298, type: cylinder, position: [11.3, -112.9, -0.1], radius: 0.15, height: 7.8}
+  - {name: o299, type: sphere, position: [-6.1, -102.3, -0.3], radius: 1.0}
+  - {name: o300, type: sphere, position: [-8.5, -91.5, -0.3], radius: 1.1}
+  - {name: o301, type: tree, position: [4.2, -55.0, 0], height: 11.0, crown_radius: 2.2, trunk_radius: 0.19}
+  - {name: o302, type: tree, position: [-0.8, -62.1, 0], height: 6.6, crown_radius: 1.9, trunk_radius: 0.29}
+  - {name: o303, type: tree, position: [-2.5, -57.9, 0], height: 7.9, crown_radius: 1.3, trunk_radius: 0.26}
+  - {name: o304, type: tree, position: [5.7, -58.3, 0], height: 9.8, crown_radius: 1.9, trunk_radius: 0.21}
+  - {name: o305, type: tree, position: [9.6, -60.1, 0], height: 7.1, crown_radius: 1.8, trunk_radius: 0.23}
+  - {name: o306, type: tree, position: [-2.8, -54.3, 0], height: 6.1, crown_radius: 1.9, trunk_radius: 0.26}
+  - {name: o307, type: tree, position: [3.6, -66.9, 0], height: 7.6, crown_radius: 2.3, trunk_radius: 0.18}
+  - {name: o308, type: sphere, position: [5.0, -40.4, -0.3], radius: 1.6}
+  - {name: o309, type: sphere, position: [6.5, -33.2, -0.3], radius: 1.4}
+  - {name: o310, type: sphere, position: [0.4, -37.0, -0.3], radius: 1.5}
+  - {name: o311, type: sphere, position: [4.1, -40.7, -0.3], radius: 1.1}
+  - {name: o312, type: sphere, position: [4.9, -43.0, -0.3], radius: 1.1}
+  - {name: o313, type: tree, position: [0.3, 39.1, 0], height: 10.4, crown_radius: 2.0, trunk_radius: 0.16}
+  - {name: o314, type: tree, position: [4.4, 41.9, 0], height: 8.7, crown_radius: 2.4, trunk_radius: 0.23}
+  - {name: o315, type: tree, position: [-2.1, 36.3, 0], height: 9.9, crown_radius: 2.1, trunk_radius: 0.23}
+  - {name: o316, type: tree, position: [-2.9, 41.2, 0], height: 9.0, crown_radius: 1.9, trunk_radius: 0.21}
+  - {name: o317, type: tree, position: [0.5, 47.5, 0], height: 11.9, crown_radius: 1.7, trunk_radius: 0.20}
+  - {name: o318, type: tree, position: [-8.4, 45.4, 0], height: 6.2, crown_radius: 1.5, trunk_radius: 0.27}
+  - {name: o319, type: tree, position: [-6.6, 37.8, 0], height: 9.0, crown_radius: 2.3, trunk_radius: 0.19}
+  - {name: o320, type: tree, position: [-4.0, 57.6, 0], height: 8.4, crown_radius: 2.4, trunk_radius: 0.17}
+  - {name: o321, type: tree, position: [3.2, 58.4, 0], height: 8.3, crown_radius: 1.5, trunk_radius: 0.24}
+  - {name: o322, type: tree, position: [-4.0, 53.9, 0], height: 6.7, crown_radius: 1.8, trunk_radius: 0.25}
+  - {name: o323, type: tree, position: [-8.4, 59.2, 0], height: 8.7, crown_radius: 2.3, trunk_radius: 0.26}
+  - {name: o324, type: tree, position: [-2.5, 63.4, 0], height: 7.8, crown_radius: 2.1, trunk_radius: 0.24}
+  - {name: o325, type: tree, position: [3.7, 62.4, 0], height: 11.1, crown_radius: 1.9, trunk_radius: 0.26}
+  - {name: o326, type: tree, position: [-9.3, 64.3, 0], height: 10.8, crown_radius: 2.3, trunk_radius: 0.19}
+  - {name: o327, type: tree, position: [-0.2, 59.2, 0], height: 7.9, crown_radius: 1.4, trunk_radius: 0.30}
+  - {name: o328, type: tree, position: [2.6, 71.3, 0], height: 12.0, crown_radius: 2.4, trunk_radius: 0.16}
+  - {name: o329, type: tree, position: [4.4, 76.3, 0], height: 6.1, crown_radius: 1.9, trunk_radius: 0.16}
+  - {name: o330, type: tree, position: [-3.9, 77.9, 0], height: 11.5, crown_radius: 2.2, trunk_radius: 0.19}
+  - {name: o331, type: tree, position: [-6.8, 82.7, 0], height: 9.1, crown_radius: 1.7, trunk_radius: 0.16}
+  - {name: o332, type: tree, position: [4.5, 80.7, 0], height: 8.1, crown_radius: 1.5, trunk_radius: 0.26}
+  - {name: o333, type: sphere, position: [0.2, 117.0, -0.3], radius: 0.7}
+  - {name: o334, type: sphere, position: [-0.2, 117.1, -0.3], radius: 1.8}
+  - {name: o335, type: sphere, position: [-4.7, 123.9, -0.3], radius: 1.5}
+  - {name: o336, type: sphere, position: [-5.6, 121.0, -0.3], radius: 0.9}
+  - {name: o337, type: sphere, position: [4.9, 127.1, -0.3], radius: 1.2}
+  - {name: o338, type: wall, position: [18.0, -138.0, -0.8], yaw_deg: 88, length: 13.2, height: 2.4, thickness: 0.4}
+  - {name: o339, type: tree, position: [18.9, -103.0, 0], height: 11.9, crown_radius: 2.3, trunk_radius: 0.16}
+  - {name: o340, type: tree, position: [22.4, -100.0, 0], height: 11.7, crown_radius: 1.4, trunk_radius: 0.21}
+  - {name: o341, type: tree, position: [14.3, -98.2, 0], height: 11.4, crown_radius: 1.4, trunk_radius: 0.28}
+  - {name: o342, type: tree, position: [22.8, -104.2, 0], height: 9.9, crown_radius: 2.4, trunk_radius: 0.29}
+  - {name: o343, type: tree, position: [18.7, -39.3, 0], height: 7.2, crown_radius: 2.2, trunk_radius: 0.20}
+  - {name: o344, type: tree, position: [13.9, -32.1, 0], height: 9.9, crown_radius: 1.9, trunk_radius: 0.23}
+  - {name: o345, type: tree, position: [18.9, -35.7, 0], height: 9.9, crown_radius: 1.8, trunk_radius: 0.21}
+  - {name: o346, type: tree, position: [16.5, -44.3, 0], height: 10.7, crown_radius: 2.2, trunk_radius: 0.18}
+  - {name: o347, type: tree, position: [22.3, -37.8, 0], height: 9.5, crown_radius: 1.9, trunk_radius: 0.17}
+  - {name: o348, type: tree, position: [24.9, -43.1, 0], height: 11.8, crown_radius: 1.5, trunk_radius: 0.19}
+  - {name: o349, type: box, class: building, position: [20.7, -15.5, -0.4], yaw_deg: -8, size: [6.4, 5.6, 5.6]}
+  - {name: o350, type: sphere, position: [17.8, 43.1, -0.3], radius: 1.4}
+  - {name: o351, type: sphere, position: [18.7, 42.9, -0.3], radius: 1.0}
+  - {name: o352, type: sphere, position: [18.1, 37.1, -0.3], radius: 1.4}
+  - {name: o353, type: sphere, position: [25.6, 45.1, -0.3], radius: 1.1}
+  - {name: o354, type: sphere, position: [22.2, 37.4, -0.3], radius: 1.4}
+  - {name: o355, type: box, class: building, position: [14.1, 57.5, -0.4], yaw_deg: -12, size: [5.3, 8.9, 3.8]}
+  - {name: o356, type: box, class: building, position: [23.1, 56.4, -0.4], yaw_deg: -12, size: [6.3, 4.6, 7.6]}
+  - {name: o357, type: box, class: building, position: [10.4, 79.1, -0.4], yaw_deg: 6, size: [4.8, 4.3, 5.0]}
+  - {name: o358, type: box, class: building, position: [19.4, 76.8, -0.4], yaw_deg: 8, size: [4.8, 4.1, 5.9]}
+  - {name: o359, type: box, class: building, position: [28.4, 79.6, -0.4], yaw_deg: 3, size: [6.9, 5.5, 6.4]}
+  - {name: o360, type: tree, position: [26.2, 103.9, 0], height: 10.5, crown_radius: 1.7, trunk_radius: 0.16}
+  - {name: o361, type: tree, position: [20.4, 96.6, 0], height: 6.8, crown_radius: 1.9, trunk_radius: 0.28}
+  - {name: o362, type: tree, position: [17.2, 103.2, 0], height: 6.1, crown_radius: 1.6, trunk_radius: 0.21}
+  - {name: o363, type: tree, position: [21.8, 103.7, 0], height: 8.3, crown_radius: 2.4, trunk_radius: 0.26}
+  - {name: o364, type: tree, position: [15.3, 108.8, 0], height: 6.4, crown_radius: 1.4, trunk_radius: 0.16}
+  - {name: o365, type: tree, position: [21.8, 109.3, 0], height: 9.3, crown_radius: 1.8, trunk_radius: 0.29}
+  - {name: o366, type: tree, position: [13.9, 105.1, 0], height: 6.3, crown_radius: 2.3, trunk_radius: 0.26}
+  - {name: o367, type: tree, position: [17.0, 99.7, 0], height: 10.7, crown_radius: 2.1, trunk_radius: 0.25}
+  - {name: o368, type: tree, position: [26.3, 100.0, 0], height: 8.1, crown_radius: 1.5, trunk_radius: 0.24}
+  - {name: o369, type: tree, position: [28.6, 112.3, 0], height: 11.8, crown_radius: 1.3, trunk_radius: 0.25}
+  - {name: o370, type: tree, position: [22.6, 112.4, 0], height: 6.9, crown_radius: 1.6, trunk_radius: 0.19}
+  - {name: o371, type: tree, position: [26.3, 122.2, 0], height: 9.8, crown_radius: 1.4, trunk_radius: 0.21}
+  - {name: o372, type: tree, position: [21.2, 118.5, 0], height: 8.0, crown_radius: 1.5, trunk_radius: 0.16}
+  - {name: o373, type: tree, position: [18.6, 113.3, 0], height: 8.3, crown_radius: 1.7, trunk_radius: 0.29}
+  - {name: o374, type: box, class: building, position: [33.7, -139.5, -0.4], yaw_deg: 5, size: [6.1, 6.9, 5.1]}
+  - {name: o375, type: box, class: building, position: [42.7, -142.3, -0.4], yaw_deg: 2, size: [5.3, 5.2, 4.1]}
+  - {name: o376, type: box, class: building, position: [51.7, -139.8, -0.4], yaw_deg: -0, size: [5.4, 9.0, 6.7]}
+  - {name: o377, type: tree, position: [39.4, -96.7, 0], height: 10.6, crown_radius: 1.6, trunk_radius: 0.21}
+  - {name: o378, type: tree, position: [40.0, -105.9, 0], height: 11.2, crown_radius: 1.3, trunk_radius: 0.29}
+  - {name: o379, type: tree, position: [48.5, -103.5, 0], height: 7.3, crown_radius: 2.3, trunk_radius: 0.26}
+  - {name: o380, type: tree, position: [44.0, -105.9, 0], height: 10.2, crown_radius: 1.7, trunk_radius: 0.25}
+  - {name: o381, type: tree, position: [47.9, -97.7, 0], height: 7.4, crown_radius: 1.8, trunk_radius: 0.20}
+  - {name: o382, type: tree, position: [45.2, -100.6, 0], height: 8.9, crown_radius: 2.3, trunk_radius: 0.28}
+  - {name: o383, type: tree, position: [40.9, -102.5, 0], height: 7.0, crown_radius: 2.0, trunk_radius: 0.23}
+  - {name: o384, type: tree, position: [36.5, -100.1, 0], height: 7.6, crown_radius: 1.9, trunk_radius: 0.20}
+  - {name: o385, type: wall, position: [41.0, -62.2, -0.8], yaw_deg: 166, length: 12.8, height: 2.3, thickness: 0.4}
+  - {name: o386, type: box, class: building, position: [29.3, -4.4, -0.4], yaw_deg: 2, size: [7.0, 7.6, 5.5]}
+  - {name: o387, type: box, class: building, position: [38.3, -1.3, -0.4], yaw_deg: 13, size: [4.4, 8.5, 8.0]}
+  - {name: o388, type: box, class: building, position: [47.3, -4.3, -0.4], yaw_deg: 12, size: [6.2, 4.5, 4.8]}
+  - {name: o389, type: box, class: building, position: [31.4, 61.6, -0.4], yaw_deg: 14, size: [6.3, 6.1, 7.7]}
+  - {name: o390, type: box, class: building, position: [40.4, 60.2, -0.4], yaw_deg: -5, size: [4.8, 7.0, 7.4]}
+  - {name: o391, type: box, class: building, position: [49.4, 62.1, -0.4], yaw_deg: -7, size: [4.4, 5.1, 6.8]}
+  - {name: o392, type: tree, position: [62.5, -145.3, 0], height: 6.4, crown_radius: 1.8, trunk_radius: 0.27}
+  - {name: o393, type: tree, position: [65.8, -143.1, 0], height: 6.6, crown_radius: 1.3, trunk_radius: 0.25}
+  - {name: o394, type: tree, position: [60.2, -138.4, 0], height: 11.4, crown_radius: 1.6, trunk_radius: 0.15}
+  - {name: o395, type: tree, position: [55.3, -142.8, 0], height: 8.8, crown_radius: 2.1, trunk_radius: 0.19}
+  - {name: o396, type: tree, position: [59.0, -143.7, 0], height: 11.4, crown_radius: 2.0, trunk_radius: 0.15}
+  - {name: o397, type: tree, position: [67.7, -139.5, 0], height: 9.4, crown_radius: 2.3, trunk_radius: 0.16}
+  - {name: o398, type: box, class: building, position: [55.9, -122.0, -0.4], yaw_deg: 13, size: [6.9, 5.9, 5.7]}
+  - {name: o399, type: box, class: building, position: [64.9, -119.6, -0.4], yaw_deg: 14, size: [5.2, 6.0, 7.2]}
+  - {name: o400, type: wall, position: [60.1, -101.6, -0.8], yaw_deg: 50, length: 10.0, height: 2.4, thickness: 0.4}
+  - {name: o401, type: tree, position: [56.3, -84.1, 0], height: 7.7, crown_radius: 2.1, trunk_radius: 0.19}
+  - {name: o402, type: tree, position: [65.3, -81.8, 0], height: 9.2, crown_radius: 2.4, trunk_radius: 0.24}
+  - {name: o403, type: tree, position: [64.7, -88.2, 0], height: 6.5, crown_radius: 1.4, trunk_radius: 0.20}
+  - {name: o404, type: tree, position: [62.3, -77.1, 0], height: 10.1, crown_radius: 1.7, trunk_radius: 0.30}
+  - {name: o405, type: box, class: building, position: [56.0, -43.3, -0.4], yaw_deg: 9, size: [5.4, 6.8, 6.7]}
+  - {name: o406, type: box, class: building, position: [65.0, -41.8, -0.4], yaw_deg: 2, size: [6.9, 7.2, 7.5]}
+  - {name: o407, type: sphere, position: [59.5, -15.3, -0.3], radius: 0.9}
+  - {name: o408, type: sphere, position: [64.2, -25.7, -0.3], radius: 1.2}
+  - {name: o409, type: box, class: building, position: [49.8, 60.4, -0.4], yaw_deg: -9, size: [4.8, 4.5, 4.1]}
+  - {name: o410, type: box, class: building, position: [58.8, 61.1, -0.4], yaw_deg: -5, size: [5.7, 8.2, 6.3]}
+  - {name: o411, type: box, class: building, position: [67.8, 62.7, -0.4], yaw_deg: -7, size: [5.2, 7.1, 5.2]}
+  - {name: o412, type: tree, position: [56.4, 96.9, 0], height: 11.0, crown_radius: 2.1, trunk_radius: 0.21}
+  - {name: o413, type: tree, position: [60.3, 99.5, 0], height: 11.9, crown_radius: 2.0, trunk_radius: 0.21}
+  - {name: o414, type: tree, position: [62.2, 96.6, 0], height: 6.2, crown_radius: 2.0, trunk_radius: 0.21}
+  - {name: o415, type: tree, position: [54.1, 103.0, 0], height: 6.8, crown_radius: 1.8, trunk_radius: 0.20}
+  - {name: o416, type: tree, position: [64.0, 105.1, 0], height: 11.1, crown_radius: 1.7, trunk_radius: 0.15}
+  - {name: o417, type: tree, position: [51.1, 98.2, 0], height: 6.5, crown_radius: 2.3, trunk_radius: 0.25}
+  - {name: o418, type: tree, position: [54.0, 108.0, 0], height: 8.0, crown_radius: 1.3, trunk_radius: 0.18}
+  - {name: o419, type: tree, position: [63.7, 109.5, 0], height: 10.6, crown_radius: 1.9, trunk_radius: 0.29}
+  - {name: o420, type: tree, position: [58.4, 111.3, 0], height: 8.9, crown_radius: 1.4, trunk_radius: 0.21}
+  - {name: o421, type: tree, position: [64.3, 111.4, 0], height: 8.5, crown_radius: 1.5, trunk_radius: 0.19}
+  - {name: o422, type: tree, position: [61.5, 117.5, 0], height: 9.8, crown_radius: 1.9, trunk_radius: 0.15}
+  - {name: o423, type: tree, position: [64.8, 122.5, 0], height: 11.5, crown_radius: 1.5, trunk_radius: 0.25}
+  - {name: o424, type: tree, position: [59.5, 137.6, 0], height: 7.1, crown_radius: 1.5, trunk_radius: 0.26}
+  - {name: o425, type: tree, position: [64.7, 133.3, 0], height: 9.7, crown_radius: 1.9, trunk_radius: 0.22}
+  - {name: o426, type: tree, position: [64.0, 137.7, 0], height: 11.0, crown_radius: 1.5, trunk_radius: 0.23}
+  - {name: o427, type: tree, position: [56.4, 131.2, 0], height: 11.0, crown_radius: 2.3, trunk_radius: 0.29}
+  - {name: o428, type: tree, position: [64.7, 143.8, 0], height: 11.4, crown_radius: 2.2, trunk_radius: 0.20}
+  - {name: o429, type: tree, position: [60.4, 132.5, 0], height: 9.1, crown_radius: 2.1, trunk_radius: 0.15}
+  - {name: o430, type: tree, position: [87.9, -126.8, 0], height: 7.5, crown_radius: 1.6, trunk_radius: 0.16}
+  - {name: o431, type: tree, position: [76.6, -119.4, 0], height: 9.2, crown_radius: 1.9, trunk_radius: 0.21}
+  - {name: o432, type: tree, position: [78.4, -123.2, 0], height: 10.7, crown_radius: 1.8, trunk_radius: 0.23}
+  - {name: o433, type: tree, position: [75.6, -115.2, 0], height: 6.2, crown_radius: 2.4, trunk_radius: 0.28}
+  - {name: o434, type: tree, position: [76.2, -127.8, 0], height: 9.7, crown_radius: 1.6, trunk_radius: 0.16}
+  - {name: o435, type: tree, position: [83.1, -115.7, 0], height: 8.5, crown_radius: 1.6, trunk_radius: 0.21}
+  - {name: o436, type: tree, position: [81.4, -127.1, 0], height: 6.5, crown_radius: 1.8, trunk_radius: 0.20}
+  - {name: o437, type: tree, position: [85.1, -122.1, 0], height: 6.6, crown_radius: 1.7, trunk_radius: 0.16}
+  - {name: o438, type: tree, position: [73.4, -97.4, 0], height: 7.4, crown_radius: 1.3, trunk_radius: 0.15}
+  - {name: o439, type: tree, position: [73.1, -106.9, 0], height: 10.9, crown_radius: 1.7, trunk_radius: 0.28}
+  - {name: o440, type: tree, position: [83.2, -97.9, 0], height: 6.0, crown_radius: 1.4, trunk_radius: 0.23}
+  - {name: o441, type: tree, position: [76.7, -94.4, 0], height: 11.0, crown_radius: 1.6, trunk_radius: 0.17}
+  - {name: o442, type: tree, position: [79.8, -104.4, 0], height: 7.4, crown_radius: 2.0, trunk_radius: 0.28}
+  - {name: o443, type: tree, position: [78.0, -99.2, 0], height: 6.4, crown_radius: 2.3, trunk_radius: 0.30}
+  - {name: o444, type: tree, position: [84.9, -85.1, 0], height: 8.5, crown_radius: 2.2, trunk_radius: 0.28}
+  - {name: o445, type: tree, position: [78.6, -78.7, 0], height: 7.7, crown_radius: 1.6, trunk_radius: 0.28}
+  - {name: o446, type: tree, position: [87.4, -75.6, 0], height: 7.2, crown_radius: 2.4, trunk_radius: 0.24}
+  - {name: o447, type: tree, position: [81.4, -84.2, 0], height: 10.3, crown_radius: 2.1, trunk_radius: 0.19}
+  - {name: o448, type: tree, position: [83.5, -76.1, 0], height: 7.6, crown_radius: 2.3, trunk_radius: 0.20}
+  - {name: o449, type: tree, position: [89.6, -84.9, 0], height: 6.7, crown_radius: 2.1, trunk_radius: 0.19}
+  - {name: o450, type: tree, position: [84.9, -79.6, 0], height: 11.0, crown_radius: 2.3, trunk_radius: 0.27}
+  - {name: o451, type: sphere, position: [75.7, -57.3, -0.3], radius: 1.1}
+  - {name: o452, type: sphere, position: [85.9, -63.0, -0.3], radius: 1.6}
+  - {name: o453, type: box, class: building, position: [81.7, -37.8, -0.4], yaw_deg: 9, size: [5.6, 6.1, 4.9]}
+  - {name: o454, type: tree, position: [83.0, 21.0, 0], height: 6.8, crown_radius: 2.0, trunk_radius: 0.23}
+  - {name: o455, type: tree, position: [75.3, 22.4, 0], height: 8.0, crown_radius: 2.3, trunk_radius: 0.23}
+  - {name: o456, type: tree, position: [80.4, 26.9, 0], height: 9.2, crown_radius: 1.9, trunk_radius: 0.20}
+  - {name: o457, type: tree, position: [85.0, 27.0, 0], height: 6.1, crown_radius: 1.9, trunk_radius: 0.23}
+  - {name: o458, type: tree, position: [85.8, 16.9, 0], height: 6.9, crown_radius: 1.7, trunk_radius: 0.24}
+  - {name: o459, type: tree, position: [76.4, 17.1, 0], height: 7.5, crown_radius: 2.3, trunk_radius: 0.23}
+  - {name: o460, type: box, class: building, position: [69.9, 59.9, -0.4], yaw_deg: -5, size: [5.5, 4.9, 7.0]}
+  - {name: o461, type: box, class: building, position: [78.9, 61.8, -0.4], yaw_deg: -8, size: [5.7, 7.9, 6.9]}
+  - {name: o462, type: box, class: building, position: [87.9, 60.3, -0.4], yaw_deg: -4, size: [6.0, 6.7, 4.2]}
+  - {name: o463, type: wall, position: [80.6, 79.0, -0.8], yaw_deg: 167, length: 13.5, height: 2.4, thickness: 0.4}
+  - {name: o464, type: tree, position: [76.0, 103.2, 0], height: 11.3, crown_radius: 1.7, trunk_radius: 0.19}
+  - {name: o465, type: tree, position: [83.9, 100.6, 0], height: 9.2, crown_radius: 1.4, trunk_radius: 0.21}
+  - {name: o466, type: tree, position: [71.7, 95.6, 0], height: 10.1, crown_radius: 1.6, trunk_radius: 0.29}
+  - {name: o467, type: tree, position: [80.3, 105.2, 0], height: 11.5, crown_radius: 1.9, trunk_radius: 0.29}
+  - {name: o468, type: tree, position: [72.4, 99.1, 0], height: 7.1, crown_radius: 2.3, trunk_radius: 0.23}
+  - {name: o469, type: tree, position: [73.1, 107.6, 0], height: 11.2, crown_radius: 2.2, trunk_radius: 0.18}
+  - {name: o470, type: tree, position: [76.2, 93.8, 0], height: 7.5, crown_radius: 1.5, trunk_radius: 0.21}
+  - {name: o471, type: tree, position: [81.8, 95.6, 0], height: 11.0, crown_radius: 2.4, trunk_radius: 0.15}
+  - {name: o472, type: tree, position: [78.0, 98.4, 0], height: 7.0, crown_radius: 2.0, trunk_radius: 0.30}
+  - {name: o473, type: box, class: building, position: [75.4, 142.7, -0.4], yaw_deg: -13, size: [4.9, 4.5, 3.6]}
+  - {name: o474, type: box, class: building, position: [84.4, 143.7, -0.4], yaw_deg: -1, size: [5.5, 6.9, 5.6]}
+  - {name: o475, type: wall, position: [97.7, -81.0, -0.8], yaw_deg: 122, length: 14.5, height: 2.1, thickness: 0.4}
+  - {name: o476, type: tree, position: [94.0, -21.0, 0], height: 8.9, crown_radius: 1.7, trunk_radius: 0.15}
+  - {name: o477, type: tree, position: [98.0, -23.5, 0], height: 6.3, crown_radius: 2.1, trunk_radius: 0.26}
+  - {name: o478, type: tree, position: [90.5, -19.9, 0], height: 8.1, crown_radius: 1.7, trunk_radius: 0.28}
+  - {name: o479, type: tree, position: [93.4, -25.6, 0], height: 11.3, crown_radius: 1.5, trunk_radius: 0.22}
+  - {name: o480, type: tree, position: [102.3, -23.6, 0], height: 11.9, crown_radius: 2.2, trunk_radius: 0.23}
+  - {name: o481, type: wall, position: [100.5, -3.0, -0.8], yaw_deg: 118, length: 9.2, height: 2.4, thickness: 0.4}
+  - {name: o482, type: tree, position: [102.7, 26.1, 0], height: 7.2, crown_radius: 2.2, trunk_radius: 0.29}
+  - {name: o483, type: tree, position: [95.4, 15.3, 0], height: 7.6, crown_radius: 2.0, trunk_radius: 0.17}
+  - {name: o484, type: tree, position: [97.7, 27.2, 0], height: 6.2, crown_radius: 2.0, trunk_radius: 0.30}
+  - {name: o485, type: tree, position: [95.5, 19.4, 0], height: 10.6, crown_radius: 2.0, trunk_radius: 0.28}
+  - {name: o486, type: tree, position: [91.8, 17.8, 0], height: 10.2, crown_radius: 2.0, trunk_radius: 0.19}
+  - {name: o487, type: sphere, position: [96.6, 79.8, -0.3], radius: 1.1}
+  - {name: o488, type: sphere, position: [104.6, 79.1, -0.3], radius: 1.6}
+  - {name: o489, type: tree, position: [92.5, 95.6, 0], height: 8.1, crown_radius: 1.9, trunk_radius: 0.28}
+  - {name: o490, type: tree, position: [99.5, 99.8, 0], height: 10.8, crown_radius: 2.0, trunk_radius: 0.27}
+  - {name: o491, type: tree, position: [95.9, 101.6, 0], height: 11.7, crown_radius: 1.8, trunk_radius: 0.20}
+  - {name: o492, type: tree, position: [98.4, 104.4, 0], height: 10.4, crown_radius: 1.6, trunk_radius: 0.25}
+  - {name: o493, type: tree, position: [102.6, 92.6, 0], height: 8.2, crown_radius: 1.8, trunk_radius: 0.21}
+  - {name: o494, type: tree, position: [92.8, 99.1, 0], height: 7.7, crown_radius: 2.1, trunk_radius: 0.21}
+  - {name: o495, type: cylinder, position: [119.1, -140.9, -0.1], radius: 0.15, height: 7.4}
+  - {name: o496, type: cylinder, position: [112.6, -130.8, -0.1], radius: 0.15, height: 6.5}
+  - {name: o497, type: tree, position: [119.3, -91.9, 0], height: 8.1, crown_radius: 1.9, trunk_radius: 0.21}
+  - {name: o498, type: tree, position: [115.1, -94.5, 0], height: 10.4, crown_radius: 1.9, trunk_radius: 0.26}
+  - {name: o499, type: tree, position: [124.1, -99.3, 0], height: 6.7, crown_radius: 1.4, trunk_radius: 0.30}
+  - {name: o500, type: tree, position: [120.8, -97.6, 0], height: 10.2, crown_radius: 1.8, trunk_radius: 0.24}
+  - {name: o501, type: tree, position: [124.8, -91.4, 0], height: 6.5, crown_radius: 1.7, trunk_radius: 0.16}
+  - {name: o502, type: tree, position: [122.1, -103.6, 0], height: 6.7, crown_radius: 1.3, trunk_radius: 0.28}
+  - {name: o503, type: tree, position: [127.2, -97.3, 0], height: 6.7, crown_radius: 1.9, trunk_radius: 0.21}
+  - {name: o504, type: tree, position: [114.6, -98.0, 0], height: 10.4, crown_radius: 1.7, trunk_radius: 0.16}
+  - {name: o505, type: tree, position: [113.8, -103.1, 0], height: 11.8, crown_radius: 1.8, trunk_radius: 0.29}
+  - {name: o506, type: box, class: building, position: [118.2, -76.7, -0.4], yaw_deg: 6, size: [6.3, 4.2, 3.6]}
+  - {name: o507, type: tree, position: [122.6, -16.4, 0], height: 8.9, crown_radius: 1.9, trunk_radius: 0.20}
+  - {name: o508, type: tree, position: [117.4, -28.1, 0], height: 8.4, crown_radius: 2.2, trunk_radius: 0.17}
+  - {name: o509, type: tree, position: [122.8, -25.4, 0], height: 6.3, crown_radius: 1.4, trunk_radius: 0.20}
+  - {name: o510, type: tree, position: [117.0, -21.6, 0], height: 10.9, crown_radius: 1.8, trunk_radius: 0.21}
+  - {name: o511, type: tree, position: [128.0, -28.8, 0], height: 10.0, crown_radius: 2.1, trunk_radius: 0.21}
+  - {name: o512, type: tree, position: [128.2, -23.1, 0], height: 9.6, crown_radius: 1.4, trunk_radius: 0.20}
+  - {name: o513, type: tree, position: [121.9, -21.0, 0], height: 8.8, crown_radius: 1.7, trunk_radius: 0.26}
+  - {name: o514, type: tree, position: [128.5, -4.5, 0], height: 9.0, crown_radius: 2.1, trunk_radius: 0.18}
+  - {name: o515, type: tree, position: [121.7, 2.8, 0], height: 11.2, crown_radius: 2.0, trunk_radius: 0.29}
+  - {name: o516, type: tree, position: [122.5, -2.7, 0], height: 6.9, crown_radius: 2.0, trunk_radius: 0.21}
+  - {name: o517, type: tree, position: [117.8, -3.0, 0], height: 8.7, crown_radius: 1.8, trunk_radius: 0.22}
+  - {name: o518, type: tree, position: [118.3, -6.5, 0], height: 8.7, crown_radius: 2.3, trunk_radius: 0.25}
+  - {name: o519, type: tree, position: [121.9, 13.3, 0], height: 8.3, crown_radius: 1.6, trunk_radius: 0.26}
+  - {name: o520, type: tree, position: [123.4, 25.3, 0], height: 6.8, crown_radius: 1.9, trunk_radius: 0.16}
+  - {name: o521, type: tree, position: [117.8, 22.6, 0], height: 10.9, crown_radius: 2.1, trunk_radius: 0.25}
+  - {name: o522, type: tree, position: [125.5, 12.7, 0], height: 8.2, crown_radius: 2.3, trunk_radius: 0.28}
+  - {name: o523, type: tree, position: [119.6, 16.2, 0], height: 8.6, crown_radius: 1.7, trunk_radius: 0.25}
+  - {name: o524, type: tree, position: [121.1, 32.7, 0], height: 9.6, crown_radius: 1.7, trunk_radius: 0.26}
+  - {name: o525, type: tree, position: [117.0, 35.9, 0], height: 7.3, crown_radius: 2.0, trunk_radius: 0.30}
+  - {name: o526, type: tree, position: [129.0, 44.0, 0], height: 11.8, crown_radius: 2.3, trunk_radius: 0.17}
+  - {name: o527, type: tree, position: [126.9, 40.8, 0], height: 9.4, crown_radius: 1.3, trunk_radius: 0.29}
+  - {name: o528, type: tree, position: [128.4, 32.3, 0], height: 8.7, crown_radius: 2.1, trunk_radius: 0.29}
+  - {name: o529, type: tree, position: [123.4, 36.4, 0], height: 9.3, crown_radius: 1.6, trunk_radius: 0.16}
+  - {name: o530, type: tree, position: [117.0, 42.8, 0], height: 7.0, crown_radius: 1.7, trunk_radius: 0.19}
+  - {name: o531, type: tree, position: [120.9, 43.5, 0], height: 11.1, crown_radius: 1.8, trunk_radius: 0.25}
+  - {name: o532, type: box, class: building, position: [113.2, 56.4, -0.4], yaw_deg: -4, size: [5.3, 5.0, 7.1]}
+  - {name: o533, type: box, class: building, position: [122.2, 59.4, -0.4], yaw_deg: 10, size: [4.3, 4.0, 3.7]}
+  - {name: o534, type: sphere, position: [125.2, 117.0, -0.3], radius: 0.7}
+  - {name: o535, type: sphere, position: [114.4, 119.6, -0.3], radius: 1.8}
+  - {name: o536, type: sphere, position: [120.3, 114.1, -0.3], radius: 0.8}
+  - {name: o537, type: sphere, position: [121.6, 121.8, -0.3], radius: 0.9}
+  - {name: o538, type: tree, position: [146.4, -87.7, 0], height: 6.1, crown_radius: 1.7, trunk_radius: 0.17}
+  - {name: o539, type: tree, position: [136.6, -76.0, 0], height: 7.9, crown_radius: 1.7, trunk_radius: 0.15}
+  - {name: o540, type: tree, position: [142.0, -78.9, 0], height: 8.2, crown_radius: 1.9, trunk_radius: 0.27}
+  - {name: o541, type: tree, position: [140.0, -82.0, 0], height: 7.8, crown_radius: 2.1, trunk_radius: 0.26}
+  - {name: o542, type: wall, position: [139.7, -42.6, -0.8], yaw_deg: 118, length: 9.9, height: 1.9, thickness: 0.4}
+  - {name: o543, type: tree, position: [139.1, -29.4, 0], height: 9.7, crown_radius: 1.5, trunk_radius: 0.20}
+  - {name: o544, type: tree, position: [142.8, -18.3, 0], height: 9.9, crown_radius: 1.8, trunk_radius: 0.22}
+  - {name: o545, type: tree, position: [138.2, -23.7, 0], height: 10.0, crown_radius: 1.7, trunk_radius: 0.26}
+  - {name: o546, type: tree, position: [146.2, -24.5, 0], height: 7.3, crown_radius: 2.1, trunk_radius: 0.28}
+  - {name: o547, type: tree, position: [143.3, -29.6, 0], height: 10.0, crown_radius: 2.1, trunk_radius: 0.25}
+  - {name: o548, type: tree, position: [137.6, -19.4, 0], height: 10.4, crown_radius: 2.1, trunk_radius: 0.24}
+  - {name: o549, type: tree, position: [140.4, 3.2, 0], height: 7.5, crown_radius: 1.9, trunk_radius: 0.18}
+  - {name: o550, type: tree, position: [133.6, -4.4, 0], height: 7.5, crown_radius: 1.3, trunk_radius: 0.27}
+  - {name: o551, type: tree, position: [141.9, -3.2, 0], height: 7.2, crown_radius: 2.2, trunk_radius: 0.29}
+  - {name: o552, type: tree, position: [143.6, -6.3, 0], height: 11.4, crown_radius: 2.3, trunk_radius: 0.18}
+  - {name: o553, type: tree, position: [136.7, 1.7, 0], height: 10.3, crown_radius: 1.7, trunk_radius: 0.24}
+  - {name: o554, type: tree, position: [138.0, 7.0, 0], height: 11.6, crown_radius: 1.8, trunk_radius: 0.22}
+  - {name: o555, type: tree, position: [134.4, 18.6, 0], height: 8.0, crown_radius: 1.8, trunk_radius: 0.18}
+  - {name: o556, type: tree, position: [133.2, 14.1, 0], height: 10.7, crown_radius: 2.2, trunk_radius: 0.25}
+  - {name: o557, type: tree, position: [143.9, 25.1, 0], height: 7.7, crown_radius: 1.8, trunk_radius: 0.23}
+  - {name: o558, type: tree, position: [135.0, 22.5, 0], height: 11.4, crown_radius: 1.4, trunk_radius: 0.16}
+  - {name: o559, type: tree, position: [142.3, 20.4, 0], height: 10.7, crown_radius: 1.6, trunk_radius: 0.17}
+  - {name: o560, type: box, class: building, position: [138.7, 39.9, -0.4], yaw_deg: 6, size: [5.3, 7.2, 7.6]}
+  - {name: o561, type: tree, position: [137.8, 83.1, 0], height: 9.0, crown_radius: 1.4, trunk_radius: 0.17}
+  - {name: o562, type: tree, position: [141.7, 78.1, 0], height: 7.7, crown_radius: 1.9, trunk_radius: 0.27}
+  - {name: o563, type: tree, position: [136.5, 86.4, 0], height: 8.2, crown_radius: 1.4, trunk_radius: 0.27}
+  - {name: o564, type: tree, position: [147.4, 87.8, 0], height: 9.9, crown_radius: 1.9, trunk_radius: 0.17}
+  - {name: o565, type: tree, position: [136.1, 74.7, 0], height: 10.8, crown_radius: 1.4, trunk_radius: 0.18}
+  - {name: o566, type: tree, position: [140.8, 103.8, 0], height: 11.9, crown_radius: 2.2, trunk_radius: 0.20}
+  - {name: o567, type: tree, position: [142.1, 91.7, 0], height: 7.7, crown_radius: 2.2, trunk_radius: 0.21}
+  - {name: o568, type: tree, position: [134.4, 98.1, 0], height: 6.8, crown_radius: 1.7, trunk_radius: 0.19}
+  - {name: o569, type: tree, position: [146.0, 94.6, 0], height: 9.0, crown_radius: 1.5, trunk_radius: 0.19}
+  - {name: o570, type: tree, position: [141.5, 97.5, 0], height: 9.0, crown_radius: 1.7, trunk_radius: 0.30}
+  - {name: o571, type: tree, position: [145.7, 100.5, 0], height: 7.4, crown_radius: 1.5, trunk_radius: 0.23}
+  - {name: o572, type: tree, position: [136.9, 94.4, 0], height: 9.5, crown_radius: 2.1, trunk_radius: 0.24}
+  - {name: o573, type: tree, position: [137.5, 99.6, 0], height: 8.6, crown_radius: 1.5, trunk_radius: 0.16}
+  - {name: o574, type: sphere, position: [135.9, 138.1, -0.3], radius: 1.4}
+  - {name: o575, type: sphere, position: [136.8, 134.6, -0.3], radius: 1.7}
+robot:
+  spawn: {x: 0, y: 0, yaw_deg: 0}
+sensor: pandar40p
+camera: {position: [-190, -190, 140], target: [0, 0, 0]}
+region:
+  polygon: [[-150, -150], [150, -150], [150, 150], [-150, 150]]
