@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -68,8 +69,35 @@ TEST(BenchSoak, SamplesMemoryAtTheTrialsTimesBesideItsMapAndFitsOneToTheOther) {
   EXPECT_EQ(summary["status"], "budget");
   EXPECT_EQ(summary["map_points"]["last"], std::stol(samples.back()[4]));
   EXPECT_NEAR(summary["resident_mib"]["last"].get<double>(), std::stod(samples.back()[2]), 0.01);
+  // The fit, done again here from the samples (rounded to 0.01 MiB in the file).
+  std::vector<double> t, points, resident;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    t.push_back(std::stod(samples[i][0]));
+    points.push_back(std::stod(samples[i][4]));
+    resident.push_back(std::stod(samples[i][2]) * 1024 * 1024);
+  }
+  const auto slope = [](const std::vector<double>& x, const std::vector<double>& y) {
+    double mx = 0, my = 0, sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / x.size(), my += y[i] / x.size();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      sxx += (x[i] - mx) * (x[i] - mx), sxy += (x[i] - mx) * (y[i] - my);
+    }
+    return sxy / sxx;
+  };
   const auto& fit = summary["fit"];
-  EXPECT_TRUE(std::isfinite(fit["bytes_per_map_point"].get<double>()));
+  const double per_point = fit["bytes_per_map_point"].get<double>();
+  EXPECT_NEAR(per_point, slope(points, resident), 0.01 * std::abs(per_point) + 1.0);
+  // Per hour from half a minute: the file's rounding, 0.005 MiB, is worth up to 0.005 * 2 / 25 s,
+  // about 1.5 MiB an hour.
+  const double per_hour = 3600.0 / (1024 * 1024);
+  EXPECT_NEAR(fit["resident_growth_mib_per_hour"].get<double>(), slope(t, resident) * per_hour,
+              5.0);
+  std::vector<double> unexplained;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    unexplained.push_back(resident[i] - per_point * points[i]);
+  }
+  EXPECT_NEAR(fit["unexplained_growth_mib_per_hour"].get<double>(),
+              slope(t, unexplained) * per_hour, 5.0);
   EXPECT_GE(fit["r2"].get<double>(), 0.0);
   EXPECT_LE(fit["r2"].get<double>(), 1.0);
   EXPECT_NE(ReadFile(out + "/summary.md").find("resident memory per map point"), std::string::npos);
@@ -83,6 +111,23 @@ TEST(BenchSoak, SamplesMemoryAtTheTrialsTimesBesideItsMapAndFitsOneToTheOther) {
   EXPECT_EQ(zero.code, 2) << zero.output;
   EXPECT_NE(zero.output.find("--every"), std::string::npos) << zero.output;
   EXPECT_FALSE(fs::exists(dir.Path("z")));
+}
+
+// The soak's world is what its generator writes, and a world every object of which stands on
+// the ground.
+TEST(BenchSoak, TheEstateIsWhatItsSourceWritesAndChecksWithoutAWarning) {
+  test::ScratchDir dir;
+  const std::string written = dir.Path("estate.yaml");
+  const std::string make =
+      "python3 " + test::SourcePath("worlds/sources/estate.py") + " " + written;
+  ASSERT_EQ(std::system(make.c_str()), 0) << make;
+  const std::string shipped = test::SourcePath("worlds/estate.yaml");
+  EXPECT_EQ(ReadFile(written), ReadFile(shipped))
+      << "regenerate it: python3 worlds/sources/estate.py worlds/estate.yaml";
+  const Result check = RunAutoscan("world check " + shipped);
+  ASSERT_EQ(check.code, 0) << check.output;
+  EXPECT_EQ(check.output.find("warning"), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("area 90000.0 m^2"), std::string::npos) << check.output;
 }
 
 }  // namespace
