@@ -31,6 +31,35 @@ Eigen::Isometry3d ParseViewpoint(std::istringstream& words, const std::string& p
          Eigen::Quaterniond(v[3], v[4], v[5], v[6]).normalized();
 }
 
+// PCL's reader goes on reading header lines after DATA: empty lines, comments and VERSION lines
+// are passed over, and a line that then begins with a header word is parsed as one (a FIELDS
+// line without names there crashed it: found by fuzzing). Data that begins so is refused; the
+// stream is left where the data begins.
+void CheckDataIsNotReadAsHeader(std::istream& in, const std::string& path, int number) {
+  const std::streampos data = in.tellg();
+  static const char* const kWords[] = {"FIELDS", "COLUMNS", "SIZE",      "TYPE",   "COUNT",
+                                       "WIDTH",  "HEIGHT",  "VIEWPOINT", "POINTS", "DATA"};
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.empty()) continue;
+    const std::size_t start = line.find_first_not_of(" \t\r\n\v\f");
+    const std::string word = start == std::string::npos
+                                 ? ""
+                                 : line.substr(start, line.find_first_of(" \t\r", start) - start);
+    if (word.rfind('#', 0) == 0 || word.rfind("VERSION", 0) == 0) continue;
+    for (const char* w : kWords) {
+      if (word.rfind(w, 0) == 0) {
+        throw InputError(path + ":" + std::to_string(number) +
+                         ": the data after DATA begins with '" + std::string(w) +
+                         "', which PCL's reader takes for a header line; the file is damaged");
+      }
+    }
+    break;
+  }
+  in.clear();
+  in.seekg(data);
+}
+
 Header ReadHeader(std::istream& in, const std::string& path) {
   Header h;
   bool have_points = false;
@@ -91,6 +120,7 @@ Header ReadHeader(std::istream& in, const std::string& path) {
     }
   }
   if (h.data.empty()) throw InputError(path + ": not a PCD file (no DATA line)");
+  CheckDataIsNotReadAsHeader(in, path, number);
   if (!have_points) h.points = width * height;
   if (h.counts.empty()) h.counts.assign(h.fields.size(), 1);
   return h;

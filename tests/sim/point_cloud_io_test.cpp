@@ -162,6 +162,21 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
                            "1 2 3\n"))
                 .find("vt.pcd:5: a PCD header line holds a control character (byte 11)"),
             std::string::npos);
+  // Found by fuzzing (finding-fields-line-in-the-data.pcd): PCL parses a header line after DATA
+  // (past empty lines and comments), and a FIELDS line without names there crashed it.
+  for (const std::string after : {"COLUMNS", "\n#c\nFIELDS", "  SIZE 4"}) {
+    const std::string file = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary\n" +
+                             after + std::string(12, '\0');
+    EXPECT_NE(error_of(write("d.pcd", file)).find("which PCL's reader takes for a header line"),
+              std::string::npos)
+        << after;
+  }
+  // Data that only looks like text is read.
+  EXPECT_EQ(ReadCloudFile(write("t.pcd",
+                                "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA "
+                                "binary\nXFIELDS00000\n"))
+                .points.size(),
+            1u);
   EXPECT_NE(error_of(write("c.pcd",
                            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA "
                            "ascii\n1 2 3\n4 5\n"))
