@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <vector>
@@ -29,6 +30,26 @@ Eigen::Isometry3d ParseViewpoint(std::istringstream& words, const std::string& p
   if (!words) throw InputError(path + ": VIEWPOINT needs tx ty tz qw qx qy qz");
   return Eigen::Translation3d(v[0], v[1], v[2]) *
          Eigen::Quaterniond(v[3], v[4], v[5], v[6]).normalized();
+}
+
+// The numbers of a SIZE or COUNT line, each a whole number from 1 to 2^31 - 1: PCL reads them
+// into an int, and a count beyond it sized the cloud by whatever it wrapped to (found by fuzzing:
+// COUNT 199999999999 took 2 GB).
+std::vector<int> WholeNumbers(std::istream& words, const std::string& key, const std::string& path,
+                              int number) {
+  std::vector<int> values;
+  for (std::string word; words >> word;) {
+    const bool digits = word.size() <= 10 && std::all_of(word.begin(), word.end(), [](char c) {
+                          return c >= '0' && c <= '9';
+                        });
+    const long long value = digits ? std::stoll(word) : 0;
+    if (!digits || value < 1 || value > std::numeric_limits<int>::max()) {
+      throw InputError(path + ":" + std::to_string(number) + ": " + key + " '" +
+                       word.substr(0, 40) + "' is not a whole number from 1 to 2147483647");
+    }
+    values.push_back(static_cast<int>(value));
+  }
+  return values;
 }
 
 // PCL's reader goes on reading header lines after DATA: empty lines, comments and VERSION lines
@@ -93,11 +114,11 @@ Header ReadHeader(std::istream& in, const std::string& path) {
     if (key == "FIELDS") {
       for (std::string f; words >> f;) h.fields.push_back(f);
     } else if (key == "SIZE") {
-      for (int v; words >> v;) h.sizes.push_back(v);
+      h.sizes = WholeNumbers(words, key, path, number);
     } else if (key == "TYPE") {
       for (char v; words >> v;) h.types.push_back(v);
     } else if (key == "COUNT") {
-      for (int v; words >> v;) h.counts.push_back(v);
+      h.counts = WholeNumbers(words, key, path, number);
     } else if (key == "WIDTH") {
       words >> width;
     } else if (key == "HEIGHT") {

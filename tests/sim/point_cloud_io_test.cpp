@@ -171,6 +171,17 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
               std::string::npos)
         << after;
   }
+  // Found by fuzzing (finding-count-beyond-int.pcd): PCL reads COUNT into an int, and
+  // 199999999999 sized the cloud by what it wrapped to (2 GB).
+  for (const std::string count : {"199999999999", "0", "-1", "1.5", "x"}) {
+    const std::string file = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT " + count +
+                             " 1 1\nPOINTS 1\nDATA ascii\n1 2 3\n";
+    EXPECT_NE(
+        error_of(write("n.pcd", file))
+            .find("n.pcd:4: COUNT '" + count + "' is not a whole number from 1 to 2147483647"),
+        std::string::npos)
+        << count;
+  }
   // Data that only looks like text is read.
   EXPECT_EQ(ReadCloudFile(write("t.pcd",
                                 "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA "
