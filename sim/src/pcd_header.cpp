@@ -32,24 +32,37 @@ Eigen::Isometry3d ParseViewpoint(std::istringstream& words, const std::string& p
          Eigen::Quaterniond(v[3], v[4], v[5], v[6]).normalized();
 }
 
-// The numbers of a SIZE or COUNT line, each a whole number from 1 to 2^31 - 1: PCL reads them
-// into an int, and a count beyond it sized the cloud by whatever it wrapped to (found by fuzzing:
-// COUNT 199999999999 took 2 GB).
+// The numbers of a SIZE, COUNT, WIDTH, HEIGHT or POINTS line, each a whole number from `least`
+// to 2^31 - 1: PCL reads them into ints, and a number beyond that sized the cloud by whatever it
+// wrapped to (found by fuzzing: COUNT 199999999999 took 2 GB) or threw from its header reader
+// (POINTS of 120 digits).
 std::vector<int> WholeNumbers(std::istream& words, const std::string& key, const std::string& path,
-                              int number) {
+                              int number, int least = 1) {
   std::vector<int> values;
   for (std::string word; words >> word;) {
     const bool digits = word.size() <= 10 && std::all_of(word.begin(), word.end(), [](char c) {
                           return c >= '0' && c <= '9';
                         });
-    const long long value = digits ? std::stoll(word) : 0;
-    if (!digits || value < 1 || value > std::numeric_limits<int>::max()) {
+    const long long value = digits ? std::stoll(word) : -1;
+    if (!digits || value < least || value > std::numeric_limits<int>::max()) {
       throw InputError(path + ":" + std::to_string(number) + ": " + key + " '" +
-                       word.substr(0, 40) + "' is not a whole number from 1 to 2147483647");
+                       word.substr(0, 40) + "' is not a whole number from " +
+                       std::to_string(least) + " to 2147483647");
     }
     values.push_back(static_cast<int>(value));
   }
   return values;
+}
+
+// The one number of a WIDTH, HEIGHT or POINTS line.
+std::size_t OneNumber(std::istream& words, const std::string& key, const std::string& path,
+                      int number) {
+  const std::vector<int> values = WholeNumbers(words, key, path, number, 0);
+  if (values.size() != 1) {
+    throw InputError(path + ":" + std::to_string(number) + ": " + key +
+                     " needs one whole number (it has " + std::to_string(values.size()) + ")");
+  }
+  return static_cast<std::size_t>(values[0]);
 }
 
 // PCL's reader goes on reading header lines after DATA: empty lines, comments and VERSION lines
@@ -120,11 +133,12 @@ Header ReadHeader(std::istream& in, const std::string& path) {
     } else if (key == "COUNT") {
       h.counts = WholeNumbers(words, key, path, number);
     } else if (key == "WIDTH") {
-      words >> width;
+      width = OneNumber(words, key, path, number);
     } else if (key == "HEIGHT") {
-      words >> height;
+      height = OneNumber(words, key, path, number);
     } else if (key == "POINTS") {
-      have_points = static_cast<bool>(words >> h.points);
+      h.points = OneNumber(words, key, path, number);
+      have_points = true;
     } else if (key == "VIEWPOINT") {
       h.viewpoint = ParseViewpoint(words, path);
     } else if (key == "DATA") {

@@ -182,6 +182,17 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
         std::string::npos)
         << count;
   }
+  // Found by fuzzing (finding-points-of-120-digits.pcd): PCL's header reader threw on a POINTS
+  // beyond an int, which autoscan's check had passed over.
+  EXPECT_NE(error_of(write("p.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nPOINTS " +
+                                        std::string(120, '1') + "\nDATA ascii\n"))
+                .find("p.pcd:5: POINTS '1111"),
+            std::string::npos);
+  EXPECT_NE(error_of(write("w2.pcd",
+                           "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0 1 0\nPOINTS "
+                           "0\nDATA ascii\n"))
+                .find("w2.pcd:4: WIDTH needs one whole number (it has 3)"),
+            std::string::npos);
   // Data that only looks like text is read.
   EXPECT_EQ(ReadCloudFile(write("t.pcd",
                                 "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA "
@@ -203,13 +214,20 @@ TEST(PointCloudIo, AsciiPcdAndBrokenFiles) {
                            "binary\n123"))
                 .find("shorter than its POINTS 2"),
             std::string::npos);
-  // A count beyond what the file holds is refused before anything is sized by it.
+  // A count beyond what the file holds is refused before anything is sized by it; one beyond
+  // what PCL reads, by its line.
+  EXPECT_NE(error_of(write("big2.pcd",
+                           "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2000000000\n"
+                           "HEIGHT 1\nPOINTS 2000000000\nDATA binary\n1 2 3\n"))
+                .find("shorter than its POINTS 2000000000"),
+            std::string::npos);
   for (const std::string data : {"binary", "ascii"}) {
     EXPECT_NE(error_of(write("big.pcd",
                              "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 16000000000000000000\n"
                              "HEIGHT 1\nPOINTS 16000000000000000000\nDATA " +
                                  data + "\n1 2 3\n"))
-                  .find("shorter than its POINTS 16000000000000000000"),
+                  .find("big.pcd:4: WIDTH '16000000000000000000' is not a whole number from 0 "
+                        "to 2147483647"),
               std::string::npos)
         << data;
   }
