@@ -170,10 +170,11 @@ int Run(const BenchSoakOptions& o, Interrupts& interrupts) {
   summary["every_s"] = o.every;
   core::WriteFileAtomically(dir.File("memory.csv"), MemoryCsv(samples));
   core::WriteFileAtomically(dir.File("summary.json"), summary.dump(2) + "\n");
-  core::WriteFileAtomically(dir.File("summary.md"), SummaryMarkdown(summary));
+  const std::string markdown = SummaryMarkdown(summary);
+  core::WriteFileAtomically(dir.File("summary.md"), markdown);
   RunReportScript("soak_report.py", {dir.path()});
   dir.Commit();
-  if (!o.quiet) std::fprintf(stderr, "%s-> %s\n", SummaryMarkdown(summary).c_str(), o.out.c_str());
+  if (!o.quiet) std::fprintf(stderr, "%s-> %s\n", markdown.c_str(), o.out.c_str());
   return trial::EndedNormally(r.status) ? kExitDone : kExitEndedEarly;
 }
 
