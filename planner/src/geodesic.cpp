@@ -1,15 +1,112 @@
 #include "autoscan/planner/geodesic.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <queue>
 #include <string>
 
 #include "autoscan/planner/planner_error.h"
 
 namespace autoscan::planner {
+
+namespace {
+
+// The search's open set: a 4-ary min-heap of (length, node) entries, ordered as std::pair orders
+// them. Equal entries are the same value, so it pops the very sequence a binary heap (the
+// std::priority_queue it replaces) pops, in fewer cache lines per step.
+class OpenSet {
+ public:
+  struct Entry {
+    float key;
+    std::uint32_t node;
+  };
+  bool empty() const { return heap_.empty(); }
+  void Push(float key, std::uint32_t node) {
+    heap_.push_back({key, node});
+    std::size_t i = heap_.size() - 1;
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / kArity;
+      if (!Less(heap_[i], heap_[parent])) break;
+      std::swap(heap_[i], heap_[parent]);
+      i = parent;
+    }
+  }
+  Entry Pop() {
+    const Entry top = heap_.front();
+    heap_.front() = heap_.back();
+    heap_.pop_back();
+    const std::size_t n = heap_.size();
+    for (std::size_t i = 0;;) {
+      const std::size_t first = kArity * i + 1;
+      if (first >= n) break;
+      std::size_t least = first;
+      for (std::size_t c = first + 1; c < std::min(first + kArity, n); ++c) {
+        if (Less(heap_[c], heap_[least])) least = c;
+      }
+      if (!Less(heap_[least], heap_[i])) break;
+      std::swap(heap_[i], heap_[least]);
+      i = least;
+    }
+    return top;
+  }
+
+ private:
+  static constexpr std::size_t kArity = 4;
+  static bool Less(const Entry& a, const Entry& b) {
+    return a.key < b.key || (a.key == b.key && a.node < b.node);
+  }
+  std::vector<Entry> heap_;
+};
+
+// Dijkstra's open set: a radix heap (Ahuja, Mehlhorn, Orlin and Tarjan, "Faster algorithms for
+// the shortest path problem", J. ACM 37(2), 1990) over the lengths' bits, which order as the
+// lengths do for lengths >= 0. A search's keys never fall below the last one popped, which is
+// all it needs. Nodes of equal length come out in no particular order, which changes no length:
+// each is the least of the same candidates, and a candidate from a node of equal length is never
+// less than that length.
+class MonotoneQueue {
+ public:
+  bool empty() const { return size_ == 0; }
+  void Push(float key, std::uint32_t node) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(key);
+    buckets_[Bucket(bits)].push_back({bits, node});
+    ++size_;
+  }
+  // The least entry (one of them on a tie): its key and node.
+  std::pair<float, std::uint32_t> Pop() {
+    if (buckets_[0].empty()) {
+      std::size_t b = 1;
+      while (buckets_[b].empty()) ++b;
+      std::vector<Entry>& from = buckets_[b];
+      last_ = std::min_element(from.begin(), from.end(), [](const Entry& x, const Entry& y) {
+                return x.bits < y.bits;
+              })->bits;
+      for (const Entry& e : from) buckets_[Bucket(e.bits)].push_back(e);
+      from.clear();
+    }
+    const Entry e = buckets_[0].back();
+    buckets_[0].pop_back();
+    --size_;
+    return {std::bit_cast<float>(e.bits), e.node};
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t bits, node;
+  };
+  // 0 for the last key popped, else one more than the highest bit in which the key differs.
+  std::size_t Bucket(std::uint32_t bits) const {
+    return bits == last_ ? 0 : 32 - static_cast<std::size_t>(std::countl_zero(bits ^ last_));
+  }
+  std::array<std::vector<Entry>, 33> buckets_;
+  std::uint32_t last_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace
 
 const char* PathStatusName(PathStatus status) {
   switch (status) {
@@ -42,7 +139,7 @@ GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& 
     if (obstacle_index.size() > 0) obstacle_index.Nearest(nodes[i], &d);
     clearance_[i] = d;
   }
-  adjacency_.resize(nodes.size());
+  std::vector<std::vector<Edge>> adjacency(nodes.size());
   const float climb = std::tan(params_.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (!Clear(i)) continue;
@@ -54,16 +151,23 @@ GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& 
       // A slope the robot climbs, plus a step it climbs: no edge up a cliff or down a drop.
       if (length > params_.max_edge || rise > params_.max_step + climb * run) continue;
       // Both ends clear and the edge short: its midpoint stays within half an edge of them.
-      adjacency_[i].push_back({static_cast<std::uint32_t>(j), length});
-      adjacency_[j].push_back({static_cast<std::uint32_t>(i), length});
+      adjacency[i].push_back({static_cast<std::uint32_t>(j), length});
+      adjacency[j].push_back({static_cast<std::uint32_t>(i), length});
     }
   }
-  for (auto& edges : adjacency_) {
-    std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.to < b.to; });
-    edges.erase(std::unique(edges.begin(), edges.end(),
-                            [](const Edge& a, const Edge& b) { return a.to == b.to; }),
-                edges.end());
+  // Each node's edges by neighbour, once each, laid out one node after the other.
+  first_edge_.assign(nodes.size() + 1, 0);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    std::vector<Edge>& out = adjacency[i];
+    std::sort(out.begin(), out.end(), [](const Edge& a, const Edge& b) { return a.to < b.to; });
+    out.erase(std::unique(out.begin(), out.end(),
+                          [](const Edge& a, const Edge& b) { return a.to == b.to; }),
+              out.end());
+    first_edge_[i + 1] = first_edge_[i] + static_cast<std::uint32_t>(out.size());
   }
+  edges_.reserve(first_edge_.back());
+  for (const std::vector<Edge>& out : adjacency)
+    edges_.insert(edges_.end(), out.begin(), out.end());
 }
 
 GroundGraph::~GroundGraph() = default;
@@ -71,11 +175,7 @@ GroundGraph::GroundGraph(GroundGraph&&) noexcept = default;
 
 std::size_t GroundGraph::nodes() const { return ground_.size(); }
 
-std::size_t GroundGraph::edges() const {
-  std::size_t total = 0;
-  for (const auto& e : adjacency_) total += e.size();
-  return total / 2;
-}
+std::size_t GroundGraph::edges() const { return edges_.size() / 2; }
 
 bool GroundGraph::Clear(std::size_t i) const { return clearance_[i] >= params_.clearance; }
 
@@ -87,25 +187,54 @@ long GroundGraph::Attach(const Eigen::Vector3f& q) const {
 }
 
 std::vector<float> GroundGraph::DistancesFrom(long source) const {
+  std::vector<float> g;
+  Dijkstra(source, {}, g);
+  return g;
+}
+
+std::vector<float> GroundGraph::DistancesTo(long source, const std::vector<long>& targets) const {
+  std::vector<float> g;
+  Dijkstra(source, targets, g);
+  std::vector<float> d(targets.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (targets[t] >= 0 && static_cast<std::size_t>(targets[t]) < g.size()) {
+      d[t] = g[static_cast<std::size_t>(targets[t])];
+    }
+  }
+  return d;
+}
+
+// A node's length is final once it leaves the open set, so with targets the search stops when the
+// last of them has: their lengths are those of the whole search, bit for bit (the same steps up to
+// there).
+void GroundGraph::Dijkstra(long source, const std::vector<long>& targets,
+                           std::vector<float>& g) const {
   const float inf = std::numeric_limits<float>::infinity();
-  std::vector<float> g(ground_.size(), inf);
-  if (source < 0 || static_cast<std::size_t>(source) >= ground_.size()) return g;
-  using Entry = std::pair<float, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::size_t n = ground_.size();
+  g.assign(n, inf);
+  if (source < 0 || static_cast<std::size_t>(source) >= n) return;
+  std::vector<std::uint8_t> wanted(targets.empty() ? 0 : n, 0);
+  std::size_t remaining = 0;
+  for (const long t : targets) {
+    if (t < 0 || static_cast<std::size_t>(t) >= n || wanted[static_cast<std::size_t>(t)]) continue;
+    wanted[static_cast<std::size_t>(t)] = 1;
+    ++remaining;
+  }
+  MonotoneQueue open;
   g[static_cast<std::size_t>(source)] = 0.0f;
-  open.push({0.0f, static_cast<std::uint32_t>(source)});
+  open.Push(0.0f, static_cast<std::uint32_t>(source));
   while (!open.empty()) {
-    const auto [d, u] = open.top();
-    open.pop();
+    const auto [d, u] = open.Pop();
     if (d > g[u]) continue;
-    for (const Edge& e : adjacency_[u]) {
+    if (!wanted.empty() && wanted[u] && --remaining == 0) return;
+    for (std::uint32_t k = first_edge_[u]; k < first_edge_[u + 1]; ++k) {
+      const Edge& e = edges_[k];
       if (d + e.length < g[e.to]) {
         g[e.to] = d + e.length;
-        open.push({g[e.to], e.to});
+        open.Push(g[e.to], e.to);
       }
     }
   }
-  return g;
 }
 
 GeodesicPath GroundGraph::Find(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const {
@@ -127,22 +256,21 @@ GeodesicPath GroundGraph::Find(const Eigen::Vector3f& from, const Eigen::Vector3
   std::vector<float> g(nodes.size(), inf);
   std::vector<long> parent(nodes.size(), -1);
   std::vector<bool> closed(nodes.size(), false);
-  using Entry = std::pair<float, std::uint32_t>;  // (f = g + h, node); ties by node index
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  OpenSet open;  // (f = g + h, node); ties by node index
   g[start] = 0.0f;
-  open.push({(nodes[goal] - nodes[start]).norm(), static_cast<std::uint32_t>(start)});
+  open.Push((nodes[goal] - nodes[start]).norm(), static_cast<std::uint32_t>(start));
   while (!open.empty()) {
-    const auto [f, u] = open.top();
-    open.pop();
+    const std::uint32_t u = open.Pop().node;
     if (closed[u]) continue;
     closed[u] = true;
     if (static_cast<long>(u) == goal) break;
-    for (const Edge& e : adjacency_[u]) {
+    for (std::uint32_t k = first_edge_[u]; k < first_edge_[u + 1]; ++k) {
+      const Edge& e = edges_[k];
       const float candidate = g[u] + e.length;
       if (candidate < g[e.to]) {
         g[e.to] = candidate;
         parent[e.to] = u;
-        open.push({candidate + (nodes[goal] - nodes[e.to]).norm(), e.to});
+        open.Push(candidate + (nodes[goal] - nodes[e.to]).norm(), e.to);
       }
     }
   }

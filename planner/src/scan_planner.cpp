@@ -794,13 +794,14 @@ std::vector<int> ScanPlanner::OnlineTour(const Cycle& c, const GroundGraph& grap
     problem.cost(0, j) =
         leg(c.from_robot[static_cast<std::size_t>(c.site_node[be[j - 1]])], be[j - 1]);
   }
-  // One Dijkstra per site, each filling its own row.
+  // One Dijkstra per site, each filling its own row and stopping once it has every site's length.
+  std::vector<long> site_nodes;
+  for (const int s : be) site_nodes.push_back(c.site_node[s]);
   core::ParallelFor(pool_.get(), n - 1, [&](int row) {
     const int i = row + 1;
-    const std::vector<float> from = graph.DistancesFrom(c.site_node[be[i - 1]]);
+    const std::vector<float> from = graph.DistancesTo(site_nodes[i - 1], site_nodes);
     for (int j = 1; j < n; ++j) {
-      if (i == j) continue;
-      problem.cost(i, j) = leg(from[static_cast<std::size_t>(c.site_node[be[j - 1]])], be[j - 1]);
+      if (i != j) problem.cost(i, j) = leg(from[j - 1], be[j - 1]);
     }
   });
   const Tour tour = SolveTour(problem, params_.tour);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "autoscan/planner/planner_error.h"
 #include "synthetic_scenes.h"
@@ -55,6 +56,77 @@ TEST(Geodesic, DijkstraAgreesWithAStar) {
     EXPECT_NEAR(d[static_cast<std::size_t>(graph.Attach(goal))], p.length, 1e-3);
   }
   EXPECT_EQ(graph.Attach({50, 0, 0}), -1);  // off the map
+}
+
+// Rough ground with a wall across it and an island out of reach, as a cycle's graph may be.
+GroundGraph RoughGround() {
+  std::vector<Eigen::Vector3f> ground;
+  for (int i = 0; i < 60; ++i) {
+    for (int j = 0; j < 40; ++j) {
+      const float x = 0.5f * i + 0.11f * static_cast<float>((i * 7 + j * 3) % 5);
+      const float y = 0.5f * j + 0.13f * static_cast<float>((i * 5 + j * 11) % 4);
+      ground.emplace_back(x, y, 0.05f * std::sin(1.3f * x) + 0.04f * std::cos(0.7f * y));
+    }
+  }
+  for (float x = 50.0f; x < 53.0f; x += 0.5f) ground.emplace_back(x, 5.0f, 0.0f);  // the island
+  std::vector<Eigen::Vector3f> wall;
+  for (float y = -1.0f; y <= 14.0f; y += 0.1f) wall.emplace_back(15.0f, y, 0.5f);
+  return GroundGraph(std::move(ground), wall);
+}
+
+TEST(Geodesic, DijkstraReachesTheLeastFixedPoint) {
+  // Every length is the least of its neighbours' lengths plus the edge, summed in float as the
+  // search sums them: relaxing every edge until nothing changes gives the same bits.
+  const GroundGraph graph = RoughGround();
+  const long source = graph.Attach({1, 1, 0});
+  ASSERT_GE(source, 0);
+  const std::vector<float> d = graph.DistancesFrom(source);
+  std::vector<float> fixed(graph.nodes(), std::numeric_limits<float>::infinity());
+  fixed[static_cast<std::size_t>(source)] = 0.0f;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t u = 0; u < graph.nodes(); ++u) {
+      for (const GroundGraph::Edge& e : graph.EdgesOf(u)) {
+        if (fixed[u] + e.length < fixed[e.to]) {
+          fixed[e.to] = fixed[u] + e.length;
+          changed = true;
+        }
+      }
+    }
+  }
+  std::size_t reached = 0;
+  for (std::size_t v = 0; v < graph.nodes(); ++v) {
+    EXPECT_EQ(d[v], fixed[v]) << "node " << v;
+    reached += std::isfinite(d[v]) ? 1 : 0;
+  }
+  EXPECT_GT(reached, 2000u);          // round the wall's end
+  EXPECT_LT(reached, graph.nodes());  // not the island
+}
+
+TEST(Geodesic, DistancesToStopsWithTheWholeSearchsLengths) {
+  const GroundGraph graph = RoughGround();
+  const long source = graph.Attach({1, 1, 0});
+  const long island = graph.Attach({51, 5, 0});
+  const long behind = graph.Attach({20, 3, 0});  // round the wall
+  ASSERT_GE(source, 0);
+  ASSERT_GE(island, 0);
+  ASSERT_GE(behind, 0);
+  const std::vector<float> all = graph.DistancesFrom(source);
+  const std::vector<long> near = {graph.Attach({3, 2, 0}), graph.Attach({5, 1, 0}), source, -1,
+                                  graph.Attach({3, 2, 0})};
+  const std::vector<long> with_far = {behind, graph.Attach({2, 3, 0}), island};
+  for (const std::vector<long>& targets : {near, with_far}) {
+    const std::vector<float> d = graph.DistancesTo(source, targets);
+    ASSERT_EQ(d.size(), targets.size());
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      const float expected = targets[t] < 0 ? std::numeric_limits<float>::infinity()
+                                            : all[static_cast<std::size_t>(targets[t])];
+      EXPECT_EQ(d[t], expected) << "target " << t;
+    }
+  }
+  EXPECT_EQ(graph.DistancesTo(source, {island})[0], std::numeric_limits<float>::infinity());
+  EXPECT_GT(graph.DistancesTo(source, {behind})[0], 15.0f);  // farther than the straight line
+  EXPECT_EQ(graph.DistancesTo(-1, {behind})[0], std::numeric_limits<float>::infinity());
 }
 
 TEST(Geodesic, BlockedAndUnreachableAreStatuses) {

@@ -3,7 +3,9 @@
 /// keep the robot clear of obstacle points, searched with A*.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "autoscan/core/params.h"
@@ -58,6 +60,9 @@ class GroundGraph {
   long Attach(const Eigen::Vector3f& q) const;
   /// Dijkstra from node `source`: the geodesic length to every node (infinity where unreachable).
   std::vector<float> DistancesFrom(long source) const;
+  /// The same lengths at `targets` only (infinity for a target of -1 or out of reach), the
+  /// search stopping once every target is settled: what a row of the tour's costs needs.
+  std::vector<float> DistancesTo(long source, const std::vector<long>& targets) const;
 
   std::size_t nodes() const;
   /// The nodes, indexed (node i is point i).
@@ -66,15 +71,24 @@ class GroundGraph {
   /// Whether ground point i keeps the clearance.
   bool Clear(std::size_t i) const;
 
- private:
   struct Edge {
     std::uint32_t to;
-    float length;
+    float length;  // [m]
   };
+  /// Node i's edges, by neighbour.
+  std::span<const Edge> EdgesOf(std::size_t i) const {
+    return {edges_.data() + first_edge_[i], edges_.data() + first_edge_[i + 1]};
+  }
+
+ private:
+  /// Dijkstra from `source` into g (sized to the nodes); with targets, only theirs are final.
+  void Dijkstra(long source, const std::vector<long>& targets, std::vector<float>& g) const;
   GeodesicParams params_;
   PointIndex ground_;
   std::vector<float> clearance_;  // distance to the nearest obstacle per node
-  std::vector<std::vector<Edge>> adjacency_;
+  // Node i's edges are edges_[first_edge_[i], first_edge_[i + 1]), by neighbour.
+  std::vector<std::uint32_t> first_edge_;
+  std::vector<Edge> edges_;
 };
 
 }  // namespace autoscan::planner
