@@ -147,28 +147,68 @@ class Improver {
     return improved;
   }
 
-  // Moves a run of 1 to 3 nodes elsewhere.
+  // Moves a run of 1 to 3 nodes elsewhere: the first move (by run length, start, then place) that
+  // makes the sequence's summed cost less than the current one's by more than 1e-12.
   bool OrOpt() {
     const double current = Cost(seq_);
+    const int size = static_cast<int>(seq_.size());
     for (int len = 1; len <= 3; ++len) {
       for (int i = 1; i + len - 1 <= Hi(); ++i) {
-        std::vector<int> rest(seq_.begin(), seq_.begin() + i);
-        rest.insert(rest.end(), seq_.begin() + i + len, seq_.end());
-        const std::vector<int> run(seq_.begin() + i, seq_.begin() + i + len);
-        const int hi = static_cast<int>(rest.size()) - (last_fixed_ ? 1 : 0);
+        const int hi = size - len - (last_fixed_ ? 1 : 0);
         for (int at = 1; at <= hi; ++at) {
-          if (at == i) continue;
-          std::vector<int> candidate(rest.begin(), rest.begin() + at);
-          candidate.insert(candidate.end(), run.begin(), run.end());
-          candidate.insert(candidate.end(), rest.begin() + at, rest.end());
-          if (Cost(candidate) < current - 1e-12) {
-            seq_ = std::move(candidate);
+          if (at != i && Improves(i, len, at, current)) {
+            seq_ = Moved(i, len, at);
             return true;
           }
         }
       }
     }
     return false;
+  }
+
+  // Whether moving seq[i, i + len) to before the at-th node of the rest improves the cost. The
+  // change in cost from the six legs involved settles nearly every try; only where it lies within
+  // the sums' rounding of the threshold is the moved sequence summed leg by leg as the test
+  // requires (the same answer as summing every try, without the sums).
+  bool Improves(int i, int len, int at, double current) const {
+    const int size = static_cast<int>(seq_.size());
+    const auto rest = [&](int m) { return seq_[m < i ? m : m + len]; };
+    const int first = seq_[i], last = seq_[i + len - 1], before = seq_[i - 1];
+    const bool has_after = i + len < size, has_next = at < size - len;
+    double change = -c_(before, first), involved = c_(before, first);
+    if (has_after) {
+      const int after = seq_[i + len];
+      change += c_(before, after) - c_(last, after);
+      involved += c_(before, after) + c_(last, after);
+    }
+    const int x = rest(at - 1);
+    change += c_(x, first);
+    involved += c_(x, first);
+    if (has_next) {
+      const int y = rest(at);
+      change += c_(last, y) - c_(x, y);
+      involved += c_(last, y) + c_(x, y);
+    }
+    const double rounding =
+        8.0 * (size + 8) * std::numeric_limits<double>::epsilon() * (current + involved);
+    if (change >= -1e-12 + rounding) return false;
+    const auto node = [&](int k) {
+      if (k < at) return rest(k);
+      if (k < at + len) return seq_[i + k - at];
+      return rest(k - len);
+    };
+    double total = 0.0;
+    for (int k = 0; k + 1 < size; ++k) total += c_(node(k), node(k + 1));
+    return total < current - 1e-12;
+  }
+
+  std::vector<int> Moved(int i, int len, int at) const {
+    std::vector<int> rest(seq_.begin(), seq_.begin() + i);
+    rest.insert(rest.end(), seq_.begin() + i + len, seq_.end());
+    std::vector<int> moved(rest.begin(), rest.begin() + at);
+    moved.insert(moved.end(), seq_.begin() + i, seq_.begin() + i + len);
+    moved.insert(moved.end(), rest.begin() + at, rest.end());
+    return moved;
   }
 
   const Eigen::MatrixXd& c_;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -133,6 +134,53 @@ TEST(Tour, HeuristicHandlesLargeInstancesAndIsDeterministic) {
   std::iota(identity.begin(), identity.end(), 0);
   std::swap(identity[7], identity.back());
   EXPECT_LT(a.cost, 0.5 * TourCost(p.cost, identity, false));
+}
+
+// The least cost of moving a run of 1 to 3 nodes of seq elsewhere (the first node, and the last
+// when `last_fixed`, staying put), tried one by one and summed in full.
+double BestRunMove(const Eigen::MatrixXd& cost, const std::vector<int>& seq, bool last_fixed) {
+  const int size = static_cast<int>(seq.size());
+  const int hi = size - (last_fixed ? 2 : 1);
+  double best = std::numeric_limits<double>::infinity();
+  for (int len = 1; len <= 3; ++len) {
+    for (int i = 1; i + len - 1 <= hi; ++i) {
+      std::vector<int> rest(seq.begin(), seq.begin() + i);
+      rest.insert(rest.end(), seq.begin() + i + len, seq.end());
+      for (int at = 1; at <= static_cast<int>(rest.size()) - (last_fixed ? 1 : 0); ++at) {
+        std::vector<int> moved(rest.begin(), rest.begin() + at);
+        moved.insert(moved.end(), seq.begin() + i, seq.begin() + i + len);
+        moved.insert(moved.end(), rest.begin() + at, rest.end());
+        best = std::min(best, TourCost(cost, moved, false));
+      }
+    }
+  }
+  return best;
+}
+
+TEST(Tour, HeuristicStopsWhereNoRunMoveImproves) {
+  // Whole-number costs tie often, so many moves change the cost by nothing at all: the
+  // heuristic's quick test of a move must still find every move that improves.
+  std::mt19937 rng(21);
+  std::uniform_int_distribution<int> whole(1, 9);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int n = 20 + trial;
+    TourProblem p;
+    p.cost = trial % 2 == 0 ? RandomCosts(n, rng, false) : Eigen::MatrixXd(n, n);
+    if (trial % 2 == 1) {
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) p.cost(i, j) = i == j ? 0.0 : whole(rng);
+    }
+    if (trial % 3 == 1) p.end = p.start;
+    if (trial % 3 == 2) p.end = n - 1;
+    const Tour t = SolveTour(p, {.exact_max_nodes = 0, .max_passes = 100000, .time_limit_s = 1e6});
+    ExpectValid(t, p);
+    ASSERT_FALSE(t.time_capped);
+    const bool closed = p.end && *p.end == p.start;
+    std::vector<int> seq = t.order;
+    if (closed) seq.push_back(p.start);
+    const double now = TourCost(p.cost, seq, false);
+    EXPECT_GE(BestRunMove(p.cost, seq, p.end.has_value()), now - 1e-12) << "trial " << trial;
+  }
 }
 
 TEST(Tour, BadMatricesAreRejected) {
