@@ -305,29 +305,34 @@ std::vector<Plane> LocalPlanes(const CellExtremes& cells, const std::vector<floa
 }
 
 // A point is ground when it lies within tolerance above the envelope at it (over its own and the
-// 8 neighbouring cells' lowest returns) and above its cell's plane.
+// 8 neighbouring cells' lowest returns) and above its cell's plane. Rounding is monotone, so the
+// least term plus the tolerance is the least of each term plus it: the point has to lie within
+// tolerance of every term, and a neighbour's envelope (a term's lower bound) clears it without
+// the distance when the point is within tolerance of that envelope already.
 void SplitPoints(const std::vector<Eigen::Vector3f>& points, const Grid& g,
                  const std::vector<Eigen::Vector3f>& lowest, const std::vector<float>& envelope,
                  const std::vector<Plane>& planes, const GroundParams& p, float slope,
                  core::ThreadPool* pool, Flags& ground) {
+  const auto within = [&](const Eigen::Vector3f& q, float term) {
+    return q.z() <= term + p.tolerance;
+  };
   const auto split = [&](std::size_t i) {
     const Eigen::Vector3f& q = points[i];
     const std::size_t c = g.CellOf(q);
-    const int cx = static_cast<int>(c % g.nx), cy = static_cast<int>(c / g.nx);
-    float e = kInf;
-    for (int y = std::max(0, cy - 1); y <= std::min(g.ny - 1, cy + 1); ++y) {
-      for (int x = std::max(0, cx - 1); x <= std::min(g.nx - 1, cx + 1); ++x) {
-        const std::size_t k = static_cast<std::size_t>(y) * g.nx + x;
-        if (envelope[k] == kInf) continue;
-        e = std::min(e, envelope[k] + slope * (lowest[k].head<2>() - q.head<2>()).norm());
-      }
-    }
     const Plane& plane = planes[c];
     if (plane.valid) {
       const Eigen::Vector2f d = q.head<2>() - plane.origin;
-      e = std::min(e, plane.coeff.x() + plane.coeff.y() * d.x() + plane.coeff.z() * d.y());
+      if (!within(q, plane.coeff.x() + plane.coeff.y() * d.x() + plane.coeff.z() * d.y())) return;
     }
-    ground[i] = q.z() <= e + p.tolerance;
+    const int cx = static_cast<int>(c % g.nx), cy = static_cast<int>(c / g.nx);
+    for (int y = std::max(0, cy - 1); y <= std::min(g.ny - 1, cy + 1); ++y) {
+      for (int x = std::max(0, cx - 1); x <= std::min(g.nx - 1, cx + 1); ++x) {
+        const std::size_t k = static_cast<std::size_t>(y) * g.nx + x;
+        if (envelope[k] == kInf || within(q, envelope[k])) continue;
+        if (!within(q, envelope[k] + slope * (lowest[k].head<2>() - q.head<2>()).norm())) return;
+      }
+    }
+    ground[i] = 1;
   };
   core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) split(i);

@@ -56,6 +56,18 @@ const char* PlanStatusName(PlanStatus status) {
   return "?";
 }
 
+namespace {
+
+// A map voxel's label from the ground split, as the cycle copies it beside the positions.
+constexpr std::uint8_t kUnlabelled = 0, kObstacle = 1, kGround = 2;
+
+std::uint8_t LabelOf(const MapPoint& m) {
+  if (!m.labelled) return kUnlabelled;
+  return m.ground ? kGround : kObstacle;
+}
+
+}  // namespace
+
 // The Husky's half length [m]: the blind disc is always ground this close to the robot.
 constexpr float kHalfLength = 0.7f;
 
@@ -106,7 +118,7 @@ struct ScanPlanner::CycleGraph {
   double ms = 0.0;  // the build's own time
 };
 
-ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<MapPoint>& mp,
+ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint8_t>& labels,
                                                      const std::vector<Eigen::Vector3f>& positions,
                                                      const Eigen::Vector3f& robot,
                                                      const PlannerParams& params) {
@@ -114,8 +126,8 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<MapPoint>
   // Points the ground split has not seen yet (never within 1.5 sigma of the robot at a plan) are
   // neither: counted as obstacles they would fence the scanned ground's rim off.
   std::vector<std::size_t> all_ground, all_obstacles;
-  for (std::size_t i = 0; i < mp.size(); ++i) {
-    if (mp[i].labelled) (mp[i].ground ? all_ground : all_obstacles).push_back(i);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] != kUnlabelled) (labels[i] == kGround ? all_ground : all_obstacles).push_back(i);
   }
   std::vector<Eigen::Vector3f> graph_obstacles;
   for (const std::size_t i : Thin(positions, all_obstacles, params.obstacle_voxel))
@@ -195,6 +207,7 @@ struct ScanPlanner::Cycle {
   double t = 0.0;
   double budget = 0.0;                     // remaining, as metres of path
   std::vector<Eigen::Vector3f> positions;  // every map voxel's position, in map order
+  std::vector<std::uint8_t> labels;        // and its label (kUnlabelled, kObstacle, kGround)
   std::vector<std::size_t> area;           // the planning area's thinned ground (map indices)
   std::vector<std::size_t> obstacle_ids;   // thinned obstacles near it (map indices)
   std::vector<Eigen::Vector3f> ground_pts, obstacle_pts;  // their positions
@@ -312,9 +325,11 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   const float sigma = params_.guidance.sigma;
   std::vector<MapPoint>& mp = map_.points();
   c.positions.resize(mp.size());
+  c.labels.resize(mp.size());
   const std::vector<std::size_t> near =
       core::ParallelFilter(pool_.get(), mp.size(), kBlock, [&](std::size_t i) {
         c.positions[i] = mp[i].p;
+        c.labels[i] = LabelOf(mp[i]);
         return Horizontal(c.positions[i], c.robot) <= 1.5f * sigma;
       });
   {
@@ -334,12 +349,13 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
     for (std::size_t k = 0; k < near.size(); ++k) {
       mp[near[k]].ground = ground[k];
       mp[near[k]].labelled = true;
+      c.labels[near[k]] = LabelOf(mp[near[k]]);
     }
     // It reads the labels and positions, which nothing after this changes.
     // A known route asks for the path graph only to get back to it: built then, if at all.
     const bool beside = params_.threads > 1 && params_.rule != TargetRule::kCoverageRoute;
     c.graph_build = std::async(beside ? std::launch::async : std::launch::deferred, [this, &c] {
-      return BuildCycleGraph(map_.points(), c.positions, c.robot, params_);
+      return BuildCycleGraph(c.labels, c.positions, c.robot, params_);
     });
     frontier_.Mark(pts, ground);
   }

@@ -124,11 +124,21 @@ constexpr std::array<std::pair<int, int>, 13> kAround = {{{0, 0},
                                                           {0, -2},
                                                           {0, 2}}};
 
+// The ranges of xyz() that the cells of kAround hold around cell (cx, cy), looked up once for
+// the fit's two passes.
+using AroundRanges = std::array<std::pair<std::uint32_t, std::uint32_t>, kAround.size()>;
+AroundRanges RangesAround(const StepCells& cells, std::int64_t cx, std::int64_t cy) {
+  AroundRanges ranges;
+  for (std::size_t k = 0; k < kAround.size(); ++k) {
+    ranges[k] = cells.Range(cx + kAround[k].first, cy + kAround[k].second);
+  }
+  return ranges;
+}
+
 template <typename EachPoint>
-void ForAround(const StepCells& cells, std::int64_t cx, std::int64_t cy, EachPoint&& each) {
+void ForAround(const StepCells& cells, const AroundRanges& ranges, EachPoint&& each) {
   const std::vector<Eigen::Vector3f>& xyz = cells.xyz();
-  for (const auto& [dx, dy] : kAround) {
-    const auto [first, last] = cells.Range(cx + dx, cy + dy);
+  for (const auto& [first, last] : ranges) {
     for (std::uint32_t j = first; j < last; ++j) each(xyz[j]);
   }
 }
@@ -136,11 +146,12 @@ void ForAround(const StepCells& cells, std::int64_t cx, std::int64_t cy, EachPoi
 // The plane of the ground around cell (cx, cy); false when it holds too few points to fit one.
 bool FitAround(const StepCells& cells, std::int64_t cx, std::int64_t cy, const Eigen::Vector3f& o,
                StepPlane& plane) {
+  const AroundRanges ranges = RangesAround(cells, cx, cy);
   plane.o = o.cast<double>();
   // Raw moments about o (within a metre of it, so the central ones lose nothing to cancellation).
   std::size_t n = 0;
   double sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
-  ForAround(cells, cx, cy, [&](const Eigen::Vector3f& q) {
+  ForAround(cells, ranges, [&](const Eigen::Vector3f& q) {
     const double x = q.x() - o.x(), y = q.y() - o.y(), z = q.z() - o.z();
     sx += x;
     sy += y;
@@ -167,7 +178,7 @@ bool FitAround(const StepCells& cells, std::int64_t cx, std::int64_t cy, const E
     plane.a = (sxz * syy - syz * sxy) / det;
     plane.b = (syz * sxx - sxz * sxy) / det;
   }
-  ForAround(cells, cx, cy, [&](const Eigen::Vector3f& q) {
+  ForAround(cells, ranges, [&](const Eigen::Vector3f& q) {
     const double r = plane.Residual(q);
     plane.lo = std::min(plane.lo, r);
     plane.hi = std::max(plane.hi, r);

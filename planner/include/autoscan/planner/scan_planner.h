@@ -182,7 +182,7 @@ class ScanPlanner {
  private:
   struct Cycle;       // one planning cycle's working data, passed from stage to stage
   struct CycleGraph;  // the cycle's obstacle index and path graph
-  static CycleGraph BuildCycleGraph(const std::vector<MapPoint>& mp,
+  static CycleGraph BuildCycleGraph(const std::vector<std::uint8_t>& labels,
                                     const std::vector<Eigen::Vector3f>& positions,
                                     const Eigen::Vector3f& robot, const PlannerParams& params);
   // The stages of Plan(), in order.
