@@ -161,6 +161,9 @@ int Run(const BenchSoakOptions& o, Interrupts& interrupts) {
                  static_cast<double>(s.memory.peak_bytes) / kMiB, p.real_time_factor);
   };
   const trial::TrialResult r = trial::RunTrialToFolder(spec, dir.File("trial"), false, hooks);
+  if (const std::string w = trial::TimeCapWarning(r); !w.empty()) {
+    std::fprintf(stderr, "bench soak: warning: %s\n", w.c_str());
+  }
   nlohmann::json summary = Analyse(samples);
   summary["world"] = spec.world;
   summary["status"] = trial::TrialStatusName(r.status);

@@ -102,6 +102,9 @@ int Run(const RunOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
   hooks.stop = interrupts.Token();
   const trial::TrialResult r = trial::RunTrialToFolder(spec, out, o.force, hooks);
   if (!o.quiet) PrintSummary(r, out);
+  if (const std::string w = trial::TimeCapWarning(r); !w.empty()) {
+    std::fprintf(stderr, "autoscan run: warning: %s\n", w.c_str());
+  }
   return trial::EndedNormally(r.status) ? kExitDone : kExitEndedEarly;
 }
 

@@ -50,7 +50,10 @@ int RunTrialJob(const TrialJob& job, bool force, std::stop_token stop) {
     } else {
       trial::TrialHooks hooks;
       hooks.stop = std::move(stop);
-      trial::RunTrialToFolder(job.spec, job.out, force, hooks);
+      const trial::TrialResult r = trial::RunTrialToFolder(job.spec, job.out, force, hooks);
+      if (const std::string w = trial::TimeCapWarning(r); !w.empty()) {
+        std::fprintf(stderr, "autoscan: warning: %s: %s\n", job.out.c_str(), w.c_str());
+      }
     }
   } catch (const core::InputError& e) {
     message = e.what();

@@ -160,7 +160,9 @@ const core::ParamTable<TourParams>& TourParamTable() {
           .Add("max-passes", &TourParams::max_passes, "", Range::AtLeast(1),
                "improvement passes of the heuristic beyond that", "ours: docs/planner.md#tour")
           .Add("time-limit", &TourParams::time_limit_s, "s", Range::Positive(),
-               "safety cap on the heuristic (hitting it is reported)",
+               "safety cap on the heuristic: a tour it stops depends on the machine's speed "
+               "(counted in "
+               "metrics.json compute.time_capped_plans, with a warning)",
                "ours: the paper's TSP takes about 0.1 s (Sec. V)");
   return table;
 }

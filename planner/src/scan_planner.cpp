@@ -490,7 +490,7 @@ void ScanPlanner::ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanRes
         *std::min_element(c.reachable_oa.begin(), c.reachable_oa.end(),
                           [&](int a, int b) { return geodesic_to(a) < geodesic_to(b); });
   } else if (!c.reachable_be.empty()) {
-    result.tour = OnlineTour(c, graph);
+    result.tour = OnlineTour(c, graph, result.time_capped);
     result.target = result.tour.front();
   }
   if (result.target < 0) {
@@ -797,7 +797,8 @@ int ScanPlanner::ScoreViews(Cycle& c, const std::vector<Eigen::Vector3f>& nodes,
 
 // The online TSP over the reachable BE sites from the robot (node 0), legs of Eq. (8)'s cost;
 // the visiting order as indices into the active sites.
-std::vector<int> ScanPlanner::OnlineTour(const Cycle& c, const GroundGraph& graph) const {
+std::vector<int> ScanPlanner::OnlineTour(const Cycle& c, const GroundGraph& graph,
+                                         bool& time_capped) const {
   const auto leg = [&](float d, int to) {
     return static_cast<double>(d) /
            std::max(params_.tau_floor, active_[static_cast<std::size_t>(to)].tau);
@@ -821,6 +822,7 @@ std::vector<int> ScanPlanner::OnlineTour(const Cycle& c, const GroundGraph& grap
     }
   });
   const Tour tour = SolveTour(problem, params_.tour);
+  time_capped = tour.time_capped;
   std::vector<int> order;
   for (std::size_t k = 1; k < tour.order.size(); ++k) order.push_back(be[tour.order[k] - 1]);
   return order;

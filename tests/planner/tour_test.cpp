@@ -183,6 +183,17 @@ TEST(Tour, HeuristicStopsWhereNoRunMoveImproves) {
   }
 }
 
+TEST(Tour, AHeuristicTheTimeLimitStopsSaysSo) {
+  std::mt19937 rng(9);
+  TourProblem p;
+  p.cost = EuclideanCosts(60, rng);
+  EXPECT_FALSE(SolveTour(p).time_capped);
+  // The nearest-neighbour start is improved on, and the first improving pass overruns this.
+  const Tour t = SolveTour(p, {.time_limit_s = 1e-9});
+  ExpectValid(t, p);
+  EXPECT_TRUE(t.time_capped);
+}
+
 TEST(Tour, BadMatricesAreRejected) {
   TourProblem p;
   EXPECT_THROW(SolveTour(p), PlannerInputError);  // empty

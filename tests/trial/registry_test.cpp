@@ -15,14 +15,19 @@ namespace {
 using test::ErrorOf;
 
 // Drives to one point `ahead` metres in front of where the robot stood at the first plan, then
-// says it is done: the smallest planner there is. Its one parameter is "goal.ahead".
+// says it is done: the smallest planner there is. Its parameters are "goal.ahead" and
+// "goal.capped" (1: every plan says a time limit stopped it).
 struct GoalParams {
   double ahead = 4.0;
+  int capped = 0;
 };
 
 const core::ParamTable<GoalParams>& GoalTable() {
-  static const auto table = core::ParamTable<GoalParams>().Add(
-      "ahead", &GoalParams::ahead, "m", core::Range::Positive(), "how far ahead", "the test");
+  static const auto table = core::ParamTable<GoalParams>()
+                                .Add("ahead", &GoalParams::ahead, "m", core::Range::Positive(),
+                                     "how far ahead", "the test")
+                                .Add("capped", &GoalParams::capped, "", core::Range::Closed(0, 1),
+                                     "plans stopped by a time limit", "the test");
   return table;
 }
 
@@ -43,6 +48,7 @@ class GoalPlanner final : public ScanningPlanner {
   PlanOutcome Plan(const PlanRequest& request) override {
     PlanOutcome out;
     out.stage_ms = {{"total", 0.0}};
+    out.time_capped = params_.capped == 1;
     if (reached_) {
       out.status = PlanOutcome::Status::kDone;
       out.status_name = "done";
@@ -129,6 +135,22 @@ TEST(PlannerRegistry, APlannerOfOnesOwnRunsThroughTheSameLoop) {
   EXPECT_NE(e.find("a parameter of planner 'paper'; this trial runs planner 'goal'"),
             std::string::npos)
       << e;
+}
+
+TEST(PlannerRegistry, PlansATimeLimitStoppedAreCountedAndWarnedOf) {
+  RegisterGoalPlanner();
+  TrialSpec spec = YardTrial("goal");
+  spec.params = {{"goal.ahead", 3.0}};
+  const TrialResult steady = RunTrial(spec);
+  EXPECT_GT(steady.plan_cycles, 1);
+  EXPECT_EQ(steady.compute.time_capped_plans, 0);
+  EXPECT_EQ(TimeCapWarning(steady), "");
+  spec.params = {{"goal.ahead", 3.0}, {"goal.capped", 1.0}};
+  const TrialResult capped = RunTrial(spec);
+  EXPECT_EQ(capped.compute.time_capped_plans, capped.plan_cycles);
+  const std::string n = std::to_string(capped.plan_cycles);
+  EXPECT_EQ(TimeCapWarning(capped).rfind(n + " of " + n + " plans stopped at a time limit", 0), 0u)
+      << TimeCapWarning(capped);
 }
 
 TEST(PlannerRegistry, NamesTheKnownPlannersAndSuggestsTheClosest) {

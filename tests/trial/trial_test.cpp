@@ -293,6 +293,23 @@ TEST(Trial, SensorMaxRangeBoundsWhatTheMapHolds) {
   }
 }
 
+// The online tour's heuristic on every tour (no exact solve) and a limit no pass keeps within: the
+// plans it stopped are counted in compute, and only there; with room to finish, none is.
+TEST(Trial, ToursATimeLimitStoppedAreCountedInCompute) {
+  test::ScratchDir dir;
+  TrialSpec spec = ShortTrial(1);
+  spec.budget = {BudgetKind::kTime, 40.0};
+  spec.params = {{"planner.tour-exact-max-nodes", 0.0}, {"planner.tour-time-limit", 1e-9}};
+  const TrialResult capped = RunTrialToFolder(spec, (dir.path() / "capped").string(), false);
+  EXPECT_GT(capped.compute.time_capped_plans, 0);
+  EXPECT_LT(capped.compute.time_capped_plans, capped.plan_cycles);  // OA sites need no tour
+  EXPECT_EQ(MetricsOf(dir.path() / "capped")["compute"]["time_capped_plans"],
+            capped.compute.time_capped_plans);
+  EXPECT_NE(TimeCapWarning(capped), "");
+  spec.params = {{"planner.tour-exact-max-nodes", 0.0}, {"planner.tour-time-limit", 1e3}};
+  EXPECT_EQ(RunTrial(spec).compute.time_capped_plans, 0);
+}
+
 // Registration that never passes its checks leaves the robot lost: the run ends with status
 // `lost`, its folder written whole.
 TEST(Trial, LiDAROdometryThatKeepsFailingEndsTheRunLost) {

@@ -70,6 +70,7 @@ class PaperPlanner final : public ScanningPlanner {
     out.length = r.length;
     out.refined = r.refined;
     out.smoothed = r.smoothed;
+    out.time_capped = r.time_capped;
     out.target = r.target;
     out.sites.reserve(r.sites.size());
     for (const planner::Site& s : r.sites) {

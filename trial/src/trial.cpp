@@ -335,6 +335,7 @@ void Trial::Plan(bool forced) {
     return;
   }
   ++r_.plan_cycles;
+  r_.compute.time_capped_plans += r.time_capped ? 1 : 0;
   if (stage_names_.empty()) {
     for (const StageTime& s : r.stage_ms) stage_names_.push_back(s.name);
     stage_ms_.resize(stage_names_.size());

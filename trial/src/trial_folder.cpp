@@ -66,6 +66,17 @@ nlohmann::json CollisionsJson(const TrialResult& r) {
   return {{"count", r.collisions}, {"contact_time_s", r.contact_time_s}, {"events", events}};
 }
 
+}  // namespace
+
+std::string TimeCapWarning(const TrialResult& r) {
+  if (r.compute.time_capped_plans == 0) return "";
+  return std::to_string(r.compute.time_capped_plans) + " of " + std::to_string(r.plan_cycles) +
+         " plans stopped at a time limit (the tour heuristic's planner.tour-time-limit): this " +
+         "trial's results depend on the machine's speed; raise the limit for results that do not";
+}
+
+namespace {
+
 nlohmann::json ComputeJson(const ComputeFigures& c) {
   nlohmann::json planner_ms = nlohmann::json::object();
   for (const ComputeFigures::Stage& s : c.planner_ms) {
@@ -82,7 +93,8 @@ nlohmann::json ComputeJson(const ComputeFigures& c) {
       {"real_time_factor", c.real_time_factor},
       {"planner_ms", std::move(planner_ms)},
       {"stage_wall_s", std::move(stages)},
-      {"registration_ms", {{"median", c.registration_ms_median}, {"p95", c.registration_ms_p95}}}};
+      {"registration_ms", {{"median", c.registration_ms_median}, {"p95", c.registration_ms_p95}}},
+      {"time_capped_plans", c.time_capped_plans}};
 }
 
 std::string PlanCsv(const std::vector<PlanRecord>& plans) {

@@ -137,6 +137,8 @@ struct PlanResult {
   std::vector<float> site_distance;       // geodesic from the robot per site; inf: unreachable
   int target = -1;                        // index into sites
   std::vector<int> tour;                  // BE visiting order (indices into sites) when the TSP ran
+  bool time_capped = false;  // the tour's heuristic stopped at tour.time-limit: the plan depends
+                             // on the machine's speed
   std::size_t frontier_cells = 0;         // unknown cells beside scanned ground, inside the region
   std::vector<Eigen::Vector3f> frontier;  // the ground cells they border (those that count)
   StageTimes ms;
@@ -193,7 +195,7 @@ class ScanPlanner {
   void UpdateSites(Cycle& c);
   void Reachability(Cycle& c, const GroundGraph& graph) const;
   void ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanResult& result) const;
-  std::vector<int> OnlineTour(const Cycle& c, const GroundGraph& graph) const;
+  std::vector<int> OnlineTour(const Cycle& c, const GroundGraph& graph, bool& time_capped) const;
   int GreedySite(const Cycle& c) const;
   static std::vector<float> SiteDistances(const Cycle& c);
   void ChooseWalkGoal(Cycle& c, const GroundGraph& graph, PlanResult& result);

@@ -79,10 +79,12 @@ struct PlanOutcome {
   double length = 0.0;                // of `path` [m]
   bool refined = false;               // `path` pulled toward under-scanned points
   bool smoothed = false;              // `path` the shortest's corners rounded, not pulled
-  int target = -1;                    // index into `sites` of the target; kPath only
-  std::vector<PlannerSite> sites;     // the active set after this cycle
-  std::vector<DisplayLayer> layers;   // extra layers to draw
-  std::vector<StageTime> stage_ms;    // per stage, "total" last
+  bool time_capped = false;  // a search of this cycle stopped at a time limit: what it planned
+                             // depends on the machine's speed (counted in metrics' compute)
+  int target = -1;           // index into `sites` of the target; kPath only
+  std::vector<PlannerSite> sites;    // the active set after this cycle
+  std::vector<DisplayLayer> layers;  // extra layers to draw
+  std::vector<StageTime> stage_ms;   // per stage, "total" last
 };
 
 /// The interface. Integrate() may run on another thread than the other calls (the trial merges

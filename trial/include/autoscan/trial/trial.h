@@ -130,6 +130,9 @@ struct ComputeFigures {
   std::vector<Stage> planner_ms;
   std::vector<std::pair<std::string, double>> stage_wall_s;    // physics, lidar, map, ...
   double registration_ms_median = 0, registration_ms_p95 = 0;  // LiDAR odometry's, per scan
+  /// Plans a time limit stopped (PlanOutcome::time_capped): where it is not 0, the trial's
+  /// results depend on the machine's speed.
+  long time_capped_plans = 0;
 };
 
 struct TrialResult {
@@ -206,6 +209,10 @@ struct TrialHooks {
   /// A stop request ends the trial "interrupted" at the next physics step; its result is whole.
   std::stop_token stop;
 };
+
+/// A line saying how many of the trial's plans a time limit stopped, so that its results depend on
+/// the machine's speed, and what to raise; empty when none was.
+std::string TimeCapWarning(const TrialResult& r);
 
 /// Checks the spec without running it: the planner, tracker and params (every key known, every
 /// value in range), the budget and the recorder's options. Throws core::InputError.
