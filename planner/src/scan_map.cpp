@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "autoscan/planner/planner_error.h"
 
@@ -42,6 +43,7 @@ std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, dou
       points_.push_back({});
       points_.back().first_seen = t;
       last_scan_.push_back(0);
+      moved_flag_.push_back(0);
     }
     MapPoint& m = points_[index];
     ++m.hits;
@@ -50,10 +52,19 @@ std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, dou
     if (last_scan_[index] != scan) {
       last_scan_[index] = scan;
       ++m.scans;
+      if (!moved_flag_[index]) {
+        moved_flag_[index] = 1;
+        moved_.push_back(index);
+      }
     }
     ++merged;
   }
   return merged;
+}
+
+std::vector<std::uint32_t> ScanMap::TakeMoved() {
+  for (const std::uint32_t i : moved_) moved_flag_[i] = 0;
+  return std::exchange(moved_, {});
 }
 
 }  // namespace autoscan::planner

@@ -203,13 +203,15 @@ std::vector<float> ScanPlanner::Confidence() const {
 
 // What one planning cycle works on, passed from stage to stage.
 struct ScanPlanner::Cycle {
+  Cycle(const std::vector<Eigen::Vector3f>& p, const std::vector<std::uint8_t>& l)
+      : positions(p), labels(l) {}
   Eigen::Vector3f robot = Eigen::Vector3f::Zero();
   double t = 0.0;
-  double budget = 0.0;                     // remaining, as metres of path
-  std::vector<Eigen::Vector3f> positions;  // every map voxel's position, in map order
-  std::vector<std::uint8_t> labels;        // and its label (kUnlabelled, kObstacle, kGround)
-  std::vector<std::size_t> area;           // the planning area's thinned ground (map indices)
-  std::vector<std::size_t> obstacle_ids;   // thinned obstacles near it (map indices)
+  double budget = 0.0;                            // remaining, as metres of path
+  const std::vector<Eigen::Vector3f>& positions;  // every map voxel's position, in map order
+  const std::vector<std::uint8_t>& labels;        // and its label (kUnlabelled, kObstacle, kGround)
+  std::vector<std::size_t> area;          // the planning area's thinned ground (map indices)
+  std::vector<std::size_t> obstacle_ids;  // thinned obstacles near it (map indices)
   std::vector<Eigen::Vector3f> ground_pts, obstacle_pts;  // their positions
   std::future<CycleGraph> graph_build;                    // the path graph, built beside the field
   GuidanceField field;
@@ -253,7 +255,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   }
   const auto start = Clock::now();
   PlanResult result;
-  Cycle cycle;
+  Cycle cycle(positions_, labels_);
   cycle.robot = robot;
   cycle.t = t;
   cycle.budget = remaining_budget;
@@ -324,14 +326,12 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
 void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   const float sigma = params_.guidance.sigma;
   std::vector<MapPoint>& mp = map_.points();
-  c.positions.resize(mp.size());
-  c.labels.resize(mp.size());
-  const std::vector<std::size_t> near =
-      core::ParallelFilter(pool_.get(), mp.size(), kBlock, [&](std::size_t i) {
-        c.positions[i] = mp[i].p;
-        c.labels[i] = LabelOf(mp[i]);
-        return Horizontal(c.positions[i], c.robot) <= 1.5f * sigma;
-      });
+  positions_.resize(mp.size());
+  labels_.resize(mp.size(), kUnlabelled);
+  for (const std::uint32_t i : map_.TakeMoved()) positions_[i] = mp[i].p;
+  const std::vector<std::size_t> near = core::ParallelFilter(
+      pool_.get(), mp.size(), kBlock,
+      [&](std::size_t i) { return Horizontal(positions_[i], c.robot) <= 1.5f * sigma; });
   {
     std::vector<Eigen::Vector3f> pts;
     pts.reserve(near.size());
@@ -349,7 +349,7 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
     for (std::size_t k = 0; k < near.size(); ++k) {
       mp[near[k]].ground = ground[k];
       mp[near[k]].labelled = true;
-      c.labels[near[k]] = LabelOf(mp[near[k]]);
+      labels_[near[k]] = LabelOf(mp[near[k]]);
     }
     // It reads the labels and positions, which nothing after this changes.
     // A known route asks for the path graph only to get back to it: built then, if at all.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -168,6 +169,42 @@ TEST(ScanMap, MemoryIsBoundedByTheVoxelNotTheScans) {
     EXPECT_TRUE(((m.p / 0.1f).array() - cell.array() < 1.0f).all());
   }
   EXPECT_THROW(ScanMap({.voxel = -1.0f}), PlannerInputError);
+}
+
+// A copy of the positions updated from TakeMoved() alone stays equal to the map's, scan after
+// scan; each voxel is listed once however many scans hit it, and an untouched one not at all.
+TEST(ScanMap, TheMovedVoxelsKeepACopyOfThePositionsEqual) {
+  ScanMap map({.voxel = 0.1f});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 2.0f);
+  std::vector<Eigen::Vector3f> copy;
+  const auto sync = [&] {
+    const std::vector<std::uint32_t> moved = map.TakeMoved();
+    copy.resize(map.size());
+    for (const std::uint32_t i : moved) copy[i] = map.points()[i].p;
+    return moved;
+  };
+  for (int round = 0; round < 6; ++round) {
+    const float reach = round % 2 == 0 ? 2.0f : 1.0f;  // odd rounds hit the lower left only
+    for (int scan = 0; scan < 3; ++scan) {
+      std::vector<Eigen::Vector3f> points;
+      for (int i = 0; i < 3000; ++i)
+        points.emplace_back(reach / 2.0f * u(rng), reach / 2.0f * u(rng), 0.1f);
+      map.Integrate(points, round * 3 + scan);
+    }
+    const std::vector<std::uint32_t> moved = sync();
+    std::vector<std::uint32_t> sorted = moved;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "listed twice";
+    for (std::size_t i = 0; i < map.size(); ++i) ASSERT_EQ(copy[i], map.points()[i].p) << i;
+    if (round % 2 == 1) {
+      EXPECT_LT(moved.size(), map.size() / 2);  // the upper right stayed where it was
+      for (const std::uint32_t i : moved) EXPECT_LT(map.points()[i].p.x(), 1.0f);
+    } else {
+      EXPECT_EQ(moved.size(), map.size());
+    }
+  }
+  EXPECT_TRUE(map.TakeMoved().empty());
 }
 
 // Many voxels, each hit by several returns spread through one batch, NaNs among them: every

@@ -48,7 +48,12 @@ class ScanMap {
   std::size_t Integrate(const std::vector<Eigen::Vector3f>& points_W, double t);
 
   const std::vector<MapPoint>& points() const { return points_; }
+  /// For the fields beside the position: a MapPoint's p changes only in Integrate(), which
+  /// keeps track of it (TakeMoved()).
   std::vector<MapPoint>& points() { return points_; }
+  /// The voxels added or whose centroid moved since the last call, each once, in the order
+  /// first seen: what a copy of the positions needs to stay equal to the map's.
+  std::vector<std::uint32_t> TakeMoved();
   std::size_t size() const { return points_.size(); }
   std::size_t scans() const { return scans_; }
   const MapParams& params() const { return params_; }
@@ -57,6 +62,8 @@ class ScanMap {
   MapParams params_;
   std::vector<MapPoint> points_;
   std::vector<std::uint32_t> last_scan_;  // per voxel: the scan that last counted it
+  std::vector<std::uint8_t> moved_flag_;  // per voxel: in moved_
+  std::vector<std::uint32_t> moved_;      // since the last TakeMoved(): at most one per voxel
   core::VoxelIndex index_;
   static constexpr std::uint64_t kNoKey = ~std::uint64_t{0};  // a point that is not finite
   std::vector<std::uint64_t> keys_;                           // reused: one batch's voxel keys

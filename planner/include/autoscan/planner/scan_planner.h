@@ -226,6 +226,10 @@ class ScanPlanner {
   std::vector<Eigen::Vector3f> blacklist_;
   int unreachable_plans_ = 0;    // plans in a row that reached no site
   std::vector<bool> field_set_;  // per map point: tau was computed at least once
+  // Per map voxel, its position (kept equal to the map's through ScanMap::TakeMoved) and its
+  // label from the ground split: what a cycle's passes over the whole map read, packed.
+  std::vector<Eigen::Vector3f> positions_;
+  std::vector<std::uint8_t> labels_;
   FrontierGrid frontier_;
   std::size_t frontier_cells_ = 0;
   std::vector<Eigen::Vector3f> frontier_ground_;  // the last cycle's frontier, as PlanResult's
