@@ -16,6 +16,7 @@
 #include "command.h"
 #include "process_memory.h"
 #include "report_script.h"
+#include "trial_workers.h"
 
 namespace autoscan::app {
 namespace {
@@ -161,9 +162,7 @@ int Run(const BenchSoakOptions& o, Interrupts& interrupts) {
                  static_cast<double>(s.memory.peak_bytes) / kMiB, p.real_time_factor);
   };
   const trial::TrialResult r = trial::RunTrialToFolder(spec, dir.File("trial"), false, hooks);
-  if (const std::string w = trial::TimeCapWarning(r); !w.empty()) {
-    std::fprintf(stderr, "bench soak: warning: %s\n", w.c_str());
-  }
+  PrintTimeCapWarning("bench soak", r);
   nlohmann::json summary = Analyse(samples);
   summary["world"] = spec.world;
   summary["status"] = trial::TrialStatusName(r.status);

@@ -9,6 +9,7 @@
 #include "autoscan/trial/trial_folder.h"
 #include "cli_args.h"
 #include "command.h"
+#include "trial_workers.h"
 
 namespace autoscan::app {
 namespace {
@@ -102,9 +103,7 @@ int Run(const RunOptions& o, const CLI::App& cmd, Interrupts& interrupts) {
   hooks.stop = interrupts.Token();
   const trial::TrialResult r = trial::RunTrialToFolder(spec, out, o.force, hooks);
   if (!o.quiet) PrintSummary(r, out);
-  if (const std::string w = trial::TimeCapWarning(r); !w.empty()) {
-    std::fprintf(stderr, "autoscan run: warning: %s\n", w.c_str());
-  }
+  PrintTimeCapWarning("autoscan run", r);
   return trial::EndedNormally(r.status) ? kExitDone : kExitEndedEarly;
 }
 

@@ -41,6 +41,11 @@ pid_t StartWorker(const TrialJob& job, bool force, Interrupts& interrupts) {
 
 }  // namespace
 
+void PrintTimeCapWarning(const std::string& who, const trial::TrialResult& r) {
+  const std::string warning = trial::TimeCapWarning(r);
+  if (!warning.empty()) std::fprintf(stderr, "%s: warning: %s\n", who.c_str(), warning.c_str());
+}
+
 int RunTrialJob(const TrialJob& job, bool force, std::stop_token stop) {
   int code = 0;
   std::string message;
@@ -50,10 +55,8 @@ int RunTrialJob(const TrialJob& job, bool force, std::stop_token stop) {
     } else {
       trial::TrialHooks hooks;
       hooks.stop = std::move(stop);
-      const trial::TrialResult r = trial::RunTrialToFolder(job.spec, job.out, force, hooks);
-      if (const std::string w = trial::TimeCapWarning(r); !w.empty()) {
-        std::fprintf(stderr, "autoscan: warning: %s: %s\n", job.out.c_str(), w.c_str());
-      }
+      PrintTimeCapWarning("autoscan: " + job.out,
+                          trial::RunTrialToFolder(job.spec, job.out, force, hooks));
     }
   } catch (const core::InputError& e) {
     message = e.what();

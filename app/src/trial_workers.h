@@ -14,6 +14,10 @@
 
 namespace autoscan::app {
 
+/// Prints trial::TimeCapWarning's line on stderr as "WHO: warning: ...", when it has one: every
+/// command that runs a trial says so where a time limit made its results the machine's.
+void PrintTimeCapWarning(const std::string& who, const trial::TrialResult& r);
+
 struct TrialJob {
   trial::TrialSpec spec;
   std::string out;         // its trial folder
