@@ -26,6 +26,7 @@ autoscan_add_module(sim
   src/sample_meshes.cpp
   src/sdf_import.cpp
   src/simulation.cpp
+  src/tyre_contact.cpp
   src/vehicle.cpp
   src/vehicle_build.cpp
   src/world.cpp

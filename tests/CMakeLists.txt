@@ -34,7 +34,8 @@ autoscan_add_test_suite(sim_tests
           sim/lidar_test.cpp sim/mesh_test.cpp
           sim/point_cloud_io_test.cpp
   sim/field_cloud_test.cpp sim/ray_cells_test.cpp sim/ray_convex_test.cpp sim/ray_grid_test.cpp
-          sim/robot_model_test.cpp sim/skid_steer_test.cpp sim/triangle_bvh_test.cpp sim/vehicle_behaviour_test.cpp
+          sim/robot_model_test.cpp sim/skid_steer_test.cpp sim/triangle_bvh_test.cpp sim/tyre_contact_test.cpp
+          sim/vehicle_behaviour_test.cpp
           sim/world_import_test.cpp sim/world_spec_test.cpp sim/world_test.cpp
   LIBRARIES autoscan::sim PkgConfig::BULLET GDAL::GDAL)
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

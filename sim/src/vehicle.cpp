@@ -11,6 +11,7 @@
 #include "autoscan/sim/errors.h"
 #include "autoscan/sim/world.h"
 #include "bullet_world.h"
+#include "tyre_contact.h"
 #include "vehicle_build.h"
 
 namespace autoscan::sim {
@@ -126,8 +127,9 @@ const core::ParamTable<VehicleParams>& VehicleParamTable() {
           .Add("effective_track", &P::effective_track, "m", Range::Positive(),
                "track width B_eff mapping yaw rate to wheel speeds (skid steer slips: wider "
                "than the wheels' 0.5708 m)",
-               "ours: measured by `autoscan calibrate worlds/flat.yaml` (turn in place, "
-               "B_eff = 2 v_wheel / yaw rate)")
+               "ours: measured by `autoscan calibrate worlds/flat.yaml --wheel-speed 0.5` (turn "
+               "in place, B_eff = 2 v_wheel / yaw rate; the wheel speeds of a 1.1 rad/s turn): "
+               "0.90 at 0.25 m/s, 0.97 at 1 m/s")
           .Add("max_wheel_torque", &P::max_wheel_torque, "N m", Range::Positive(),
                "largest torque a wheel motor applies",
                "ours: 46 kg on a 30 deg slope needs 46 x 9.81 x sin 30 x 0.1651 / 4 = 9.3 N m "
@@ -143,6 +145,22 @@ const core::ParamTable<VehicleParams>& VehicleParamTable() {
           .Add("wheel_friction", &P::wheel_friction, "", Range::NonNegative(),
                "wheel-ground friction coefficient (Bullet multiplies it with the ground's)",
                "ours: rubber on soil, 1.0")
+          .Add("tyre_stiffness", &P::tyre_stiffness, "N/m", Range::NonNegative(),
+               "each tyre's normal spring against the ground; 0: Bullet's rigid contact (the "
+               "plant before 2026-12-24, four rigid wheels sharing their load as the solver "
+               "converges, which changes with the physics rate)",
+               "ours: 4.5 mm of deflection of the 13 in pneumatic tyre under the Husky's 113 N per "
+               "wheel (no published figure found); the plant's sensitivity to it: "
+               "docs/results.md#tyre-contact")
+          .Add("tyre_damping", &P::tyre_damping, "N s/m", Range::NonNegative(),
+               "each tyre's normal damper beside the spring",
+               "ours: 0.65 of critical damping of a quarter of the Husky (11.5 kg) on 25 kN/m")
+          .Add("stiction_speed", &P::stiction_speed, "m/s", Range::NonNegative(),
+               "slip speed at which a tyre's friction reaches mu N (it grows in proportion "
+               "below); a parked robot creeps down a slope of angle a at stiction_speed sin a / "
+               "mu; 0: Bullet's rigid friction with anchors",
+               "ours: 10 % slip at 0.5 m/s, where tyre slip curves on firm ground peak (J. Y. "
+               "Wong, Theory of Ground Vehicles: 10-20 %)")
           .Add("command_latency", &P::command_latency, "s", Range::Closed(0, 10),
                "delay from a command to the wheel motors (a controller's loop, a bus); 0: at once",
                "ours: 0, the simulated motors take a command at the next step; a plant setting "
@@ -212,6 +230,7 @@ struct Vehicle::Bodies {
   std::unique_ptr<btCompoundShape> chassis_shape;
   std::unique_ptr<btRigidBody> chassis;
   double chassis_mass = 0.0;
+  TyreContact tyre;  // every wheel's, pointed at by the wheels' bodies (tyre_contact.h)
   Eigen::Isometry3d X_PR = Eigen::Isometry3d::Identity();  // root link in chassis body frame
   std::vector<Wheel> wheels;
 };
@@ -308,10 +327,13 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     wheel.body->setRollingFriction(0);
     wheel.body->setRestitution(0);
     wheel.body->setActivationState(DISABLE_DEACTIVATION);
-    // Friction anchors keep a standing wheel's contact in place, so a robot parked on a side
-    // slope does not creep (Bullet's velocity-level friction drifts without them).
-    wheel.body->setCollisionFlags(wheel.body->getCollisionFlags() |
-                                  btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    wheel.body->setUserPointer(&im.tyre);
+    // With Bullet's rigid friction, anchors keep a standing wheel's contact in place, so a robot
+    // parked on a side slope does not creep (velocity-level friction drifts without them).
+    if (params.stiction_speed == 0.0) {
+      wheel.body->setCollisionFlags(wheel.body->getCollisionFlags() |
+                                    btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    }
     im.dynamics.addRigidBody(wheel.body.get());
     const btTransform frame_in_chassis = ToBt(im.X_PR * wheel.X_RW);
     wheel.hinge = std::make_unique<btHingeConstraint>(*im.chassis, *wheel.body, frame_in_chassis,
@@ -320,6 +342,12 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
     wheel.hinge->enableFeedback(true);
     im.dynamics.addConstraint(wheel.hinge.get(), true);
   }
+
+  im.tyre = {
+      params.tyre_stiffness, params.tyre_damping, params.stiction_speed,
+      vehicle->mass() * world.spec().physics.gravity / static_cast<double>(im.wheels.size())};
+  if (params.stiction_speed > 0.0)
+    im.dynamics.getSolverInfo().m_solverMode |= kTyreFrictionSolverModes;
 
   std::vector<std::pair<btRigidBody*, Eigen::Vector3d>> probes = {{im.chassis.get(), X_WR * com}};
   for (std::size_t i = 0; i < im.wheels.size(); ++i) {
@@ -362,6 +390,7 @@ void Vehicle::Apply(double dt) {
   cmd.v += std::clamp(target_.v - cmd.v, -dv, dv);
   cmd.w += std::clamp(target_.w - cmd.w, -dw, dw);
   const WheelSpeeds ws = WheelSpeedsFromTwist(cmd, params_.effective_track, wheel_radius_);
+  bodies_->tyre.holding = ws.left == 0.0 && ws.right == 0.0;
   const auto max_impulse = static_cast<btScalar>(params_.max_wheel_torque * dt);
   for (std::size_t i = 0; i < bodies_->wheels.size(); ++i) {
     Bodies::Wheel& wheel = bodies_->wheels[i];

@@ -7,6 +7,7 @@
 #include "autoscan/core/pose.h"
 #include "autoscan/sim/errors.h"
 #include "bullet_world.h"
+#include "tyre_contact.h"
 
 namespace autoscan::sim {
 namespace {
@@ -19,8 +20,10 @@ constexpr double kMaxDriveableEdge = 1.0;
 /// side slopes; 15 holds it (see kCrossInertiaGain in vehicle.cpp) and keeps 150x real time.
 constexpr int kSolverIterations = 15;
 
-// The terrain's friction zones, when it has some, hang from its collision object.
+// The terrain's friction zones, when it has some, hang from its collision object (a wheel's
+// body points at its tyre instead: tyre_contact.h).
 const std::vector<FrictionZone>* ZonesOf(const btCollisionObject* object) {
+  if (!object->isStaticObject()) return nullptr;
   return static_cast<const std::vector<FrictionZone>*>(object->getUserPointer());
 }
 
@@ -201,7 +204,7 @@ World::World(const WorldSpec& spec) : bullet_(std::make_unique<BulletState>()) {
   w.configuration = std::make_unique<btDefaultCollisionConfiguration>();
   w.dispatcher = std::make_unique<btCollisionDispatcher>(w.configuration.get());
   w.broadphase = std::make_unique<btDbvtBroadphase>();
-  w.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+  w.solver = std::make_unique<TyreContactSolver>();
   w.dynamics = std::make_unique<btDiscreteDynamicsWorld>(w.dispatcher.get(), w.broadphase.get(),
                                                          w.solver.get(), w.configuration.get());
   w.dynamics->setGravity(btVector3(0, 0, static_cast<btScalar>(-spec.physics.gravity)));

@@ -109,7 +109,7 @@ TEST(Cli, TheParametersPageIsMadeFromTheTables) {
   EXPECT_TRUE(doc.output == page.str())
       << "docs/parameters.md is stale: regenerate it with `autoscan params --doc`";
   for (const char* text : {"## Planner `paper` (`planner.*`)", "| `planner.sigma` | 12 | m |",
-                           "## World files: `robot.drive`", "| `effective_track` | 0.98 | m |"}) {
+                           "## World files: `robot.drive`", "| `effective_track` | 0.91 | m |"}) {
     EXPECT_NE(doc.output.find(text), std::string::npos) << text;
   }
 }
