@@ -1,6 +1,6 @@
 #pragma once
 // The wheels' contact with the ground: a compliant tyre and regularised Coulomb friction, set on
-// Bullet's contact points before each solve (docs/physics.md#tyre-contact).
+// Bullet's contact points before each solve (docs/robot.md#tyre-contact).
 
 #include <btBulletDynamicsCommon.h>
 

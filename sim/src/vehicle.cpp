@@ -151,7 +151,7 @@ const core::ParamTable<VehicleParams>& VehicleParamTable() {
                "converges, which changes with the physics rate)",
                "ours: 4.5 mm of deflection of the 13 in pneumatic tyre under the Husky's 113 N per "
                "wheel (no published figure found); the plant's sensitivity to it: "
-               "docs/results.md#tyre-contact")
+               "docs/results.md#tyre-contact-2026-12-24")
           .Add("tyre_damping", &P::tyre_damping, "N s/m", Range::NonNegative(),
                "each tyre's normal damper beside the spring",
                "ours: 0.65 of critical damping of a quarter of the Husky (11.5 kg) on 25 kN/m")
