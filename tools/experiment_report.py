@@ -15,6 +15,7 @@ import json
 import math
 import os
 import statistics
+import subprocess
 import sys
 import tempfile
 
@@ -299,6 +300,28 @@ def draw_tracking(trials, plots):
     return figures
 
 
+def render_top_views(trials, folder, plots, autoscan):
+    """Per tracking run: the world, the course and the driven trail from above, drawn by
+    `autoscan render --camera course` (EGL, off-screen). Returns the figures and a note: empty,
+    or why the views are missing (the first refusal; the plots above do without EGL)."""
+    figures = []
+    for t in sorted((t for t in trials if t["tracking"] and t["metrics"]), key=lambda t: t["id"]):
+        world, path = t["metrics"].get("world", ""), t["metrics"].get("path", "")
+        trajectory = os.path.join(folder, t["folder"], "trajectory.tum")
+        stem = f"{t['id']}-top"
+        command = [autoscan, "render", world, "--camera", "course", "--path", path,
+                   "--trajectory", trajectory, "--width", "800", "--height", "600",
+                   "--out", os.path.join(plots, stem + ".png")]
+        done = subprocess.run(command, capture_output=True, text=True)
+        if done.returncode != 0:
+            lines = (done.stderr or done.stdout).strip().splitlines()
+            return figures, f"the renderer's top views were not drawn ({t['id']}: " + \
+                (lines[-1] if lines else f"exit {done.returncode}") + ")"
+        figures.append((stem, f"{t['world']}, {t['path']}, {t['method']}: the driven path "
+                              "(orange) over the course (cyan), drawn by the renderer"))
+    return figures, ""
+
+
 def stage_table(trials):
     """As the paper's Table II: a row per world and method, and per planner stage the mean over
     every cycle of those trials and the largest time. Trials written before `mean` and `cycles`
@@ -346,6 +369,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folder", help="the experiment's output folder")
     parser.add_argument("--out", help="the report's folder (default: FOLDER/report)")
+    parser.add_argument("--autoscan", help="the autoscan program, to draw each tracking run's "
+                        "top view with its renderer (none: matplotlib's plots only)")
     args = parser.parse_args()
     out = args.out or os.path.join(args.folder, "report")
     plots = os.path.join(out, "plots")
@@ -385,6 +410,12 @@ def main():
     write_atomically(os.path.join(out, "summary.csv"), table_csv(summary_header, summary_rows))
 
     figures = draw_tracking(trials, plots) if track else []
+    render_note = ""
+    if track and args.autoscan:
+        views, render_note = render_top_views(trials, args.folder, plots, args.autoscan)
+        figures += views
+        if render_note:
+            print(f"autoscan experiment report: {render_note}", file=sys.stderr)
     for world in sorted({t["world"] for t in trials}) if not track else []:
         figures += draw_curves(trials, plots, world)
     stage_header, stage_rows = stage_table(trials)
@@ -403,6 +434,7 @@ def main():
             "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;"
             "padding:0.2em 0.5em;font-size:90%}img{max-width:48%;margin:0.5%}</style></head><body>",
             f"<h1>Experiment {html.escape(name)}</h1><p>{html.escape(status_line)}</p>",
+            f"<p>{html.escape(render_note)}</p>" if render_note else "",
             "<h2>Per group (mean and range over seeds)</h2>", html_table(shown_header, shown_rows),
             "<h2>Curves</h2>"]
     page += [f"<img src='plots/{stem}.png' alt='{html.escape(title)}' title='{html.escape(title)}'>"
@@ -415,7 +447,8 @@ def main():
     page += ["<h2>Trials</h2>", html_table(columns, trial_rows), "</body></html>"]
     write_atomically(os.path.join(out, "index.html"), "\n".join(page) + "\n")
 
-    md = [f"# Experiment {name}", "", status_line, "", "## Per group (mean and range over seeds)",
+    md = [f"# Experiment {name}", "", status_line, ""] + ([render_note, ""] if render_note else []) + [
+          "## Per group (mean and range over seeds)",
           "", md_table(shown_header, shown_rows), "", "## Curves", ""]
     md += [f"![{title}](plots/{stem}.png)" for stem, title in figures]
     md += ["", "## Planner stages", "", md_table(stage_header, stage_rows), ""]

@@ -238,9 +238,10 @@ void AddRunSubcommand(CLI::App& experiment, Commands& commands) {
                       }});
 }
 
-// The report is drawn by tools/experiment_report.py with matplotlib.
+// The report is drawn by tools/experiment_report.py with matplotlib; a tracking run's top view by
+// this program's renderer (`render --camera course`), which the script calls.
 int Report(const ExperimentReportOptions& o) {
-  std::vector<std::string> args = {o.dir};
+  std::vector<std::string> args = {o.dir, "--autoscan", ThisProgram()};
   if (!o.out.empty()) args.insert(args.end(), {"--out", o.out});
   std::fputs(RunReportScript("experiment_report.py", args).c_str(), stdout);
   return kExitDone;

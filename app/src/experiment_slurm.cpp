@@ -23,13 +23,6 @@ std::string Quoted(const std::string& word) {
   return q + "'";
 }
 
-std::string ThisProgram() {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw core::Error("--slurm: cannot find this program's own path (/proc/self/exe)");
-  return self.string();
-}
-
 std::string BatchScript(const fs::path& out, const trial::Experiment& e, std::size_t tasks,
                         int threads, const SlurmOptions& o) {
   const fs::path dir = fs::absolute(out).lexically_normal();

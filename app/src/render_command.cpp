@@ -39,7 +39,9 @@ void AddRenderCommand(CLI::App& app, Commands& commands) {
   WithDefault(*cmd, "--color", s.color,
               "Cloud colouring: height, label, or a scalar field: a field of --cloud "
               "(confidence maps [0, 1], others their range) or intensity with --scan");
-  WithDefault(*cmd, "--camera", s.camera, "chase, top, orbit or fixed (the world's camera)");
+  WithDefault(*cmd, "--camera", s.camera,
+              "chase, top (the world's region from above), orbit, fixed (the world's camera) or "
+              "course (from above, framed on --path and --trajectory)");
   Optional(*cmd, "--cloud", s.cloud,
            "Cloud file to draw: .pcd, .ply, .bin (KITTI) or .xyz, in the world's coordinates");
   Flag(*cmd, "--apply-viewpoint", s.apply_viewpoint,

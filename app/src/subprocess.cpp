@@ -5,6 +5,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <filesystem>
+
+#include "autoscan/core/errors.h"
 
 namespace autoscan::app {
 
@@ -48,6 +51,13 @@ CommandOutput RunProgram(const std::vector<std::string>& argv) {
   }
   out.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return out;
+}
+
+std::string ThisProgram() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw core::Error("cannot find this program's own path (/proc/self/exe)");
+  return self.string();
 }
 
 }  // namespace autoscan::app

@@ -1,5 +1,5 @@
 #pragma once
-// Running another program (sbatch, squeue) and reading what it prints.
+// Running another program (sbatch, squeue) and reading what it prints; this program's path.
 
 #include <string>
 #include <vector>
@@ -13,5 +13,9 @@ struct CommandOutput {
 
 /// Runs argv[0] (found on PATH) with the arguments, no shell between, and waits for it.
 CommandOutput RunProgram(const std::vector<std::string>& argv);
+
+/// This program's own file (/proc/self/exe), for a script or a job that calls autoscan again;
+/// throws core::Error when it cannot be read.
+std::string ThisProgram();
 
 }  // namespace autoscan::app

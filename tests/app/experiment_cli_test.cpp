@@ -178,6 +178,22 @@ TEST(ExperimentCli, TrackSweepsRunAndReportCrossTrackErrors) {
   const std::vector<std::string> trials = Lines(out / "report" / "trials.csv");
   ASSERT_EQ(trials.size(), 3u);
   EXPECT_NE(trials[0].find("cross_track_rms_m,cross_track_max_m"), std::string::npos);
+  // Each run's top view drawn by the renderer where EGL opens, else a note saying why not.
+  const bool egl = RunAutoscan("render worlds/flat.yaml --width 16 --height 16 --out " +
+                               (dir.path() / "probe.png").string())
+                       .code == 0;
+  const std::string page = ReadFile(out / "report" / "index.html");
+  for (std::size_t k = 1; k < index.size(); ++k) {
+    const std::string id = index[k].substr(0, index[k].find(','));
+    const fs::path view = out / "report" / "plots" / (id + "-top.png");
+    if (egl) {
+      EXPECT_EQ(ReadFile(view).substr(1, 3), "PNG") << view;
+      EXPECT_NE(page.find("plots/" + id + "-top.png"), std::string::npos) << id;
+    } else {
+      EXPECT_FALSE(fs::exists(view)) << view;
+    }
+  }
+  EXPECT_EQ(page.find("the renderer's top views were not drawn") == std::string::npos, egl);
 }
 
 TEST(ExperimentCli, RefusesABadSpecOrAForeignFolderBeforeRunningAnything) {

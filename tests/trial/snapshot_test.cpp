@@ -132,5 +132,51 @@ TEST(Snapshot, APoseInsideAnObjectIsDrawnThereWithANote) {
   EXPECT_FALSE(std::filesystem::exists(s.out));
 }
 
+TEST(Snapshot, TheCourseCameraFramesThePathAndTheTrail) {
+  if (!EglOpens()) GTEST_SKIP() << "no EGL display can be opened on this machine";
+  test::ScratchDir dir;
+  // A 2 m square course near a corner of the flat world's 40 m region, and a trail along it.
+  const std::string course = dir.Write("course.csv", "x,y\n10,10\n12,10\n12,12\n10,12\n");
+  std::ofstream tum(dir.Path("trajectory.tum"));
+  for (int i = 0; i <= 10; ++i) tum << i << " " << 10 + 0.2 * i << " 10.1 0.13 0 0 0 1\n";
+  tum.close();
+  SnapshotSpec s;
+  s.world = test::SourcePath("worlds/flat.yaml");
+  s.path = course;
+  s.trajectory = dir.Path("trajectory.tum");
+  s.camera = "course";
+  s.width = 400;
+  s.height = 300;
+  s.out = dir.Path("course.png");
+  RenderSnapshot(s);
+  const render::Image image = render::ReadPng(s.out);
+  // Framed on x, y in [9, 13]: the trail's middle (11, 10.1) lands left of the image's centre
+  // and low, where the region's top camera would put all of it in a few pixels.
+  const render::Camera camera = TopCamera({9.0, 9.0}, {13.0, 13.0}, 0.13f, s.width, s.height);
+  const Eigen::Vector3f middle = camera.Project({11.0f, 10.1f, 0.18f});
+  EXPECT_NEAR(middle.x(), 200.0f, 5.0f);
+  EXPECT_GT(middle.y(), 200.0f);
+  EXPECT_TRUE(Near(image, middle, 3, Orange)) << "the trail, framed on the course";
+  const sim::WorldSpec spec = sim::LoadWorldSpec(s.world);
+  const render::Camera region =
+      MakeCamera("top", spec, Eigen::Isometry3d::Identity(), s.width, s.height);
+  const Eigen::Vector3f a = region.Project({10.0f, 10.0f, 0.0f});
+  const Eigen::Vector3f b = region.Project({12.0f, 10.0f, 0.0f});
+  EXPECT_LT(b.x() - a.x(), 0.1f * (camera.Project({12.0f, 10.0f, 0.0f}).x() -
+                                   camera.Project({10.0f, 10.0f, 0.0f}).x()));
+}
+
+TEST(Snapshot, TheCourseCameraWantsAPathOrATrajectory) {
+  test::ScratchDir dir;
+  SnapshotSpec s;
+  s.world = test::SourcePath("worlds/flat.yaml");
+  s.camera = "course";
+  s.out = dir.Path("course.png");
+  const std::string e = ErrorOf<core::InputError>([&] { RenderSnapshot(s); });
+  EXPECT_NE(e.find("--camera course frames the --path and the --trajectory"), std::string::npos)
+      << e;
+  EXPECT_FALSE(std::filesystem::exists(s.out));
+}
+
 }  // namespace
 }  // namespace autoscan::trial

@@ -139,6 +139,23 @@ void CheckCameraName(const std::string& name) {
   }
 }
 
+render::Camera TopCamera(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, float z, int width,
+                         int height) {
+  render::Camera c;
+  c.width = width;
+  c.height = height;
+  const Eigen::Vector2d mid = 0.5 * (lo + hi);
+  c.orthographic = true;
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  c.ortho_height = 1.1f * std::max(static_cast<float>(hi.y() - lo.y()),
+                                   static_cast<float>(hi.x() - lo.x()) / aspect);
+  c.eye = {static_cast<float>(mid.x()), static_cast<float>(mid.y()), z + 200.0f};
+  c.target = {static_cast<float>(mid.x()), static_cast<float>(mid.y()), z};
+  c.up = Eigen::Vector3f::UnitY();
+  c.far_plane = 1000.0f;
+  return c;
+}
+
 render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
                           const Eigen::Isometry3d& X_WR, int width, int height) {
   render::Camera c;
@@ -164,15 +181,7 @@ render::Camera MakeCamera(const std::string& name, const sim::WorldSpec& spec,
         hi = hi.cwiseMax(q);
       }
     }
-    const Eigen::Vector2d mid = 0.5 * (lo + hi);
-    c.orthographic = true;
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    c.ortho_height = 1.1f * std::max(static_cast<float>(hi.y() - lo.y()),
-                                     static_cast<float>(hi.x() - lo.x()) / aspect);
-    c.eye = {static_cast<float>(mid.x()), static_cast<float>(mid.y()), p.z() + 200.0f};
-    c.target = {static_cast<float>(mid.x()), static_cast<float>(mid.y()), p.z()};
-    c.up = Eigen::Vector3f::UnitY();
-    c.far_plane = 1000.0f;
+    return TopCamera(lo, hi, p.z(), width, height);
   } else if (name == "fixed") {
     if (!spec.camera.given) {
       throw render::RenderInputError(

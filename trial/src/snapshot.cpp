@@ -117,13 +117,33 @@ core::Pose2 PoseOf(const TumPose& pose) {
   return {pose.p.x(), pose.p.y(), core::YawOf(X)};
 }
 
+// Straight down on the course and the trail, a metre of ground around them.
+render::Camera CourseCamera(const std::vector<Eigen::Vector3d>& path,
+                            const std::vector<TumPose>& trajectory, const Eigen::Isometry3d& X_WR,
+                            int width, int height) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const Eigen::Vector3d& p : path) {
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+  }
+  for (const TumPose& pose : trajectory) {
+    lo = lo.cwiseMin(pose.p.head<2>());
+    hi = hi.cwiseMax(pose.p.head<2>());
+  }
+  const Eigen::Vector2d margin = Eigen::Vector2d::Constant(1.0);
+  return TopCamera(lo - margin, hi + margin, static_cast<float>(X_WR.translation().z()), width,
+                   height);
+}
+
 }  // namespace
 
 SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
   if (std::filesystem::path(o.out).extension() != ".png") {
     throw core::InputError("--out " + o.out + ": snapshots are PNG files; name it *.png");
   }
-  CheckCameraName(o.camera);
+  const bool course_camera = o.camera == "course";
+  if (!course_camera) CheckCameraName(o.camera);
   if (o.color.empty()) throw core::InputError("--color: give height, label or a PCD field name");
   if (o.scan && !o.cloud.empty()) {
     throw core::InputError("--scan and --cloud: draw one of them (the sweep or the file)");
@@ -137,6 +157,11 @@ SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
   if (!o.sites.empty()) sites = ReadSitesCsv(o.sites);
   std::vector<TumPose> trajectory;
   if (!o.trajectory.empty()) trajectory = ReadTumTrajectory(o.trajectory);
+  if (course_camera && path.empty() && trajectory.empty()) {
+    throw core::InputError(
+        "--camera course frames the --path and the --trajectory: give one of them (or --camera "
+        "top for the world's region)");
+  }
   sim::WorldSpec spec = sim::LoadWorldSpec(o.world);
   if (o.pose) {
     spec.robot.spawn = *o.pose;
@@ -177,8 +202,10 @@ SnapshotSummary RenderSnapshot(const SnapshotSpec& o) {
       scene.overlay.emplace_back(line);
     }
   }
-  const render::Camera camera =
-      MakeCamera(o.camera, spec, simulation.vehicle().state().X_WR, o.width, o.height);
+  const Eigen::Isometry3d& X_WR = simulation.vehicle().state().X_WR;
+  const render::Camera camera = course_camera
+                                    ? CourseCamera(path, trajectory, X_WR, o.width, o.height)
+                                    : MakeCamera(o.camera, spec, X_WR, o.width, o.height);
   const auto start = std::chrono::steady_clock::now();
   const render::Image image = renderer.Render(scene, camera);
   const double ms =

@@ -39,6 +39,11 @@ render::PointItem LabelColoredCloud(const std::vector<Eigen::Vector3f>& points_W
 /// refuse a bad flag before any work.
 void CheckCameraName(const std::string& name);
 
+/// An orthographic camera looking straight down on the x-y box [lo, hi] (and a tenth more around
+/// it) from 200 m above height z: the "top" camera over a region, render's "course" camera.
+render::Camera TopCamera(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, float z, int width,
+                         int height);
+
 /// Named cameras: "chase" (behind and above the robot), "top" (orthographic over the scan
 /// region), "orbit" (45 degrees off the robot's left rear), "fixed" (the world file's camera).
 /// Throws render::RenderInputError for another name or a world without a camera.

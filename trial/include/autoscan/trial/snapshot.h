@@ -14,7 +14,7 @@ struct SnapshotSpec {
   std::string world;                // world file
   std::optional<core::Pose2> pose;  // the robot's pose; default: the trajectory's last pose, else
                                     // the world's spawn
-  std::string camera = "chase";     // chase, top, orbit or fixed
+  std::string camera = "chase";     // chase, top, orbit, fixed or course (framed on path, trail)
   std::string cloud;                // optional cloud file to draw (.pcd, .ply, .bin, .xyz)
   bool apply_viewpoint = false;     // place a sensor-frame PCD by its VIEWPOINT
   bool scan = false;                // take one LiDAR sweep from the pose and draw it
