@@ -117,6 +117,23 @@ void CheckSpawnClear(const World& world, btDiscreteDynamicsWorld& dynamics,
   }
 }
 
+// A tyre that sinks more than a tenth of the wheel's radius under the robot's own weight is a
+// stiffness meant for a lighter robot (the default is the Husky's): refused, with the figure
+// that would give the Husky's 4.5 mm.
+void CheckTyreDeflection(const std::string& world_file, const std::string& robot,
+                         const TyreContact& tyre, double wheel_radius) {
+  if (tyre.stiffness <= 0.0) return;
+  const double deflection = tyre.nominal_load / tyre.stiffness;
+  if (deflection <= 0.1 * wheel_radius) return;
+  std::ostringstream msg;
+  msg << world_file << ": robot.drive.tyre_stiffness " << tyre.stiffness
+      << " N/m sinks the tyres of robot '" << robot << "' " << deflection << " m under its "
+      << tyre.nominal_load << " N per wheel, more than a tenth of the wheel radius " << wheel_radius
+      << " m; set robot.drive.tyre_stiffness to about " << std::lround(tyre.nominal_load / 0.0045)
+      << " (4.5 mm, as the Husky's)";
+  throw InputError(msg.str());
+}
+
 }  // namespace
 
 const core::ParamTable<VehicleParams>& VehicleParamTable() {
@@ -346,6 +363,7 @@ std::unique_ptr<Vehicle> Vehicle::Spawn(World& world, const RobotModel& model,
   im.tyre = {
       params.tyre_stiffness, params.tyre_damping, params.stiction_speed,
       vehicle->mass() * world.spec().physics.gravity / static_cast<double>(im.wheels.size())};
+  CheckTyreDeflection(world.spec().file, model.name, im.tyre, vehicle->wheel_radius_);
   if (params.stiction_speed > 0.0)
     im.dynamics.getSolverInfo().m_solverMode |= kTyreFrictionSolverModes;
 

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "autoscan/sim/errors.h"
 #include "autoscan/sim/simulation.h"
 #include "test_support.h"
 
@@ -46,6 +47,23 @@ TEST(TyreContact, AStandingTyreDeflectsByItsLoadOverItsStiffness) {
   std::printf("k %.0f -> %.0f N/m: the robot rises %.5f m, load / (2 k) %.5f m\n", k, 2.0 * k, rise,
               load / (2.0 * k));
   EXPECT_NEAR(rise, load / (2.0 * k), 0.1 * load / (2.0 * k));
+}
+
+TEST(TyreContact, ATyreTooSoftForTheRobotsWeightIsRefusedWithTheStiffnessToSet) {
+  WorldSpec spec = World("worlds/flat.yaml");
+  spec.robot.drive.payload_mass = 500.0;  // 546 kg on 25 kN/m tyres: 5.4 cm of sinkage
+  std::string error;
+  try {
+    Simulation sim(spec);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("flat.yaml: robot.drive.tyre_stiffness 25000 N/m sinks the tyres"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("set robot.drive.tyre_stiffness to about 297"), std::string::npos) << error;
+  spec.robot.drive.tyre_stiffness = 300000.0;  // as the message says
+  EXPECT_NO_THROW(Simulation{spec});
 }
 
 // Driving straight along the side slope, the tyres slip downhill at the speed at which their
