@@ -179,9 +179,10 @@ TEST(ExperimentCli, TrackSweepsRunAndReportCrossTrackErrors) {
   ASSERT_EQ(trials.size(), 3u);
   EXPECT_NE(trials[0].find("cross_track_rms_m,cross_track_max_m"), std::string::npos);
   // Each run's top view drawn by the renderer where EGL opens, else a note saying why not.
-  const bool egl = RunAutoscan("render worlds/flat.yaml --width 16 --height 16 --out " +
-                               (dir.path() / "probe.png").string())
-                       .code == 0;
+  const Result probe =
+      RunAutoscan("render " + test::SourcePath("worlds/flat.yaml") +
+                  " --width 16 --height 16 --out " + (dir.path() / "probe.png").string());
+  const bool egl = probe.code == 0;
   const std::string page = ReadFile(out / "report" / "index.html");
   for (std::size_t k = 1; k < index.size(); ++k) {
     const std::string id = index[k].substr(0, index[k].find(','));
