@@ -44,7 +44,7 @@ btScalar TyreContactSolver::solveGroup(btCollisionObject** bodies, int num_bodie
     btPersistentManifold& manifold = *manifolds[m];
     const TyreContact* tyre = TyreOf(manifold.getBody0());
     if (tyre == nullptr) tyre = TyreOf(manifold.getBody1());
-    if (tyre == nullptr) continue;
+    if (tyre == nullptr || (tyre->stiffness <= 0.0 && tyre->stiction_speed <= 0.0)) continue;
     const double c = PrepareTyre(manifold, *tyre);
     if (c <= 0.0) continue;
     for (int i = 0; i < manifold.getNumContacts(); ++i) {

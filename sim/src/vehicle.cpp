@@ -117,20 +117,26 @@ void CheckSpawnClear(const World& world, btDiscreteDynamicsWorld& dynamics,
   }
 }
 
-// A tyre that sinks more than a tenth of the wheel's radius under the robot's own weight is a
-// stiffness meant for a lighter robot (the default is the Husky's): refused, with the figure
-// that would give the Husky's 4.5 mm.
+/// The largest standing tyre deflection accepted, as a fraction of the wheel radius.
+constexpr double kMaxStandingDeflection = 0.1;
+/// The Husky's standing deflection with the default stiffness [m], suggested to other robots.
+constexpr double kHuskyStandingDeflection = 0.0045;
+
+// A tyre that sinks more than kMaxStandingDeflection of the wheel's radius under the robot's own
+// weight is a stiffness meant for a lighter robot (the default is the Husky's): refused, with the
+// stiffness that would give the Husky's deflection.
 void CheckTyreDeflection(const std::string& world_file, const std::string& robot,
                          const TyreContact& tyre, double wheel_radius) {
   if (tyre.stiffness <= 0.0) return;
   const double deflection = tyre.nominal_load / tyre.stiffness;
-  if (deflection <= 0.1 * wheel_radius) return;
+  if (deflection <= kMaxStandingDeflection * wheel_radius) return;
   std::ostringstream msg;
   msg << world_file << ": robot.drive.tyre_stiffness " << tyre.stiffness
       << " N/m sinks the tyres of robot '" << robot << "' " << deflection << " m under its "
       << tyre.nominal_load << " N per wheel, more than a tenth of the wheel radius " << wheel_radius
-      << " m; set robot.drive.tyre_stiffness to about " << std::lround(tyre.nominal_load / 0.0045)
-      << " (4.5 mm, as the Husky's)";
+      << " m; set robot.drive.tyre_stiffness to about "
+      << std::lround(tyre.nominal_load / kHuskyStandingDeflection) << " ("
+      << 1e3 * kHuskyStandingDeflection << " mm, as the Husky's)";
   throw InputError(msg.str());
 }
 
