@@ -84,6 +84,29 @@ class CubeBuckets {
   detail::Buckets buckets_;  // the points by cell
 };
 
+// A set of keys below a fixed bound, emptied in O(1): each slot holds the round that last put its
+// key in, so a new round starts by counting on (a full clear only when the counter wraps).
+class RoundSet {
+ public:
+  explicit RoundSet(std::size_t keys) : round_of_(keys, 0) {}
+  void Clear() {
+    if (++round_ == 0) {
+      std::fill(round_of_.begin(), round_of_.end(), std::uint16_t{0});
+      round_ = 1;
+    }
+  }
+  /// True when `key` was not in the set (it is now).
+  bool Insert(std::uint32_t key) {
+    if (round_of_[key] == round_) return false;
+    round_of_[key] = round_;
+    return true;
+  }
+
+ private:
+  std::vector<std::uint16_t> round_of_;
+  std::uint16_t round_ = 1;
+};
+
 }  // namespace
 
 int FractalLevels(const FractalParams& p) {
@@ -146,8 +169,7 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
   const int bits = levels + 1;  // per axis: a level's box index is at most 2^(levels-k) + 1
   // Contiguous blocks of centres, one scratch grid per block.
   core::ParallelForBlocks(pool, centres.size(), 64, [&](std::size_t begin, std::size_t end) {
-    std::vector<bool> occupied(std::size_t{1} << (3 * bits), false);
-    std::vector<std::uint32_t> set_keys;
+    RoundSet occupied(std::size_t{1} << (3 * bits));
     std::vector<std::array<std::uint32_t, 3>> cells;
     for (std::size_t q = begin; q < end; ++q) {
       const Eigen::Vector3f centre = centres[q];
@@ -180,17 +202,12 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
         return key;
       };
       const auto distinct = [&](std::vector<std::array<std::uint32_t, 3>>& us) {
+        occupied.Clear();
         std::size_t kept = 0;
         for (const auto& u : us) {
-          const std::uint32_t key = (u[0] << (2 * bits)) | (u[1] << bits) | u[2];
-          if (occupied[key]) continue;
-          occupied[key] = true;
-          set_keys.push_back(key);
-          us[kept++] = u;
+          if (occupied.Insert((u[0] << (2 * bits)) | (u[1] << bits) | u[2])) us[kept++] = u;
         }
         us.resize(kept);
-        for (const std::uint32_t key : set_keys) occupied[key] = false;
-        set_keys.clear();
       };
       distinct(cells);
       std::vector<double> y(levels);
@@ -198,17 +215,9 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
       for (int k = 0; k < levels; ++k) {
         std::size_t fewest = cells.size();
         for (int shift = 0; shift < 8; ++shift) {
+          occupied.Clear();
           std::size_t count = 0;
-          for (const auto& u : cells) {
-            const std::uint32_t key = key_of(u, shift);
-            if (!occupied[key]) {
-              occupied[key] = true;
-              set_keys.push_back(key);
-              ++count;
-            }
-          }
-          for (const std::uint32_t key : set_keys) occupied[key] = false;
-          set_keys.clear();
+          for (const auto& u : cells) count += occupied.Insert(key_of(u, shift)) ? 1 : 0;
           fewest = std::min(fewest, count);
         }
         y[k] = std::log(static_cast<double>(fewest));
