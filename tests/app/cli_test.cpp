@@ -947,7 +947,8 @@ TEST(Cli, RunFromATrialFolderReplaysItAndRefusesToChangeIt) {
   ASSERT_EQ(first.code, 0) << first.output;
   const Result replay = RunAutoscan("run --from " + dir.Path("t") + " --quiet --threads 1");
   ASSERT_EQ(replay.code, 0) << replay.output;
-  for (const char* f : {"timeline.csv", "trajectory.tum", "map.pcd", "plan.csv", "sites.csv"}) {
+  for (const char* f :
+       {"timeline.csv", "trajectory.tum", "map.pcd", "plan.csv", "sites.csv", "unscanned.csv"}) {
     EXPECT_TRUE(ReadFile(fs::path(dir.Path("t")) / f) ==
                 ReadFile(fs::path(dir.Path("t-replay")) / f))
         << f;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -43,9 +44,26 @@ TEST(Coverage, CountsGroundReturnsInDrivableCells) {
                          40.0f));  // too far
   coverage.Add(first);
   EXPECT_NEAR(coverage.Fraction(), static_cast<double>(half) / coverage.truth_cells(), 1e-12);
+  // The cells left are the second half's, each at its cell's centre.
+  const std::vector<Eigen::Vector2d> left = coverage.Unscanned();
+  ASSERT_EQ(left.size(), coverage.truth_cells() - half);
+  std::vector<Eigen::Vector2d> expected;
+  for (std::size_t k = half; k < points.size(); ++k) {
+    expected.emplace_back((std::floor(points[k].p_W.x() / 0.5) + 0.5) * 0.5,
+                          (std::floor(points[k].p_W.y() / 0.5) + 0.5) * 0.5);
+  }
+  const auto by_row = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.y() != b.y() ? a.y() < b.y() : a.x() < b.x();
+  };
+  std::sort(expected.begin(), expected.end(), by_row);
+  for (std::size_t k = 0; k < left.size(); ++k) {
+    EXPECT_NEAR(left[k].x(), expected[k].x(), 1e-9) << k;
+    EXPECT_NEAR(left[k].y(), expected[k].y(), 1e-9) << k;
+  }
   EXPECT_NEAR(coverage.IoU(), coverage.Fraction(), 1e-12);
   coverage.Add(points);
   EXPECT_DOUBLE_EQ(coverage.Fraction(), 1.0);
+  EXPECT_TRUE(coverage.Unscanned().empty());
   EXPECT_DOUBLE_EQ(coverage.IoU(), 1.0);
   // Ground under a shed (not drivable) counts as scanned: IoU drops below the fraction.
   coverage.Add({Return(0.1, 7.1, sim::SemanticClass::kGround)});

@@ -63,6 +63,19 @@ void Coverage::Add(const std::vector<sim::LidarPoint>& points, const Eigen::Isom
   }
 }
 
+std::vector<Eigen::Vector2d> Coverage::Unscanned() const {
+  std::vector<Eigen::Vector2d> centres;
+  centres.reserve(truths_ - hit_);
+  for (long y = 0; y < ny_; ++y) {
+    for (long x = 0; x < nx_; ++x) {
+      if (state_[static_cast<std::size_t>(y * nx_ + x)] != kDrivable) continue;
+      centres.emplace_back((static_cast<double>(x0_ + x) + 0.5) * cell_,
+                           (static_cast<double>(y0_ + y) + 0.5) * cell_);
+    }
+  }
+  return centres;
+}
+
 double Coverage::Fraction() const {
   return truths_ == 0 ? 0.0 : static_cast<double>(hit_) / static_cast<double>(truths_);
 }

@@ -670,6 +670,7 @@ void Trial::FillMetrics(TrialResult& r) const {
   r.coverage_cell_m = coverage_->cell();
   r.drivable_cells = coverage_->truth_cells();
   r.scanned_cells = coverage_->scanned_cells();
+  r.unscanned_cells = coverage_->Unscanned();
   r.integrated_curvature_rad = IntegratedCurvature(true_driven_);
   r.localization = p_.localization.mode;
   r.localization_error = CompareRows(r.timeline);

@@ -137,6 +137,16 @@ std::string RouteCsv(const std::vector<Eigen::Vector3f>& route) {
   return out;
 }
 
+std::string UnscannedCsv(const std::vector<Eigen::Vector2d>& cells) {
+  std::string out = "x,y\n";
+  char row[80];
+  for (const Eigen::Vector2d& c : cells) {
+    std::snprintf(row, sizeof row, "%.3f,%.3f\n", c.x(), c.y());
+    out += row;
+  }
+  return out;
+}
+
 std::string SitesCsv(const std::vector<SitesRecord>& sets) {
   std::string out = "t,site,x,y,z,tau,kind\n";
   char row[200];
@@ -295,6 +305,7 @@ void WriteTrialFolder(const TrialSpec& spec, const TrialResult& r, const std::st
   core::WriteFileAtomically(file("plan.csv"), PlanCsv(r.plans));
   core::WriteFileAtomically(file("sites.csv"), SitesCsv(r.site_sets));
   core::WriteFileAtomically(file("progress.csv"), ProgressCsv(r.progress));
+  core::WriteFileAtomically(file("unscanned.csv"), UnscannedCsv(r.unscanned_cells));
   if (r.route.empty()) {
     std::error_code ec;
     fs::remove(file("route.csv"), ec);  // a replaced trial's, if it had one

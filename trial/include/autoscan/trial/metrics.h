@@ -25,6 +25,9 @@ class Coverage {
   double Fraction() const;
   /// |scanned and drivable| / |scanned or drivable|.
   double IoU() const;
+  /// The centres of the drivable cells no ground return has fallen in yet, row by row (y, then
+  /// x, ascending): where the trial missed.
+  std::vector<Eigen::Vector2d> Unscanned() const;
   std::size_t truth_cells() const { return truths_; }
   std::size_t scanned_cells() const { return scanned_; }
   double cell() const { return cell_; }

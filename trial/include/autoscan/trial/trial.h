@@ -155,6 +155,7 @@ struct TrialResult {
   double motor_energy_j = 0.0, idle_energy_j = 0.0, total_energy_wh = 0.0;
   double coverage = 0.0, iou = 0.0, coverage_cell_m = 0.0;
   std::size_t drivable_cells = 0, scanned_cells = 0;
+  std::vector<Eigen::Vector2d> unscanned_cells;  // drivable cells never scanned: their centres
   std::optional<double> time_to_90_s, distance_to_90_m;  // when coverage first reached 90 %
   Accuracy accuracy;
   LocalizationMode localization = LocalizationMode::kTruth;
