@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "autoscan/core/voxel_key.h"
 #include "autoscan/planner/planner_error.h"
 
 namespace autoscan::planner {
@@ -39,8 +40,49 @@ void FrontierGrid::MarkOne(const Eigen::Vector3f& p, std::uint8_t flag) {
   Merge(cells_[Key(Index(p.x()), Index(p.y()))], flag, p.z());
 }
 
-void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points,
-                        const std::vector<bool>& ground) {
+std::vector<bool> FrontierGrid::Overhead(const std::vector<Eigen::Vector3f>& points,
+                                         const std::vector<bool>& ground, float overhead) const {
+  std::vector<bool> above(points.size(), false);
+  if (!(overhead > 0.0f)) return above;
+  // The lowest ground per cell, hashed by cell: a slot of `lowest`.
+  core::VoxelIndex slot_of;
+  std::vector<float> lowest;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!ground[i] || !points[i].allFinite()) continue;
+    bool added = false;
+    const std::uint32_t k = slot_of.FindOrAdd(Key(Index(points[i].x()), Index(points[i].y())),
+                                              static_cast<std::uint32_t>(lowest.size()), added);
+    if (added) lowest.push_back(points[i].z());
+    lowest[k] = std::min(lowest[k], points[i].z());
+  }
+  if (lowest.empty()) return above;
+  // Per cell holding obstacle points, the lowest ground of it and its 8 neighbours (+inf: none).
+  core::VoxelIndex reference_of;
+  std::vector<float> reference;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (ground[i] || !points[i].allFinite()) continue;
+    const long ix = Index(points[i].x()), iy = Index(points[i].y());
+    bool added = false;
+    const std::uint32_t r =
+        reference_of.FindOrAdd(Key(ix, iy), static_cast<std::uint32_t>(reference.size()), added);
+    if (added) {
+      float least = std::numeric_limits<float>::infinity();
+      for (long dy = -1; dy <= 1; ++dy) {
+        for (long dx = -1; dx <= 1; ++dx) {
+          if (const std::uint32_t* k = slot_of.Find(Key(ix + dx, iy + dy))) {
+            least = std::min(least, lowest[*k]);
+          }
+        }
+      }
+      reference.push_back(least);
+    }
+    above[i] = points[i].z() > reference[r] + overhead;
+  }
+  return above;
+}
+
+void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points, const std::vector<bool>& ground,
+                        float overhead) {
   if (ground.size() != points.size()) {
     throw PlannerInputError("frontier: one ground flag per point is needed");
   }
@@ -57,19 +99,44 @@ void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points,
   if (x0 > x1) return;  // no finite point
   const double nx = static_cast<double>(x1 - x0) + 1.0, ny = static_cast<double>(y1 - y0) + 1.0;
   if (nx * ny > 4.0 * static_cast<double>(points.size()) + 1024.0) {
-    for (std::size_t i = 0; i < points.size(); ++i)
-      MarkOne(points[i], ground[i] ? kGround : kObstacle);
+    const std::vector<bool> left_out = Overhead(points, ground, overhead);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!left_out[i]) MarkOne(points[i], ground[i] ? kGround : kObstacle);
+    }
     return;
   }
   // The batch's cells on a dense grid over its bounds: flags or-ed, the lowest ground kept (the
-  // first of equal heights, as one-by-one marking keeps it).
-  const long width = x1 - x0 + 1;
-  std::vector<Cell> batch(static_cast<std::size_t>(width * (y1 - y0 + 1)));
+  // first of equal heights, as one-by-one marking keeps it). The ground first, so that each
+  // obstacle point is judged against the batch's ground around it (as Overhead() judges it).
+  const long width = x1 - x0 + 1, height = y1 - y0 + 1;
+  std::vector<Cell> batch(static_cast<std::size_t>(width * height));
+  const auto cell_of = [&](const Eigen::Vector3f& p) {
+    return static_cast<std::size_t>((Index(p.y()) - y0) * width + Index(p.x()) - x0);
+  };
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3f& p = points[i];
-    if (!p.allFinite()) continue;
-    Merge(batch[static_cast<std::size_t>((Index(p.y()) - y0) * width + Index(p.x()) - x0)],
-          ground[i] ? kGround : kObstacle, p.z());
+    if (ground[i] && points[i].allFinite())
+      Merge(batch[cell_of(points[i])], kGround, points[i].z());
+  }
+  std::vector<float> reference;  // per cell, the least ground of it and its 8 neighbours
+  if (overhead > 0.0f) {
+    reference.assign(batch.size(), std::numeric_limits<float>::infinity());
+    for (long y = 0; y < height; ++y) {
+      for (long x = 0; x < width; ++x) {
+        float& least = reference[static_cast<std::size_t>(y * width + x)];
+        for (long v = std::max(0L, y - 1); v <= std::min(height - 1, y + 1); ++v) {
+          for (long u = std::max(0L, x - 1); u <= std::min(width - 1, x + 1); ++u) {
+            const Cell& c = batch[static_cast<std::size_t>(v * width + u)];
+            if ((c.flags & kGround) != 0) least = std::min(least, c.ground_z);
+          }
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (ground[i] || !points[i].allFinite()) continue;
+    const std::size_t k = cell_of(points[i]);
+    if (!reference.empty() && points[i].z() > reference[k] + overhead) continue;
+    Merge(batch[k], kObstacle, points[i].z());
   }
   for (std::size_t k = 0; k < batch.size(); ++k) {
     const Cell& b = batch[k];

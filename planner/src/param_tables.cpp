@@ -225,6 +225,11 @@ const core::ParamTable<FrontierParams>& FrontierParamTable() {
                "ours: docs/planner.md#frontier-reward")
           .Add("frontier-clearance", &FrontierParams::min_clearance, "m", Range::NonNegative(),
                "nor frontier whose ground cell is closer than this to an obstacle",
+               "ours: docs/planner.md#frontier-reward")
+          .Add("frontier-overhead", &FrontierParams::overhead, "m", Range::NonNegative(),
+               "obstacle returns higher than this above the ground around them leave their cell "
+               "unknown: ground under a crown stays frontier until seen (0: every return "
+               "marks its cell)",
                "ours: docs/planner.md#frontier-reward");
   return table;
 }

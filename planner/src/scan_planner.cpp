@@ -357,7 +357,7 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
     c.graph_build = std::async(beside ? std::launch::async : std::launch::deferred, [this, &c] {
       return BuildCycleGraph(c.labels, c.positions, c.robot, params_);
     });
-    frontier_.Mark(pts, ground);
+    frontier_.Mark(pts, ground, params_.frontier.overhead);
   }
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
   for (const std::size_t i : near) {

@@ -38,6 +38,62 @@ TEST(FrontierGrid, FrontierIsTheUnknownRimOfTheGround) {
   }
 }
 
+// A 3 x 3 block of ground at height h, a crown 3 m above it over the cells east of it (4.5, *),
+// a wall's foot at (3.5, 0.5) and a crown over (3.5, 2.5) too; far off, a crown with no ground
+// near it.
+void MarkCrownedBlock(FrontierGrid& grid, float h, float overhead, bool spread = false) {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<bool> ground;
+  for (int x = 0; x < 3; ++x) {
+    for (int y = 0; y < 3; ++y) {
+      points.emplace_back(x + 0.5f, y + 0.5f, h);
+      ground.push_back(true);
+    }
+  }
+  for (int y = 0; y < 3; ++y) {
+    points.emplace_back(3.5f, y + 0.5f, h + 3.0f);
+    ground.push_back(false);
+  }
+  points.emplace_back(3.5f, 0.5f, h + 0.3f);  // the wall's foot, under its crown
+  ground.push_back(false);
+  points.emplace_back(20.5f, 20.5f, h + 3.0f);
+  ground.push_back(false);
+  if (spread) {  // a batch spread far apart: marked point by point inside
+    points.emplace_back(5000.5f, -7000.5f, h);
+    ground.push_back(true);
+  }
+  grid.Mark(points, ground, overhead);
+}
+
+TEST(FrontierGrid, ACrownOverUnseenGroundLeavesItFrontier) {
+  for (const float h : {0.0f, -7.0f, 40.0f}) {
+    FrontierGrid grid(1.0f), spread(1.0f);
+    MarkCrownedBlock(grid, h, 2.0f);
+    MarkCrownedBlock(spread, h, 2.0f, true);
+    for (float x = -1.5f; x <= 21.0f; x += 1.0f) {
+      for (float y = -1.5f; y <= 21.0f; y += 1.0f) {
+        EXPECT_EQ(grid.IsKnown({x, y}), spread.IsKnown({x, y})) << x << " " << y;
+      }
+    }
+    EXPECT_EQ(spread.Frontier().size(), grid.Frontier().size() + 4);
+    // Only the crown over (3.5, 1.5) and (3.5, 2.5): those cells stay unknown, frontier beside
+    // the block; the wall's foot marks (3.5, 0.5), the lone crown its own cell.
+    EXPECT_FALSE(grid.IsKnown({3.5f, 1.5f}));
+    EXPECT_FALSE(grid.IsKnown({3.5f, 2.5f}));
+    EXPECT_TRUE(grid.IsKnown({3.5f, 0.5f}));
+    EXPECT_TRUE(grid.IsKnown({20.5f, 20.5f}));
+    EXPECT_EQ(grid.Frontier().size(), 11u);
+    // Every return marks its cell without the rule (0), and with one higher than the crown.
+    for (const float overhead : {0.0f, 3.5f}) {
+      FrontierGrid every(1.0f);
+      MarkCrownedBlock(every, h, overhead);
+      EXPECT_TRUE(every.IsKnown({3.5f, 1.5f})) << overhead;
+      EXPECT_TRUE(every.IsKnown({3.5f, 2.5f})) << overhead;
+      EXPECT_EQ(every.Frontier().size(), 9u) << overhead;
+    }
+  }
+}
+
 TEST(FrontierGrid, NegativeCoordinatesAndTheKeepFilter) {
   FrontierGrid grid(0.5f);
   grid.MarkGround({-10.1f, -3.2f, 0.0f});

@@ -25,6 +25,7 @@ struct FrontierParams {
   int min_cells = 4;
   float dismiss_radius = 3.0f;
   float min_clearance = 0.5f;
+  float overhead = 2.0f;
 
   /// Throws PlannerInputError naming the key, the value and the rule.
   void Validate() const;
@@ -47,9 +48,12 @@ class FrontierGrid {
   void MarkGround(const Eigen::Vector3f& p);
   void MarkObstacle(const Eigen::Vector3f& p);
   /// Marks each point as ground (its flag set) or obstacle: the same grid as marking them one by
-  /// one, with one map update per cell the batch touches. Throws PlannerInputError unless there
-  /// is one flag per point.
-  void Mark(const std::vector<Eigen::Vector3f>& points, const std::vector<bool>& ground);
+  /// one, with one map update per cell the batch touches. An obstacle point more than `overhead`
+  /// above the lowest ground point of the batch in its cell or the 8 around it is left out (a
+  /// tree's crown over ground not seen yet leaves that ground unknown; 0: none left out). Throws
+  /// PlannerInputError unless there is one flag per point.
+  void Mark(const std::vector<Eigen::Vector3f>& points, const std::vector<bool>& ground,
+            float overhead = 0.0f);
   bool IsGround(const Eigen::Vector2f& p) const;
   bool IsKnown(const Eigen::Vector2f& p) const;
 
@@ -66,6 +70,10 @@ class FrontierGrid {
   std::uint64_t Key(long ix, long iy) const;
   long Index(float v) const;
   void MarkOne(const Eigen::Vector3f& p, std::uint8_t flag);
+  /// Per point, whether it is an obstacle point more than `overhead` above the batch's ground
+  /// around it.
+  std::vector<bool> Overhead(const std::vector<Eigen::Vector3f>& points,
+                             const std::vector<bool>& ground, float overhead) const;
   struct Cell {
     std::uint8_t flags = 0;
     float ground_z = 0.0f;  // lowest ground point seen in the cell
