@@ -38,8 +38,8 @@ TEST(FrontierGrid, FrontierIsTheUnknownRimOfTheGround) {
   }
 }
 
-// A 3 x 3 block of ground at height h, a crown 3 m above it over the cells east of it (4.5, *),
-// a wall's foot at (3.5, 0.5) and a crown over (3.5, 2.5) too; far off, a crown with no ground
+// A 3 x 3 block of ground at height h and, east of it, a crown 3 m up over the cells (3.5, 0.5),
+// (3.5, 1.5) and (3.5, 2.5), with a wall's foot under the first; far off, a crown with no ground
 // near it.
 void MarkCrownedBlock(FrontierGrid& grid, float h, float overhead, bool spread = false) {
   std::vector<Eigen::Vector3f> points;
