@@ -226,19 +226,19 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
     const bool normal = status == trial::TrialStatusName(trial::TrialStatus::kCompleted) ||
                         status == trial::TrialStatusName(trial::TrialStatus::kBudget);
     all_normal = all_normal && normal;
-    const nlohmann::json& c = m["compute"];
+    const nlohmann::json c = At(m, {"compute"});
     const double coverage = 100.0 * m["coverage"]["fraction"].get<double>();
     const long collisions = m["collisions"]["count"].get<long>();
-    table.Add({job.scene, std::to_string(job.seed), m["status"].get<std::string>(),
-               Number(coverage, "%.1f"), Number(m["coverage"]["iou"], "%.3f"),
-               Number(m["coverage"]["distance_to_90_m"], "%.0f"), Number(m["sim_time_s"], "%.0f"),
-               Number(m["distance_m"], "%.0f"), Number(m["integrated_curvature_rad"], "%.1f"),
-               std::to_string(collisions),
-               Number(1e3 * m["accuracy"]["rmse_m"].get<double>(), "%.0f"),
-               m.contains("localization") ? Number(m["localization"]["ate_rmse_m"], "%.2f") : "",
-               Number(c["planner_ms"]["total"]["median"], "%.0f"),
-               Number(c["planner_ms"]["total"]["p95"], "%.0f"), Number(c["wall_time_s"], "%.0f"),
-               Number(c["real_time_factor"], "%.1f")});
+    table.Add(
+        {job.scene, std::to_string(job.seed), m["status"].get<std::string>(),
+         Number(coverage, "%.1f"), Number(m["coverage"]["iou"], "%.3f"),
+         Number(m["coverage"]["distance_to_90_m"], "%.0f"), Number(m["sim_time_s"], "%.0f"),
+         Number(m["distance_m"], "%.0f"), Number(m["integrated_curvature_rad"], "%.1f"),
+         std::to_string(collisions), Number(1e3 * m["accuracy"]["rmse_m"].get<double>(), "%.0f"),
+         m.contains("localization") ? Number(m["localization"]["ate_rmse_m"], "%.2f") : "",
+         Number(At(c, {"planner_ms", "total", "median"}), "%.0f"),
+         Number(At(c, {"planner_ms", "total", "p95"}), "%.0f"),
+         Number(At(c, {"wall_time_s"}), "%.0f"), Number(At(c, {"real_time_factor"}), "%.1f")});
     if (scenes.empty() || scenes.back().first != job.scene)
       scenes.emplace_back(job.scene, SceneTally{});
     SceneTally& t = scenes.back().second;
@@ -247,7 +247,7 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
     t.collisions += collisions;
     t.coverage_min = std::min(t.coverage_min, coverage);
     if (coverage < kSuiteCoverageTarget) t.short_seeds.push_back(job.seed);
-    t.real_time.push_back(c["real_time_factor"].get<double>());
+    t.real_time.push_back(At(c, {"real_time_factor"}).get<double>());
   }
   Table summary({"scene", "seeds", "ended_normally", "coverage_min_%", "collisions",
                  "real_time_x_median", "real_time_x_min", "targets"});

@@ -2,6 +2,7 @@
 // Cells of the CSV and Markdown tables the commands write.
 
 #include <cstdio>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,6 +14,17 @@ inline std::string Cell(const std::string& text) {
   std::string quoted = "\"";
   for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
+}
+
+// The value under the keys `path` in j; null where one of them is missing (a trial that ended
+// before its first plan has no planner times).
+inline nlohmann::json At(const nlohmann::json& j, std::initializer_list<const char*> path) {
+  const nlohmann::json* v = &j;
+  for (const char* key : path) {
+    if (!v->is_object() || !v->contains(key)) return nullptr;
+    v = &v->at(key);
+  }
+  return *v;
 }
 
 inline std::string Number(const nlohmann::json& v, const char* format) {

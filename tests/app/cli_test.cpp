@@ -1037,5 +1037,29 @@ TEST(Cli, BenchTrialsRunsJobsInParallelAndTabulatesInOrder) {
   EXPECT_EQ(no_jobs.code, 2) << no_jobs.output;
 }
 
+// A trial whose planner throws at its first plan has no planner times: its row says so, with
+// those cells empty, and the summary names the trial that ended abnormally.
+TEST(Cli, BenchTrialsTabulatesATrialWhosePlannerFailed) {
+  test::ScratchDir dir;
+  const std::string out = dir.Path("suite");
+  const Result r =
+      RunAutoscan("bench trials --world " + test::SourcePath("tests/data/trial_yard.yaml") +
+                  " --seeds 1 --budget-s 6 --param planner.fractal-radius=100 --out " + out);
+  EXPECT_EQ(r.code, 3) << r.output;
+  std::ifstream csv(out + "/table.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(csv, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 2u) << r.output;
+  EXPECT_EQ(rows[1].rfind("trial_yard,1,planner error,", 0), 0u) << rows[1];
+  // planner_median_ms and planner_p95_ms, then the wall time and the real-time factor.
+  const std::size_t wall = rows[1].rfind(',', rows[1].rfind(',') - 1);
+  EXPECT_EQ(rows[1].substr(wall - 2, 2), ",,") << rows[1];
+  std::ifstream summary(out + "/summary.csv");
+  std::string header, scene;
+  std::getline(summary, header);
+  std::getline(summary, scene);
+  EXPECT_NE(scene.find("missed: trials ended abnormally"), std::string::npos) << scene;
+}
+
 }  // namespace
 }  // namespace autoscan
