@@ -190,6 +190,12 @@ std::string SiteKindName(SiteKind kind) {
   return "?";
 }
 
+SiteKind ClassifySite(const Site& s, const SiteParams& params) {
+  return (s.phi_m > params.open_area_phi_m || s.rho_smooth >= 1.0f - 1e-6f)
+             ? SiteKind::kOpenArea
+             : SiteKind::kBranchEntry;
+}
+
 std::vector<Site> ExtractSites(const std::vector<Eigen::Vector3f>& ground,
                                const GuidanceField& field, const SiteParams& params) {
   if (field.tau.size() != ground.size() || field.phi_m.size() != ground.size() ||
@@ -217,9 +223,7 @@ std::vector<Site> ExtractSites(const std::vector<Eigen::Vector3f>& ground,
     s.tau = field.tau[i];
     s.phi_m = field.phi_m[i];
     s.rho_smooth = field.rho_smooth[i];
-    s.kind = (s.phi_m > params.open_area_phi_m || s.rho_smooth >= 1.0f - 1e-6f)
-                 ? SiteKind::kOpenArea
-                 : SiteKind::kBranchEntry;
+    s.kind = ClassifySite(s, params);
     sites.push_back(s);
   }
   if (!kept.empty()) {

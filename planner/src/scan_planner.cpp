@@ -5,6 +5,7 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "autoscan/core/thread_pool.h"
@@ -211,6 +212,7 @@ struct ScanPlanner::Cycle {
   const std::vector<Eigen::Vector3f>& positions;  // every map voxel's position, in map order
   const std::vector<std::uint8_t>& labels;        // and its label (kUnlabelled, kObstacle, kGround)
   std::vector<std::size_t> area;          // the planning area's thinned ground (map indices)
+  core::VoxelIndex area_cells;            // planning voxel -> its point's index in `area`
   std::vector<std::size_t> obstacle_ids;  // thinned obstacles near it (map indices)
   std::vector<Eigen::Vector3f> ground_pts, obstacle_pts;  // their positions
   std::future<CycleGraph> graph_build;                    // the path graph, built beside the field
@@ -366,6 +368,11 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   }
   c.area = Thin(c.positions, area_ground_all, params_.planning_voxel);
   c.obstacle_ids = Thin(c.positions, near_obstacle_all, params_.obstacle_voxel);
+  for (std::size_t k = 0; k < c.area.size(); ++k) {
+    bool added = false;
+    c.area_cells.FindOrAdd(VoxelKey(c.positions[c.area[k]], params_.planning_voxel),
+                           static_cast<std::uint32_t>(k), added);
+  }
   for (const std::size_t i : c.area) c.ground_pts.push_back(c.positions[i]);
   for (const std::size_t i : c.obstacle_ids) c.obstacle_pts.push_back(c.positions[i]);
   result.area_ground = c.ground_pts.size();
@@ -425,22 +432,30 @@ void ScanPlanner::ObservabilityField(Cycle& c) {
   }
 }
 
-// Sites: re-evaluated inside the planning area, kept outside it, retired once reached. With the
-// frontier reward on, a site lives while it has unscanned ground near it, whatever its tau: in
-// passages narrower than about 2 sigma phi_m stays low, and once rho~ fades (the ground was seen
-// from the past viewpoints) tau drops below min_tau before the robot gets there, so the passage
-// beyond is never entered (courtyard: the 5 m band behind the north wing).
+// Algorithm 1, lines 3-6 (Sec. IV-C): the active sites within the planning area are re-evaluated
+// on the fresh field and removed once their tau falls below min_tau; sites outside it are kept;
+// a fresh site (Eq. 7) is inserted where no active site lies within nms_radius; a site reached
+// retires. Sites are not replaced by the fresh field's maxima, which shift as the robot moves: a
+// target that moved off with them left the robot turning back and forth between the two ends of
+// a loop (docs/planner.md#sites). With the frontier reward on, fresh sites are proposed whatever
+// their tau: in passages narrower than about 2 sigma phi_m stays low, and once rho~ fades (the
+// ground was seen from the past viewpoints) tau drops below min_tau before the robot gets there,
+// so the passage beyond would never be entered (courtyard: the 5 m band behind the north wing).
 void ScanPlanner::UpdateSites(Cycle& c) {
   SiteParams extract = params_.sites;
   if (params_.frontier.min_cells > 0) extract.min_tau = 0.0f;
-  std::vector<Site> fresh = ExtractSites(c.ground_pts, c.field, extract);
   std::vector<Site> active;
-  for (const Site& s : active_) {
-    if (Horizontal(s.p, c.robot) > params_.guidance.sigma) active.push_back(s);
+  for (Site& s : active_) {
+    if (Horizontal(s.p, c.robot) <= params_.guidance.sigma && !Reevaluate(c, s)) continue;
+    active.push_back(s);
   }
-  for (Site& s : fresh) {
-    if (Horizontal(s.p, c.robot) < params_.reach_radius || NearVisited(s.p, params_.reach_radius) ||
-        Blacklisted(s.p) || !InRegion(s.p)) {
+  const std::size_t kept = active.size();
+  for (Site& s : ExtractSites(c.ground_pts, c.field, extract)) {
+    const bool near_active =
+        std::any_of(active.begin(), active.begin() + static_cast<long>(kept),
+                    [&](const Site& a) { return (a.p - s.p).norm() < extract.nms_radius; });
+    if (near_active || Horizontal(s.p, c.robot) < params_.reach_radius ||
+        NearVisited(s.p, params_.reach_radius) || Blacklisted(s.p) || !InRegion(s.p)) {
       continue;
     }
     s.point = c.area[s.point];  // from planning-area index to map index
@@ -455,6 +470,22 @@ void ScanPlanner::UpdateSites(Cycle& c) {
     }
   }
   active_ = std::move(active);
+}
+
+// A field site's values from the fresh field at the planning area's point in the site's voxel
+// (the point it was extracted on, unless the thinning keeps another one of that voxel now); false
+// when its tau fell below min_tau. A frontier site (no field of its own) and one whose voxel the
+// area has no ground in stay as they are.
+bool ScanPlanner::Reevaluate(const Cycle& c, Site& s) const {
+  if (s.kind != SiteKind::kOpenArea && s.kind != SiteKind::kBranchEntry) return true;
+  const std::uint32_t* k = c.area_cells.Find(VoxelKey(s.p, params_.planning_voxel));
+  if (k == nullptr) return true;
+  s.point = c.area[*k];
+  s.tau = c.field.tau[*k];
+  s.phi_m = c.field.phi_m[*k];
+  s.rho_smooth = c.field.rho_smooth[*k];
+  s.kind = ClassifySite(s, params_.sites);
+  return s.tau >= params_.sites.min_tau;
 }
 
 // Geodesic distances from the robot over the graph built beside the field; which sites it

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -232,6 +233,57 @@ TEST(ScanPlanner, SitesRetireOnceTheirGroundIsScanned) {
   const PlanResult p = PlanOnce(params);
   EXPECT_EQ(p.status, PlanStatus::kPath) << p.reason;
   EXPECT_FALSE(p.sites.empty());
+}
+
+// A plan from the origin, then a scan and a plan from 2 m on: how many of the first plan's field
+// sites within sigma of the second position the second plan still has, each where it was, with
+// its tau of the new field (at least min_tau) and no fresh site within nms_radius of it.
+int SitesKeptDrivingOn(const PlannerParams& params) {
+  ScanPlanner planner(params);
+  const auto plan_from = [&](const Eigen::Vector3f& robot, double t) {
+    const Eigen::Vector3f sensor = robot + Eigen::Vector3f(0, 0, 1.2f);
+    planner.Integrate(TheScene().Scan(sensor), sensor, t);
+    return planner.Plan(robot, t, 1000.0);
+  };
+  const PlanResult first = plan_from({0, 0, 0}, 0.0);
+  const Eigen::Vector3f robot(-2, 0, 0);
+  const PlanResult second = plan_from(robot, 1.0);
+  EXPECT_EQ(second.status, PlanStatus::kPath) << second.reason;
+  const auto field_site = [](const Site& s) { return s.kind != SiteKind::kFrontier; };
+  const auto find = [](const std::vector<Site>& sites, const Eigen::Vector3f& p) {
+    return std::find_if(sites.begin(), sites.end(), [&](const Site& s) { return s.p == p; });
+  };
+  int kept_in_area = 0, reevaluated = 0;
+  for (const Site& s : first.sites) {
+    const auto now = find(second.sites, s.p);
+    if (!field_site(s) || now == second.sites.end()) continue;  // or retired
+    if ((s.p - robot).head<2>().norm() > params.guidance.sigma) continue;
+    ++kept_in_area;
+    reevaluated += now->tau != s.tau;
+    EXPECT_GE(now->tau, params.sites.min_tau);
+    for (const Site& t : second.sites) {
+      if (field_site(t) && find(first.sites, t.p) == first.sites.end()) {
+        EXPECT_GE((t.p - s.p).norm(), params.sites.nms_radius)
+            << "a fresh site at " << t.p.transpose() << " beside " << s.p.transpose();
+      }
+    }
+  }
+  EXPECT_EQ(reevaluated > 0, kept_in_area > 0);
+  return kept_in_area;
+}
+
+// Algorithm 1's active set (Sec. IV-C): a site within the planning area is re-evaluated on the
+// fresh field, and removed once its tau falls below min_tau, instead of making way for the fresh
+// field's maxima, which move with the robot (a target that moved with them had the robot turning
+// back and forth between the two ends of a loop).
+TEST(ScanPlanner, SitesStayWhereTheyWereAsTheRobotDrivesOn) {
+  PlannerParams params;
+  const int kept = SitesKeptDrivingOn(params);
+  EXPECT_GE(kept, 3);
+  // A higher min_tau retires more of them (the frontier rule still proposes fresh sites of any
+  // tau).
+  params.sites.min_tau = 0.95f;
+  EXPECT_LT(SitesKeptDrivingOn(params), kept);
 }
 
 // Guidance sites lie within sigma = 12 m of the robot; with a 2 m reward radius none of them

@@ -298,7 +298,7 @@ TEST(Trial, SensorMaxRangeBoundsWhatTheMapHolds) {
 TEST(Trial, ToursATimeLimitStoppedAreCountedInCompute) {
   test::ScratchDir dir;
   TrialSpec spec = ShortTrial(1);
-  spec.budget = {BudgetKind::kTime, 40.0};
+  spec.budget = {BudgetKind::kTime, 50.0};  // its first tour comes after 40 s
   spec.params = {{"planner.tour-exact-max-nodes", 0.0}, {"planner.tour-time-limit", 1e-9}};
   const TrialResult capped = RunTrialToFolder(spec, (dir.path() / "capped").string(), false);
   EXPECT_GT(capped.compute.time_capped_plans, 0);

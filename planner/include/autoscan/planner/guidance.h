@@ -121,6 +121,9 @@ struct SiteParams {
 /// Key, unit, valid range, meaning and source of every field of SiteParams.
 const core::ParamTable<SiteParams>& SiteParamTable();
 
+/// Sec. IV-C: OA when phi_m > open_area_phi_m or rho~ = 1, BE otherwise.
+SiteKind ClassifySite(const Site& s, const SiteParams& params);
+
 /// Eq. (7) by greedy non-maximum suppression: ground points by descending tau (ties by index),
 /// each kept when no kept site lies within nms_radius; then tau < min_tau dropped, OA/BE
 /// classified and the kNN graph built. Deterministic.

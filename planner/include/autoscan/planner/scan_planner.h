@@ -193,6 +193,7 @@ class ScanPlanner {
   void MedialField(Cycle& c);
   void ObservabilityField(Cycle& c);
   void UpdateSites(Cycle& c);
+  bool Reevaluate(const Cycle& c, Site& s) const;
   void Reachability(Cycle& c, const GroundGraph& graph) const;
   void ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanResult& result) const;
   std::vector<int> OnlineTour(const Cycle& c, const GroundGraph& graph, bool& time_capped) const;
