@@ -212,7 +212,6 @@ struct ScanPlanner::Cycle {
   const std::vector<Eigen::Vector3f>& positions;  // every map voxel's position, in map order
   const std::vector<std::uint8_t>& labels;        // and its label (kUnlabelled, kObstacle, kGround)
   std::vector<std::size_t> area;          // the planning area's thinned ground (map indices)
-  core::VoxelIndex area_cells;            // planning voxel -> its point's index in `area`
   std::vector<std::size_t> obstacle_ids;  // thinned obstacles near it (map indices)
   std::vector<Eigen::Vector3f> ground_pts, obstacle_pts;  // their positions
   std::future<CycleGraph> graph_build;                    // the path graph, built beside the field
@@ -368,11 +367,6 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   }
   c.area = Thin(c.positions, area_ground_all, params_.planning_voxel);
   c.obstacle_ids = Thin(c.positions, near_obstacle_all, params_.obstacle_voxel);
-  for (std::size_t k = 0; k < c.area.size(); ++k) {
-    bool added = false;
-    c.area_cells.FindOrAdd(VoxelKey(c.positions[c.area[k]], params_.planning_voxel),
-                           static_cast<std::uint32_t>(k), added);
-  }
   for (const std::size_t i : c.area) c.ground_pts.push_back(c.positions[i]);
   for (const std::size_t i : c.obstacle_ids) c.obstacle_pts.push_back(c.positions[i]);
   result.area_ground = c.ground_pts.size();
@@ -444,9 +438,16 @@ void ScanPlanner::ObservabilityField(Cycle& c) {
 void ScanPlanner::UpdateSites(Cycle& c) {
   SiteParams extract = params_.sites;
   if (params_.frontier.min_cells > 0) extract.min_tau = 0.0f;
+  core::VoxelIndex area_cells;  // planning voxel -> the index in c.area of its point
+  for (std::size_t k = 0; k < c.area.size(); ++k) {
+    bool added = false;
+    area_cells.FindOrAdd(VoxelKey(c.positions[c.area[k]], params_.planning_voxel),
+                         static_cast<std::uint32_t>(k), added);
+  }
   std::vector<Site> active;
   for (Site& s : active_) {
-    if (Horizontal(s.p, c.robot) <= params_.guidance.sigma && !Reevaluate(c, s)) continue;
+    const bool in_area = Horizontal(s.p, c.robot) <= params_.guidance.sigma;
+    if (in_area && !Reevaluate(c, area_cells, s)) continue;
     active.push_back(s);
   }
   const std::size_t kept = active.size();
@@ -476,9 +477,9 @@ void ScanPlanner::UpdateSites(Cycle& c) {
 // (the point it was extracted on, unless the thinning keeps another one of that voxel now); false
 // when its tau fell below min_tau. A frontier site (no field of its own) and one whose voxel the
 // area has no ground in stay as they are.
-bool ScanPlanner::Reevaluate(const Cycle& c, Site& s) const {
+bool ScanPlanner::Reevaluate(const Cycle& c, const core::VoxelIndex& area_cells, Site& s) const {
   if (s.kind != SiteKind::kOpenArea && s.kind != SiteKind::kBranchEntry) return true;
-  const std::uint32_t* k = c.area_cells.Find(VoxelKey(s.p, params_.planning_voxel));
+  const std::uint32_t* k = area_cells.Find(VoxelKey(s.p, params_.planning_voxel));
   if (k == nullptr) return true;
   s.point = c.area[*k];
   s.tau = c.field.tau[*k];

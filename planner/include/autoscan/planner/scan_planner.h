@@ -27,6 +27,10 @@
 #include "autoscan/planner/scan_map.h"
 #include "autoscan/planner/tour.h"
 
+namespace autoscan::core {
+class VoxelIndex;
+}  // namespace autoscan::core
+
 namespace autoscan::planner {
 
 /// How a cycle chooses its target on the scanned ground. The planners registered beside "paper"
@@ -193,7 +197,7 @@ class ScanPlanner {
   void MedialField(Cycle& c);
   void ObservabilityField(Cycle& c);
   void UpdateSites(Cycle& c);
-  bool Reevaluate(const Cycle& c, Site& s) const;
+  bool Reevaluate(const Cycle& c, const core::VoxelIndex& area_cells, Site& s) const;
   void Reachability(Cycle& c, const GroundGraph& graph) const;
   void ChooseTarget(const Cycle& c, const GroundGraph& graph, PlanResult& result) const;
   std::vector<int> OnlineTour(const Cycle& c, const GroundGraph& graph, bool& time_capped) const;
