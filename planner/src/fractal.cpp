@@ -14,9 +14,10 @@
 namespace autoscan::planner {
 namespace {
 
-// The points bucketed on cells of the neighbourhood cube's side, so a cube's points are found in
-// the few cells it overlaps: a dense grid over the points' bounds when that is at most a few
-// cells per point, else only the occupied cells, sorted by key.
+// The points bucketed on cells of half the neighbourhood cube's side, so a cube's points are
+// found in the few cells it overlaps (27 to 64, holding about a third of the points that cells
+// of the cube's side would give): a dense grid over the points' bounds when that is at most a
+// few cells per point, else only the occupied cells, sorted by key.
 class CubeBuckets {
  public:
   CubeBuckets(const std::vector<Eigen::Vector3f>& points, float cell) : cell_(cell) {
@@ -30,9 +31,8 @@ class CubeBuckets {
     for (int a = 0; a < 3; ++a) {
       const double n = std::floor(static_cast<double>(hi[a] - lo[a]) / cell) + 1.0;
       if (n > kAxisCells) {
-        throw PlannerInputError(
-            "box counting: the points span " + std::to_string(hi[a] - lo[a]) +
-            " m along one axis, over 2^21 neighbourhood cubes; split the cloud");
+        throw PlannerInputError("box counting: the points span " + std::to_string(hi[a] - lo[a]) +
+                                " m along one axis, more than 2^21 bucket cells; split the cloud");
       }
       n_[a] = static_cast<std::uint64_t>(n);
     }
@@ -157,7 +157,7 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
   std::vector<float> result(centres.size(), 0.0f);
   // Each cube's points, within its circumscribed sphere (a strict test on the squared distance,
   // summed axis by axis) and then inside the cube.
-  const CubeBuckets buckets(points, 2.0f * half);
+  const CubeBuckets buckets(points, half);
   const float sphere = half * std::sqrt(3.0f);
   const float sphere2 = sphere * sphere;
   // How far from a centre its cube's cells are read: the half side and a margin for rounding.
