@@ -179,7 +179,7 @@ class PlannerBench {
   std::unique_ptr<sim::RayCaster> caster_;
   std::vector<std::vector<double>> ms_ =
       std::vector<std::vector<double>>(planner::StageTimes::kNames.size());
-  std::vector<double> area_ground_, area_obstacles_, map_points_;
+  std::vector<double> area_ground_, area_obstacles_, map_points_, split_voxels_, split_points_;
   std::vector<std::string> statuses_;
   double start_ = 0, next_plan_ = 0;
   std::unique_ptr<sim::SurfaceDistance> surfaces_;
@@ -294,6 +294,8 @@ void PlannerBench::Plan() {
   for (std::size_t k = 0; k < values.size(); ++k) ms_[k].push_back(values[k]);
   area_ground_.push_back(static_cast<double>(r.area_ground));
   area_obstacles_.push_back(static_cast<double>(r.area_obstacles));
+  split_voxels_.push_back(static_cast<double>(r.split_voxels));
+  split_points_.push_back(static_cast<double>(r.split_points));
   map_points_.push_back(static_cast<double>(planner_->map().size()));
   statuses_.push_back(planner::PlanStatusName(r.status));
   if (o_.closed_loop) {
@@ -350,6 +352,9 @@ int PlannerBench::Report() const {
   std::printf(
       "  planning area: median %.0f ground and %.0f obstacle points; map %.0f-%.0f voxels\n",
       g.median, ob.median, map_points_.empty() ? 0.0 : map_points_.front(), mp.max);
+  const core::Spread sv = core::SpreadOf(split_voxels_), sp = core::SpreadOf(split_points_);
+  std::printf("  ground split: median %.0f voxels near the robot, the envelope on %.0f of them\n",
+              sv.median, sp.median);
   std::printf("  ground split vs labels (last revolution per cycle): precision %.4f, recall %.4f\n",
               ground_score_.Precision(), ground_score_.Recall());
   // Points the estimate or the truth calls visible, by range band and by surface class.
@@ -398,6 +403,8 @@ int PlannerBench::Report() const {
   report["area_ground_median"] = g.median;
   report["area_obstacles_median"] = ob.median;
   report["map_voxels_max"] = mp.max;
+  report["split_voxels_median"] = sv.median;
+  report["split_points_median"] = sp.median;
   report["statuses"] = statuses_;
   if (!o_.json.empty()) core::WriteFileAtomically(o_.json, report.dump(2) + "\n");
   return kExitDone;

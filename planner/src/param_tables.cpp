@@ -238,6 +238,11 @@ const core::ParamTable<PlannerParams>& PlannerParamTable() {
   static const auto table =
       core::ParamTable<PlannerParams>()
           .Nest(&PlannerParams::map, MapParamTable(), "map-")
+          .Add("split-voxel", &PlannerParams::split_voxel, "m", Range::NonNegative(),
+               "the envelope's ground split runs on one map voxel per voxel of this size (the "
+               "first seen) and the others take its split; steps and drops stay voxel by voxel "
+               "(0: every map voxel)",
+               "ours: docs/planner.md#ground-split")
           .Add("planning-voxel", &PlannerParams::planning_voxel, "m", Range::Positive(),
                "ground points of the field and the path graph, one per voxel",
                "ours: docs/planner.md#planning-area")

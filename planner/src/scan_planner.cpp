@@ -62,11 +62,6 @@ namespace {
 // A map voxel's label from the ground split, as the cycle copies it beside the positions.
 constexpr std::uint8_t kUnlabelled = 0, kObstacle = 1, kGround = 2;
 
-std::uint8_t LabelOf(const MapPoint& m) {
-  if (!m.labelled) return kUnlabelled;
-  return m.ground ? kGround : kObstacle;
-}
-
 }  // namespace
 
 // The Husky's half length [m]: the blind disc is always ground this close to the robot.
@@ -173,6 +168,7 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint
 ScanPlanner::ScanPlanner(const PlannerParams& params)
     : params_((params.Validate(), params)),
       map_(params.map),
+      split_cells_(params.split_voxel),
       frontier_(params.frontier.cell),
       pool_(std::make_unique<core::ThreadPool>(std::max(1, params.threads))),
       walk_draws_(params.walk.seed),
@@ -238,6 +234,28 @@ void Judge(PlanResult& result, double budget, const char* what, std::string driv
     result.status = PlanStatus::kPath;
     result.reason = std::move(driven);
   }
+}
+
+// The envelope's split (SegmentGround) of the split cells whose representative lies within
+// `radius` of the robot, on the representatives (`split_points` of them): per cell kGround or
+// kObstacle, and kUnlabelled for the cells farther out.
+std::vector<std::uint8_t> SplitCellsNear(const SplitCells& cells,
+                                         const std::vector<Eigen::Vector3f>& positions,
+                                         const Eigen::Vector3f& robot, float radius,
+                                         const GroundParams& params, core::ThreadPool* pool,
+                                         std::size_t& split_points) {
+  const std::vector<std::uint32_t>& representatives = cells.representatives();
+  const std::vector<std::size_t> near = core::ParallelFilter(
+      pool, representatives.size(), kBlock,
+      [&](std::size_t k) { return Horizontal(positions[representatives[k]], robot) <= radius; });
+  std::vector<Eigen::Vector3f> pts;
+  pts.reserve(near.size());
+  for (const std::size_t k : near) pts.push_back(positions[representatives[k]]);
+  const std::vector<bool> ground = SegmentGround(pts, params, pool);
+  split_points = pts.size();
+  std::vector<std::uint8_t> split(representatives.size(), kUnlabelled);
+  for (std::size_t k = 0; k < near.size(); ++k) split[near[k]] = ground[k] ? kGround : kObstacle;
+  return split;
 }
 
 // Runs a stage and adds its wall time to `ms`.
@@ -321,56 +339,69 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
 
 // Ground split around the robot: the planning area and a margin of sigma / 2 whose obstacles
 // shape phi_m at the area's rim (an obstacle farther out could only lower phi_m of rim points
-// whose nearest obstacle is more than sigma / 2 away). Every voxel's position and those near, in
-// map order, from blocks of the map on the planner's threads. The path graph is built from the
-// split on a thread of its own meanwhile (inline for one thread).
+// whose nearest obstacle is more than sigma / 2 away). The envelope splits the split cells whose
+// representative is near (found in blocks on the planner's threads), each voxel of theirs taking
+// its cell's split, and the steps and drops are found among those voxels. The path graph is
+// built from the labels on a thread of its own meanwhile (inline for one thread).
 void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   const float sigma = params_.guidance.sigma;
   std::vector<MapPoint>& mp = map_.points();
   positions_.resize(mp.size());
   labels_.resize(mp.size(), kUnlabelled);
   for (const std::uint32_t i : map_.TakeMoved()) positions_[i] = mp[i].p;
-  const std::vector<std::size_t> near = core::ParallelFilter(
-      pool_.get(), mp.size(), kBlock,
-      [&](std::size_t i) { return Horizontal(positions_[i], c.robot) <= 1.5f * sigma; });
-  {
-    std::vector<Eigen::Vector3f> pts;
-    pts.reserve(near.size());
-    for (const std::size_t i : near) pts.push_back(c.positions[i]);
-    std::vector<bool> ground = SegmentGround(pts, params_.ground, pool_.get());
-    // Ground on a step higher than the robot climbs, or on a drop's rim, is an obstacle.
-    const std::vector<bool> steps =
-        FindSteps(pts, ground, params_.ground.step_radius, params_.geodesic.max_step, pool_.get());
-    const std::vector<bool> drops =
-        FindDrops(pts, ground, params_.ground.cell, params_.ground.drop_reach,
-                  params_.geodesic.max_step, params_.geodesic.max_slope_deg);
-    for (std::size_t k = 0; k < ground.size(); ++k) {
-      ground[k] = ground[k] && !steps[k] && !drops[k];
-    }
-    for (std::size_t k = 0; k < near.size(); ++k) {
-      mp[near[k]].ground = ground[k];
-      mp[near[k]].labelled = true;
-      labels_[near[k]] = LabelOf(mp[near[k]]);
-    }
-    // It reads the labels and positions, which nothing after this changes.
-    // A known route asks for the path graph only to get back to it: built then, if at all.
-    const bool beside = params_.threads > 1 && params_.rule != TargetRule::kCoverageRoute;
-    c.graph_build = std::async(beside ? std::launch::async : std::launch::deferred, [this, &c] {
-      return BuildCycleGraph(c.labels, c.positions, c.robot, params_);
-    });
-    frontier_.Mark(pts, ground, params_.frontier.overhead);
+  split_cells_.Add(positions_);
+  const std::vector<std::uint8_t> cell_split =
+      SplitCellsNear(split_cells_, positions_, c.robot, 1.5f * sigma, params_.ground, pool_.get(),
+                     result.split_points);
+  // Every voxel of a near cell, in map order, with its cell's split.
+  const std::vector<std::uint32_t>& cell_of = split_cells_.cell_of();
+  std::vector<std::size_t> near;
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<bool> ground;
+  for (std::size_t i = 0; i < mp.size(); ++i) {
+    const std::uint8_t split = cell_split[cell_of[i]];
+    if (split == kUnlabelled) continue;
+    near.push_back(i);
+    pts.push_back(c.positions[i]);
+    ground.push_back(split == kGround);
   }
+  // Ground on a step higher than the robot climbs, or on a drop's rim, is an obstacle: voxel by
+  // voxel, as a step's edge is narrower than a split cell.
+  const std::vector<bool> steps =
+      FindSteps(pts, ground, params_.ground.step_radius, params_.geodesic.max_step, pool_.get());
+  const std::vector<bool> drops =
+      FindDrops(pts, ground, params_.ground.cell, params_.ground.drop_reach,
+                params_.geodesic.max_step, params_.geodesic.max_slope_deg);
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
-  for (const std::size_t i : near) {
-    if (mp[i].ground && Horizontal(c.positions[i], c.robot) <= sigma) area_ground_all.push_back(i);
-    if (!mp[i].ground) near_obstacle_all.push_back(i);
+  for (std::size_t k = 0; k < near.size(); ++k) {
+    ground[k] = ground[k] && !steps[k] && !drops[k];
+    const std::size_t i = near[k];
+    const std::uint8_t label = ground[k] ? kGround : kObstacle;
+    if (labels_[i] != label) {  // the map's copy is written only where it changes
+      mp[i].ground = ground[k];
+      mp[i].labelled = true;
+      labels_[i] = label;
+    }
+    if (!ground[k]) {
+      near_obstacle_all.push_back(i);
+    } else if (Horizontal(pts[k], c.robot) <= sigma) {
+      area_ground_all.push_back(i);
+    }
   }
+  // It reads the labels and positions, which nothing after this changes.
+  // A known route asks for the path graph only to get back to it: built then, if at all.
+  const bool beside = params_.threads > 1 && params_.rule != TargetRule::kCoverageRoute;
+  c.graph_build = std::async(beside ? std::launch::async : std::launch::deferred, [this, &c] {
+    return BuildCycleGraph(c.labels, c.positions, c.robot, params_);
+  });
+  frontier_.Mark(pts, ground, params_.frontier.overhead);
   c.area = Thin(c.positions, area_ground_all, params_.planning_voxel);
   c.obstacle_ids = Thin(c.positions, near_obstacle_all, params_.obstacle_voxel);
   for (const std::size_t i : c.area) c.ground_pts.push_back(c.positions[i]);
   for (const std::size_t i : c.obstacle_ids) c.obstacle_pts.push_back(c.positions[i]);
   result.area_ground = c.ground_pts.size();
   result.area_obstacles = c.obstacle_pts.size();
+  result.split_voxels = near.size();
 }
 
 // Eq. (2): distance-based explorability.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
 #include "autoscan/planner/planner_error.h"
 #include "synthetic_scenes.h"
@@ -160,6 +161,41 @@ TEST(ScanPlanner, PlansAlongACliffEdgeButNeverOverIt) {
       EXPECT_GT(q.z(), -0.5f) << q.transpose();
     }
   }
+}
+
+// The envelope's split runs on one map voxel per split cell and the cell's other voxels take
+// its split (docs/planner.md#ground-split); the steps stay voxel by voxel. Along a 15 cm kerb the
+// split cells of 0.2 m give the envelope about a quarter of the voxels, and the labels agree
+// with the split voxel by voxel (split-voxel 0) on all but a few voxels.
+TEST(ScanPlanner, TheEnvelopeSplitsOneVoxelPerSplitCell) {
+  const DriveScene kerb([](float x, float) { return x > 4.0f ? 0.15f : 0.0f; });
+  const auto plan = [&](float split_voxel, PlanResult& r) {
+    PlannerParams params;
+    params.split_voxel = split_voxel;
+    auto planner = std::make_unique<ScanPlanner>(params);
+    r = kerb.PlanFrom(*planner, {0, 0, 0});
+    return planner;
+  };
+  PlanResult by_cell, by_voxel;
+  const auto cells = plan(0.2f, by_cell), voxels = plan(0.0f, by_voxel);
+  EXPECT_GT(by_cell.split_voxels, 10000u);
+  EXPECT_EQ(by_cell.split_voxels, by_voxel.split_voxels);
+  EXPECT_EQ(by_voxel.split_points, by_voxel.split_voxels);
+  EXPECT_LT(by_cell.split_points, by_cell.split_voxels / 3);
+  EXPECT_GT(by_cell.split_points, by_cell.split_voxels / 6);
+  const std::vector<MapPoint>& a = cells->map().points();
+  const std::vector<MapPoint>& b = voxels->map().points();
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t labelled = 0, differ = 0, kerb_edge = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].labelled, b[i].labelled);
+    labelled += a[i].labelled;
+    differ += a[i].labelled && a[i].ground != b[i].ground;
+    kerb_edge += a[i].labelled && !a[i].ground && std::abs(a[i].p.x() - 4.0f) < 0.15f;
+  }
+  EXPECT_EQ(labelled, by_cell.split_voxels);
+  EXPECT_LT(differ, labelled / 100) << differ << " of " << labelled;
+  EXPECT_GT(kerb_edge, 100u);  // the step found voxel by voxel
 }
 
 TEST(ScanPlanner, SameInputsGiveTheSamePlanWhateverTheThreads) {

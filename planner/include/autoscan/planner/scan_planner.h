@@ -25,6 +25,7 @@
 #include "autoscan/planner/refine.h"
 #include "autoscan/planner/route_legs.h"
 #include "autoscan/planner/scan_map.h"
+#include "autoscan/planner/split_cells.h"
 #include "autoscan/planner/tour.h"
 
 namespace autoscan::core {
@@ -62,6 +63,7 @@ const core::ParamTable<RandomWalkParams>& RandomWalkParamTable();
 /// source of each: PlannerParamTable(); `threads` and `region` come from the trial.
 struct PlannerParams {
   MapParams map;
+  float split_voxel = 0.0f;
   float planning_voxel = 0.25f;
   float obstacle_voxel = 0.2f;
   float graph_voxel = 0.7f;
@@ -147,6 +149,9 @@ struct PlanResult {
   std::vector<Eigen::Vector3f> frontier;  // the ground cells they border (those that count)
   StageTimes ms;
   std::size_t area_ground = 0, area_obstacles = 0;  // points in the planning area
+  // The map voxels the ground split labelled (near the robot) and the points its envelope ran
+  // on (one per split cell, planner.split-voxel).
+  std::size_t split_voxels = 0, split_points = 0;
 };
 
 /// Whether p (x, y) lies inside the region's corners by the even-odd rule; everywhere when they
@@ -235,6 +240,7 @@ class ScanPlanner {
   // label from the ground split: what a cycle's passes over the whole map read, packed.
   std::vector<Eigen::Vector3f> positions_;
   std::vector<std::uint8_t> labels_;
+  SplitCells split_cells_;  // the envelope's split works on one voxel per cell
   FrontierGrid frontier_;
   std::size_t frontier_cells_ = 0;
   std::vector<Eigen::Vector3f> frontier_ground_;  // the last cycle's frontier, as PlanResult's
