@@ -244,16 +244,16 @@ std::vector<std::uint8_t> SplitCellsNear(const SplitCells& cells,
                                          const Eigen::Vector3f& robot, float radius,
                                          const GroundParams& params, core::ThreadPool* pool,
                                          std::size_t& split_points) {
-  const std::vector<std::uint32_t>& representatives = cells.representatives();
-  const std::vector<std::size_t> near = core::ParallelFilter(
-      pool, representatives.size(), kBlock,
-      [&](std::size_t k) { return Horizontal(positions[representatives[k]], robot) <= radius; });
+  const std::vector<std::size_t> near =
+      core::ParallelFilter(pool, cells.cells(), kBlock, [&](std::size_t k) {
+        return Horizontal(positions[cells.Representative(k)], robot) <= radius;
+      });
   std::vector<Eigen::Vector3f> pts;
   pts.reserve(near.size());
-  for (const std::size_t k : near) pts.push_back(positions[representatives[k]]);
+  for (const std::size_t k : near) pts.push_back(positions[cells.Representative(k)]);
   const std::vector<bool> ground = SegmentGround(pts, params, pool);
   split_points = pts.size();
-  std::vector<std::uint8_t> split(representatives.size(), kUnlabelled);
+  std::vector<std::uint8_t> split(cells.cells(), kUnlabelled);
   for (std::size_t k = 0; k < near.size(); ++k) split[near[k]] = ground[k] ? kGround : kObstacle;
   return split;
 }
@@ -354,12 +354,11 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
       SplitCellsNear(split_cells_, positions_, c.robot, 1.5f * sigma, params_.ground, pool_.get(),
                      result.split_points);
   // Every voxel of a near cell, in map order, with its cell's split.
-  const std::vector<std::uint32_t>& cell_of = split_cells_.cell_of();
   std::vector<std::size_t> near;
   std::vector<Eigen::Vector3f> pts;
   std::vector<bool> ground;
   for (std::size_t i = 0; i < mp.size(); ++i) {
-    const std::uint8_t split = cell_split[cell_of[i]];
+    const std::uint8_t split = cell_split[split_cells_.CellOf(i)];
     if (split == kUnlabelled) continue;
     near.push_back(i);
     pts.push_back(c.positions[i]);

@@ -9,25 +9,33 @@
 namespace autoscan::planner {
 namespace {
 
+// The cells of voxels 0 .. n-1 and the representative of each cell.
+std::vector<std::uint32_t> CellsOf(const SplitCells& cells) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < cells.voxels(); ++i) out.push_back(cells.CellOf(i));
+  return out;
+}
+std::vector<std::uint32_t> RepresentativesOf(const SplitCells& cells) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t k = 0; k < cells.cells(); ++k) out.push_back(cells.Representative(k));
+  return out;
+}
+
 TEST(SplitCells, GroupsVoxelsByTheCellTheyWereFirstSeenIn) {
   SplitCells cells(0.2f);
   std::vector<Eigen::Vector3f> positions = {
       {0.05f, 0.05f, 0.05f}, {0.15f, 0.05f, 0.05f}, {0.25f, 0.05f, 0.05f}, {0.15f, 0.15f, 0.15f}};
   cells.Add(positions);
-  ASSERT_EQ(cells.cell_of().size(), 4u);
-  EXPECT_EQ(cells.cell_of()[0], cells.cell_of()[1]);
-  EXPECT_EQ(cells.cell_of()[0], cells.cell_of()[3]);
-  EXPECT_NE(cells.cell_of()[0], cells.cell_of()[2]);
+  ASSERT_EQ(cells.voxels(), 4u);
+  EXPECT_EQ(CellsOf(cells), (std::vector<std::uint32_t>{0, 0, 1, 0}));
   // Each cell's representative is its first voxel.
-  EXPECT_EQ(cells.representatives(), (std::vector<std::uint32_t>{0, 2}));
+  EXPECT_EQ(RepresentativesOf(cells), (std::vector<std::uint32_t>{0, 2}));
   // A voxel that moves into another cell keeps its own; a new one joins the cell it is in now.
   positions[1] = {0.35f, 0.05f, 0.05f};
   positions.emplace_back(0.35f, 0.05f, 0.05f);
   cells.Add(positions);
-  ASSERT_EQ(cells.cell_of().size(), 5u);
-  EXPECT_EQ(cells.cell_of()[1], cells.cell_of()[0]);
-  EXPECT_EQ(cells.cell_of()[4], cells.cell_of()[2]);
-  EXPECT_EQ(cells.representatives().size(), 2u);
+  EXPECT_EQ(CellsOf(cells), (std::vector<std::uint32_t>{0, 0, 1, 0, 1}));
+  EXPECT_EQ(cells.cells(), 2u);
 }
 
 TEST(SplitCells, AddingInStepsGivesTheSameCellsAsAtOnce) {
@@ -41,17 +49,18 @@ TEST(SplitCells, AddingInStepsGivesTheSameCellsAsAtOnce) {
     steps.Add(std::vector<Eigen::Vector3f>(positions.begin(), positions.begin() + n));
   }
   steps.Add(positions);
-  EXPECT_EQ(once.cell_of(), steps.cell_of());
-  EXPECT_EQ(once.representatives(), steps.representatives());
-  EXPECT_LT(once.representatives().size(), positions.size());
+  EXPECT_EQ(CellsOf(once), CellsOf(steps));
+  EXPECT_EQ(RepresentativesOf(once), RepresentativesOf(steps));
+  EXPECT_LT(once.cells(), positions.size());
+  EXPECT_GT(once.cells(), positions.size() / 10);
 }
 
 TEST(SplitCells, ASizeOfZeroMakesEveryVoxelItsOwnCell) {
   SplitCells cells(0.0f);
   const std::vector<Eigen::Vector3f> positions(3, Eigen::Vector3f::Zero());
   cells.Add(positions);
-  EXPECT_EQ(cells.cell_of(), (std::vector<std::uint32_t>{0, 1, 2}));
-  EXPECT_EQ(cells.representatives(), (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(CellsOf(cells), (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(RepresentativesOf(cells), (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 /// steps and drop-offs are then found voxel by voxel, ScanPlanner::SplitGround).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -15,33 +16,36 @@ namespace autoscan::planner {
 
 class SplitCells {
  public:
-  /// Cells of `voxel` metres; 0 makes every map voxel a cell of its own.
+  /// Cells of `voxel` metres; 0 makes every map voxel a cell of its own (and stores nothing).
   explicit SplitCells(float voxel) : voxel_(voxel) {}
 
-  /// Puts the voxels from the last call's size() to positions.size() into their cells.
+  /// Puts the voxels from the last call's voxels() to positions.size() into their cells.
   void Add(const std::vector<Eigen::Vector3f>& positions) {
-    for (std::size_t i = cell_of_.size(); i < positions.size(); ++i) {
-      auto cell = static_cast<std::uint32_t>(representatives_.size());
-      if (voxel_ > 0.0f) {
-        bool added = false;
-        cell = index_.FindOrAdd(core::VoxelKey(positions[i], voxel_), cell, added);
-        if (added) representatives_.push_back(static_cast<std::uint32_t>(i));
-      } else {
-        representatives_.push_back(static_cast<std::uint32_t>(i));
-      }
-      cell_of_.push_back(cell);
+    for (std::size_t i = voxels_; voxel_ > 0.0f && i < positions.size(); ++i) {
+      bool added = false;
+      const auto next = static_cast<std::uint32_t>(representatives_.size());
+      cell_of_.push_back(index_.FindOrAdd(core::VoxelKey(positions[i], voxel_), next, added));
+      if (added) representatives_.push_back(static_cast<std::uint32_t>(i));
     }
+    voxels_ = std::max(voxels_, positions.size());
   }
-  /// Per cell, its first voxel; ascending, as cells are numbered in the order first seen.
-  const std::vector<std::uint32_t>& representatives() const { return representatives_; }
-  /// Per map voxel, its cell.
-  const std::vector<std::uint32_t>& cell_of() const { return cell_of_; }
+  std::size_t voxels() const { return voxels_; }
+  std::size_t cells() const { return voxel_ > 0.0f ? representatives_.size() : voxels_; }
+  /// Cell k's first voxel; ascending in k, as cells are numbered in the order first seen.
+  std::uint32_t Representative(std::size_t k) const {
+    return voxel_ > 0.0f ? representatives_[k] : static_cast<std::uint32_t>(k);
+  }
+  /// Map voxel i's cell.
+  std::uint32_t CellOf(std::size_t i) const {
+    return voxel_ > 0.0f ? cell_of_[i] : static_cast<std::uint32_t>(i);
+  }
 
  private:
   float voxel_;
+  std::size_t voxels_ = 0;
   core::VoxelIndex index_;
-  std::vector<std::uint32_t> representatives_;
-  std::vector<std::uint32_t> cell_of_;
+  std::vector<std::uint32_t> representatives_;  // per cell (voxel_ > 0 only)
+  std::vector<std::uint32_t> cell_of_;          // per map voxel (voxel_ > 0 only)
 };
 
 }  // namespace autoscan::planner
