@@ -165,19 +165,22 @@ TEST(ScanPlanner, PlansAlongACliffEdgeButNeverOverIt) {
 
 // The envelope's split runs on one map voxel per split cell and the cell's other voxels take
 // its split (docs/planner.md#ground-split); the steps stay voxel by voxel. Along a 15 cm kerb the
-// split cells of 0.2 m give the envelope about a quarter of the voxels, and the labels agree
-// with the split voxel by voxel (split-voxel 0) on all but a few voxels.
+// split cells of 0.2 m give the envelope about a quarter of the voxels, the labels agree with
+// the split voxel by voxel (split-voxel 0) on all but a few voxels, and 3 threads give the same
+// labels as 1.
 TEST(ScanPlanner, TheEnvelopeSplitsOneVoxelPerSplitCell) {
   const DriveScene kerb([](float x, float) { return x > 4.0f ? 0.15f : 0.0f; });
-  const auto plan = [&](float split_voxel, PlanResult& r) {
+  const auto plan = [&](float split_voxel, PlanResult& r, int threads = 1) {
     PlannerParams params;
     params.split_voxel = split_voxel;
+    params.threads = threads;
     auto planner = std::make_unique<ScanPlanner>(params);
     r = kerb.PlanFrom(*planner, {0, 0, 0});
     return planner;
   };
-  PlanResult by_cell, by_voxel;
+  PlanResult by_cell, by_voxel, by_cell_threads;
   const auto cells = plan(0.2f, by_cell), voxels = plan(0.0f, by_voxel);
+  const auto cells_threads = plan(0.2f, by_cell_threads, 3);
   EXPECT_GT(by_cell.split_voxels, 10000u);
   EXPECT_EQ(by_cell.split_voxels, by_voxel.split_voxels);
   EXPECT_EQ(by_voxel.split_points, by_voxel.split_voxels);
@@ -194,6 +197,14 @@ TEST(ScanPlanner, TheEnvelopeSplitsOneVoxelPerSplitCell) {
     kerb_edge += a[i].labelled && !a[i].ground && std::abs(a[i].p.x() - 4.0f) < 0.15f;
   }
   EXPECT_EQ(labelled, by_cell.split_voxels);
+  // The same labels whatever the planner's threads.
+  const std::vector<MapPoint>& c = cells_threads->map().points();
+  ASSERT_EQ(c.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(c[i].labelled, a[i].labelled);
+    ASSERT_EQ(c[i].ground, a[i].ground) << i;
+  }
+  EXPECT_EQ(by_cell_threads.split_points, by_cell.split_points);
   EXPECT_LT(differ, labelled / 100) << differ << " of " << labelled;
   EXPECT_GT(kerb_edge, 100u);  // the step found voxel by voxel
 }
