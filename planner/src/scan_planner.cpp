@@ -236,26 +236,29 @@ void Judge(PlanResult& result, double budget, const char* what, std::string driv
   }
 }
 
-// The envelope's split (SegmentGround) of the split cells whose representative lies within
-// `radius` of the robot, on the representatives (`split_points` of them): per cell kGround or
-// kObstacle, and kUnlabelled for the cells farther out.
-std::vector<std::uint8_t> SplitCellsNear(const SplitCells& cells,
-                                         const std::vector<Eigen::Vector3f>& positions,
-                                         const Eigen::Vector3f& robot, float radius,
-                                         const GroundParams& params, core::ThreadPool* pool,
-                                         std::size_t& split_points) {
-  const std::vector<std::size_t> near =
-      core::ParallelFilter(pool, cells.cells(), kBlock, [&](std::size_t k) {
-        return Horizontal(positions[cells.Representative(k)], robot) <= radius;
-      });
+// The split cells whose representative lies within `radius` of the robot (ascending) and the
+// envelope's split (SegmentGround) of each cell, on the representatives: per cell kGround or
+// kObstacle, kUnlabelled for the cells farther out.
+struct NearCells {
+  std::vector<std::size_t> cells;
+  std::vector<std::uint8_t> split;
+};
+NearCells SplitCellsNear(const SplitCells& cells, const std::vector<Eigen::Vector3f>& positions,
+                         const Eigen::Vector3f& robot, float radius, const GroundParams& params,
+                         core::ThreadPool* pool) {
+  NearCells near;
+  near.cells = core::ParallelFilter(pool, cells.cells(), kBlock, [&](std::size_t k) {
+    return Horizontal(positions[cells.Representative(k)], robot) <= radius;
+  });
   std::vector<Eigen::Vector3f> pts;
-  pts.reserve(near.size());
-  for (const std::size_t k : near) pts.push_back(positions[cells.Representative(k)]);
+  pts.reserve(near.cells.size());
+  for (const std::size_t k : near.cells) pts.push_back(positions[cells.Representative(k)]);
   const std::vector<bool> ground = SegmentGround(pts, params, pool);
-  split_points = pts.size();
-  std::vector<std::uint8_t> split(cells.cells(), kUnlabelled);
-  for (std::size_t k = 0; k < near.size(); ++k) split[near[k]] = ground[k] ? kGround : kObstacle;
-  return split;
+  near.split.assign(cells.cells(), kUnlabelled);
+  for (std::size_t k = 0; k < near.cells.size(); ++k) {
+    near.split[near.cells[k]] = ground[k] ? kGround : kObstacle;
+  }
+  return near;
 }
 
 // Runs a stage and adds its wall time to `ms`.
@@ -350,19 +353,17 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   labels_.resize(mp.size(), kUnlabelled);
   for (const std::uint32_t i : map_.TakeMoved()) positions_[i] = mp[i].p;
   split_cells_.Add(positions_);
-  const std::vector<std::uint8_t> cell_split =
-      SplitCellsNear(split_cells_, positions_, c.robot, 1.5f * sigma, params_.ground, pool_.get(),
-                     result.split_points);
+  const NearCells cells =
+      SplitCellsNear(split_cells_, positions_, c.robot, 1.5f * sigma, params_.ground, pool_.get());
   // Every voxel of a near cell, in map order, with its cell's split.
-  std::vector<std::size_t> near;
+  const std::vector<std::size_t> near = split_cells_.VoxelsOf(cells.cells);
   std::vector<Eigen::Vector3f> pts;
   std::vector<bool> ground;
-  for (std::size_t i = 0; i < mp.size(); ++i) {
-    const std::uint8_t split = cell_split[split_cells_.CellOf(i)];
-    if (split == kUnlabelled) continue;
-    near.push_back(i);
+  pts.reserve(near.size());
+  ground.reserve(near.size());
+  for (const std::size_t i : near) {
     pts.push_back(c.positions[i]);
-    ground.push_back(split == kGround);
+    ground.push_back(cells.split[split_cells_.CellOf(i)] == kGround);
   }
   // Ground on a step higher than the robot climbs, or on a drop's rim, is an obstacle: voxel by
   // voxel, as a step's edge is narrower than a split cell.
@@ -401,6 +402,7 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   result.area_ground = c.ground_pts.size();
   result.area_obstacles = c.obstacle_pts.size();
   result.split_voxels = near.size();
+  result.split_points = cells.cells.size();
 }
 
 // Eq. (2): distance-based explorability.

@@ -61,6 +61,20 @@ TEST(SplitCells, ASizeOfZeroMakesEveryVoxelItsOwnCell) {
   cells.Add(positions);
   EXPECT_EQ(CellsOf(cells), (std::vector<std::uint32_t>{0, 1, 2}));
   EXPECT_EQ(RepresentativesOf(cells), (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(cells.VoxelsOf({0, 2}), (std::vector<std::size_t>{0, 2}));
+}
+
+TEST(SplitCells, TheVoxelsOfSomeCellsComeInMapOrder) {
+  SplitCells cells(0.2f);
+  // Cells 0, 1, 0, 2, 1 by voxel.
+  cells.Add({{0.05f, 0.05f, 0.05f},
+             {0.25f, 0.05f, 0.05f},
+             {0.15f, 0.05f, 0.05f},
+             {0.45f, 0.05f, 0.05f},
+             {0.35f, 0.05f, 0.05f}});
+  EXPECT_EQ(cells.VoxelsOf({0, 1}), (std::vector<std::size_t>{0, 1, 2, 4}));
+  EXPECT_EQ(cells.VoxelsOf({2}), (std::vector<std::size_t>{3}));
+  EXPECT_TRUE(cells.VoxelsOf({}).empty());
 }
 
 }  // namespace

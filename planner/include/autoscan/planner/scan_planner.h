@@ -28,10 +28,6 @@
 #include "autoscan/planner/split_cells.h"
 #include "autoscan/planner/tour.h"
 
-namespace autoscan::core {
-class VoxelIndex;
-}  // namespace autoscan::core
-
 namespace autoscan::planner {
 
 /// How a cycle chooses its target on the scanned ground. The planners registered beside "paper"

@@ -39,6 +39,17 @@ class SplitCells {
   std::uint32_t CellOf(std::size_t i) const {
     return voxel_ > 0.0f ? cell_of_[i] : static_cast<std::uint32_t>(i);
   }
+  /// The voxels of `cells` (ascending), in map order: the cells themselves at size 0.
+  std::vector<std::size_t> VoxelsOf(const std::vector<std::size_t>& cells) const {
+    if (voxel_ <= 0.0f) return cells;
+    std::vector<std::uint8_t> chosen(representatives_.size(), 0);
+    for (const std::size_t k : cells) chosen[k] = 1;
+    std::vector<std::size_t> voxels;
+    for (std::size_t i = 0; i < cell_of_.size(); ++i) {
+      if (chosen[cell_of_[i]]) voxels.push_back(i);
+    }
+    return voxels;
+  }
 
  private:
   float voxel_;
