@@ -21,6 +21,8 @@ using Flags = std::vector<std::uint8_t>;  // per point; bytes, so threads can se
 // Points (or cells) per block shared among the threads.
 constexpr std::size_t kBlock = 4096;
 
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
 // The cells within `reach` cells of a cell, by the least distance between a point of that cell
 // and one of the other (`gap`, a hair less so that rounding cannot make a real distance
 // smaller), nearest first.
@@ -130,16 +132,16 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
 }
 
 // Each point's column (square cells of `cell` metres) and, per column c, the heights of its
-// points sorted in zs[start[c], start[c + 1]).
+// points in zs[start[c], start[c + 1]) (in point order) and the highest of them.
 struct Columns {
   std::vector<std::uint32_t> of;     // per point
   std::vector<std::uint32_t> start;  // per column, and one past the last
   std::vector<float> zs;
+  std::vector<float> highest;  // per column
 };
 
-Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
-                        const Eigen::Vector2f& lo, const Eigen::Vector2f& hi,
-                        core::ThreadPool* pool) {
+Columns GroupIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
+                         const Eigen::Vector2f& lo, const Eigen::Vector2f& hi) {
   Columns out;
   out.zs.resize(points.size());
   const auto column_x = [&](const Eigen::Vector3f& q) {
@@ -166,13 +168,12 @@ Columns SortIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
   for (std::size_t n = 0; n < points.size(); ++n) out.zs[n] = points[columns.order[n]].z();
   out.of = std::move(columns.of);
   out.start = std::move(columns.start);
-  // Each column's heights sorted on their own (the columns' ranges do not overlap).
-  core::ParallelForBlocks(
-      pool, out.start.size() - 1, kBlock, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t c = begin; c < end; ++c) {
-          std::sort(out.zs.begin() + out.start[c], out.zs.begin() + out.start[c + 1]);
-        }
-      });
+  out.highest.assign(out.start.size() - 1, -kInf);
+  for (std::size_t c = 0; c + 1 < out.start.size(); ++c) {
+    for (std::uint32_t n = out.start[c]; n < out.start[c + 1]; ++n) {
+      out.highest[c] = std::max(out.highest[c], out.zs[n]);
+    }
+  }
   return out;
 }
 
@@ -206,8 +207,6 @@ Grid GridOver(const std::vector<Eigen::Vector3f>& points, float cell) {
   g.ny = static_cast<int>((g.hi.y() - g.lo.y()) / cell) + 1;
   return g;
 }
-
-constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Each cell's lowest return (with where it is) and its highest return's height.
 struct CellExtremes {
@@ -341,19 +340,37 @@ void SplitPoints(const std::vector<Eigen::Vector3f>& points, const Grid& g,
 
 // The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
 // structure standing on it. A ground point with returns in its fine column (column_cell wide)
-// between column_height and 1 m above it is taken as obstacle; a canopy higher up is not.
+// between column_height and 1 m above it is taken as obstacle; a canopy higher up is not. Only
+// the columns whose highest return stands above some ground point's column_height are sorted
+// and searched: in the others no return can lie in that band.
 void RejectColumnFeet(const std::vector<Eigen::Vector3f>& points, const GroundParams& p,
                       const Grid& g, core::ThreadPool* pool, Flags& ground) {
-  const Columns columns = SortIntoColumns(points, p.column_cell, g.lo, g.hi, pool);
+  Columns columns = GroupIntoColumns(points, p.column_cell, g.lo, g.hi);
   const std::vector<std::uint32_t>& column = columns.of;
   const std::vector<std::uint32_t>& start = columns.start;
-  const std::vector<float>& zs = columns.zs;
+  std::vector<float>& zs = columns.zs;
+  const auto band_floor = [&](std::size_t i) { return points[i].z() + p.column_height; };
+  std::vector<std::uint32_t> searched;  // columns that some ground point has to search
+  {
+    Flags asked(start.size() - 1, 0);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (ground[i] && columns.highest[column[i]] > band_floor(i)) asked[column[i]] = 1;
+    }
+    for (std::size_t c = 0; c < asked.size(); ++c) {
+      if (asked[c]) searched.push_back(static_cast<std::uint32_t>(c));
+    }
+  }
+  // Each searched column's heights sorted on their own (the columns' ranges do not overlap).
+  core::ParallelForBlocks(pool, searched.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      std::sort(zs.begin() + start[searched[k]], zs.begin() + start[searched[k] + 1]);
+    }
+  });
   core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      if (!ground[i]) continue;
+      if (!ground[i] || !(columns.highest[column[i]] > band_floor(i))) continue;
       const auto last = zs.begin() + start[column[i] + 1];
-      const auto above =
-          std::upper_bound(zs.begin() + start[column[i]], last, points[i].z() + p.column_height);
+      const auto above = std::upper_bound(zs.begin() + start[column[i]], last, band_floor(i));
       if (above != last && *above <= points[i].z() + 1.0f) ground[i] = 0;
     }
   });

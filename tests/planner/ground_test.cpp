@@ -140,6 +140,45 @@ TEST(Ground, TrunkFootIsObstacleWithNearOrFarPoints) {
   EXPECT_GT(ground, 1600);  // of 1681: the ground around stays ground
 }
 
+// The column test against its rule read point by point: a ground point leaves the ground exactly
+// when another return in its column (cells of column_cell) lies more than column_height and at
+// most 1 m above it. Returns are strewn above a patch of ground at every height, some columns
+// with several, so that each case occurs: nothing above, only below the band, in it, above it.
+TEST(Ground, TheColumnTestTakesExactlyTheGroundWithReturnsInTheBand) {
+  Labelled s;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> along(-2.0f, 2.0f), swell(-0.02f, 0.02f), up(0.05f, 1.6f);
+  for (int i = -20; i < 20; ++i) {
+    for (int j = -20; j < 20; ++j) s.Add({0.1f * i + 0.05f, 0.1f * j + 0.05f, swell(rng)}, true);
+  }
+  const std::size_t ground_points = s.points.size();
+  for (int k = 0; k < 400; ++k) s.Add({along(rng), along(rng), up(rng)}, false);
+  const GroundParams with{}, without{.column_cell = 0.0f};
+  const std::vector<bool> split = SegmentGround(s.points, with);
+  const std::vector<bool> envelope_only = SegmentGround(s.points, without);
+  const auto column = [&](const Eigen::Vector3f& q) {
+    return std::pair(std::floor(q.x() / with.column_cell), std::floor(q.y() / with.column_cell));
+  };
+  int taken = 0, kept_under_canopy = 0, judged = 0;
+  for (std::size_t i = 0; i < ground_points; ++i) {
+    if (!envelope_only[i]) continue;  // what the column test has to judge
+    ++judged;
+    bool in_band = false, above_band = false;
+    for (const Eigen::Vector3f& q : s.points) {
+      if (column(q) != column(s.points[i])) continue;
+      const float z = s.points[i].z();
+      in_band = in_band || (q.z() > z + with.column_height && q.z() <= z + 1.0f);
+      above_band = above_band || q.z() > z + 1.0f;
+    }
+    EXPECT_EQ(split[i], !in_band) << "point " << i;
+    taken += in_band;
+    kept_under_canopy += above_band && !in_band;
+  }
+  EXPECT_GT(judged, 1400);  // of the patch's 1600
+  EXPECT_GT(taken, 100);
+  EXPECT_GT(kept_under_canopy, 10);
+}
+
 TEST(Ground, BadInputIsRejected) {
   EXPECT_TRUE(SegmentGround({}).empty());
   EXPECT_THROW(SegmentGround({{0, NAN, 0}}), PlannerInputError);
