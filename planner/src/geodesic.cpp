@@ -35,18 +35,18 @@ GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& 
     : params_(params), ground_(std::move(ground)) {
   params_.Validate();
   const std::vector<Eigen::Vector3f>& nodes = ground_.points();
-  clearance_.assign(nodes.size(), std::numeric_limits<float>::infinity());
+  clear_.resize(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    // Euclidean distance to the nearest obstacle point: a canopy well above the mast is clear.
-    float d = std::numeric_limits<float>::infinity();
-    if (obstacle_index.size() > 0) obstacle_index.Nearest(nodes[i], &d);
-    clearance_[i] = d;
+    // Euclidean distance to the obstacle points: a canopy well above the mast is clear.
+    clear_[i] = !obstacle_index.AnyNearer(nodes[i], params_.clearance);
   }
   std::vector<std::vector<Edge>> adjacency(nodes.size());
   const float climb = std::tan(params_.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
+  PointIndex::KnnScratch scratch;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (!Clear(i)) continue;
-    for (const std::size_t j : ground_.Knn(nodes[i], static_cast<std::size_t>(params_.k) + 1)) {
+    for (const std::size_t j :
+         ground_.Knn(nodes[i], static_cast<std::size_t>(params_.k) + 1, scratch)) {
       if (j == i || !Clear(j)) continue;
       const float length = (nodes[j] - nodes[i]).norm();
       const float rise = std::abs(nodes[j].z() - nodes[i].z());
@@ -80,7 +80,7 @@ std::size_t GroundGraph::nodes() const { return ground_.size(); }
 
 std::size_t GroundGraph::edges() const { return edges_.size() / 2; }
 
-bool GroundGraph::Clear(std::size_t i) const { return clearance_[i] >= params_.clearance; }
+bool GroundGraph::Clear(std::size_t i) const { return clear_[i] != 0; }
 
 long GroundGraph::Attach(const Eigen::Vector3f& q) const {
   for (const std::size_t i : ground_.Radius(q, params_.max_edge)) {

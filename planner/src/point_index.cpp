@@ -1,5 +1,6 @@
 #include "autoscan/planner/point_index.h"
 
+#include <cmath>
 #include <nanoflann.hpp>
 #include <string>
 
@@ -70,14 +71,43 @@ long PointIndex::Nearest(const Eigen::Vector3f& q, float* distance) const {
   return static_cast<long>(index);
 }
 
+bool PointIndex::AnyNearer(const Eigen::Vector3f& q, float radius) const {
+  if (points_.empty() || !(radius > 0.0f)) return false;
+  // The tree offers every point whose squared distance is below worstDist(): a hair above the
+  // radius's square, so that rounding cannot keep one out; each offered point is then judged as
+  // Nearest would judge it (the root of its squared distance against the radius).
+  struct FirstNearer {
+    float radius, bound;
+    bool found = false;
+    float worstDist() const { return bound; }
+    bool full() const { return found; }
+    bool addPoint(float d2, std::size_t) {
+      found = std::sqrt(d2) < radius;
+      return !found;
+    }
+  };
+  const float margin = radius * (1.0f + 1e-4f);
+  FirstNearer nearer{radius, margin * margin};
+  tree_->tree.findNeighbors(nearer, q.data(), nanoflann::SearchParams());
+  return nearer.found;
+}
+
 std::vector<std::size_t> PointIndex::Knn(const Eigen::Vector3f& q, std::size_t k) const {
+  KnnScratch scratch;
+  Knn(q, k, scratch);
+  return std::move(scratch.indices);
+}
+
+const std::vector<std::size_t>& PointIndex::Knn(const Eigen::Vector3f& q, std::size_t k,
+                                                KnnScratch& scratch) const {
   k = std::min(k, points_.size());
-  std::vector<std::size_t> indices(k);
-  std::vector<float> d2(k);
-  if (k == 0) return indices;
-  const std::size_t found = tree_->tree.knnSearch(q.data(), k, indices.data(), d2.data());
-  indices.resize(found);
-  return indices;
+  scratch.indices.resize(k);
+  scratch.squared.resize(k);
+  if (k == 0) return scratch.indices;
+  const std::size_t found =
+      tree_->tree.knnSearch(q.data(), k, scratch.indices.data(), scratch.squared.data());
+  scratch.indices.resize(found);
+  return scratch.indices;
 }
 
 std::vector<std::size_t> PointIndex::Radius(const Eigen::Vector3f& q, float radius) const {

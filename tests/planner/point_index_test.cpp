@@ -82,6 +82,32 @@ TEST(PointIndex, StillAnswersAfterItMovesAndItsSourceIsGone) {
   ExpectAnswersLikeBruteForce(assigned, points);
 }
 
+// AnyNearer is Nearest's distance against the radius, also at a radius of exactly that
+// distance; the Knn that reuses its storage gives the same answers as the one that allocates.
+TEST(PointIndex, AnyNearerAndKnnIntoScratchAgreeWithTheirPlainQueries) {
+  const std::vector<Eigen::Vector3f> points = RandomCloud(2000, 5);
+  const PointIndex index(points);
+  PointIndex::KnnScratch scratch;
+  int nearer = 0;
+  std::size_t k = 1;
+  for (const Eigen::Vector3f& q : RandomCloud(200, 6)) {
+    float d = 0.0f;
+    index.Nearest(q, &d);
+    for (const float radius : {0.05f, 0.1f, 0.2f, 0.4f}) {
+      EXPECT_EQ(index.AnyNearer(q, radius), d < radius) << radius;
+      nearer += d < radius;
+    }
+    EXPECT_FALSE(index.AnyNearer(q, d));
+    EXPECT_TRUE(index.AnyNearer(q, std::nextafter(d, 1.0f)));
+    k = k % 9 + 1;  // the scratch's size goes up and down between the queries
+    EXPECT_EQ(index.Knn(q, k, scratch), index.Knn(q, k));
+  }
+  EXPECT_GT(nearer, 100);  // of 800: both answers occur
+  EXPECT_LT(nearer, 700);
+  EXPECT_FALSE(PointIndex({}).AnyNearer({0, 0, 0}, 1.0f));
+  EXPECT_FALSE(index.AnyNearer(points[0], 0.0f));
+}
+
 TEST(PointIndex, AnEmptySetHasNoNearestPoint) {
   const PointIndex index({});
   EXPECT_EQ(index.Nearest({0, 0, 0}), -1);

@@ -85,7 +85,7 @@ class GroundGraph {
   void Dijkstra(long source, const std::vector<long>& targets, std::vector<float>& g) const;
   GeodesicParams params_;
   PointIndex ground_;
-  std::vector<float> clearance_;  // distance to the nearest obstacle per node
+  std::vector<std::uint8_t> clear_;  // per node: no obstacle point nearer than the clearance
   // Node i's edges are edges_[first_edge_[i], first_edge_[i + 1]), by neighbour.
   std::vector<std::uint32_t> first_edge_;
   std::vector<Edge> edges_;

@@ -22,8 +22,19 @@ class PointIndex {
 
   /// Index of the nearest point, or -1 for an empty set; `distance` gets its distance [m].
   long Nearest(const Eigen::Vector3f& q, float* distance = nullptr) const;
+  /// Whether some point lies nearer than `radius` to q: Nearest's distance below it, without
+  /// finding the nearest (the search stops at the first such point and looks no farther out).
+  bool AnyNearer(const Eigen::Vector3f& q, float radius) const;
   /// Up to k indices, nearest first.
   std::vector<std::size_t> Knn(const Eigen::Vector3f& q, std::size_t k) const;
+  /// Storage for Knn's answers that a loop of queries reuses instead of allocating per query.
+  struct KnnScratch {
+    std::vector<std::size_t> indices;
+    std::vector<float> squared;
+  };
+  /// The same as Knn, in scratch.indices.
+  const std::vector<std::size_t>& Knn(const Eigen::Vector3f& q, std::size_t k,
+                                      KnnScratch& scratch) const;
   /// Indices within `radius` of q (inclusive), nearest first.
   std::vector<std::size_t> Radius(const Eigen::Vector3f& q, float radius) const;
 
