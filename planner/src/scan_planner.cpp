@@ -12,6 +12,7 @@
 #include "autoscan/core/voxel_key.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/steps.h"
+#include "support_grid.h"
 
 namespace autoscan::planner {
 namespace {
@@ -67,43 +68,6 @@ constexpr std::uint8_t kUnlabelled = 0, kObstacle = 1, kGround = 2;
 // The Husky's half length [m]: the blind disc is always ground this close to the robot.
 constexpr float kHalfLength = 0.7f;
 
-// Which cells of the ground the LiDAR has seen (labelled ground, obstacles' feet aside), and the
-// blind-disc nodes taken as ground: a path graph node needs them all within support_radius.
-class SupportGrid {
- public:
-  SupportGrid(const std::vector<Eigen::Vector3f>& positions, const std::vector<std::size_t>& ground,
-              const PlannerParams& params)
-      : cell_(0.5f * std::max(params.support_radius, 0.1f)), radius_(params.support_radius) {
-    for (const std::size_t i : ground) Mark(positions[i]);
-    // The offsets within the radius, the same for every node asked about.
-    if (radius_ <= 0.0f) return;
-    for (float dx = -radius_; dx <= radius_ + 1e-4f; dx += cell_) {
-      for (float dy = -radius_; dy <= radius_ + 1e-4f; dy += cell_) {
-        if (std::hypot(dx, dy) <= radius_ + 1e-4f) around_.emplace_back(dx, dy, 0.0f);
-      }
-    }
-  }
-  float cell() const { return cell_; }
-  bool Seen(const Eigen::Vector3f& p) const { return seen_.Find(Key(p)) != nullptr; }
-  void Mark(const Eigen::Vector3f& p) {
-    bool added = false;
-    seen_.FindOrAdd(Key(p), 0, added);
-  }
-  bool Around(const Eigen::Vector3f& p) const {
-    return std::all_of(around_.begin(), around_.end(),
-                       [&](const Eigen::Vector3f& offset) { return Seen(p + offset); });
-  }
-
- private:
-  // Cells in x and y only: the key of the point's voxel at height 0.
-  std::uint64_t Key(const Eigen::Vector3f& p) const {
-    return core::VoxelKey(Eigen::Vector3f(p.x(), p.y(), 0.0f), cell_);
-  }
-  float cell_, radius_;
-  std::vector<Eigen::Vector3f> around_;  // offsets within radius_, cell_ apart
-  core::VoxelIndex seen_;
-};
-
 // The cycle's obstacle index (frontier clearance, the path graph, the refinement) and the path
 // graph over the whole scanned ground. Both depend only on the ground split, so they are built
 // beside the guidance field.
@@ -129,7 +93,7 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint
   for (const std::size_t i : Thin(positions, all_obstacles, params.obstacle_voxel))
     graph_obstacles.push_back(positions[i]);
   PointIndex obstacles(std::move(graph_obstacles));
-  SupportGrid support(positions, all_ground, params);
+  SupportGrid support(positions, all_ground, params.support_radius);
   // The ground under and around the robot is out of the LiDAR's view (closer than the lowest
   // beam reaches) but the robot stands on it: fill that disc with nodes at the robot's height,
   // where seen ground 1 m farther out in the same direction vouches for it (no ground past a
