@@ -47,23 +47,43 @@ class StepCells {
       members_[k] = members[buckets_.order[k]];
       xyz_[k] = points[members_[k]];
     }
+    if (dense_ > 0) occupied_of_.assign(buckets_.start.size() - 1, 0);
     for (std::size_t g = 0; g + 1 < buckets_.start.size(); ++g) {
-      if (buckets_.start[g] < buckets_.start[g + 1]) occupied_.push_back(g);
+      if (buckets_.start[g] == buckets_.start[g + 1]) continue;
+      if (dense_ > 0) occupied_of_[g] = static_cast<std::uint32_t>(occupied_.size());
+      occupied_.push_back(g);
+      Extent e{xyz_[buckets_.start[g]], xyz_[buckets_.start[g]]};
+      for (std::uint32_t j = buckets_.start[g]; j < buckets_.start[g + 1]; ++j) {
+        e.lo = e.lo.cwiseMin(xyz_[j]);
+        e.hi = e.hi.cwiseMax(xyz_[j]);
+      }
+      extents_.push_back(e);
     }
   }
+  /// The least and greatest coordinates of a cell's points.
+  struct Extent {
+    Eigen::Vector3f lo, hi;
+  };
+  /// A cell's points, [first, last) of xyz(), and their extent (null when it has none).
+  struct Span {
+    std::uint32_t first = 0, last = 0;
+    const Extent* extent = nullptr;
+  };
   std::pair<std::int64_t, std::int64_t> CellOf(const Eigen::Vector3f& p) const {
     return {static_cast<std::int64_t>(std::floor(p.x() * inv_)),
             static_cast<std::int64_t>(std::floor(p.y() * inv_))};
   }
-  // The coordinates of cell (cx, cy)'s points, [first, last) of xyz(); empty when it has none.
-  std::pair<std::uint32_t, std::uint32_t> Range(std::int64_t cx, std::int64_t cy) const {
+  // Cell (cx, cy)'s points; empty when it has none.
+  Span SpanOf(std::int64_t cx, std::int64_t cy) const {
     if (xyz_.empty() || cx < lo_.first || cx > hi_.first || cy < lo_.second || cy > hi_.second) {
-      return {0, 0};
+      return {};
     }
-    const long g = buckets_.Find(Key({cx, cy}));
-    if (g < 0) return {0, 0};
-    return {buckets_.start[static_cast<std::size_t>(g)],
-            buckets_.start[static_cast<std::size_t>(g) + 1]};
+    const long found = buckets_.Find(Key({cx, cy}));
+    if (found < 0) return {};
+    const auto g = static_cast<std::size_t>(found);
+    if (buckets_.start[g] == buckets_.start[g + 1]) return {};
+    // Sparse groups are the occupied cells themselves.
+    return {buckets_.start[g], buckets_.start[g + 1], &extents_[dense_ > 0 ? occupied_of_[g] : g]};
   }
   const std::vector<Eigen::Vector3f>& xyz() const { return xyz_; }
   /// Per entry of xyz(), the index of its point.
@@ -92,9 +112,11 @@ class StepCells {
   std::int64_t nx_ = 0;
   std::uint64_t dense_ = 0;
   detail::Buckets buckets_;
-  std::vector<Eigen::Vector3f> xyz_;    // by cell, in index order within each
-  std::vector<std::uint32_t> members_;  // the point of each entry of xyz_
-  std::vector<std::size_t> occupied_;   // groups of buckets_ that hold points
+  std::vector<Eigen::Vector3f> xyz_;        // by cell, in index order within each
+  std::vector<std::uint32_t> members_;      // the point of each entry of xyz_
+  std::vector<std::size_t> occupied_;       // groups of buckets_ that hold points
+  std::vector<std::uint32_t> occupied_of_;  // dense: per group, its index in occupied_
+  std::vector<Extent> extents_;             // per occupied cell
 };
 
 // A plane z = a (x - mx) + b (y - my) + mz fitted by least squares to points, in double about a
@@ -124,45 +146,45 @@ constexpr std::array<std::pair<int, int>, 13> kAround = {{{0, 0},
                                                           {0, -2},
                                                           {0, 2}}};
 
-// The ranges of xyz() that the cells of kAround hold around cell (cx, cy), looked up once for
-// the fit's two passes.
-using AroundRanges = std::array<std::pair<std::uint32_t, std::uint32_t>, kAround.size()>;
-AroundRanges RangesAround(const StepCells& cells, std::int64_t cx, std::int64_t cy) {
-  AroundRanges ranges;
+// The points of the cells of kAround around cell (cx, cy), looked up once for the fit and the
+// spread.
+using AroundSpans = std::array<StepCells::Span, kAround.size()>;
+AroundSpans SpansAround(const StepCells& cells, std::int64_t cx, std::int64_t cy) {
+  AroundSpans spans;
   for (std::size_t k = 0; k < kAround.size(); ++k) {
-    ranges[k] = cells.Range(cx + kAround[k].first, cy + kAround[k].second);
+    spans[k] = cells.SpanOf(cx + kAround[k].first, cy + kAround[k].second);
   }
-  return ranges;
+  return spans;
 }
 
 template <typename EachPoint>
-void ForAround(const StepCells& cells, const AroundRanges& ranges, EachPoint&& each) {
+void ForAround(const StepCells& cells, const AroundSpans& spans, EachPoint&& each) {
   const std::vector<Eigen::Vector3f>& xyz = cells.xyz();
-  for (const auto& [first, last] : ranges) {
-    for (std::uint32_t j = first; j < last; ++j) each(xyz[j]);
+  for (const StepCells::Span& s : spans) {
+    for (std::uint32_t j = s.first; j < s.last; ++j) each(xyz[j]);
   }
 }
 
-// The plane of the ground around cell (cx, cy); false when it holds too few points to fit one.
-bool FitAround(const StepCells& cells, std::int64_t cx, std::int64_t cy, const Eigen::Vector3f& o,
-               StepPlane& plane) {
-  const AroundRanges ranges = RangesAround(cells, cx, cy);
+// The plane of the ground of `spans`, about o; false when they hold too few points to fit one.
+bool FitPlane(const StepCells& cells, const AroundSpans& spans, const Eigen::Vector3f& o,
+              StepPlane& plane) {
   plane.o = o.cast<double>();
-  // Raw moments about o (within a metre of it, so the central ones lose nothing to cancellation).
+  // Raw moments about o (within a metre of it, so the central ones lose nothing to cancellation),
+  // two at a time: each lane adds the same products in the same order as one sum on its own.
+  using Pair = double __attribute__((vector_size(16)));
   std::size_t n = 0;
-  double sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
-  ForAround(cells, ranges, [&](const Eigen::Vector3f& q) {
+  Pair s_x_y = {0, 0}, s_xx_yy = {0, 0}, s_xz_yz = {0, 0}, s_z_xy = {0, 0};
+  ForAround(cells, spans, [&](const Eigen::Vector3f& q) {
     const double x = q.x() - o.x(), y = q.y() - o.y(), z = q.z() - o.z();
-    sx += x;
-    sy += y;
-    sz += z;
-    sxx += x * x;
-    sxy += x * y;
-    syy += y * y;
-    sxz += x * z;
-    syz += y * z;
+    const Pair xy = {x, y};
+    s_x_y += xy;
+    s_xx_yy += xy * xy;
+    s_xz_yz += xy * z;
+    s_z_xy += Pair{z, x * y};
     ++n;
   });
+  double sx = s_x_y[0], sy = s_x_y[1], sz = s_z_xy[0];
+  double sxx = s_xx_yy[0], sxy = s_z_xy[1], syy = s_xx_yy[1], sxz = s_xz_yz[0], syz = s_xz_yz[1];
   if (n < kMinNeighbours) return false;
   const double count = static_cast<double>(n);
   plane.mx = sx / count;
@@ -178,12 +200,37 @@ bool FitAround(const StepCells& cells, std::int64_t cx, std::int64_t cy, const E
     plane.a = (sxz * syy - syz * sxy) / det;
     plane.b = (syz * sxx - sxz * sxy) / det;
   }
-  ForAround(cells, ranges, [&](const Eigen::Vector3f& q) {
+  return true;
+}
+
+// Whether the cells' extents alone keep the spread of the plane's residuals within `most`. The
+// plane is linear, so over a cell a residual lies between the extent's corners' bounds; the
+// spread of all is at most that of the cells' bounds. The bound is taken 1e-9 m wider, far above
+// the double rounding of residuals of points within metres of o, so that it never passes where
+// the residuals computed point by point would spread wider.
+bool SpreadBoundedBy(const AroundSpans& spans, const StepPlane& plane, double most) {
+  double highest = -std::numeric_limits<double>::infinity();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const StepCells::Span& s : spans) {
+    if (s.extent == nullptr) continue;
+    const Eigen::Vector3d lo = s.extent->lo.cast<double>() - plane.o;
+    const Eigen::Vector3d hi = s.extent->hi.cast<double>() - plane.o;
+    const double ax_lo = plane.a * lo.x(), ax_hi = plane.a * hi.x();
+    const double by_lo = plane.b * lo.y(), by_hi = plane.b * hi.y();
+    highest = std::max(highest, hi.z() - std::min(ax_lo, ax_hi) - std::min(by_lo, by_hi));
+    lowest = std::min(lowest, lo.z() - std::max(ax_lo, ax_hi) - std::max(by_lo, by_hi));
+  }
+  return highest - lowest + 1e-9 <= most;
+}
+
+// The residuals' least and greatest over the spans' points, into plane.lo and plane.hi (which
+// start at 0).
+void SpreadOf(const StepCells& cells, const AroundSpans& spans, StepPlane& plane) {
+  ForAround(cells, spans, [&](const Eigen::Vector3f& q) {
     const double r = plane.Residual(q);
     plane.lo = std::min(plane.lo, r);
     plane.hi = std::max(plane.hi, r);
   });
-  return true;
 }
 
 }  // namespace
@@ -205,7 +252,9 @@ std::vector<bool> FindSteps(const std::vector<Eigen::Vector3f>& points,
       StepPlane plane;
       const Eigen::Vector3f o((static_cast<float>(cx) + 0.5f) * cell,
                               (static_cast<float>(cy) + 0.5f) * cell, cells.xyz()[first].z());
-      if (!FitAround(cells, cx, cy, o, plane)) continue;
+      const AroundSpans spans = SpansAround(cells, cx, cy);
+      if (!FitPlane(cells, spans, o, plane) || SpreadBoundedBy(spans, plane, max_step)) continue;
+      SpreadOf(cells, spans, plane);
       const double spread = plane.hi - plane.lo;
       if (spread <= max_step) continue;
       for (std::uint32_t j = first; j < last; ++j) {

@@ -49,6 +49,31 @@ TEST(Steps, NoneOnSlopesAndNoisyGround) {
   EXPECT_EQ(Count(FindSteps(hill.points, hill.ground, kRadius, kHusky)), 0);
 }
 
+// A kerb a centimetre above max_step, on flat ground and on a slope (where the plane takes up
+// the slope and the kerb stands out of it), is a step along its edge: the cells' extents, which
+// rule most cells out before their residuals are worked out, must not rule these out. None is
+// found away from the edge.
+TEST(Steps, AKerbJustAboveMaxStepIsAStepOnTheFlatAndOnASlope) {
+  for (const float slope : {0.0f, 0.36f}) {
+    const Cloud c = Ground([&](float x, float y) {
+      return slope * x + 0.1f * y + (x > 0.0f ? kHusky + 0.01f : 0.0f);
+    });
+    const std::vector<bool> step = FindSteps(c.points, c.ground, kRadius, kHusky);
+    int at_edge = 0, edge = 0, away = 0;
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const float x = c.points[i].x();
+      if (std::abs(c.points[i].y()) > 2.5f) continue;
+      if (std::abs(x - 0.05f) < 0.1f) {
+        at_edge += step[i];
+        ++edge;
+      }
+      if (std::abs(x) > 0.6f && std::abs(x) < 2.5f) away += step[i];
+    }
+    EXPECT_EQ(away, 0) << slope;
+    EXPECT_GT(at_edge, edge / 2) << slope;
+  }
+}
+
 TEST(Steps, ARootIsAStepAndTheGroundBesideItIsNot) {
   // A root 13 cm high and 20 cm wide along y = 0 (the forest: roots up to 13 cm).
   const Cloud c = Ground([](float, float y) { return std::abs(y) < 0.1f ? 0.13f : 0.0f; });
