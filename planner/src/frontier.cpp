@@ -1,6 +1,7 @@
 #include "autoscan/planner/frontier.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -86,11 +87,14 @@ void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points, const std::v
   if (ground.size() != points.size()) {
     throw PlannerInputError("frontier: one ground flag per point is needed");
   }
+  // Each finite point's cell, worked out once for the bounds and the passes below.
+  std::vector<std::array<long, 2>> cell(points.size());
   long x0 = std::numeric_limits<long>::max(), y0 = x0, x1 = std::numeric_limits<long>::min();
   long y1 = x1;
-  for (const Eigen::Vector3f& p : points) {
-    if (!p.allFinite()) continue;
-    const long ix = Index(p.x()), iy = Index(p.y());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) continue;
+    const long ix = Index(points[i].x()), iy = Index(points[i].y());
+    cell[i] = {ix, iy};
     x0 = std::min(x0, ix);
     x1 = std::max(x1, ix);
     y0 = std::min(y0, iy);
@@ -110,12 +114,11 @@ void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points, const std::v
   // obstacle point is judged against the batch's ground around it (as Overhead() judges it).
   const long width = x1 - x0 + 1, height = y1 - y0 + 1;
   std::vector<Cell> batch(static_cast<std::size_t>(width * height));
-  const auto cell_of = [&](const Eigen::Vector3f& p) {
-    return static_cast<std::size_t>((Index(p.y()) - y0) * width + Index(p.x()) - x0);
+  const auto cell_of = [&](std::size_t i) {
+    return static_cast<std::size_t>((cell[i][1] - y0) * width + cell[i][0] - x0);
   };
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (ground[i] && points[i].allFinite())
-      Merge(batch[cell_of(points[i])], kGround, points[i].z());
+    if (ground[i] && points[i].allFinite()) Merge(batch[cell_of(i)], kGround, points[i].z());
   }
   std::vector<float> reference;  // per cell, the least ground of it and its 8 neighbours
   if (overhead > 0.0f) {
@@ -134,7 +137,7 @@ void FrontierGrid::Mark(const std::vector<Eigen::Vector3f>& points, const std::v
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (ground[i] || !points[i].allFinite()) continue;
-    const std::size_t k = cell_of(points[i]);
+    const std::size_t k = cell_of(i);
     if (!reference.empty() && points[i].z() > reference[k] + overhead) continue;
     Merge(batch[k], kObstacle, points[i].z());
   }
