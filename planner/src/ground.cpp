@@ -77,8 +77,10 @@ float EnvelopeAt(const std::vector<Eigen::Vector3f>& lowest, int nx, int ny, int
 // return) carries the envelope out to wide_window: a ground cell whose lowest return stands
 // higher above a coarse cell's lowest than the slope allows over their distance is not ground,
 // nor are its points. Per fine cell (its lowest return stands for it), a bound that can only keep
-// more points as ground than a per-point test would.
-void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundParams& p, float slope,
+// more points as ground than a per-point test would. The fine cells are the split's grid over
+// [lo, hi], each point's in cell_of.
+void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points,
+                     const std::vector<std::size_t>& cell_of, const GroundParams& p, float slope,
                      const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, core::ThreadPool* pool,
                      Flags& ground) {
   const float inf = std::numeric_limits<float>::infinity();
@@ -103,7 +105,7 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
     Eigen::Vector3f& c = coarse[index(q, p.window, mx, my, cx, cy)];
     if (q.z() < c.z()) c = q;
     if (!ground[i]) continue;
-    Eigen::Vector3f& f = fine[index(q, p.cell, nx, ny, cx, cy)];
+    Eigen::Vector3f& f = fine[cell_of[i]];
     if (q.z() < f.z()) f = q;
   }
   const int reach = static_cast<int>(std::ceil(p.wide_window / p.window));
@@ -120,11 +122,10 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const GroundPar
     }
   });
   core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
-    int px = 0, py = 0;
     for (std::size_t i = begin; i < end; ++i) {
       if (!ground[i]) continue;
       const Eigen::Vector3f& q = points[i];
-      const std::size_t k = index(q, p.cell, nx, ny, px, py);
+      const std::size_t k = cell_of[i];
       const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
       if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = 0;
     }
@@ -208,18 +209,27 @@ Grid GridOver(const std::vector<Eigen::Vector3f>& points, float cell) {
   return g;
 }
 
+// Each point's cell of g.
+std::vector<std::size_t> CellsOf(const std::vector<Eigen::Vector3f>& points, const Grid& g) {
+  std::vector<std::size_t> cells(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) cells[i] = g.CellOf(points[i]);
+  return cells;
+}
+
 // Each cell's lowest return (with where it is) and its highest return's height.
 struct CellExtremes {
   std::vector<Eigen::Vector3f> lowest;  // z = inf for an empty cell
   std::vector<float> highest;
 };
 
-CellExtremes ExtremesPerCell(const std::vector<Eigen::Vector3f>& points, const Grid& g) {
+CellExtremes ExtremesPerCell(const std::vector<Eigen::Vector3f>& points,
+                             const std::vector<std::size_t>& cell_of, const Grid& g) {
   CellExtremes e;
   e.lowest.assign(g.size(), Eigen::Vector3f(0.0f, 0.0f, kInf));
   e.highest.assign(g.size(), -kInf);
-  for (const Eigen::Vector3f& q : points) {
-    const std::size_t c = g.CellOf(q);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& q = points[i];
+    const std::size_t c = cell_of[i];
     Eigen::Vector3f& l = e.lowest[c];
     if (q.z() < l.z()) l = q;
     e.highest[c] = std::max(e.highest[c], q.z());
@@ -308,7 +318,8 @@ std::vector<Plane> LocalPlanes(const CellExtremes& cells, const std::vector<floa
 // least term plus the tolerance is the least of each term plus it: the point has to lie within
 // tolerance of every term, and a neighbour's envelope (a term's lower bound) clears it without
 // the distance when the point is within tolerance of that envelope already.
-void SplitPoints(const std::vector<Eigen::Vector3f>& points, const Grid& g,
+void SplitPoints(const std::vector<Eigen::Vector3f>& points,
+                 const std::vector<std::size_t>& cell_of, const Grid& g,
                  const std::vector<Eigen::Vector3f>& lowest, const std::vector<float>& envelope,
                  const std::vector<Plane>& planes, const GroundParams& p, float slope,
                  core::ThreadPool* pool, Flags& ground) {
@@ -317,7 +328,7 @@ void SplitPoints(const std::vector<Eigen::Vector3f>& points, const Grid& g,
   };
   const auto split = [&](std::size_t i) {
     const Eigen::Vector3f& q = points[i];
-    const std::size_t c = g.CellOf(q);
+    const std::size_t c = cell_of[i];
     const Plane& plane = planes[c];
     if (plane.valid) {
       const Eigen::Vector2f d = q.head<2>() - plane.origin;
@@ -384,12 +395,15 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   if (points.empty()) return {};
   Flags ground(points.size(), 0);
   const Grid grid = GridOver(points, p.cell);
-  const CellExtremes cells = ExtremesPerCell(points, grid);
+  const std::vector<std::size_t> cell_of = CellsOf(points, grid);
+  const CellExtremes cells = ExtremesPerCell(points, cell_of, grid);
   const float slope = std::tan(p.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   const std::vector<float> envelope = Envelopes(cells.lowest, grid, p, slope, pool);
   const std::vector<Plane> planes = LocalPlanes(cells, envelope, grid, p, slope, pool);
-  SplitPoints(points, grid, cells.lowest, envelope, planes, p, slope, pool, ground);
-  if (p.wide_window > p.window) RejectWideRoofs(points, p, slope, grid.lo, grid.hi, pool, ground);
+  SplitPoints(points, cell_of, grid, cells.lowest, envelope, planes, p, slope, pool, ground);
+  if (p.wide_window > p.window) {
+    RejectWideRoofs(points, cell_of, p, slope, grid.lo, grid.hi, pool, ground);
+  }
   if (p.column_cell > 0.0f) RejectColumnFeet(points, p, grid, pool, ground);
   return std::vector<bool>(ground.begin(), ground.end());
 }
