@@ -289,8 +289,11 @@ std::vector<bool> FindDrops(const std::vector<Eigen::Vector3f>& points,
   };
   const float inf = std::numeric_limits<float>::infinity();
   std::vector<float> lowest(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), inf);
+  std::vector<std::size_t> cell_of(points.size(), 0);  // each ground point's, worked out once
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (ground[i]) lowest[index(points[i])] = std::min(lowest[index(points[i])], points[i].z());
+    if (!ground[i]) continue;
+    cell_of[i] = index(points[i]);
+    lowest[cell_of[i]] = std::min(lowest[cell_of[i]], points[i].z());
   }
   // Per cell, the height above which its ground is on a rim: the least over the cells within
   // reach of (their lowest ground + what the robot could climb from there).
@@ -334,7 +337,7 @@ std::vector<bool> FindDrops(const std::vector<Eigen::Vector3f>& points,
     }
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (ground[i]) drop[i] = points[i].z() > rim[index(points[i])];
+    if (ground[i]) drop[i] = points[i].z() > rim[cell_of[i]];
   }
   return drop;
 }
