@@ -42,13 +42,14 @@ target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 
 autoscan_add_test_suite(planner_tests
   SOURCES planner/fractal_test.cpp planner/frontier_test.cpp planner/geodesic_test.cpp
-          planner/ground_test.cpp planner/guidance_test.cpp planner/point_index_test.cpp
+          planner/ground_test.cpp planner/guidance_test.cpp planner/horizontal_test.cpp
+          planner/point_index_test.cpp
           planner/refine_test.cpp planner/scan_planner_test.cpp planner/split_cells_test.cpp
           planner/steps_test.cpp planner/support_grid_test.cpp planner/tour_test.cpp
           planner/baselines_test.cpp planner/fermat_spiral_test.cpp
           planner/stanley_test.cpp planner/tracker_test.cpp planner/visibility_test.cpp
   LIBRARIES autoscan::planner)
-# The support grid is private to planner/: planner/src too.
+# The support grid and the horizontal radius test are private to planner/: planner/src too.
 target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
 autoscan_add_test_suite(render_tests

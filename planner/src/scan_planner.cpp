@@ -12,6 +12,7 @@
 #include "autoscan/core/voxel_key.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/steps.h"
+#include "horizontal.h"
 #include "support_grid.h"
 
 namespace autoscan::planner {
@@ -36,10 +37,6 @@ std::vector<std::size_t> Thin(const std::vector<Eigen::Vector3f>& points,
     if (added) kept.push_back(i);
   }
   return kept;
-}
-
-float Horizontal(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  return (a - b).head<2>().norm();
 }
 
 }  // namespace
@@ -211,8 +208,9 @@ NearCells SplitCellsNear(const SplitCells& cells, const std::vector<Eigen::Vecto
                          const Eigen::Vector3f& robot, float radius, const GroundParams& params,
                          core::ThreadPool* pool) {
   NearCells near;
+  const HorizontalWithin within(radius);
   near.cells = core::ParallelFilter(pool, cells.cells(), kBlock, [&](std::size_t k) {
-    return Horizontal(positions[cells.Representative(k)], robot) <= radius;
+    return within(positions[cells.Representative(k)], robot);
   });
   std::vector<Eigen::Vector3f> pts;
   pts.reserve(near.cells.size());
@@ -337,6 +335,7 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
       FindDrops(pts, ground, params_.ground.cell, params_.ground.drop_reach,
                 params_.geodesic.max_step, params_.geodesic.max_slope_deg);
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
+  const HorizontalWithin in_area(sigma);
   for (std::size_t k = 0; k < near.size(); ++k) {
     ground[k] = ground[k] && !steps[k] && !drops[k];
     const std::size_t i = near[k];
@@ -348,7 +347,7 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
     }
     if (!ground[k]) {
       near_obstacle_all.push_back(i);
-    } else if (Horizontal(pts[k], c.robot) <= sigma) {
+    } else if (in_area(pts[k], c.robot)) {
       area_ground_all.push_back(i);
     }
   }
