@@ -30,6 +30,9 @@ double Ms(Clock::time_point since) {
 std::vector<std::size_t> Thin(const std::vector<Eigen::Vector3f>& points,
                               const std::vector<std::size_t>& candidates, float voxel) {
   core::VoxelIndex seen;  // open addressing: no allocation per voxel
+  // Room for a quarter of the candidates (the map's 0.1 m voxels thin to cells of 0.2-0.75 m):
+  // the index grows a few times less on the way, without a table far larger than it needs.
+  seen.Reserve(candidates.size() / 4);
   std::vector<std::size_t> kept;
   for (const std::size_t i : candidates) {
     bool added = false;

@@ -23,5 +23,34 @@ TEST(VoxelIndex, FindSeesStoredKeysOnlyAfterGrowth) {
   EXPECT_EQ(index.Find(VoxelKey({-0.1f, -1.0f, 0}, 0.5f)), nullptr);
 }
 
+// Reserving room rehashes what is stored: every key is still found, with its value, and the keys
+// added after it are found too.
+TEST(VoxelIndex, ReserveKeepsTheStoredKeys) {
+  VoxelIndex index;
+  bool added = false;
+  const auto key = [](std::uint32_t i) {
+    return VoxelKey({0.3f * static_cast<float>(i % 97) + 0.15f,
+                     0.3f * static_cast<float>(i / 97) + 0.15f, 1.0f},
+                    0.3f);
+  };
+  for (std::uint32_t i = 0; i < 500; ++i) index.FindOrAdd(key(i), i, added);
+  index.Reserve(3000);
+  const std::size_t reserved = index.capacity();
+  EXPECT_GE(reserved, 6000u);
+  for (std::uint32_t i = 500; i < 3000; ++i) index.FindOrAdd(key(i), i, added);
+  EXPECT_EQ(index.capacity(), reserved);  // no growth on the way
+  EXPECT_EQ(index.size(), 3000u);
+  for (std::uint32_t i = 0; i < 3000; ++i) {
+    const std::uint32_t* v = index.Find(key(i));
+    ASSERT_NE(v, nullptr) << i;
+    EXPECT_EQ(*v, i);
+  }
+  EXPECT_EQ(index.Find(key(3000)), nullptr);
+  index.Reserve(10);  // less than it holds: nothing changes
+  EXPECT_EQ(index.capacity(), reserved);
+  EXPECT_EQ(index.size(), 3000u);
+  EXPECT_NE(index.Find(key(2999)), nullptr);
+}
+
 }  // namespace
 }  // namespace autoscan::core

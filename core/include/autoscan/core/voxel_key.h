@@ -60,6 +60,12 @@ class VoxelIndex {
     if (!slots_.empty()) __builtin_prefetch(&slots_[Slot(key)]);
   }
   std::size_t size() const { return size_; }
+  /// Room for `n` keys without growing on the way.
+  void Reserve(std::size_t n) {
+    while (2 * n > slots_.size()) Grow();
+  }
+  /// Slots in the table (it grows when half of them would be taken).
+  std::size_t capacity() const { return slots_.size(); }
 
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // VoxelKey uses 63 bits
