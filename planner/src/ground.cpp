@@ -317,7 +317,8 @@ std::vector<Plane> LocalPlanes(const CellExtremes& cells, const std::vector<floa
 // 8 neighbouring cells' lowest returns) and above its cell's plane. Rounding is monotone, so the
 // least term plus the tolerance is the least of each term plus it: the point has to lie within
 // tolerance of every term, and a neighbour's envelope (a term's lower bound) clears it without
-// the distance when the point is within tolerance of that envelope already.
+// the distance when the point is within tolerance of that envelope already; within tolerance of
+// the least envelope of the 9 cells, it clears them all at once.
 void SplitPoints(const std::vector<Eigen::Vector3f>& points,
                  const std::vector<std::size_t>& cell_of, const Grid& g,
                  const std::vector<Eigen::Vector3f>& lowest, const std::vector<float>& envelope,
@@ -326,6 +327,7 @@ void SplitPoints(const std::vector<Eigen::Vector3f>& points,
   const auto within = [&](const Eigen::Vector3f& q, float term) {
     return q.z() <= term + p.tolerance;
   };
+  const std::vector<float> least = detail::SquareMinimum(envelope, g.nx, g.ny, 1);
   const auto split = [&](std::size_t i) {
     const Eigen::Vector3f& q = points[i];
     const std::size_t c = cell_of[i];
@@ -333,6 +335,10 @@ void SplitPoints(const std::vector<Eigen::Vector3f>& points,
     if (plane.valid) {
       const Eigen::Vector2f d = q.head<2>() - plane.origin;
       if (!within(q, plane.coeff.x() + plane.coeff.y() * d.x() + plane.coeff.z() * d.y())) return;
+    }
+    if (within(q, least[c])) {
+      ground[i] = 1;
+      return;
     }
     const int cx = static_cast<int>(c % g.nx), cy = static_cast<int>(c / g.nx);
     for (int y = std::max(0, cy - 1); y <= std::min(g.ny - 1, cy + 1); ++y) {

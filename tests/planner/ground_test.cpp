@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <random>
 
 #include "autoscan/core/thread_pool.h"
@@ -177,6 +178,41 @@ TEST(Ground, TheColumnTestTakesExactlyTheGroundWithReturnsInTheBand) {
   EXPECT_GT(judged, 1400);  // of the patch's 1600
   EXPECT_GT(taken, 100);
   EXPECT_GT(kept_under_canopy, 10);
+}
+
+// Where too few cells lie around for a local plane (posts 1 m apart, each at the start of its
+// cell of 0.5 m, so that no two share a cell or touch), the envelope's cones alone decide: a
+// return right above a post's foot is ground up to the tolerance and not beyond it, one displaced
+// sideways gets the slope's allowance over its distance from the foot as well.
+TEST(Ground, WithoutAPlaneTheConesDecide) {
+  const GroundParams p{.wide_window = 0.0f, .column_cell = 0.0f};
+  const float slope = std::tan(p.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
+  std::vector<Eigen::Vector3f> points;
+  struct Case {
+    std::size_t index;
+    bool ground;
+  };
+  std::vector<Case> cases;
+  for (int i = 0; i < 8; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      const Eigen::Vector3f foot(1.0f * i + 0.25f, 1.0f * j + 0.25f, 0.02f * (i + j));
+      points.push_back(foot);
+      cases.push_back({points.size() - 1, true});
+      const auto add = [&](const Eigen::Vector3f& q, bool ground) {
+        points.push_back(q);
+        cases.push_back({points.size() - 1, ground});
+      };
+      add(foot + Eigen::Vector3f(0.0f, 0.0f, p.tolerance - 0.01f), true);
+      add(foot + Eigen::Vector3f(0.0f, 0.0f, p.tolerance + 0.03f), false);
+      const float sideways = 0.3f;
+      add(foot + Eigen::Vector3f(sideways, 0.0f, p.tolerance + slope * sideways - 0.02f), true);
+      add(foot + Eigen::Vector3f(0.0f, sideways, p.tolerance + slope * sideways + 0.03f), false);
+    }
+  }
+  const std::vector<bool> split = SegmentGround(points, p);
+  for (const Case& c : cases) {
+    EXPECT_EQ(split[c.index], c.ground) << points[c.index].transpose();
+  }
 }
 
 TEST(Ground, BadInputIsRejected) {
