@@ -179,6 +179,11 @@ class PlannerBench {
   std::unique_ptr<sim::RayCaster> caster_;
   std::vector<std::vector<double>> ms_ =
       std::vector<std::vector<double>>(planner::StageTimes::kNames.size());
+  // Per part of the ground stage and of the path graph's build (planner::PartTimes), per cycle.
+  std::vector<std::vector<double>> ground_parts_ =
+      std::vector<std::vector<double>>(planner::PartTimes::kGroundNames.size());
+  std::vector<std::vector<double>> graph_parts_ =
+      std::vector<std::vector<double>>(planner::PartTimes::kGraphNames.size());
   std::vector<double> area_ground_, area_obstacles_, map_points_, split_voxels_, split_points_;
   std::vector<std::string> statuses_;
   double start_ = 0, next_plan_ = 0;
@@ -292,6 +297,10 @@ void PlannerBench::Plan() {
   const planner::PlanResult r = planner_->Plan(robot, t, 1e9);
   const auto values = r.ms.Values();
   for (std::size_t k = 0; k < values.size(); ++k) ms_[k].push_back(values[k]);
+  for (std::size_t k = 0; k < r.parts.ground.size(); ++k)
+    ground_parts_[k].push_back(r.parts.ground[k]);
+  for (std::size_t k = 0; k < r.parts.graph.size(); ++k)
+    graph_parts_[k].push_back(r.parts.graph[k]);
   area_ground_.push_back(static_cast<double>(r.area_ground));
   area_obstacles_.push_back(static_cast<double>(r.area_obstacles));
   split_voxels_.push_back(static_cast<double>(r.split_voxels));
@@ -347,6 +356,22 @@ int PlannerBench::Report() const {
     std::printf("  %-14s %9.1f %9.1f %9.1f\n", names[k], m.median, m.p95, m.max);
     report["ms"][names[k]] = {{"median", m.median}, {"p95", m.p95}, {"max", m.max}};
   }
+  // The two stages' parts, medians on one line each.
+  const auto parts = [&](const char* title, const auto& part_names,
+                         const std::vector<std::vector<double>>& ms, nlohmann::json& out) {
+    std::string line;
+    for (std::size_t k = 0; k < part_names.size(); ++k) {
+      const double median = core::SpreadOf(ms[k]).median;
+      char part[64];
+      std::snprintf(part, sizeof part, "%s%s %.1f", k == 0 ? "" : ", ", part_names[k], median);
+      line += part;
+      out[part_names[k]] = median;
+    }
+    std::printf("  %s by part (median ms): %s\n", title, line.c_str());
+  };
+  parts("ground", planner::PartTimes::kGroundNames, ground_parts_, report["ms_parts"]["ground"]);
+  parts("path graph build (in geodesic)", planner::PartTimes::kGraphNames, graph_parts_,
+        report["ms_parts"]["path_graph"]);
   const core::Spread g = core::SpreadOf(area_ground_), ob = core::SpreadOf(area_obstacles_),
                      mp = core::SpreadOf(map_points_);
   std::printf(

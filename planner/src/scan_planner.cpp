@@ -1,6 +1,7 @@
 #include "autoscan/planner/scan_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -25,6 +26,21 @@ using Clock = std::chrono::steady_clock;
 double Ms(Clock::time_point since) {
   return 1e3 * std::chrono::duration<double>(Clock::now() - since).count();
 }
+
+// The wall time of consecutive parts of a stage: each call gives the milliseconds since the last
+// (or since construction).
+class Laps {
+ public:
+  double operator()() {
+    const Clock::time_point now = Clock::now();
+    const double ms = 1e3 * std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  Clock::time_point last_ = Clock::now();
+};
 
 // One point per voxel (the first in order): indices into `points`.
 std::vector<std::size_t> Thin(const std::vector<Eigen::Vector3f>& points,
@@ -75,7 +91,8 @@ struct ScanPlanner::CycleGraph {
   PointIndex obstacles;
   GroundGraph graph;
   SupportGrid support;
-  double ms = 0.0;  // the build's own time
+  double ms = 0.0;                                            // the build's own time
+  std::array<double, PartTimes::kGraphNames.size()> parts{};  // and its parts'
 };
 
 ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint8_t>& labels,
@@ -83,6 +100,8 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint
                                                      const Eigen::Vector3f& robot,
                                                      const PlannerParams& params) {
   const auto start = Clock::now();
+  Laps lap;
+  std::array<double, PartTimes::kGraphNames.size()> parts{};
   // Points the ground split has not seen yet (never within 1.5 sigma of the robot at a plan) are
   // neither: counted as obstacles they would fence the scanned ground's rim off.
   std::vector<std::size_t> all_ground, all_obstacles;
@@ -92,8 +111,11 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint
   std::vector<Eigen::Vector3f> graph_obstacles;
   for (const std::size_t i : Thin(positions, all_obstacles, params.obstacle_voxel))
     graph_obstacles.push_back(positions[i]);
+  parts[0] = lap();
   PointIndex obstacles(std::move(graph_obstacles));
+  parts[1] = lap();
   SupportGrid support(positions, all_ground, params.support_radius);
+  parts[2] = lap();
   // The ground under and around the robot is out of the LiDAR's view (closer than the lowest
   // beam reaches) but the robot stands on it: fill that disc with nodes at the robot's height,
   // where seen ground 1 m farther out in the same direction vouches for it (no ground past a
@@ -125,8 +147,10 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint
   for (const Eigen::Vector3f& b : blind) {
     if (Horizontal(b, robot) <= kHalfLength || support.Around(b)) graph_nodes.push_back(b);
   }
+  parts[3] = lap();
   GroundGraph graph(std::move(graph_nodes), obstacles, params.geodesic);
-  return {std::move(obstacles), std::move(graph), std::move(support), Ms(start)};
+  parts[4] = lap();
+  return {std::move(obstacles), std::move(graph), std::move(support), Ms(start), parts};
 }
 
 ScanPlanner::ScanPlanner(const PlannerParams& params)
@@ -258,6 +282,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
       params_.rule == TargetRule::kFrontier) {
     const CycleGraph built = cycle.graph_build.get();
     result.ms.geodesic = built.ms;
+    result.parts.graph = built.parts;
     Timed(result.ms.tour, [&] {
       if (params_.rule == TargetRule::kRandomWalk) {
         ChooseWalkGoal(cycle, built.graph, result);
@@ -277,6 +302,7 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
   Timed(result.ms.observability, [&] { ObservabilityField(cycle); });
   Timed(result.ms.sites, [&] { UpdateSites(cycle); });
   const CycleGraph built = cycle.graph_build.get();
+  result.parts.graph = built.parts;
   Timed(result.ms.sites, [&] {
     active_ = KeepRewarding(active_, built.obstacles);
     result.sites = active_;
@@ -313,6 +339,8 @@ PlanResult ScanPlanner::Plan(const Eigen::Vector3f& robot, double t, double rema
 // built from the labels on a thread of its own meanwhile (inline for one thread).
 void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   const float sigma = params_.guidance.sigma;
+  Laps lap;
+  std::array<double, PartTimes::kGroundNames.size()>& parts = result.parts.ground;
   std::vector<MapPoint>& mp = map_.points();
   positions_.resize(mp.size());
   labels_.resize(mp.size(), kUnlabelled);
@@ -330,13 +358,16 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
     pts.push_back(c.positions[i]);
     ground.push_back(cells.split[split_cells_.CellOf(i)] == kGround);
   }
+  parts[0] = lap();
   // Ground on a step higher than the robot climbs, or on a drop's rim, is an obstacle: voxel by
   // voxel, as a step's edge is narrower than a split cell.
   const std::vector<bool> steps =
       FindSteps(pts, ground, params_.ground.step_radius, params_.geodesic.max_step, pool_.get());
+  parts[1] = lap();
   const std::vector<bool> drops =
       FindDrops(pts, ground, params_.ground.cell, params_.ground.drop_reach,
                 params_.geodesic.max_step, params_.geodesic.max_slope_deg);
+  parts[2] = lap();
   std::vector<std::size_t> area_ground_all, near_obstacle_all;
   const HorizontalWithin in_area(sigma);
   for (std::size_t k = 0; k < near.size(); ++k) {
@@ -360,11 +391,14 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   c.graph_build = std::async(beside ? std::launch::async : std::launch::deferred, [this, &c] {
     return BuildCycleGraph(c.labels, c.positions, c.robot, params_);
   });
+  parts[3] = lap();
   frontier_.Mark(pts, ground, params_.frontier.overhead);
+  parts[4] = lap();
   c.area = Thin(c.positions, area_ground_all, params_.planning_voxel);
   c.obstacle_ids = Thin(c.positions, near_obstacle_all, params_.obstacle_voxel);
   for (const std::size_t i : c.area) c.ground_pts.push_back(c.positions[i]);
   for (const std::size_t i : c.obstacle_ids) c.obstacle_pts.push_back(c.positions[i]);
+  parts[5] = lap();
   result.area_ground = c.ground_pts.size();
   result.area_obstacles = c.obstacle_pts.size();
   result.split_voxels = near.size();

@@ -350,6 +350,15 @@ TEST(Cli, BenchPlannerScoresVisibilityByRangeAndSurface) {
   const double recall = m["visibility_recall"].get<double>();
   EXPECT_GT(recall, 0.0);
   EXPECT_LE(recall, 1.0);
+  // The ground stage's and the path graph's parts, printed and in the report.
+  EXPECT_NE(r.output.find("  ground by part (median ms): envelope "), std::string::npos)
+      << r.output;
+  for (const char* part : {"envelope", "steps", "drops", "labels", "frontier", "thinning"}) {
+    EXPECT_GE(m["ms_parts"]["ground"][part].get<double>(), 0.0) << part;
+  }
+  for (const char* part : {"obstacles", "obstacle index", "support", "nodes", "edges"}) {
+    EXPECT_GE(m["ms_parts"]["path_graph"][part].get<double>(), 0.0) << part;
+  }
 }
 
 TEST(Cli, RenderWritesAPngOrRefusesBadInput) {

@@ -50,6 +50,20 @@ TEST(ScanPlanner, PlansAClearPathToASite) {
                           r.ms.tour, r.ms.geodesic, r.ms.fractal, r.ms.refinement})
     EXPECT_GE(ms, 0.0);
   EXPECT_GE(r.ms.total, r.ms.observability);
+  // The parts of the ground stage and of the path graph's build lie within their stages.
+  double ground_parts = 0, graph_parts = 0;
+  for (const double ms : r.parts.ground) {
+    EXPECT_GE(ms, 0.0);
+    ground_parts += ms;
+  }
+  for (const double ms : r.parts.graph) {
+    EXPECT_GE(ms, 0.0);
+    graph_parts += ms;
+  }
+  EXPECT_GT(ground_parts, 0.0);
+  EXPECT_GT(graph_parts, 0.0);
+  EXPECT_LE(ground_parts, r.ms.ground + 1e-6);
+  EXPECT_LE(graph_parts, r.ms.geodesic + 1e-6);
   // Confidence is 1 - tau where the field was computed.
   const std::vector<float> confidence = planner.Confidence();
   ASSERT_EQ(confidence.size(), planner.map().size());

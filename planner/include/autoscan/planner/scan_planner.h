@@ -127,6 +127,21 @@ struct StageTimes {
   }
 };
 
+/// Milliseconds per part of the ground stage and of the path graph's build (inside `geodesic`),
+/// for profiling: `autoscan bench planner` prints their medians. The ground stage's parts: the
+/// envelope's split (the near filter and the moved voxels included), the step and drop tests,
+/// the labels written, the frontier grid's marks and the planning area's thinning. The path
+/// graph's: the labels partitioned and the obstacles thinned, the obstacle index, the support
+/// grid, the nodes (thinned, supported, the blind disc) and the graph's edges.
+struct PartTimes {
+  static constexpr std::array<const char*, 6> kGroundNames = {"envelope", "steps",    "drops",
+                                                              "labels",   "frontier", "thinning"};
+  static constexpr std::array<const char*, 5> kGraphNames = {"obstacles", "obstacle index",
+                                                             "support", "nodes", "edges"};
+  std::array<double, kGroundNames.size()> ground{};
+  std::array<double, kGraphNames.size()> graph{};
+};
+
 struct PlanResult {
   PlanStatus status = PlanStatus::kDoneNoSites;
   std::string reason;
@@ -144,6 +159,7 @@ struct PlanResult {
   std::size_t frontier_cells = 0;         // unknown cells beside scanned ground, inside the region
   std::vector<Eigen::Vector3f> frontier;  // the ground cells they border (those that count)
   StageTimes ms;
+  PartTimes parts;
   std::size_t area_ground = 0, area_obstacles = 0;  // points in the planning area
   // The map voxels the ground split labelled (near the robot) and the points its envelope ran
   // on (one per split cell, planner.split-voxel).
