@@ -72,66 +72,6 @@ float EnvelopeAt(const std::vector<Eigen::Vector3f>& lowest, int nx, int ny, int
   return e;
 }
 
-// A flat roof wider than twice the window has nothing lower within the window of its middle, so
-// the envelope takes it for ground. A coarse grid (cells of `window`, each keeping its lowest
-// return) carries the envelope out to wide_window: a ground cell whose lowest return stands
-// higher above a coarse cell's lowest than the slope allows over their distance is not ground,
-// nor are its points. Per fine cell (its lowest return stands for it), a bound that can only keep
-// more points as ground than a per-point test would. The fine cells are the split's grid over
-// [lo, hi], each point's in cell_of.
-void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points,
-                     const std::vector<std::size_t>& cell_of, const GroundParams& p, float slope,
-                     const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, core::ThreadPool* pool,
-                     Flags& ground) {
-  const float inf = std::numeric_limits<float>::infinity();
-  const auto grid = [&](float size, int& nx, int& ny) {
-    nx = static_cast<int>((hi.x() - lo.x()) / size) + 1;
-    ny = static_cast<int>((hi.y() - lo.y()) / size) + 1;
-  };
-  int nx = 0, ny = 0, mx = 0, my = 0;
-  grid(p.cell, nx, ny);
-  grid(p.window, mx, my);
-  const auto index = [&](const Eigen::Vector3f& q, float size, int n_x, int n_y, int& cx, int& cy) {
-    cx = std::min(n_x - 1, static_cast<int>((q.x() - lo.x()) / size));
-    cy = std::min(n_y - 1, static_cast<int>((q.y() - lo.y()) / size));
-    return static_cast<std::size_t>(cy) * n_x + cx;
-  };
-  std::vector<Eigen::Vector3f> fine(static_cast<std::size_t>(nx) * ny, Eigen::Vector3f(0, 0, inf));
-  std::vector<Eigen::Vector3f> coarse(static_cast<std::size_t>(mx) * my,
-                                      Eigen::Vector3f(0, 0, inf));
-  int cx = 0, cy = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3f& q = points[i];
-    Eigen::Vector3f& c = coarse[index(q, p.window, mx, my, cx, cy)];
-    if (q.z() < c.z()) c = q;
-    if (!ground[i]) continue;
-    Eigen::Vector3f& f = fine[cell_of[i]];
-    if (q.z() < f.z()) f = q;
-  }
-  const int reach = static_cast<int>(std::ceil(p.wide_window / p.window));
-  const std::vector<ConeOffset> offsets = ConeOffsets(reach, p.window);
-  const std::vector<float> floor = detail::SquareMinimum(Heights(coarse), mx, my, reach);
-  std::vector<float> allowed(fine.size(), inf);  // highest ground at each fine cell's lowest
-  core::ParallelForBlocks(pool, fine.size(), kBlock, [&](std::size_t begin, std::size_t end) {
-    int bx = 0, by = 0;
-    for (std::size_t k = begin; k < end; ++k) {
-      const Eigen::Vector3f& f = fine[k];
-      if (f.z() == inf) continue;
-      const std::size_t b = index(f, p.window, mx, my, bx, by);
-      allowed[k] = EnvelopeAt(coarse, mx, my, bx, by, offsets, floor[b], p.wide_window, slope, f);
-    }
-  });
-  core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      if (!ground[i]) continue;
-      const Eigen::Vector3f& q = points[i];
-      const std::size_t k = cell_of[i];
-      const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
-      if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = 0;
-    }
-  });
-}
-
 // Each point's column (square cells of `cell` metres) and, per column c, the heights of its
 // points in zs[start[c], start[c + 1]) (in point order) and the highest of them.
 struct Columns {
@@ -191,22 +131,29 @@ struct Grid {
   }
 };
 
-Grid GridOver(const std::vector<Eigen::Vector3f>& points, float cell) {
+// Cells of `cell` over [lo, hi].
+Grid GridOver(const Eigen::Vector2f& lo, const Eigen::Vector2f& hi, float cell) {
   Grid g;
   g.cell = cell;
-  g.lo = Eigen::Vector2f(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
-  g.hi = -g.lo;
+  g.lo = lo;
+  g.hi = hi;
+  g.nx = static_cast<int>((hi.x() - lo.x()) / cell) + 1;
+  g.ny = static_cast<int>((hi.y() - lo.y()) / cell) + 1;
+  return g;
+}
+
+Grid GridOver(const std::vector<Eigen::Vector3f>& points, float cell) {
+  Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+  Eigen::Vector2f hi = -lo;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) {
       throw PlannerInputError("ground split: point " + std::to_string(i) +
                               " is not finite; drop NaN points first");
     }
-    g.lo = g.lo.cwiseMin(points[i].head<2>());
-    g.hi = g.hi.cwiseMax(points[i].head<2>());
+    lo = lo.cwiseMin(points[i].head<2>());
+    hi = hi.cwiseMax(points[i].head<2>());
   }
-  g.nx = static_cast<int>((g.hi.x() - g.lo.x()) / cell) + 1;
-  g.ny = static_cast<int>((g.hi.y() - g.lo.y()) / cell) + 1;
-  return g;
+  return GridOver(lo, hi, cell);
 }
 
 // Each point's cell of g.
@@ -214,6 +161,52 @@ std::vector<std::size_t> CellsOf(const std::vector<Eigen::Vector3f>& points, con
   std::vector<std::size_t> cells(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) cells[i] = g.CellOf(points[i]);
   return cells;
+}
+
+// A flat roof wider than twice the window has nothing lower within the window of its middle, so
+// the envelope takes it for ground. A coarse grid (cells of `window`, each keeping its lowest
+// return) carries the envelope out to wide_window: a ground cell whose lowest return stands
+// higher above a coarse cell's lowest than the slope allows over their distance is not ground,
+// nor are its points. Per fine cell (its lowest return stands for it), a bound that can only keep
+// more points as ground than a per-point test would. The fine cells are the split's grid g, each
+// point's in cell_of.
+void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const Grid& g,
+                     const std::vector<std::size_t>& cell_of, const GroundParams& p, float slope,
+                     core::ThreadPool* pool, Flags& ground) {
+  const Grid wide = GridOver(g.lo, g.hi, p.window);
+  std::vector<Eigen::Vector3f> fine(g.size(), Eigen::Vector3f(0, 0, kInf));
+  std::vector<Eigen::Vector3f> coarse(wide.size(), Eigen::Vector3f(0, 0, kInf));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& q = points[i];
+    Eigen::Vector3f& c = coarse[wide.CellOf(q)];
+    if (q.z() < c.z()) c = q;
+    if (!ground[i]) continue;
+    Eigen::Vector3f& f = fine[cell_of[i]];
+    if (q.z() < f.z()) f = q;
+  }
+  const int reach = static_cast<int>(std::ceil(p.wide_window / p.window));
+  const std::vector<ConeOffset> offsets = ConeOffsets(reach, p.window);
+  const std::vector<float> floor = detail::SquareMinimum(Heights(coarse), wide.nx, wide.ny, reach);
+  std::vector<float> allowed(fine.size(), kInf);  // highest ground at each fine cell's lowest
+  core::ParallelForBlocks(pool, fine.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const Eigen::Vector3f& f = fine[k];
+      if (f.z() == kInf) continue;
+      const std::size_t b = wide.CellOf(f);
+      const int bx = static_cast<int>(b % wide.nx), by = static_cast<int>(b / wide.nx);
+      allowed[k] =
+          EnvelopeAt(coarse, wide.nx, wide.ny, bx, by, offsets, floor[b], p.wide_window, slope, f);
+    }
+  });
+  core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!ground[i]) continue;
+      const Eigen::Vector3f& q = points[i];
+      const std::size_t k = cell_of[i];
+      const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
+      if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = 0;
+    }
+  });
 }
 
 // Each cell's lowest return (with where it is) and its highest return's height.
@@ -408,7 +401,7 @@ std::vector<bool> SegmentGround(const std::vector<Eigen::Vector3f>& points, cons
   const std::vector<Plane> planes = LocalPlanes(cells, envelope, grid, p, slope, pool);
   SplitPoints(points, cell_of, grid, cells.lowest, envelope, planes, p, slope, pool, ground);
   if (p.wide_window > p.window) {
-    RejectWideRoofs(points, cell_of, p, slope, grid.lo, grid.hi, pool, ground);
+    RejectWideRoofs(points, grid, cell_of, p, slope, pool, ground);
   }
   if (p.column_cell > 0.0f) RejectColumnFeet(points, p, grid, pool, ground);
   return std::vector<bool>(ground.begin(), ground.end());
