@@ -60,13 +60,8 @@ class SupportGrid {
     return {static_cast<std::int64_t>(std::floor(p.x() / cell_)),
             static_cast<std::int64_t>(std::floor(p.y() / cell_))};
   }
-  // core::VoxelKey's key of the cell at height 0.
-  static std::uint64_t Key(const Cell& c) {
-    const auto axis = [](std::int64_t v) {
-      return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1FFFFFu;
-    };
-    return (axis(c.first) << 42) | (axis(c.second) << 21) | axis(0);
-  }
+  // The key core::VoxelKey gives the cell at height 0.
+  static std::uint64_t Key(const Cell& c) { return core::VoxelKeyOfCell(c.first, c.second, 0); }
   void Bound(const std::vector<Cell>& cells) {
     if (cells.empty()) return;
     lo_ = hi_ = cells.front();

@@ -6,19 +6,25 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 namespace autoscan::core {
 
-/// The hash key of a point's voxel of edge `voxel` [m]: 21 bits per axis around the origin,
-/// unique within +-2^20 voxels (+-104 km at 0.1 m).
-inline std::uint64_t VoxelKey(const Eigen::Vector3f& p, float voxel) {
+/// The hash key of the voxel with indices (x, y, z) along the axes: 21 bits per axis around the
+/// origin, unique within +-2^20 voxels; 63 bits in all.
+inline std::uint64_t VoxelKeyOfCell(std::int64_t x, std::int64_t y, std::int64_t z) {
   std::uint64_t key = 0;
-  for (int k = 0; k < 3; ++k) {
-    const auto cell = static_cast<std::int64_t>(std::floor(p[k] / voxel));
+  for (const std::int64_t cell : {x, y, z}) {
     key = (key << 21) | (static_cast<std::uint64_t>(cell + (1 << 20)) & 0x1FFFFFu);
   }
   return key;
+}
+
+/// The hash key of a point's voxel of edge `voxel` [m] (+-104 km around the origin at 0.1 m).
+inline std::uint64_t VoxelKey(const Eigen::Vector3f& p, float voxel) {
+  const auto cell = [&](int k) { return static_cast<std::int64_t>(std::floor(p[k] / voxel)); };
+  return VoxelKeyOfCell(cell(0), cell(1), cell(2));
 }
 
 /// A map from voxel keys to 32-bit values (point indices) by open addressing with linear probing.
