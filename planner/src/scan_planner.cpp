@@ -224,30 +224,45 @@ void Judge(PlanResult& result, double budget, const char* what, std::string driv
   }
 }
 
-// The split cells whose representative lies within `radius` of the robot (ascending) and the
-// envelope's split (SegmentGround) of each cell, on the representatives: per cell kGround or
-// kObstacle, kUnlabelled for the cells farther out.
-struct NearCells {
-  std::vector<std::size_t> cells;
-  std::vector<std::uint8_t> split;
+// Map items with where they are and the envelope's split of each (true: ground).
+struct SplitItems {
+  std::vector<std::size_t> ids;
+  std::vector<Eigen::Vector3f> points;
+  std::vector<bool> ground;
 };
-NearCells SplitCellsNear(const SplitCells& cells, const std::vector<Eigen::Vector3f>& positions,
-                         const Eigen::Vector3f& robot, float radius, const GroundParams& params,
-                         core::ThreadPool* pool) {
-  NearCells near;
+
+// The split cells whose representative lies within `radius` of the robot (ascending), their
+// representatives' positions and the envelope's split (SegmentGround) of each, on them.
+SplitItems SplitCellsNear(const SplitCells& cells, const std::vector<Eigen::Vector3f>& positions,
+                          const Eigen::Vector3f& robot, float radius, const GroundParams& params,
+                          core::ThreadPool* pool) {
+  SplitItems near;
   const HorizontalWithin within(radius);
-  near.cells = core::ParallelFilter(pool, cells.cells(), kBlock, [&](std::size_t k) {
+  near.ids = core::ParallelFilter(pool, cells.cells(), kBlock, [&](std::size_t k) {
     return within(positions[cells.Representative(k)], robot);
   });
-  std::vector<Eigen::Vector3f> pts;
-  pts.reserve(near.cells.size());
-  for (const std::size_t k : near.cells) pts.push_back(positions[cells.Representative(k)]);
-  const std::vector<bool> ground = SegmentGround(pts, params, pool);
-  near.split.assign(cells.cells(), kUnlabelled);
-  for (std::size_t k = 0; k < near.cells.size(); ++k) {
-    near.split[near.cells[k]] = ground[k] ? kGround : kObstacle;
-  }
+  near.points.reserve(near.ids.size());
+  for (const std::size_t k : near.ids) near.points.push_back(positions[cells.Representative(k)]);
+  near.ground = SegmentGround(near.points, params, pool);
   return near;
+}
+
+// Every voxel of the near cells, in map order, with its cell's split: the cells themselves when
+// each voxel is a cell of its own.
+SplitItems VoxelsOfCells(const SplitCells& cells, SplitItems near,
+                         const std::vector<Eigen::Vector3f>& positions) {
+  if (cells.EachVoxelItsOwnCell()) return near;
+  std::vector<std::uint8_t> ground_cell(cells.cells(), 0);
+  for (std::size_t k = 0; k < near.ids.size(); ++k) ground_cell[near.ids[k]] = near.ground[k];
+  SplitItems voxels;
+  voxels.ids = cells.VoxelsOf(near.ids);
+  voxels.points.reserve(voxels.ids.size());
+  voxels.ground.reserve(voxels.ids.size());
+  for (const std::size_t i : voxels.ids) {
+    voxels.points.push_back(positions[i]);
+    voxels.ground.push_back(ground_cell[cells.CellOf(i)] != 0);
+  }
+  return voxels;
 }
 
 // Runs a stage and adds its wall time to `ms`.
@@ -346,18 +361,13 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   labels_.resize(mp.size(), kUnlabelled);
   for (const std::uint32_t i : map_.TakeMoved()) positions_[i] = mp[i].p;
   split_cells_.Add(positions_);
-  const NearCells cells =
+  SplitItems cells =
       SplitCellsNear(split_cells_, positions_, c.robot, 1.5f * sigma, params_.ground, pool_.get());
-  // Every voxel of a near cell, in map order, with its cell's split.
-  const std::vector<std::size_t> near = split_cells_.VoxelsOf(cells.cells);
-  std::vector<Eigen::Vector3f> pts;
-  std::vector<bool> ground;
-  pts.reserve(near.size());
-  ground.reserve(near.size());
-  for (const std::size_t i : near) {
-    pts.push_back(c.positions[i]);
-    ground.push_back(cells.split[split_cells_.CellOf(i)] == kGround);
-  }
+  result.split_points = cells.ids.size();
+  SplitItems voxels = VoxelsOfCells(split_cells_, std::move(cells), c.positions);
+  const std::vector<std::size_t>& near = voxels.ids;
+  const std::vector<Eigen::Vector3f>& pts = voxels.points;
+  std::vector<bool>& ground = voxels.ground;
   parts[0] = lap();
   // Ground on a step higher than the robot climbs, or on a drop's rim, is an obstacle: voxel by
   // voxel, as a step's edge is narrower than a split cell.
@@ -402,7 +412,6 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   result.area_ground = c.ground_pts.size();
   result.area_obstacles = c.obstacle_pts.size();
   result.split_voxels = near.size();
-  result.split_points = cells.cells.size();
 }
 
 // Eq. (2): distance-based explorability.

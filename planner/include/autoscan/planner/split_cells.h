@@ -21,7 +21,7 @@ class SplitCells {
 
   /// Puts the voxels from the last call's voxels() to positions.size() into their cells.
   void Add(const std::vector<Eigen::Vector3f>& positions) {
-    for (std::size_t i = voxels_; voxel_ > 0.0f && i < positions.size(); ++i) {
+    for (std::size_t i = voxels_; !EachVoxelItsOwnCell() && i < positions.size(); ++i) {
       bool added = false;
       const auto next = static_cast<std::uint32_t>(representatives_.size());
       cell_of_.push_back(index_.FindOrAdd(core::VoxelKey(positions[i], voxel_), next, added));
@@ -30,18 +30,20 @@ class SplitCells {
     voxels_ = std::max(voxels_, positions.size());
   }
   std::size_t voxels() const { return voxels_; }
-  std::size_t cells() const { return voxel_ > 0.0f ? representatives_.size() : voxels_; }
+  /// Whether every voxel is a cell of its own (a size of 0).
+  bool EachVoxelItsOwnCell() const { return voxel_ <= 0.0f; }
+  std::size_t cells() const { return EachVoxelItsOwnCell() ? voxels_ : representatives_.size(); }
   /// Cell k's first voxel; ascending in k, as cells are numbered in the order first seen.
   std::uint32_t Representative(std::size_t k) const {
-    return voxel_ > 0.0f ? representatives_[k] : static_cast<std::uint32_t>(k);
+    return EachVoxelItsOwnCell() ? static_cast<std::uint32_t>(k) : representatives_[k];
   }
   /// Map voxel i's cell.
   std::uint32_t CellOf(std::size_t i) const {
-    return voxel_ > 0.0f ? cell_of_[i] : static_cast<std::uint32_t>(i);
+    return EachVoxelItsOwnCell() ? static_cast<std::uint32_t>(i) : cell_of_[i];
   }
   /// The voxels of `cells` (ascending), in map order: the cells themselves at size 0.
   std::vector<std::size_t> VoxelsOf(const std::vector<std::size_t>& cells) const {
-    if (voxel_ <= 0.0f) return cells;
+    if (EachVoxelItsOwnCell()) return cells;
     std::vector<std::uint8_t> chosen(representatives_.size(), 0);
     for (const std::size_t k : cells) chosen[k] = 1;
     std::vector<std::size_t> voxels;
