@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
@@ -14,10 +15,11 @@
 namespace autoscan::planner {
 namespace {
 
-// The points bucketed on cells of half the neighbourhood cube's side, so a cube's points are
-// found in the few cells it overlaps (27 to 64, holding about a third of the points that cells
-// of the cube's side would give): a dense grid over the points' bounds when that is at most a
-// few cells per point, else only the occupied cells, sorted by key.
+// The points bucketed on cells of a quarter of the neighbourhood cube's side, so a cube's points
+// are found in the cells it overlaps (125 to 216; the cells read span 2.54 half-sides per axis on
+// average, against 3.04 for cells of half the side, so a surface gives about 1.4 times fewer
+// points to test: valley's box counting 4.0 -> 3.75 ms): a dense grid over the points' bounds when
+// that is at most a few cells per point, else only the occupied cells, sorted by key.
 class CubeBuckets {
  public:
   CubeBuckets(const std::vector<Eigen::Vector3f>& points, float cell) : cell_(cell) {
@@ -84,27 +86,61 @@ class CubeBuckets {
   detail::Buckets buckets_;  // the points by cell
 };
 
-// A set of keys below a fixed bound, emptied in O(1): each slot holds the round that last put its
-// key in, so a new round starts by counting on (a full clear only when the counter wraps).
-class RoundSet {
+using Cell = std::array<std::uint32_t, 3>;
+
+// The boxes of one level that cells occupy on each of the 8 grids shifted by 0 or half a box
+// per axis: a byte per box of the level (at most side / 2 + 1 per axis for side cells), a bit
+// per shift.
+class ShiftedBoxes {
  public:
-  explicit RoundSet(std::size_t keys) : round_of_(keys, 0) {}
-  void Clear() {
-    if (++round_ == 0) {
-      std::fill(round_of_.begin(), round_of_.end(), std::uint16_t{0});
-      round_ = 1;
+  explicit ShiftedBoxes(std::uint32_t side) : marks_(Cube((side >> 1) + 1), 0) {}
+
+  /// The fewest boxes that `cells` (indices below `side` per axis, repeats allowed) occupy on
+  /// one of the shifted grids; `cells` becomes the distinct boxes of the unshifted grid.
+  std::size_t Fewest(std::vector<Cell>& cells, std::uint32_t side) {
+    const std::uint32_t n = (side >> 1) + 1;
+    const bool clear_all = Cube(n) <= 64 * cells.size();  // else box by box, as marked
+    if (!clear_all) marked_ = cells;
+    std::array<std::size_t, 8> count{};
+    std::size_t kept = 0;
+    for (std::size_t j = 0; j < cells.size(); ++j) {
+      const auto [lo, hi] = BoxesOf(cells[j]);
+      for (unsigned s = 0; s < 8; ++s) {
+        std::uint8_t& m = marks_[Index(s, lo, hi, n)];
+        const unsigned fresh = ((m >> s) & 1u) ^ 1u;
+        count[s] += fresh;
+        m = static_cast<std::uint8_t>(m | (1u << s));
+        if (s == 0 && fresh != 0) cells[kept++] = lo;
+      }
     }
-  }
-  /// True when `key` was not in the set (it is now).
-  bool Insert(std::uint32_t key) {
-    if (round_of_[key] == round_) return false;
-    round_of_[key] = round_;
-    return true;
+    cells.resize(kept);
+    if (clear_all) {
+      std::fill_n(marks_.begin(), Cube(n), std::uint8_t{0});
+    } else {
+      for (const Cell& u : marked_) {
+        const auto [lo, hi] = BoxesOf(u);
+        for (unsigned s = 0; s < 8; ++s) marks_[Index(s, lo, hi, n)] = 0;
+      }
+    }
+    return *std::min_element(count.begin(), count.end());
   }
 
  private:
-  std::vector<std::uint16_t> round_of_;
-  std::uint16_t round_ = 1;
+  static std::size_t Cube(std::uint32_t n) { return std::size_t{n} * n * n; }
+  // A cell's box on the unshifted grid and on the grid shifted along every axis.
+  static std::pair<Cell, Cell> BoxesOf(const Cell& u) {
+    return {{u[0] >> 1, u[1] >> 1, u[2] >> 1}, {(u[0] + 1) >> 1, (u[1] + 1) >> 1, (u[2] + 1) >> 1}};
+  }
+  // The box of shift s (bit a: shifted along axis a) of a cell whose unshifted and shifted boxes
+  // are lo and hi.
+  static std::size_t Index(unsigned s, const Cell& lo, const Cell& hi, std::uint32_t n) {
+    const std::size_t x = (s & 1u) != 0 ? hi[0] : lo[0];
+    const std::size_t y = (s & 2u) != 0 ? hi[1] : lo[1];
+    const std::size_t z = (s & 4u) != 0 ? hi[2] : lo[2];
+    return (x * n + y) * n + z;
+  }
+  std::vector<std::uint8_t> marks_;
+  std::vector<Cell> marked_;
 };
 
 }  // namespace
@@ -157,7 +193,7 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
   std::vector<float> result(centres.size(), 0.0f);
   // Each cube's points, within its circumscribed sphere (a strict test on the squared distance,
   // summed axis by axis) and then inside the cube.
-  const CubeBuckets buckets(points, half);
+  const CubeBuckets buckets(points, 0.5f * half);
   const float sphere = half * std::sqrt(3.0f);
   const float sphere2 = sphere * sphere;
   // How far from a centre its cube's cells are read: the half side and a margin for rounding.
@@ -166,11 +202,10 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
   // on a grid shifted by half its box along any axis.
   const float cell = 0.5f * params.finest_box;
   const std::uint32_t side = 1u << (levels + 1);
-  const int bits = levels + 1;  // per axis: a level's box index is at most 2^(levels-k) + 1
   // Contiguous blocks of centres, one scratch grid per block.
   core::ParallelForBlocks(pool, centres.size(), 64, [&](std::size_t begin, std::size_t end) {
-    RoundSet occupied(std::size_t{1} << (3 * bits));
-    std::vector<std::array<std::uint32_t, 3>> cells;
+    ShiftedBoxes boxes(side);
+    std::vector<Cell> cells;
     for (std::size_t q = begin; q < end; ++q) {
       const Eigen::Vector3f centre = centres[q];
       const Eigen::Vector3f corner = centre.array() - half;
@@ -184,9 +219,9 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
         if (!(d2 < sphere2)) return;
         const Eigen::Vector3f local = (points[i] - corner) / cell;
         if ((local.array() < 0.0f).any()) return;
-        const std::array<std::uint32_t, 3> c = {static_cast<std::uint32_t>(local.x()),
-                                                static_cast<std::uint32_t>(local.y()),
-                                                static_cast<std::uint32_t>(local.z())};
+        const Cell c = {static_cast<std::uint32_t>(local.x()),
+                        static_cast<std::uint32_t>(local.y()),
+                        static_cast<std::uint32_t>(local.z())};
         if (c[0] < side && c[1] < side && c[2] < side) cells.push_back(c);
       });
       if (cells.size() < 2) continue;
@@ -194,36 +229,13 @@ std::vector<float> BoxCountingDimensionAt(const std::vector<Eigen::Vector3f>& po
       // axis. A surface lying on a box boundary would otherwise count twice at the fine levels
       // where noise spreads it over both sides, and bias the slope low. With u = c >> k a cell's
       // index at level k's half box, its level-k box is u >> 1 unshifted and (u + 1) >> 1
-      // shifted, so each level counts over the distinct u of the level before, halved: the same
-      // counts from ever fewer cells.
-      const auto key_of = [&](const std::array<std::uint32_t, 3>& u, int shift) {
-        std::uint32_t key = 0;
-        for (int a = 0; a < 3; ++a) key = (key << bits) | ((u[a] + ((shift >> a) & 1)) >> 1);
-        return key;
-      };
-      const auto distinct = [&](std::vector<std::array<std::uint32_t, 3>>& us) {
-        occupied.Clear();
-        std::size_t kept = 0;
-        for (const auto& u : us) {
-          if (occupied.Insert((u[0] << (2 * bits)) | (u[1] << bits) | u[2])) us[kept++] = u;
-        }
-        us.resize(kept);
-      };
-      distinct(cells);
+      // shifted; the unshifted boxes are the next level's cells, so each level counts over the
+      // distinct cells of the level before, halved.
       std::vector<double> y(levels);
       double y_mean = 0.0;
       for (int k = 0; k < levels; ++k) {
-        std::size_t fewest = cells.size();
-        for (int shift = 0; shift < 8; ++shift) {
-          occupied.Clear();
-          std::size_t count = 0;
-          for (const auto& u : cells) count += occupied.Insert(key_of(u, shift)) ? 1 : 0;
-          fewest = std::min(fewest, count);
-        }
-        y[k] = std::log(static_cast<double>(fewest));
+        y[k] = std::log(static_cast<double>(boxes.Fewest(cells, side >> k)));
         y_mean += y[k] / levels;
-        for (auto& u : cells) u = {u[0] >> 1, u[1] >> 1, u[2] >> 1};
-        distinct(cells);
       }
       double cov = 0.0;
       for (int k = 0; k < levels; ++k) cov += (x[k] - x_mean) * (y[k] - y_mean);

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <numeric>
 #include <random>
+#include <set>
 #include <tuple>
 
 #include "autoscan/core/thread_pool.h"
@@ -117,6 +119,71 @@ TEST(Fractal, EachCubeSeesEveryPointInIt) {
     between += whole[c] > 1.2f && whole[c] < 2.8f;
   }
   EXPECT_GT(between, 20);  // the dimensions are sensitive to what each cube holds
+}
+
+// The dimension as the fewest boxes over the 8 shifted grids, counted by brute force: the cube's
+// points (inside its circumscribed sphere, on its half-finest-box cells), per level and shift a
+// set of boxes, and the slope of log C against log 1 / eps.
+float BruteForceDimension(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre,
+                          const FractalParams& p) {
+  const int levels = FractalLevels(p);
+  const float half = 0.5f * p.finest_box * std::ldexp(1.0f, levels);
+  const float sphere2 = half * std::sqrt(3.0f) * (half * std::sqrt(3.0f));
+  const float cell = 0.5f * p.finest_box;
+  const long side = 1L << (levels + 1);
+  std::vector<Eigen::Vector3i> cells;
+  for (const Eigen::Vector3f& q : points) {
+    const Eigen::Vector3f d = centre - q;
+    if (!(d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < sphere2)) continue;
+    const Eigen::Vector3f local = (q - (centre.array() - half).matrix()) / cell;
+    if ((local.array() < 0.0f).any()) continue;
+    const Eigen::Vector3i c = local.cast<int>();
+    if ((c.array() < side).all()) cells.push_back(c);
+  }
+  if (cells.size() < 2) return 0.0f;
+  std::vector<double> x, y;
+  for (int k = 0; k < levels; ++k) {
+    std::size_t fewest = cells.size();
+    for (int shift = 0; shift < 8; ++shift) {
+      std::set<std::tuple<int, int, int>> boxes;
+      for (const Eigen::Vector3i& c : cells) {
+        const auto box = [&](int a) { return ((c[a] >> k) + ((shift >> a) & 1)) >> 1; };
+        boxes.insert({box(0), box(1), box(2)});
+      }
+      fewest = std::min(fewest, boxes.size());
+    }
+    x.push_back(-std::log(p.finest_box * std::ldexp(1.0, k)));
+    y.push_back(std::log(static_cast<double>(fewest)));
+  }
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / levels;
+  const double my = std::accumulate(y.begin(), y.end(), 0.0) / levels;
+  double cov = 0.0, var = 0.0;
+  for (int k = 0; k < levels; ++k) {
+    cov += (x[k] - mx) * (y[k] - my);
+    var += (x[k] - mx) * (x[k] - mx);
+  }
+  return static_cast<float>(cov / var);
+}
+
+// The counts as the brute force's, on a bumpy surface and on sparse scattered points, at the
+// default four levels and at five (whose grid of boxes is cleared box by box for a sparse cube).
+TEST(Fractal, CountsTheFewestBoxesOverTheShiftedGrids) {
+  std::vector<Eigen::Vector3f> sparse;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  for (int i = 0; i < 400; ++i) sparse.emplace_back(u(rng), u(rng), 0.3f * u(rng));
+  for (const FractalParams p : {FractalParams{}, FractalParams{.radius = 3.2f}}) {
+    for (const std::vector<Eigen::Vector3f>& cloud : {BumpySurface(9), sparse}) {
+      std::vector<Eigen::Vector3f> centres(cloud.begin(), cloud.begin() + 60);
+      const std::vector<float> d = BoxCountingDimensionAt(cloud, centres, p);
+      int between = 0;
+      for (std::size_t c = 0; c < centres.size(); ++c) {
+        EXPECT_NEAR(d[c], BruteForceDimension(cloud, centres[c], p), 1e-5f) << p.radius << " " << c;
+        between += d[c] > 0.5f && d[c] < 2.8f;
+      }
+      EXPECT_GT(between, 20) << p.radius;  // the counts matter at most centres
+    }
+  }
 }
 
 // Points far apart leave most of the bounds empty: only the occupied cells are kept, and the
