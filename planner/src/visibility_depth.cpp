@@ -6,10 +6,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
-#include <numeric>
 
 #include "autoscan/core/voxel_key.h"
 #include "visibility_methods.h"
@@ -144,7 +145,11 @@ class SphereGrid {
   void Columns(const Polar& p, const Visit& visit) const {
     const Span s = Covered((p.azimuth + kPi) / pixel_, p.half_azimuth / pixel_);
     const long last = std::min(s.last, s.first + cols_ - 1);
-    for (long c = s.first; c <= last; ++c) visit(Wrap(c));
+    // Wrapped once, then stepped round: no division per pixel.
+    for (long c = s.first, col = Wrap(s.first); c <= last; ++c) {
+      visit(col);
+      if (++col == cols_) col = 0;
+    }
   }
   // Calls visit(row) for each elevation row the splat covers.
   template <class Visit>
@@ -189,11 +194,14 @@ std::vector<bool> DepthBufferVisible(const ThinnedCloud& cloud, const Eigen::Vec
   }
   // By range (ties by index: the same answer on every machine); the ground nearer than the
   // point by the tolerance has raised each column's horizon to its patches' upper edges.
+  // A range is never negative, so its bits order as it does: (bits, index) sorts as one integer.
+  std::vector<std::uint64_t> by_range(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    by_range[i] = (std::uint64_t{std::bit_cast<std::uint32_t>(polar[i].range)} << 32) | i;
+  }
+  std::sort(by_range.begin(), by_range.end());
   std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return polar[a].range < polar[b].range || (polar[a].range == polar[b].range && a < b);
-  });
+  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<std::uint32_t>(by_range[k]);
   std::vector<float> horizon(static_cast<std::size_t>(grid.cols()), -kInf);
   std::vector<bool> visible(n, true);
   std::size_t raised = 0;

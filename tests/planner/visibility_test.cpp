@@ -125,6 +125,19 @@ TEST(Visibility, TheRaysSeeTheWallsShadow) {
   EXPECT_GE(s.recall, 0.95);
 }
 
+// The same wall behind the viewpoint, across the azimuth where the buffer's columns wrap round
+// (+-pi): its splats span both ends, and the shadow is kept whole.
+TEST(Visibility, TheDepthBufferWrapsRoundBehindTheViewpoint) {
+  Scene scene = WallScene();
+  for (Eigen::Vector3f& p : scene.points) p.x() = -p.x();
+  const Score s = Measure(scene, {}, [](const Eigen::Vector3f& p) {
+    return NearTheWall(Eigen::Vector3f(-p.x(), p.y(), p.z()));
+  });
+  std::printf("depth, wall behind: precision %.3f recall %.3f\n", s.precision, s.recall);
+  EXPECT_GE(s.precision, 0.97);
+  EXPECT_GE(s.recall, 0.97);
+}
+
 // The terrain hides terrain: what the depth buffer's horizon and the rays' height map are for.
 TEST(Visibility, TheRidgeHidesItsFarSide) {
   const Scene scene = RidgeScene();
