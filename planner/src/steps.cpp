@@ -9,10 +9,13 @@
 
 #include "autoscan/core/thread_pool.h"
 #include "buckets.h"
+#include "moments.h"
 #include "square_minimum.h"
 
 namespace autoscan::planner {
 namespace {
+
+using detail::Moments;
 
 constexpr std::size_t kMinNeighbours = 6;  // fewer: no plane worth fitting, no step called
 constexpr float kOwnShare = 0.25f;         // of the spread, the point's own residual at least
@@ -29,9 +32,10 @@ class StepCells {
       if (ground[i]) members.push_back(static_cast<std::uint32_t>(i));
     }
     if (members.empty()) return;
-    lo_ = hi_ = CellOf(points[members.front()]);
-    for (const std::uint32_t i : members) {
-      const auto c = CellOf(points[i]);
+    std::vector<std::pair<std::int64_t, std::int64_t>> cell_of(members.size());
+    for (std::size_t k = 0; k < members.size(); ++k) cell_of[k] = CellOf(points[members[k]]);
+    lo_ = hi_ = cell_of.front();
+    for (const auto& c : cell_of) {
       lo_ = {std::min(lo_.first, c.first), std::min(lo_.second, c.second)};
       hi_ = {std::max(hi_.first, c.first), std::max(hi_.second, c.second)};
     }
@@ -39,7 +43,7 @@ class StepCells {
     const std::int64_t ny = hi_.second - lo_.second + 1;
     dense_ = nx_ * ny <= kMostDenseCells ? static_cast<std::uint64_t>(nx_ * ny) : 0;
     std::vector<std::uint64_t> keys(members.size());
-    for (std::size_t k = 0; k < members.size(); ++k) keys[k] = Key(CellOf(points[members[k]]));
+    for (std::size_t k = 0; k < members.size(); ++k) keys[k] = Key(cell_of[k]);
     buckets_ = detail::GroupByKey(keys, dense_);
     xyz_.resize(members.size());
     members_.resize(members.size());
@@ -48,21 +52,31 @@ class StepCells {
       xyz_[k] = points[members_[k]];
     }
     if (dense_ > 0) occupied_of_.assign(buckets_.start.size() - 1, 0);
+    std::size_t occupied = 0;
+    for (std::size_t g = 0; g + 1 < buckets_.start.size(); ++g) {
+      occupied += buckets_.start[g] != buckets_.start[g + 1];
+    }
+    occupied_.reserve(occupied);
+    extents_.reserve(occupied);
     for (std::size_t g = 0; g + 1 < buckets_.start.size(); ++g) {
       if (buckets_.start[g] == buckets_.start[g + 1]) continue;
       if (dense_ > 0) occupied_of_[g] = static_cast<std::uint32_t>(occupied_.size());
       occupied_.push_back(g);
-      Extent e{xyz_[buckets_.start[g]], xyz_[buckets_.start[g]]};
+      Extent e{xyz_[buckets_.start[g]], xyz_[buckets_.start[g]], {}};
+      e.moments.ref = xyz_[buckets_.start[g]].cast<double>();
       for (std::uint32_t j = buckets_.start[g]; j < buckets_.start[g + 1]; ++j) {
         e.lo = e.lo.cwiseMin(xyz_[j]);
         e.hi = e.hi.cwiseMax(xyz_[j]);
+        e.moments.Add(xyz_[j]);
       }
       extents_.push_back(e);
     }
   }
-  /// The least and greatest coordinates of a cell's points.
+  /// The least and greatest coordinates of a cell's points, and their raw moments about the
+  /// cell's first point.
   struct Extent {
     Eigen::Vector3f lo, hi;
+    Moments moments;
   };
   /// A cell's points, [first, last) of xyz(), and their extent (null when it has none).
   struct Span {
@@ -165,6 +179,29 @@ void ForAround(const StepCells& cells, const AroundSpans& spans, EachPoint&& eac
   }
 }
 
+// The least-squares plane of points with raw moments m about plane.o: their mean (mx, my, mz
+// from o) and the slopes a and b, left 0 where the points are (nearly) collinear. Returns how
+// well the slopes are conditioned: the determinant over the squared trace of the points'
+// horizontal scatter, at most 1/4.
+double SolvePlane(const Moments& m, StepPlane& plane) {
+  const double count = m.n;
+  plane.mx = m.x / count;
+  plane.my = m.y / count;
+  plane.mz = m.z / count;
+  const double sxx = m.xx - count * plane.mx * plane.mx;
+  const double sxy = m.xy - count * plane.mx * plane.my;
+  const double syy = m.yy - count * plane.my * plane.my;
+  const double sxz = m.xz - count * plane.mx * plane.mz;
+  const double syz = m.yz - count * plane.my * plane.mz;
+  const double det = sxx * syy - sxy * sxy;
+  if (det > 1e-12 * (sxx + syy) * (sxx + syy)) {
+    plane.a = (sxz * syy - syz * sxy) / det;
+    plane.b = (syz * sxx - sxz * sxy) / det;
+  }
+  const double trace2 = (sxx + syy) * (sxx + syy);
+  return trace2 > 0.0 ? det / trace2 : 0.0;
+}
+
 // The plane of the ground of `spans`, about o; false when they hold too few points to fit one.
 bool FitPlane(const StepCells& cells, const AroundSpans& spans, const Eigen::Vector3f& o,
               StepPlane& plane) {
@@ -183,23 +220,18 @@ bool FitPlane(const StepCells& cells, const AroundSpans& spans, const Eigen::Vec
     s_z_xy += Pair{z, x * y};
     ++n;
   });
-  double sx = s_x_y[0], sy = s_x_y[1], sz = s_z_xy[0];
-  double sxx = s_xx_yy[0], sxy = s_z_xy[1], syy = s_xx_yy[1], sxz = s_xz_yz[0], syz = s_xz_yz[1];
+  Moments m;
+  m.n = static_cast<double>(n);
+  m.x = s_x_y[0];
+  m.y = s_x_y[1];
+  m.z = s_z_xy[0];
+  m.xx = s_xx_yy[0];
+  m.xy = s_z_xy[1];
+  m.yy = s_xx_yy[1];
+  m.xz = s_xz_yz[0];
+  m.yz = s_xz_yz[1];
   if (n < kMinNeighbours) return false;
-  const double count = static_cast<double>(n);
-  plane.mx = sx / count;
-  plane.my = sy / count;
-  plane.mz = sz / count;
-  sxx -= count * plane.mx * plane.mx;
-  sxy -= count * plane.mx * plane.my;
-  syy -= count * plane.my * plane.my;
-  sxz -= count * plane.mx * plane.mz;
-  syz -= count * plane.my * plane.mz;
-  const double det = sxx * syy - sxy * sxy;
-  if (det > 1e-12 * (sxx + syy) * (sxx + syy)) {
-    plane.a = (sxz * syy - syz * sxy) / det;
-    plane.b = (syz * sxx - sxz * sxy) / det;
-  }
+  SolvePlane(m, plane);
   return true;
 }
 
@@ -221,6 +253,27 @@ bool SpreadBoundedBy(const AroundSpans& spans, const StepPlane& plane, double mo
     lowest = std::min(lowest, lo.z() - std::max(ax_lo, ax_hi) - std::max(by_lo, by_hi));
   }
   return highest - lowest + 1e-9 <= most;
+}
+
+// Whether the spans hold too few points for a plane, or the plane of their cells' moments
+// (summed cell by cell, moved to o) keeps its spread within `most` by the cells' extents alone,
+// with a micrometre to spare. That plane's slopes differ from the point-by-point fit's only by
+// the rounding of sums in another order: for the few hundred points within a metre of o, some
+// 1e-13 relative, at most a thousand times that where the slopes are conditioned as asked. So
+// the bound with the fit's own slopes passes too (a few nanometres off at most), and the fit is
+// skipped: the same cells pass as before.
+bool ClearlyNoStep(const AroundSpans& spans, const Eigen::Vector3f& o, double most) {
+  constexpr double kWellConditioned = 1e-3;  // of at most 1/4: points spread in both directions
+  constexpr double kSpare = 1e-6;            // m
+  StepPlane plane;
+  plane.o = o.cast<double>();
+  Moments sum;
+  sum.ref = plane.o;
+  for (const StepCells::Span& s : spans) {
+    if (s.extent != nullptr) sum.AddMoved(s.extent->moments);
+  }
+  if (sum.n < static_cast<double>(kMinNeighbours)) return true;
+  return SolvePlane(sum, plane) > kWellConditioned && SpreadBoundedBy(spans, plane, most - kSpare);
 }
 
 // The residuals' least and greatest over the spans' points, into plane.lo and plane.hi (which
@@ -253,6 +306,7 @@ std::vector<bool> FindSteps(const std::vector<Eigen::Vector3f>& points,
       const Eigen::Vector3f o((static_cast<float>(cx) + 0.5f) * cell,
                               (static_cast<float>(cy) + 0.5f) * cell, cells.xyz()[first].z());
       const AroundSpans spans = SpansAround(cells, cx, cy);
+      if (ClearlyNoStep(spans, o, max_step)) continue;
       if (!FitPlane(cells, spans, o, plane) || SpreadBoundedBy(spans, plane, max_step)) continue;
       SpreadOf(cells, spans, plane);
       const double spread = plane.hi - plane.lo;

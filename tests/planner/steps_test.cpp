@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "autoscan/core/thread_pool.h"
+#include "moments.h"
 
 namespace autoscan::planner {
 namespace {
@@ -22,12 +24,13 @@ struct Cloud {
   std::vector<bool> ground;
 };
 
-// Ground every 0.1 m (the planner's map voxel) over [-3, 3]^2 at height(x, y), 5 mm of noise.
+// Ground every 0.1 m (the planner's map voxel) over [-3, 3]^2 at height(x, y), 5 mm of noise
+// unless told.
 template <class Height>
-Cloud Ground(Height height) {
+Cloud Ground(Height height, float sigma = 0.005f) {
   Cloud c;
   std::mt19937_64 rng(3);
-  std::normal_distribution<float> noise(0.0f, 0.005f);
+  std::normal_distribution<float> noise(0.0f, sigma);
   for (float x = -3.0f; x <= 3.0f; x += 0.1f) {
     for (float y = -3.0f; y <= 3.0f; y += 0.1f) {
       c.points.emplace_back(x, y, height(x, y) + noise(rng));
@@ -150,6 +153,115 @@ TEST(Steps, TheSameFlagsOnAnyThreadCount) {
   core::ThreadPool two(2);
   EXPECT_EQ(FindSteps(c.points, c.ground, kRadius, kHusky),
             FindSteps(c.points, c.ground, kRadius, kHusky, &two));
+}
+
+// The step test sums each cell's moments about the cell's first point and moves them to the
+// neighbourhood's centre: the same moments as summed about the centre, to rounding.
+TEST(Steps, MovedMomentsAreTheMomentsAboutTheNewPoint) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-0.4f, 0.4f);
+  const Eigen::Vector3d centre(10.1, -3.3, 1.7);
+  detail::Moments direct, moved;
+  direct.ref = moved.ref = centre;
+  for (int cell = 0; cell < 5; ++cell) {
+    const Eigen::Vector3f at(10.0f + 0.2f * cell, -3.4f + 0.1f * cell, 1.5f + 0.05f * cell);
+    detail::Moments own;
+    own.ref = (at + Eigen::Vector3f(0.01f, 0.02f, 0.03f)).cast<double>();
+    for (int k = 0; k < 20 + cell; ++k) {
+      const Eigen::Vector3f q = at + Eigen::Vector3f(u(rng), u(rng), 0.1f * u(rng));
+      own.Add(q);
+      direct.Add(q);
+    }
+    moved.AddMoved(own);
+  }
+  EXPECT_EQ(moved.n, direct.n);
+  const double sums[][2] = {{moved.x, direct.x},   {moved.y, direct.y},   {moved.z, direct.z},
+                            {moved.xx, direct.xx}, {moved.yy, direct.yy}, {moved.xy, direct.xy},
+                            {moved.xz, direct.xz}, {moved.yz, direct.yz}};
+  for (const auto& [m, d] : sums) EXPECT_NEAR(m, d, 1e-9 * (1.0 + std::abs(d)));
+  EXPECT_GT(std::abs(direct.xz), 0.01);  // the cross terms are not trivially zero
+}
+
+// The step test by its definition, point by point: per cell of radius / 2, the least-squares
+// plane of the ground in the 13 cells whose centres lie within the radius (6 points at least),
+// and the cell's points whose residual is a quarter of the spread or more when the residuals
+// spread wider than max_step.
+std::vector<bool> StepsByDefinition(const Cloud& c, float radius, float max_step) {
+  const float cell = 0.5f * radius;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    if (!c.ground[i]) continue;
+    cells[{static_cast<long>(std::floor(c.points[i].x() / cell)),
+           static_cast<long>(std::floor(c.points[i].y() / cell))}]
+        .push_back(i);
+  }
+  std::vector<bool> step(c.points.size(), false);
+  for (const auto& [at, own] : cells) {
+    std::vector<Eigen::Vector3d> around;
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) {
+        if (dx * dx + dy * dy > 4) continue;
+        const auto it = cells.find({at.first + dx, at.second + dy});
+        if (it == cells.end()) continue;
+        for (const std::size_t i : it->second) around.push_back(c.points[i].cast<double>());
+      }
+    }
+    if (around.size() < 6) continue;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& q : around) mean += q / static_cast<double>(around.size());
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector3d& q : around) {
+      const Eigen::Vector3d d = q - mean;
+      A += d.head<2>() * d.head<2>().transpose();
+      b += d.head<2>() * d.z();
+    }
+    const Eigen::Vector2d slope = A.ldlt().solve(b);
+    const auto residual = [&](const Eigen::Vector3d& q) {
+      return (q - mean).z() - slope.dot((q - mean).head<2>());
+    };
+    double lo = 0.0, hi = 0.0;
+    for (const Eigen::Vector3d& q : around) {
+      lo = std::min(lo, residual(q));
+      hi = std::max(hi, residual(q));
+    }
+    if (hi - lo <= max_step) continue;
+    for (const std::size_t i : own) {
+      step[i] = std::abs(residual(c.points[i].cast<double>())) >= 0.25 * (hi - lo);
+    }
+  }
+  return step;
+}
+
+// Rough ground with bumps from a few centimetres to twice max_step, on a slope: the cells that
+// the extents rule out, with or without the fit, are those the definition rules out, and the
+// same points are steps.
+TEST(Steps, TheTestFindsWhatItsDefinitionFinds) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f), h(0.02f, 0.16f);
+  std::vector<Eigen::Vector3f> bumps;
+  for (int k = 0; k < 40; ++k) bumps.emplace_back(u(rng), u(rng), h(rng));
+  const Cloud rough = Ground([&](float x, float y) {
+    float z = 0.2f * x - 0.1f * y;
+    for (const Eigen::Vector3f& b : bumps) {
+      if (std::hypot(x - b.x(), y - b.y()) < 0.25f) z += b.z();
+    }
+    return z;
+  });
+  // Without noise the extents bound a ridge one point wide and 5 mm above max_step to within a
+  // few millimetres (the plane beside it is all but level): a bound that spared less than it
+  // should would pass its cells.
+  const Cloud ridge = Ground(
+      [](float x, float) { return std::abs(x - 0.1f) < 0.05f ? kHusky + 0.005f : 0.0f; }, 0.0f);
+  for (const Cloud* c : {&rough, &ridge}) {
+    const std::vector<bool> found = FindSteps(c->points, c->ground, kRadius, kHusky);
+    const std::vector<bool> defined = StepsByDefinition(*c, kRadius, kHusky);
+    int differ = 0;
+    for (std::size_t i = 0; i < found.size(); ++i) differ += found[i] != defined[i];
+    EXPECT_EQ(differ, 0);
+    EXPECT_GT(Count(defined), 50);                                  // steps there are
+    EXPECT_LT(Count(defined), static_cast<int>(found.size()) / 4);  // the rest is not
+  }
 }
 
 }  // namespace
