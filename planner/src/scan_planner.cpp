@@ -49,11 +49,17 @@ std::vector<std::size_t> Thin(const std::vector<Eigen::Vector3f>& points,
   // Room for a quarter of the candidates (the map's 0.1 m voxels thin to cells of 0.2-0.75 m):
   // the index grows a few times less on the way, without a table far larger than it needs.
   seen.Reserve(candidates.size() / 4);
+  std::vector<std::uint64_t> keys(candidates.size());
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    keys[k] = VoxelKey(points[candidates[k]], voxel);
+  // Each key's slot fetched a few candidates ahead, so that the lookups overlap their misses.
+  constexpr std::size_t kAhead = 16;
   std::vector<std::size_t> kept;
-  for (const std::size_t i : candidates) {
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (k + kAhead < keys.size()) seen.Prefetch(keys[k + kAhead]);
     bool added = false;
-    seen.FindOrAdd(VoxelKey(points[i], voxel), 0, added);
-    if (added) kept.push_back(i);
+    seen.FindOrAdd(keys[k], 0, added);
+    if (added) kept.push_back(candidates[k]);
   }
   return kept;
 }
@@ -104,9 +110,18 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint
   std::array<double, PartTimes::kGraphNames.size()> parts{};
   // Points the ground split has not seen yet (never within 1.5 sigma of the robot at a plan) are
   // neither: counted as obstacles they would fence the scanned ground's rim off.
-  std::vector<std::size_t> all_ground, all_obstacles;
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] != kUnlabelled) (labels[i] == kGround ? all_ground : all_obstacles).push_back(i);
+  std::size_t grounds = 0, labelled = 0;
+  for (const std::uint8_t label : labels) {
+    grounds += label == kGround;
+    labelled += label != kUnlabelled;
+  }
+  std::vector<std::size_t> all_ground(grounds), all_obstacles(labelled - grounds);
+  for (std::size_t i = 0, g = 0, o = 0; i < labels.size(); ++i) {
+    if (labels[i] == kGround) {
+      all_ground[g++] = i;
+    } else if (labels[i] != kUnlabelled) {
+      all_obstacles[o++] = i;
+    }
   }
   std::vector<Eigen::Vector3f> graph_obstacles;
   for (const std::size_t i : Thin(positions, all_obstacles, params.obstacle_voxel))
