@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
@@ -26,6 +28,31 @@ TEST(Guidance, ExplorabilityFollowsEquationsTwoToFour) {
     EXPECT_NEAR(f.phi[i], 0.5f * f.phi_d[i] + 0.5f * f.phi_m[i], 1e-6f);
   ComputeExplorability(ground, {}, {0, 0, 0}, {}, f);
   EXPECT_FLOAT_EQ(f.phi_m[2], 1.0f);  // no obstacles: open everywhere
+}
+
+// phi_m on a cloud of many ground and obstacle points: each point's nearest obstacle by brute
+// force (the tree's float metric, summed axis by axis), whatever order the points are searched in.
+TEST(Guidance, TheMedialTermTakesEachPointsNearestObstacle) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(-20.0f, 20.0f);
+  std::vector<Eigen::Vector3f> ground(3000), obstacles(800);
+  for (Eigen::Vector3f& g : ground) g = {2.0f * u(rng), u(rng), 0.05f * u(rng)};
+  for (Eigen::Vector3f& o : obstacles) o = {0.5f * u(rng), u(rng), 0.1f * std::abs(u(rng))};
+  const float sigma = 12.0f;
+  const std::vector<float> phi_m = MedialTerm(ground, obstacles, sigma);
+  int capped = 0;
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    float least = std::numeric_limits<float>::infinity();
+    for (const Eigen::Vector3f& o : obstacles) {
+      float d2 = 0.0f;
+      for (int a = 0; a < 3; ++a) d2 += (ground[i][a] - o[a]) * (ground[i][a] - o[a]);
+      least = std::min(least, d2);
+    }
+    EXPECT_EQ(phi_m[i], std::min(1.0f, std::sqrt(least) / sigma)) << i;
+    capped += phi_m[i] == 1.0f;
+  }
+  EXPECT_GT(capped, 0);  // some ground lies farther than sigma from every obstacle
+  EXPECT_LT(capped, 1500);
 }
 
 // A wall at x = 5 (|y| <= 3): first seen from the origin, then from (8, 6), which looks behind it.

@@ -108,6 +108,32 @@ TEST(PointIndex, AnyNearerAndKnnIntoScratchAgreeWithTheirPlainQueries) {
   EXPECT_FALSE(index.AnyNearer(points[0], 0.0f));
 }
 
+// A search bounded from the start by a hint's distance finds Nearest's distance bit for bit,
+// whatever the hint: the nearest itself, a neighbour's nearest, a point far off; out of range, no
+// hint at all.
+TEST(PointIndex, NearestFromAnyHintFindsTheSameDistance) {
+  const std::vector<Eigen::Vector3f> points = RandomCloud(3000, 8);
+  const PointIndex index(points);
+  const std::vector<Eigen::Vector3f> queries = RandomCloud(300, 9);
+  long previous = -1;
+  int moved_on = 0;
+  for (const Eigen::Vector3f& q : queries) {
+    float d = 0.0f;
+    const long nearest = index.Nearest(q, &d);
+    for (const long hint : {nearest, previous, 0L, 1234L, -1L, 5000L}) {
+      float from = -1.0f;
+      const long found = index.NearestFrom(hint, q, &from);
+      EXPECT_EQ(from, d) << hint;
+      EXPECT_EQ((points[static_cast<std::size_t>(found)] - q).norm(),
+                (points[static_cast<std::size_t>(nearest)] - q).norm());
+    }
+    moved_on += previous != nearest;
+    previous = nearest;
+  }
+  EXPECT_GT(moved_on, 200);  // the hints are mostly not the answer
+  EXPECT_EQ(PointIndex({}).NearestFrom(0, {0, 0, 0}), -1);
+}
+
 TEST(PointIndex, AnEmptySetHasNoNearestPoint) {
   const PointIndex index({});
   EXPECT_EQ(index.Nearest({0, 0, 0}), -1);
