@@ -40,7 +40,13 @@ GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& 
     // Euclidean distance to the obstacle points: a canopy well above the mast is clear.
     clear_[i] = !obstacle_index.AnyNearer(nodes[i], params_.clearance);
   }
-  std::vector<std::vector<Edge>> adjacency(nodes.size());
+  // Each edge once as found (from a node to one of its neighbours), both ways in the graph.
+  struct Found {
+    std::uint32_t from, to;
+    float length;
+  };
+  std::vector<Found> found;
+  found.reserve(nodes.size() * static_cast<std::size_t>(params_.k));
   const float climb = std::tan(params_.max_slope_deg * std::numbers::pi_v<float> / 180.0f);
   PointIndex::KnnScratch scratch;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -54,23 +60,35 @@ GroundGraph::GroundGraph(std::vector<Eigen::Vector3f> ground, const PointIndex& 
       // A slope the robot climbs, plus a step it climbs: no edge up a cliff or down a drop.
       if (length > params_.max_edge || rise > params_.max_step + climb * run) continue;
       // Both ends clear and the edge short: its midpoint stays within half an edge of them.
-      adjacency[i].push_back({static_cast<std::uint32_t>(j), length});
-      adjacency[j].push_back({static_cast<std::uint32_t>(i), length});
+      found.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), length});
     }
   }
-  // Each node's edges by neighbour, once each, laid out one node after the other.
-  first_edge_.assign(nodes.size() + 1, 0);
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    std::vector<Edge>& out = adjacency[i];
-    std::sort(out.begin(), out.end(), [](const Edge& a, const Edge& b) { return a.to < b.to; });
-    out.erase(std::unique(out.begin(), out.end(),
-                          [](const Edge& a, const Edge& b) { return a.to == b.to; }),
-              out.end());
-    first_edge_[i + 1] = first_edge_[i] + static_cast<std::uint32_t>(out.size());
+  // Laid out node by node (a counting sort), then each node's edges by neighbour, once each (an
+  // edge found from both ends has the same length either way).
+  std::vector<std::uint32_t> start(nodes.size() + 1, 0);
+  for (const Found& f : found) {
+    ++start[f.from + 1];
+    ++start[f.to + 1];
   }
-  edges_.reserve(first_edge_.back());
-  for (const std::vector<Edge>& out : adjacency)
-    edges_.insert(edges_.end(), out.begin(), out.end());
+  for (std::size_t i = 0; i < nodes.size(); ++i) start[i + 1] += start[i];
+  std::vector<Edge> all(start.back());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const Found& f : found) {
+      all[fill[f.from]++] = {f.to, f.length};
+      all[fill[f.to]++] = {f.from, f.length};
+    }
+  }
+  first_edge_.assign(nodes.size() + 1, 0);
+  edges_.reserve(all.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const auto first = all.begin() + start[i], last = all.begin() + start[i + 1];
+    std::sort(first, last, [](const Edge& a, const Edge& b) { return a.to < b.to; });
+    const auto end =
+        std::unique(first, last, [](const Edge& a, const Edge& b) { return a.to == b.to; });
+    edges_.insert(edges_.end(), first, end);
+    first_edge_[i + 1] = static_cast<std::uint32_t>(edges_.size());
+  }
 }
 
 GroundGraph::~GroundGraph() = default;

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <random>
+#include <span>
 
 #include "autoscan/planner/planner_error.h"
 #include "synthetic_scenes.h"
@@ -172,6 +175,49 @@ TEST(Geodesic, EdgesFollowTheRobotsSlopeAndStep) {
   EXPECT_EQ(status(50, 0), PathStatus::kUnreachable);
   EXPECT_EQ(status(0, 0.05f), PathStatus::kFound);
   EXPECT_EQ(status(0, 1.0f), PathStatus::kUnreachable);
+}
+
+// The edges by their definition, on scattered ground with a wall: per clear node, its k + 1
+// nearest nodes (itself among them) that are clear, within max_edge and climbable make an edge
+// both ways; each node's edges once each, by neighbour, with their lengths.
+TEST(Geodesic, TheEdgesAreTheNearestClimbableClearPairsBothWays) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> u(-6.0f, 6.0f);
+  std::vector<Eigen::Vector3f> ground(1500);
+  for (Eigen::Vector3f& g : ground) g = {u(rng), u(rng), 0.0f};
+  for (Eigen::Vector3f& g : ground) g.z() = 0.05f * u(rng) + (g.x() > 2.0f ? 0.3f : 0.0f);
+  const GeodesicParams p;
+  const GroundGraph graph(ground, Wall(-2.0f, 2.0f), p);
+  const float climb = std::tan(p.max_slope_deg * 3.14159265f / 180.0f);
+  std::vector<std::map<std::uint32_t, float>> expected(ground.size());
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    if (!graph.Clear(i)) continue;
+    for (const std::size_t j : graph.ground().Knn(ground[i], static_cast<std::size_t>(p.k) + 1)) {
+      const Eigen::Vector3f d = ground[j] - ground[i];
+      if (j == i || !graph.Clear(j) || d.norm() > p.max_edge ||
+          std::abs(d.z()) > p.max_step + climb * d.head<2>().norm()) {
+        continue;
+      }
+      expected[i][static_cast<std::uint32_t>(j)] = d.norm();
+      expected[j][static_cast<std::uint32_t>(i)] = d.norm();
+    }
+  }
+  std::size_t edges = 0, blocked = 0;
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    const std::span<const GroundGraph::Edge> got = graph.EdgesOf(i);
+    ASSERT_EQ(got.size(), expected[i].size()) << i;
+    auto want = expected[i].begin();
+    for (const GroundGraph::Edge& e : got) {
+      EXPECT_EQ(e.to, want->first) << i;
+      EXPECT_EQ(e.length, want->second) << i;
+      ++want;
+    }
+    edges += got.size();
+    blocked += !graph.Clear(i);
+  }
+  EXPECT_EQ(edges, 2 * graph.edges());  // each counted from both ends
+  EXPECT_GT(edges, 4 * ground.size());  // most nodes have several neighbours
+  EXPECT_GT(blocked, 20u);              // and the wall keeps some nodes out
 }
 
 }  // namespace
