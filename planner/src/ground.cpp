@@ -350,38 +350,24 @@ void SplitPoints(const std::vector<Eigen::Vector3f>& points,
 
 // The foot of a wall or a trunk lies as low as the ground beside it; what gives it away is the
 // structure standing on it. A ground point with returns in its fine column (column_cell wide)
-// between column_height and 1 m above it is taken as obstacle; a canopy higher up is not. Only
-// the columns whose highest return stands above some ground point's column_height are sorted
-// and searched: in the others no return can lie in that band.
+// between column_height and 1 m above it is taken as obstacle; a canopy higher up is not. A
+// ground point scans its column's heights only where the column's highest return stands above
+// its band's floor (in the others none can lie in the band), and scans them in sequence: a
+// column holds a few dozen returns and a few ground points, fewer comparisons than sorting it
+// for a binary search (valley: the test 2.1 -> 1.2 ms).
 void RejectColumnFeet(const std::vector<Eigen::Vector3f>& points, const GroundParams& p,
                       const Grid& g, core::ThreadPool* pool, Flags& ground) {
-  Columns columns = GroupIntoColumns(points, p.column_cell, g.lo, g.hi);
-  const std::vector<std::uint32_t>& column = columns.of;
-  const std::vector<std::uint32_t>& start = columns.start;
-  std::vector<float>& zs = columns.zs;
-  const auto band_floor = [&](std::size_t i) { return points[i].z() + p.column_height; };
-  std::vector<std::uint32_t> searched;  // columns that some ground point has to search
-  {
-    Flags asked(start.size() - 1, 0);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (ground[i] && columns.highest[column[i]] > band_floor(i)) asked[column[i]] = 1;
-    }
-    for (std::size_t c = 0; c < asked.size(); ++c) {
-      if (asked[c]) searched.push_back(static_cast<std::uint32_t>(c));
-    }
-  }
-  // Each searched column's heights sorted on their own (the columns' ranges do not overlap).
-  core::ParallelForBlocks(pool, searched.size(), kBlock, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      std::sort(zs.begin() + start[searched[k]], zs.begin() + start[searched[k] + 1]);
-    }
-  });
+  const Columns columns = GroupIntoColumns(points, p.column_cell, g.lo, g.hi);
   core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      if (!ground[i] || !(columns.highest[column[i]] > band_floor(i))) continue;
-      const auto last = zs.begin() + start[column[i] + 1];
-      const auto above = std::upper_bound(zs.begin() + start[column[i]], last, band_floor(i));
-      if (above != last && *above <= points[i].z() + 1.0f) ground[i] = 0;
+      const std::uint32_t c = columns.of[i];
+      const float band = points[i].z() + p.column_height, top = points[i].z() + 1.0f;
+      if (!ground[i] || !(columns.highest[c] > band)) continue;
+      bool in_band = false;
+      for (std::uint32_t n = columns.start[c]; n < columns.start[c + 1]; ++n) {
+        in_band |= columns.zs[n] > band && columns.zs[n] <= top;
+      }
+      if (in_band) ground[i] = 0;
     }
   });
 }
