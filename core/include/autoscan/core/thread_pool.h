@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -82,18 +83,26 @@ void ParallelForBlocks(ThreadPool* pool, std::size_t n, std::size_t block, const
 template <class Keep>
 std::vector<std::size_t> ParallelFilter(ThreadPool* pool, std::size_t n, std::size_t block,
                                         const Keep& keep) {
-  std::vector<std::vector<std::size_t>> kept((n + block - 1) / block);
+  // Per block, each k written and counted only when kept (no branch to mispredict where the
+  // answers mix), into storage left uninitialised.
+  struct Kept {
+    std::unique_ptr<std::size_t[]> k;
+    std::size_t count = 0;
+  };
+  std::vector<Kept> kept((n + block - 1) / block);
   ParallelForBlocks(pool, n, block, [&](std::size_t begin, std::size_t end) {
-    std::vector<std::size_t>& mine = kept[begin / block];
+    Kept& mine = kept[begin / block];
+    mine.k.reset(new std::size_t[end - begin]);
     for (std::size_t k = begin; k < end; ++k) {
-      if (keep(k)) mine.push_back(k);
+      mine.k[mine.count] = k;
+      mine.count += keep(k) ? 1 : 0;
     }
   });
   std::size_t total = 0;
-  for (const std::vector<std::size_t>& part : kept) total += part.size();
+  for (const Kept& part : kept) total += part.count;
   std::vector<std::size_t> out;
   out.reserve(total);
-  for (const std::vector<std::size_t>& part : kept) out.insert(out.end(), part.begin(), part.end());
+  for (const Kept& part : kept) out.insert(out.end(), part.k.get(), part.k.get() + part.count);
   return out;
 }
 
