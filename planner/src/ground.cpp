@@ -198,11 +198,14 @@ void RejectWideRoofs(const std::vector<Eigen::Vector3f>& points, const Grid& g,
           EnvelopeAt(coarse, wide.nx, wide.ny, bx, by, offsets, floor[b], p.wide_window, slope, f);
     }
   });
+  // A point within tolerance of its cell's allowed height keeps it whatever the distance adds
+  // (rounding is monotone, and the slope's reach is never negative): no root for it.
   core::ParallelForBlocks(pool, points.size(), kBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       if (!ground[i]) continue;
       const Eigen::Vector3f& q = points[i];
       const std::size_t k = cell_of[i];
+      if (q.z() <= allowed[k] + p.tolerance) continue;
       const float reach_up = slope * (q.head<2>() - fine[k].head<2>()).norm();
       if (q.z() > allowed[k] + reach_up + p.tolerance) ground[i] = 0;
     }
