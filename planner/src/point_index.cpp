@@ -1,5 +1,6 @@
 #include "autoscan/planner/point_index.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nanoflann.hpp>
 #include <string>
@@ -28,20 +29,21 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
 struct PointIndex::Tree {
   Adaptor adaptor;
   KdTree tree;
-  explicit Tree(const std::vector<Eigen::Vector3f>* points)
-      : adaptor{points}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+  Tree(const std::vector<Eigen::Vector3f>* points, std::size_t leaf)
+      : adaptor{points}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(leaf)) {
     tree.buildIndex();
   }
 };
 
-PointIndex::PointIndex(std::vector<Eigen::Vector3f> points) : points_(std::move(points)) {
+PointIndex::PointIndex(std::vector<Eigen::Vector3f> points, std::size_t leaf)
+    : points_(std::move(points)) {
   for (std::size_t i = 0; i < points_.size(); ++i) {
     if (!points_[i].allFinite()) {
       throw PlannerInputError("point " + std::to_string(i) +
                               " is not finite; drop NaN and infinite points before indexing");
     }
   }
-  tree_ = std::make_unique<Tree>(&points_);
+  tree_ = std::make_unique<Tree>(&points_, std::max<std::size_t>(1, leaf));
 }
 
 PointIndex::~PointIndex() = default;

@@ -87,6 +87,10 @@ constexpr std::uint8_t kUnlabelled = 0, kObstacle = 1, kGround = 2;
 
 }  // namespace
 
+// The obstacle index's leaves: it answers distances only (clearances), which no leaf size
+// changes, and it is rebuilt over the whole map every cycle.
+constexpr std::size_t kObstacleLeaf = 96;
+
 // The Husky's half length [m]: the blind disc is always ground this close to the robot.
 constexpr float kHalfLength = 0.7f;
 
@@ -127,7 +131,7 @@ ScanPlanner::CycleGraph ScanPlanner::BuildCycleGraph(const std::vector<std::uint
   for (const std::size_t i : Thin(positions, all_obstacles, params.obstacle_voxel))
     graph_obstacles.push_back(positions[i]);
   parts[0] = lap();
-  PointIndex obstacles(std::move(graph_obstacles));
+  PointIndex obstacles(std::move(graph_obstacles), kObstacleLeaf);
   parts[1] = lap();
   SupportGrid support(positions, all_ground, params.support_radius);
   parts[2] = lap();

@@ -134,6 +134,26 @@ TEST(PointIndex, NearestFromAnyHintFindsTheSameDistance) {
   EXPECT_EQ(PointIndex({}).NearestFrom(0, {0, 0, 0}), -1);
 }
 
+// Leaves of 1 to 96 points: the same nearest distances and clearance answers, bit for bit.
+TEST(PointIndex, TheLeafSizeChangesNoDistance) {
+  const std::vector<Eigen::Vector3f> points = RandomCloud(5000, 10);
+  const PointIndex standard(points);
+  for (const std::size_t leaf : {std::size_t{1}, std::size_t{48}, std::size_t{96}}) {
+    const PointIndex index(points, leaf);
+    int nearer = 0;
+    for (const Eigen::Vector3f& q : RandomCloud(400, 11)) {
+      float d = 0.0f, e = 0.0f;
+      standard.Nearest(q, &d);
+      index.Nearest(q, &e);
+      EXPECT_EQ(e, d) << leaf;
+      EXPECT_EQ(index.AnyNearer(q, 0.15f), standard.AnyNearer(q, 0.15f)) << leaf;
+      nearer += standard.AnyNearer(q, 0.15f);
+    }
+    EXPECT_GT(nearer, 40);  // both answers occur
+    EXPECT_LT(nearer, 360);
+  }
+}
+
 TEST(PointIndex, AnEmptySetHasNoNearestPoint) {
   const PointIndex index({});
   EXPECT_EQ(index.Nearest({0, 0, 0}), -1);

@@ -12,7 +12,10 @@ namespace autoscan::planner {
 /// Throws PlannerInputError for a non-finite point.
 class PointIndex {
  public:
-  explicit PointIndex(std::vector<Eigen::Vector3f> points);
+  /// `leaf`: the most points per leaf of the tree. Larger leaves build faster and answer each
+  /// query a little slower; the answers' distances are the same (which of equally near points
+  /// comes first may differ).
+  explicit PointIndex(std::vector<Eigen::Vector3f> points, std::size_t leaf = 16);
   ~PointIndex();
   PointIndex(PointIndex&&) noexcept;
   PointIndex& operator=(PointIndex&&) noexcept;
