@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <numeric>
 
 #include "autoscan/core/voxel_key.h"
 #include "visibility_methods.h"
@@ -114,6 +115,24 @@ std::vector<Eigen::Vector3f> SurfaceNormals(const ThinnedCloud& cloud, float vox
 
 namespace {
 
+// The indices 0 .. n - 1 ordered by key, ties in index order: a stable radix sort of the keys,
+// 11 bits a pass from the lowest (three passes over the points instead of a comparison sort's
+// dozen; the same order as sorting (key, index) pairs).
+std::vector<std::uint32_t> OrderByKey(const std::vector<std::uint32_t>& key) {
+  constexpr int kBits = 11;
+  constexpr std::uint32_t kDigits = 1u << kBits;
+  std::vector<std::uint32_t> order(key.size()), next(key.size());
+  std::iota(order.begin(), order.end(), 0u);
+  for (int shift = 0; shift < 32; shift += kBits) {
+    std::vector<std::uint32_t> start(kDigits + 1, 0);
+    for (const std::uint32_t k : key) ++start[((k >> shift) & (kDigits - 1)) + 1];
+    for (std::uint32_t d = 1; d <= kDigits; ++d) start[d] += start[d - 1];
+    for (const std::uint32_t i : order) next[start[(key[i] >> shift) & (kDigits - 1)]++] = i;
+    order.swap(next);
+  }
+  return order;
+}
+
 // The pixel along one axis that holds `at` (in pixels from the axis's first lower edge).
 long Own(float at) { return static_cast<long>(std::floor(at)); }
 
@@ -194,14 +213,10 @@ std::vector<bool> DepthBufferVisible(const ThinnedCloud& cloud, const Eigen::Vec
   }
   // By range (ties by index: the same answer on every machine); the ground nearer than the
   // point by the tolerance has raised each column's horizon to its patches' upper edges.
-  // A range is never negative, so its bits order as it does: (bits, index) sorts as one integer.
-  std::vector<std::uint64_t> by_range(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    by_range[i] = (std::uint64_t{std::bit_cast<std::uint32_t>(polar[i].range)} << 32) | i;
-  }
-  std::sort(by_range.begin(), by_range.end());
-  std::vector<std::uint32_t> order(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<std::uint32_t>(by_range[k]);
+  // A range is never negative, so its bits order as it does.
+  std::vector<std::uint32_t> range_bits(n);
+  for (std::size_t i = 0; i < n; ++i) range_bits[i] = std::bit_cast<std::uint32_t>(polar[i].range);
+  const std::vector<std::uint32_t> order = OrderByKey(range_bits);
   std::vector<float> horizon(static_cast<std::size_t>(grid.cols()), -kInf);
   std::vector<bool> visible(n, true);
   std::size_t raised = 0;
