@@ -1,10 +1,12 @@
 #pragma once
 // Items grouped by an integer key, as a counting sort: over a dense key range when that is small
 // enough to allocate, else over the distinct keys only (points spread far apart). The ground
-// split's columns and the box counting's cubes are both found this way.
+// split's columns and the box counting's cubes are both found this way. And items ordered by a
+// 32-bit key, a radix sort (the depth buffer's ranges, the sites' tau).
 
 #include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 namespace autoscan::planner::detail {
@@ -48,6 +50,24 @@ inline Buckets GroupByKey(const std::vector<std::uint64_t>& key, std::uint64_t d
   for (std::size_t i = 0; i < key.size(); ++i)
     b.order[fill[b.of[i]]++] = static_cast<std::uint32_t>(i);
   return b;
+}
+
+// The indices 0 .. n - 1 ordered by key, ties in index order: a stable radix sort of the keys,
+// 11 bits a pass from the lowest (three passes over the items instead of a comparison sort's
+// dozen; the same order as sorting (key, index) pairs, or a stable sort by key).
+inline std::vector<std::uint32_t> OrderByKey(const std::vector<std::uint32_t>& key) {
+  constexpr int kBits = 11;
+  constexpr std::uint32_t kDigits = 1u << kBits;
+  std::vector<std::uint32_t> order(key.size()), next(key.size());
+  std::iota(order.begin(), order.end(), 0u);
+  for (int shift = 0; shift < 32; shift += kBits) {
+    std::vector<std::uint32_t> start(kDigits + 1, 0);
+    for (const std::uint32_t k : key) ++start[((k >> shift) & (kDigits - 1)) + 1];
+    for (std::uint32_t d = 1; d <= kDigits; ++d) start[d] += start[d - 1];
+    for (const std::uint32_t i : order) next[start[(key[i] >> shift) & (kDigits - 1)]++] = i;
+    order.swap(next);
+  }
+  return order;
 }
 
 }  // namespace autoscan::planner::detail

@@ -1,7 +1,9 @@
 #include "autoscan/planner/guidance.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <string>
 
@@ -223,10 +225,14 @@ std::vector<Site> ExtractSites(const std::vector<Eigen::Vector3f>& ground,
     throw PlannerInputError("sites: the field must have tau, phi_m and rho~ per ground point");
   }
   params.Validate();
-  std::vector<std::size_t> order(ground.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return field.tau[a] > field.tau[b]; });
+  // By tau, highest first, ties in point order (a stable sort): tau's bits flipped so that
+  // they order as -tau does (-0 taken as +0, which it equals).
+  std::vector<std::uint32_t> descending(ground.size());
+  for (std::size_t i = 0; i < ground.size(); ++i) {
+    const auto bits = std::bit_cast<std::uint32_t>(field.tau[i] + 0.0f);
+    descending[i] = (bits & 0x80000000u) != 0 ? bits : ~(bits | 0x80000000u);
+  }
+  const std::vector<std::uint32_t> order = detail::OrderByKey(descending);
   // Eq. (7): a site is the maximum of tau within r_n of itself.
   std::vector<Site> sites;
   std::vector<Eigen::Vector3f> kept;

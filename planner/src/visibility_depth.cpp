@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
-#include <numeric>
 
 #include "autoscan/core/voxel_key.h"
+#include "buckets.h"
 #include "visibility_methods.h"
 
 namespace autoscan::planner::detail {
@@ -114,24 +114,6 @@ std::vector<Eigen::Vector3f> SurfaceNormals(const ThinnedCloud& cloud, float vox
 }
 
 namespace {
-
-// The indices 0 .. n - 1 ordered by key, ties in index order: a stable radix sort of the keys,
-// 11 bits a pass from the lowest (three passes over the points instead of a comparison sort's
-// dozen; the same order as sorting (key, index) pairs).
-std::vector<std::uint32_t> OrderByKey(const std::vector<std::uint32_t>& key) {
-  constexpr int kBits = 11;
-  constexpr std::uint32_t kDigits = 1u << kBits;
-  std::vector<std::uint32_t> order(key.size()), next(key.size());
-  std::iota(order.begin(), order.end(), 0u);
-  for (int shift = 0; shift < 32; shift += kBits) {
-    std::vector<std::uint32_t> start(kDigits + 1, 0);
-    for (const std::uint32_t k : key) ++start[((k >> shift) & (kDigits - 1)) + 1];
-    for (std::uint32_t d = 1; d <= kDigits; ++d) start[d] += start[d - 1];
-    for (const std::uint32_t i : order) next[start[(key[i] >> shift) & (kDigits - 1)]++] = i;
-    order.swap(next);
-  }
-  return order;
-}
 
 // The pixel along one axis that holds `at` (in pixels from the axis's first lower edge).
 long Own(float at) { return static_cast<long>(std::floor(at)); }

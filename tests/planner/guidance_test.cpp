@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <random>
 
 #include "autoscan/core/thread_pool.h"
@@ -139,6 +141,31 @@ TEST(Sites, NonMaximumSuppressionKeepsPeaksFartherThanTheRadius) {
   // Below min_tau there are no sites at all.
   for (float& t : f.tau) t *= 0.3f;
   EXPECT_TRUE(ExtractSites(ground, f).empty());
+}
+
+// Points 10 m apart (none suppresses another), taus with ties, zeros of both signs and a
+// negative one: the sites come by tau, highest first, equal taus in point order (a stable sort).
+TEST(Sites, SitesComeByTauHighestFirstAndEqualOnesInPointOrder) {
+  const std::vector<float> tau = {0.5f, 0.9f, 0.5f, 0.0f, -0.0f, 0.9f, 0.25f, -0.2f, 0.0f, 0.5f};
+  std::vector<Eigen::Vector3f> ground;
+  GuidanceField f;
+  for (std::size_t i = 0; i < tau.size(); ++i) {
+    ground.emplace_back(10.0f * static_cast<float>(i), 0.0f, 0.0f);
+    f.tau.push_back(tau[i]);
+    f.phi_m.push_back(0.5f);
+    f.rho_smooth.push_back(0.0f);
+  }
+  std::vector<std::size_t> expected(tau.size());
+  std::iota(expected.begin(), expected.end(), std::size_t{0});
+  std::stable_sort(expected.begin(), expected.end(),
+                   [&](std::size_t a, std::size_t b) { return tau[a] > tau[b]; });
+  expected.pop_back();  // below min_tau: the negative one
+  const std::vector<Site> sites = ExtractSites(ground, f, {.min_tau = 0.0f});
+  std::vector<std::size_t> got;
+  for (const Site& s : sites) got.push_back(s.point);
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(got.front(), 1u);
+  EXPECT_EQ(got[3], 2u);  // the second 0.5, after the first
 }
 
 TEST(Guidance, BadInputIsRejected) {
