@@ -6,13 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "autoscan/core/thread_pool.h"
 #include "autoscan/planner/planner_error.h"
 #include "autoscan/planner/scan_map.h"
+#include "square_minimum.h"
 
 namespace autoscan::planner {
 namespace {
@@ -212,6 +215,32 @@ TEST(Ground, WithoutAPlaneTheConesDecide) {
   const std::vector<bool> split = SegmentGround(points, p);
   for (const Case& c : cases) {
     EXPECT_EQ(split[c.index], c.ground) << points[c.index].transpose();
+  }
+}
+
+// The square minimum against every cell of each square, on grids with empty (+inf) cells,
+// squares from a single cell to wider than the grid.
+TEST(Ground, TheSquareMinimumIsTheLeastOfEachSquare) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> u(-5.0f, 5.0f);
+  for (const auto& [nx, ny] : {std::pair{1, 1}, std::pair{7, 3}, std::pair{40, 23}}) {
+    std::vector<float> grid(static_cast<std::size_t>(nx) * ny);
+    for (float& g : grid) g = u(rng) > 3.0f ? std::numeric_limits<float>::infinity() : u(rng);
+    for (const int half : {0, 1, 2, 6, 12, 50}) {
+      const std::vector<float> least = detail::SquareMinimum(grid, nx, ny, half);
+      for (int y = 0; y < ny; ++y) {
+        for (int x = 0; x < nx; ++x) {
+          float m = std::numeric_limits<float>::infinity();
+          for (int v = std::max(0, y - half); v <= std::min(ny - 1, y + half); ++v) {
+            for (int w = std::max(0, x - half); w <= std::min(nx - 1, x + half); ++w) {
+              m = std::min(m, grid[static_cast<std::size_t>(v) * nx + w]);
+            }
+          }
+          ASSERT_EQ(least[static_cast<std::size_t>(y) * nx + x], m)
+              << nx << "x" << ny << " " << half;
+        }
+      }
+    }
   }
 }
 
