@@ -1,10 +1,13 @@
 #pragma once
 // Items grouped by an integer key, as a counting sort: over a dense key range when that is small
 // enough to allocate, else over the distinct keys only (points spread far apart). The ground
-// split's columns and the box counting's cubes are both found this way. And items ordered by a
-// 32-bit key, a radix sort (the depth buffer's ranges, the sites' tau).
+// split's columns (and the medial term's search order) and the box counting's cubes are found
+// this way. And items ordered by a 32-bit key, a radix sort (the depth buffer's ranges, the
+// sites' tau).
 
+#include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <vector>
@@ -50,6 +53,25 @@ inline Buckets GroupByKey(const std::vector<std::uint64_t>& key, std::uint64_t d
   for (std::size_t i = 0; i < key.size(); ++i)
     b.order[fill[b.of[i]]++] = static_cast<std::uint32_t>(i);
   return b;
+}
+
+/// Points grouped by the square column of `cell` metres each stands in (floor(x / cell),
+/// floor(y / cell)), the points lying within [lo, hi]: over the columns of those bounds, or the
+/// occupied ones only for points spread apart.
+inline Buckets GroupByColumn(const std::vector<Eigen::Vector3f>& points, float cell,
+                             const Eigen::Vector2f& lo, const Eigen::Vector2f& hi) {
+  const auto column = [cell](float v) { return static_cast<long>(std::floor(v / cell)); };
+  const long x0 = column(lo.x()), y0 = column(lo.y());
+  const long nx = column(hi.x()) - x0 + 1, ny = column(hi.y()) - y0 + 1;
+  const bool dense =
+      static_cast<double>(nx) * static_cast<double>(ny) <= 8.0 * points.size() + 1024.0;
+  std::vector<std::uint64_t> key(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto x = static_cast<std::uint64_t>(column(points[i].x()) - x0);
+    const auto y = static_cast<std::uint64_t>(column(points[i].y()) - y0);
+    key[i] = dense ? y * static_cast<std::uint64_t>(nx) + x : (y << 32) | x;
+  }
+  return GroupByKey(key, dense ? static_cast<std::uint64_t>(nx * ny) : 0);
 }
 
 // The indices 0 .. n - 1 ordered by key, ties in index order: a stable radix sort of the keys,

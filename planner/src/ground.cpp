@@ -85,27 +85,7 @@ Columns GroupIntoColumns(const std::vector<Eigen::Vector3f>& points, float cell,
                          const Eigen::Vector2f& lo, const Eigen::Vector2f& hi) {
   Columns out;
   out.zs.resize(points.size());
-  const auto column_x = [&](const Eigen::Vector3f& q) {
-    return static_cast<long>(std::floor(q.x() / cell));
-  };
-  const auto column_y = [&](const Eigen::Vector3f& q) {
-    return static_cast<long>(std::floor(q.y() / cell));
-  };
-  const long x0 = static_cast<long>(std::floor(lo.x() / cell));
-  const long y0 = static_cast<long>(std::floor(lo.y() / cell));
-  const long nx = static_cast<long>(std::floor(hi.x() / cell)) - x0 + 1;
-  const long ny = static_cast<long>(std::floor(hi.y() / cell)) - y0 + 1;
-  // Over the columns of the points' bounds, or the occupied ones only for points spread apart.
-  const bool dense =
-      static_cast<double>(nx) * static_cast<double>(ny) <= 8.0 * points.size() + 1024.0;
-  std::vector<std::uint64_t> key(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto x = static_cast<std::uint64_t>(column_x(points[i]) - x0);
-    const auto y = static_cast<std::uint64_t>(column_y(points[i]) - y0);
-    key[i] = dense ? y * static_cast<std::uint64_t>(nx) + x : (y << 32) | x;
-  }
-  detail::Buckets columns =
-      detail::GroupByKey(key, dense ? static_cast<std::uint64_t>(nx * ny) : 0);
+  detail::Buckets columns = detail::GroupByColumn(points, cell, lo, hi);
   for (std::size_t n = 0; n < points.size(); ++n) out.zs[n] = points[columns.order[n]].z();
   out.of = std::move(columns.of);
   out.start = std::move(columns.start);

@@ -40,27 +40,16 @@ std::vector<float> MedialTerm(const std::vector<Eigen::Vector3f>& ground,
                               const std::vector<Eigen::Vector3f>& obstacles, float sigma) {
   const PointIndex obstacle_index(obstacles);
   std::vector<float> phi_m(ground.size(), 1.0f);
-  if (obstacle_index.size() == 0) return phi_m;
-  // The ground points taken square by square (of kSquare metres, row by row), each search
-  // starting from the previous point's nearest obstacle: the same distances, found sooner.
-  constexpr float kSquare = 1.0f;
+  if (obstacle_index.size() == 0 || ground.empty()) return phi_m;
+  // The ground points taken square by square (1 m columns, row by row), each search starting
+  // from the previous point's nearest obstacle: the same distances, found sooner.
   Eigen::Vector2f lo = ground.front().head<2>(), hi = lo;
   for (const Eigen::Vector3f& g : ground) {
     lo = lo.cwiseMin(g.head<2>());
     hi = hi.cwiseMax(g.head<2>());
   }
-  const Eigen::Vector2f span = (hi - lo) / kSquare;
-  const double columns = std::floor(span.x()) + 1.0, rows = std::floor(span.y()) + 1.0;
-  const bool dense = columns * rows <= 4.0 * static_cast<double>(ground.size()) + 1024.0;
-  std::vector<std::uint64_t> square(ground.size());
-  for (std::size_t i = 0; i < ground.size(); ++i) {
-    const Eigen::Vector2f at = (ground[i].head<2>() - lo) / kSquare;
-    const auto x = static_cast<std::uint64_t>(at.x()), y = static_cast<std::uint64_t>(at.y());
-    square[i] = dense ? y * static_cast<std::uint64_t>(columns) + x : (y << 32) | x;
-  }
   long hint = -1;
-  for (const std::uint32_t i :
-       detail::GroupByKey(square, dense ? static_cast<std::uint64_t>(columns * rows) : 0).order) {
+  for (const std::uint32_t i : detail::GroupByColumn(ground, 1.0f, lo, hi).order) {
     float nearest = sigma;
     hint = obstacle_index.NearestFrom(hint, ground[i], &nearest);
     phi_m[i] = std::min(1.0f, nearest / sigma);  // Eq. (3)

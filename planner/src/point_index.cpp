@@ -63,29 +63,20 @@ PointIndex& PointIndex::operator=(PointIndex&& other) noexcept {
 }
 
 long PointIndex::Nearest(const Eigen::Vector3f& q, float* distance) const {
+  return NearestFrom(-1, q, distance);
+}
+
+long PointIndex::NearestFrom(long hint, const Eigen::Vector3f& q, float* distance) const {
   if (points_.empty()) return -1;
   std::size_t index = 0;
   float d2 = 0.0f;
   nanoflann::KNNResultSet<float> result(1);
   result.init(&index, &d2);
-  tree_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
-  if (distance != nullptr) *distance = std::sqrt(d2);
-  return static_cast<long>(index);
-}
-
-long PointIndex::NearestFrom(long hint, const Eigen::Vector3f& q, float* distance) const {
-  if (hint < 0 || static_cast<std::size_t>(hint) >= points_.size()) return Nearest(q, distance);
-  std::size_t index = 0;
-  float d2 = 0.0f;
-  nanoflann::KNNResultSet<float> result(1);
-  result.init(&index, &d2);
-  // The hint's squared distance as the tree's metric sums it (axis by axis, in float): only a
-  // point strictly nearer replaces it, and the least is the same as an unbounded search's.
-  index = static_cast<std::size_t>(hint);
-  d2 = 0.0f;
-  for (int a = 0; a < 3; ++a) {
-    const float d = q[a] - points_[index][a];
-    d2 += d * d;
+  // A hint starts the search at its squared distance, by the tree's own metric: only a point
+  // strictly nearer replaces it, and the least is the same as an unbounded search's.
+  if (hint >= 0 && static_cast<std::size_t>(hint) < points_.size()) {
+    index = static_cast<std::size_t>(hint);
+    d2 = tree_->tree.distance.evalMetric(q.data(), index, 3);
   }
   tree_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
   if (distance != nullptr) *distance = std::sqrt(d2);

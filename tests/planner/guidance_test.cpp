@@ -53,6 +53,7 @@ TEST(Guidance, TheMedialTermTakesEachPointsNearestObstacle) {
     EXPECT_EQ(phi_m[i], std::min(1.0f, std::sqrt(least) / sigma)) << i;
     capped += phi_m[i] == 1.0f;
   }
+  EXPECT_TRUE(MedialTerm({}, obstacles, sigma).empty());
   EXPECT_GT(capped, 0);  // some ground lies farther than sigma from every obstacle
   EXPECT_LT(capped, 1500);
 }

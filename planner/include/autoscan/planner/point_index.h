@@ -27,7 +27,7 @@ class PointIndex {
   long Nearest(const Eigen::Vector3f& q, float* distance = nullptr) const;
   /// The same distance, the search bounded from the start by point `hint`'s (a good guess, such
   /// as a nearby query's nearest, prunes most of the tree); among points as near as the hint,
-  /// the hint is the one returned.
+  /// the hint is the one returned. A hint out of range (-1) is none: Nearest.
   long NearestFrom(long hint, const Eigen::Vector3f& q, float* distance = nullptr) const;
   /// Whether some point lies nearer than `radius` to q: Nearest's distance below it, without
   /// finding the nearest (the search stops at the first such point and looks no farther out).
