@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -62,6 +63,60 @@ TrialSpec ShortTrial(int threads) {
   spec.budget = {BudgetKind::kTime, 60.0};
   spec.threads = threads;
   return spec;
+}
+
+// sites.csv's path_m: each site's path length over the path graph from the robot that cycle
+// ("unreachable" where no path reaches it, empty for the visited ones). The site each plan drove
+// to has one at least as long as the straight line from the plan's start and at most a quarter
+// longer than the plan (its shortcuts straighten the graph's path, whose edges join each node,
+// one per 0.7 m voxel, to its 8 nearest), less or more 4 m for attaching both ends to the graph.
+void ExpectPathLengthsOfTheSites(const fs::path& dir) {
+  // The project's reader: every row has the header's 8 cells, a visited one's last one empty.
+  const CsvTable sites = ReadCsv((dir / "sites.csv").string());
+  ASSERT_EQ(sites.header,
+            (std::vector<std::string>{"t", "site", "x", "y", "z", "tau", "kind", "path_m"}));
+  const auto at = [&](std::size_t r) {
+    return Eigen::Vector2d(sites.Number(r, 2), sites.Number(r, 3));
+  };
+  for (std::size_t r = 0; r < sites.rows.size(); ++r) {
+    const std::string& path = sites.rows[r][7];
+    if (sites.rows[r][6] == "visited") {
+      EXPECT_TRUE(path.empty()) << r;
+    } else if (path != "unreachable") {
+      EXPECT_GE(sites.Number(r, 7), 0.0) << r;
+    }
+  }
+  const CsvTable plans = ReadCsv((dir / "plan.csv").string());  // t,plan,x,y,z
+  const auto vertex = [&](std::size_t r) {
+    return Eigen::Vector2d(plans.Number(r, 2), plans.Number(r, 3));
+  };
+  int checked = 0;
+  for (std::size_t first = 0; first < plans.rows.size();) {
+    std::size_t last = first;
+    while (last + 1 < plans.rows.size() && plans.rows[last + 1][1] == plans.rows[first][1]) ++last;
+    const Eigen::Vector2d start = vertex(first), end = vertex(last);
+    double length = 0.0;
+    for (std::size_t r = first + 1; r <= last; ++r) length += (vertex(r) - vertex(r - 1)).norm();
+    double nearest = std::numeric_limits<double>::infinity();
+    std::size_t target = 0;
+    for (std::size_t r = 0; r < sites.rows.size(); ++r) {
+      if (sites.rows[r][0] != plans.rows[first][0] || sites.rows[r][6] == "visited") continue;
+      if ((at(r) - end).norm() < nearest) {
+        nearest = (at(r) - end).norm();
+        target = r;
+      }
+    }
+    if (nearest < 1.0) {
+      const std::string plan = "plan " + plans.rows[first][1];
+      ASSERT_NE(sites.rows[target][7], "unreachable") << plan;
+      const double path = sites.Number(target, 7);
+      EXPECT_GE(path, (end - start).norm() - 4.0) << plan;
+      EXPECT_LE(path, 1.25 * length + 4.0) << plan;
+      checked += (end - start).norm() > 6.0;
+    }
+    first = last + 1;
+  }
+  EXPECT_GT(checked, 0);
 }
 
 nlohmann::json MetricsOf(const fs::path& dir) {
@@ -136,6 +191,7 @@ TEST(Trial, WritesACompleteTrialFolderAndIsDeterministic) {
   // The plans and sites read back with the project's own readers; the map has its fields.
   EXPECT_GE(ReadPathCsv((a / "plan.csv").string()).size(), 2u);
   EXPECT_FALSE(ReadSitesCsv((a / "sites.csv").string()).empty());
+  ExpectPathLengthsOfTheSites(a);
   const sim::FieldCloud map = sim::ReadCloudFile((a / "map.pcd").string());
   EXPECT_EQ(map.points.size(), m["map_points"].get<std::size_t>());
   for (const char* field : {"label", "confidence", "ground", "hits", "scans"}) {

@@ -73,10 +73,13 @@ class PaperPlanner final : public ScanningPlanner {
     out.time_capped = r.time_capped;
     out.target = r.target;
     out.sites.reserve(r.sites.size());
-    for (const planner::Site& s : r.sites) {
+    for (std::size_t k = 0; k < r.sites.size(); ++k) {
+      const planner::Site& s = r.sites[k];
       // The supervisor weighs plans as the tour does: length / max(tau floor, tau).
-      out.sites.push_back(
-          {s.p, s.tau, std::max<double>(params_.tau_floor, s.tau), planner::SiteKindName(s.kind)});
+      PlannerSite site{s.p, s.tau, std::max<double>(params_.tau_floor, s.tau),
+                       planner::SiteKindName(s.kind)};
+      if (k < r.site_distance.size()) site.path_m = r.site_distance[k];
+      out.sites.push_back(site);
     }
     // The frontier the sites are rewarded by, magenta as FR sites are drawn; a route planned in
     // advance, coral as its legs' ends.

@@ -1,5 +1,6 @@
 #include "autoscan/trial/trial_folder.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -147,18 +148,27 @@ std::string UnscannedCsv(const std::vector<Eigen::Vector2d>& cells) {
   return out;
 }
 
+// A site's path length for sites.csv: metres, "unreachable", or empty where none was measured.
+std::string PathCell(double path_m) {
+  if (std::isnan(path_m)) return "";
+  if (std::isinf(path_m)) return "unreachable";
+  char cell[32];
+  std::snprintf(cell, sizeof cell, "%.2f", path_m);
+  return cell;
+}
+
 std::string SitesCsv(const std::vector<SitesRecord>& sets) {
-  std::string out = "t,site,x,y,z,tau,kind\n";
+  std::string out = "t,site,x,y,z,tau,kind,path_m\n";
   char row[200];
   for (const SitesRecord& set : sets) {
     long i = 0;
     for (const PlannerSite& s : set.sites) {
-      std::snprintf(row, sizeof row, "%.3f,%ld,%.3f,%.3f,%.3f,%.4f,%s\n", set.t, i++, s.p.x(),
-                    s.p.y(), s.p.z(), s.value, s.kind.c_str());
+      std::snprintf(row, sizeof row, "%.3f,%ld,%.3f,%.3f,%.3f,%.4f,%s,%s\n", set.t, i++, s.p.x(),
+                    s.p.y(), s.p.z(), s.value, s.kind.c_str(), PathCell(s.path_m).c_str());
       out += row;
     }
     for (const Eigen::Vector3f& v : set.visited) {
-      std::snprintf(row, sizeof row, "%.3f,%ld,%.3f,%.3f,%.3f,0,visited\n", set.t, i++, v.x(),
+      std::snprintf(row, sizeof row, "%.3f,%ld,%.3f,%.3f,%.3f,0,visited,\n", set.t, i++, v.x(),
                     v.y(), v.z());
       out += row;
     }

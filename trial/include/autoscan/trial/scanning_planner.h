@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -49,6 +50,9 @@ struct PlannerSite {
   float value = 0.0f;   // the planner's worth of it in [0, 1] (the paper's tau)
   double weight = 1.0;  // a plan's cost is its length / weight (the paper: max(tau floor, tau))
   std::string kind;     // short class name ("OA", "BE", "FR"); "visited" is the trial's
+  // [m] the path graph's length from the robot to it this cycle: +inf where no path over the
+  // scanned ground reaches it, NaN where the planner measured none
+  double path_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A named set of points the planner wants drawn (its frontier, say), with a colour.
