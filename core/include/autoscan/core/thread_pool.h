@@ -92,7 +92,7 @@ std::vector<std::size_t> ParallelFilter(ThreadPool* pool, std::size_t n, std::si
   std::vector<Kept> kept((n + block - 1) / block);
   ParallelForBlocks(pool, n, block, [&](std::size_t begin, std::size_t end) {
     Kept& mine = kept[begin / block];
-    mine.k.reset(new std::size_t[end - begin]);
+    mine.k = std::make_unique_for_overwrite<std::size_t[]>(end - begin);
     for (std::size_t k = begin; k < end; ++k) {
       mine.k[mine.count] = k;
       mine.count += keep(k) ? 1 : 0;
