@@ -19,6 +19,7 @@ add_executable(autoscan
   src/calibrate_command.cpp
   src/mesh_command.cpp
   src/bench_command.cpp
+  src/bench_compare_command.cpp
   src/bench_physics_command.cpp
   src/bench_planner_command.cpp
   src/bench_trials_command.cpp

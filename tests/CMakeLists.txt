@@ -64,6 +64,7 @@ autoscan_add_test_suite(trial_tests
           trial/supervisor_test.cpp trial/baselines_trial_test.cpp
           trial/tracking_test.cpp trial/trial_test.cpp trial/localization_test.cpp
           trial/scan_registration_test.cpp trial/experiment_test.cpp trial/tuning_test.cpp
+          trial/suite_compare_test.cpp
   LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
 target_include_directories(trial_tests PRIVATE ${PROJECT_SOURCE_DIR}/trial/src)
 
@@ -74,7 +75,8 @@ autoscan_add_test_suite(fuzz_tests
 
 # The command line, through the program itself.
 autoscan_add_test_suite(cli_tests
-  SOURCES app/cli_test.cpp app/experiment_cli_test.cpp app/experiment_slurm_test.cpp
+  SOURCES app/cli_test.cpp app/bench_compare_cli_test.cpp app/experiment_cli_test.cpp
+          app/experiment_slurm_test.cpp
           app/signals_test.cpp app/soak_cli_test.cpp
   LIBRARIES autoscan::trial nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE AUTOSCAN_TEST_BINARY="$<TARGET_FILE:autoscan>")

@@ -16,6 +16,7 @@ autoscan_add_module(trial
   src/plan_files.cpp
   src/pure_pursuit_tracker.cpp
   src/stanley_tracker.cpp
+  src/suite_compare.cpp
   src/recorder.cpp
   src/registry.cpp
   src/resolved_params.cpp

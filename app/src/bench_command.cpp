@@ -10,6 +10,7 @@ void AddBenchCommand(CLI::App& app, Commands& commands) {
   AddBenchPhysicsCommand(*bench, commands);
   AddBenchPlannerCommand(*bench, commands);
   AddBenchTrialsCommand(*bench, commands);
+  AddBenchCompareCommand(*bench, commands);
   AddBenchSoakCommand(*bench, commands);
   AddBenchLidarCommand(*bench, commands);
   AddBenchRenderCommand(*bench, commands);

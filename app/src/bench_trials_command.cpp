@@ -33,8 +33,9 @@ constexpr double kSuiteCoverageTarget = 90.0;
 constexpr double kSuiteRealTimeTarget = 5.0;
 
 struct BenchTrialsOptions {
-  std::vector<std::string> worlds;        // default: every worlds/bench/*.yaml, sorted
-  int seeds = 3;                          // seeds 1..N (drawn spawns)
+  std::vector<std::string> worlds;  // default: every worlds/bench/*.yaml, sorted
+  int seeds = 3;                    // seeds first_seed.. first_seed + N - 1 (drawn spawns)
+  int first_seed = 1;
   std::string out = "runs/bench-trials";  // trial folders, table.csv and table.md
   bool force = false;                     // replace earlier trial folders
   std::string planner = "paper";
@@ -89,35 +90,6 @@ void RunJobs(const std::vector<Job>& all, const std::vector<TrialJob>& trials,
   }
 }
 
-// A table as CSV and as Markdown (an empty cell shown as "-" there).
-struct Table {
-  explicit Table(const std::vector<std::string>& header) {
-    md = "|";
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      csv += (i ? "," : "") + header[i];
-      md += " " + header[i] + " |";
-    }
-    csv += "\n";
-    md += "\n|";
-    for (std::size_t i = 0; i < header.size(); ++i) md += "---|";
-    md += "\n";
-  }
-  void Add(const std::vector<std::string>& cells) {
-    md += "|";
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      csv += (i ? "," : "") + cells[i];
-      md += " " + (cells[i].empty() ? std::string("-") : cells[i]) + " |";
-    }
-    csv += "\n";
-    md += "\n";
-  }
-  void Write(const fs::path& dir, const std::string& name) const {
-    core::WriteFileAtomically((dir / (name + ".csv")).string(), csv);
-    core::WriteFileAtomically((dir / (name + ".md")).string(), md);
-  }
-  std::string csv, md;
-};
-
 // One scene's trials against the suite's targets.
 struct SceneTally {
   int seeds = 0, normal = 0;
@@ -169,6 +141,9 @@ nlohmann::json ReadMetrics(const std::string& folder) {
 
 int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
   if (o.seeds < 1) throw core::InputError("--seeds must be >= 1");
+  if (o.first_seed < 1)
+    throw core::InputError("--first-seed must be >= 1 (seed 0 is the world's own spawn)");
+  const int last_seed = o.first_seed + o.seeds - 1;
   if (o.jobs < 1) throw core::InputError("--jobs must be >= 1");
   const std::vector<std::string> worlds = o.worlds.empty() ? SuiteWorlds() : o.worlds;
   const trial::Budget budget = o.budget.Resolve();
@@ -181,7 +156,7 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
   trial::ValidateSpec(check);  // a bad --param fails here, not in every worker
   // Refuse bad --out folders before any trial starts.
   for (const std::string& world : worlds) {
-    for (int seed = 1; seed <= o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed <= last_seed; ++seed) {
       trial::CheckTrialFolder(
           (fs::path(o.out) / (fs::path(world).stem().string() + "-seed" + std::to_string(seed)))
               .string(),
@@ -195,7 +170,7 @@ int Run(const BenchTrialsOptions& o, Interrupts& interrupts) {
   std::vector<TrialJob> trials;
   for (const std::string& world : worlds) {
     const std::string scene = fs::path(world).stem().string();
-    for (int seed = 1; seed <= o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed <= last_seed; ++seed) {
       jobs.push_back({scene, seed});
       TrialJob job{{},
                    (fs::path(o.out) / (scene + "-seed" + std::to_string(seed))).string(),
@@ -268,7 +243,9 @@ void AddBenchTrialsCommand(CLI::App& bench, Commands& commands) {
       "curvature, collisions, planner ms and wall time, then a summary per scene against the "
       "suite's targets (90 % coverage and 0 collisions on every seed, a median of 5x real "
       "time), as CSV and Markdown");
-  WithDefault(*cmd, "--seeds", o->seeds, "Seeds 1..N per scene (drawn spawns)");
+  WithDefault(*cmd, "--seeds", o->seeds, "Seeds per scene (drawn spawns): 1..N");
+  WithDefault(*cmd, "--first-seed", o->first_seed,
+              "... or from this one on: --first-seed 4 --seeds 3 runs seeds 4-6");
   Repeated(*cmd, "--world", o->worlds, "Scenes to run instead of worlds/bench/*.yaml (repeatable)");
   WithDefault(*cmd, "--out", o->out,
               "Folder for the trial folders, table.csv/.md and summary.csv/.md");

@@ -45,6 +45,7 @@ void AddBenchLidarCommand(CLI::App& bench, Commands& commands);
 void AddBenchRenderCommand(CLI::App& bench, Commands& commands);
 void AddBenchPlannerCommand(CLI::App& bench, Commands& commands);
 void AddBenchTrialsCommand(CLI::App& bench, Commands& commands);
+void AddBenchCompareCommand(CLI::App& bench, Commands& commands);
 void AddBenchSoakCommand(CLI::App& bench, Commands& commands);
 
 }  // namespace autoscan::app

@@ -2,9 +2,13 @@
 // Cells of the CSV and Markdown tables the commands write.
 
 #include <cstdio>
+#include <filesystem>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "autoscan/core/atomic_file.h"
 
 namespace autoscan::app {
 
@@ -33,5 +37,34 @@ inline std::string Number(const nlohmann::json& v, const char* format) {
   std::snprintf(text, sizeof text, format, v.get<double>());
   return text;
 }
+
+// A table as CSV and as Markdown (an empty cell shown as "-" there).
+struct Table {
+  explicit Table(const std::vector<std::string>& header) {
+    md = "|";
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      csv += (i ? "," : "") + header[i];
+      md += " " + header[i] + " |";
+    }
+    csv += "\n";
+    md += "\n|";
+    for (std::size_t i = 0; i < header.size(); ++i) md += "---|";
+    md += "\n";
+  }
+  void Add(const std::vector<std::string>& cells) {
+    md += "|";
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      csv += (i ? "," : "") + cells[i];
+      md += " " + (cells[i].empty() ? std::string("-") : cells[i]) + " |";
+    }
+    csv += "\n";
+    md += "\n";
+  }
+  void Write(const std::filesystem::path& dir, const std::string& name) const {
+    core::WriteFileAtomically((dir / (name + ".csv")).string(), csv);
+    core::WriteFileAtomically((dir / (name + ".md")).string(), md);
+  }
+  std::string csv, md;
+};
 
 }  // namespace autoscan::app

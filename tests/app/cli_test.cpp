@@ -63,6 +63,7 @@ TEST(Cli, VersionAndHelp) {
                           "bench render",
                           "bench planner",
                           "bench trials",
+                          "bench compare",
                           "bench soak",
                           "scan",
                           "render",
@@ -1038,12 +1039,33 @@ TEST(Cli, BenchTrialsRunsJobsInParallelAndTabulatesInOrder) {
         << scene[7];
   }
   EXPECT_NE(r.output.find("| trial_yard | 2 | 2 |"), std::string::npos) << r.output;
+  // A later seed run on its own is the same trial, and bench compare joins the two runs on it.
+  const std::string later = dir.Path("later");
+  const Result second = RunAutoscan("bench trials --world " + yard +
+                                    " --first-seed 2 --seeds 1 --budget-s 6 --out " + later);
+  ASSERT_EQ(second.code, 0) << second.output;
+  const auto figures = [](const std::string& folder) {
+    const auto m = nlohmann::json::parse(std::ifstream(folder + "/trial_yard-seed2/metrics.json"));
+    return std::make_pair(m["coverage"]["fraction"].get<double>(), m["distance_m"].get<double>());
+  };
+  EXPECT_EQ(figures(later), figures(out));
+  EXPECT_FALSE(fs::exists(later + "/trial_yard-seed1"));
+  const Result compared = RunAutoscan("bench compare --before " + out + " --after " + later);
+  ASSERT_EQ(compared.code, 0) << compared.output;
+  EXPECT_NE(compared.output.find("| trial_yard | 2 |"), std::string::npos) << compared.output;
+  EXPECT_NE(compared.output.find("Outside the before seeds' range: none."), std::string::npos)
+      << compared.output;
   // An existing folder is refused before any trial starts.
   const Result again = RunAutoscan("bench trials --world " + yard + " --seeds 1 --out " + out);
   EXPECT_EQ(again.code, 2) << again.output;
   EXPECT_NE(again.output.find("pass --force"), std::string::npos) << again.output;
   const Result no_jobs = RunAutoscan("bench trials --world " + yard + " --jobs 0 --out " + out);
   EXPECT_EQ(no_jobs.code, 2) << no_jobs.output;
+  const Result seed_zero =
+      RunAutoscan("bench trials --world " + yard + " --first-seed 0 --out " + dir.Path("zero"));
+  EXPECT_EQ(seed_zero.code, 2) << seed_zero.output;
+  EXPECT_NE(seed_zero.output.find("--first-seed must be >= 1"), std::string::npos)
+      << seed_zero.output;
 }
 
 // A trial whose planner throws at its first plan has no planner times: its row says so, with

@@ -1,0 +1,173 @@
+#include "autoscan/trial/suite_compare.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <utility>
+
+#include "autoscan/core/errors.h"
+#include "autoscan/trial/trial.h"
+
+namespace autoscan::trial {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A number at `path` in m, or an error naming the file and the key.
+double Figure(const nlohmann::json& m, std::initializer_list<const char*> path,
+              const std::string& file) {
+  const nlohmann::json* at = &m;
+  std::string key;
+  for (const char* k : path) {
+    if (!key.empty()) key += '.';
+    key += k;
+    if (!at->is_object() || !at->contains(k)) {
+      throw core::InputError(file + ": no " + key + "; is this a trial folder of autoscan run?");
+    }
+    at = &(*at)[k];
+  }
+  if (!at->is_number()) throw core::InputError(file + ": " + key + " is not a number");
+  return at->get<double>();
+}
+
+TrialFigures ReadTrial(const fs::path& metrics) {
+  const std::string file = metrics.string();
+  std::ifstream in(metrics);
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded() || !m.is_object()) {
+    throw core::InputError(file + ": not JSON; a trial folder's metrics.json was expected");
+  }
+  if (!m.contains("world") || !m["world"].is_string() || !m.contains("status") ||
+      !m["status"].is_string()) {
+    throw core::InputError(file + ": no world or status; is this a trial folder of autoscan run?");
+  }
+  if (m.contains("kind") && m["kind"] != "autoscan trial") {
+    throw core::InputError(file + ": a " + m["kind"].dump() +
+                           " folder, not a trial's; give the --out folder of bench trials");
+  }
+  TrialFigures t;
+  t.scene = fs::path(m["world"].get<std::string>()).stem().string();
+  t.seed = static_cast<int>(Figure(m, {"seed"}, file));
+  t.status = m["status"].get<std::string>();
+  t.coverage_percent = 100.0 * Figure(m, {"coverage", "fraction"}, file);
+  t.distance_m = Figure(m, {"distance_m"}, file);
+  t.curvature_rad = Figure(m, {"integrated_curvature_rad"}, file);
+  t.collisions = static_cast<long>(Figure(m, {"collisions", "count"}, file));
+  return t;
+}
+
+bool Abnormal(const TrialFigures& t) {
+  return t.status != TrialStatusName(TrialStatus::kCompleted) &&
+         t.status != TrialStatusName(TrialStatus::kBudget);
+}
+
+using Key = std::pair<std::string, int>;  // (scene, seed)
+
+std::map<Key, const TrialFigures*> ByKey(const std::vector<TrialFigures>& trials) {
+  std::map<Key, const TrialFigures*> by;
+  for (const TrialFigures& t : trials) by[{t.scene, t.seed}] = &t;
+  return by;
+}
+
+}  // namespace
+
+std::vector<TrialFigures> ReadSuiteTrials(const std::vector<std::string>& dirs) {
+  std::vector<TrialFigures> trials;
+  std::map<Key, std::string> seen;  // -> the folder it came from
+  for (const std::string& dir : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      throw core::InputError(dir + ": not a folder; give the --out folder of bench trials");
+    }
+    std::vector<fs::path> folders;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+      if (e.is_directory() && fs::exists(e.path() / "metrics.json")) folders.push_back(e.path());
+    }
+    if (folders.empty()) {
+      throw core::InputError(dir +
+                             ": no trial folder (SCENE-seedN/metrics.json) inside; give the "
+                             "--out folder of bench trials");
+    }
+    std::sort(folders.begin(), folders.end());
+    for (const fs::path& folder : folders) {
+      TrialFigures t = ReadTrial(folder / "metrics.json");
+      const auto [it, added] = seen.emplace(Key{t.scene, t.seed}, folder.string());
+      if (!added) {
+        throw core::InputError(folder.string() + ": " + t.scene + " seed " +
+                               std::to_string(t.seed) + " is also in " + it->second +
+                               "; give each trial once");
+      }
+      trials.push_back(std::move(t));
+    }
+  }
+  std::sort(trials.begin(), trials.end(), [](const TrialFigures& a, const TrialFigures& b) {
+    return std::tie(a.scene, a.seed) < std::tie(b.scene, b.seed);
+  });
+  return trials;
+}
+
+SeedRange RangeOf(const std::vector<double>& values) {
+  SeedRange r;
+  if (values.empty()) return r;
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  r.min = *lo;
+  r.max = *hi;
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  r.mean = sum / static_cast<double>(values.size());
+  return r;
+}
+
+bool SceneComparison::LosesCoverage() const {
+  return coverage_before.mean - coverage_after.mean > coverage_before.range();
+}
+
+bool SceneComparison::DrivesFarther() const {
+  return distance_after.mean - distance_before.mean > distance_before.range();
+}
+
+std::vector<SceneComparison> CompareSuites(const std::vector<TrialFigures>& before,
+                                           const std::vector<TrialFigures>& after) {
+  const std::map<Key, const TrialFigures*> a = ByKey(before), b = ByKey(after);
+  std::vector<SceneComparison> scenes;
+  for (const auto& [key, t0] : a) {
+    const auto match = b.find(key);
+    if (match == b.end()) continue;
+    const TrialFigures& t1 = *match->second;
+    if (scenes.empty() || scenes.back().scene != key.first) {
+      scenes.emplace_back();
+      scenes.back().scene = key.first;
+    }
+    SceneComparison& s = scenes.back();
+    s.seeds.push_back(key.second);
+    s.curvature_before += t0->curvature_rad;
+    s.curvature_after += t1.curvature_rad;
+    s.collisions_before += t0->collisions;
+    s.collisions_after += t1.collisions;
+    s.abnormal_before += Abnormal(*t0) ? 1 : 0;
+    s.abnormal_after += Abnormal(t1) ? 1 : 0;
+  }
+  if (scenes.empty()) {
+    throw core::InputError("bench compare: no scene and seed is in both runs; nothing to compare");
+  }
+  for (SceneComparison& s : scenes) {
+    std::vector<double> cov0, cov1, dist0, dist1;
+    for (const int seed : s.seeds) {
+      const TrialFigures& t0 = *a.at({s.scene, seed});
+      const TrialFigures& t1 = *b.at({s.scene, seed});
+      cov0.push_back(t0.coverage_percent);
+      cov1.push_back(t1.coverage_percent);
+      dist0.push_back(t0.distance_m);
+      dist1.push_back(t1.distance_m);
+    }
+    s.coverage_before = RangeOf(cov0);
+    s.coverage_after = RangeOf(cov1);
+    s.distance_before = RangeOf(dist0);
+    s.distance_after = RangeOf(dist1);
+  }
+  return scenes;
+}
+
+}  // namespace autoscan::trial
