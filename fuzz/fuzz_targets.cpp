@@ -14,6 +14,7 @@
 #include "autoscan/sim/world_spec.h"
 #include "autoscan/trial/experiment.h"
 #include "autoscan/trial/plan_files.h"
+#include "autoscan/trial/suite_compare.h"
 #include "autoscan/trial/tracker_settings.h"
 #include "autoscan/trial/tuning.h"
 
@@ -37,6 +38,7 @@ const std::vector<Target> kTargets = {
     {"experiment", ".yaml", [](const std::string& p) { trial::LoadExperiment(p); }},
     {"tune", ".yaml", [](const std::string& p) { trial::LoadTuneSpec(p); }},
     {"tracker_settings", ".yaml", [](const std::string& p) { trial::ReadTrackerSettings(p); }},
+    {"trial_metrics", ".json", [](const std::string& p) { trial::ReadTrialFigures(p); }},
 };
 
 // One scratch folder per process, removed at exit.

@@ -87,6 +87,20 @@ TEST_F(SuiteCompare, RefusesFoldersThatHoldNoTrialAndMetricsThatLackAFigure) {
   }
   std::ofstream(metrics) << R"({"kind": "autoscan drive", "world": "y.yaml", "status": "done"})";
   EXPECT_THROW(ReadSuiteTrials({Run("a")}), core::InputError);
+  // A seed or a count that is not a whole number in range (a cast would overflow).
+  for (const char* seed : {"-1", "2.5", "1e300"}) {
+    std::ofstream(metrics) << R"({"kind": "autoscan trial", "world": "y.yaml", "status": "done",
+        "coverage": {"fraction": 1}, "distance_m": 1, "integrated_curvature_rad": 1,
+        "collisions": {"count": 0}, "seed": )"
+                           << seed << "}";
+    try {
+      ReadTrialFigures(metrics.string());
+      FAIL() << "seed " << seed << " was taken";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("seed is not a whole number"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST_F(SuiteCompare, JudgesTheMeansAgainstTheReferenceSeedsRange) {

@@ -1,6 +1,7 @@
 #include "autoscan/trial/suite_compare.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A number at `path` in m, or an error naming the file and the key.
+// The number at `path` in m, or an error naming the file and the key.
 double Figure(const nlohmann::json& m, std::initializer_list<const char*> path,
               const std::string& file) {
   const nlohmann::json* at = &m;
@@ -32,30 +33,14 @@ double Figure(const nlohmann::json& m, std::initializer_list<const char*> path,
   return at->get<double>();
 }
 
-TrialFigures ReadTrial(const fs::path& metrics) {
-  const std::string file = metrics.string();
-  std::ifstream in(metrics);
-  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-  if (m.is_discarded() || !m.is_object()) {
-    throw core::InputError(file + ": not JSON; a trial folder's metrics.json was expected");
+// A count at `path`: a whole number from 0 to 2^31 - 1.
+int Count(const nlohmann::json& m, std::initializer_list<const char*> path,
+          const std::string& file) {
+  const double v = Figure(m, path, file);
+  if (!(v >= 0.0 && v <= 2147483647.0) || v != std::floor(v)) {
+    throw core::InputError(file + ": " + *(path.end() - 1) + " is not a whole number >= 0");
   }
-  if (!m.contains("world") || !m["world"].is_string() || !m.contains("status") ||
-      !m["status"].is_string()) {
-    throw core::InputError(file + ": no world or status; is this a trial folder of autoscan run?");
-  }
-  if (m.contains("kind") && m["kind"] != "autoscan trial") {
-    throw core::InputError(file + ": a " + m["kind"].dump() +
-                           " folder, not a trial's; give the --out folder of bench trials");
-  }
-  TrialFigures t;
-  t.scene = fs::path(m["world"].get<std::string>()).stem().string();
-  t.seed = static_cast<int>(Figure(m, {"seed"}, file));
-  t.status = m["status"].get<std::string>();
-  t.coverage_percent = 100.0 * Figure(m, {"coverage", "fraction"}, file);
-  t.distance_m = Figure(m, {"distance_m"}, file);
-  t.curvature_rad = Figure(m, {"integrated_curvature_rad"}, file);
-  t.collisions = static_cast<long>(Figure(m, {"collisions", "count"}, file));
-  return t;
+  return static_cast<int>(v);
 }
 
 bool Abnormal(const TrialFigures& t) {
@@ -72,6 +57,31 @@ std::map<Key, const TrialFigures*> ByKey(const std::vector<TrialFigures>& trials
 }
 
 }  // namespace
+
+TrialFigures ReadTrialFigures(const std::string& file) {
+  std::ifstream in(file);
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded() || !m.is_object()) {
+    throw core::InputError(file + ": not JSON; a trial folder's metrics.json was expected");
+  }
+  if (!m.contains("world") || !m["world"].is_string() || !m.contains("status") ||
+      !m["status"].is_string()) {
+    throw core::InputError(file + ": no world or status; is this a trial folder of autoscan run?");
+  }
+  if (m.contains("kind") && m["kind"] != "autoscan trial") {
+    throw core::InputError(file + ": a " + m["kind"].dump() +
+                           " folder, not a trial's; give the --out folder of bench trials");
+  }
+  TrialFigures t;
+  t.scene = fs::path(m["world"].get<std::string>()).stem().string();
+  t.seed = Count(m, {"seed"}, file);
+  t.status = m["status"].get<std::string>();
+  t.coverage_percent = 100.0 * Figure(m, {"coverage", "fraction"}, file);
+  t.distance_m = Figure(m, {"distance_m"}, file);
+  t.curvature_rad = Figure(m, {"integrated_curvature_rad"}, file);
+  t.collisions = Count(m, {"collisions", "count"}, file);
+  return t;
+}
 
 std::vector<TrialFigures> ReadSuiteTrials(const std::vector<std::string>& dirs) {
   std::vector<TrialFigures> trials;
@@ -92,7 +102,7 @@ std::vector<TrialFigures> ReadSuiteTrials(const std::vector<std::string>& dirs) 
     }
     std::sort(folders.begin(), folders.end());
     for (const fs::path& folder : folders) {
-      TrialFigures t = ReadTrial(folder / "metrics.json");
+      TrialFigures t = ReadTrialFigures((folder / "metrics.json").string());
       const auto [it, added] = seen.emplace(Key{t.scene, t.seed}, folder.string());
       if (!added) {
         throw core::InputError(folder.string() + ": " + t.scene + " seed " +

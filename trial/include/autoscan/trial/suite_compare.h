@@ -19,6 +19,10 @@ struct TrialFigures {
   long collisions = 0;
 };
 
+/// One trial folder's metrics.json. Throws core::InputError naming the file when it does not parse,
+/// is not a trial's or lacks a figure.
+TrialFigures ReadTrialFigures(const std::string& metrics_json);
+
 /// Every trial folder directly inside each of `dirs` (a folder holding metrics.json of kind
 /// "autoscan trial"), sorted by scene and seed. Throws core::InputError naming the file for a
 /// folder that holds no trial, a metrics.json that does not parse or lacks a figure, and two
