@@ -115,7 +115,9 @@ int Run(const BenchCompareOptions& o) {
                            s.LosesCoverage() ? "1" : "0", s.DrivesFarther() ? "1" : "0"});
     numbers.Add(row);
   }
-  const auto change = [](double a, double b) { return Format(100.0 * (b - a) / a, "%+.1f %%"); };
+  const auto change = [](double a, double b) {
+    return a > 0.0 ? Format(100.0 * (b - a) / a, "%+.1f %%") : std::string("0 before");
+  };
   const std::string totals =
       "All scenes: distance " + Format(distance[0], "%.0f") + " -> " + Format(distance[1], "%.0f") +
       " m (" + change(distance[0], distance[1]) + "), driven curvature " +
