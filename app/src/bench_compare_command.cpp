@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autoscan/core/atomic_file.h"
@@ -53,38 +54,74 @@ std::string Verdict(const trial::SceneComparison& s) {
   return v.empty() ? "within the seeds' range" : v;
 }
 
-int Run(const BenchCompareOptions& o) {
-  if (o.before.empty() || o.after.empty()) {
-    throw core::InputError(
-        "bench compare: give --before and --after, each a bench trials --out folder");
+const std::vector<std::string> kShownHeader = {"scene",
+                                               "seeds",
+                                               "coverage % before",
+                                               "after",
+                                               "distance m before",
+                                               "after",
+                                               "curvature rad before",
+                                               "after",
+                                               "collisions",
+                                               "ended abnormally",
+                                               "verdict"};
+const std::vector<std::string> kNumberHeader = {"scene",
+                                                "seeds",
+                                                "coverage_before_mean",
+                                                "coverage_before_min",
+                                                "coverage_before_max",
+                                                "coverage_after_mean",
+                                                "coverage_after_min",
+                                                "coverage_after_max",
+                                                "distance_before_mean",
+                                                "distance_before_min",
+                                                "distance_before_max",
+                                                "distance_after_mean",
+                                                "distance_after_min",
+                                                "distance_after_max",
+                                                "curvature_before",
+                                                "curvature_after",
+                                                "collisions_before",
+                                                "collisions_after",
+                                                "abnormal_before",
+                                                "abnormal_after",
+                                                "loses_coverage",
+                                                "drives_farther"};
+
+// The Markdown row: ranges as "mean (min-max)", pairs as "before / after".
+std::vector<std::string> ShownCells(const trial::SceneComparison& s) {
+  const auto pair = [](long a, long b) { return std::to_string(a) + " / " + std::to_string(b); };
+  return {s.scene,
+          Seeds(s.seeds),
+          Ranged(s.coverage_before, "%.1f"),
+          Ranged(s.coverage_after, "%.1f"),
+          Ranged(s.distance_before, "%.0f"),
+          Ranged(s.distance_after, "%.0f"),
+          Format(s.curvature_before, "%.0f"),
+          Format(s.curvature_after, "%.0f"),
+          pair(s.collisions_before, s.collisions_after),
+          pair(s.abnormal_before, s.abnormal_after),
+          Verdict(s)};
+}
+
+// The CSV row: one number per cell.
+std::vector<std::string> NumberCells(const trial::SceneComparison& s) {
+  std::vector<std::string> row{Cell(s.scene), std::to_string(s.seeds.size())};
+  for (const auto& [range, format] :
+       {std::pair{&s.coverage_before, "%.3f"}, std::pair{&s.coverage_after, "%.3f"},
+        std::pair{&s.distance_before, "%.2f"}, std::pair{&s.distance_after, "%.2f"}}) {
+    row.insert(row.end(), {Format(range->mean, format), Format(range->min, format),
+                           Format(range->max, format)});
   }
-  const std::vector<trial::TrialFigures> before = trial::ReadSuiteTrials(o.before);
-  const std::vector<trial::TrialFigures> after = trial::ReadSuiteTrials(o.after);
-  const std::vector<trial::SceneComparison> scenes = trial::CompareSuites(before, after);
-  Table shown({"scene", "seeds", "coverage % before", "after", "distance m before", "after",
-               "curvature rad before", "after", "collisions", "ended abnormally", "verdict"});
-  Table numbers({"scene",
-                 "seeds",
-                 "coverage_before_mean",
-                 "coverage_before_min",
-                 "coverage_before_max",
-                 "coverage_after_mean",
-                 "coverage_after_min",
-                 "coverage_after_max",
-                 "distance_before_mean",
-                 "distance_before_min",
-                 "distance_before_max",
-                 "distance_after_mean",
-                 "distance_after_min",
-                 "distance_after_max",
-                 "curvature_before",
-                 "curvature_after",
-                 "collisions_before",
-                 "collisions_after",
-                 "abnormal_before",
-                 "abnormal_after",
-                 "loses_coverage",
-                 "drives_farther"});
+  row.insert(row.end(), {Format(s.curvature_before, "%.2f"), Format(s.curvature_after, "%.2f"),
+                         std::to_string(s.collisions_before), std::to_string(s.collisions_after),
+                         std::to_string(s.abnormal_before), std::to_string(s.abnormal_after),
+                         s.LosesCoverage() ? "1" : "0", s.DrivesFarther() ? "1" : "0"});
+  return row;
+}
+
+// The suite's distance and curvature before and after, and the scenes outside the range.
+std::string Totals(const std::vector<trial::SceneComparison>& scenes) {
   double distance[2] = {0, 0}, curvature[2] = {0, 0};
   std::string outside;
   for (const trial::SceneComparison& s : scenes) {
@@ -94,37 +131,31 @@ int Run(const BenchCompareOptions& o) {
     curvature[0] += s.curvature_before;
     curvature[1] += s.curvature_after;
     if (s.LosesCoverage() || s.DrivesFarther()) outside += (outside.empty() ? "" : ", ") + s.scene;
-    shown.Add({s.scene, Seeds(s.seeds), Ranged(s.coverage_before, "%.1f"),
-               Ranged(s.coverage_after, "%.1f"), Ranged(s.distance_before, "%.0f"),
-               Ranged(s.distance_after, "%.0f"), Format(s.curvature_before, "%.0f"),
-               Format(s.curvature_after, "%.0f"),
-               std::to_string(s.collisions_before) + " / " + std::to_string(s.collisions_after),
-               std::to_string(s.abnormal_before) + " / " + std::to_string(s.abnormal_after),
-               Verdict(s)});
-    const auto r = [](const trial::SeedRange& x, const char* f) {
-      return std::vector<std::string>{Format(x.mean, f), Format(x.min, f), Format(x.max, f)};
-    };
-    std::vector<std::string> row{s.scene, std::to_string(s.seeds.size())};
-    for (const auto& part : {r(s.coverage_before, "%.3f"), r(s.coverage_after, "%.3f"),
-                             r(s.distance_before, "%.2f"), r(s.distance_after, "%.2f")}) {
-      row.insert(row.end(), part.begin(), part.end());
-    }
-    row.insert(row.end(), {Format(s.curvature_before, "%.2f"), Format(s.curvature_after, "%.2f"),
-                           std::to_string(s.collisions_before), std::to_string(s.collisions_after),
-                           std::to_string(s.abnormal_before), std::to_string(s.abnormal_after),
-                           s.LosesCoverage() ? "1" : "0", s.DrivesFarther() ? "1" : "0"});
-    numbers.Add(row);
   }
-  const auto change = [](double a, double b) {
-    return a > 0.0 ? Format(100.0 * (b - a) / a, "%+.1f %%") : std::string("0 before");
+  const auto change = [](const double(&v)[2], const char* unit) {
+    const std::string percent =
+        v[0] > 0.0 ? Format(100.0 * (v[1] - v[0]) / v[0], "%+.1f %%") : std::string("0 before");
+    return Format(v[0], "%.0f") + " -> " + Format(v[1], "%.0f") + unit + " (" + percent + ")";
   };
-  const std::string totals =
-      "All scenes: distance " + Format(distance[0], "%.0f") + " -> " + Format(distance[1], "%.0f") +
-      " m (" + change(distance[0], distance[1]) + "), driven curvature " +
-      Format(curvature[0], "%.0f") + " -> " + Format(curvature[1], "%.0f") + " rad (" +
-      change(curvature[0], curvature[1]) +
-      ").\nOutside the before seeds' range: " + (outside.empty() ? std::string("none") : outside) +
-      ".\n";
+  return "All scenes: distance " + change(distance, " m") + ", driven curvature " +
+         change(curvature, " rad") + ".\nOutside the before seeds' range: " +
+         (outside.empty() ? std::string("none") : outside) + ".\n";
+}
+
+int Run(const BenchCompareOptions& o) {
+  if (o.before.empty() || o.after.empty()) {
+    throw core::InputError(
+        "bench compare: give --before and --after, each a bench trials --out folder");
+  }
+  const std::vector<trial::TrialFigures> before = trial::ReadSuiteTrials(o.before);
+  const std::vector<trial::TrialFigures> after = trial::ReadSuiteTrials(o.after);
+  const std::vector<trial::SceneComparison> scenes = trial::CompareSuites(before, after);
+  Table shown(kShownHeader), numbers(kNumberHeader);
+  for (const trial::SceneComparison& s : scenes) {
+    shown.Add(ShownCells(s));
+    numbers.Add(NumberCells(s));
+  }
+  const std::string totals = Totals(scenes);
   if (!o.out.empty()) {
     fs::create_directories(o.out);
     core::WriteFileAtomically((fs::path(o.out) / "compare.csv").string(), numbers.csv);
