@@ -24,8 +24,6 @@ struct BenchCompareOptions {
   std::string out;                         // compare.csv and compare.md here, if given
 };
 
-std::string Format(double v, const char* format) { return Number(v, format); }
-
 // "1-9", "1-3 7 9"
 std::string Seeds(const std::vector<int>& seeds) {
   std::string text;
@@ -41,7 +39,7 @@ std::string Seeds(const std::vector<int>& seeds) {
 
 // "mean (min-max)"
 std::string Ranged(const trial::SeedRange& r, const char* format) {
-  return Format(r.mean, format) + " (" + Format(r.min, format) + "-" + Format(r.max, format) + ")";
+  return Number(r.mean, format) + " (" + Number(r.min, format) + "-" + Number(r.max, format) + ")";
 }
 
 std::string Verdict(const trial::SceneComparison& s) {
@@ -97,8 +95,8 @@ std::vector<std::string> ShownCells(const trial::SceneComparison& s) {
           Ranged(s.coverage_after, "%.1f"),
           Ranged(s.distance_before, "%.0f"),
           Ranged(s.distance_after, "%.0f"),
-          Format(s.curvature_before, "%.0f"),
-          Format(s.curvature_after, "%.0f"),
+          Number(s.curvature_before, "%.0f"),
+          Number(s.curvature_after, "%.0f"),
           pair(s.collisions_before, s.collisions_after),
           pair(s.abnormal_before, s.abnormal_after),
           Verdict(s)};
@@ -110,10 +108,10 @@ std::vector<std::string> NumberCells(const trial::SceneComparison& s) {
   for (const auto& [range, format] :
        {std::pair{&s.coverage_before, "%.3f"}, std::pair{&s.coverage_after, "%.3f"},
         std::pair{&s.distance_before, "%.2f"}, std::pair{&s.distance_after, "%.2f"}}) {
-    row.insert(row.end(), {Format(range->mean, format), Format(range->min, format),
-                           Format(range->max, format)});
+    row.insert(row.end(), {Number(range->mean, format), Number(range->min, format),
+                           Number(range->max, format)});
   }
-  row.insert(row.end(), {Format(s.curvature_before, "%.2f"), Format(s.curvature_after, "%.2f"),
+  row.insert(row.end(), {Number(s.curvature_before, "%.2f"), Number(s.curvature_after, "%.2f"),
                          std::to_string(s.collisions_before), std::to_string(s.collisions_after),
                          std::to_string(s.abnormal_before), std::to_string(s.abnormal_after),
                          s.LosesCoverage() ? "1" : "0", s.DrivesFarther() ? "1" : "0"});
@@ -134,8 +132,8 @@ std::string Totals(const std::vector<trial::SceneComparison>& scenes) {
   }
   const auto change = [](const double(&v)[2], const char* unit) {
     const std::string percent =
-        v[0] > 0.0 ? Format(100.0 * (v[1] - v[0]) / v[0], "%+.1f %%") : std::string("0 before");
-    return Format(v[0], "%.0f") + " -> " + Format(v[1], "%.0f") + unit + " (" + percent + ")";
+        v[0] > 0.0 ? Number(100.0 * (v[1] - v[0]) / v[0], "%+.1f %%") : std::string("0 before");
+    return Number(v[0], "%.0f") + " -> " + Number(v[1], "%.0f") + unit + " (" + percent + ")";
   };
   return "All scenes: distance " + change(distance, " m") + ", driven curvature " +
          change(curvature, " rad") + ".\nOutside the before seeds' range: " +

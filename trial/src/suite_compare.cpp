@@ -56,6 +56,32 @@ std::map<Key, const TrialFigures*> ByKey(const std::vector<TrialFigures>& trials
   return by;
 }
 
+// One scene's row from its matched (before, after) trials.
+SceneComparison CompareScene(
+    const std::vector<std::pair<const TrialFigures*, const TrialFigures*>>& pairs) {
+  SceneComparison s;
+  s.scene = pairs.front().first->scene;
+  std::vector<double> cov0, cov1, dist0, dist1;
+  for (const auto& [t0, t1] : pairs) {
+    s.seeds.push_back(t0->seed);
+    cov0.push_back(t0->coverage_percent);
+    cov1.push_back(t1->coverage_percent);
+    dist0.push_back(t0->distance_m);
+    dist1.push_back(t1->distance_m);
+    s.curvature_before += t0->curvature_rad;
+    s.curvature_after += t1->curvature_rad;
+    s.collisions_before += t0->collisions;
+    s.collisions_after += t1->collisions;
+    s.abnormal_before += Abnormal(*t0) ? 1 : 0;
+    s.abnormal_after += Abnormal(*t1) ? 1 : 0;
+  }
+  s.coverage_before = RangeOf(cov0);
+  s.coverage_after = RangeOf(cov1);
+  s.distance_before = RangeOf(dist0);
+  s.distance_after = RangeOf(dist1);
+  return s;
+}
+
 }  // namespace
 
 TrialFigures ReadTrialFigures(const std::string& file) {
@@ -141,42 +167,19 @@ bool SceneComparison::DrivesFarther() const {
 std::vector<SceneComparison> CompareSuites(const std::vector<TrialFigures>& before,
                                            const std::vector<TrialFigures>& after) {
   const std::map<Key, const TrialFigures*> a = ByKey(before), b = ByKey(after);
-  std::vector<SceneComparison> scenes;
+  // The trials of each scene that both runs hold, pair by pair in seed order.
+  std::vector<std::vector<std::pair<const TrialFigures*, const TrialFigures*>>> pairs;
   for (const auto& [key, t0] : a) {
     const auto match = b.find(key);
     if (match == b.end()) continue;
-    const TrialFigures& t1 = *match->second;
-    if (scenes.empty() || scenes.back().scene != key.first) {
-      scenes.emplace_back();
-      scenes.back().scene = key.first;
-    }
-    SceneComparison& s = scenes.back();
-    s.seeds.push_back(key.second);
-    s.curvature_before += t0->curvature_rad;
-    s.curvature_after += t1.curvature_rad;
-    s.collisions_before += t0->collisions;
-    s.collisions_after += t1.collisions;
-    s.abnormal_before += Abnormal(*t0) ? 1 : 0;
-    s.abnormal_after += Abnormal(t1) ? 1 : 0;
+    if (pairs.empty() || pairs.back().front().first->scene != key.first) pairs.emplace_back();
+    pairs.back().emplace_back(t0, match->second);
   }
-  if (scenes.empty()) {
+  if (pairs.empty()) {
     throw core::InputError("bench compare: no scene and seed is in both runs; nothing to compare");
   }
-  for (SceneComparison& s : scenes) {
-    std::vector<double> cov0, cov1, dist0, dist1;
-    for (const int seed : s.seeds) {
-      const TrialFigures& t0 = *a.at({s.scene, seed});
-      const TrialFigures& t1 = *b.at({s.scene, seed});
-      cov0.push_back(t0.coverage_percent);
-      cov1.push_back(t1.coverage_percent);
-      dist0.push_back(t0.distance_m);
-      dist1.push_back(t1.distance_m);
-    }
-    s.coverage_before = RangeOf(cov0);
-    s.coverage_after = RangeOf(cov1);
-    s.distance_before = RangeOf(dist0);
-    s.distance_after = RangeOf(dist1);
-  }
+  std::vector<SceneComparison> scenes;
+  for (const auto& scene : pairs) scenes.push_back(CompareScene(scene));
   return scenes;
 }
 
