@@ -230,7 +230,13 @@ const core::ParamTable<FrontierParams>& FrontierParamTable() {
                "obstacle returns higher than this above the ground around them leave their cell "
                "unknown: ground under a crown stays frontier until seen (0: every return "
                "marks its cell)",
-               "ours: docs/planner.md#frontier-reward");
+               "ours: docs/planner.md#frontier-reward")
+          .Add("frontier-range", &FrontierParams::range, "m", Range::NonNegative(),
+               "a map point marks its frontier cell only once a return of it came from within "
+               "this distance of the sensor (0: from any distance)",
+               "ours: off, as measured (30 m, metrics.coverage-range's, missed 2 % fewer cells "
+               "for 1 % more distance over the suite's nine seeds, 12 % more on the demo); "
+               "docs/planner.md#frontier-reward");
   return table;
 }
 

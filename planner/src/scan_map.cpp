@@ -11,7 +11,8 @@ using core::VoxelKey;
 
 ScanMap::ScanMap(const MapParams& params) : params_(params) { params_.Validate(); }
 
-std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, double t) {
+std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W,
+                               const Eigen::Vector3f& sensor, double t) {
   const auto scan = static_cast<std::uint32_t>(++scans_);
   std::size_t merged = 0;
   // Keys first, then a look ahead: each point's slot is fetched kAhead points before its turn and
@@ -49,6 +50,8 @@ std::size_t ScanMap::Integrate(const std::vector<Eigen::Vector3f>& points_W, dou
     ++m.hits;
     m.p += (p - m.p) / static_cast<float>(m.hits);  // running centroid
     m.last_seen = t;
+    const float range_sq = (p - sensor).squaredNorm();
+    if (range_sq < m.nearest * m.nearest) m.nearest = std::sqrt(range_sq);
     if (last_scan_[index] != scan) {
       last_scan_[index] = scan;
       ++m.scans;

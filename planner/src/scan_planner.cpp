@@ -84,6 +84,7 @@ namespace {
 
 // A map voxel's label from the ground split, as the cycle copies it beside the positions.
 constexpr std::uint8_t kUnlabelled = 0, kObstacle = 1, kGround = 2;
+constexpr float kAnyRange = std::numeric_limits<float>::infinity();  // frontier-range 0
 
 }  // namespace
 
@@ -188,7 +189,7 @@ void ScanPlanner::Integrate(const std::vector<Eigen::Vector3f>& points_W,
   if (!sensor.allFinite() || !std::isfinite(t)) {
     throw PlannerInputError("planner: the sensor position and time must be finite");
   }
-  map_.Integrate(points_W, t);
+  map_.Integrate(points_W, sensor, t);
   if (octree_ && revolutions_ % params_.explore.every == 0) {
     octree_ms_ += octree_->Insert(points_W, sensor);
   }
@@ -378,7 +379,12 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   std::vector<MapPoint>& mp = map_.points();
   positions_.resize(mp.size());
   labels_.resize(mp.size(), kUnlabelled);
-  for (const std::uint32_t i : map_.TakeMoved()) positions_[i] = mp[i].p;
+  in_frontier_range_.resize(mp.size(), 0);
+  const float range = params_.frontier.range > 0.0f ? params_.frontier.range : kAnyRange;
+  for (const std::uint32_t i : map_.TakeMoved()) {
+    positions_[i] = mp[i].p;
+    in_frontier_range_[i] = mp[i].nearest <= range;  // a return nearer moves the voxel too
+  }
   split_cells_.Add(positions_);
   SplitItems cells =
       SplitCellsNear(split_cells_, positions_, c.robot, 1.5f * sigma, params_.ground, pool_.get());
@@ -421,7 +427,7 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
     return BuildCycleGraph(c.labels, c.positions, c.robot, params_);
   });
   parts[3] = lap();
-  frontier_.Mark(pts, ground, params_.frontier.overhead);
+  MarkFrontier(near, pts, ground);
   parts[4] = lap();
   c.area = Thin(c.positions, area_ground_all, params_.planning_voxel);
   c.obstacle_ids = Thin(c.positions, near_obstacle_all, params_.obstacle_voxel);
@@ -431,6 +437,25 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   result.area_ground = c.ground_pts.size();
   result.area_obstacles = c.obstacle_pts.size();
   result.split_voxels = near.size();
+}
+
+// The split voxels mark the frontier grid, those seen only from beyond the frontier's range left
+// out: ground glimpsed from afar is what the coverage metric does not count either.
+void ScanPlanner::MarkFrontier(const std::vector<std::size_t>& near,
+                               const std::vector<Eigen::Vector3f>& pts,
+                               const std::vector<bool>& ground) {
+  const auto in_range = [&](std::size_t k) { return in_frontier_range_[near[k]] != 0; };
+  std::size_t k = 0;
+  while (k < near.size() && in_range(k)) ++k;
+  if (k == near.size()) return frontier_.Mark(pts, ground, params_.frontier.overhead);
+  std::vector<Eigen::Vector3f> seen(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(k));
+  std::vector<bool> seen_ground(ground.begin(), ground.begin() + static_cast<std::ptrdiff_t>(k));
+  for (; k < near.size(); ++k) {
+    if (!in_range(k)) continue;
+    seen.push_back(pts[k]);
+    seen_ground.push_back(ground[k]);
+  }
+  frontier_.Mark(seen, seen_ground, params_.frontier.overhead);
 }
 
 // Eq. (2): distance-based explorability.

@@ -260,7 +260,7 @@ TEST(ScanMap, MemoryIsBoundedByTheVoxelNotTheScans) {
     std::vector<Eigen::Vector3f> points;
     for (int i = 0; i < 5000; ++i) points.emplace_back(u(rng), u(rng), 0.0f);
     points.emplace_back(NAN, 0.0f, 0.0f);
-    EXPECT_EQ(map.Integrate(points, scan * 0.1), 5000u);
+    EXPECT_EQ(map.Integrate(points, Eigen::Vector3f::Zero(), scan * 0.1), 5000u);
   }
   EXPECT_EQ(map.size(), 100u);  // a 1 x 1 m plane at 0.1 m: 10 x 10 voxels, however many scans
   EXPECT_EQ(map.scans(), 50u);
@@ -273,6 +273,19 @@ TEST(ScanMap, MemoryIsBoundedByTheVoxelNotTheScans) {
     EXPECT_TRUE(((m.p / 0.1f).array() - cell.array() < 1.0f).all());
   }
   EXPECT_THROW(ScanMap({.voxel = -1.0f}), PlannerInputError);
+}
+
+// Each voxel keeps the least distance from the sensor at which a return of it was seen, scan
+// after scan; a voxel seen once keeps that scan's distance.
+TEST(ScanMap, EachVoxelKeepsTheNearestItWasSeenFrom) {
+  ScanMap map({.voxel = 0.1f});
+  const Eigen::Vector3f far_point(20.05f, 0.05f, 0.05f), near_point(2.05f, 0.05f, 0.05f);
+  map.Integrate({far_point, near_point}, Eigen::Vector3f(-10.0f, 0.05f, 0.05f), 0.0);
+  map.Integrate({far_point}, Eigen::Vector3f(12.05f, 0.05f, 0.05f), 1.0);
+  map.Integrate({far_point}, Eigen::Vector3f(40.05f, 0.05f, 0.05f), 2.0);
+  ASSERT_EQ(map.size(), 2u);
+  EXPECT_NEAR(map.points()[0].nearest, 8.0f, 1e-4f);    // 30.05 m, then 8 m, then 20 m
+  EXPECT_NEAR(map.points()[1].nearest, 12.05f, 1e-4f);  // seen once
 }
 
 // A copy of the positions updated from TakeMoved() alone stays equal to the map's, scan after
@@ -294,7 +307,7 @@ TEST(ScanMap, TheMovedVoxelsKeepACopyOfThePositionsEqual) {
       std::vector<Eigen::Vector3f> points;
       for (int i = 0; i < 3000; ++i)
         points.emplace_back(reach / 2.0f * u(rng), reach / 2.0f * u(rng), 0.1f);
-      map.Integrate(points, round * 3 + scan);
+      map.Integrate(points, Eigen::Vector3f::Zero(), round * 3 + scan);
     }
     const std::vector<std::uint32_t> moved = sync();
     std::vector<std::uint32_t> sorted = moved;
@@ -339,7 +352,7 @@ TEST(ScanMap, LargeBatchesMatchAPlainRecount) {
       }
       if (i % 1000 == 0) points.emplace_back(NAN, 0.0f, 0.0f);
     }
-    EXPECT_EQ(map.Integrate(points, scan), 60000u);
+    EXPECT_EQ(map.Integrate(points, Eigen::Vector3f::Zero(), scan), 60000u);
   }
   ASSERT_EQ(map.size(), expected.size());
   for (const MapPoint& m : map.points()) {

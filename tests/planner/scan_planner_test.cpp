@@ -296,6 +296,24 @@ TEST(ScanPlanner, SitesRetireOnceTheirGroundIsScanned) {
   EXPECT_FALSE(p.sites.empty());
 }
 
+// The same region seen from the origin, but with the frontier's range cut to 8 m: the ground
+// farther out, seen only from 8-15 m, does not count as seen, so its rim is frontier and sites
+// stay; a range of 0 (the default) counts every return.
+TEST(ScanPlanner, GroundSeenOnlyFromBeyondTheFrontierRangeStaysFrontier) {
+  PlannerParams params;
+  params.region = {{-10, -10}, {5, -10}, {5, 10}, {-10, 10}};
+  params.frontier.range = 8.0f;
+  const PlanResult near = PlanOnce(params);
+  EXPECT_EQ(near.status, PlanStatus::kPath) << near.reason;
+  EXPECT_GT(near.frontier_cells, 50u);
+  for (const Site& s : near.sites) {
+    if (s.kind != SiteKind::kFrontier) continue;
+    EXPECT_LT(s.p.head<2>().norm(), 8.5f) << s.p.transpose();
+  }
+  params.frontier.range = 0.0f;
+  EXPECT_EQ(PlanOnce(params).status, PlanStatus::kDoneNoSites);
+}
+
 // A plan from the origin, then a scan and a plan from 2 m on: how many of the first plan's field
 // sites within sigma of the second position the second plan still has, each where it was, with
 // its tau of the new field (at least min_tau) and no fresh site within nms_radius of it.

@@ -19,8 +19,9 @@ struct MapPoint {
   std::uint32_t hits = 0;                       // returns merged
   std::uint32_t scans = 0;                      // scans that saw it ("times seen")
   double first_seen = 0.0, last_seen = 0.0;     // [s]
-  bool ground = false;                          // from the ground/obstacle split ...
-  bool labelled = false;                        // ... once it has run on this point
+  float nearest = std::numeric_limits<float>::infinity();  // least sensor distance of a return [m]
+  bool ground = false;                                     // from the ground/obstacle split ...
+  bool labelled = false;                                   // ... once it has run on this point
   float phi = 1.0f;  // explorability, Eq. (4), the minimum over time (starts at its maximum, 1)
   float rho = 0.0f;  // observability (newly observed), 0 or 1
   float rho_smooth = 0.0f;                                    // rho~, Gaussian-smoothed
@@ -43,9 +44,11 @@ class ScanMap {
   /// Throws PlannerInputError for a voxel that is not positive and finite.
   explicit ScanMap(const MapParams& params = {});
 
-  /// Merges one scan's world points seen at time t. Non-finite points are skipped; returns how
-  /// many points were merged.
-  std::size_t Integrate(const std::vector<Eigen::Vector3f>& points_W, double t);
+  /// Merges one scan's world points seen at time t from `sensor` (its position in the world),
+  /// each voxel keeping the least distance it was seen from. Non-finite points are skipped;
+  /// returns how many points were merged.
+  std::size_t Integrate(const std::vector<Eigen::Vector3f>& points_W, const Eigen::Vector3f& sensor,
+                        double t);
 
   const std::vector<MapPoint>& points() const { return points_; }
   /// For the fields beside the position: a MapPoint's p changes only in Integrate(), which

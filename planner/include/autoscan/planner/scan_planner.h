@@ -210,6 +210,8 @@ class ScanPlanner {
                                     const Eigen::Vector3f& robot, const PlannerParams& params);
   // The stages of Plan(), in order.
   void SplitGround(Cycle& c, PlanResult& result);
+  void MarkFrontier(const std::vector<std::size_t>& near, const std::vector<Eigen::Vector3f>& pts,
+                    const std::vector<bool>& ground);
   void DistanceField(Cycle& c) const;
   void MedialField(Cycle& c);
   void ObservabilityField(Cycle& c);
@@ -252,7 +254,8 @@ class ScanPlanner {
   // label from the ground split: what a cycle's passes over the whole map read, packed.
   std::vector<Eigen::Vector3f> positions_;
   std::vector<std::uint8_t> labels_;
-  SplitCells split_cells_;  // the envelope's split works on one voxel per cell
+  std::vector<std::uint8_t> in_frontier_range_;  // per map voxel: seen from within its range
+  SplitCells split_cells_;                       // the envelope's split works on one voxel per cell
   FrontierGrid frontier_;
   std::size_t frontier_cells_ = 0;
   std::vector<Eigen::Vector3f> frontier_ground_;  // the last cycle's frontier, as PlanResult's
