@@ -234,9 +234,9 @@ const core::ParamTable<FrontierParams>& FrontierParamTable() {
           .Add("frontier-range", &FrontierParams::range, "m", Range::NonNegative(),
                "a map point marks its frontier cell only once a return of it came from within "
                "this distance of the sensor (0: from any distance)",
-               "ours: off, as measured (30 m, metrics.coverage-range's, missed 2 % fewer cells "
-               "for 1 % more distance over the suite's nine seeds, 12 % more on the demo); "
-               "docs/planner.md#frontier-reward");
+               "paper Sec. VI: the method \"only considers the points within given valid "
+               "range\"; ours: metrics.coverage-range's 30 m, so that the planner ends where the "
+               "metric agrees; docs/planner.md#frontier-reward");
   return table;
 }
 
