@@ -234,9 +234,8 @@ const core::ParamTable<FrontierParams>& FrontierParamTable() {
           .Add("frontier-range", &FrontierParams::range, "m", Range::NonNegative(),
                "a map point marks its frontier cell only once a return of it came from within "
                "this distance of the sensor (0: from any distance)",
-               "paper Sec. VI: the method \"only considers the points within given valid "
-               "range\"; ours: metrics.coverage-range's 30 m, so that the planner ends where the "
-               "metric agrees; docs/planner.md#frontier-reward");
+               "ours: off; at 30 m (metrics.coverage-range's) the suite misses about as many "
+               "cells over 13 seeds, elsewhere; docs/planner.md#frontier-reward");
   return table;
 }
 

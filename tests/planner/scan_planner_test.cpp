@@ -298,7 +298,7 @@ TEST(ScanPlanner, SitesRetireOnceTheirGroundIsScanned) {
 
 // The same region seen from the origin, but with the frontier's range cut to 8 m: the ground
 // farther out, seen only from 8-15 m, does not count as seen, so its rim is frontier and sites
-// stay; a range of 0 counts every return (the default 30 m does too, here).
+// stay; a range of 0 (the default) counts every return.
 TEST(ScanPlanner, GroundSeenOnlyFromBeyondTheFrontierRangeStaysFrontier) {
   PlannerParams params;
   params.region = {{-10, -10}, {5, -10}, {5, 10}, {-10, 10}};

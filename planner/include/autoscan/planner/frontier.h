@@ -26,7 +26,7 @@ struct FrontierParams {
   float dismiss_radius = 3.0f;
   float min_clearance = 0.5f;
   float overhead = 2.0f;
-  float range = 30.0f;
+  float range = 0.0f;
 
   /// Throws PlannerInputError naming the key, the value and the rule.
   void Validate() const;
