@@ -84,7 +84,6 @@ namespace {
 
 // A map voxel's label from the ground split, as the cycle copies it beside the positions.
 constexpr std::uint8_t kUnlabelled = 0, kObstacle = 1, kGround = 2;
-constexpr float kAnyRange = std::numeric_limits<float>::infinity();  // frontier-range 0
 
 }  // namespace
 
@@ -379,11 +378,11 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
   std::vector<MapPoint>& mp = map_.points();
   positions_.resize(mp.size());
   labels_.resize(mp.size(), kUnlabelled);
-  in_frontier_range_.resize(mp.size(), 0);
-  const float range = params_.frontier.range > 0.0f ? params_.frontier.range : kAnyRange;
+  const float range = params_.frontier.range;  // 0: the frontier takes every return
+  if (range > 0.0f) in_frontier_range_.resize(mp.size(), 0);
   for (const std::uint32_t i : map_.TakeMoved()) {
     positions_[i] = mp[i].p;
-    in_frontier_range_[i] = mp[i].nearest <= range;  // a return nearer moves the voxel too
+    if (range > 0.0f) in_frontier_range_[i] = mp[i].nearest <= range;  // a nearer return moves it
   }
   split_cells_.Add(positions_);
   SplitItems cells =
@@ -444,14 +443,14 @@ void ScanPlanner::SplitGround(Cycle& c, PlanResult& result) {
 void ScanPlanner::MarkFrontier(const std::vector<std::size_t>& near,
                                const std::vector<Eigen::Vector3f>& pts,
                                const std::vector<bool>& ground) {
-  const auto in_range = [&](std::size_t k) { return in_frontier_range_[near[k]] != 0; };
-  std::size_t k = 0;
-  while (k < near.size() && in_range(k)) ++k;
-  if (k == near.size()) return frontier_.Mark(pts, ground, params_.frontier.overhead);
-  std::vector<Eigen::Vector3f> seen(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(k));
-  std::vector<bool> seen_ground(ground.begin(), ground.begin() + static_cast<std::ptrdiff_t>(k));
-  for (; k < near.size(); ++k) {
-    if (!in_range(k)) continue;
+  const auto in_range = [&](std::size_t i) { return in_frontier_range_[i] != 0; };
+  if (!(params_.frontier.range > 0.0f) || std::all_of(near.begin(), near.end(), in_range)) {
+    return frontier_.Mark(pts, ground, params_.frontier.overhead);
+  }
+  std::vector<Eigen::Vector3f> seen;
+  std::vector<bool> seen_ground;
+  for (std::size_t k = 0; k < near.size(); ++k) {
+    if (!in_range(near[k])) continue;
     seen.push_back(pts[k]);
     seen_ground.push_back(ground[k]);
   }
