@@ -284,6 +284,11 @@ const core::ParamTable<PlannerParams>& PlannerParamTable() {
           .Add("refine", &PlannerParams::refine_path, "", Range::Closed(0, 1),
                "B-spline refinement of the path on (1) or off (0, the paper's w/o refinement)",
                "paper Sec. V-B")
+          .Add("smooth-paths", &PlannerParams::smooth_paths, "", Range::Closed(0, 1),
+               "the geodesic's corners cut where the straight line is drivable and the path "
+               "rounded by the B-spline where nothing pulls it (1), or the graph's polyline as "
+               "found, reshaped only where the refinement pulls it (0, the paper's paths)",
+               "ours: docs/planner.md#refinement")
           .Add("history-k", &PlannerParams::history_k, "", Range::NonNegative(),
                "past viewpoints of the observability rho (k)", "paper Sec. IV-A: k = 2")
           .Add("history-spacing", &PlannerParams::history_spacing, "s", Range::Positive(),

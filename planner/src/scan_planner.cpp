@@ -837,9 +837,7 @@ void ScanPlanner::FollowRoute(Cycle& c, PlanResult& result) {
       const CycleGraph built = c.graph_build.get();
       const GeodesicPath back = built.graph.Find(c.robot, result.path[1]);
       if (back.status != PathStatus::kFound) return;
-      std::vector<Eigen::Vector3f> path =
-          Shortcut(back.points, params_.refine.sample_step,
-                   [&](const Eigen::Vector3f& q) { return Drivable(built, q); });
+      std::vector<Eigen::Vector3f> path = Shorten(built, back.points);
       path.insert(path.end(), leg->path.begin() + 2, leg->path.end());
       result.path = std::move(path);
       result.length = PolylineLength(result.path);
@@ -955,18 +953,22 @@ void ScanPlanner::PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& 
     result.reason = std::string("path to the target: ") + PathStatusName(shortest.status);
     return;
   }
-  // Corners cut where the straight line stays drivable: the geodesic's own shortening, kept by
-  // the "without refinement" ablation.
-  Timed(result.ms.geodesic, [&] {
-    result.shortest = Shortcut(shortest.points, params_.refine.sample_step,
-                               [&](const Eigen::Vector3f& q) { return Drivable(built, q); });
-  });
+  Timed(result.ms.geodesic, [&] { result.shortest = Shorten(built, shortest.points); });
   result.path = result.shortest;
   result.length = PolylineLength(result.shortest);
   if (params_.refine_path && shortest.points.size() >= 2) Refine(c, built, result);
   Judge(result, c.budget, "path",
         std::string("to ") + SiteKindName(active_[static_cast<std::size_t>(result.target)].kind) +
             " site " + std::to_string(result.target));
+}
+
+// Corners cut where the straight line stays drivable: the geodesic's own shortening, kept by
+// the "without refinement" ablation; with smooth_paths off, the graph's polyline as found.
+std::vector<Eigen::Vector3f> ScanPlanner::Shorten(const CycleGraph& built,
+                                                  std::vector<Eigen::Vector3f> geodesic) const {
+  if (!params_.smooth_paths) return geodesic;
+  return Shortcut(geodesic, params_.refine.sample_step,
+                  [&](const Eigen::Vector3f& q) { return Drivable(built, q); });
 }
 
 // Whether the robot's centre may pass `q`, as it may a graph node: over ground scanned all
@@ -989,7 +991,8 @@ void ScanPlanner::Refine(const Cycle& c, const CycleGraph& built, PlanResult& re
     const RefinedPath refined = RefinePath(
         result.shortest, candidates, dimension, built.obstacles, built.graph.ground(),
         params_.refine, [&](const Eigen::Vector3f& q) { return built.support.Around(q); });
-    if (!refined.refined && !refined.smoothed) return;
+    // Rounded only, not pulled: the paper's path stays when smooth_paths is off.
+    if (!refined.refined && (!refined.smoothed || !params_.smooth_paths)) return;
     result.path = refined.points;
     result.length = refined.length;
     result.refined = refined.refined;

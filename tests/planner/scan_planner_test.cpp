@@ -281,6 +281,26 @@ PlanResult PlanOnce(const PlannerParams& params) {
   return planner.Plan({0, 0, 0}, 0.0, 1000.0);
 }
 
+// With smooth_paths off the plan drives the graph's polyline as found (the paper's paths): the
+// same target, more vertices and no shorter; no rounding unless the refinement pulled it.
+TEST(ScanPlanner, SmoothPathsOffKeepsTheGraphsPolyline) {
+  const PlanResult smooth = PlanOnce(PlannerParams{});
+  PlannerParams off;
+  off.smooth_paths = false;
+  const PlanResult paper = PlanOnce(off);
+  ASSERT_EQ(smooth.status, PlanStatus::kPath) << smooth.reason;
+  ASSERT_EQ(paper.status, PlanStatus::kPath) << paper.reason;
+  EXPECT_EQ(paper.target, smooth.target);
+  EXPECT_GT(paper.shortest.size(), smooth.shortest.size() + 2);
+  EXPECT_GE(PolylineLength(paper.shortest), PolylineLength(smooth.shortest) - 1e-4);
+  EXPECT_EQ(paper.shortest.front(), smooth.shortest.front());
+  EXPECT_EQ(paper.shortest.back(), smooth.shortest.back());
+  EXPECT_FALSE(paper.smoothed);
+  if (!paper.refined) {
+    EXPECT_EQ(paper.path, paper.shortest);
+  }
+}
+
 // The region x in [-10, 5], |y| <= 10 lies within the sensor's 15 m from the origin and in front
 // of the wall: one scan sees all of it, so no site has unscanned ground near it.
 TEST(ScanPlanner, SitesRetireOnceTheirGroundIsScanned) {

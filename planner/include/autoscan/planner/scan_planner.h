@@ -76,6 +76,7 @@ struct PlannerParams {
   RefineParams refine;
   FrontierParams frontier;
   bool refine_path = true;
+  bool smooth_paths = true;
   int history_k = 2;
   double history_spacing = 8.0;
   float reach_radius = 1.5f;
@@ -231,6 +232,8 @@ class ScanPlanner {
                  const std::vector<std::size_t>& eligible, int& best);
   void PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result);
   bool Drivable(const CycleGraph& built, const Eigen::Vector3f& q) const;
+  std::vector<Eigen::Vector3f> Shorten(const CycleGraph& built,
+                                       std::vector<Eigen::Vector3f> geodesic) const;
   void Refine(const Cycle& c, const CycleGraph& built, PlanResult& result);
   std::vector<float> QualityNearPath(const Cycle& c, const std::vector<Eigen::Vector3f>& path,
                                      std::vector<Eigen::Vector3f>& candidates);
