@@ -964,8 +964,8 @@ void ScanPlanner::PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& 
 
 // Corners cut where the straight line stays drivable: the geodesic's own shortening, kept by
 // the "without refinement" ablation; with smooth_paths off, the graph's polyline as found.
-std::vector<Eigen::Vector3f> ScanPlanner::Shorten(const CycleGraph& built,
-                                                  std::vector<Eigen::Vector3f> geodesic) const {
+std::vector<Eigen::Vector3f> ScanPlanner::Shorten(
+    const CycleGraph& built, const std::vector<Eigen::Vector3f>& geodesic) const {
   if (!params_.smooth_paths) return geodesic;
   return Shortcut(geodesic, params_.refine.sample_step,
                   [&](const Eigen::Vector3f& q) { return Drivable(built, q); });

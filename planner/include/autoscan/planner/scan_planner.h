@@ -147,7 +147,8 @@ struct PlanResult {
   PlanStatus status = PlanStatus::kDoneNoSites;
   std::string reason;
   std::vector<Eigen::Vector3f> path;      // robot to target; empty unless kPath
-  std::vector<Eigen::Vector3f> shortest;  // the geodesic, its corners cut, before refinement
+  std::vector<Eigen::Vector3f> shortest;  // the geodesic before refinement, its corners cut
+                                          // (as found with smooth_paths off)
   double length = 0.0;                    // of `path` [m]
   bool refined = false;                   // path: pulled toward under-scanned points
   bool smoothed = false;                  // path: the shortest's corners rounded, not pulled
@@ -233,7 +234,7 @@ class ScanPlanner {
   void PlanPath(const Cycle& c, const CycleGraph& built, PlanResult& result);
   bool Drivable(const CycleGraph& built, const Eigen::Vector3f& q) const;
   std::vector<Eigen::Vector3f> Shorten(const CycleGraph& built,
-                                       std::vector<Eigen::Vector3f> geodesic) const;
+                                       const std::vector<Eigen::Vector3f>& geodesic) const;
   void Refine(const Cycle& c, const CycleGraph& built, PlanResult& result);
   std::vector<float> QualityNearPath(const Cycle& c, const std::vector<Eigen::Vector3f>& path,
                                      std::vector<Eigen::Vector3f>& candidates);
