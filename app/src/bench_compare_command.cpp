@@ -56,6 +56,7 @@ const std::vector<std::string> kShownHeader = {"scene",
                                                "seeds",
                                                "coverage % before",
                                                "after",
+                                               "cells missed",
                                                "distance m before",
                                                "after",
                                                "curvature rad before",
@@ -71,6 +72,8 @@ const std::vector<std::string> kNumberHeader = {"scene",
                                                 "coverage_after_mean",
                                                 "coverage_after_min",
                                                 "coverage_after_max",
+                                                "missed_cells_before",
+                                                "missed_cells_after",
                                                 "distance_before_mean",
                                                 "distance_before_min",
                                                 "distance_before_max",
@@ -93,6 +96,7 @@ std::vector<std::string> ShownCells(const trial::SceneComparison& s) {
           Seeds(s.seeds),
           Ranged(s.coverage_before, "%.1f"),
           Ranged(s.coverage_after, "%.1f"),
+          pair(s.missed_before, s.missed_after),
           Ranged(s.distance_before, "%.0f"),
           Ranged(s.distance_after, "%.0f"),
           Number(s.curvature_before, "%.0f"),
@@ -105,12 +109,15 @@ std::vector<std::string> ShownCells(const trial::SceneComparison& s) {
 // The CSV row: one number per cell.
 std::vector<std::string> NumberCells(const trial::SceneComparison& s) {
   std::vector<std::string> row{Cell(s.scene), std::to_string(s.seeds.size())};
-  for (const auto& [range, format] :
-       {std::pair{&s.coverage_before, "%.3f"}, std::pair{&s.coverage_after, "%.3f"},
-        std::pair{&s.distance_before, "%.2f"}, std::pair{&s.distance_after, "%.2f"}}) {
-    row.insert(row.end(), {Number(range->mean, format), Number(range->min, format),
-                           Number(range->max, format)});
-  }
+  const auto add_range = [&row](const trial::SeedRange& range, const char* format) {
+    row.insert(row.end(),
+               {Number(range.mean, format), Number(range.min, format), Number(range.max, format)});
+  };
+  add_range(s.coverage_before, "%.3f");
+  add_range(s.coverage_after, "%.3f");
+  row.insert(row.end(), {std::to_string(s.missed_before), std::to_string(s.missed_after)});
+  add_range(s.distance_before, "%.2f");
+  add_range(s.distance_after, "%.2f");
   row.insert(row.end(), {Number(s.curvature_before, "%.2f"), Number(s.curvature_after, "%.2f"),
                          std::to_string(s.collisions_before), std::to_string(s.collisions_after),
                          std::to_string(s.abnormal_before), std::to_string(s.abnormal_after),
@@ -121,9 +128,12 @@ std::vector<std::string> NumberCells(const trial::SceneComparison& s) {
 // The suite's distance and curvature before and after, and the scenes outside the range.
 std::string Totals(const std::vector<trial::SceneComparison>& scenes) {
   double distance[2] = {0, 0}, curvature[2] = {0, 0};
+  long missed[2] = {0, 0};
   std::string outside;
   for (const trial::SceneComparison& s : scenes) {
     const double n = static_cast<double>(s.seeds.size());
+    missed[0] += s.missed_before;
+    missed[1] += s.missed_after;
     distance[0] += n * s.distance_before.mean;
     distance[1] += n * s.distance_after.mean;
     curvature[0] += s.curvature_before;
@@ -136,7 +146,8 @@ std::string Totals(const std::vector<trial::SceneComparison>& scenes) {
     return Number(v[0], "%.0f") + " -> " + Number(v[1], "%.0f") + unit + " (" + percent + ")";
   };
   return "All scenes: distance " + change(distance, " m") + ", driven curvature " +
-         change(curvature, " rad") + ".\nOutside the before seeds' range: " +
+         change(curvature, " rad") + ", coverage cells missed " + std::to_string(missed[0]) +
+         " -> " + std::to_string(missed[1]) + ".\nOutside the before seeds' range: " +
          (outside.empty() ? std::string("none") : outside) + ".\n";
 }
 

@@ -28,6 +28,7 @@ class SuiteCompare : public ::testing::Test {
     m["seed"] = seed;
     m["status"] = status;
     m["coverage"]["fraction"] = coverage / 100.0;
+    m["coverage"]["drivable_cells"] = 1000;
     m["distance_m"] = distance;
     m["integrated_curvature_rad"] = 0.25 * distance;
     m["collisions"]["count"] = collisions;
@@ -55,6 +56,7 @@ TEST_F(SuiteCompare, ReadsEveryTrialFolderSortedBySceneAndSeed) {
   EXPECT_DOUBLE_EQ(t[2].curvature_rad, 30.0);
   EXPECT_EQ(t[2].status, "budget");
   EXPECT_EQ(t[2].collisions, 1);
+  EXPECT_EQ(t[2].missed_cells, 10);  // 99 % of 1000 drivable cells
 }
 
 TEST_F(SuiteCompare, SeedsRunApartJoinButATrialGivenTwiceIsRefused) {
@@ -127,6 +129,8 @@ TEST_F(SuiteCompare, JudgesTheMeansAgainstTheReferenceSeedsRange) {
   EXPECT_DOUBLE_EQ(yard.distance_before.range(), 40.0);
   EXPECT_DOUBLE_EQ(yard.distance_after.mean, 150.0);
   EXPECT_DOUBLE_EQ(yard.coverage_before.min, 99.0);
+  EXPECT_EQ(yard.missed_before, 10);  // of 1000 cells: 99 % and 100 % (seed 3 left out)
+  EXPECT_EQ(yard.missed_after, 28);   // 98.6 % twice
   EXPECT_DOUBLE_EQ(yard.curvature_after, 75.0);
   EXPECT_EQ(yard.abnormal_before, 0);
   EXPECT_EQ(yard.abnormal_after, 1);

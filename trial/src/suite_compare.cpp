@@ -66,6 +66,8 @@ SceneComparison CompareScene(
     s.seeds.push_back(t0->seed);
     cov0.push_back(t0->coverage_percent);
     cov1.push_back(t1->coverage_percent);
+    s.missed_before += t0->missed_cells;
+    s.missed_after += t1->missed_cells;
     dist0.push_back(t0->distance_m);
     dist1.push_back(t1->distance_m);
     s.curvature_before += t0->curvature_rad;
@@ -102,10 +104,14 @@ TrialFigures ReadTrialFigures(const std::string& file) {
   t.scene = fs::path(m["world"].get<std::string>()).stem().string();
   t.seed = Count(m, {"seed"}, file);
   t.status = m["status"].get<std::string>();
-  t.coverage_percent = 100.0 * Figure(m, {"coverage", "fraction"}, file);
+  const double fraction = Figure(m, {"coverage", "fraction"}, file);
+  t.coverage_percent = 100.0 * fraction;
   t.distance_m = Figure(m, {"distance_m"}, file);
   t.curvature_rad = Figure(m, {"integrated_curvature_rad"}, file);
   t.collisions = Count(m, {"collisions", "count"}, file);
+  // fraction = scanned drivable cells / drivable cells, so the cells missed are whole.
+  const int drivable = Count(m, {"coverage", "drivable_cells"}, file);
+  t.missed_cells = drivable - std::lround(fraction * drivable);
   return t;
 }
 

@@ -14,6 +14,7 @@ struct TrialFigures {
   int seed = 0;
   std::string status;
   double coverage_percent = 0.0;
+  long missed_cells = 0;  // drivable coverage cells no ground return fell in
   double distance_m = 0.0;
   double curvature_rad = 0.0;
   long collisions = 0;
@@ -41,6 +42,7 @@ struct SceneComparison {
   std::string scene;
   std::vector<int> seeds;
   SeedRange coverage_before, coverage_after;             // [%]
+  long missed_before = 0, missed_after = 0;              // coverage cells, summed over the seeds
   SeedRange distance_before, distance_after;             // [m]
   double curvature_before = 0.0, curvature_after = 0.0;  // summed over the seeds [rad]
   long collisions_before = 0, collisions_after = 0;
