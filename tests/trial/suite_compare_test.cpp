@@ -89,6 +89,20 @@ TEST_F(SuiteCompare, RefusesFoldersThatHoldNoTrialAndMetricsThatLackAFigure) {
   }
   std::ofstream(metrics) << R"({"kind": "autoscan drive", "world": "y.yaml", "status": "done"})";
   EXPECT_THROW(ReadSuiteTrials({Run("a")}), core::InputError);
+  // A coverage fraction outside [0, 1] (the cells missed would be negative or overflow).
+  for (const char* fraction : {"-0.1", "1.5", "1e300"}) {
+    std::ofstream(metrics) << R"({"kind": "autoscan trial", "world": "y.yaml", "status": "done",
+        "seed": 1, "distance_m": 1, "integrated_curvature_rad": 1, "collisions": {"count": 0},
+        "coverage": {"drivable_cells": 100, "fraction": )"
+                           << fraction << "}}";
+    try {
+      ReadTrialFigures(metrics.string());
+      FAIL() << "fraction " << fraction << " was taken";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("coverage.fraction is not in [0, 1]"), std::string::npos)
+          << e.what();
+    }
+  }
   // A seed or a count that is not a whole number in range (a cast would overflow).
   for (const char* seed : {"-1", "2.5", "1e300"}) {
     std::ofstream(metrics) << R"({"kind": "autoscan trial", "world": "y.yaml", "status": "done",

@@ -105,6 +105,9 @@ TrialFigures ReadTrialFigures(const std::string& file) {
   t.seed = Count(m, {"seed"}, file);
   t.status = m["status"].get<std::string>();
   const double fraction = Figure(m, {"coverage", "fraction"}, file);
+  if (!(fraction >= 0.0 && fraction <= 1.0)) {
+    throw core::InputError(file + ": coverage.fraction is not in [0, 1]");
+  }
   t.coverage_percent = 100.0 * fraction;
   t.distance_m = Figure(m, {"distance_m"}, file);
   t.curvature_rad = Figure(m, {"integrated_curvature_rad"}, file);
