@@ -72,6 +72,17 @@ TEST_F(SuiteCompare, SeedsRunApartJoinButATrialGivenTwiceIsRefused) {
   }
 }
 
+// `json` written to `metrics` is refused with an error that contains `expected`.
+void ExpectRefused(const fs::path& metrics, const std::string& json, const std::string& expected) {
+  std::ofstream(metrics) << json;
+  try {
+    ReadTrialFigures(metrics.string());
+    ADD_FAILURE() << "taken: " << json;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SuiteCompare, RefusesFoldersThatHoldNoTrialAndMetricsThatLackAFigure) {
   fs::create_directories(root_ / "empty");
   EXPECT_THROW(ReadSuiteTrials({Run("empty")}), core::InputError);
@@ -91,31 +102,21 @@ TEST_F(SuiteCompare, RefusesFoldersThatHoldNoTrialAndMetricsThatLackAFigure) {
   EXPECT_THROW(ReadSuiteTrials({Run("a")}), core::InputError);
   // A coverage fraction outside [0, 1] (the cells missed would be negative or overflow).
   for (const char* fraction : {"-0.1", "1.5", "1e300"}) {
-    std::ofstream(metrics) << R"({"kind": "autoscan trial", "world": "y.yaml", "status": "done",
+    ExpectRefused(metrics,
+                  std::string(R"({"kind": "autoscan trial", "world": "y.yaml", "status": "done",
         "seed": 1, "distance_m": 1, "integrated_curvature_rad": 1, "collisions": {"count": 0},
-        "coverage": {"drivable_cells": 100, "fraction": )"
-                           << fraction << "}}";
-    try {
-      ReadTrialFigures(metrics.string());
-      FAIL() << "fraction " << fraction << " was taken";
-    } catch (const core::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("coverage.fraction is not in [0, 1]"), std::string::npos)
-          << e.what();
-    }
+        "coverage": {"drivable_cells": 100, "fraction": )") +
+                      fraction + "}}",
+                  "coverage.fraction is not in [0, 1]");
   }
   // A seed or a count that is not a whole number in range (a cast would overflow).
   for (const char* seed : {"-1", "2.5", "1e300"}) {
-    std::ofstream(metrics) << R"({"kind": "autoscan trial", "world": "y.yaml", "status": "done",
+    ExpectRefused(metrics,
+                  std::string(R"({"kind": "autoscan trial", "world": "y.yaml", "status": "done",
         "coverage": {"fraction": 1}, "distance_m": 1, "integrated_curvature_rad": 1,
-        "collisions": {"count": 0}, "seed": )"
-                           << seed << "}";
-    try {
-      ReadTrialFigures(metrics.string());
-      FAIL() << "seed " << seed << " was taken";
-    } catch (const core::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("seed is not a whole number"), std::string::npos)
-          << e.what();
-    }
+        "collisions": {"count": 0}, "seed": )") +
+                      seed + "}",
+                  "seed is not a whole number");
   }
 }
 
